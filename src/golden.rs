@@ -992,7 +992,7 @@ fn result_rule(p: &[Seg]) -> Rule {
     match key_at(p, 0) {
         "solve" => match key_at(p, 1) {
             "seconds" => Rule::Ignored("timings (zeroed in golden files)"),
-            "certificate" | "certificate_relative" => Rule::Ignored("round-off diagnostics"),
+            "certificate" | "certificate_relative" | "balance" => Rule::Ignored("round-off diagnostics"),
             "pivots" => Rule::ExactUnlessDegenerate,
             _ => Rule::Exact,
         },

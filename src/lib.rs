@@ -22,6 +22,7 @@
 
 pub mod analytical;
 pub mod assembly;
+pub mod certificate;
 pub mod element;
 pub mod error;
 pub mod formulation;

@@ -13,18 +13,12 @@ use crate::model::Model;
 use crate::post::Solved;
 use crate::report::{CertificateOut, ModelInfo, RunResult, Seconds, SolveInfo, Summary};
 use crate::scene::{Contact, FormulationChoice, FoundationModel, LcpChoice, Load, Scene, Theory};
-use crate::sparse::{matrix_norm_inf, norm_inf};
+use crate::sparse::norm_inf;
 use crate::Error;
 use std::collections::BTreeMap;
 use std::time::Instant;
 
-/// Relative thresholds of the run-time certificate; a solution that fails any of them is
-/// refused with [`Error::Certificate`] (see docs/method/verification.md).
-pub const CERT_COMPLEMENTARITY: f64 = 1e-9;
-/// Relative threshold of the signs: min reaction, min gap (relative to their scales).
-pub const CERT_SIGN: f64 = 1e-9;
-/// Relative threshold of equilibrium (normwise backward error, and the vertical balance).
-pub const CERT_EQUILIBRIUM: f64 = 1e-10;
+pub use crate::certificate::{CERT_BALANCE, CERT_COMPLEMENTARITY, CERT_EQUILIBRIUM, CERT_SIGN};
 
 /// Everything a run computed, before reporting.
 pub struct Analysis {
@@ -46,6 +40,11 @@ pub struct Analysis {
     pub relative: CertificateOut,
     /// upward force carried by the supports, full plate
     pub support_reaction: f64,
+    /// the global balance of force and moments
+    pub balance: crate::report::BalanceOut,
+    /// how many of the model's rigid modes the final contact set restrains (None: no rigid
+    /// modes, or no LCP): fewer than the modes means the displacement is not unique
+    pub rigid_rank: Option<usize>,
     /// time per stage
     pub seconds: Seconds,
 }
@@ -81,24 +80,26 @@ pub fn lcp_settings(scene: &Scene) -> Settings {
     }
 }
 
-/// Recompute the fields on the LCP's contact set with a fresh sparse factorization of the
-/// physical system ([`formulation::active_set_solve`]); keep the LCP's own fields if the
-/// recomputed ones violate a sign condition beyond round-off (a degenerate contact set).
-fn polish(sys: &System, raw: &Fields) -> Fields {
+/// Recompute the fields on the LCP's contact set with a fresh factorization of the physical
+/// system, rigid modes split off ([`formulation::active_set_solve`]); keep the LCP's own fields
+/// if the recomputed ones violate a sign condition beyond round-off (a degenerate contact set).
+/// Also returns the number of rigid modes the contact set restrains.
+fn polish(model: &Model, sys: &System, raw: &Fields) -> (Fields, Option<usize>) {
     let r_max = norm_inf(&raw.r);
     let active: Vec<bool> = raw.r.iter().map(|&r| r > 0.0 && r > 1e-14 * r_max).collect();
-    match formulation::active_set_solve(sys, &active) {
-        Ok(p) => {
+    match formulation::active_set_solve(model, sys, &active) {
+        Ok((p, rank)) => {
+            let rank = (!model.rigid_modes.is_empty()).then_some(rank);
             let g_scale = norm_inf(&raw.g).max(f64::MIN_POSITIVE);
             let r_ok = p.r.iter().all(|&r| r >= -1e-12 * r_max);
             let g_ok = p.g.iter().all(|&g| g >= -1e-12 * g_scale);
             if r_ok && g_ok {
-                Fields { r: p.r.iter().map(|&r| r.max(0.0)).collect(), ..p }
+                (Fields { r: p.r.iter().map(|&r| r.max(0.0)).collect(), ..p }, rank)
             } else {
-                raw.clone()
+                (raw.clone(), rank)
             }
         }
-        Err(_) => raw.clone(),
+        Err(_) => (raw.clone(), None),
     }
 }
 
@@ -138,7 +139,59 @@ pub fn analyse_with(scene: &Scene, options: &Options) -> Result<Analysis, Error>
     let system = System::assemble(&model, scene);
     let tensionless =
         scene.foundation.model != FoundationModel::None && scene.foundation.contact == Contact::Tensionless;
-    if tensionless && !model.rigid_modes.is_empty() && system.total_load <= 0.0 {
+    if tensionless && !model.rigid_modes.is_empty() {
+        refuse_if_unsolvable(&model, &system)?;
+    }
+    let assemble = t0.elapsed().as_secs_f64();
+    let (bil, factor) = bilateral::solve(&model, &system)?;
+    let r_scale = norm_inf(&bil.r);
+    let mut lcp_secs = 0.0;
+    let mut rigid_rank = None;
+    let (fields, formulation, reason, outcome) = if !tensionless {
+        let why = if scene.foundation.model == FoundationModel::None {
+            "no foundation: one linear solve"
+        } else {
+            "bilateral contact: one linear solve"
+        };
+        (bil, None, why.to_string(), None)
+    } else if bil.r.iter().all(|&r| r >= -1e-12 * r_scale) {
+        let fields = Fields { r: bil.r.iter().map(|&r| r.max(0.0)).collect(), ..bil };
+        (fields, None, "the bilateral solution is in compression everywhere, so it is the tensionless solution: LCP skipped".into(), None)
+    } else {
+        let (first, why) = choose(scene, &model);
+        let solved = solve_with_fallback(scene, options, &model, &system, &bil, &factor, first, &est)?;
+        lcp_secs = solved.outcome.lcp_seconds;
+        rigid_rank = solved.rigid_rank;
+        let reason = if solved.log.is_empty() { why } else { format!("{why}; {}", solved.log) };
+        (solved.fields, Some(solved.formulation), reason, Some(solved.outcome))
+    };
+    let c = crate::certificate::certify(&model, &system, &fields, tensionless)?;
+    let total = t0.elapsed().as_secs_f64();
+    Ok(Analysis {
+        model,
+        system,
+        fields,
+        formulation,
+        reason,
+        outcome,
+        certificate: c.absolute,
+        relative: c.relative,
+        support_reaction: c.support_reaction,
+        balance: c.balance,
+        rigid_rank,
+        seconds: Seconds { assemble, lcp: lcp_secs, total },
+    })
+}
+
+/// Refuse, before any solve, a tensionless scene that has no solution: net uplift or no net
+/// force, or a load resultant that no compressive pressure of the mesh can balance
+/// ([`formulation::existence`]).
+fn refuse_if_unsolvable(model: &Model, system: &System) -> Result<(), Error> {
+    let ex = formulation::existence::check(model, system);
+    if ex.solvable() {
+        return Ok(());
+    }
+    if system.total_load <= 0.0 && translation_is_free(model) {
         // (a zero resultant — couples only, or loads that cancel — is named as such: "net uplift"
         // would be a misleading explanation of it)
         let what = if system.total_load == 0.0 {
@@ -153,179 +206,156 @@ pub fn analyse_with(scene: &Scene, options: &Options) -> Result<Analysis, Error>
              cannot pull a plate that has no supports"
         )));
     }
-    let assemble = t0.elapsed().as_secs_f64();
-    let (bil, factor) = bilateral::solve(&model, &system)?;
-    let r_scale = norm_inf(&bil.r);
-    let mut lcp_secs = 0.0;
-    let (fields, formulation, reason, outcome) = if !tensionless {
-        let why = if scene.foundation.model == FoundationModel::None {
-            "no foundation: one linear solve"
-        } else {
-            "bilateral contact: one linear solve"
-        };
-        (bil, None, why.to_string(), None)
-    } else if bil.r.iter().all(|&r| r >= -1e-12 * r_scale) {
-        let fields = Fields { r: bil.r.iter().map(|&r| r.max(0.0)).collect(), ..bil };
-        (fields, None, "the bilateral solution is in compression everywhere, so it is the tensionless solution: LCP skipped".into(), None)
-    } else {
-        let mut settings = lcp_settings(scene);
-        let (f, mut why) = choose(scene, &model);
-        let nc = model.contact_nodes.len();
-        let (order, extra) = match f {
-            1 => (2 * model.n_free + nc, 0),
-            2 => (nc + 2 * model.rigid_modes.len(), (model.n_free + nc) * nc.min(256)),
-            _ => (nc, (model.n_free + nc) * nc.min(256)),
-        };
-        // `auto` tries BPP on large LCPs; BPP is guaranteed only for P-matrices, and the LCPs of
-        // formulation 1 (the split u⁺, u⁻ with zero blocks) and of formulation 2 on a free plate
-        // (bordered by the rigid modes) are not: there BPP can run thousands of iterations, each
-        // a factorization, before the fallback. Use Lemke directly.
-        if settings.solver == SolverKind::Auto
-            && order > settings.auto_lemke_max_n
-            && (f == 1 || (f == 2 && !model.rigid_modes.is_empty()))
-        {
-            settings.solver = SolverKind::Lemke;
-            why.push_str(
-                "; LCP solver auto: Lemke (this M is not a P-matrix, which block principal pivoting needs)",
-            );
-        }
-        crate::resources::check(
-            &format!("the dense LCP of formulation {f} (order {order})"),
-            est.factorization + crate::resources::lcp_bytes(order, extra),
-            options.memory_budget,
-        )?;
-        let out: Outcome = match f {
-            1 => f1::solve(&system, &settings)?,
-            2 => f2::solve(&model, &system, &settings)?,
-            _ => f3::solve(&system, &factor, &bil, &settings)?,
-        };
-        lcp_secs = out.lcp_seconds;
-        let fields = polish(&system, &out.fields);
-        (fields, Some(f), why, Some(out))
-    };
-    let (certificate, relative, support_reaction) = certify(&model, &system, &fields, tensionless)?;
-    let total = t0.elapsed().as_secs_f64();
-    Ok(Analysis {
-        model,
-        system,
-        fields,
-        formulation,
-        reason,
-        outcome,
-        certificate,
-        relative,
-        support_reaction,
-        seconds: Seconds { assemble, lcp: lcp_secs, total },
-    })
+    let at = ex.centre.map_or(String::new(), |c| {
+        format!(" (the loads' centre of pressure is at x = {:.6e}, y = {:.6e})", c[0], c[1])
+    });
+    Err(Error::IllPosed(format!(
+        "no compressive contact pressure of this mesh can balance the loads{at}: their resultant lies \
+             outside the cone of the nodal pressure resultants (relative distance {:.2e}). For a free \
+             plate the centre of pressure must lie inside the polygon of the nodal pressure centroids, \
+             h/3 inside every free edge (h the element size): a point load that close to a free edge or \
+             corner has no solution on this mesh. Move the load inward, refine the mesh, or add a support",
+        ex.distance
+    )))
 }
 
-/// The physical certificate, checked against eqs. (23)–(24) directly whatever the formulation:
-/// z = nodal pressure r, w = nodal gap ĝᵢ = gᵢ / ∫Hᵢ, and the equilibrium residual of eq. (23),
-/// absolute (user units) and relative; plus the upward force carried by the supports.
-///
-/// * complementarity: max |rᵢ ĝᵢ|, relative to max r · g_s (tensionless), with the displacement
-///   scale g_s = max(max |ĝ|, max |(A u)ᵢ| / ∫Hᵢ); or the bilateral constraint residual
-///   max |ĝᵢ| relative to max |w| (bilateral);
-/// * signs: min r relative to max r, min ĝ relative to g_s (tensionless only);
-/// * equilibrium: the normwise backward error ‖K u + Aᵀ r − R‖∞ / (‖K‖∞‖u‖∞ + ‖A‖₁‖r‖∞ + ‖R‖∞),
-///   and the vertical balance |load − foundation − supports| relative to |load| plus the
-///   absolute values of the terms of the support sum plus its round-off floor
-///   ‖K_all Φ‖₁‖u‖∞ (Φ the vertical translation), the larger of the two.
-fn certify(
+/// Whether the vertical translation of the plate is among its rigid modes (no support holds it).
+fn translation_is_free(model: &Model) -> bool {
+    let w1 = model.rigid_motion([1.0, 0.0, 0.0]);
+    let mut t = vec![0.0; model.n_free];
+    for (g, fi) in model.free_index.iter().enumerate() {
+        if let Some(i) = fi {
+            t[*i] = w1[g];
+        }
+    }
+    let n2: f64 = t.iter().map(|v| v * v).sum();
+    let proj: f64 =
+        model.rigid_modes.iter().map(|phi| phi.iter().zip(&t).map(|(a, b)| a * b).sum::<f64>().powi(2)).sum();
+    n2 > 0.0 && proj >= (1.0 - 1e-9) * n2
+}
+
+/// What the fallback chain produced.
+struct LcpSolved {
+    fields: Fields,
+    formulation: u8,
+    outcome: Outcome,
+    rigid_rank: Option<usize>,
+    /// the attempts, in order ("formulation 2 + lemke: numerical_breakdown → formulation 3 + lemke: solved")
+    log: String,
+}
+
+/// Solve the LCP with the chosen formulation and the scene's LCP solver; when that fails — a
+/// solver status other than solved, a Lemke ray (not a proof here: the existence test passed),
+/// or a refused certificate — hand over to the other pivoting solver, then to the other
+/// formulations, and say so. Returns the first certified answer, or an error that lists every
+/// attempt.
+#[allow(clippy::too_many_arguments)]
+fn solve_with_fallback(
+    scene: &Scene,
+    options: &Options,
     model: &Model,
-    sys: &System,
-    f: &Fields,
-    unilateral: bool,
-) -> Result<(CertificateOut, CertificateOut, f64), Error> {
-    let gap: Vec<f64> = f.g.iter().zip(&sys.weights).map(|(g, a)| g / a).collect();
-    let r_max = norm_inf(&f.r);
-    // Gaps are measured against the displacement scale of the problem — the larger of the
-    // largest gap and the largest nodal plate deflection — never against the gaps alone: with
-    // the plate in contact everywhere they are round-off, and round-off relative to itself is
-    // O(1).
-    let g_raw = norm_inf(&gap);
-    let g_max = g_raw.max(sys.nodal_deflection_max(&f.u));
-    let ku = sys.K.mul_vec(&f.u);
-    let atr = sys.A.tmul_vec(&f.r);
-    let res: Vec<f64> = (0..ku.len()).map(|i| ku[i] + atr[i] - sys.R[i]).collect();
-    let eq = norm_inf(&res);
-    let eq_scale = matrix_norm_inf(&sys.K) * norm_inf(&f.u)
-        + norm_inf(&sys.A.tmul_vec(&vec![1.0; sys.A.nrows])).max(matrix_norm_inf(&sys.A)) * r_max
-        + norm_inf(&sys.R);
-    // support reactions from the constrained rows
-    let kf = sys.K_fixed.mul_vec(&f.u);
-    let afr = sys.A_fixed.tmul_vec(&f.r);
-    let dpn = model.dofs_per_node;
-    let wd = model.element.w_dof();
-    let mut support = 0.0;
-    // round-off scale of the support sum: the absolute values of every term summed
-    let mut support_scale = 0.0;
-    let mut row_abs = vec![0.0; model.n_fixed];
-    for &(i, j, v) in &sys.K_fixed.entries {
-        row_abs[i] += (v * f.u[j]).abs();
-    }
-    for &(i, j, v) in &sys.A_fixed.entries {
-        row_abs[j] += (v * f.r[i]).abs();
-    }
-    for n in 0..model.nodes.len() {
-        if let Some(i) = model.fixed_index[n * dpn + wd] {
-            support -= kf[i] + afr[i] - sys.R_fixed[i];
-            support_scale += row_abs[i] + sys.R_fixed[i].abs();
-        }
-    }
-    // Round-off scale of the balance. In exact arithmetic load − foundation − supports = ΦᵀK u,
-    // Φ the vertical translation of the whole plate, and K Φ = 0; in floating point ΦᵀK u is
-    // the sum of the vertical rows of K u, whose round-off is ε Σ |K_ij u_j| over those rows
-    // (componentwise backward error, as for the support sum). A free plate that settles far
-    // more than it bends (a stiff plate on a soft half-space) makes this the dominant term.
-    let mut phi_free = vec![false; model.n_free];
-    for n in 0..model.nodes.len() {
-        if let Some(i) = model.free_index[n * dpn + wd] {
-            phi_free[i] = true;
-        }
-    }
-    // (the supported rows' terms are in `support_scale` already)
-    let ku_abs: f64 =
-        sys.K.entries.iter().filter(|e| phi_free[e.0]).map(|&(_, j, v)| (v * f.u[j]).abs()).sum();
-    let copies = model.mirror.copies();
-    let reaction_total: f64 = f.r.iter().zip(&sys.weights).map(|(r, a)| r * a).sum::<f64>() * copies;
-    let balance_scale = (sys.total_load.abs() + (support_scale + ku_abs) * copies).max(f64::MIN_POSITIVE);
-    let balance = (sys.total_load - reaction_total - support * copies).abs() / balance_scale;
-    let residual = eq / eq_scale.max(f64::MIN_POSITIVE);
-    let equilibrium = residual.max(balance);
-    let (abs, rel) = if unilateral {
-        let compl = f.r.iter().zip(&gap).map(|(r, g)| (r * g).abs()).fold(0.0, f64::max);
-        let min_z = f.r.iter().copied().fold(f64::INFINITY, f64::min).min(0.0);
-        let min_w = gap.iter().copied().fold(f64::INFINITY, f64::min).min(0.0);
-        (
-            CertificateOut { complementarity: compl, min_w, min_z, equilibrium: eq },
-            CertificateOut {
-                complementarity: if r_max > 0.0 && g_max > 0.0 { compl / (r_max * g_max) } else { 0.0 },
-                min_w: if g_max > 0.0 { min_w / g_max } else { 0.0 },
-                min_z: if r_max > 0.0 { min_z / r_max } else { 0.0 },
-                equilibrium,
-            },
-        )
-    } else {
-        let w_max = norm_inf(&f.u).max(f64::MIN_POSITIVE);
-        (
-            CertificateOut { complementarity: g_raw, min_w: 0.0, min_z: 0.0, equilibrium: eq },
-            CertificateOut { complementarity: g_raw / w_max, min_w: 0.0, min_z: 0.0, equilibrium },
-        )
+    system: &System,
+    bil: &Fields,
+    factor: &formulation::rigid_split::SplitFactor,
+    first: u8,
+    est: &crate::resources::Estimate,
+) -> Result<LcpSolved, Error> {
+    let nc = model.contact_nodes.len();
+    let order_of = |f: u8| match f {
+        1 => 2 * model.n_free + nc,
+        2 => nc + 2 * model.rigid_modes.len(),
+        _ => nc,
     };
-    if rel.complementarity > CERT_COMPLEMENTARITY
-        || rel.min_w < -CERT_SIGN
-        || rel.min_z < -CERT_SIGN
-        || rel.equilibrium > CERT_EQUILIBRIUM
-    {
-        return Err(Error::Certificate(format!(
-            "relative complementarity {:.2e} (limit {CERT_COMPLEMENTARITY:.0e}), min reaction {:.2e} and \
-             min gap {:.2e} (limit −{CERT_SIGN:.0e}), equilibrium {:.2e} (limit {CERT_EQUILIBRIUM:.0e}; \
-             residual ‖K u + Aᵀ r − R‖ {residual:.2e}, vertical balance {balance:.2e})",
-            rel.complementarity, rel.min_z, rel.min_w, rel.equilibrium
-        )));
+    let extra_of = |f: u8| if f == 1 { 0 } else { (model.n_free + nc) * nc.min(formulation::BLOCK) };
+    let base = lcp_settings(scene);
+    let mut formulations = vec![first];
+    formulations.extend([3u8, 2, 1].into_iter().filter(|&f| f != first));
+    let mut log: Vec<String> = Vec::new();
+    let mut certificate_failed = false;
+    for (k, &f) in formulations.iter().enumerate() {
+        let order = order_of(f);
+        let need = est.factorization + crate::resources::lcp_bytes(order, extra_of(f));
+        if k == 0 {
+            crate::resources::check(
+                &format!("the dense LCP of formulation {f} (order {order})"),
+                need,
+                options.memory_budget,
+            )?;
+        } else if crate::resources::check("", need, options.memory_budget).is_err()
+            || (f == 1 && order > F1_FALLBACK_MAX_ORDER)
+        {
+            log.push(format!("formulation {f} skipped (order {order})"));
+            continue;
+        }
+        // `auto` tries BPP on large LCPs; BPP is guaranteed only for P-matrices, and the LCPs of
+        // formulation 1 (the split u⁺, u⁻ with zero blocks) and of formulation 2 on a free plate
+        // (bordered by the rigid modes) are not: there use Lemke directly.
+        let not_p = f == 1 || (f == 2 && !model.rigid_modes.is_empty());
+        let mut solvers = vec![base.solver];
+        let mut note = "";
+        match base.solver {
+            SolverKind::Auto if not_p && order > base.auto_lemke_max_n => {
+                solvers = vec![SolverKind::Lemke];
+                note = "LCP solver auto: Lemke (this M is not a P-matrix, which block principal pivoting needs); ";
+            }
+            SolverKind::Auto => {}
+            SolverKind::Lemke if !not_p => solvers.push(SolverKind::Bpp),
+            SolverKind::Lemke => {}
+            _ => solvers.push(SolverKind::Lemke),
+        }
+        for solver in solvers {
+            let settings = Settings { solver, ..base.clone() };
+            let tag = format!("formulation {f} + {solver}");
+            let out = match f {
+                1 => f1::solve(system, &settings),
+                2 => f2::solve(model, system, &settings),
+                _ => f3::solve(system, factor, bil, &settings),
+            };
+            let out = match out {
+                Ok(o) => o,
+                // a formulation refused before any work (size limit, unsupported case): that is
+                // the answer to an explicit request; a fallback just skips it
+                Err(e @ (Error::Resource(_) | Error::Unsupported(_) | Error::Scene(_))) if k == 0 => {
+                    return Err(e)
+                }
+                Err(e) => {
+                    log.push(format!("{tag}: {}", short(&e)));
+                    continue;
+                }
+            };
+            let (fields, rank) = polish(model, system, &out.fields);
+            match crate::certificate::certify(model, system, &fields, true) {
+                Ok(_) => {
+                    let used = out.solution.as_ref().map_or(solver.as_str(), |s| s.solver.as_str());
+                    log.push(format!("{tag}: solved by {used}"));
+                    let log = if log.len() == 1 {
+                        note.trim_end_matches("; ").to_string()
+                    } else {
+                        format!("fallback: {}", log.join(" → "))
+                    };
+                    return Ok(LcpSolved { fields, formulation: f, outcome: out, rigid_rank: rank, log });
+                }
+                Err(e) => {
+                    certificate_failed = true;
+                    log.push(format!("{tag}: {}", short(&e)));
+                }
+            }
+        }
     }
-    Ok((abs, rel, support * copies))
+    let msg = format!("no formulation and LCP solver gave a certified answer: {}", log.join(" → "));
+    Err(if certificate_failed { Error::Certificate(msg) } else { Error::Unsolved(msg) })
+}
+
+/// Formulation 1 is a fallback only up to this LCP order (its dense Lemke costs ≈ 1e-9 n³ s).
+const F1_FALLBACK_MAX_ORDER: usize = 2000;
+
+/// A one-line form of an error for the fallback log.
+fn short(e: &Error) -> String {
+    let s = e.to_string();
+    match s.char_indices().nth(160) {
+        Some((i, _)) => format!("{}…", &s[..i]),
+        None => s,
+    }
 }
 
 /// Whether the nodes in contact (r > [`CERT_SIGN`] · max r) restrain the plate's rigid-body
@@ -333,22 +363,46 @@ fn certify(
 /// carried by one node, say), the reactions are unique but the plate may rotate about the
 /// carrying nodes as long as the others stay lifted: the displacements are one of many
 /// solutions, all certified.
+///
+/// A symmetric model of a plate whose vertical translation is free is asked the same question
+/// for the *full* plate: its contact set mirrored into every copy must restrain the full plate's
+/// translation and both rotations (the symmetric part alone can hide a tilt of the whole plate
+/// that breaks the symmetry).
 pub fn contact_restrains_rigid_modes(model: &Model, sys: &System, r: &[f64]) -> bool {
     let m = model.rigid_modes.len();
     if m == 0 {
         return true;
     }
-    let g: Vec<Vec<f64>> = model.rigid_modes.iter().map(|phi| sys.A.mul_vec(phi)).collect();
     // a pressure below the certificate's sign tolerance (relative to the largest) is zero
     let r_max = norm_inf(r);
-    let active = |i: usize| r[i] > CERT_SIGN * r_max;
-    // Gram matrix of the active rows, Jacobi-scaled; rank test by its smallest eigenvalue
-    let mut gram = nalgebra::DMatrix::<f64>::zeros(m, m);
-    for a in 0..m {
-        for b in 0..m {
-            gram[(a, b)] = (0..r.len()).filter(|&i| active(i)).map(|i| g[a][i] * g[b][i]).sum();
+    let active: Vec<usize> = (0..r.len()).filter(|&i| r[i] > CERT_SIGN * r_max).collect();
+    let rows: Vec<Vec<f64>> = if model.mirror.copies() > 1.0 && translation_is_free(model) {
+        // the full plate's motions (1, x, y) at the mirrored images of the active nodes
+        let mut rows = Vec::new();
+        for &i in &active {
+            let p = model.nodes[model.contact_nodes[i]];
+            let a = sys.weights[i];
+            for sx in if model.mirror.x { [1.0, -1.0].as_slice() } else { [1.0].as_slice() } {
+                for sy in if model.mirror.y { [1.0, -1.0].as_slice() } else { [1.0].as_slice() } {
+                    rows.push(vec![a, a * sx * p[0], a * sy * p[1]]);
+                }
+            }
         }
+        rows
+    } else {
+        let g: Vec<Vec<f64>> = model.rigid_modes.iter().map(|phi| sys.A.mul_vec(phi)).collect();
+        active.iter().map(|&i| (0..m).map(|k| g[k][i]).collect()).collect()
+    };
+    full_column_rank(&rows)
+}
+
+/// Rank test of the rows' Gram matrix, Jacobi-scaled, by its smallest eigenvalue.
+fn full_column_rank(rows: &[Vec<f64>]) -> bool {
+    let m = rows.first().map_or(0, |r| r.len());
+    if m == 0 {
+        return false;
     }
+    let gram = nalgebra::DMatrix::<f64>::from_fn(m, m, |a, b| rows.iter().map(|r| r[a] * r[b]).sum());
     let d: Vec<f64> = (0..m).map(|a| gram[(a, a)].sqrt()).collect();
     if d.contains(&0.0) {
         return false;
@@ -360,7 +414,10 @@ pub fn contact_restrains_rigid_modes(model: &Model, sys: &System, r: &[f64]) -> 
 
 fn warnings(a: &Analysis) -> Vec<String> {
     let mut w = Vec::new();
-    if a.formulation.is_some() && !contact_restrains_rigid_modes(&a.model, &a.system, &a.fields.r) {
+    let rank_deficient = a.rigid_rank.is_some_and(|k| k < a.model.rigid_modes.len());
+    if a.formulation.is_some()
+        && (rank_deficient || !contact_restrains_rigid_modes(&a.model, &a.system, &a.fields.r))
+    {
         let r_max = norm_inf(&a.fields.r);
         let n = a.fields.r.iter().filter(|&&r| r > CERT_SIGN * r_max).count();
         w.push(format!(
@@ -457,6 +514,7 @@ pub fn report(scene: &Scene, a: &Analysis) -> RunResult {
             seconds: a.seconds.clone(),
             reason: a.reason.clone(),
             certificate_relative: a.relative,
+            balance: a.balance,
             warnings: warnings(a),
         },
         summary: Summary {

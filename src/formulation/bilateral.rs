@@ -8,13 +8,16 @@
 //!
 //! $S$ is symmetric quasi-definite when $K$ is positive definite; for a free plate $K$ is only
 //! semi-definite but $S$ stays nonsingular as long as the foundation restrains the rigid modes
-//! ($A\Phi$ of full column rank). Without a foundation this is $K\mathbf u = R$, by sparse
-//! Cholesky.
+//! ($A\Phi$ of full column rank) — and then it is ill-conditioned in the rigid directions
+//! when the plate is stiff or the foundation soft, so it is solved with the rigid modes split
+//! off exactly ([`super::rigid_split`]). Without a foundation this is $K\mathbf u = R$, by
+//! sparse Cholesky.
 
-use super::{gap, Fields};
+use super::rigid_split::SplitFactor;
+use super::Fields;
 use crate::assembly::System;
 use crate::model::Model;
-use crate::sparse::{Factor, Triplets};
+use crate::sparse::Triplets;
 use crate::Error;
 
 /// The saddle-point matrix S (free DOFs first, then contact nodes).
@@ -42,32 +45,21 @@ pub fn matrix(sys: &System) -> Triplets {
     }
 }
 
-/// Factorize S (or K without foundation).
-pub fn factorize(model: &Model, sys: &System) -> Result<Factor, Error> {
-    if sys.T.nrows == 0 {
-        if !model.rigid_modes.is_empty() {
-            return Err(Error::IllPosed(format!(
-                "the plate has no foundation and its supports leave {} rigid-body motion(s) free \
-                 (translation/rotation): it has no equilibrium; add supports or a foundation",
-                model.rigid_modes.len()
-            )));
-        }
-        Factor::cholesky(&sys.K, "plate stiffness K")
-    } else {
-        Factor::lu(&saddle_matrix(sys), "plate–foundation matrix [K Aᵀ; A −T]")
+/// Factorize S (or K without foundation) with the rigid modes split off
+/// ([`super::rigid_split`]).
+pub fn factorize(model: &Model, sys: &System) -> Result<SplitFactor, Error> {
+    if sys.T.nrows == 0 && !model.rigid_modes.is_empty() {
+        return Err(Error::IllPosed(format!(
+            "the plate has no foundation and its supports leave {} rigid-body motion(s) free \
+             (translation/rotation): it has no equilibrium; add supports or a foundation",
+            model.rigid_modes.len()
+        )));
     }
+    SplitFactor::new(model, sys, &vec![true; sys.T.nrows])
 }
 
 /// Solve the bilateral problem.
-pub fn solve(model: &Model, sys: &System) -> Result<(Fields, Factor), Error> {
+pub fn solve(model: &Model, sys: &System) -> Result<(Fields, SplitFactor), Error> {
     let f = factorize(model, sys)?;
-    let nf = sys.K.nrows;
-    let nc = sys.T.nrows;
-    let mut rhs = sys.R.clone();
-    rhs.resize(nf + nc, 0.0);
-    let x = f.solve_refined(&matrix(sys), &rhs);
-    let u = x[..nf].to_vec();
-    let r = x[nf..].to_vec();
-    let g = gap(sys, &u, &r);
-    Ok((Fields { u, r, g }, f))
+    Ok((f.fields(sys), f))
 }

@@ -75,7 +75,7 @@ pub fn solve(sys: &System, settings: &Settings) -> Result<Outcome, Error> {
     let r = sol.z[2 * nf..].to_vec();
     let g = gap(sys, &u, &r);
     Ok(Outcome {
-        fields: Fields { u, r, g },
+        fields: Fields { elastic: u.clone(), u, r, g },
         lcp: Some(lcp),
         solution: Some(sol),
         build_seconds,

@@ -187,14 +187,15 @@ pub fn solve(model: &Model, sys: &System, settings: &Settings) -> Result<Outcome
     let r = sol.z[..nc].to_vec();
     let atr = sys.A.tmul_vec(&r);
     let f: Vec<f64> = sys.R.iter().zip(&atr).map(|(a, b)| a - b).collect();
-    let mut u = X.apply(&f);
+    let elastic = X.apply(&f);
+    let mut u = elastic.clone();
     for (k, phi) in model.rigid_modes.iter().enumerate() {
         let alpha = sol.z[nc + k] - sol.z[nc + m + k];
         u.iter_mut().zip(phi).for_each(|(a, p)| *a += alpha * p);
     }
     let g = gap(sys, &u, &r);
     Ok(Outcome {
-        fields: Fields { u, r, g },
+        fields: Fields { u, r, g, elastic },
         lcp: Some(lcp),
         solution: Some(sol),
         build_seconds,

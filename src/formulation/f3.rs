@@ -15,18 +15,21 @@
 //! eq. (34) with $w$ rescaled by the positive diagonal $K_b$ (which leaves the LCP's solutions
 //! unchanged). For a free plate $M$ is positive *semi*-definite with null space $A\Phi$ — no
 //! special treatment is needed: $K$ is never inverted. Each column of $M$ costs one solve with
-//! the factor of $S$ that the bilateral solve already computed.
+//! the factor of $S$ that the bilateral solve already computed — with the rigid modes split off
+//! ([`super::rigid_split`]), so that $M$ stays accurate however stiff the plate is relative to
+//! the foundation (factoring $S$ whole, a free plate with $kL^4/D = 10^{-9}$ got an $M$ so
+//! perturbed that Lemke ended on a false "no solution" ray).
 
+use super::rigid_split::SplitFactor;
 use super::{solve_lcp, Fields, Outcome};
 use crate::assembly::System;
 use crate::lcp::{Lcp, Settings};
-use crate::sparse::Factor;
 use crate::Error;
 use faer::Mat;
 
 /// Build the LCP from the factor of S and the bilateral reactions.
 #[allow(non_snake_case)]
-pub fn build(sys: &System, s: &Factor, r_bilateral: &[f64]) -> Result<Lcp, Error> {
+pub fn build(sys: &System, s: &SplitFactor, r_bilateral: &[f64]) -> Result<Lcp, Error> {
     let nf = sys.K.nrows;
     let nc = sys.T.nrows;
     let mut Mx = Mat::<f64>::zeros(nc, nc);
@@ -50,21 +53,22 @@ pub fn build(sys: &System, s: &Factor, r_bilateral: &[f64]) -> Result<Lcp, Error
 }
 
 /// Solve by formulation 3.
-pub fn solve(sys: &System, s: &Factor, bilateral: &Fields, settings: &Settings) -> Result<Outcome, Error> {
-    let s_matrix = super::bilateral::saddle_matrix(sys);
+pub fn solve(
+    sys: &System,
+    s: &SplitFactor,
+    bilateral: &Fields,
+    settings: &Settings,
+) -> Result<Outcome, Error> {
     let t0 = std::time::Instant::now();
     let lcp = build(sys, s, &bilateral.r)?;
     let build_seconds = t0.elapsed().as_secs_f64();
     let (sol, lcp_seconds) = solve_lcp(&lcp, settings, "formulation 3")?;
-    let nf = sys.K.nrows;
     let g = sol.z.clone();
-    let mut rhs = sys.R.clone();
-    rhs.extend(g.iter().map(|v| -v));
-    let x = s.solve_refined(&s_matrix, &rhs);
-    let u = x[..nf].to_vec();
+    let minus_g: Vec<f64> = g.iter().map(|v| -v).collect();
+    let x = s.solve(&sys.R, &minus_g);
     let r = sol.w.clone();
     Ok(Outcome {
-        fields: Fields { u, r, g },
+        fields: Fields { u: x.u, r, g, elastic: x.v },
         lcp: Some(lcp),
         solution: Some(sol),
         build_seconds,

@@ -22,9 +22,11 @@
 //! docs/method/formulations.md derives each one.
 
 pub mod bilateral;
+pub mod existence;
 pub mod f1;
 pub mod f2;
 pub mod f3;
+pub mod rigid_split;
 
 use crate::assembly::System;
 use crate::lcp::{self, Lcp, Settings, Solution, Status};
@@ -46,6 +48,11 @@ pub struct Fields {
     pub r: Vec<f64>,
     /// weighted gap g = T r − A u
     pub g: Vec<f64>,
+    /// the part of `u` that K sees: u minus its rigid-body component, split off exactly by
+    /// [`rigid_split`] (so K u = K `elastic` analytically, and the products that the
+    /// certificate forms never cancel a large rigid settlement); equal to `u` when a
+    /// formulation did not split it
+    pub elastic: Vec<f64>,
 }
 
 /// What a formulation produced.
@@ -67,47 +74,12 @@ pub struct Outcome {
 /// tensionless problem is the linear system
 /// $K\mathbf u + A_C^\top\mathbf r_C = R$, $A_C\mathbf u - T_{CC}\mathbf r_C = 0$,
 /// $\mathbf r_{\bar C} = 0$ — the bilateral saddle-point system restricted to the contact nodes
-/// in $C$. One sparse LU (with iterative refinement) of this well-conditioned system recomputes
-/// the fields to round-off, independently of the condensation that built the LCP.
-#[allow(non_snake_case)]
-pub fn active_set_solve(sys: &System, active: &[bool]) -> Result<Fields, Error> {
-    let nf = sys.K.nrows;
-    let idx: Vec<Option<usize>> = {
-        let mut k = 0;
-        active
-            .iter()
-            .map(|&a| {
-                if a {
-                    k += 1;
-                    Some(k - 1)
-                } else {
-                    None
-                }
-            })
-            .collect()
-    };
-    let na = active.iter().filter(|&&a| a).count();
-    let mut s = Triplets::new(nf + na, nf + na);
-    s.entries.extend(sys.K.entries.iter().copied());
-    for &(i, j, v) in &sys.A.entries {
-        if let Some(i) = idx[i] {
-            s.entries.push((nf + i, j, v));
-            s.entries.push((j, nf + i, v));
-        }
-    }
-    for &(i, j, v) in &sys.T.entries {
-        if let (Some(i), Some(j)) = (idx[i], idx[j]) {
-            s.entries.push((nf + i, nf + j, -v));
-        }
-    }
-    let f = crate::sparse::Factor::lu(&s, "active-set system [K A_Cᵀ; A_C −T_CC]")?;
-    let mut rhs = sys.R.clone();
-    rhs.resize(nf + na, 0.0);
-    let x = f.solve_refined(&s, &rhs);
-    let u = x[..nf].to_vec();
-    let r: Vec<f64> = idx.iter().map(|i| i.map_or(0.0, |i| x[nf + i])).collect();
-    let g = gap(sys, &u, &r);
-    Ok(Fields { u, r, g })
+/// in $C$, solved with the rigid modes split off ([`rigid_split`]) and iterative refinement:
+/// it recomputes the fields to round-off, independently of the condensation that built the LCP.
+/// Also returns how many rigid modes the set restrains ([`rigid_split::SplitFactor::rigid_rank`]).
+pub fn active_set_solve(model: &Model, sys: &System, active: &[bool]) -> Result<(Fields, usize), Error> {
+    let f = rigid_split::SplitFactor::new(model, sys, active)?;
+    Ok((f.fields(sys), f.rigid_rank()))
 }
 
 /// g = T r − A u

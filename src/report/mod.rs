@@ -85,6 +85,29 @@ pub struct CertificateOut {
     pub equilibrium: f64,
 }
 
+/// `solve.balance` (extension): the global balance of the whole plate — loads against foundation
+/// pressure plus support reactions — along each rigid motion the model can represent
+/// (see `certificate`).
+#[derive(Debug, Clone, Copy, Serialize, PartialEq, Default)]
+pub struct BalanceOut {
+    /// vertical force: load − foundation − supports (user units, full plate)
+    pub force: f64,
+    /// moment about the y axis through the centroid (the work along w = x); absent when a
+    /// symmetry plane balances it
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub moment_y: Option<f64>,
+    /// moment about the x axis through the centroid (the work along w = y); absent when a
+    /// symmetry plane balances it
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub moment_x: Option<f64>,
+    /// the load's own scale P_s = Σ|R_w| (full plate)
+    pub total_load_scale: f64,
+    /// the length scale L of the moments (the longer side)
+    pub length_scale: f64,
+    /// the largest of |force| / P_s and |moment| / (P_s L) (with the supports' round-off floor)
+    pub relative: f64,
+}
+
 /// `solve.seconds`: wall-clock timings.
 #[derive(Debug, Clone, Serialize, PartialEq, Default)]
 pub struct Seconds {
@@ -118,6 +141,8 @@ pub struct SolveInfo {
     /// backward error; the displacement scale is the larger of the largest gap and the largest
     /// nodal deflection)
     pub certificate_relative: CertificateOut,
+    /// extension: the global balance of force and moments (see [`BalanceOut`])
+    pub balance: BalanceOut,
     /// extension: what the user should know about a certified answer (absent when empty): e.g.
     /// that the contact set does not restrain the plate's rigid-body motion, so the reactions
     /// are unique but the displacements are one of many solutions

@@ -200,6 +200,7 @@ impl Bell {
                 seconds: Seconds { assemble: 0.01, lcp: 0.02, total: 0.035 },
                 reason: "synthetic sample".into(),
                 certificate_relative: CertificateOut::default(),
+                balance: Default::default(),
                 warnings: Vec::new(),
             },
             summary: Summary {

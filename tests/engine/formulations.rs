@@ -143,7 +143,7 @@ fn silva2001_bilateral_limit_and_homogeneity() {
         // What the engine reports: the fields recomputed on the LCP's contact set by one sparse
         // solve (run.rs, `polish`): the bilateral solution to round-off, for every formulation.
         let active: Vec<bool> = f.r.iter().map(|&r| r > 0.0).collect();
-        let p = tensionless::formulation::active_set_solve(&sys, &active).unwrap();
+        let (p, _) = tensionless::formulation::active_set_solve(&model, &sys, &active).unwrap();
         assert!(rel_vec(&p.u, &bil.u, 0.0) < 1e-10, "F{}: polished u", k + 1);
         assert!(rel_vec(&p.r, &bil.r, 0.0) < 1e-10, "F{}: polished r", k + 1);
     }

@@ -14,7 +14,7 @@ use tensionless::scene::{examples, FormulationChoice, LcpChoice, Load, Scene, Sy
 //              P. Discretely the pressure is bilinear on the vertices, and the resultant of
 //              rᵢ ≥ 0 can only reach the convex hull of the centroids of the vertex hat
 //              functions: 0.5 − h/3 from the centre on each axis. So the exact edge and corner
-//              loads must end in Lemke's secondary ray (Error::IllPosed), and the feasible cases
+//              loads must be refused by the existence test (Error::IllPosed), and the feasible cases
 //              with the tiniest contact zones are the loads half an element inside: at
 //              (0.5 − h/2, 0) and (0.5 − h/2, 0.5 − h/2).
 // MESH:        Q8 12 × 12 (h = 1/12); edge: symmetry auto (half plate); corner: full plate.
@@ -29,8 +29,8 @@ fn point_loads_at_edge_and_corner() {
         let s = free_plate(Theory::Mindlin, 12, 0.018, 1e3, Symmetry::Auto, &[Load::point(x, y, 1.0)]);
         match tensionless::run::analyse(&s) {
             Err(tensionless::Error::IllPosed(msg)) => {
-                assert!(msg.contains("secondary ray"), "{name}: {msg}");
-                println!("| point load ON the {name} | ill-posed: Lemke's secondary ray proves no p ≥ 0 balances it | {msg} |");
+                assert!(msg.contains("outside the cone of the nodal pressure resultants"), "{name}: {msg}");
+                println!("| point load ON the {name} | ill-posed: the existence test proves no p ≥ 0 balances it | {msg} |");
             }
             Err(e) => panic!("{name}: wrong error {e:?}"),
             Ok(_) => panic!("{name}: a load on the boundary of a free plate has no equilibrium"),
@@ -81,7 +81,9 @@ fn eccentric_loads_near_the_edge() {
         }
         let s = free_plate(theory, nx, 0.018, 1e3, Symmetry::Auto, &[Load::point(0.5 - 0.32 * h, 0.0, 1.0)]);
         match tensionless::run::analyse(&s) {
-            Err(tensionless::Error::IllPosed(msg)) => assert!(msg.contains("secondary ray"), "{msg}"),
+            Err(tensionless::Error::IllPosed(msg)) => {
+                assert!(msg.contains("outside the cone of the nodal pressure resultants"), "{msg}")
+            }
             Err(e) => panic!("e = 0.5 − 0.32 h: wrong error {e:?}"),
             Ok(_) => panic!("{theory:?} {nx}: e = 0.5 − 0.32 h is beyond the discrete limit 0.5 − h/3"),
         }

@@ -8,7 +8,7 @@
 //              unsupported plate.
 // MESH:        Q8 8 × 8 (§3.3 plate, k = 1000).
 // EXPECTED:    Error::IllPosed for the first three (the engine: run.rs net-uplift check, or
-//              Lemke's secondary ray, which for the PSD LCP of a free plate proves infeasibility);
+//              the existence test of formulation::existence, before any LCP);
 //              Error::Scene naming the key for the last three (refused at validation).
 
 use crate::support::*;
@@ -51,7 +51,7 @@ fn cases() -> Vec<(&'static str, Scene, Expect)> {
                 Load::edge_moment(Edge::XMinus, 2.0),
                 Load::edge_moment(Edge::XPlus, -2.0),
             ]),
-            Expect::IllPosed("no distribution of compressive contact pressure"),
+            Expect::IllPosed("no compressive contact pressure of this mesh can balance the loads"),
         ),
         ("free plate, no foundation", no_foundation, Expect::Scene("foundation.model", "no equilibrium")),
         ("zero Winkler modulus", zero_k, Expect::Scene("foundation.modulus", "> 0")),

@@ -1,0 +1,198 @@
+//! The engine's physical certificate: every answer is checked against eqs. (23)–(24) directly,
+//! whatever formulation and LCP solver produced it, in the user's units.
+//!
+//! With $\mathbf u$ the free plate DOFs, $\mathbf v$ its elastic part ([`Fields::elastic`]: $K\mathbf u = K\mathbf v$
+//! analytically), $\mathbf r$ the nodal pressures, $\hat g_i = g_i/\!\int H_i$ the nodal gaps:
+//!
+//! * **complementarity** $\max_i |r_i \hat g_i|$, relative to $\max r\cdot g_s$ with the
+//!   displacement scale $g_s = \max(\max|\hat g|, \max_i |(A\mathbf u)_i| / \!\int H_i)$
+//!   (tensionless); or the bilateral constraint residual $\max|\hat g|$ relative to $\max|\mathbf u|$;
+//! * **signs** $\min r / \max r$ and $\min \hat g / g_s$ (tensionless);
+//! * **equilibrium** of eq. (23), the normwise backward error
+//!   $\lVert K\mathbf v + A^\top\mathbf r - R\rVert_\infty /
+//!   (\lVert K\rVert_\infty\lVert\mathbf v\rVert_\infty + \lVert A^\top\rVert_\infty\lVert\mathbf r\rVert_\infty + \lVert R\rVert_\infty)$;
+//! * **global balance** of the whole plate: for each rigid motion $\varphi$ of the full plate
+//!   that the modelled part can represent — the vertical translation, and the rotations
+//!   $w = x$, $w = y$ about the centroid unless a symmetry plane balances them — the work of the
+//!   loads equals the work of the foundation pressure plus that of the support reactions,
+//!
+//!   $$ \varphi^\top R_{\rm all} - \varphi^\top A_{\rm all}^\top\mathbf r - \varphi_{\rm fixed}^\top
+//!   \big(R_{\rm fixed} - K_{\rm fixed}\mathbf v - A_{\rm fixed}^\top\mathbf r\big) = 0 , $$
+//!
+//!   measured against the load's own scale: $P_s = \sum|R_w|$ for the force, $P_s L$ for the
+//!   moments ($L$ the longer side), plus the round-off floor of the support sum
+//!   $\varepsilon$-free scale $\sum|K_{\rm fixed}\mathbf v| + \sum|A_{\rm fixed}^\top \mathbf r|$.
+//!   This is the check that a stiff plate on a soft foundation used to pass while off balance:
+//!   the residual of eq. (23) is relative to $\lVert K\rVert\lVert\mathbf u\rVert$, so it cannot see a
+//!   reaction that misses the load by 99 %; the balance can.
+//!
+//! A solution failing any threshold is refused with [`Error::Certificate`]
+//! (docs/method/verification.md, docs/robustness.md).
+
+use crate::assembly::System;
+use crate::formulation::Fields;
+use crate::model::Model;
+use crate::report::{BalanceOut, CertificateOut};
+use crate::sparse::{matrix_norm_inf, norm_inf};
+use crate::Error;
+
+/// Relative threshold of complementarity.
+pub const CERT_COMPLEMENTARITY: f64 = 1e-9;
+/// Relative threshold of the signs: min reaction, min gap (relative to their scales).
+pub const CERT_SIGN: f64 = 1e-9;
+/// Relative threshold of equilibrium (normwise backward error of eq. 23).
+pub const CERT_EQUILIBRIUM: f64 = 1e-10;
+/// Relative threshold of the global balance (force / P_s, moments / (P_s L)).
+pub const CERT_BALANCE: f64 = 1e-9;
+
+/// What [`certify`] measured.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Certified {
+    /// absolute (user units)
+    pub absolute: CertificateOut,
+    /// relative to the problem's scales
+    pub relative: CertificateOut,
+    /// the global balance
+    pub balance: BalanceOut,
+    /// upward force carried by the supports, full plate
+    pub support_reaction: f64,
+}
+
+/// The global resultants of loads, foundation and supports along each rigid motion of the full
+/// plate that the model can represent (see the module doc). Returns the balance and the
+/// supports' vertical force (full plate).
+pub fn balance(model: &Model, sys: &System, f: &Fields) -> (BalanceOut, f64) {
+    let copies = model.mirror.copies();
+    let dpn = model.dofs_per_node;
+    let wd = model.element.w_dof();
+    let kf = sys.K_fixed.mul_vec(&f.elastic);
+    let afr = sys.A_fixed.tmul_vec(&f.r);
+    let support_force: Vec<f64> = (0..model.n_fixed).map(|i| sys.R_fixed[i] - kf[i] - afr[i]).collect();
+    let mut support_abs = vec![0.0; model.n_fixed];
+    for &(i, j, v) in &sys.K_fixed.entries {
+        support_abs[i] += (v * f.elastic[j]).abs();
+    }
+    for &(i, j, v) in &sys.A_fixed.entries {
+        support_abs[j] += (v * f.r[i]).abs();
+    }
+    // the load's own scale: Σ |R| over the deflection DOFs, full plate
+    let mut p_s = 0.0;
+    for n in 0..model.nodes.len() {
+        let g = n * dpn + wd;
+        if let Some(i) = model.free_index[g] {
+            p_s += sys.R[i].abs();
+        }
+        if let Some(i) = model.fixed_index[g] {
+            p_s += sys.R_fixed[i].abs();
+        }
+    }
+    p_s *= copies;
+    let half_x = model.nodes.iter().fold(0.0_f64, |a, p| a.max(p[0].abs()));
+    let half_y = model.nodes.iter().fold(0.0_f64, |a, p| a.max(p[1].abs()));
+    let l = 2.0 * half_x.max(half_y);
+    let mut out = BalanceOut { total_load_scale: p_s, length_scale: l, ..BalanceOut::default() };
+    let mut support_w = 0.0;
+    let mut worst: f64 = 0.0;
+    for (k, c) in [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]].iter().enumerate() {
+        if (k == 1 && model.mirror.x) || (k == 2 && model.mirror.y) {
+            continue; // a symmetry plane balances this moment
+        }
+        let phi = model.rigid_motion(*c);
+        let (mut phi_free, mut phi_fixed) = (vec![0.0; model.n_free], vec![0.0; model.n_fixed]);
+        for (g, &p) in phi.iter().enumerate() {
+            if let Some(i) = model.free_index[g] {
+                phi_free[i] = p;
+            }
+            if let Some(i) = model.fixed_index[g] {
+                phi_fixed[i] = p;
+            }
+        }
+        let load: f64 = dot(&phi_free, &sys.R) + dot(&phi_fixed, &sys.R_fixed);
+        let a_phi = sys.A.mul_vec(&phi_free);
+        let af_phi = sys.A_fixed.mul_vec(&phi_fixed);
+        let found: f64 = f.r.iter().zip(a_phi.iter().zip(&af_phi)).map(|(r, (a, b))| r * (a + b)).sum();
+        let supp: f64 = dot(&phi_fixed, &support_force);
+        let supp_abs: f64 = phi_fixed.iter().zip(&support_abs).map(|(p, s)| (p * s).abs()).sum();
+        let imbalance = (load - found - supp) * copies;
+        let scale = (if k == 0 { p_s } else { p_s * l }) + supp_abs * copies;
+        let rel = if scale > 0.0 { imbalance.abs() / scale } else { 0.0 };
+        worst = worst.max(rel);
+        match k {
+            0 => {
+                out.force = imbalance;
+                support_w = supp * copies;
+            }
+            1 => out.moment_y = Some(imbalance),
+            _ => out.moment_x = Some(imbalance),
+        }
+    }
+    out.relative = worst;
+    (out, support_w)
+}
+
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
+/// The physical certificate (see the module doc); `Err(Error::Certificate)` when any check
+/// fails.
+pub fn certify(model: &Model, sys: &System, f: &Fields, unilateral: bool) -> Result<Certified, Error> {
+    let gap: Vec<f64> = f.g.iter().zip(&sys.weights).map(|(g, a)| g / a).collect();
+    let r_max = norm_inf(&f.r);
+    // Gaps are measured against the displacement scale of the problem — the larger of the
+    // largest gap and the largest nodal plate deflection — never against the gaps alone: with
+    // the plate in contact everywhere they are round-off, and round-off relative to itself is
+    // O(1).
+    let g_raw = norm_inf(&gap);
+    let g_max = g_raw.max(sys.nodal_deflection_max(&f.u));
+    let kv = sys.K.mul_vec(&f.elastic);
+    let atr = sys.A.tmul_vec(&f.r);
+    let res: Vec<f64> = (0..kv.len()).map(|i| kv[i] + atr[i] - sys.R[i]).collect();
+    let eq = norm_inf(&res);
+    let eq_scale = matrix_norm_inf(&sys.K) * norm_inf(&f.elastic)
+        + norm_inf(&sys.A.tmul_vec(&vec![1.0; sys.A.nrows])).max(matrix_norm_inf(&sys.A)) * r_max
+        + norm_inf(&sys.R);
+    let residual = eq / eq_scale.max(f64::MIN_POSITIVE);
+    let (bal, support_reaction) = balance(model, sys, f);
+    let (abs, rel) = if unilateral {
+        let compl = f.r.iter().zip(&gap).map(|(r, g)| (r * g).abs()).fold(0.0, f64::max);
+        let min_z = f.r.iter().copied().fold(f64::INFINITY, f64::min).min(0.0);
+        let min_w = gap.iter().copied().fold(f64::INFINITY, f64::min).min(0.0);
+        (
+            CertificateOut { complementarity: compl, min_w, min_z, equilibrium: eq },
+            CertificateOut {
+                complementarity: if r_max > 0.0 && g_max > 0.0 { compl / (r_max * g_max) } else { 0.0 },
+                min_w: if g_max > 0.0 { min_w / g_max } else { 0.0 },
+                min_z: if r_max > 0.0 { min_z / r_max } else { 0.0 },
+                equilibrium: residual,
+            },
+        )
+    } else {
+        let w_max = norm_inf(&f.u).max(f64::MIN_POSITIVE);
+        (
+            CertificateOut { complementarity: g_raw, min_w: 0.0, min_z: 0.0, equilibrium: eq },
+            CertificateOut { complementarity: g_raw / w_max, min_w: 0.0, min_z: 0.0, equilibrium: residual },
+        )
+    };
+    let failed = !(rel.complementarity <= CERT_COMPLEMENTARITY
+        && rel.min_w >= -CERT_SIGN
+        && rel.min_z >= -CERT_SIGN
+        && rel.equilibrium <= CERT_EQUILIBRIUM
+        && bal.relative <= CERT_BALANCE);
+    if failed {
+        return Err(Error::Certificate(format!(
+            "relative complementarity {:.2e} (limit {CERT_COMPLEMENTARITY:.0e}), min reaction {:.2e} and \
+             min gap {:.2e} (limit −{CERT_SIGN:.0e}), equilibrium residual ‖K u + Aᵀ r − R‖ {:.2e} \
+             (limit {CERT_EQUILIBRIUM:.0e}), global balance {:.2e} of the load (limit {CERT_BALANCE:.0e}; \
+             force {:.3e} of a load scale {:.3e})",
+            rel.complementarity,
+            rel.min_z,
+            rel.min_w,
+            rel.equilibrium,
+            bal.relative,
+            bal.force,
+            bal.total_load_scale
+        )));
+    }
+    Ok(Certified { absolute: abs, relative: rel, balance: bal, support_reaction })
+}

@@ -1,0 +1,188 @@
+//! Regression scenes of issue 14 (tests/data/regressions/README.md: found by a differential fuzz
+//! of the engine, 2026-12-17): certified answers off balance, false "no solution", non-unique
+//! fields without a warning, solver breakdowns.
+//!
+//! Goal: every scene either gives a certified answer that balances — total foundation reaction
+//! plus support reaction equal to the total load, and both moments about the centroid zero —
+//! or is refused with a typed error that says why; and the *same* outcome for every
+//! formulation × LCP solver that accepts the scene, and in every consistent unit system.
+//!
+//! Tolerances: the issue's 1e-8 relative for the force (the summary's totals, computed
+//! independently of the certificate) and 1e-8 of P·L for the moments (the certificate's
+//! balance along the rigid rotations). Both are round-off measures: the balance rows are
+//! solved exactly (rigid modes split off, `formulation::rigid_split`), so a correct answer
+//! meets them at ~1e-15; the old defects missed them by 1e-4 … 1 (README table). Agreement
+//! between configurations: reactions to 1e-8 of their maximum (two routes through one discrete
+//! problem: round-off rung of the ladder, docs/robustness.md).
+
+use tensionless::run::{analyse, report, Analysis};
+use tensionless::scene::{FormulationChoice, LcpChoice, Scene};
+use tensionless::Error;
+
+fn scene(name: &str) -> Scene {
+    let path = format!("{}/tests/data/regressions/{name}.toml", env!("CARGO_MANIFEST_DIR"));
+    Scene::from_file(&path).unwrap_or_else(|e| panic!("{path}: {e}"))
+}
+
+/// The outcome of one configuration: a balanced certified answer (its reactions, sorted by
+/// contact node) or the error class.
+#[derive(Debug)]
+enum Outcome {
+    Balanced { r: Vec<f64>, warnings: Vec<String>, contact_fraction: f64 },
+    Refused(&'static str, String),
+}
+
+fn class(e: &Error) -> &'static str {
+    match e {
+        Error::IllPosed(_) => "ill-posed",
+        Error::Resource(_) => "resource",
+        Error::Certificate(_) => "certificate",
+        Error::Unsolved(_) => "unsolved",
+        _ => "other",
+    }
+}
+
+fn balanced(s: &Scene, a: &Analysis) -> Outcome {
+    let res = report(s, a);
+    let sum = &res.summary;
+    let force = (sum.total_reaction + sum.support_reaction - sum.total_load).abs();
+    assert!(
+        force <= 1e-8 * sum.total_load.abs().max(a.balance.total_load_scale),
+        "{}: certified but off balance: reaction {} + supports {} for a load {}",
+        s.title,
+        sum.total_reaction,
+        sum.support_reaction,
+        sum.total_load
+    );
+    let pl = a.balance.total_load_scale * a.balance.length_scale;
+    for m in [a.balance.moment_x, a.balance.moment_y].into_iter().flatten() {
+        assert!(
+            m.abs() <= 1e-8 * pl,
+            "{}: certified but moments off balance: {m:e} of P·L = {pl:e}",
+            s.title
+        );
+    }
+    Outcome::Balanced {
+        r: a.fields.r.clone(),
+        warnings: res.solve.warnings.clone(),
+        contact_fraction: sum.contact_fraction,
+    }
+}
+
+fn outcome(s: &Scene) -> Outcome {
+    match analyse(s) {
+        Ok(a) => balanced(s, &a),
+        Err(e) => Outcome::Refused(class(&e), e.to_string()),
+    }
+}
+
+/// Every formulation × solver the scene accepts gives the same outcome as the scene's own
+/// configuration. Returns that outcome.
+fn same_for_every_configuration(name: &str, formulations: &[FormulationChoice]) -> Outcome {
+    let base = scene(name);
+    let reference = outcome(&base);
+    for &f in formulations {
+        for l in [LcpChoice::Auto, LcpChoice::Lemke] {
+            let mut s = base.clone();
+            s.solver.formulation = f;
+            s.solver.lcp = l;
+            let o = outcome(&s);
+            match (&reference, &o) {
+                (Outcome::Balanced { r: r0, .. }, Outcome::Balanced { r, .. }) => {
+                    let rmax = r0.iter().fold(0.0_f64, |a, v| a.max(v.abs()));
+                    let d = r0.iter().zip(r).fold(0.0_f64, |a, (x, y)| a.max((x - y).abs()));
+                    assert!(d <= 1e-8 * rmax, "{name} {f:?}/{l:?}: reactions differ by {d:e} of {rmax:e}");
+                }
+                (Outcome::Refused(c0, _), Outcome::Refused(c, m)) => {
+                    assert_eq!(c0, c, "{name} {f:?}/{l:?}: {m}")
+                }
+                (Outcome::Refused(_, _), Outcome::Refused("resource", _)) => {}
+                (Outcome::Balanced { .. }, Outcome::Refused("resource", _)) => {} // F1 size limit
+                _ => panic!("{name} {f:?}/{l:?}: {o:?} but the scene's own configuration gave {reference:?}"),
+            }
+        }
+    }
+    reference
+}
+
+const ALL: [FormulationChoice; 4] =
+    [FormulationChoice::Auto, FormulationChoice::F1, FormulationChoice::F2, FormulationChoice::F3];
+
+// Class A: a point load 1.1e-3 from a free edge — closer than h/3 — has no solution on the mesh
+// (the existence test of formulation::existence); it used to be certified with reaction/load 1.114.
+#[test]
+fn class_a_edge_load_is_refused_as_ill_posed() {
+    match same_for_every_configuration("edge_load_certified_unbalanced", &ALL) {
+        Outcome::Refused("ill-posed", m) => assert!(m.contains("h/3"), "{m}"),
+        o => panic!("{o:?}"),
+    }
+}
+
+// Class A′: one scene in three unit sets used to give a ray, 1.149 and 0.786: now the same refusal.
+#[test]
+fn class_a_prime_same_outcome_in_every_unit_system() {
+    for name in ["unit_dependence_base", "unit_dependence_scaled_a", "unit_dependence_scaled_b"] {
+        match same_for_every_configuration(name, &ALL) {
+            Outcome::Refused("ill-posed", _) => {}
+            o => panic!("{name}: {o:?}"),
+        }
+    }
+}
+
+// Class B: very soft foundations and huge thicknesses under free plates, certified with
+// reactions of 0.0015, −9.7e-5, 1.1e-49 of the load: now balanced to round-off.
+#[test]
+fn class_b_soft_foundations_and_stiff_plates_balance() {
+    for name in [
+        "balance_false_certificate",
+        "balance_false_certificate_bilateral",
+        "balance_soft_thin_mindlin",
+        "huge_thickness_balance",
+        "huge_thickness_bilateral_negative_reaction",
+    ] {
+        match same_for_every_configuration(name, &ALL) {
+            Outcome::Balanced { .. } => {}
+            o => panic!("{name}: {o:?}"),
+        }
+    }
+}
+
+// Class C: k·L⁴/D = 1e-9, load well inside: used to be "proved" unsolvable by a Lemke ray.
+#[test]
+fn class_c_solvable_scene_is_solved() {
+    match same_for_every_configuration("secondary_ray_on_solvable", &ALL) {
+        Outcome::Balanced { .. } => {}
+        o => panic!("{o:?}"),
+    }
+}
+
+// Class D: the contact set does not restrain the plate's tilt: the displacement is not unique,
+// and the result must say so (both for the full model and the quarter).
+#[test]
+fn class_d_non_unique_displacement_is_warned() {
+    for name in ["nonunique_no_warning_none", "nonunique_no_warning_xy"] {
+        match outcome(&scene(name)) {
+            Outcome::Balanced { warnings, .. } => {
+                assert!(warnings.iter().any(|w| w.contains("rigid-body motion")), "{name}: {warnings:?}")
+            }
+            o => panic!("{name}: {o:?}"),
+        }
+    }
+}
+
+// Classes E/F/G: solver breakdowns and refused certificates hand over to another solver or
+// formulation, and every configuration ends with the same balanced answer (or the same refusal).
+#[test]
+fn classes_e_f_g_solver_failures_hand_over() {
+    for name in ["f1_bpp_breakdown", "f2_lemke_breakdown_f3_ok", "f2_lemke_cert_refused_f3_ok"] {
+        match same_for_every_configuration(name, &ALL) {
+            Outcome::Balanced { .. } => {}
+            o => panic!("{name}: {o:?}"),
+        }
+    }
+    // the load resultant of this one lies outside the pressure cone: refused by every configuration
+    match same_for_every_configuration("f1_bpp_timeout_others_fail_fast", &ALL) {
+        Outcome::Refused("ill-posed", _) => {}
+        o => panic!("{o:?}"),
+    }
+}
