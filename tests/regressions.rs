@@ -93,11 +93,10 @@ fn same_for_every_configuration(name: &str, formulations: &[FormulationChoice]) 
                     let d = r0.iter().zip(r).fold(0.0_f64, |a, (x, y)| a.max((x - y).abs()));
                     assert!(d <= 1e-8 * rmax, "{name} {f:?}/{l:?}: reactions differ by {d:e} of {rmax:e}");
                 }
+                (_, Outcome::Refused("resource", _)) => {} // formulation 1's size limit
                 (Outcome::Refused(c0, _), Outcome::Refused(c, m)) => {
                     assert_eq!(c0, c, "{name} {f:?}/{l:?}: {m}")
                 }
-                (Outcome::Refused(_, _), Outcome::Refused("resource", _)) => {}
-                (Outcome::Balanced { .. }, Outcome::Refused("resource", _)) => {} // F1 size limit
                 _ => panic!("{name} {f:?}/{l:?}: {o:?} but the scene's own configuration gave {reference:?}"),
             }
         }
@@ -185,4 +184,19 @@ fn classes_e_f_g_solver_failures_hand_over() {
         Outcome::Refused("ill-posed", _) => {}
         o => panic!("{o:?}"),
     }
+}
+
+// Class H: a plate that does not move (the supports carry the load, |w| < 2e-19) had contact
+// fraction 1.0 with symmetry none and 0.0 with xy: one defined value, the same for both.
+#[test]
+fn class_h_contact_fraction_of_a_plate_that_does_not_move() {
+    let cf: Vec<f64> = ["contact_fraction_zero_field_none", "contact_fraction_zero_field_xy"]
+        .iter()
+        .map(|name| match outcome(&scene(name)) {
+            Outcome::Balanced { contact_fraction, .. } => contact_fraction,
+            o => panic!("{name}: {o:?}"),
+        })
+        .collect();
+    assert_eq!(cf[0], cf[1], "symmetry none vs xy");
+    assert_eq!(cf[0], 0.0, "no pressure anywhere: no contact");
 }
