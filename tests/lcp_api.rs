@@ -116,3 +116,61 @@ fn api_empty_and_trivial_problems() {
     assert_eq!((s.status, s.pivots), (Status::Solved, 0));
     assert_eq!((s.z, s.w), (vec![0.0, 0.0], vec![0.0, 5.0]));
 }
+
+/// `Auto` is a chain: any status but `Solved` hands over. CPS Example 4.4.23 (a bimatrix game,
+/// M neither PSD nor copositive-plus): Lemke ends on a secondary ray that proves nothing, BPP
+/// solves (`tensionless lcp lcp_CPS_3.dat` ended in ray_termination before the chain).
+#[test]
+fn api_auto_hands_a_ray_on_an_indefinite_matrix_to_bpp() {
+    let cps3 = siconos("lcp_CPS_3");
+    let s = lcp::solve(&cps3, &Settings::default()).unwrap();
+    assert_eq!((s.status, s.solver), (Status::Solved, SolverKind::Bpp));
+    let tried: Vec<(SolverKind, Status)> = s.info.attempts.iter().map(|a| (a.solver, a.status)).collect();
+    assert_eq!(tried, [(SolverKind::Lemke, Status::RayTermination), (SolverKind::Bpp, Status::Solved)]);
+    assert_eq!(s.info.chain(), "lemke: ray_termination → bpp: solved");
+    let f = s.info.fallback.as_ref().expect("the Lemke attempt is recorded");
+    assert_eq!((f.solver, f.status), (SolverKind::Lemke, Status::RayTermination));
+    assert!(lcp::summary(&s).contains("auto: lemke: ray_termination → bpp: solved"));
+    let v = lcp::solution_json(&s);
+    assert_eq!(v["attempts"][0]["status"], "ray_termination");
+    assert_eq!(v["attempts"][1]["solver"], "bpp");
+    // an explicit solver is not chained
+    let s = lcp::solve(&cps3, &Settings::with_solver(SolverKind::Lemke)).unwrap();
+    assert_eq!(s.status, Status::RayTermination);
+    assert!(s.info.attempts.is_empty() && s.info.fallback.is_none());
+}
+
+/// When nothing solves, every solver was tried (clarabel last, for a symmetric M) and the most
+/// informative status is returned: Lemke's ray, with its proof.
+#[test]
+fn api_auto_returns_lemke_ray_when_nothing_solves() {
+    // M = 0, q = −1: no z ≥ 0 gives w ≥ 0 (PSD M; the ray's Farkas vector verifies)
+    let infeasible = Lcp::from_rows(&[vec![0.0]], vec![-1.0]).unwrap();
+    let s = lcp::solve(&infeasible, &Settings::default()).unwrap();
+    assert_eq!((s.status, s.solver), (Status::RayTermination, SolverKind::Lemke));
+    assert!(s.info.ray.as_ref().is_some_and(|r| r.farkas.is_some()));
+    let tried: Vec<SolverKind> = s.info.attempts.iter().map(|a| a.solver).collect();
+    assert_eq!(tried, [SolverKind::Lemke, SolverKind::Bpp, SolverKind::Clarabel]);
+    assert_eq!(s.info.attempts[2].status, Status::Infeasible);
+    assert_eq!(s.info.fallback.as_ref().map(|f| f.solver), Some(SolverKind::Bpp));
+    // a non-symmetric M is not handed to clarabel
+    let cps3 = siconos("lcp_CPS_3");
+    assert!(!cps3.is_symmetric());
+    let above = Settings { auto_lemke_max_n: 0, ..Settings::default() };
+    let s = lcp::solve(&cps3, &above).unwrap();
+    assert_eq!(s.info.attempts[0].solver, SolverKind::Bpp);
+    assert!(s.info.attempts.iter().all(|a| a.solver != SolverKind::Clarabel));
+}
+
+/// BPP's default iteration cap is max(50, ⌈2√n⌉); an explicit `max_pivots` overrides it.
+#[test]
+fn api_bpp_cap_default_and_explicit() {
+    assert_eq!(lcp::bpp::default_cap(1), 50);
+    assert_eq!(lcp::bpp::default_cap(729), 54);
+    assert_eq!(lcp::bpp::default_cap(10_000), 200);
+    let s = Settings::default();
+    assert_eq!(s.bpp_cap(729), 54);
+    assert_eq!(s.pivot_cap(729), 50 * 729 + 1000);
+    let s = Settings { max_pivots: Some(9000), ..Settings::default() };
+    assert_eq!(s.bpp_cap(729), 9000);
+}

@@ -40,7 +40,8 @@ fn io_dat_is_column_major_and_json_is_row_major() {
     let dat = lcp::read_file(data("siconos/lcp_ortiz.dat")).unwrap();
     assert_eq!((dat.m[(0, 0)], dat.m[(1, 0)], dat.m[(0, 1)]), (3.0, -1.0, 1.0));
     let rows: Vec<Vec<f64>> = (0..4).map(|i| (0..4).map(|j| dat.m[(i, j)]).collect()).collect();
-    let json = serde_json::json!({ "M": rows, "q": dat.q, "note": "extra keys are ignored" });
+    let json =
+        serde_json::json!({ "M": rows, "q": dat.q, "provenance": "the keys write_json writes are ignored" });
     let back = lcp::read_file(temp("ortiz.json", &json.to_string())).unwrap();
     assert_eq!(back.m, dat.m);
     assert_eq!(back.q, dat.q);
@@ -116,8 +117,19 @@ fn io_malformed_files_are_read_errors() {
     assert!(read_err("ragged.json", r#"{"M": [[1, 2], [3]], "q": [1, 2]}"#).contains("row 1"));
     assert!(read_err("text.json", r#"{"M": [[1, "a"]], "q": [1]}"#).contains("M[0][1]"));
     assert!(read_err("bad.json", "{ not json").contains("invalid JSON"));
+    // unknown keys are refused, naming the key and its line, as in scenes
+    let e = read_err("extra.json", "{\"M\": [[1]],\n \"q\": [-1],\n \"colour\": 3}");
+    assert!(e.contains("line 3") && e.contains("unknown key \"colour\""), "{e}");
+    // the keys write_json writes are allowed
+    let lcp = lcp::read_file(data("siconos/lcp_ortiz.dat")).unwrap();
+    let sol = lcp::solve(&lcp, &Settings::default()).unwrap();
+    let mut v = lcp::write_json(&lcp, Some(&sol));
+    v["attempts"] = lcp::solution_json(&sol)["attempts"].clone();
+    v["provenance"] = serde_json::json!("test");
+    let back = lcp::read_file(temp("roundtrip.json", &v.to_string())).unwrap();
+    assert_eq!(back.q, lcp.q);
     match lcp::read_file("/nonexistent/dir/x.dat") {
-        Err(LcpError::Read { path, .. }) => assert!(path.contains("x.dat")),
+        Err(LcpError::Io { path, .. }) => assert!(path.contains("x.dat")),
         other => panic!("{other:?}"),
     }
 }

@@ -177,7 +177,7 @@ fn siconos_collection_json_output_shape() {
     let sol = lcp::solve(&lcp, &Settings::default()).unwrap();
     let v = lcp::solution_json(&sol);
     let keys: Vec<&String> = v.as_object().unwrap().keys().collect();
-    let mut expected = ["status", "solver", "n", "pivots", "z", "w", "certificate"];
+    let mut expected = ["status", "solver", "n", "pivots", "z", "w", "certificate", "attempts"];
     expected.sort();
     let mut keys: Vec<&str> = keys.iter().map(|s| s.as_str()).collect();
     keys.sort();

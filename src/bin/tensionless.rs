@@ -126,8 +126,33 @@ fn main() -> ExitCode {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("error: {e}");
-            ExitCode::FAILURE
+            ExitCode::from(e.exit_code())
         }
+    }
+}
+
+/// An LCP that was not solved is an error (after the result was printed): `IllPosed` when the
+/// solver proved that it has no solution (clarabel's unbounded QP, or Lemke's ray with a
+/// verified Farkas vector or a positive semidefinite M), `Unsolved` otherwise.
+fn lcp_outcome(sol: &tensionless::lcp::Solution) -> Result<(), Error> {
+    use tensionless::lcp::Status;
+    let chain =
+        if sol.info.attempts.len() > 1 { format!(" (auto: {})", sol.info.chain()) } else { String::new() };
+    let proved = match sol.status {
+        Status::Solved => return Ok(()),
+        Status::Infeasible => true,
+        Status::RayTermination => {
+            sol.info.ray.as_ref().is_some_and(|r| r.farkas.is_some() || r.m_psd == Some(true))
+        }
+        _ => false,
+    };
+    if proved {
+        Err(Error::IllPosed(format!(
+            "the LCP has no solution: {} by {} proves it infeasible{chain}",
+            sol.status, sol.solver
+        )))
+    } else {
+        Err(Error::Unsolved(format!("{} by {}{chain}", sol.status, sol.solver)))
     }
 }
 
@@ -245,10 +270,11 @@ fn execute(cmd: Command) -> Result<(), Error> {
             let sol = tensionless::lcp::solve(&lcp, &settings)?;
             if json {
                 let v = tensionless::lcp::io::solution_json(&sol);
-                emit(&format!("{}\n", serde_json::to_string_pretty(&v).expect("a JSON value serializes")))
+                emit(&format!("{}\n", serde_json::to_string_pretty(&v).expect("a JSON value serializes")))?;
             } else {
-                emit(&tensionless::lcp::io::summary(&sol))
+                emit(&tensionless::lcp::io::summary(&sol))?;
             }
+            lcp_outcome(&sol)
         }
         Command::Golden { check, write, dir } => {
             if write {

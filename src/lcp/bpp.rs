@@ -21,12 +21,30 @@
 //! with the unique solution, typically in a handful of block exchanges — each a factorization of
 //! a principal block, so about $n^3/3$ flops against Lemke's $\sim 4 n^2$ per pivot times
 //! $O(n)$ pivots. For other matrices it may meet a singular block or cycle up to the cap; that is
-//! a status ([`Status::NumericalBreakdown`] / [`Status::MaxPivots`]), and `Auto` then falls
-//! back to Lemke.
+//! a status ([`Status::NumericalBreakdown`] / [`Status::MaxPivots`]), and `Auto` then hands the
+//! problem to Lemke.
+//!
+//! # The iteration cap
+//!
+//! Unless [`Settings::max_pivots`] is set, BPP stops after [`default_cap`]`(n)` =
+//! max(50, ⌈2√n⌉) iterations. BPP either solves in a handful of iterations or not at all in
+//! reasonable time: on the SPD LCPs of the plate formulations it needs 1–12 (docs/accuracy-cost.md,
+//! orders up to 2000; random SPD problems of order 500–1000: 4), while on a matrix that is not a
+//! P-matrix it can circle for thousands (an order-729 formulation-1 LCP: 8063 iterations, 14.7 s,
+//! where Lemke needs 0.23 s). One iteration is a factorization of a principal block, up to
+//! n³/3 flops, and Lemke's whole run about 2n³ (≈ n pivots of 2n² each), so the cap of 50 spends
+//! at worst about eight Lemke runs before the hand-over (far less when the blocks are smaller
+//! than n), and it is more than 4 times the largest count observed; the √n term lets the slowly growing block-exchange counts of Júdice & Pires' large
+//! problems through (n = 10⁴: 200).
 
 use super::certificate::inf_norm;
 use super::principal;
 use super::{Basic, Info, Lcp, Scaling, Settings, Solution, SolverKind, Status};
+
+/// BPP's default iteration cap for order `n`: max(50, ⌈2√n⌉) (see the module docs).
+pub fn default_cap(n: usize) -> usize {
+    50.max((2.0 * (n as f64).sqrt()).ceil() as usize)
+}
 
 /// Runs block principal pivoting on `lcp` (already validated).
 pub(crate) fn solve(lcp: &Lcp, settings: &Settings) -> Solution {
@@ -36,7 +54,7 @@ pub(crate) fn solve(lcp: &Lcp, settings: &Settings) -> Solution {
     let mt = scaling.scale_matrix(&lcp.m);
     let qt = scaling.scale_q(&lcp.q);
     let symmetric = lcp.is_symmetric();
-    let cap = settings.pivot_cap(n);
+    let cap = settings.bpp_cap(n);
     let feas_tol = 1e-2 * settings.tol_accept;
     let nq = inf_norm(&qt);
     let nm = (0..n)

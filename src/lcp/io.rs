@@ -6,8 +6,10 @@
 //!   then `storage rows cols` (storage `0` = dense; the only one accepted), `rows cols` again,
 //!   then `rows·cols` numbers in **column-major** order (the k-th group of `rows` numbers is
 //!   column k), then the `n` entries of `q`. Anything after that is provenance text and ignored.
-//! * **JSON** `{"M": [[row], ...], "q": [...]}` (row-major); other keys (`z`, `w`, `basis`, …, as
-//!   written by [`write_json`]) are allowed and ignored.
+//! * **JSON** `{"M": [[row], ...], "q": [...]}` (row-major). Besides `M` and `q` only the keys
+//!   that [`write_json`], [`solution_json`] and the golden LCP files write are allowed (and
+//!   ignored): [`JSON_EXTRA_KEYS`]. Any other key is an error naming the key and its line, as
+//!   for scenes.
 //!
 //! [`solution_json`] is the `tensionless lcp FILE --json` output, [`summary`] its text form, and
 //! [`write_json`] writes golden LCP files (problem plus solution).
@@ -16,12 +18,17 @@ use super::{Basic, Lcp, LcpError, Solution, Status};
 use serde_json::{json, Value};
 use std::path::Path;
 
-/// Reads an LCP from a Siconos `.dat` or a JSON file. Any problem (I/O, syntax, dimensions,
-/// non-finite numbers) is `LcpError::Read` naming the file and, where known, the line.
+/// Reads an LCP from a Siconos `.dat` or a JSON file. A file that cannot be read is
+/// `LcpError::Io`; any problem with its content (syntax, unknown key, dimensions, non-finite
+/// numbers) is `LcpError::Read` naming the file and, where known, the line.
 pub fn read_file(path: impl AsRef<Path>) -> Result<Lcp, LcpError> {
     let path = path.as_ref();
     let err = |message: String| LcpError::Read { path: path.display().to_string(), message };
-    let text = std::fs::read_to_string(path).map_err(|e| err(e.to_string()))?;
+    let bytes = std::fs::read(path)
+        .map_err(|e| LcpError::Io { path: path.display().to_string(), message: e.to_string() })?;
+    let text = String::from_utf8(bytes).map_err(|e| {
+        err(format!("not UTF-8 text (invalid byte at offset {})", e.utf8_error().valid_up_to()))
+    })?;
     let parsed = if text.trim_start().starts_with('{') { parse_json(&text) } else { parse_dat(&text) };
     let (rows, q) = parsed.map_err(err)?;
     Lcp::from_rows(&rows, q).map_err(|e| err(e.to_string()))
@@ -70,9 +77,79 @@ fn parse_dat(text: &str) -> Result<(Vec<Vec<f64>>, Vec<f64>), String> {
     Ok((m, q))
 }
 
+/// The top-level keys of a JSON LCP file besides `M` and `q` that are allowed and ignored: the
+/// solution and provenance of [`write_json`] and [`solution_json`], and the metadata of the
+/// golden LCP files (`golden/README.md`).
+pub const JSON_EXTRA_KEYS: &[&str] = &[
+    "z",
+    "w",
+    "status",
+    "solver",
+    "pivots",
+    "basis",
+    "scaling",
+    "certificate",
+    "attempts",
+    "provenance",
+    "schema",
+    "case",
+    "model",
+    "formulation",
+    "n",
+    "contact",
+    "degenerate",
+    "variables",
+];
+
+/// The first top-level key of a JSON object that is neither `M`, `q` nor in
+/// [`JSON_EXTRA_KEYS`], with its 1-based line.
+fn unknown_key(text: &str) -> Option<(String, Option<usize>)> {
+    use serde::de::{Deserializer, IgnoredAny, MapAccess, Visitor};
+    struct Keys;
+    impl<'de> Visitor<'de> for Keys {
+        type Value = Option<String>;
+        fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+            f.write_str("a JSON object")
+        }
+        fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<Self::Value, A::Error> {
+            while let Some(key) = map.next_key::<String>()? {
+                if key != "M" && key != "q" && !JSON_EXTRA_KEYS.contains(&key.as_str()) {
+                    // an error here carries serde_json's position: the line of the key
+                    return Err(serde::de::Error::custom(format!("unknown key {key:?}")));
+                }
+                map.next_value::<IgnoredAny>()?;
+            }
+            Ok(None)
+        }
+    }
+    let mut de = serde_json::Deserializer::from_str(text);
+    match de.deserialize_map(Keys) {
+        Err(e) if e.to_string().starts_with("unknown key ") => {
+            let msg = e.to_string();
+            let key = msg
+                .strip_prefix("unknown key ")
+                .and_then(|r| r.rfind(" at line ").map(|i| &r[..i]))
+                .and_then(|k| serde_json::from_str::<String>(k).ok())
+                .unwrap_or_default();
+            Some((key, Some(e.line()).filter(|&l| l > 0)))
+        }
+        _ => None,
+    }
+}
+
 /// JSON `{"M": [[row]...], "q": [...]}`.
 fn parse_json(text: &str) -> Result<(Vec<Vec<f64>>, Vec<f64>), String> {
     let v: Value = serde_json::from_str(text).map_err(|e| format!("invalid JSON: {e}"))?;
+    if !v.is_object() {
+        return Err("expected a JSON object {\"M\": [[...]], \"q\": [...]}".into());
+    }
+    if let Some((key, line)) = unknown_key(text) {
+        let at = line.map(|l| format!("line {l}: ")).unwrap_or_default();
+        return Err(format!(
+            "{at}unknown key {key:?}; allowed keys: \"M\", \"q\" and (ignored) {}",
+            JSON_EXTRA_KEYS.iter().map(|k| format!("{k:?}")).collect::<Vec<_>>().join(", ")
+        ));
+    }
     let numbers = |v: &Value, what: &str| -> Result<Vec<f64>, String> {
         let arr = v.as_array().ok_or_else(|| format!("{what} must be an array of numbers"))?;
         arr.iter()
@@ -95,10 +172,11 @@ fn parse_json(text: &str) -> Result<(Vec<Vec<f64>>, Vec<f64>), String> {
 
 /// The result JSON of `tensionless lcp FILE --json`:
 /// `{status, solver, n, pivots, z, w, certificate: {complementarity, min_w, min_z, residual}}`,
-/// with `z` and `w` `null` unless solved.
+/// with `z` and `w` `null` unless solved, and for the `auto` solver `attempts`: every solver
+/// run, in order, as `{solver, status, pivots, seconds, diagnosis}` ([`super::Attempt`]).
 pub fn solution_json(sol: &Solution) -> Value {
     let solved = sol.status == Status::Solved;
-    json!({
+    let mut v = json!({
         "status": sol.status.as_str(),
         "solver": sol.solver.as_str(),
         "n": sol.z.len(),
@@ -111,7 +189,11 @@ pub fn solution_json(sol: &Solution) -> Value {
             "min_z": sol.certificate.min_z,
             "residual": sol.certificate.residual,
         },
-    })
+    });
+    if !sol.info.attempts.is_empty() {
+        v["attempts"] = json!(sol.info.attempts);
+    }
+    v
 }
 
 /// A short human-readable account of a result.
@@ -131,11 +213,14 @@ pub fn summary(sol: &Solution) -> String {
         let k = b.iter().filter(|v| **v == Basic::Z).count();
         s += &format!("basis: {k} of {n} z basic\n");
     }
-    if let Some(f) = &sol.info.fallback {
-        s += &format!(
-            "fallback: {} ended {} after {} iterations ({})\n",
-            f.solver, f.status, f.pivots, f.diagnosis
-        );
+    if sol.info.attempts.len() > 1 {
+        s += &format!("auto: {}\n", sol.info.chain());
+        for a in sol.info.attempts.iter().filter(|a| a.solver != sol.solver) {
+            s += &format!(
+                "fallback: {} ended {} after {} pivots/iterations, {:.3} s ({})\n",
+                a.solver, a.status, a.pivots, a.seconds, a.diagnosis
+            );
+        }
     }
     s += &sol.info.diagnosis;
     s.push('\n');

@@ -69,7 +69,15 @@ pub enum LcpError {
     /// non-symmetric `M`, enumeration with `n > 12`).
     #[error("invalid solver settings: {0}")]
     Settings(String),
-    /// A file that cannot be read or parsed.
+    /// A file that cannot be opened or read (I/O).
+    #[error("cannot read LCP file {path}: {message}")]
+    Io {
+        /// the file
+        path: String,
+        /// the I/O error
+        message: String,
+    },
+    /// A file that is malformed (syntax, unknown key, dimensions, non-finite numbers).
     #[error("cannot read LCP file {path}: {message}")]
     Read {
         /// the file
@@ -207,8 +215,10 @@ impl std::fmt::Display for Status {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum SolverKind {
-    /// Lemke while cheap (`n ≤` [`Settings::auto_lemke_max_n`]), else BPP falling back to Lemke
-    /// when BPP does not solve.
+    /// A chain of solvers, each handed the problem when the one before did not solve it: Lemke
+    /// then BPP while cheap (`n ≤` [`Settings::auto_lemke_max_n`]), BPP then Lemke above, and
+    /// finally clarabel when `M` is symmetric. [`Info::attempts`] records every solver run (see
+    /// [`solve`]).
     #[default]
     Auto,
     /// [`lemke`]: complementary pivoting.
@@ -293,7 +303,9 @@ impl Certificate {
 pub struct Settings {
     /// which solver (default `Auto`)
     pub solver: SolverKind,
-    /// cap on Lemke pivots / BPP iterations / clarabel iterations; `None` = `50 n + 1000`
+    /// cap on Lemke pivots / BPP iterations / clarabel iterations; `None` = each solver's
+    /// default: `50 n + 1000` Lemke pivots, [`bpp::default_cap`]`(n)` BPP iterations, 500
+    /// clarabel iterations
     pub max_pivots: Option<usize>,
     /// Lemke's covering vector `d > 0` in the caller's units; `None` = all ones in the
     /// equilibrated units (so the pivot path does not depend on the caller's units)
@@ -379,9 +391,14 @@ impl Settings {
         Ok(())
     }
 
-    /// The pivot / iteration cap for order `n`.
+    /// Lemke's pivot cap for order `n`: `max_pivots`, else `50 n + 1000`.
     pub fn pivot_cap(&self, n: usize) -> usize {
         self.max_pivots.unwrap_or(50 * n + 1000)
+    }
+
+    /// BPP's iteration cap for order `n`: `max_pivots` when set, else [`bpp::default_cap`]`(n)`.
+    pub fn bpp_cap(&self, n: usize) -> usize {
+        self.max_pivots.unwrap_or_else(|| bpp::default_cap(n))
     }
 }
 
@@ -432,7 +449,8 @@ pub struct Ray {
     pub m_psd: Option<bool>,
 }
 
-/// A solver that ran before the final one (`Auto` falling back from BPP to Lemke).
+/// A solver that ran before the final one (`Auto`): the first entry of [`Info::attempts`] that
+/// did not solve, kept for callers that need only that one.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Fallback {
     /// the solver that did not solve
@@ -441,6 +459,21 @@ pub struct Fallback {
     pub status: Status,
     /// its pivots / iterations
     pub pivots: usize,
+    /// its diagnosis
+    pub diagnosis: String,
+}
+
+/// One solver run of an `Auto` chain ([`Info::attempts`]).
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Attempt {
+    /// the solver (never `Auto`)
+    pub solver: SolverKind,
+    /// how it ended
+    pub status: Status,
+    /// its pivots / iterations
+    pub pivots: usize,
+    /// its wall-clock seconds
+    pub seconds: f64,
     /// its diagnosis
     pub diagnosis: String,
 }
@@ -462,8 +495,21 @@ pub struct Info {
     pub ray: Option<Ray>,
     /// a plain-language account of how the solve ended
     pub diagnosis: String,
-    /// a solver that ran first and did not solve (`Auto`)
+    /// a solver that ran first and did not solve (`Auto`): the first entry of `attempts` by
+    /// another solver than the one that produced this result
     pub fallback: Option<Fallback>,
+    /// `Auto`: every solver run, in order, the last one included (its status is the returned
+    /// one unless a more informative earlier status was chosen, see [`solve`]); empty when one
+    /// solver was asked for
+    pub attempts: Vec<Attempt>,
+}
+
+impl Info {
+    /// The `Auto` chain in one line, e.g. `"bpp: numerical_breakdown → lemke: solved"` (empty
+    /// when one solver was asked for).
+    pub fn chain(&self) -> String {
+        self.attempts.iter().map(|a| format!("{}: {}", a.solver, a.status)).collect::<Vec<_>>().join(" → ")
+    }
 }
 
 /// Result of a solve.
@@ -548,21 +594,73 @@ pub fn solve(lcp: &Lcp, settings: &Settings) -> Result<Solution, LcpError> {
     Ok(sol)
 }
 
-/// `Auto`: Lemke while cheap, else BPP, falling back to Lemke when BPP does not solve.
+/// `Auto`: a chain of solvers, each run only when all before it failed to solve.
+///
+/// 1. the pivoting solvers in the order of cost: Lemke then BPP when `n ≤`
+///    [`Settings::auto_lemke_max_n`], BPP then Lemke above (BPP is guaranteed for P-matrices
+///    only and stops at its iteration cap, [`bpp::default_cap`], so a non-P-matrix costs little
+///    before Lemke takes over);
+/// 2. clarabel when `M` is symmetric (its answer accepted only if the certificate passes, as
+///    always).
+///
+/// Any status other than `Solved` hands over — also Lemke's `RayTermination`, which proves
+/// infeasibility only for copositive-plus `M` (the caller may know that `M` is, this module does
+/// not rely on it) and which round-off can fake. The first `Solved` is returned. When no solver
+/// solves, the most informative outcome is returned: Lemke's `RayTermination` (with its
+/// [`Ray`]), else clarabel's `Infeasible`, else `NumericalBreakdown`, `Inaccurate`,
+/// `MaxPivots`, the earlier attempt on a tie. Every run is in [`Info::attempts`], the first
+/// failed one also in [`Info::fallback`].
 fn solve_auto(lcp: &Lcp, settings: &Settings) -> Solution {
-    if lcp.n() <= settings.auto_lemke_max_n {
-        return lemke::solve(lcp, settings);
+    let mut order = if lcp.n() <= settings.auto_lemke_max_n {
+        vec![SolverKind::Lemke, SolverKind::Bpp]
+    } else {
+        vec![SolverKind::Bpp, SolverKind::Lemke]
+    };
+    if lcp.is_symmetric() {
+        order.push(SolverKind::Clarabel);
     }
-    let first = bpp::solve(lcp, settings);
-    if first.status == Status::Solved {
-        return first;
+    let rank = |s: Status| match s {
+        Status::Solved => 0,
+        Status::RayTermination => 1,
+        Status::Infeasible => 2,
+        Status::NumericalBreakdown => 3,
+        Status::Inaccurate => 4,
+        Status::MaxPivots => 5,
+    };
+    let mut attempts: Vec<Attempt> = Vec::new();
+    let mut best: Option<Solution> = None;
+    for kind in order {
+        let start = Instant::now();
+        let sol = match kind {
+            SolverKind::Lemke => lemke::solve(lcp, settings),
+            SolverKind::Bpp => bpp::solve(lcp, settings),
+            _ => match qp::solve(lcp, settings) {
+                Ok(s) => s,
+                Err(_) => continue, // clarabel cannot take this problem: nothing to report
+            },
+        };
+        attempts.push(Attempt {
+            solver: sol.solver,
+            status: sol.status,
+            pivots: sol.pivots,
+            seconds: start.elapsed().as_secs_f64(),
+            diagnosis: sol.info.diagnosis.clone(),
+        });
+        let solved = sol.status == Status::Solved;
+        if best.as_ref().is_none_or(|b| solved || rank(sol.status) < rank(b.status)) {
+            best = Some(sol);
+        }
+        if solved {
+            break;
+        }
     }
-    let mut sol = lemke::solve(lcp, settings);
-    sol.info.fallback = Some(Fallback {
-        solver: first.solver,
-        status: first.status,
-        pivots: first.pivots,
-        diagnosis: first.info.diagnosis,
+    let mut sol = best.expect("Lemke and BPP always run");
+    sol.info.fallback = attempts.iter().find(|a| a.solver != sol.solver).map(|a| Fallback {
+        solver: a.solver,
+        status: a.status,
+        pivots: a.pivots,
+        diagnosis: a.diagnosis.clone(),
     });
+    sol.info.attempts = attempts;
     sol
 }
