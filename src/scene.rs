@@ -67,6 +67,15 @@ pub const MAX_ELEMENTS_PER_AXIS: usize = 2000;
 pub const MAX_PROFILE_POINTS: usize = 10_000;
 /// Largest number of `[[load]]`, `[[probe]]` or `[[profile]]` tables in one scene.
 pub const MAX_ITEMS: usize = 10_000;
+/// Longest probe or profile name, in bytes (profile names become file names, `profile-NAME.svg`,
+/// and file systems cap a name at 255 bytes).
+pub const MAX_NAME_BYTES: usize = 100;
+/// Every derived quantity the engine builds its matrices from (flexural rigidity, shear
+/// stiffness, element areas, foundation stiffness of an element, load resultants) must have a
+/// magnitude in `[1/DERIVED_LIMIT, DERIVED_LIMIT]`: the solver forms products and squares of
+/// them, which then stay normal doubles (1e±300) — else the scene is refused before any work,
+/// naming the key, instead of failing late on a NaN or a zero pivot.
+pub const DERIVED_LIMIT: f64 = 1e150;
 
 /// Spellings shared by the parser, the writer and the error messages.
 pub(crate) trait Named: Sized + Copy + 'static {

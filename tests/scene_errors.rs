@@ -143,6 +143,19 @@ const CASES: &[Case] = &[
     case("winkler modulus 0", &[("modulus = 100.0", "modulus = 0.0")], "foundation.modulus", Line("modulus"), "> 0"),
     case("negative winkler modulus", &[("modulus = 100.0", "modulus = -1")], "foundation.modulus", Line("modulus"), "> 0"),
     case("half-space poisson 0.5", &[("model = \"winkler\"\nmodulus = 100.0", "model = \"half-space\"\nyoung = 10.0\npoisson = 0.5")], "foundation.poisson", Line("poisson = 0.5"), "0 ≤ ν < 0.5"),
+    // --- derived quantities (before any work, naming the key) ---------------------------------
+    case("thickness 1e-300: D underflows", &[("thickness = 0.05", "thickness = 1e-300")], "plate.thickness", Line("thickness"), "flexural rigidity D = E t³/(12(1 − ν²)) = 0e0"),
+    case("thickness 1e-60: D below 1e-150", &[("thickness = 0.05", "thickness = 1e-60")], "plate.thickness", Line("thickness"), "flexural rigidity"),
+    case("young 1e300: D overflows", &[("young = 1000.0", "young = 1e300")], "plate.young", Line("young"), "flexural rigidity"),
+    case("young 1e-160: shear stiffness", &[("young = 1000.0", "young = 1e-160"), ("thickness = 0.05", "thickness = 1e5")], "plate.young", Line("young"), "shear stiffness"),
+    case("lx 1e200: the area overflows", &[("lx = 2.0", "lx = 1e200")], "plate.lx", Line("lx = "), "plate area lx·ly = 1e200"),
+    case("winkler modulus 1e-160", &[("modulus = 100.0", "modulus = 1e-160")], "foundation.modulus", Line("modulus"), "foundation stiffness of an element"),
+    case("half-space young 1e200", &[("model = \"winkler\"\nmodulus = 100.0", "model = \"half-space\"\nyoung = 1e200\npoisson = 0.15")], "foundation.young", Line("young = 1e200"), "half-space stiffness"),
+    case("force 1e-200", &[("force = 1.0", "force = 1e-200")], "load[0].force", Line("force"), "point force"),
+    case("pressure 1e300", &[("pressure = 2.0", "pressure = 1e300")], "load[1].pressure", Line("pressure"), "patch pressure"),
+    // --- names used in file names ------------------------------------------------------------
+    case("profile name with a control character", &[("name = \"x-axis\"", "name = \"x\\taxis\"")], "profile[0].name", Line("x\\taxis"), "control character"),
+    case("probe name with a newline", &[("name = \"centre\"", "name = \"cen\\ntre\"")], "probe[0].name", Line("cen\\ntre"), "control character"),
     // --- unknown values -----------------------------------------------------------------------
     case("unknown theory", &[("theory = \"mindlin\"", "theory = \"reissner\"")], "plate.theory", Line("theory"), "\"mindlin\", \"kirchhoff\""),
     case("unknown symmetry", &[("symmetry = \"auto\"", "symmetry = \"z\"")], "mesh.symmetry", Line("symmetry"), "\"xy\""),
@@ -309,4 +322,21 @@ fn file_errors() {
     assert!(matches!(Scene::from_file(&binary), Err(tensionless::Error::Scene(_))));
     assert!(matches!(Scene::from_file(dir.join("missing.toml")), Err(tensionless::Error::Io { .. })));
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// Names become file names (`profile-NAME.svg`): a 300-character name passed `check` and failed
+/// after the solve with "File name too long", leaving an empty output folder. Now it is refused
+/// at validation, naming the key and the line.
+#[test]
+fn long_names_are_refused_before_the_solve() {
+    let long = "p".repeat(300);
+    for (old, key) in [("name = \"x-axis\"", "profile[0].name"), ("name = \"centre\"", "probe[0].name")] {
+        let text = BASE.replace(old, &format!("name = \"{long}\""));
+        let e = Scene::from_toml_str(&text).unwrap_err();
+        assert_eq!(e.key, key);
+        assert_eq!(e.line, line_of(&text, Line("ppppp")));
+        assert!(e.message.contains("300 bytes") && e.message.contains("at most 100"), "{e}");
+    }
+    let ok = "q".repeat(100);
+    assert!(Scene::from_toml_str(&BASE.replace("name = \"x-axis\"", &format!("name = \"{ok}\""))).is_ok());
 }

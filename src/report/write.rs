@@ -9,7 +9,8 @@
 //! | `contact.svg` | [`super::svg::contact_map_svg`] |
 //! | `profile-NAME.svg` | [`super::svg::profile_svg`], one per profile |
 //!
-//! `NAME` is the profile name with every character outside `A–Z a–z 0–9 . _ -` replaced by `_`;
+//! `NAME` is the profile name with every character outside `A–Z a–z 0–9 . _ -` replaced by `_`
+//! and cut to [`MAX_NAME_BYTES`] characters (scene validation refuses longer names already);
 //! names that collide after that get `-2`, `-3`, … appended (in the result's profile order).
 //!
 //! # Atomicity
@@ -17,14 +18,16 @@
 //! Everything is rendered in memory first, then written (and `fsync`ed) into a fresh hidden
 //! temporary directory, and only then moved into place by `rename`:
 //!
-//! * `dir` does not exist: the temporary directory is created beside it and renamed to `dir`
-//!   in one step — either the complete set of files appears, or nothing does.
+//! * `dir` does not exist: the temporary directory is created in the nearest existing ancestor
+//!   of `dir`; only when every file is staged are the missing parents of `dir` created and the
+//!   temporary directory renamed to `dir` in one step — either the complete set of files
+//!   appears, or nothing does (not even an empty parent directory).
 //! * `dir` exists: the temporary directory is created inside it and each file is renamed over
 //!   its final name. Each file is replaced atomically (a reader sees the old or the new
 //!   version, never a half-written one); other files in `dir` are left alone.
 //!
-//! Any failure before the moves removes the temporary directory and leaves `dir` untouched.
-//! Missing parent directories of `dir` are created.
+//! Any failure before the moves removes the temporary directory and leaves `dir` (and its
+//! missing parents) untouched.
 
 use super::json::to_json_string;
 use super::svg::{contact_map_svg, profile_svg};
@@ -36,12 +39,17 @@ use std::io::{self, Write};
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicU64, Ordering};
 
+/// The longest profile name (in bytes) that goes into a file name; the scene validation refuses
+/// longer names (`crate::scene::MAX_NAME_BYTES`), so this only guards results built in code.
+pub const MAX_NAME_BYTES: usize = 100;
+
 /// The file name a profile is written to: `profile-NAME.svg` with NAME sanitized (see the
 /// module docs); collisions are resolved by [`output_files`].
 pub fn profile_file_name(name: &str) -> String {
     let clean: String = name
         .chars()
         .map(|c| if c.is_ascii_alphanumeric() || matches!(c, '.' | '_' | '-') { c } else { '_' })
+        .take(MAX_NAME_BYTES)
         .collect();
     let clean =
         if clean.is_empty() || clean.chars().all(|c| c == '.') { "unnamed".to_string() } else { clean };
@@ -105,12 +113,27 @@ pub fn write_outputs(r: &RunResult, dir: &Path) -> Result<Vec<PathBuf>, io::Erro
             Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
             _ => PathBuf::from("."),
         };
-        fs::create_dir_all(&parent).map_err(|e| with_path(e, "creating", &parent))?;
+        // stage in the nearest existing ancestor (the same file system as `dir`: the missing
+        // directories in between cannot be mount points), so that nothing is created on failure
+        let mut base = parent.clone();
+        while !base.is_dir() {
+            match base.parent() {
+                Some(p) if !p.as_os_str().is_empty() => base = p.to_path_buf(),
+                _ => {
+                    base = PathBuf::from(".");
+                    break;
+                }
+            }
+        }
         let stem = dir.file_name().map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|| "out".into());
-        let tmp = make_temp_dir(&parent, &stem)?;
+        let tmp = make_temp_dir(&base, &stem)?;
         if let Err(e) = stage(&tmp, &files) {
             let _ = fs::remove_dir_all(&tmp);
             return Err(e);
+        }
+        if let Err(e) = fs::create_dir_all(&parent) {
+            let _ = fs::remove_dir_all(&tmp);
+            return Err(with_path(e, "creating", &parent));
         }
         match fs::rename(&tmp, dir) {
             Ok(()) => Ok(finals),
@@ -252,6 +275,25 @@ mod tests {
         let parent = dir.parent().unwrap();
         let stem = dir.file_name().unwrap().to_string_lossy().into_owned();
         assert!(!names(parent).iter().any(|n| n.contains(&stem)));
+    }
+
+    #[test]
+    fn a_failed_write_creates_no_parent_directory() {
+        let base = scratch("noparent");
+        fs::create_dir_all(&base).unwrap();
+        let dir = base.join("missing").join("run");
+        let mut r = synthetic_result();
+        r.grid.w.pop();
+        assert!(write_outputs(&r, &dir).is_err());
+        assert!(names(&base).is_empty(), "{:?}", names(&base));
+        fs::remove_dir_all(&base).unwrap();
+    }
+
+    #[test]
+    fn long_profile_names_are_cut() {
+        let long = "p".repeat(300);
+        let f = profile_file_name(&long);
+        assert_eq!(f, format!("profile-{}.svg", "p".repeat(MAX_NAME_BYTES)));
     }
 
     #[test]

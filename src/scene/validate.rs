@@ -6,8 +6,8 @@ use std::collections::HashMap;
 
 use super::write::{fmt_num, fmt_pair, fmt_str};
 use super::{
-    Edge, FoundationModel, Load, Scene, SceneError, SupportKind, Symmetry, Theory, MAX_ELEMENTS_PER_AXIS,
-    MAX_ITEMS, MAX_PROFILE_POINTS, SCHEMA,
+    Edge, FoundationModel, Load, Scene, SceneError, SupportKind, Symmetry, Theory, DERIVED_LIMIT,
+    MAX_ELEMENTS_PER_AXIS, MAX_ITEMS, MAX_NAME_BYTES, MAX_PROFILE_POINTS, SCHEMA,
 };
 
 type Res = Result<(), SceneError>;
@@ -53,6 +53,137 @@ fn count(key: &str, n: usize, lo: usize, hi: usize, what: &str) -> Res {
     } else {
         fail(key, n.to_string(), format!("{what} must be an integer between {lo} and {hi}"))
     }
+}
+
+/// A probe or profile name: non-empty, at most [`MAX_NAME_BYTES`] bytes, no control characters
+/// (profile names become file names; characters outside `A–Z a–z 0–9 . _ -` are replaced there).
+fn name(key: &str, v: &str, what: &str) -> Res {
+    if v.trim().is_empty() {
+        return fail(key, fmt_str(v), format!("a {what} needs a non-empty name"));
+    }
+    if v.len() > MAX_NAME_BYTES {
+        return fail(
+            key,
+            fmt_str(v),
+            format!(
+                "the {what} name is {} bytes long; at most {MAX_NAME_BYTES} are allowed (it is \
+                 used in output file names)",
+                v.len()
+            ),
+        );
+    }
+    if let Some(c) = v.chars().find(|c| c.is_control()) {
+        return fail(
+            key,
+            fmt_str(v),
+            format!("the {what} name contains the control character {c:?}; use printable characters"),
+        );
+    }
+    Ok(())
+}
+
+/// A derived quantity `value` (named `what`, computed as `formula`) must be finite with a
+/// magnitude in `[1/DERIVED_LIMIT, DERIVED_LIMIT]`. `inputs` are the keys it is computed from
+/// with their values and exponents in the formula; the error names the key that moves the
+/// result furthest from 1 (|exponent · log₁₀ value| largest).
+fn derived(value: f64, what: &str, formula: &str, inputs: &[(&str, f64, f64)]) -> Res {
+    let m = value.abs();
+    if m.is_finite() && (1.0 / DERIVED_LIMIT..=DERIVED_LIMIT).contains(&m) {
+        return Ok(());
+    }
+    let weight = |(_, v, e): &(&str, f64, f64)| (e * v.abs().log10()).abs();
+    let (key, v, _) = inputs
+        .iter()
+        .copied()
+        .max_by(|a, b| weight(a).total_cmp(&weight(b)))
+        .expect("a derived quantity has inputs");
+    let listed: Vec<String> = inputs.iter().map(|(k, v, _)| format!("{k} = {}", fmt_num(*v))).collect();
+    fail(
+        key,
+        fmt_num(v),
+        format!(
+            "{what} {formula} = {value:e} (from {}) is not representable for the solver: it must \
+             be finite with a magnitude between {:e} and {:e}; choose units that bring the values \
+             closer to 1",
+            listed.join(", "),
+            1.0 / DERIVED_LIMIT,
+            DERIVED_LIMIT
+        ),
+    )
+}
+
+/// The derived quantities of [`derived`], for a scene whose individual values passed.
+fn check_derived(s: &Scene) -> Res {
+    let p = &s.plate;
+    let (lx, ly, t, e, nu) = (p.lx, p.ly, p.thickness, p.young, p.poisson);
+    let (nx, ny) = (s.mesh.nx as f64, s.mesh.ny as f64);
+    let (hx, hy) = (lx / nx, ly / ny);
+    let geo = [("plate.lx", lx, 1.0), ("plate.ly", ly, 1.0)];
+    derived(lx * ly, "the plate area", "lx·ly", &geo)?;
+    derived(hx * hy, "the element area", "(lx/nx)·(ly/ny)", &geo)?;
+    let d = e * t.powi(3) / (12.0 * (1.0 - nu * nu));
+    let et = [("plate.young", e, 1.0), ("plate.thickness", t, 3.0)];
+    derived(d, "the flexural rigidity", "D = E t³/(12(1 − ν²))", &et)?;
+    let h2 = hx.min(hy).powi(2);
+    derived(d / h2, "the element bending stiffness", "D/h²", &[et[0], et[1], ("plate.lx", lx, 2.0)])?;
+    if p.theory == Theory::Mindlin {
+        let shear = p.shear_factor * e / (2.0 * (1.0 + nu)) * t;
+        derived(
+            shear,
+            "the shear stiffness",
+            "κ G t = κ E t/(2(1 + ν))",
+            &[("plate.young", e, 1.0), ("plate.thickness", t, 1.0)],
+        )?;
+    }
+    let f = &s.foundation;
+    match f.model {
+        FoundationModel::Winkler => {
+            let k = [("foundation.modulus", f.modulus, 1.0), ("plate.lx", lx, 2.0)];
+            derived(f.modulus * hx * hy, "the foundation stiffness of an element", "k·hx·hy", &k)?;
+            derived(f.modulus * lx * ly, "the foundation stiffness of the plate", "k·lx·ly", &k)?;
+        }
+        FoundationModel::HalfSpace => {
+            let es = f.young / (1.0 - f.poisson * f.poisson);
+            let k = [("foundation.young", f.young, 1.0), ("plate.lx", lx, 1.0)];
+            derived(es * hx.min(hy), "the half-space stiffness of an element", "E_s h/(1 − ν_s²)", &k)?;
+            derived(es * lx.max(ly), "the half-space stiffness of the plate", "E_s L/(1 − ν_s²)", &k)?;
+        }
+        FoundationModel::None => {}
+    }
+    for (i, load) in s.loads.iter().enumerate() {
+        let k = |f: &str| format!("load[{i}].{f}");
+        match *load {
+            Load::Point { force, .. } => {
+                derived(force, "the point force", "P", &[(&k("force"), force, 1.0)])?;
+            }
+            Load::Uniform { pressure } => derived(
+                pressure * lx * ly,
+                "the resultant of the uniform pressure",
+                "p·lx·ly",
+                &[(&k("pressure"), pressure, 1.0), ("plate.lx", lx, 2.0)],
+            )?,
+            Load::Patch { x, y, pressure } => derived(
+                pressure * (x[1] - x[0]) * (y[1] - y[0]),
+                "the resultant of the patch pressure",
+                "p·(x1 − x0)·(y1 − y0)",
+                &[(&k("pressure"), pressure, 1.0), (&k("x"), x[1] - x[0], 2.0)],
+            )?,
+            Load::EdgeMoment { edge, moment } => {
+                let (len_key, len) = if matches!(edge, Edge::XMinus | Edge::XPlus) {
+                    ("plate.ly", ly)
+                } else {
+                    ("plate.lx", lx)
+                };
+                derived(
+                    moment * len,
+                    "the resultant of the edge moment",
+                    "m·(edge length)",
+                    &[(&k("moment"), moment, 1.0), (len_key, len, 1.0)],
+                )?
+            }
+        }
+    }
+    Ok(())
 }
 
 /// Geometry of the plate for the inside tests.
@@ -399,9 +530,7 @@ impl Scene {
         }
         let mut names: HashMap<&str, usize> = HashMap::new();
         for (i, pr) in s.probes.iter().enumerate() {
-            if pr.name.trim().is_empty() {
-                return fail(format!("probe[{i}].name"), fmt_str(&pr.name), "a probe needs a non-empty name");
-            }
+            name(&format!("probe[{i}].name"), &pr.name, "probe")?;
             if let Some(j) = names.insert(&pr.name, i) {
                 return fail(
                     format!("probe[{i}].name"),
@@ -432,9 +561,7 @@ impl Scene {
         let mut names: HashMap<&str, usize> = HashMap::new();
         for (i, pr) in s.profiles.iter().enumerate() {
             let k = |f: &str| format!("profile[{i}].{f}");
-            if pr.name.trim().is_empty() {
-                return fail(k("name"), fmt_str(&pr.name), "a profile needs a non-empty name");
-            }
+            name(&k("name"), &pr.name, "profile")?;
             if let Some(j) = names.insert(&pr.name, i) {
                 return fail(
                     k("name"),
@@ -453,6 +580,9 @@ impl Scene {
             }
             count(&k("points"), pr.points, 2, MAX_PROFILE_POINTS, "the number of profile points")?;
         }
+
+        // Derived quantities (rigidities, element stiffnesses, load resultants) representable.
+        check_derived(s)?;
 
         // An explicit symmetry must be a symmetry of the supports and loads.
         if s.mesh.symmetry != Symmetry::Auto {
