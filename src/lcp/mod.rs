@@ -18,8 +18,12 @@
 //! | [`qp`] | clarabel on $\min \tfrac12 z^\top M z + q^\top z,\ z \ge 0$ | symmetric PSD $M$ (independent cross-check) |
 //! | [`enumerate`] | all $2^n$ complementary bases | $n \le 12$ (tests) |
 //!
-//! and [`certificate`] (the residuals and the acceptance test, defined once), [`scaling`]
-//! (Ruiz equilibration), [`io`] (Siconos `.dat` and JSON files, result JSON).
+//! [`SolverKind::Auto`] chains them: each solver is handed the problem when the ones before did
+//! not solve it, and [`Info::attempts`] records every run (the rules: [`solve`];
+//! `docs/method/lemke.md` §3).
+//!
+//! [`certificate`] holds the residuals and the acceptance test, defined once, [`scaling`]
+//! the Ruiz equilibration, [`io`] the Siconos `.dat` and JSON files and the result JSON.
 //!
 //! Reporting follows clarabel: malformed input is the only `Err` ([`LcpError`]); a problem that
 //! was not solved is a [`Status`], and every [`Solution`] carries a [`Certificate`] computed in the
@@ -575,6 +579,23 @@ impl Solution {
 /// Solves the LCP with the solver of `settings`. `Err` only for malformed input (dimensions,
 /// non-finite data, invalid settings, or a solver that cannot take this problem); anything else
 /// is a [`Status`].
+///
+/// [`SolverKind::Auto`] is a chain of solvers, each run only when all before it failed to solve:
+///
+/// 1. the pivoting solvers in the order of cost: Lemke then BPP when `n ≤`
+///    [`Settings::auto_lemke_max_n`], BPP then Lemke above (BPP is guaranteed for P-matrices
+///    only and stops at its iteration cap, [`bpp::default_cap`], so a non-P-matrix costs little
+///    before Lemke takes over);
+/// 2. clarabel when `M` is symmetric (its answer accepted only if the certificate passes, as
+///    always).
+///
+/// Any status other than `Solved` hands over — also Lemke's `RayTermination`, which proves
+/// infeasibility only for copositive-plus `M` (the caller may know that `M` is, this module does
+/// not rely on it) and which round-off can fake. The first `Solved` is returned. When no solver
+/// solves, the most informative outcome is returned: Lemke's `RayTermination` (with its
+/// [`Ray`]), else clarabel's `Infeasible`, else `NumericalBreakdown`, `Inaccurate`,
+/// `MaxPivots`, the earlier attempt on a tie. Every run is in [`Info::attempts`], the first run
+/// by another solver than the returned one also in [`Info::fallback`].
 pub fn solve(lcp: &Lcp, settings: &Settings) -> Result<Solution, LcpError> {
     lcp.check()?;
     settings.validate_for(lcp.n())?;
@@ -594,22 +615,7 @@ pub fn solve(lcp: &Lcp, settings: &Settings) -> Result<Solution, LcpError> {
     Ok(sol)
 }
 
-/// `Auto`: a chain of solvers, each run only when all before it failed to solve.
-///
-/// 1. the pivoting solvers in the order of cost: Lemke then BPP when `n ≤`
-///    [`Settings::auto_lemke_max_n`], BPP then Lemke above (BPP is guaranteed for P-matrices
-///    only and stops at its iteration cap, [`bpp::default_cap`], so a non-P-matrix costs little
-///    before Lemke takes over);
-/// 2. clarabel when `M` is symmetric (its answer accepted only if the certificate passes, as
-///    always).
-///
-/// Any status other than `Solved` hands over — also Lemke's `RayTermination`, which proves
-/// infeasibility only for copositive-plus `M` (the caller may know that `M` is, this module does
-/// not rely on it) and which round-off can fake. The first `Solved` is returned. When no solver
-/// solves, the most informative outcome is returned: Lemke's `RayTermination` (with its
-/// [`Ray`]), else clarabel's `Infeasible`, else `NumericalBreakdown`, `Inaccurate`,
-/// `MaxPivots`, the earlier attempt on a tie. Every run is in [`Info::attempts`], the first
-/// failed one also in [`Info::fallback`].
+/// `Auto`: the chain documented at [`solve`].
 fn solve_auto(lcp: &Lcp, settings: &Settings) -> Solution {
     let mut order = if lcp.n() <= settings.auto_lemke_max_n {
         vec![SolverKind::Lemke, SolverKind::Bpp]

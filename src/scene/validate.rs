@@ -348,8 +348,12 @@ impl Scene {
     /// (a plate without foundation needs a clamped edge or two simply supported ones); each edge
     /// supported at most once; at least one load, every load inside the plate with a finite,
     /// non-zero magnitude, no edge moment on a clamped edge; probes and profiles inside the
-    /// plate with unique, non-empty names; profiles with 2 to 10 000 points and distinct
-    /// endpoints; an explicit symmetry only when supports and loads have it.
+    /// plate with unique, non-empty names of at most 100 bytes without control characters;
+    /// profiles with 2 to 10 000 points and distinct endpoints; derived quantities (flexural
+    /// rigidity D, D/h², Mindlin shear stiffness, plate and element areas, foundation stiffness of
+    /// an element and of the plate, load resultants) finite with magnitudes in 1e±150
+    /// ([`super::DERIVED_LIMIT`]), the error naming the input key that moves them furthest; an
+    /// explicit symmetry only when supports and loads have it.
     ///
     /// Fields that do not apply (the Kirchhoff `shear_factor`, foundation fields of another
     /// model) are ignored. The error's `line` is `None`; [`Scene::from_toml_str`] fills it in.
