@@ -18,8 +18,12 @@
 //! | [`qp`] | clarabel on $\min \tfrac12 z^\top M z + q^\top z,\ z \ge 0$ | symmetric PSD $M$ (independent cross-check) |
 //! | [`enumerate`] | all $2^n$ complementary bases | $n \le 12$ (tests) |
 //!
-//! and [`certificate`] (the residuals and the acceptance test, defined once), [`scaling`]
-//! (Ruiz equilibration), [`io`] (Siconos `.dat` and JSON files, result JSON).
+//! [`SolverKind::Auto`] chains them: each solver is handed the problem when the ones before did
+//! not solve it, and [`Info::attempts`] records every run (the rules: [`solve`];
+//! `docs/method/lemke.md` §3).
+//!
+//! [`certificate`] holds the residuals and the acceptance test, defined once, [`scaling`]
+//! the Ruiz equilibration, [`io`] the Siconos `.dat` and JSON files and the result JSON.
 //!
 //! Reporting follows clarabel: malformed input is the only `Err` ([`LcpError`]); a problem that
 //! was not solved is a [`Status`], and every [`Solution`] carries a [`Certificate`] computed in the
@@ -69,7 +73,15 @@ pub enum LcpError {
     /// non-symmetric `M`, enumeration with `n > 12`).
     #[error("invalid solver settings: {0}")]
     Settings(String),
-    /// A file that cannot be read or parsed.
+    /// A file that cannot be opened or read (I/O).
+    #[error("cannot read LCP file {path}: {message}")]
+    Io {
+        /// the file
+        path: String,
+        /// the I/O error
+        message: String,
+    },
+    /// A file that is malformed (syntax, unknown key, dimensions, non-finite numbers).
     #[error("cannot read LCP file {path}: {message}")]
     Read {
         /// the file
@@ -207,8 +219,10 @@ impl std::fmt::Display for Status {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum SolverKind {
-    /// Lemke while cheap (`n ≤` [`Settings::auto_lemke_max_n`]), else BPP falling back to Lemke
-    /// when BPP does not solve.
+    /// A chain of solvers, each handed the problem when the one before did not solve it: Lemke
+    /// then BPP while cheap (`n ≤` [`Settings::auto_lemke_max_n`]), BPP then Lemke above, and
+    /// finally clarabel when `M` is symmetric. [`Info::attempts`] records every solver run (see
+    /// [`solve`]).
     #[default]
     Auto,
     /// [`lemke`]: complementary pivoting.
@@ -293,7 +307,9 @@ impl Certificate {
 pub struct Settings {
     /// which solver (default `Auto`)
     pub solver: SolverKind,
-    /// cap on Lemke pivots / BPP iterations / clarabel iterations; `None` = `50 n + 1000`
+    /// cap on Lemke pivots / BPP iterations / clarabel iterations; `None` = each solver's
+    /// default: `50 n + 1000` Lemke pivots, [`bpp::default_cap`]`(n)` BPP iterations, 500
+    /// clarabel iterations
     pub max_pivots: Option<usize>,
     /// Lemke's covering vector `d > 0` in the caller's units; `None` = all ones in the
     /// equilibrated units (so the pivot path does not depend on the caller's units)
@@ -379,9 +395,14 @@ impl Settings {
         Ok(())
     }
 
-    /// The pivot / iteration cap for order `n`.
+    /// Lemke's pivot cap for order `n`: `max_pivots`, else `50 n + 1000`.
     pub fn pivot_cap(&self, n: usize) -> usize {
         self.max_pivots.unwrap_or(50 * n + 1000)
+    }
+
+    /// BPP's iteration cap for order `n`: `max_pivots` when set, else [`bpp::default_cap`]`(n)`.
+    pub fn bpp_cap(&self, n: usize) -> usize {
+        self.max_pivots.unwrap_or_else(|| bpp::default_cap(n))
     }
 }
 
@@ -432,7 +453,8 @@ pub struct Ray {
     pub m_psd: Option<bool>,
 }
 
-/// A solver that ran before the final one (`Auto` falling back from BPP to Lemke).
+/// A solver that ran before the final one (`Auto`): the first entry of [`Info::attempts`] that
+/// did not solve, kept for callers that need only that one.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Fallback {
     /// the solver that did not solve
@@ -441,6 +463,21 @@ pub struct Fallback {
     pub status: Status,
     /// its pivots / iterations
     pub pivots: usize,
+    /// its diagnosis
+    pub diagnosis: String,
+}
+
+/// One solver run of an `Auto` chain ([`Info::attempts`]).
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Attempt {
+    /// the solver (never `Auto`)
+    pub solver: SolverKind,
+    /// how it ended
+    pub status: Status,
+    /// its pivots / iterations
+    pub pivots: usize,
+    /// its wall-clock seconds
+    pub seconds: f64,
     /// its diagnosis
     pub diagnosis: String,
 }
@@ -462,8 +499,21 @@ pub struct Info {
     pub ray: Option<Ray>,
     /// a plain-language account of how the solve ended
     pub diagnosis: String,
-    /// a solver that ran first and did not solve (`Auto`)
+    /// a solver that ran first and did not solve (`Auto`): the first entry of `attempts` by
+    /// another solver than the one that produced this result
     pub fallback: Option<Fallback>,
+    /// `Auto`: every solver run, in order, the last one included (its status is the returned
+    /// one unless a more informative earlier status was chosen, see [`solve`]); empty when one
+    /// solver was asked for
+    pub attempts: Vec<Attempt>,
+}
+
+impl Info {
+    /// The `Auto` chain in one line, e.g. `"bpp: numerical_breakdown → lemke: solved"` (empty
+    /// when one solver was asked for).
+    pub fn chain(&self) -> String {
+        self.attempts.iter().map(|a| format!("{}: {}", a.solver, a.status)).collect::<Vec<_>>().join(" → ")
+    }
 }
 
 /// Result of a solve.
@@ -529,6 +579,23 @@ impl Solution {
 /// Solves the LCP with the solver of `settings`. `Err` only for malformed input (dimensions,
 /// non-finite data, invalid settings, or a solver that cannot take this problem); anything else
 /// is a [`Status`].
+///
+/// [`SolverKind::Auto`] is a chain of solvers, each run only when all before it failed to solve:
+///
+/// 1. the pivoting solvers in the order of cost: Lemke then BPP when `n ≤`
+///    [`Settings::auto_lemke_max_n`], BPP then Lemke above (BPP is guaranteed for P-matrices
+///    only and stops at its iteration cap, [`bpp::default_cap`], so a non-P-matrix costs little
+///    before Lemke takes over);
+/// 2. clarabel when `M` is symmetric (its answer accepted only if the certificate passes, as
+///    always).
+///
+/// Any status other than `Solved` hands over — also Lemke's `RayTermination`, which proves
+/// infeasibility only for copositive-plus `M` (the caller may know that `M` is, this module does
+/// not rely on it) and which round-off can fake. The first `Solved` is returned. When no solver
+/// solves, the most informative outcome is returned: Lemke's `RayTermination` (with its
+/// [`Ray`]), else clarabel's `Infeasible`, else `NumericalBreakdown`, `Inaccurate`,
+/// `MaxPivots`, the earlier attempt on a tie. Every run is in [`Info::attempts`], the first run
+/// by another solver than the returned one also in [`Info::fallback`].
 pub fn solve(lcp: &Lcp, settings: &Settings) -> Result<Solution, LcpError> {
     lcp.check()?;
     settings.validate_for(lcp.n())?;
@@ -548,21 +615,58 @@ pub fn solve(lcp: &Lcp, settings: &Settings) -> Result<Solution, LcpError> {
     Ok(sol)
 }
 
-/// `Auto`: Lemke while cheap, else BPP, falling back to Lemke when BPP does not solve.
+/// `Auto`: the chain documented at [`solve`].
 fn solve_auto(lcp: &Lcp, settings: &Settings) -> Solution {
-    if lcp.n() <= settings.auto_lemke_max_n {
-        return lemke::solve(lcp, settings);
+    let mut order = if lcp.n() <= settings.auto_lemke_max_n {
+        vec![SolverKind::Lemke, SolverKind::Bpp]
+    } else {
+        vec![SolverKind::Bpp, SolverKind::Lemke]
+    };
+    if lcp.is_symmetric() {
+        order.push(SolverKind::Clarabel);
     }
-    let first = bpp::solve(lcp, settings);
-    if first.status == Status::Solved {
-        return first;
+    let rank = |s: Status| match s {
+        Status::Solved => 0,
+        Status::RayTermination => 1,
+        Status::Infeasible => 2,
+        Status::NumericalBreakdown => 3,
+        Status::Inaccurate => 4,
+        Status::MaxPivots => 5,
+    };
+    let mut attempts: Vec<Attempt> = Vec::new();
+    let mut best: Option<Solution> = None;
+    for kind in order {
+        let start = Instant::now();
+        let sol = match kind {
+            SolverKind::Lemke => lemke::solve(lcp, settings),
+            SolverKind::Bpp => bpp::solve(lcp, settings),
+            _ => match qp::solve(lcp, settings) {
+                Ok(s) => s,
+                Err(_) => continue, // clarabel cannot take this problem: nothing to report
+            },
+        };
+        attempts.push(Attempt {
+            solver: sol.solver,
+            status: sol.status,
+            pivots: sol.pivots,
+            seconds: start.elapsed().as_secs_f64(),
+            diagnosis: sol.info.diagnosis.clone(),
+        });
+        let solved = sol.status == Status::Solved;
+        if best.as_ref().is_none_or(|b| solved || rank(sol.status) < rank(b.status)) {
+            best = Some(sol);
+        }
+        if solved {
+            break;
+        }
     }
-    let mut sol = lemke::solve(lcp, settings);
-    sol.info.fallback = Some(Fallback {
-        solver: first.solver,
-        status: first.status,
-        pivots: first.pivots,
-        diagnosis: first.info.diagnosis,
+    let mut sol = best.expect("Lemke and BPP always run");
+    sol.info.fallback = attempts.iter().find(|a| a.solver != sol.solver).map(|a| Fallback {
+        solver: a.solver,
+        status: a.status,
+        pivots: a.pivots,
+        diagnosis: a.diagnosis.clone(),
     });
+    sol.info.attempts = attempts;
     sol
 }
