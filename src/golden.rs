@@ -998,10 +998,10 @@ fn result_rule(p: &[Seg]) -> Rule {
         },
         "summary" => match key_at(p, 1) {
             "max_deflection" | "min_deflection" => rel("deflection"),
-            "max_reaction" => rel("reaction"),
+            "max_reaction" | "min_reaction" => rel("reaction"),
             "total_load" | "total_reaction" | "support_reaction" => rel("force"),
-            "contact_area" => rel("area"),
-            "contact_fraction" => rel("fraction"),
+            "contact_area" | "tension_area" => rel("area"),
+            "contact_fraction" | "tension_fraction" => rel("fraction"),
             "contact_boundary" => rel("coordinate"),
             _ => Rule::Exact,
         },
@@ -1017,7 +1017,8 @@ fn result_rule(p: &[Seg]) -> Rule {
         },
         "model" if key_at(p, 1) == "half_space" => match key_at(p, 2) {
             "half_side" => rel("coordinate"),
-            "rigid_settlement" => rel("deflection"),
+            "rigid_settlement" | "rigid_punch_settlement" => rel("deflection"),
+            "rigid_settlement_definition" => Rule::Exact,
             _ => rel("parameter"), // gamma: computed from the scene's numbers
         },
         _ => Rule::Exact,

@@ -375,8 +375,7 @@ fn warnings(a: &Analysis) -> Vec<String> {
 
 /// Post-process an analysis into the result of SCENES.md.
 pub fn report(scene: &Scene, a: &Analysis) -> RunResult {
-    let unilateral = scene.foundation.contact == Contact::Tensionless;
-    let s = Solved::new(&a.model, &a.system, &a.fields, unilateral);
+    let s = Solved::for_scene(scene, &a.model, &a.system, &a.fields);
     let grid = s.vertex_grid(scene.plate.lx, scene.plate.ly, scene.mesh.nx, scene.mesh.ny);
     let probes: BTreeMap<_, _> = scene.probes.iter().map(|p| (p.name.clone(), s.at(p.x, p.y))).collect();
     let profiles: BTreeMap<_, _> =
@@ -391,6 +390,15 @@ pub fn report(scene: &Scene, a: &Analysis) -> RunResult {
     } else {
         crate::report::contact_summary(&grid)
     };
+    let (tension_area, tension_fraction) = crate::report::tension_summary(&grid);
+    let min_reaction = a.fields.r.iter().copied().fold(f64::INFINITY, f64::min);
+    let min_reaction = match (a.fields.r.is_empty(), scene.foundation.contact) {
+        (true, _) => 0.0,
+        // (within the certificate's tolerance of zero: reported as zero)
+        (false, Contact::Tensionless) => min_reaction.max(0.0),
+        (false, Contact::Bilateral) => min_reaction,
+    };
+    let max_reaction = a.fields.r.iter().copied().fold(0.0, f64::max);
     let mut effects = vec!["plate bending".to_string()];
     if scene.plate.theory == Theory::Mindlin {
         effects.push("transverse shear".into());
@@ -438,14 +446,16 @@ pub fn report(scene: &Scene, a: &Analysis) -> RunResult {
             contact_nodes: a.model.contact_nodes.len(),
             effects,
             half_space: (scene.foundation.model == FoundationModel::HalfSpace).then(|| {
-                use crate::foundation::half_space::{relative_stiffness, rigid_reference_settlement};
-                let (e_b, nu_b, half) =
-                    (scene.foundation.young, scene.foundation.poisson, 0.5 * scene.plate.lx);
-                crate::report::HalfSpaceInfo {
-                    half_side: half,
-                    gamma: relative_stiffness(e_b, nu_b, half, a.model.material.flexural_rigidity()),
-                    rigid_settlement: rigid_reference_settlement(a.system.total_load, half, e_b, nu_b),
-                }
+                crate::foundation::half_space::info(
+                    scene.foundation.young,
+                    scene.foundation.poisson,
+                    (scene.plate.lx, scene.plate.ly),
+                    a.model.material.flexural_rigidity(),
+                    a.system.total_load,
+                    &a.system.T,
+                    &a.system.weights,
+                    a.model.mirror.copies(),
+                )
             }),
         },
         solve: SolveInfo {
@@ -462,13 +472,16 @@ pub fn report(scene: &Scene, a: &Analysis) -> RunResult {
         summary: Summary {
             max_deflection: max_w,
             min_deflection: min_w,
-            max_reaction: norm_inf(&a.fields.r),
+            max_reaction,
             total_load: a.system.total_load,
             total_reaction,
             contact_area,
             contact_fraction,
             contact_boundary,
             support_reaction: a.support_reaction,
+            min_reaction,
+            tension_area,
+            tension_fraction,
         },
         probes,
         profiles,

@@ -142,7 +142,8 @@ const CASES: &[Case] = &[
     case("odd ny with symmetry xy", &[("ny = 4", "ny = 5"), ("symmetry = \"auto\"", "symmetry = \"xy\"")], "mesh.ny", Line("ny = 5"), "even"),
     case("winkler modulus 0", &[("modulus = 100.0", "modulus = 0.0")], "foundation.modulus", Line("modulus"), "> 0"),
     case("negative winkler modulus", &[("modulus = 100.0", "modulus = -1")], "foundation.modulus", Line("modulus"), "> 0"),
-    case("half-space poisson 0.5", &[("model = \"winkler\"\nmodulus = 100.0", "model = \"half-space\"\nyoung = 10.0\npoisson = 0.5")], "foundation.poisson", Line("poisson = 0.5"), "0 ≤ ν < 0.5"),
+    case("half-space poisson 0.51", &[("model = \"winkler\"\nmodulus = 100.0", "model = \"half-space\"\nyoung = 10.0\npoisson = 0.51")], "foundation.poisson", Line("poisson = 0.51"), "0 ≤ ν ≤ 0.5"),
+    case("half-space poisson −0.1", &[("model = \"winkler\"\nmodulus = 100.0", "model = \"half-space\"\nyoung = 10.0\npoisson = -0.1")], "foundation.poisson", Line("poisson = -0.1"), "0 ≤ ν ≤ 0.5"),
     // --- unknown values -----------------------------------------------------------------------
     case("unknown theory", &[("theory = \"mindlin\"", "theory = \"reissner\"")], "plate.theory", Line("theory"), "\"mindlin\", \"kirchhoff\""),
     case("unknown symmetry", &[("symmetry = \"auto\"", "symmetry = \"z\"")], "mesh.symmetry", Line("symmetry"), "\"xy\""),

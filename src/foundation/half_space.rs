@@ -163,6 +163,66 @@ pub fn rigid_reference_settlement(total_load: f64, half_side: f64, young: f64, p
     0.913 * (1.0 - poisson * poisson) * total_load / (2.0 * half_side * young)
 }
 
+/// Rigid-punch stiffness of the engine's own half-space matrices: the total force per unit
+/// uniform settlement of the contact nodes, $K = c\,\mathbf w^\top\mathbf r$ with
+/// $T\mathbf r = \mathbf w$ ($\mathbf w$ the tributary weights $\int_\Omega H_i$: a uniform
+/// settlement $W = 1$ has the Galerkin weights $\mathbf w$, eq. 22) and $c$ the number of mirror
+/// copies of the modelled part. One dense Cholesky factorization of $T$ ($n_c^3/3$ flops).
+/// Vertices without a pressure unknown (supported ones) carry no pressure, as in the analysis.
+/// NaN when $T$ is empty or not positive definite.
+pub fn rigid_punch_stiffness(t: &crate::sparse::Triplets, weights: &[f64], copies: f64) -> f64 {
+    let n = weights.len();
+    if n == 0 || t.nrows != n || t.ncols != n {
+        return f64::NAN;
+    }
+    let mut m = Mat::<f64>::zeros(n, n);
+    for &(i, j, v) in &t.entries {
+        m[(i, j)] += v;
+    }
+    let b = Mat::<f64>::from_fn(n, 1, |i, _| weights[i]);
+    match m.llt(faer::Side::Lower) {
+        Ok(llt) => {
+            use faer::linalg::solvers::Solve;
+            let r = llt.solve(&b);
+            copies * (0..n).map(|i| weights[i] * r[(i, 0)]).sum::<f64>()
+        }
+        Err(_) => f64::NAN,
+    }
+}
+
+/// The `model.half_space` block of a result (docs/scenes.md): γ (eq. 36) with the half side
+/// $a = l_x/2$ of a square, or $a = \sqrt{l_x l_y}/2$ (the square of the same area) for a
+/// rectangle; the rigid-plate settlement $W_r$ by eq. (37) for a square (the paper's
+/// normalisation) and by the rigid punch of the engine's own $T$
+/// ([`rigid_punch_stiffness`]) for a rectangle; the punch settlement is reported for both.
+#[allow(clippy::too_many_arguments)]
+pub fn info(
+    young: f64,
+    poisson: f64,
+    plate: (f64, f64),
+    flexural_rigidity: f64,
+    total_load: f64,
+    t: &crate::sparse::Triplets,
+    weights: &[f64],
+    copies: f64,
+) -> crate::report::HalfSpaceInfo {
+    let (lx, ly) = plate;
+    let square = (lx - ly).abs() <= 1e-12 * lx.max(ly);
+    let half = if square { 0.5 * lx } else { 0.5 * (lx * ly).sqrt() };
+    let punch = total_load / rigid_punch_stiffness(t, weights, copies);
+    crate::report::HalfSpaceInfo {
+        half_side: half,
+        gamma: relative_stiffness(young, poisson, half, flexural_rigidity),
+        rigid_settlement: if square {
+            rigid_reference_settlement(total_load, half, young, poisson)
+        } else {
+            punch
+        },
+        rigid_settlement_definition: if square { "eq37" } else { "punch" },
+        rigid_punch_settlement: punch,
+    }
+}
+
 /// Contact-vertex list from a mask such as `Model::vertex_contact` (vertex index → unknown
 /// index): entry $k$ of the result is the vertex whose unknown is $k$.
 ///

@@ -326,20 +326,28 @@ pub fn signed_area(poly: &[[f64; 2]]) -> f64 {
     shoelace(poly)
 }
 
-/// The signed contact indicator of the module docs, one value per grid vertex
-/// (`s > 0` contact, `s ≤ 0` lift-off; for a Winkler foundation `s = w`).
-/// Returns an empty vector when the grid fails [`VertexGrid::check`].
-pub fn contact_indicator(grid: &VertexGrid) -> Vec<f64> {
-    if grid.check().is_err() {
-        return Vec::new();
-    }
+/// Relative round-off threshold of the indicators: a vertex whose indicator is within
+/// `ROUNDOFF · n · S` of zero (n the number of grid vertices, S the displacement scale of
+/// [`displacement_scale`]) counts as exactly zero — on the boundary, neither contact nor
+/// lift-off (nor tension).
+pub const ROUNDOFF: f64 = f64::EPSILON;
+
+/// The displacement scale S of the round-off threshold: the largest of the grid's largest
+/// |w|, its largest gap and [`VertexGrid::settlement_scale`] (the foundation's settlement
+/// under the load spread over the plate, a scale that does not vanish when the plate does not
+/// move). Non-finite values are ignored.
+pub fn displacement_scale(grid: &VertexGrid) -> f64 {
+    let fin = |v: f64| if v.is_finite() { v.abs() } else { 0.0 };
+    let s = grid.w.iter().chain(&grid.gap).fold(0.0f64, |a, &v| a.max(fin(v)));
+    s.max(fin(grid.settlement_scale))
+}
+
+/// The secant foundation stiffness k̂ of the module docs (reaction per unit deflection,
+/// estimated from the grid), with its fallbacks.
+fn secant_stiffness(grid: &VertexGrid) -> f64 {
     let fin = |v: f64| if v.is_finite() { v } else { 0.0 };
-    if grid.tensionless_winkler {
-        return grid.w.iter().map(|&w| fin(w)).collect();
-    }
-    let n = grid.len();
     let (mut sum_r, mut sum_w, mut max_r, mut max_g) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
-    for k in 0..n {
+    for k in 0..grid.len() {
         let r = fin(grid.reaction[k]).abs();
         if r > 0.0 {
             sum_r += r;
@@ -348,7 +356,7 @@ pub fn contact_indicator(grid: &VertexGrid) -> Vec<f64> {
         max_r = max_r.max(r);
         max_g = max_g.max(fin(grid.gap[k]));
     }
-    let k_hat = if sum_r > 0.0 && sum_w > 0.0 && (sum_r / sum_w).is_finite() {
+    if sum_r > 0.0 && sum_w > 0.0 && (sum_r / sum_w).is_finite() {
         sum_r / sum_w
     } else if max_r > 0.0 && max_g > 0.0 {
         max_r / max_g
@@ -356,8 +364,35 @@ pub fn contact_indicator(grid: &VertexGrid) -> Vec<f64> {
         max_r
     } else {
         1.0
-    };
-    (0..n)
+    }
+}
+
+/// Zero the values within the round-off threshold of zero (see [`ROUNDOFF`]).
+fn drop_roundoff(grid: &VertexGrid, mut s: Vec<f64>) -> Vec<f64> {
+    let tau = ROUNDOFF * grid.len() as f64 * displacement_scale(grid);
+    for v in &mut s {
+        if v.abs() <= tau {
+            *v = 0.0;
+        }
+    }
+    s
+}
+
+/// The signed contact indicator of the module docs, one value per grid vertex
+/// (`s > 0` contact, `s ≤ 0` lift-off; for a tensionless Winkler foundation `s = w`), with
+/// values within the round-off threshold of zero set to zero ([`ROUNDOFF`]): a plate that
+/// does not move (|w| at round-off of the settlement scale) is not in contact anywhere.
+/// Returns an empty vector when the grid fails [`VertexGrid::check`].
+pub fn contact_indicator(grid: &VertexGrid) -> Vec<f64> {
+    if grid.check().is_err() {
+        return Vec::new();
+    }
+    let fin = |v: f64| if v.is_finite() { v } else { 0.0 };
+    if grid.tensionless_winkler {
+        return drop_roundoff(grid, grid.w.iter().map(|&w| fin(w)).collect());
+    }
+    let k_hat = secant_stiffness(grid);
+    let s = (0..grid.len())
         .map(|k| {
             let (r, g) = (grid.reaction[k], grid.gap[k]);
             if r.is_finite() && g.is_finite() {
@@ -366,7 +401,47 @@ pub fn contact_indicator(grid: &VertexGrid) -> Vec<f64> {
                 0.0
             }
         })
-        .collect()
+        .collect();
+    drop_roundoff(grid, s)
+}
+
+/// The signed tension indicator, one value per grid vertex (`t > 0` where the foundation
+/// pulls the plate): for a bilateral Winkler foundation `t = −w` (the continuum reaction is
+/// `k w`, the same reading of the grid as the contact indicator `s = w` of a tensionless
+/// one), for a bilateral half-space `t = −r / k̂` (the reaction's sign, scaled to a
+/// displacement like the contact indicator); zero everywhere for a tensionless foundation
+/// (it cannot pull). Round-off is dropped as in [`contact_indicator`]. Empty for a grid that
+/// fails [`VertexGrid::check`].
+pub fn tension_indicator(grid: &VertexGrid) -> Vec<f64> {
+    if grid.check().is_err() {
+        return Vec::new();
+    }
+    if !grid.bilateral {
+        return vec![0.0; grid.len()];
+    }
+    let fin = |v: f64| if v.is_finite() { v } else { 0.0 };
+    let t = if grid.winkler {
+        grid.w.iter().map(|&w| -fin(w)).collect()
+    } else {
+        let k_hat = secant_stiffness(grid);
+        grid.reaction.iter().map(|&r| -fin(r) / k_hat).collect()
+    };
+    drop_roundoff(grid, t)
+}
+
+/// Tension area (region `t > 0` of [`tension_indicator`], marching-squares cell polygons) and
+/// tension fraction (area / plate area). `(0, 0)` for a tensionless foundation and for a
+/// malformed grid.
+pub fn tension_area(grid: &VertexGrid) -> (f64, f64) {
+    let t = tension_indicator(grid);
+    positive_region_area(&grid.xs, &grid.ys, &t)
+}
+
+/// Region polygons of the tension zone for filling a map (the outline when the whole plate is
+/// in tension, nothing for a tensionless foundation). Fill with the non-zero rule.
+pub fn tension_fill_loops(grid: &VertexGrid) -> Vec<Vec<[f64; 2]>> {
+    let t = tension_indicator(grid);
+    positive_region_boundary(&grid.xs, &grid.ys, &t)
 }
 
 /// Closed boundary curves of the region `s > 0` of a field on a rectilinear grid
@@ -450,7 +525,7 @@ mod tests {
             mx: vec![0.0; n],
             my: vec![0.0; n],
             mxy: vec![0.0; n],
-            tensionless_winkler: false,
+            ..Default::default()
         }
     }
 

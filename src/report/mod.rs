@@ -62,14 +62,25 @@ pub struct ModelInfo {
 /// half-space (Gorbunov-Possadov & Serebrjanyi 1961, as used by the paper's §3.2).
 #[derive(Debug, Clone, Copy, Serialize, PartialEq)]
 pub struct HalfSpaceInfo {
-    /// half side $a = l_x/2$ used in eqs. (36)–(37)
+    /// half side $a$ used in eq. (36): $l_x/2$ for a square, $\sqrt{l_x l_y}/2$ (the half side
+    /// of the square of the same area) for a rectangle
     pub half_side: f64,
     /// eq. (36): $\gamma = \pi E_b a^3 / (D (1-\nu_b^2))$; the plate counts as rigid for
     /// $\gamma \le 8$
     pub gamma: f64,
-    /// eq. (37): $W_r = 0.913 (1-\nu_b^2) P / (2 a E_b)$, the settlement of a rigid square plate
-    /// under the total load $P$ (the normalisation of Figs. 7 and 9)
+    /// the settlement of a rigid plate under the total load $P$ (the normalisation of Figs. 7
+    /// and 9): eq. (37), $W_r = 0.913 (1-\nu_b^2) P / (2 a E_b)$, for a square plate; the rigid
+    /// punch of the engine's own $T$ ([`rigid_punch_settlement`](Self::rigid_punch_settlement))
+    /// for a rectangle
     pub rigid_settlement: f64,
+    /// extension: which definition `rigid_settlement` is: `"eq37"` (square) or `"punch"`
+    /// (rectangle)
+    pub rigid_settlement_definition: &'static str,
+    /// extension: the rigid-punch settlement of the engine's own flexibility matrix,
+    /// $W = P / K$ with $K$ the force per unit uniform settlement of the plate's contact nodes
+    /// ($T\mathbf r = \mathbf w$, $K$ = copies · $\mathbf w^\top\mathbf r$); it converges to
+    /// $0.8678 (1-\nu_b^2) P/(2 a E_b)$ for a square (docs/method/foundations.md §5.8)
+    pub rigid_punch_settlement: f64,
 }
 
 /// `solve.certificate`: the a-posteriori check of the LCP solution.
@@ -147,6 +158,14 @@ pub struct Summary {
     /// extension: upward force carried by the supports (total_load = total_reaction +
     /// support_reaction)
     pub support_reaction: f64,
+    /// extension: smallest contact pressure (negative where a bilateral foundation pulls the
+    /// plate; ≥ 0 for a tensionless foundation; 0 without foundation)
+    pub min_reaction: f64,
+    /// extension: area where a bilateral foundation is in tension (marching squares on the
+    /// tension indicator, [`contour::tension_area`]); 0 for a tensionless foundation
+    pub tension_area: f64,
+    /// extension: tension area / plate area
+    pub tension_fraction: f64,
 }
 
 /// Every field at one point.
@@ -224,6 +243,17 @@ pub struct VertexGrid {
     /// the foundation is tensionless Winkler springs: the contact indicator is the deflection
     /// `w` itself (contact exactly where w > 0; [`contour`])
     pub tensionless_winkler: bool,
+    /// the foundation is Winkler springs (tensionless or bilateral): the continuum reaction is
+    /// `k w`, so a bilateral foundation is in tension exactly where `w < 0` ([`contour`])
+    pub winkler: bool,
+    /// the foundation is bilateral (it reacts in tension too): the tension zone of
+    /// [`contour::tension_area`] is defined only then
+    pub bilateral: bool,
+    /// a displacement scale of the problem that does not vanish with the solution (the
+    /// foundation's settlement under the load spread uniformly over the plate); with the
+    /// grid's own largest |w| and gap it sets the round-off threshold of the contact indicator
+    /// ([`contour::contact_indicator`]). 0: use the grid's own values only
+    pub settlement_scale: f64,
 }
 
 impl VertexGrid {
@@ -320,4 +350,10 @@ pub struct RunResult {
 pub fn contact_summary(grid: &VertexGrid) -> (f64, f64, Vec<Vec<[f64; 2]>>) {
     let (area, fraction) = contour::contact_area(grid);
     (area, fraction, contour::contact_boundary(grid))
+}
+
+/// Tension area and tension fraction of a vertex grid of a bilateral foundation
+/// ([`contour::tension_area`]); `(0, 0)` for a tensionless one.
+pub fn tension_summary(grid: &VertexGrid) -> (f64, f64) {
+    contour::tension_area(grid)
 }

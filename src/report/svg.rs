@@ -47,7 +47,7 @@
 //! that cannot be drawn (non-finite, or ≤ 0 on a log axis) break the line. The legend goes to
 //! the inner corner that hides the fewest data points.
 
-use super::contour::{contact_area, contact_boundary, contact_fill_loops};
+use super::contour::{contact_area, contact_boundary, contact_fill_loops, tension_area, tension_fill_loops};
 use super::{ProfileOut, RunResult};
 use std::fmt::Write;
 
@@ -1442,6 +1442,8 @@ pub fn profile_moments_svg(name: &str, p: &ProfileOut) -> String {
 const CONTACT_FILL: &str = "#a6cee3";
 const CONTACT_EDGE: &str = "#1f4e79";
 const LIFTED_FILL: &str = "#f4f4f4";
+const TENSION_FILL: &str = "#fdae61";
+const TENSION_EDGE: &str = "#d95f02";
 const LOAD: &str = "#d62728";
 
 /// Plan-view frame of a plate drawing: maps plate coordinates into a pixel rectangle.
@@ -1607,6 +1609,15 @@ pub fn contact_map_svg(r: &RunResult) -> String {
             r.summary.contact_fraction,
         )
     };
+    // the tension zone of a bilateral foundation (drawn over the contact region)
+    let bilateral = r.model.contact == "bilateral" && r.model.contact_nodes > 0;
+    let (tension_loops, tension_fraction) = if !bilateral {
+        (Vec::new(), 0.0)
+    } else if grid_ok {
+        (tension_fill_loops(&r.grid), tension_area(&r.grid).1)
+    } else {
+        (Vec::new(), r.summary.tension_fraction)
+    };
     // the plate size, or the grid's extent when the result has none
     let valid = |v: f64| v.is_finite() && v > 0.0;
     let plate = if valid(r.plate.0) && valid(r.plate.1) {
@@ -1637,15 +1648,29 @@ pub fn contact_map_svg(r: &RunResult) -> String {
             fill: false,
         },
     ];
+    if bilateral {
+        entries.insert(
+            1,
+            Entry::Swatch {
+                name: "tension (r < 0)".into(),
+                fill: TENSION_FILL.into(),
+                stroke: TENSION_EDGE.into(),
+            },
+        );
+    }
     if !r.load_points.is_empty() {
         entries.push(Entry::Swatch { name: "load point".into(), fill: "none".into(), stroke: "none".into() });
     }
     let (lw, lh) = legend_size(&entries);
-    let stats = [
+    let mut stats = vec![
         format!("contact fraction  {:.1} %", 100.0 * fraction),
         format!("contact area  {}", format_number(area, 4)),
         format!("{} boundary curve{}", stroke_loops.len(), if stroke_loops.len() == 1 { "" } else { "s" }),
     ];
+    if bilateral {
+        stats.push(format!("tension fraction  {:.1} %", 100.0 * tension_fraction));
+        stats.push(format!("min reaction  {}", format_number(r.summary.min_reaction, 4)));
+    }
     let stats_w = stats.iter().map(|t| text_width(t, 12.0)).fold(0.0, f64::max);
     let side = (lw.max(stats_w), lh + 18.0 * stats.len() as f64 + 16.0);
     let (mut s, plan, (lx, top)) = plan_frame(&r.title, &subtitle, plate, side);
@@ -1665,6 +1690,13 @@ pub fn contact_map_svg(r: &RunResult) -> String {
             s,
             r#"<path d="{}" fill="{CONTACT_FILL}" fill-rule="nonzero" stroke="none"/>"#,
             plan.path(&fill_loops)
+        );
+    }
+    if !tension_loops.is_empty() {
+        let _ = writeln!(
+            s,
+            r#"<path d="{}" fill="{TENSION_FILL}" fill-rule="nonzero" stroke="{TENSION_EDGE}" stroke-width="1.2" stroke-linejoin="round"/>"#,
+            plan.path(&tension_loops)
         );
     }
     // faint element grid
@@ -1910,6 +1942,20 @@ mod tests {
         let mut broken = r.clone();
         broken.grid = Default::default();
         assert_well_formed(&contact_map_svg(&broken));
+        assert!(!svg.contains("tension"), "no tension zone on a tensionless map");
+        // a bilateral result with a tension zone: drawn and counted
+        let mut b = r.clone();
+        b.model.contact = "bilateral".into();
+        b.grid.bilateral = true;
+        b.grid.winkler = true;
+        b.summary.min_reaction = -0.5;
+        let svg_b = contact_map_svg(&b);
+        assert_well_formed(&svg_b);
+        let (_, tf) = crate::report::contour::tension_area(&b.grid);
+        assert!(tf > 0.0, "the synthetic plate lifts somewhere: tension there when bilateral");
+        assert!(
+            svg_b.contains(TENSION_FILL) && svg_b.contains(&format!("tension fraction  {:.1} %", 100.0 * tf))
+        );
         let sets =
             vec![("xp = 0".to_string(), r.summary.contact_boundary.clone()), ("none".to_string(), vec![])];
         assert_well_formed(&contact_curves_svg("Fig. 12", r.plate, &sets, &r.load_points));

@@ -18,8 +18,12 @@ pub fn summary(r: &RunResult) -> String {
     if let Some(h) = &m.half_space {
         let _ = writeln!(
             s,
-            "half-space relative stiffness gamma {:.4} (eq. 36, a = {}), rigid-plate settlement W_r {:.6e} (eq. 37)",
-            h.gamma, h.half_side, h.rigid_settlement
+            "half-space relative stiffness gamma {:.4} (eq. 36, a = {}), rigid-plate settlement W_r {:.6e} ({}; rigid punch of this mesh {:.6e})",
+            h.gamma,
+            h.half_side,
+            h.rigid_settlement,
+            if h.rigid_settlement_definition == "eq37" { "eq. 37" } else { "rigid punch of the rectangle" },
+            h.rigid_punch_settlement
         );
     }
     match v.formulation {
@@ -35,11 +39,20 @@ pub fn summary(r: &RunResult) -> String {
         }
     }
     let c = &v.certificate;
-    let _ = writeln!(
-        s,
-        "certified complementarity {:.2e}, min reaction {:.2e}, min gap {:.2e}, equilibrium residual {:.2e}",
-        c.complementarity, c.min_z, c.min_w, c.equilibrium
-    );
+    if m.contact == "bilateral" {
+        // no sign condition to certify: the reactions' sign is on the `reaction` line
+        let _ = writeln!(
+            s,
+            "certified constraint residual {:.2e} (bilateral: no sign condition), equilibrium residual {:.2e}",
+            c.complementarity, c.equilibrium
+        );
+    } else {
+        let _ = writeln!(
+            s,
+            "certified complementarity {:.2e}, min reaction {:.2e}, min gap {:.2e}, equilibrium residual {:.2e}",
+            c.complementarity, c.min_z, c.min_w, c.equilibrium
+        );
+    }
     for w in &v.warnings {
         let _ = writeln!(s, "warning   {w}");
     }
@@ -52,8 +65,8 @@ pub fn summary(r: &RunResult) -> String {
     let _ = writeln!(s, "deflection max {:.6e}, min {:.6e}", u.max_deflection, u.min_deflection);
     let _ = writeln!(
         s,
-        "reaction  max {:.6e}; total {:.6e} of load {:.6e}",
-        u.max_reaction, u.total_reaction, u.total_load
+        "reaction  max {:.6e}, min {:.6e}; total {:.6e} of load {:.6e}",
+        u.max_reaction, u.min_reaction, u.total_reaction, u.total_load
     );
     let _ = writeln!(
         s,
@@ -62,6 +75,15 @@ pub fn summary(r: &RunResult) -> String {
         100.0 * u.contact_fraction,
         u.contact_boundary.len()
     );
+    if m.contact == "bilateral" && m.contact_nodes > 0 {
+        let _ = writeln!(
+            s,
+            "tension   area {:.6e} ({:.1} % of the plate) where the bilateral foundation pulls the plate (min reaction {:.6e})",
+            u.tension_area,
+            100.0 * u.tension_fraction,
+            u.min_reaction
+        );
+    }
     for (name, p) in &r.probes {
         let _ = writeln!(
             s,

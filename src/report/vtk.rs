@@ -10,6 +10,8 @@
 //! | `gap` | scalar | lift-off, positive where lifted |
 //! | `contact` | scalar (0/1) | the engine's contact flag |
 //! | `contact_indicator` | scalar | the signed indicator of [`super::contour`] (> 0 contact); contour it at 0 to get the contact boundary |
+//! | `tension` | scalar (0/1) | 1 where a bilateral foundation pulls the plate (tension indicator > 0); all 0 for a tensionless foundation |
+//! | `tension_indicator` | scalar | the signed tension indicator of [`super::contour::tension_indicator`] (> 0 tension: −w for Winkler springs, −r/k̂ for a half-space); contour it at 0 to get the tension zone |
 //! | `mx`, `my`, `mxy` | scalar | bending and twisting moments per unit length |
 //! | `displacement` | vector | `(0, 0, w)`: apply *Warp By Vector* for the deformed shape |
 //!
@@ -22,7 +24,7 @@
 //! as `nan`, `inf`, `-inf`, which VTK's legacy reader parses (as ParaView ≥ 5.10 does). The title
 //! line is stripped of line breaks and cut to 255 bytes as the format requires.
 
-use super::contour::contact_indicator;
+use super::contour::{contact_indicator, tension_indicator};
 use super::VertexGrid;
 use std::fmt::Write;
 
@@ -64,12 +66,16 @@ pub fn to_vtk(grid: &VertexGrid, title: &str, opts: VtkOptions) -> Result<String
     let _ = writeln!(s, "POINT_DATA {n}");
     let contact: Vec<f64> = grid.in_contact.iter().map(|&c| if c { 1.0 } else { 0.0 }).collect();
     let indicator = contact_indicator(grid);
-    let scalars: [(&str, &[f64]); 8] = [
+    let t_indicator = tension_indicator(grid);
+    let tension: Vec<f64> = t_indicator.iter().map(|&t| if t > 0.0 { 1.0 } else { 0.0 }).collect();
+    let scalars: [(&str, &[f64]); 10] = [
         ("w", &grid.w),
         ("reaction", &grid.reaction),
         ("gap", &grid.gap),
         ("contact", &contact),
         ("contact_indicator", &indicator),
+        ("tension", &tension),
+        ("tension_indicator", &t_indicator),
         ("mx", &grid.mx),
         ("my", &grid.my),
         ("mxy", &grid.mxy),
@@ -179,13 +185,29 @@ mod tests {
         assert_eq!(p.dims, [g.nx(), g.ny(), 1]);
         assert_eq!(p.points.len(), g.len());
         let names: Vec<&str> = p.scalars.iter().map(|(n, _)| n.as_str()).collect();
-        assert_eq!(names, ["w", "reaction", "gap", "contact", "contact_indicator", "mx", "my", "mxy"]);
+        assert_eq!(
+            names,
+            [
+                "w",
+                "reaction",
+                "gap",
+                "contact",
+                "contact_indicator",
+                "tension",
+                "tension_indicator",
+                "mx",
+                "my",
+                "mxy"
+            ]
+        );
         assert_eq!(p.vectors.len(), 1);
         // round trip, x fastest
         let k = g.index(3, 5);
         assert_eq!(p.points[k], [g.xs[3], g.ys[5], 0.0]);
         assert_eq!(p.scalars[0].1[k], g.w[k]);
-        assert_eq!(p.scalars[6].1, g.my);
+        assert_eq!(p.scalars[8].1, g.my);
+        // a tensionless grid has no tension zone
+        assert!(p.scalars[5].1.iter().chain(&p.scalars[6].1).all(|&t| t == 0.0));
         let contact = &p.scalars[3].1;
         for (c, &b) in contact.iter().zip(&g.in_contact) {
             assert_eq!(*c, if b { 1.0 } else { 0.0 });
@@ -204,7 +226,7 @@ mod tests {
         let p = parse(&format!("{text} END"));
         let k = r.grid.index(2, 2);
         assert_eq!(p.points[k][2], 100.0 * r.grid.w[k]);
-        assert!(p.scalars[5].1[1].is_infinite());
+        assert!(p.scalars[7].1[1].is_infinite());
     }
 
     #[test]

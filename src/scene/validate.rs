@@ -47,6 +47,23 @@ fn poisson(key: &str, v: f64, what: &str) -> Res {
     }
 }
 
+/// The half-space's Poisson's ratio: 0 ≤ ν ≤ 0.5. Boussinesq's surface settlement needs only
+/// (1 − ν²)/(π E), finite at ν = 0.5 (undrained clay).
+fn half_space_poisson(key: &str, v: f64) -> Res {
+    if v.is_finite() && (0.0..=0.5).contains(&v) {
+        Ok(())
+    } else {
+        fail(
+            key,
+            fmt_num(v),
+            "the half-space's Poisson's ratio must satisfy 0 ≤ ν ≤ 0.5 (its surface settlement \
+             depends on 1 − ν² only; ν = 0.5 is the incompressible, undrained limit; negative ν \
+             is refused)"
+                .to_string(),
+        )
+    }
+}
+
 fn count(key: &str, n: usize, lo: usize, hi: usize, what: &str) -> Res {
     if (lo..=hi).contains(&n) {
         Ok(())
@@ -279,7 +296,7 @@ impl Scene {
             }
             FoundationModel::HalfSpace => {
                 positive("foundation.young", f.young, "the half-space's Young's modulus")?;
-                poisson("foundation.poisson", f.poisson, "the half-space's Poisson's ratio")?;
+                half_space_poisson("foundation.poisson", f.poisson)?;
                 if f.interpolation != crate::scene::Interpolation::Consistent {
                     return fail(
                         "foundation.interpolation",
