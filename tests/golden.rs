@@ -331,14 +331,14 @@ fn result_factor(p: &[String]) -> Option<f64> {
     match key(0) {
         "summary" => match key(1) {
             "max_deflection" | "min_deflection" | "contact_boundary" => Some(L),
-            "max_reaction" => Some(F / (L * L)),
+            "max_reaction" | "min_reaction" => Some(F / (L * L)),
             "total_load" | "total_reaction" | "support_reaction" => Some(F),
-            "contact_area" => Some(L * L),
+            "contact_area" | "tension_area" => Some(L * L),
             _ => None,
         },
         "probes" | "profiles" => by_name(key(2)),
         "model" if key(1) == "half_space" => match key(2) {
-            "half_side" | "rigid_settlement" => Some(L),
+            "half_side" | "rigid_settlement" | "rigid_punch_settlement" => Some(L),
             _ => None, // gamma: dimensionless
         },
         _ => None,

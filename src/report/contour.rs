@@ -20,6 +20,13 @@
 //! that `k̂ = max |r|`. Tension reactions (a bilateral foundation) count as contact, which is what
 //! they are: `|r|` is used.
 //!
+//! **Round-off is not contact.** A value with `|s| ≤ ε · n · S` ([`ROUNDOFF`], n the number of
+//! vertices, S = [`displacement_scale`]: the largest |w|, the largest gap and the foundation's
+//! settlement under the load, [`VertexGrid::settlement_scale`]) is set to 0, so a plate that does
+//! not move has no contact, whichever part of it was modelled. The **tension indicator**
+//! ([`tension_indicator`], bilateral foundations only) is `−w` for Winkler springs and `−r/k̂`
+//! for a half-space, with the same rule; [`tension_area`] is its positive region.
+//!
 //! **Contact is `s > 0`; `s ≤ 0` is lift-off.** A vertex with `s = 0` exactly (no pressure and no
 //! gap) lies on the boundary: interpolation along a cell edge puts the crossing on that vertex.
 //! Non-finite `s` (a NaN in the grid) is treated as `s = 0`.

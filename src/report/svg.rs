@@ -1942,7 +1942,7 @@ mod tests {
         let mut broken = r.clone();
         broken.grid = Default::default();
         assert_well_formed(&contact_map_svg(&broken));
-        assert!(!svg.contains("tension"), "no tension zone on a tensionless map");
+        assert!(!svg.contains(TENSION_FILL), "no tension zone on a tensionless map");
         // a bilateral result with a tension zone: drawn and counted
         let mut b = r.clone();
         b.model.contact = "bilateral".into();
