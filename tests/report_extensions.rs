@@ -45,8 +45,8 @@ fn ex33_bilateral_reports_the_tension_zone() {
     // the tension zone is where the deflection is negative: every lifted vertex is inside it
     let g = &r.grid;
     let t = tensionless::report::contour::tension_indicator(g);
-    for k in 0..g.len() {
-        assert_eq!(t[k] > 0.0, g.w[k] < 0.0, "vertex {k}: w = {}", g.w[k]);
+    for (k, (tk, wk)) in t.iter().zip(&g.w).enumerate() {
+        assert_eq!(*tk > 0.0, *wk < 0.0, "vertex {k}: w = {wk}");
     }
     // the bilateral foundation is attached everywhere: contact everywhere it carries pressure
     assert!((u.contact_fraction - 1.0).abs() < 1e-12);
@@ -81,8 +81,8 @@ fn bilateral_half_space_tension_is_the_negative_reaction() {
         r.summary.min_reaction, r.summary.tension_fraction
     );
     assert!(negative > 0 && r.summary.min_reaction < 0.0 && r.summary.tension_fraction > 0.0);
-    for k in 0..g.len() {
-        assert_eq!(t[k] > 0.0, g.reaction[k] < 0.0);
+    for (tk, rk) in t.iter().zip(&g.reaction) {
+        assert_eq!(*tk > 0.0, *rk < 0.0);
     }
 }
 
