@@ -142,7 +142,8 @@ const CASES: &[Case] = &[
     case("odd ny with symmetry xy", &[("ny = 4", "ny = 5"), ("symmetry = \"auto\"", "symmetry = \"xy\"")], "mesh.ny", Line("ny = 5"), "even"),
     case("winkler modulus 0", &[("modulus = 100.0", "modulus = 0.0")], "foundation.modulus", Line("modulus"), "> 0"),
     case("negative winkler modulus", &[("modulus = 100.0", "modulus = -1")], "foundation.modulus", Line("modulus"), "> 0"),
-    case("half-space poisson 0.5", &[("model = \"winkler\"\nmodulus = 100.0", "model = \"half-space\"\nyoung = 10.0\npoisson = 0.5")], "foundation.poisson", Line("poisson = 0.5"), "0 ≤ ν < 0.5"),
+    case("half-space poisson 0.51", &[("model = \"winkler\"\nmodulus = 100.0", "model = \"half-space\"\nyoung = 10.0\npoisson = 0.51")], "foundation.poisson", Line("poisson = 0.51"), "0 ≤ ν ≤ 0.5"),
+    case("half-space poisson −0.1", &[("model = \"winkler\"\nmodulus = 100.0", "model = \"half-space\"\nyoung = 10.0\npoisson = -0.1")], "foundation.poisson", Line("poisson = -0.1"), "0 ≤ ν ≤ 0.5"),
     // --- derived quantities (before any work, naming the key) ---------------------------------
     case("thickness 1e-300: D underflows", &[("thickness = 0.05", "thickness = 1e-300")], "plate.thickness", Line("thickness"), "flexural rigidity D = E t³/(12(1 − ν²)) = 0e0"),
     case("thickness 1e-60: D below 1e-150", &[("thickness = 0.05", "thickness = 1e-60")], "plate.thickness", Line("thickness"), "flexural rigidity"),
