@@ -144,9 +144,11 @@ fn exit_codes_distinguish_the_kinds_of_failure() {
     assert_eq!(code(&["run", &uplift]), Some(3));
     let infeasible = write("infeasible.json", "{\"M\": [[0]], \"q\": [-1]}");
     assert_eq!(code(&["lcp", &infeasible]), Some(3));
-    // 4: solver failure (nothing solves, nothing proves; a BPP that stops at its cap)
+    // 4: solver failure (nothing solves, nothing proves)
     assert_eq!(code(&["lcp", &data("siconos/lcp_Pang_isolated_sol_perturbed.dat")]), Some(4));
-    assert_eq!(code(&["run", &data("regressions/f1_bpp_timeout.toml")]), Some(4));
+    // (a scene whose requested BPP stops at its cap is handed over to Lemke by the engine's
+    // fallback chain and solved: exit 0, src/run.rs `solve_with_fallback`)
+    assert_eq!(code(&["run", &data("regressions/f1_bpp_timeout.toml")]), Some(0));
     // 5: resource refusal
     assert_eq!(code(&["run", "--memory-mb", "0.001"]), Some(5));
     let _ = std::fs::remove_dir_all(&dir);
