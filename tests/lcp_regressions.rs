@@ -65,10 +65,11 @@ fn bpp_stops_at_its_cap_on_the_f1_lcp_and_auto_hands_over() {
     let s = lcp::solve(&lcp, &explicit).unwrap();
     assert_eq!((s.status, s.pivots), (Status::MaxPivots, cap + 6));
 
-    // the scene as written (lcp = "bpp", explicitly) is now refused quickly, not after 15 s
+    // the scene as written (lcp = "bpp", explicitly): BPP stops at its cap and the engine's
+    // fallback chain hands over to Lemke (src/run.rs), quickly, not after 15 s
     let s = Scene::from_toml_str(&text).unwrap();
     let t = Instant::now();
-    let e = tensionless::run::analyse(&s).err().expect("BPP does not solve within its cap");
-    assert!(matches!(e, tensionless::Error::Unsolved(_)), "{e}");
+    let a = tensionless::run::analyse(&s).expect("handed over to Lemke and certified");
+    assert!(a.reason.contains("fallback") && a.reason.contains("lemke"), "{}", a.reason);
     assert!(t.elapsed().as_secs_f64() < 5.0);
 }
