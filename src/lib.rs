@@ -26,6 +26,7 @@ pub mod element;
 pub mod error;
 pub mod formulation;
 pub mod foundation;
+pub mod fuzz;
 pub mod golden;
 pub mod lcp;
 pub mod model;

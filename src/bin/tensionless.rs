@@ -68,6 +68,22 @@ enum Command {
         #[arg(long, default_value = "golden")]
         dir: PathBuf,
     },
+    /// Differential fuzzer: random small scenes solved by every formulation × LCP solver and in
+    /// a second unit system; counts per class, findings written as scenes (docs/robustness.md)
+    Fuzz {
+        /// number of scenes
+        #[arg(long, default_value_t = 200)]
+        scenes: usize,
+        /// campaign seed
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// write each finding's (shrunk) scene into this directory
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// largest element count per side (the smallest is 2)
+        #[arg(long, default_value_t = 12)]
+        max_elements: usize,
+    },
     /// Accuracy against cost: solve a scene on several meshes by several formulations and LCP
     /// solvers; Markdown table and CSV on stdout, files and SVG figures with --out
     Study {
@@ -237,6 +253,20 @@ fn execute(cmd: Command) -> Result<(), Error> {
                 }
             }
             emit(&format!("{}\n## CSV\n\n```csv\n{}```\n", report.markdown(), report.csv()))
+        }
+        Command::Fuzz { scenes, seed, out, max_elements } => {
+            let gen = tensionless::fuzz::GenOptions { max_elements };
+            let opts = tensionless::fuzz::FuzzOptions {
+                scenes,
+                seed,
+                out,
+                gen,
+                progress: true,
+                ..Default::default()
+            };
+            let summary = tensionless::fuzz::with_quiet_panics(|| tensionless::fuzz::campaign(&opts))
+                .map_err(|e| Error::Io { context: "writing the fuzz findings".into(), source: e })?;
+            emit(&summary.text())
         }
         Command::Lcp { file, json, solver } => {
             let lcp = tensionless::lcp::io::read_file(&file)?;
