@@ -83,6 +83,9 @@ enum Command {
         /// largest element count per side (the smallest is 2)
         #[arg(long, default_value_t = 12)]
         max_elements: usize,
+        /// evaluations spent shrinking each finding (0: write it as generated)
+        #[arg(long, default_value_t = 8)]
+        shrink: usize,
     },
     /// Accuracy against cost: solve a scene on several meshes by several formulations and LCP
     /// solvers; Markdown table and CSV on stdout, files and SVG figures with --out
@@ -254,13 +257,14 @@ fn execute(cmd: Command) -> Result<(), Error> {
             }
             emit(&format!("{}\n## CSV\n\n```csv\n{}```\n", report.markdown(), report.csv()))
         }
-        Command::Fuzz { scenes, seed, out, max_elements } => {
+        Command::Fuzz { scenes, seed, out, max_elements, shrink } => {
             let gen = tensionless::fuzz::GenOptions { max_elements };
             let opts = tensionless::fuzz::FuzzOptions {
                 scenes,
                 seed,
                 out,
                 gen,
+                shrink,
                 progress: true,
                 ..Default::default()
             };

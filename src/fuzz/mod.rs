@@ -275,13 +275,34 @@ pub fn run_one(scene: &Scene, config: Config, units: Units) -> RunRecord {
     RunRecord { config, seconds, outcome }
 }
 
-/// Largest |a − b| relative to the largest magnitude of either (0 when both vanish; ∞ for
-/// different lengths, NaN when a value is not finite).
-fn deviation(a: &[f64], b: &[f64]) -> f64 {
+/// Round-off floors of the field comparison, in the scene's units: 1e-10 of the mean load
+/// pressure P/A (for r) and of the plate's bending deflection scale P L²/D (for w). A field that
+/// is round-off everywhere (a load carried by a support alone: r ~ 1e-16 P/A) is compared
+/// against these, not against its own noise.
+pub fn field_floors(scene: &Scene) -> (f64, f64) {
+    let p: f64 = scene
+        .loads
+        .iter()
+        .map(|l| match l {
+            crate::scene::Load::Point { force, .. } => force.abs(),
+            crate::scene::Load::Uniform { pressure } => pressure.abs() * scene.plate.lx * scene.plate.ly,
+            crate::scene::Load::Patch { x, y, pressure } => pressure.abs() * (x[1] - x[0]) * (y[1] - y[0]),
+            crate::scene::Load::EdgeMoment { moment, .. } => {
+                moment.abs() * scene.plate.lx.max(scene.plate.ly)
+            }
+        })
+        .sum();
+    let (a, l) = (scene.plate.lx * scene.plate.ly, scene.plate.lx.max(scene.plate.ly));
+    (1e-10 * p * l * l / scene.plate.flexural_rigidity(), 1e-10 * p / a)
+}
+
+/// Largest |a − b| relative to the largest magnitude of either, or to `floor` if that is
+/// larger (0 when both vanish; ∞ for different lengths, NaN when a value is not finite).
+fn deviation(a: &[f64], b: &[f64], floor: f64) -> f64 {
     if a.len() != b.len() {
         return f64::INFINITY;
     }
-    let scale = a.iter().chain(b).fold(0.0f64, |m, v| m.max(v.abs()));
+    let scale = a.iter().chain(b).fold(floor, |m, v| m.max(v.abs()));
     if a.iter().chain(b).any(|v| !v.is_finite()) {
         return f64::NAN;
     }
@@ -319,12 +340,13 @@ pub fn classify(seed: u64, scene: Scene, units: Units, all_runs: Vec<RunRecord>)
         (Class::Panic, format!("{} panicked: {}", p.0, p.1))
     } else if certified.len() == runs.len() {
         let nonunique = certified.iter().any(|(_, c)| c.nonunique);
+        let floors = field_floors(&scene);
         let (_, c0) = certified[0];
         let mut worst = String::new();
         let mut bad = false;
         for (r, c) in &certified[1..] {
-            let dw = if nonunique { 0.0 } else { deviation(&c0.w, &c.w) };
-            let dr = deviation(&c0.r, &c.r);
+            let dw = if nonunique { 0.0 } else { deviation(&c0.w, &c.w, floors.0) };
+            let dr = deviation(&c0.r, &c.r, floors.1);
             if !(dw <= FIELD_TOL && dr <= FIELD_TOL) && !bad {
                 bad = true;
                 worst = format!(
@@ -377,7 +399,7 @@ pub fn classify(seed: u64, scene: Scene, units: Units, all_runs: Vec<RunRecord>)
             ),
         )
     };
-    let kind = disagreement_kind(class, &runs);
+    let kind = disagreement_kind(class, &runs, field_floors(&scene));
     SceneReport {
         seed,
         scene,
@@ -397,7 +419,7 @@ pub fn classify(seed: u64, scene: Scene, units: Units, all_runs: Vec<RunRecord>)
 /// that BPP ends unsolved where Lemke proves the LCP infeasible: BPP is guaranteed for
 /// P-matrices only and cannot prove infeasibility), `outcome` (certified against refused) or
 /// `error-class` (different refusals).
-pub fn disagreement_kind(class: Class, runs: &[&RunRecord]) -> &'static str {
+pub fn disagreement_kind(class: Class, runs: &[&RunRecord], floors: (f64, f64)) -> &'static str {
     if class != Class::Disagree {
         return "";
     }
@@ -426,8 +448,8 @@ pub fn disagreement_kind(class: Class, runs: &[&RunRecord]) -> &'static str {
             .collect();
         let nonunique = base.iter().any(|c| c.nonunique);
         let base_agree = base.windows(2).all(|w| {
-            deviation(&w[0].r, &w[1].r) <= FIELD_TOL
-                && (nonunique || deviation(&w[0].w, &w[1].w) <= FIELD_TOL)
+            deviation(&w[0].r, &w[1].r, floors.1) <= FIELD_TOL
+                && (nonunique || deviation(&w[0].w, &w[1].w, floors.0) <= FIELD_TOL)
         });
         return if base_agree { "units" } else { "fields" };
     }
@@ -545,7 +567,9 @@ pub fn finding_toml(report: &SceneReport, finding: &str) -> String {
         (Outcome::Failed { .. }, f) if f.starts_with("disagree") => true,
         _ => false,
     });
-    let config = offending.map(|r| r.config).or_else(|| report.runs.last().map(|r| r.config));
+    // (a disagreement between certified runs has no offending run: the scene is written in its
+    // first units with the solver choices left to the engine; the header lists every run)
+    let config = offending.map(|r| r.config);
     let mut o = String::new();
     let _ = writeln!(o, "# fuzz finding: {finding} (scene seed {:#018x})", report.seed);
     let _ = writeln!(o, "# {}", report.detail.replace('\n', " "));
