@@ -296,6 +296,11 @@ pub fn field_floors(scene: &Scene) -> (f64, f64) {
     (1e-10 * p * l * l / scene.plate.flexural_rigidity(), 1e-10 * p / a)
 }
 
+/// `x > tol`, or `x` is NaN.
+fn exceeds(x: f64, tol: f64) -> bool {
+    x.is_nan() || x > tol
+}
+
 /// Largest |a − b| relative to the largest magnitude of either, or to `floor` if that is
 /// larger (0 when both vanish; ∞ for different lengths, NaN when a value is not finite).
 fn deviation(a: &[f64], b: &[f64], floor: f64) -> f64 {
@@ -316,7 +321,7 @@ fn deviation(a: &[f64], b: &[f64], floor: f64) -> f64 {
 pub fn classify(seed: u64, scene: Scene, units: Units, all_runs: Vec<RunRecord>) -> SceneReport {
     let runs: Vec<&RunRecord> = all_runs.iter().filter(|r| !matches!(r.outcome, Outcome::Skipped)).collect();
     let off_balance = runs.iter().any(|r| match &r.outcome {
-        Outcome::Certified(c) => !(c.balance.worst() <= BALANCE_TOL),
+        Outcome::Certified(c) => exceeds(c.balance.worst(), BALANCE_TOL),
         _ => false,
     });
     let slow = runs.iter().any(|r| r.seconds > SLOW_SECONDS);
@@ -347,7 +352,7 @@ pub fn classify(seed: u64, scene: Scene, units: Units, all_runs: Vec<RunRecord>)
         for (r, c) in &certified[1..] {
             let dw = if nonunique { 0.0 } else { deviation(&c0.w, &c.w, floors.0) };
             let dr = deviation(&c0.r, &c.r, floors.1);
-            if !(dw <= FIELD_TOL && dr <= FIELD_TOL) && !bad {
+            if !bad && (exceeds(dw, FIELD_TOL) || exceeds(dr, FIELD_TOL)) {
                 bad = true;
                 worst = format!(
                     "{} vs {}: w differs by {dw:.2e}, r by {dr:.2e} (relative to their maxima; tolerance {FIELD_TOL:.0e})",
@@ -457,10 +462,12 @@ pub fn disagreement_kind(class: Class, runs: &[&RunRecord], floors: (f64, f64)) 
     if any_certified {
         return "outcome";
     }
-    let bpp_only = runs.iter().all(|r| match (&r.outcome, r.config.lcp) {
-        (Outcome::Failed { ill_posed: true, .. }, _) => true,
-        (Outcome::Failed { kind: "unsolved", .. }, LcpChoice::Bpp) => true,
-        _ => false,
+    let bpp_only = runs.iter().all(|r| {
+        matches!(
+            (&r.outcome, r.config.lcp),
+            (Outcome::Failed { ill_posed: true, .. }, _)
+                | (Outcome::Failed { kind: "unsolved", .. }, LcpChoice::Bpp)
+        )
     });
     if bpp_only {
         "bpp-unsolved"
@@ -562,7 +569,7 @@ pub fn shrink(report: &SceneReport, finding: &str, budget: usize) -> SceneReport
 pub fn finding_toml(report: &SceneReport, finding: &str) -> String {
     let offending = report.runs.iter().find(|r| match (&r.outcome, finding) {
         (Outcome::Panic(_), "panic") => true,
-        (Outcome::Certified(c), "off-balance") => !(c.balance.worst() <= BALANCE_TOL),
+        (Outcome::Certified(c), "off-balance") => exceeds(c.balance.worst(), BALANCE_TOL),
         (_, "slow") => r.seconds > SLOW_SECONDS,
         (Outcome::Failed { .. }, f) if f.starts_with("disagree") => true,
         _ => false,
@@ -722,11 +729,11 @@ impl Summary {
             }
             if let Outcome::Certified(c) = &run.outcome {
                 self.certified += 1;
-                if !(c.balance.worst() <= 1e-4) {
+                if exceeds(c.balance.worst(), 1e-4) {
                     self.off_balance_gross += 1;
                 }
                 let w = c.balance.worst();
-                if !(w <= BALANCE_TOL) {
+                if exceeds(w, BALANCE_TOL) {
                     self.off_balance_runs += 1;
                 }
                 if w.is_nan() {
@@ -794,7 +801,8 @@ fn write_finding(dir: &Path, report: &SceneReport, finding: &str) -> std::io::Re
 pub fn campaign(opts: &FuzzOptions) -> std::io::Result<Summary> {
     let t0 = Instant::now();
     let next = AtomicUsize::new(0);
-    let reports: Mutex<Vec<Option<(SceneReport, Vec<PathBuf>)>>> = Mutex::new(vec![None; opts.scenes]);
+    type Done = (SceneReport, Vec<PathBuf>);
+    let reports: Mutex<Vec<Option<Done>>> = Mutex::new(vec![None; opts.scenes]);
     let configs = Config::all();
     std::thread::scope(|scope| {
         for _ in 0..opts.threads.max(1) {
@@ -846,7 +854,7 @@ pub fn campaign(opts: &FuzzOptions) -> std::io::Result<Summary> {
                     .runs
                     .iter()
                     .filter_map(|r| match &r.outcome {
-                        Outcome::Certified(c) if !(c.balance.worst() <= BALANCE_TOL) => {
+                        Outcome::Certified(c) if exceeds(c.balance.worst(), BALANCE_TOL) => {
                             Some((c.balance.worst(), r.config.label()))
                         }
                         _ => None,
