@@ -7,7 +7,6 @@
 use tensionless::fuzz::{self, FuzzOptions, GenOptions};
 
 #[test]
-#[ignore = "enable once the balance fix lands"]
 fn fuzz_slice_agrees_and_balances() {
     faer::set_global_parallelism(faer::Par::Seq);
     let opts = FuzzOptions {

@@ -9,7 +9,8 @@
 //! reaction(v) = ∫ p v dA of the contact pressure p = Σᵢ rᵢ Hᵢ (bilinear on the element
 //! vertices, integrated here element by element with a 2 × 2 Gauss rule, exact for
 //! bilinear × linear; not the engine's weights or A), and support(v) the virtual work of the
-//! support reactions R_fixed − K_fixed u − A_fixedᵀ r against v on the constrained DOFs (the
+//! support reactions R_fixed − K_fixed u − A_fixedᵀ r (K_fixed u formed as K_fixed v, v the
+//! elastic part: analytically equal) against v on the constrained DOFs (the
 //! support force, and for clamped or Kirchhoff slope DOFs the reaction couples). v = 1 gives the
 //! vertical balance, v = x and v = y the moments about the centroid's axes.
 //!
@@ -118,7 +119,9 @@ fn support_work(a: &Analysis, c: [f64; 3]) -> f64 {
     if m.n_fixed == 0 {
         return 0.0;
     }
-    let kf = sys.K_fixed.mul_vec(&f.u);
+    // K_fixed u = K_fixed v analytically (K_all annihilates rigid motions); forming it with the
+    // rigid part inside would add its round-off, ε‖K‖|α|, which a soft foundation makes large
+    let kf = sys.K_fixed.mul_vec(&f.elastic);
     let afr = sys.A_fixed.tmul_vec(&f.r);
     let v = m.rigid_motion(c);
     m.fixed_index

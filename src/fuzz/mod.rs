@@ -275,10 +275,12 @@ pub fn run_one(scene: &Scene, config: Config, units: Units) -> RunRecord {
     RunRecord { config, seconds, outcome }
 }
 
-/// Round-off floors of the field comparison, in the scene's units: 1e-10 of the mean load
+/// Round-off floors of the field comparison, in the scene's units: 1e-8 of the mean load
 /// pressure P/A (for r) and of the plate's bending deflection scale P L²/D (for w). A field that
 /// is round-off everywhere (a load carried by a support alone: r ~ 1e-16 P/A) is compared
-/// against these, not against its own noise.
+/// against these, not against its own noise. With the field tolerance 1e-6 the floor admits
+/// differences of 1e-14 P/A — ~50 ε, the round-off of a nodal pressure that is zero in exact
+/// arithmetic (1e-10 admitted only 1e-16 and flagged 1e-13 P/A noise under corner supports).
 pub fn field_floors(scene: &Scene) -> (f64, f64) {
     let p: f64 = scene
         .loads
@@ -293,7 +295,7 @@ pub fn field_floors(scene: &Scene) -> (f64, f64) {
         })
         .sum();
     let (a, l) = (scene.plate.lx * scene.plate.ly, scene.plate.lx.max(scene.plate.ly));
-    (1e-10 * p * l * l / scene.plate.flexural_rigidity(), 1e-10 * p / a)
+    (1e-8 * p * l * l / scene.plate.flexural_rigidity(), 1e-8 * p / a)
 }
 
 /// `x > tol`, or `x` is NaN.
