@@ -20,8 +20,11 @@
 //!   \big(R_{\rm fixed} - K_{\rm fixed}\mathbf v - A_{\rm fixed}^\top\mathbf r\big) = 0 , $$
 //!
 //!   measured against the load's own scale: $P_s = \sum|R_w|$ for the force, $P_s L$ for the
-//!   moments ($L$ the longer side), plus the round-off floor of the support sum
-//!   $\varepsilon$-free scale $\sum|K_{\rm fixed}\mathbf v| + \sum|A_{\rm fixed}^\top \mathbf r|$.
+//!   moments ($L$ the longer side): it passes when $|{\rm imbalance}| \le 10^{-9} P_s$ (or
+//!   $10^{-9}P_sL$) plus the round-off of the support sum itself,
+//!   $64\,\varepsilon\,(\sum|K_{\rm fixed}\mathbf v| + \sum|A_{\rm fixed}^\top \mathbf r|)$ — an
+//!   absolute allowance of a few ε on the terms (a clamped slender plate sums support terms
+//!   $10^7$ times its load), never a relative scale that could hide a missing load.
 //!   This is the check that a stiff plate on a soft foundation used to pass while off balance:
 //!   the residual of eq. (23) is relative to $\lVert K\rVert\lVert\mathbf u\rVert$, so it cannot see a
 //!   reaction that misses the load by 99 %; the balance can.
@@ -44,6 +47,8 @@ pub const CERT_SIGN: f64 = 1e-9;
 pub const CERT_EQUILIBRIUM: f64 = 1e-10;
 /// Relative threshold of the global balance (force / P_s, moments / (P_s L)).
 pub const CERT_BALANCE: f64 = 1e-9;
+/// γ of the support sum's round-off allowance γ ε Σ|K_fixed v| + |A_fixedᵀ r| (see [`balance`]).
+pub const SUPPORT_ROUNDOFF_GAMMA: f64 = 64.0;
 
 /// What [`certify`] measured.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -114,8 +119,14 @@ pub fn balance(model: &Model, sys: &System, f: &Fields) -> (BalanceOut, f64) {
         let supp: f64 = dot(&phi_fixed, &support_force);
         let supp_abs: f64 = phi_fixed.iter().zip(&support_abs).map(|(p, s)| (p * s).abs()).sum();
         let imbalance = (load - found - supp) * copies;
-        let scale = (if k == 0 { p_s } else { p_s * l }) + supp_abs * copies;
-        let rel = if scale > 0.0 { imbalance.abs() / scale } else { 0.0 };
+        let scale = if k == 0 { p_s } else { p_s * l };
+        // the round-off of the support sum itself: γ ε Σ|terms| (γ = 64: the terms' count per
+        // row and the error already in v); a balance within it is limited by the arithmetic, not
+        // by the solution. It enters as an absolute allowance, never as a relative scale.
+        let floor = SUPPORT_ROUNDOFF_GAMMA * f64::EPSILON * supp_abs * copies;
+        out.roundoff_floor = out.roundoff_floor.max(if scale > 0.0 { floor / scale } else { 0.0 });
+        let denom = scale + floor / CERT_BALANCE;
+        let rel = if denom > 0.0 { imbalance.abs() / denom } else { 0.0 };
         worst = worst.max(rel);
         match k {
             0 => {

@@ -200,3 +200,29 @@ fn class_h_contact_fraction_of_a_plate_that_does_not_move() {
     assert_eq!(cf[0], cf[1], "symmetry none vs xy");
     assert_eq!(cf[0], 0.0, "no pressure anywhere: no contact");
 }
+
+// Found by the engine's own differential fuzzer (5000 scenes, seed 5000, ≤ 6 elements per side):
+// a slender (L/t ≈ 600) plate clamped on one edge, on a very soft Winkler foundation, in the
+// fuzzer's second unit system. The support reaction R_f − K_f v − A_fᵀ r sums terms ~3e6 times
+// the load, so its round-off (64 ε Σ|terms| = 4e-8 of the load) exceeds 1e-8: the summary totals
+// miss the load by 1.1e-8, which is the arithmetic, not the solution. The certificate accepts it
+// only within that stated allowance (solve.balance.roundoff_floor), and every configuration
+// agrees.
+#[test]
+fn fuzz_finding_support_sum_roundoff_is_within_its_allowance() {
+    let s = scene("support_roundoff_clamped_slender");
+    let a = analyse(&s).expect("certified");
+    let b = a.balance;
+    assert!(b.roundoff_floor > 1e-8, "the allowance this case is about: {:e}", b.roundoff_floor);
+    assert!(b.force.abs() <= 1e-9 * b.total_load_scale + b.roundoff_floor * b.total_load_scale);
+    assert!(b.relative <= tensionless::certificate::CERT_BALANCE);
+    // and no configuration disagrees (reactions to 1e-8 of their maximum)
+    for f in ALL {
+        let mut c = s.clone();
+        c.solver.formulation = f;
+        let r = analyse(&c).expect("certified").fields.r;
+        let rmax = a.fields.r.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+        let d = r.iter().zip(&a.fields.r).fold(0.0_f64, |m, (x, y)| m.max((x - y).abs()));
+        assert!(d <= 1e-8 * rmax, "{f:?}: {d:e}");
+    }
+}

@@ -25,7 +25,7 @@ use crate::scene::{Load, Scene};
 /// (Σ |resultant| of the loads), the moments to P·L (L the larger side).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Balance {
-    /// |load − foundation − supports| / P
+    /// (|load − foundation − supports| − the support sum's round-off 64 ε Σ|terms|)⁺ / P
     pub force: f64,
     /// |moment of the loads about the axis x = 0 (lever x) − reactions'| / (P L); None when
     /// mirrored about x = 0
@@ -113,22 +113,34 @@ fn reaction_work(a: &Analysis, c: [f64; 3]) -> f64 {
     total
 }
 
-/// Virtual work of the support reactions against the rigid motion, over the modelled region.
-fn support_work(a: &Analysis, c: [f64; 3]) -> f64 {
+/// Virtual work of the support reactions against the rigid motion, over the modelled region,
+/// and the round-off allowance of that sum: 64 ε Σ|terms| (the same allowance as the engine's
+/// certificate, `certificate::SUPPORT_ROUNDOFF_GAMMA`).
+fn support_work(a: &Analysis, c: [f64; 3]) -> (f64, f64) {
     let (m, sys, f) = (&a.model, &a.system, &a.fields);
     if m.n_fixed == 0 {
-        return 0.0;
+        return (0.0, 0.0);
     }
     // K_fixed u = K_fixed v analytically (K_all annihilates rigid motions); forming it with the
     // rigid part inside would add its round-off, ε‖K‖|α|, which a soft foundation makes large
     let kf = sys.K_fixed.mul_vec(&f.elastic);
     let afr = sys.A_fixed.tmul_vec(&f.r);
+    let mut abs = vec![0.0; m.n_fixed];
+    for &(i, j, v) in &sys.K_fixed.entries {
+        abs[i] += (v * f.elastic[j]).abs();
+    }
+    for &(i, j, v) in &sys.A_fixed.entries {
+        abs[j] += (v * f.r[i]).abs();
+    }
     let v = m.rigid_motion(c);
-    m.fixed_index
-        .iter()
-        .enumerate()
-        .filter_map(|(gdof, fi)| fi.map(|i| v[gdof] * (sys.R_fixed[i] - kf[i] - afr[i])))
-        .sum()
+    let (mut work, mut floor) = (0.0, 0.0);
+    for (gdof, fi) in m.fixed_index.iter().enumerate() {
+        if let Some(&i) = fi.as_ref() {
+            work += v[gdof] * (sys.R_fixed[i] - kf[i] - afr[i]);
+            floor += (v[gdof] * abs[i]).abs();
+        }
+    }
+    (work, crate::certificate::SUPPORT_ROUNDOFF_GAMMA * f64::EPSILON * floor)
 }
 
 /// The balance of a certified analysis of `scene`.
@@ -139,11 +151,14 @@ pub fn check(scene: &Scene, a: &Analysis) -> Balance {
     let vertical = [1.0, 0.0, 0.0];
     let load = load_work(scene, vertical);
     let reaction = copies * reaction_work(a, vertical);
-    let support = copies * support_work(a, vertical);
-    let force = (load - reaction - support).abs() / p;
+    let (support, floor) = support_work(a, vertical);
+    let (support, floor) = (copies * support, copies * floor);
+    // what exceeds the round-off of the support sum, relative to the load's scale
+    let force = ((load - reaction - support).abs() - floor).max(0.0) / p;
     let moment = |c: [f64; 3]| {
-        let res = load_work(scene, c) - copies * (reaction_work(a, c) + support_work(a, c));
-        res.abs() / (p * l)
+        let (sw, fl) = support_work(a, c);
+        let res = load_work(scene, c) - copies * (reaction_work(a, c) + sw);
+        (res.abs() - copies * fl).max(0.0) / (p * l)
     };
     Balance {
         force,

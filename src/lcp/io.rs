@@ -29,7 +29,14 @@ pub fn read_file(path: impl AsRef<Path>) -> Result<Lcp, LcpError> {
     let text = String::from_utf8(bytes).map_err(|e| {
         err(format!("not UTF-8 text (invalid byte at offset {})", e.utf8_error().valid_up_to()))
     })?;
-    let parsed = if text.trim_start().starts_with('{') { parse_json(&text) } else { parse_dat(&text) };
+    read_str(&text, &path.display().to_string())
+}
+
+/// Parses an LCP from the text of a Siconos `.dat` or JSON file (`name` is used in errors, as the
+/// path is by [`read_file`]).
+pub fn read_str(text: &str, name: &str) -> Result<Lcp, LcpError> {
+    let err = |message: String| LcpError::Read { path: name.to_string(), message };
+    let parsed = if text.trim_start().starts_with('{') { parse_json(text) } else { parse_dat(text) };
     let (rows, q) = parsed.map_err(err)?;
     Lcp::from_rows(&rows, q).map_err(|e| err(e.to_string()))
 }

@@ -115,8 +115,11 @@ pub struct BalanceOut {
     pub total_load_scale: f64,
     /// the length scale L of the moments (the longer side)
     pub length_scale: f64,
-    /// the largest of |force| / P_s and |moment| / (P_s L) (with the supports' round-off floor)
+    /// the largest of |force| / (P_s + floor/1e-9) and |moment| / (P_s L + floor/1e-9): ≤ 1e-9
+    /// means balanced to 1e-9 of the load plus the support sum's round-off
     pub relative: f64,
+    /// the support sum's round-off allowance 64 ε Σ|support terms|, relative to P_s (P_s L)
+    pub roundoff_floor: f64,
 }
 
 /// `solve.seconds`: wall-clock timings.
