@@ -20,7 +20,9 @@
 //!   \big(R_{\rm fixed} - K_{\rm fixed}\mathbf v - A_{\rm fixed}^\top\mathbf r\big) = 0 , $$
 //!
 //!   measured against the load's own scale: $P_s = \sum|R_w|$ for the force, $P_s L$ for the
-//!   moments ($L$ the longer side): it passes when $|{\rm imbalance}| \le 10^{-9} P_s$ (or
+//!   moments ($L$ the longer side), or the absolute work of the external forces along
+//!   $\varphi$ — loads, nodal foundation forces, support forces — when larger (loads that are
+//!   couples balance through the supports): it passes when $|{\rm imbalance}| \le 10^{-9} P_s$ (or
 //!   $10^{-9}P_sL$) plus the round-off of the support sum itself,
 //!   $64\,\varepsilon\,(\sum|K_{\rm fixed}\mathbf v| + \sum|A_{\rm fixed}^\top \mathbf r|)$ — an
 //!   absolute allowance of a few ε on the terms (a clamped slender plate sums support terms
@@ -119,7 +121,14 @@ pub fn balance(model: &Model, sys: &System, f: &Fields) -> (BalanceOut, f64) {
         let supp: f64 = dot(&phi_fixed, &support_force);
         let supp_abs: f64 = phi_fixed.iter().zip(&support_abs).map(|(p, s)| (p * s).abs()).sum();
         let imbalance = (load - found - supp) * copies;
-        let scale = if k == 0 { p_s } else { p_s * l };
+        // the external forces' own scale along φ: the absolute work of every load, every nodal
+        // foundation force and every support force (not of the cancelling terms inside them);
+        // for loads that are couples (edge moments) the supports' forces carry the balance
+        let ext: f64 = phi_free.iter().zip(&sys.R).map(|(p, r)| (p * r).abs()).sum::<f64>()
+            + phi_fixed.iter().zip(&sys.R_fixed).map(|(p, r)| (p * r).abs()).sum::<f64>()
+            + f.r.iter().zip(a_phi.iter().zip(&af_phi)).map(|(r, (a, b))| (r * (a + b)).abs()).sum::<f64>()
+            + phi_fixed.iter().zip(&support_force).map(|(p, s)| (p * s).abs()).sum::<f64>();
+        let scale = (if k == 0 { p_s } else { p_s * l }).max(ext * copies);
         // the round-off of the support sum itself: γ ε Σ|terms| (γ = 64: the terms' count per
         // row and the error already in v); a balance within it is limited by the arithmetic, not
         // by the solution. It enters as an absolute allowance, never as a relative scale.

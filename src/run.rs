@@ -352,7 +352,7 @@ const F1_FALLBACK_MAX_ORDER: usize = 2000;
 /// A one-line form of an error for the fallback log.
 fn short(e: &Error) -> String {
     let s = e.to_string();
-    match s.char_indices().nth(160) {
+    match s.char_indices().nth(320) {
         Some((i, _)) => format!("{}…", &s[..i]),
         None => s,
     }

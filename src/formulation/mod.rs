@@ -113,7 +113,14 @@ pub fn solve_lcp(lcp: &Lcp, settings: &Settings, what: &str) -> Result<(Solution
              LCP that proves it has no solution: no distribution of compressive contact pressure \
              inside the plate can balance the loads (check the load resultant and its position)"
         ))),
-        other => Err(Error::Unsolved(format!("{what}: solver ended with status {other:?}"))),
+        other => {
+            let chain = sol.info.chain();
+            let tried = if chain.is_empty() { String::new() } else { format!("{chain}; ") };
+            Err(Error::Unsolved(format!(
+                "{what}: solver ended with status {other:?} ({tried}{})",
+                sol.info.diagnosis
+            )))
+        }
     }
 }
 
