@@ -333,7 +333,7 @@ pub struct Foundation {
     pub interpolation: Interpolation,
     /// half-space: Young's modulus of the half-space, > 0.
     pub young: f64,
-    /// half-space: Poisson's ratio of the half-space, 0 ≤ ν < 0.5.
+    /// half-space: Poisson's ratio of the half-space, 0 ≤ ν ≤ 0.5 (Boussinesq needs only 1 − ν²).
     pub poisson: f64,
     /// winkler and half-space: contact law; default tensionless.
     pub contact: Contact,

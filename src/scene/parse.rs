@@ -572,7 +572,7 @@ fn parse_foundation(cx: &mut Cx<'_>, t: &Tab<'_, '_>) -> Res<Foundation> {
                 )
             })?;
             f.young = t.num(cx, "young", "Young's modulus of the half-space, > 0")?;
-            f.poisson = t.num(cx, "poisson", "Poisson's ratio of the half-space, 0 ≤ ν < 0.5")?;
+            f.poisson = t.num(cx, "poisson", "Poisson's ratio of the half-space, 0 ≤ ν ≤ 0.5")?;
             f.contact = t.opt_named(cx, "contact")?.unwrap_or_default();
         }
         FoundationModel::None => {
