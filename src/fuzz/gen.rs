@@ -9,7 +9,7 @@ use crate::scene::{
 /// splitmix64 (Steele, Lea & Flood 2014): a 64-bit state, passes BigCrush, and every seed gives
 /// its own stream, so scene `i` of a campaign is reproducible from its own seed alone.
 #[derive(Debug, Clone)]
-pub struct Rng(u64);
+pub struct Rng(pub u64);
 
 impl Rng {
     /// A generator seeded with `seed`.
@@ -24,6 +24,11 @@ impl Rng {
         z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
         z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
         z ^ (z >> 31)
+    }
+
+    /// Uniform in [−1, 1).
+    pub fn sym(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 / (1u64 << 52) as f64 - 1.0
     }
 
     /// Uniform in [0, 1).

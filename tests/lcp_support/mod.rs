@@ -5,22 +5,8 @@
 use faer::Mat;
 use tensionless::lcp::{Basic, Lcp, Solution};
 
-/// SplitMix64 (Steele, Lea & Flood 2014): deterministic, dependency-free.
-pub struct Rng(pub u64);
-
-impl Rng {
-    pub fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    /// uniform in [-1, 1)
-    pub fn sym(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 / (1u64 << 52) as f64 - 1.0
-    }
-}
+/// SplitMix64 (Steele, Lea & Flood 2014): the fuzzer's generator, shared.
+pub use tensionless::fuzz::gen::Rng;
 
 /// `M = AᵀA / n + shift·I` with `A` uniform in [-1, 1): SPD for `shift > 0`.
 pub fn random_spd(n: usize, shift: f64, rng: &mut Rng) -> Mat<f64> {
