@@ -38,7 +38,7 @@ use crate::assembly::System;
 use crate::formulation::Fields;
 use crate::model::Model;
 use crate::report::{BalanceOut, CertificateOut};
-use crate::sparse::{matrix_norm_inf, norm_inf};
+use crate::sparse::{dot, matrix_norm_inf, norm_inf};
 use crate::Error;
 
 /// Relative threshold of complementarity.
@@ -104,16 +104,7 @@ pub fn balance(model: &Model, sys: &System, f: &Fields) -> (BalanceOut, f64) {
         if (k == 1 && model.mirror.x) || (k == 2 && model.mirror.y) {
             continue; // a symmetry plane balances this moment
         }
-        let phi = model.rigid_motion(*c);
-        let (mut phi_free, mut phi_fixed) = (vec![0.0; model.n_free], vec![0.0; model.n_fixed]);
-        for (g, &p) in phi.iter().enumerate() {
-            if let Some(i) = model.free_index[g] {
-                phi_free[i] = p;
-            }
-            if let Some(i) = model.fixed_index[g] {
-                phi_fixed[i] = p;
-            }
-        }
+        let (phi_free, phi_fixed) = model.rigid_motion_split(*c);
         let load: f64 = dot(&phi_free, &sys.R) + dot(&phi_fixed, &sys.R_fixed);
         let a_phi = sys.A.mul_vec(&phi_free);
         let af_phi = sys.A_fixed.mul_vec(&phi_fixed);
@@ -148,10 +139,6 @@ pub fn balance(model: &Model, sys: &System, f: &Fields) -> (BalanceOut, f64) {
     }
     out.relative = worst;
     (out, support_w)
-}
-
-fn dot(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
 
 /// The physical certificate (see the module doc); `Err(Error::Certificate)` when any check

@@ -13,7 +13,7 @@ use crate::model::Model;
 use crate::post::Solved;
 use crate::report::{CertificateOut, ModelInfo, RunResult, Seconds, SolveInfo, Summary};
 use crate::scene::{Contact, FormulationChoice, FoundationModel, LcpChoice, Load, Scene, Theory};
-use crate::sparse::norm_inf;
+use crate::sparse::{dot, norm_inf};
 use crate::Error;
 use std::collections::BTreeMap;
 use std::time::Instant;
@@ -221,16 +221,9 @@ fn refuse_if_unsolvable(model: &Model, system: &System) -> Result<(), Error> {
 
 /// Whether the vertical translation of the plate is among its rigid modes (no support holds it).
 fn translation_is_free(model: &Model) -> bool {
-    let w1 = model.rigid_motion([1.0, 0.0, 0.0]);
-    let mut t = vec![0.0; model.n_free];
-    for (g, fi) in model.free_index.iter().enumerate() {
-        if let Some(i) = fi {
-            t[*i] = w1[g];
-        }
-    }
-    let n2: f64 = t.iter().map(|v| v * v).sum();
-    let proj: f64 =
-        model.rigid_modes.iter().map(|phi| phi.iter().zip(&t).map(|(a, b)| a * b).sum::<f64>().powi(2)).sum();
+    let t = model.rigid_motion_split([1.0, 0.0, 0.0]).0;
+    let n2 = dot(&t, &t);
+    let proj: f64 = model.rigid_modes.iter().map(|phi| dot(phi, &t).powi(2)).sum();
     n2 > 0.0 && proj >= (1.0 - 1e-9) * n2
 }
 

@@ -182,6 +182,11 @@ pub fn matrix_norm_inf(a: &Triplets) -> f64 {
     norm_inf(&rows)
 }
 
+/// xᵀy
+pub fn dot(x: &[f64], y: &[f64]) -> f64 {
+    x.iter().zip(y).map(|(a, b)| a * b).sum()
+}
+
 /// ‖x‖∞
 pub fn norm_inf(x: &[f64]) -> f64 {
     x.iter().fold(0.0, |a, &v| a.max(v.abs()))

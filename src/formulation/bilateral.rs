@@ -17,33 +17,7 @@ use super::rigid_split::SplitFactor;
 use super::Fields;
 use crate::assembly::System;
 use crate::model::Model;
-use crate::sparse::Triplets;
 use crate::Error;
-
-/// The saddle-point matrix S (free DOFs first, then contact nodes).
-pub fn saddle_matrix(sys: &System) -> Triplets {
-    let nf = sys.K.nrows;
-    let nc = sys.T.nrows;
-    let mut s = Triplets::new(nf + nc, nf + nc);
-    s.entries.extend(sys.K.entries.iter().copied());
-    for &(i, j, v) in &sys.A.entries {
-        s.entries.push((nf + i, j, v));
-        s.entries.push((j, nf + i, v));
-    }
-    for &(i, j, v) in &sys.T.entries {
-        s.entries.push((nf + i, nf + j, -v));
-    }
-    s
-}
-
-/// The matrix the bilateral solve factorizes: S, or K without foundation.
-pub fn matrix(sys: &System) -> Triplets {
-    if sys.T.nrows == 0 {
-        sys.K.clone()
-    } else {
-        saddle_matrix(sys)
-    }
-}
 
 /// Factorize S (or K without foundation) with the rigid modes split off
 /// ([`super::rigid_split`]).

@@ -24,6 +24,7 @@
 
 use crate::assembly::System;
 use crate::model::Model;
+use crate::sparse::dot;
 
 /// Relative distance of the load's resultant from the cone above which the scene is refused
 /// (unit-scaled resultants; far above the NNLS round-off, ~ n_c ε).
@@ -82,14 +83,9 @@ pub fn check(model: &Model, sys: &System) -> Existence {
     let bn = b.iter().map(|v| v * v).sum::<f64>().sqrt();
     let centre = (m == 3 && model.mirror.copies() == 1.0).then(|| {
         // Φ = orthonormalized (1, x/L, y/L): recover the centre from the unnormalized motions
-        let w1 = model.rigid_motion([1.0, 0.0, 0.0]);
-        let wx = model.rigid_motion([0.0, 1.0, 0.0]);
-        let wy = model.rigid_motion([0.0, 0.0, 1.0]);
-        let work = |w: &[f64]| -> f64 {
-            model.free_index.iter().enumerate().filter_map(|(g, fi)| fi.map(|i| w[g] * sys.R[i])).sum()
-        };
-        let p = work(&w1);
-        [work(&wx) / p, work(&wy) / p]
+        let work = |c: [f64; 3]| dot(&model.rigid_motion_split(c).0, &sys.R);
+        let p = work([1.0, 0.0, 0.0]);
+        [work([0.0, 1.0, 0.0]) / p, work([0.0, 0.0, 1.0]) / p]
     });
     if bn == 0.0 {
         return Existence { distance: 0.0, centre };

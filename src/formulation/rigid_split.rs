@@ -50,7 +50,7 @@
 use super::{contact_w_dofs, pick_pins, Fields};
 use crate::assembly::System;
 use crate::model::Model;
-use crate::sparse::{Factor, Triplets};
+use crate::sparse::{dot, Factor, Triplets};
 use crate::Error;
 use faer::Mat;
 
@@ -66,8 +66,6 @@ pub struct SplitFactor {
     modes: Vec<Vec<f64>>,
     /// G = A_C Φ, per mode (length na)
     G: Vec<Vec<f64>>,
-    /// S₀ (pinned, restricted to the active contact nodes)
-    s0: Triplets,
     f0: Factor,
     /// Y = S₀⁻¹ B, one column per mode
     Y: Mat<f64>,
@@ -142,10 +140,8 @@ impl SplitFactor {
         }
         let f0 = if na == 0 {
             Factor::cholesky(&s0, "plate stiffness K")?
-        } else if m > 0 {
-            Factor::lu(&s0, "plate–foundation matrix [K Aᵀ; A −T] (rigid modes split off)")?
         } else {
-            Factor::lu(&s0, "plate–foundation matrix [K Aᵀ; A −T]")?
+            Factor::lu(&s0, "plate–foundation matrix [K Aᵀ; A −T] (rigid modes split off)")?
         };
         let G: Vec<Vec<f64>> = modes.iter().map(|phi| a.mul_vec(phi)).collect();
         let mut Y = Mat::<f64>::zeros(nf + na, m);
@@ -161,18 +157,13 @@ impl SplitFactor {
             0.5 * (c + d)
         });
         let (c_pinv, rank) = pseudo_inverse(&C);
-        Ok(Self { nf, idx, na, pins, modes, G, s0, f0, Y, c_pinv, rank, a, t, k: sys.K.clone() })
+        Ok(Self { nf, idx, na, pins, modes, G, f0, Y, c_pinv, rank, a, t, k: sys.K.clone() })
     }
 
     /// How many rigid modes the contact set restrains (the rank of C); equal to the number of
     /// modes when the displacement is unique.
     pub fn rigid_rank(&self) -> usize {
         self.rank
-    }
-
-    /// Number of rigid modes split off.
-    pub fn modes(&self) -> usize {
-        self.modes.len()
     }
 
     /// The bordered solve: rows off the pins `bp` (pins ignored), contact rows `br`, balance
@@ -271,20 +262,11 @@ impl SplitFactor {
     }
 
     /// Fields of a split solution (reactions scattered to all contact nodes, gap recomputed).
-    pub fn to_fields(&self, sys: &System, s: SplitSolution) -> Fields {
+    fn to_fields(&self, sys: &System, s: SplitSolution) -> Fields {
         let r: Vec<f64> = self.idx.iter().map(|i| i.map_or(0.0, |i| s.r_active[i])).collect();
         let g = super::gap(sys, &s.u, &r);
         Fields { u: s.u, r, g, elastic: s.v }
     }
-
-    /// The leading block S₀ (for diagnostics and tests).
-    pub fn leading_block(&self) -> &Triplets {
-        &self.s0
-    }
-}
-
-fn dot(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
 
 /// Pseudo-inverse of a small symmetric matrix by its eigendecomposition, eigenvalues below

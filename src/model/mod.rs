@@ -274,6 +274,22 @@ impl Model {
         u
     }
 
+    /// The rigid motion `c0 + c1 x + c2 y` split into its free-DOF and constrained-DOF parts
+    /// (the layouts of `K` / `R` and of `K_fixed` / `R_fixed`).
+    pub fn rigid_motion_split(&self, c: [f64; 3]) -> (Vec<f64>, Vec<f64>) {
+        let phi = self.rigid_motion(c);
+        let (mut free, mut fixed) = (vec![0.0; self.n_free], vec![0.0; self.n_fixed]);
+        for (g, &p) in phi.iter().enumerate() {
+            if let Some(i) = self.free_index[g] {
+                free[i] = p;
+            }
+            if let Some(i) = self.fixed_index[g] {
+                fixed[i] = p;
+            }
+        }
+        (free, fixed)
+    }
+
     fn compute_rigid_modes(&self) -> Vec<Vec<f64>> {
         // Columns: the three candidate motions, scaled so that each has unit size over the
         // modelled region (w = 1, w = x/L, w = y/L).
