@@ -166,30 +166,41 @@ impl SplitFactor {
         self.rank
     }
 
-    /// The bordered solve: rows off the pins `bp` (pins ignored), contact rows `br`, balance
-    /// rows `bb`. Returns (v, r_active, α).
-    fn bordered(&self, bp: &[f64], br: &[f64], bb: &[f64]) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+    /// The bordered solve, in place on a block of columns: on entry `x` holds the rows off the
+    /// pins (pin rows ignored) and the contact rows, `bb[c]` the balance rows of column `c`; on
+    /// exit `x` holds [v; r_active] and the return value α per column.
+    fn bordered_block(&self, x: &mut Mat<f64>, bb: &[Vec<f64>]) -> Vec<Vec<f64>> {
         let (nf, na, m) = (self.nf, self.na, self.modes.len());
-        let mut x = Mat::<f64>::zeros(nf + na, 1);
-        for i in 0..nf {
-            x[(i, 0)] = bp[i];
-        }
-        for &p in &self.pins {
-            x[(p, 0)] = 0.0;
-        }
-        for i in 0..na {
-            x[(nf + i, 0)] = br[i];
-        }
-        self.f0.solve_mat(&mut x);
-        // α = C⁺ (Bᵀ x₀ − b_b), x = x₀ − Y α
-        let rhs: Vec<f64> =
-            (0..m).map(|k| (0..na).map(|i| self.G[k][i] * x[(nf + i, 0)]).sum::<f64>() - bb[k]).collect();
-        let alpha: Vec<f64> = (0..m).map(|p| (0..m).map(|q| self.c_pinv[(p, q)] * rhs[q]).sum()).collect();
-        for (k, &al) in alpha.iter().enumerate() {
-            for i in 0..nf + na {
-                x[(i, 0)] -= self.Y[(i, k)] * al;
+        for c in 0..x.ncols() {
+            for &p in &self.pins {
+                x[(p, c)] = 0.0;
             }
         }
+        self.f0.solve_mat(x);
+        // α = C⁺ (Bᵀ x₀ − b_b), x = x₀ − Y α
+        (0..x.ncols())
+            .map(|c| {
+                let rhs: Vec<f64> = (0..m)
+                    .map(|k| (0..na).map(|i| self.G[k][i] * x[(nf + i, c)]).sum::<f64>() - bb[c][k])
+                    .collect();
+                let alpha: Vec<f64> =
+                    (0..m).map(|p| (0..m).map(|q| self.c_pinv[(p, q)] * rhs[q]).sum()).collect();
+                for (k, &al) in alpha.iter().enumerate() {
+                    for i in 0..nf + na {
+                        x[(i, c)] -= self.Y[(i, k)] * al;
+                    }
+                }
+                alpha
+            })
+            .collect()
+    }
+
+    /// [`Self::bordered_block`] for one column: rows off the pins `bp`, contact rows `br`,
+    /// balance rows `bb`. Returns (v, r_active, α).
+    fn bordered(&self, bp: &[f64], br: &[f64], bb: &[f64]) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+        let (nf, na) = (self.nf, self.na);
+        let mut x = Mat::from_fn(nf + na, 1, |i, _| if i < nf { bp[i] } else { br[i - nf] });
+        let alpha = self.bordered_block(&mut x, &[bb.to_vec()]).pop().unwrap_or_default();
         let v: Vec<f64> = (0..nf).map(|i| x[(i, 0)]).collect();
         let r: Vec<f64> = (0..na).map(|i| x[(nf + i, 0)]).collect();
         (v, r, alpha)
@@ -238,18 +249,17 @@ impl SplitFactor {
     /// on return each column holds $[\mathbf u; \mathbf r_C]$ (no refinement: for building
     /// condensed matrices).
     pub fn solve_mat(&self, b: &mut Mat<f64>) {
-        let (nf, na) = (self.nf, self.na);
-        for c in 0..b.ncols() {
-            let bu: Vec<f64> = (0..nf).map(|i| b[(i, c)]).collect();
-            let br: Vec<f64> = (0..na).map(|i| b[(nf + i, c)]).collect();
-            let bb: Vec<f64> = self.modes.iter().map(|phi| dot(phi, &bu)).collect();
-            let (v, r, alpha) = self.bordered(&bu, &br, &bb);
-            let u = self.assemble_u(&v, &alpha);
-            for i in 0..nf {
-                b[(i, c)] = u[i];
-            }
-            for i in 0..na {
-                b[(nf + i, c)] = r[i];
+        let nf = self.nf;
+        let bb: Vec<Vec<f64>> = (0..b.ncols())
+            .map(|c| self.modes.iter().map(|phi| (0..nf).map(|i| phi[i] * b[(i, c)]).sum()).collect())
+            .collect();
+        let alpha = self.bordered_block(b, &bb);
+        // u = v + Φ α
+        for (c, al) in alpha.iter().enumerate() {
+            for (phi, &a) in self.modes.iter().zip(al) {
+                for i in 0..nf {
+                    b[(i, c)] += a * phi[i];
+                }
             }
         }
     }
