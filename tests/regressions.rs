@@ -226,3 +226,36 @@ fn fuzz_finding_support_sum_roundoff_is_within_its_allowance() {
         assert!(d <= 1e-8 * rmax, "{f:?}: {d:e}");
     }
 }
+
+// Issue 10, item 2 ("the raft"): formulation 2 + Lemke on a free 6 m × 4 m raft broke down after
+// 8 pivots — after refactoring the basis (κ∞ ≈ 5e8 in equilibrated units) a basic value was
+// −1.2e-6 relative, inside the forward-error bound of the fresh solve, and Lemke called the path
+// lost. Now such values are zero to working precision (lcp::lemke, ROUNDOFF_GAMMA): formulation
+// 2 itself solves it (439 pivots), no hand-over, and the answer equals formulation 3's to 1e-8
+// (u relative to max |u|, r relative to max r: two routes through one discrete problem, each
+// recomputed on its contact set by the same active-set solve, so they agree to round-off; 1e-8
+// is the issue's bound).
+#[test]
+fn issue_10_raft_formulation_2_with_lemke_is_solved_by_formulation_2() {
+    let s = scene("raft_f2_lemke");
+    let a = analyse(&s).expect("certified");
+    assert_eq!(a.formulation, Some(2), "{}", a.reason);
+    assert!(!a.reason.contains("fallback"), "{}", a.reason);
+    let sol = a.outcome.as_ref().and_then(|o| o.solution.as_ref()).expect("an LCP was solved");
+    assert_eq!(sol.solver, tensionless::lcp::SolverKind::Lemke);
+    let mut s3 = s.clone();
+    s3.solver.formulation = FormulationChoice::F3;
+    let b = analyse(&s3).expect("certified");
+    let rel = |x: &[f64], y: &[f64]| {
+        let m = y.iter().fold(0.0_f64, |a, v| a.max(v.abs()));
+        x.iter().zip(y).fold(0.0_f64, |a, (p, q)| a.max((p - q).abs())) / m
+    };
+    assert!(rel(&a.fields.u, &b.fields.u) <= 1e-8, "u: {:e}", rel(&a.fields.u, &b.fields.u));
+    assert!(rel(&a.fields.r, &b.fields.r) <= 1e-8, "r: {:e}", rel(&a.fields.r, &b.fields.r));
+    // and the default solver choice for formulation 2 agrees too
+    let mut sd = s.clone();
+    sd.solver.lcp = LcpChoice::Auto;
+    let d = analyse(&sd).expect("certified");
+    assert_eq!(d.formulation, Some(2), "{}", d.reason);
+    assert!(rel(&d.fields.r, &b.fields.r) <= 1e-8);
+}

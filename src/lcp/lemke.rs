@@ -46,8 +46,9 @@
 //! the ray yields one, and whether the symmetric part of $M$ is PSD (then $M$ is copositive-plus
 //! and the ray proves infeasibility: CPS 1992, Thm 4.4.13); one that stays from an *infeasible*
 //! basis (a basic value below $-10^{-9}$ relative) is a breakdown, never "unbounded". If the basic
-//! values drift below that bound while pivoting, the tableau is refactored; if they are still
-//! infeasible afterwards, the path is lost: breakdown.
+//! values drift below that bound while pivoting, the tableau is refactored; values then within the
+//! fresh solve's forward-error bound $16\,\varepsilon\,\kappa_\infty(B)$ of zero are zero; if they
+//! are still infeasible beyond it, the path is lost: breakdown.
 
 use super::certificate::inf_norm;
 use super::principal;
@@ -60,6 +61,10 @@ const NONE: usize = usize::MAX;
 /// Basic values below `−DRIFT · max(1, ‖b̄‖∞)` mean the tableau drifted (refactor) or the path was
 /// lost (breakdown); the Harris window allows at most `tol_zero` per pivot.
 const DRIFT: f64 = 1e-9;
+
+/// After a fresh factorization, basic values within `ROUNDOFF_GAMMA · ε · κ∞(B)` (relative) of
+/// zero are zero to working precision (the forward-error bound of a backward-stable solve).
+const ROUNDOFF_GAMMA: f64 = 16.0;
 
 /// Runs Lemke's method on `lcp` (already validated).
 pub(crate) fn solve(lcp: &Lcp, settings: &Settings) -> Solution {
@@ -158,10 +163,19 @@ pub(crate) fn solve(lcp: &Lcp, settings: &Settings) -> Solution {
             }
             refactors += 1;
             let worst = t.b.iter().fold(0.0_f64, |a, v| a.min(*v));
-            if worst < -DRIFT * inf_norm(&t.b).max(1.0) {
+            let bscale = inf_norm(&t.b).max(1.0);
+            let noise = (ROUNDOFF_GAMMA * f64::EPSILON * t.condition()).max(DRIFT);
+            if worst >= -noise * bscale {
+                // numerically zero: below the forward-error bound of the fresh solve
+                t.b.iter_mut().for_each(|v| *v = v.max(0.0));
+            }
+            let worst = t.b.iter().fold(0.0_f64, |a, v| a.min(*v));
+            if worst < -DRIFT * bscale {
                 break Ending::Breakdown(format!(
                     "the pivot path lost feasibility: after refactoring, a basic variable is \
-                     {worst:.3e} (relative to {scale:.3e})"
+                     {worst:.3e} (relative to {scale:.3e}), beyond the round-off bound {noise:.1e} \
+                     of the basis (condition {:.1e})",
+                    t.condition()
                 ));
             }
             t.column(entering);
@@ -527,6 +541,25 @@ impl<'a> Tableau<'a> {
             self.b[i] = rhs[(i, 0)];
         }
         self.b.iter().all(|v| v.is_finite())
+    }
+
+    /// ‖B‖∞ ‖B⁻¹‖∞ of the current basis (B⁻¹ is the tableau).
+    fn condition(&self) -> f64 {
+        let n = self.n;
+        // row sums of |B|: ‖B‖∞
+        let mut bnorm = vec![0.0_f64; n];
+        for var in &self.basis {
+            match *var {
+                Var::W(j) => bnorm[j] += 1.0,
+                Var::Z(j) => (0..n).for_each(|i| bnorm[i] += self.mt[(i, j)].abs()),
+                Var::Z0 => (0..n).for_each(|i| bnorm[i] += self.d[i].abs()),
+            }
+        }
+        let b = bnorm.iter().fold(0.0_f64, |a, v| a.max(*v));
+        let inv = (0..n)
+            .map(|i| self.u[i * n..(i + 1) * n].iter().map(|v| v.abs()).sum::<f64>())
+            .fold(0.0_f64, f64::max);
+        b * inv
     }
 
     fn complementary_basis(&self) -> Vec<Basic> {
