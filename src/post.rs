@@ -7,6 +7,9 @@
 //! * the gap at a contact node is the weighted gap divided by the node's tributary area,
 //!   $\hat g_i = g_i / \int H_i\,dS$, interpolated the same way; it is exactly zero where the
 //!   LCP put the node in contact;
+//! * sampled pressure and gap are complementary: a point is in contact where the interpolated
+//!   contact indicator is $\ge 0$; there the gap is 0 and the pressure is (19), elsewhere the
+//!   pressure is 0 and the gap is the interpolated $\hat g$ (docs/method/foundations.md §4.1);
 //! * a point of a mirrored part takes the mirrored value, with the sign of the odd fields
 //!   ($\theta_x, m_{xy}, q_x$ odd in $x$; $\theta_y, m_{xy}, q_y$ odd in $y$).
 
@@ -236,13 +239,19 @@ impl<'a> Solved<'a> {
                 any = true;
             }
         }
+        // The sampled pressure and gap are complementary, like the nodal ones: eq. (19) inside
+        // the contact region of the indicator, the interpolated nodal gap outside it (docs/method/
+        // foundations.md §4.1). Interpolating both across the contact boundary would smear
+        // pressure into the lifted zone (and gap into the contact zone) over one element.
+        let in_contact = any && ind >= 0.0;
+        let (reaction, gap) = if in_contact { (reaction, 0.0) } else { (0.0, gap) };
         ProbeOut {
             x,
             y,
             w: f.w / k,
             reaction,
             gap,
-            in_contact: any && ind >= 0.0,
+            in_contact,
             mx: f.mx / k,
             my: f.my / k,
             mxy: f.mxy / k * sx * sy,

@@ -6,3 +6,5 @@ mod common;
 mod formulations;
 #[path = "engine/invariants.rs"]
 mod invariants;
+#[path = "engine/sampling.rs"]
+mod sampling;
