@@ -15,9 +15,9 @@
 //! Nothing is assembled that the scene does not call for: no $A$, $T$ without a foundation.
 
 use crate::element::Side;
-use crate::foundation::{half_space, winkler};
+use crate::foundation::{element_pressure, half_space, winkler};
 use crate::model::Model;
-use crate::scene::{Edge, FoundationModel, Load, Scene};
+use crate::scene::{Edge, FoundationModel, Load, Pressure, Scene};
 use crate::sparse::Triplets;
 
 /// The assembled system.
@@ -37,8 +37,14 @@ pub struct System {
     pub A_fixed: Triplets,
     /// flexibility, contact × contact (eq. 22)
     pub T: Triplets,
-    /// ∫ H_i dS over the modelled region: the tributary area of each contact node
+    /// ∫ H_i dS over the modelled region: the tributary area of each contact node (the
+    /// element area for one constant pressure per element)
     pub weights: Vec<f64>,
+    /// the pressure discretization: bilinear on the vertices (the contact unknowns are
+    /// `Model::contact_nodes`) or constant per element (the unknowns are `Model::elements`)
+    pub pressure: Pressure,
+    /// position of each contact unknown (its vertex, or its element's centre)
+    pub points: Vec<[f64; 2]>,
     /// total vertical load on the FULL plate (from the scene)
     pub total_load: f64,
     /// total vertical load on the modelled part
@@ -72,7 +78,11 @@ impl System {
     pub fn assemble(model: &Model, scene: &Scene) -> Self {
         let el = model.element;
         let nf = model.n_free;
-        let nc = model.contact_nodes.len();
+        let found = scene.foundation.model;
+        let pressure =
+            if found == FoundationModel::None { Pressure::Bilinear } else { scene.foundation.pressure };
+        let per_element = pressure != Pressure::Bilinear;
+        let nc = if per_element { model.elements.len() } else { model.contact_nodes.len() };
         let mut k = Triplets::new(nf, nf);
         let mut k_fixed = Triplets::new(model.n_fixed, nf);
         let mut a = Triplets::new(nc, nf);
@@ -80,13 +90,16 @@ impl System {
         let mut t = Triplets::new(nc, nc);
         let mut weights = vec![0.0; nc];
         let mut f_all = vec![0.0; model.n_dofs()];
-        let found = scene.foundation.model;
         let ke0 = el.stiffness(&model.elements[0].rect, &model.material);
         // The pressure interpolation, hence A, is the same for every foundation; T per element
         // only for Winkler (the half-space T is dense and global).
-        let ae0 = (found != FoundationModel::None)
+        let ae0 = (found != FoundationModel::None && !per_element)
             .then(|| crate::foundation::coupling(el, &model.elements[0].rect));
-        let te0 = (found == FoundationModel::Winkler).then(|| {
+        // one constant pressure per element (src/foundation/element_pressure.rs)
+        let ae_const = (found != FoundationModel::None && per_element).then(|| {
+            element_pressure::coupling(el, &model.elements[0].rect, pressure == Pressure::ConstantCollocation)
+        });
+        let te0 = (found == FoundationModel::Winkler && !per_element).then(|| {
             winkler::flexibility(
                 &model.elements[0].rect,
                 scene.foundation.modulus,
@@ -94,7 +107,7 @@ impl System {
             )
         });
         // All elements are equal rectangles: one element matrix serves the whole mesh.
-        for e in &model.elements {
+        for (ie, e) in model.elements.iter().enumerate() {
             let dofs = model.element_dofs(e);
             for (li, &gi) in dofs.iter().enumerate() {
                 for (lj, &gj) in dofs.iter().enumerate() {
@@ -106,6 +119,20 @@ impl System {
                             k_fixed.push(i, j, v);
                         }
                     }
+                }
+            }
+            if let Some(ae) = &ae_const {
+                let area = e.rect.hx * e.rect.hy;
+                weights[ie] = area;
+                for (lj, &gj) in dofs.iter().enumerate() {
+                    if let Some(j) = model.free_index[gj] {
+                        a.push(ie, j, ae[lj]);
+                    } else if let Some(j) = model.fixed_index[gj] {
+                        a_fixed.push(ie, j, ae[lj]);
+                    }
+                }
+                if found == FoundationModel::Winkler {
+                    t.push(ie, ie, area / scene.foundation.modulus);
                 }
             }
             if let Some(ae) = &ae0 {
@@ -143,7 +170,30 @@ impl System {
                 }
             }
         }
-        if found == FoundationModel::HalfSpace && nc > 0 {
+        if found == FoundationModel::HalfSpace && nc > 0 && per_element {
+            let grid = half_space::VertexGridSpec {
+                x0: model.region[0],
+                y0: model.region[2],
+                hx: model.hx,
+                hy: model.hy,
+                nx: model.nx,
+                ny: model.ny,
+            };
+            let tm = element_pressure::half_space_flexibility(
+                &grid,
+                scene.foundation.young,
+                scene.foundation.poisson,
+                model.mirror.x,
+                model.mirror.y,
+                pressure == Pressure::ConstantCollocation,
+            );
+            t.entries.reserve(nc * nc);
+            for j in 0..nc {
+                for i in 0..nc {
+                    t.push(i, j, tm[(i, j)]);
+                }
+            }
+        } else if found == FoundationModel::HalfSpace && nc > 0 {
             // Dense Galerkin T of the Boussinesq kernel, with the mirror images of the modelled
             // part (src/foundation/half_space.rs).
             let grid = half_space::VertexGridSpec {
@@ -193,6 +243,12 @@ impl System {
             A_fixed: a_fixed,
             T: t,
             weights,
+            pressure,
+            points: if per_element {
+                model.elements.iter().map(|e| [e.rect.xc, e.rect.yc]).collect()
+            } else {
+                model.contact_nodes.iter().map(|&n| model.nodes[n]).collect()
+            },
             total_load: total_load(scene),
             model_load,
         }

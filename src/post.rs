@@ -42,6 +42,8 @@ pub struct Solved<'a> {
     winkler: bool,
     /// [`VertexGrid::settlement_scale`]
     settlement_scale: f64,
+    /// one constant pressure per element: `r` and `gap` are per element (`Model::elements`)
+    per_element: bool,
 }
 
 /// The foundation's settlement under the load spread uniformly over the plate,
@@ -116,18 +118,21 @@ impl<'a> Solved<'a> {
             bilateral: !unilateral && !model.contact_nodes.is_empty(),
             winkler,
             settlement_scale: settlement_scale(model, sys, &f.r),
+            per_element: sys.pressure != crate::scene::Pressure::Bilinear,
         }
     }
 
     /// The full-plate vertex grid with w, reaction and gap only (moments zero, contact flags
-    /// unset), and the contact index of each vertex.
+    /// unset), and the contact indicator of each vertex (`None` at a vertex without a contact
+    /// unknown). With one pressure per element the vertex values are the means over the
+    /// adjacent elements of the modelled part (a post-processed field, for maps and VTK).
     fn contact_grid(
         &self,
         lx: f64,
         ly: f64,
         full_nx: usize,
         full_ny: usize,
-    ) -> (VertexGrid, Vec<Option<usize>>) {
+    ) -> (VertexGrid, Vec<Option<f64>>) {
         let m = self.model;
         let xs: Vec<f64> = (0..=full_nx).map(|i| -lx / 2.0 + lx * i as f64 / full_nx as f64).collect();
         let ys: Vec<f64> = (0..=full_ny).map(|j| -ly / 2.0 + ly * j as f64 / full_ny as f64).collect();
@@ -151,14 +156,56 @@ impl<'a> Solved<'a> {
             for &x in &xs {
                 let (ix, iy) = self.vertex_of(x, y);
                 let node = m.vertex_node(ix, iy);
-                let c = m.vertex_contact[iy * (m.nx + 1) + ix];
                 g.w.push(self.u[node * m.dofs_per_node + wd]);
+                if self.per_element {
+                    let adj = self.adjacent_elements(ix, iy);
+                    let mean =
+                        |f: &dyn Fn(usize) -> f64| adj.iter().map(|&e| f(e)).sum::<f64>() / adj.len() as f64;
+                    g.reaction.push(mean(&|e| self.r[e]));
+                    g.gap.push(mean(&|e| self.gap[e]));
+                    contact.push(Some(mean(&|e| self.indicator(e))));
+                    continue;
+                }
+                let c = m.vertex_contact[iy * (m.nx + 1) + ix];
                 g.reaction.push(c.map_or(0.0, |c| self.r[c]));
                 g.gap.push(c.map_or(0.0, |c| self.gap[c]));
-                contact.push(c);
+                contact.push(c.map(|c| self.indicator(c)));
             }
         }
         (g, contact)
+    }
+
+    /// The element mean of the contact pressure, $\bar r_e = \int_e r_b\,dS/|e|$, averaged over
+    /// the elements `hits` that contain a point: the mean of the four corner values for the
+    /// bilinear field (a supported corner carries 0), the element's own value for one pressure
+    /// per element. A post-processed field (docs/method/foundations.md §6.3): its element
+    /// resultants are those of the certified field.
+    fn element_mean(&self, hits: &[(usize, f64, f64)]) -> f64 {
+        let k = hits.len() as f64;
+        hits.iter()
+            .map(|&(e, _, _)| {
+                if self.per_element {
+                    self.r[e]
+                } else {
+                    (0..4).filter_map(|c| self.corner_contact(e, c)).map(|c| self.r[c]).sum::<f64>() / 4.0
+                }
+            })
+            .sum::<f64>()
+            / k
+    }
+
+    /// The elements of the modelled part that share the vertex (ix, iy).
+    fn adjacent_elements(&self, ix: usize, iy: usize) -> Vec<usize> {
+        let m = self.model;
+        let mut out = Vec::with_capacity(4);
+        for ex in [ix.wrapping_sub(1), ix] {
+            for ey in [iy.wrapping_sub(1), iy] {
+                if ex < m.nx && ey < m.ny {
+                    out.push(ey * m.nx + ex);
+                }
+            }
+        }
+        out
     }
 
     /// Lattice position, in the modelled part, of the full-plate vertex at (x, y).
@@ -227,11 +274,21 @@ impl<'a> Solved<'a> {
         if on_y {
             qy = qy.map(|_| 0.0);
         }
-        // pressure and gap are continuous (bilinear on the vertices): any one element will do
+        // pressure and gap are continuous (bilinear on the vertices): any one element will do;
+        // one constant per element: the mean over the elements sharing the point
         let (e, xi, eta) = hits[0];
         let h = bilinear(xi, eta);
         let (mut reaction, mut gap, mut ind, mut any) = (0.0, 0.0, 0.0, false);
-        for c in 0..4 {
+        let reaction_mean = self.element_mean(&hits);
+        if self.per_element {
+            for &(e, _, _) in &hits {
+                reaction += self.r[e] / k;
+                gap += self.gap[e] / k;
+                ind += self.indicator(e) / k;
+            }
+            any = true;
+        }
+        for c in (0..4).filter(|_| !self.per_element) {
             if let Some(ci) = self.corner_contact(e, c) {
                 reaction += h[c] * self.r[ci];
                 gap += h[c] * self.gap[ci];
@@ -244,12 +301,14 @@ impl<'a> Solved<'a> {
         // foundations.md §4.1). Interpolating both across the contact boundary would smear
         // pressure into the lifted zone (and gap into the contact zone) over one element.
         let in_contact = any && ind >= 0.0;
-        let (reaction, gap) = if in_contact { (reaction, 0.0) } else { (0.0, gap) };
+        let (reaction, reaction_mean, gap) =
+            if in_contact { (reaction, reaction_mean, 0.0) } else { (0.0, 0.0, gap) };
         ProbeOut {
             x,
             y,
             w: f.w / k,
             reaction,
+            reaction_mean,
             gap,
             in_contact,
             mx: f.mx / k,
@@ -271,6 +330,7 @@ impl<'a> Solved<'a> {
             p.y.push(y);
             p.w.push(f.w);
             p.reaction.push(f.reaction);
+            p.reaction_mean.push(f.reaction_mean);
             p.gap.push(f.gap);
             p.mx.push(f.mx);
             p.my.push(f.my);
@@ -314,7 +374,7 @@ impl<'a> Solved<'a> {
                 g.mxy.push(if on_plane { 0.0 } else { mxy / cnt * sx * sy });
             }
         }
-        g.in_contact = contact.iter().map(|c| c.is_none_or(|c| self.indicator(c) >= 0.0)).collect();
+        g.in_contact = contact.iter().map(|c| c.is_none_or(|s| s >= 0.0)).collect();
         g
     }
 }

@@ -253,7 +253,7 @@ fn solve_with_fallback(
     first: u8,
     est: &crate::resources::Estimate,
 ) -> Result<LcpSolved, Error> {
-    let nc = model.contact_nodes.len();
+    let nc = system.weights.len();
     let order_of = |f: u8| match f {
         1 => 2 * model.n_free + nc,
         2 => nc + 2 * model.rigid_modes.len(),
@@ -373,7 +373,7 @@ pub fn contact_restrains_rigid_modes(model: &Model, sys: &System, r: &[f64]) -> 
         // the full plate's motions (1, x, y) at the mirrored images of the active nodes
         let mut rows = Vec::new();
         for &i in &active {
-            let p = model.nodes[model.contact_nodes[i]];
+            let p = sys.points[i];
             let a = sys.weights[i];
             for sx in if model.mirror.x { [1.0, -1.0].as_slice() } else { [1.0].as_slice() } {
                 for sy in if model.mirror.y { [1.0, -1.0].as_slice() } else { [1.0].as_slice() } {
@@ -493,7 +493,7 @@ pub fn report(scene: &Scene, a: &Analysis) -> RunResult {
             elements: a.model.elements.len(),
             nodes: a.model.nodes.len(),
             dofs: a.model.n_free,
-            contact_nodes: a.model.contact_nodes.len(),
+            contact_nodes: a.system.weights.len(),
             effects,
             half_space: (scene.foundation.model == FoundationModel::HalfSpace).then(|| {
                 crate::foundation::half_space::info(

@@ -186,6 +186,25 @@ pub enum Interpolation {
 }
 named_enum!(Interpolation { Consistent => "consistent", Lumped => "lumped" });
 
+/// Discretization of the contact pressure (`foundation.pressure`; docs/method/foundations.md §6).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Pressure {
+    /// Bilinear on the element vertices, eq. (19) (the paper's; default).
+    #[default]
+    Bilinear,
+    /// One constant pressure per element, Galerkin: $A_e = \int_e N_w$, $T$ of eq. (22).
+    Constant,
+    /// One constant pressure per element, collocated at the element centres: the element's
+    /// pressure acts as its resultant at the centre, and the gap is taken there.
+    ConstantCollocation,
+}
+named_enum!(Pressure {
+    Bilinear => "bilinear",
+    Constant => "constant",
+    ConstantCollocation => "constant-collocation"
+});
+
 /// Contact law (`foundation.contact`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
@@ -337,6 +356,9 @@ pub struct Foundation {
     pub poisson: f64,
     /// winkler and half-space: contact law; default tensionless.
     pub contact: Contact,
+    /// winkler and half-space: discretization of the contact pressure; default bilinear.
+    #[serde(default)]
+    pub pressure: Pressure,
 }
 
 impl Foundation {
@@ -359,12 +381,19 @@ impl Foundation {
             young: 0.0,
             poisson: 0.0,
             contact: Contact::Tensionless,
+            pressure: Pressure::Bilinear,
         }
     }
 
     /// The same foundation with another contact law.
     pub fn with_contact(mut self, contact: Contact) -> Foundation {
         self.contact = contact;
+        self
+    }
+
+    /// The same foundation with another pressure discretization.
+    pub fn with_pressure(mut self, pressure: Pressure) -> Foundation {
+        self.pressure = pressure;
         self
     }
 

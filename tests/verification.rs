@@ -10,6 +10,8 @@ mod navier_ss_winkler;
 mod silva2001_ex31_beam;
 #[path = "verification/silva2001_ex31_table1.rs"]
 mod silva2001_ex31_table1;
+#[path = "verification/silva2001_ex32_edge_pressure.rs"]
+mod silva2001_ex32_edge_pressure;
 #[path = "verification/silva2001_ex32_half_space.rs"]
 mod silva2001_ex32_half_space;
 #[path = "verification/silva2001_ex33_contact.rs"]

@@ -15,7 +15,12 @@
 //! differs:
 //!
 //! * [`winkler`]: $D_b = 1/k$ pointwise; consistent $T$ (eq. 22) or its row-sum lumping.
+//! * [`half_space`]: the Boussinesq kernel, Galerkin $T$.
+//!
+//! [`element_pressure`] replaces (19) by one constant pressure per element (Galerkin or
+//! collocated at the element centres), for both foundations (`foundation.pressure`).
 
+pub mod element_pressure;
 pub mod half_space;
 pub mod winkler;
 

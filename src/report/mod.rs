@@ -207,6 +207,9 @@ pub struct ProbeOut {
     pub w: f64,
     /// contact pressure, positive in compression
     pub reaction: f64,
+    /// post-processed: the element mean of the contact pressure, ∫_e r_b / |e| over the
+    /// element(s) containing the point (docs/method/foundations.md §6.3); 0 where lifted
+    pub reaction_mean: f64,
     /// lift-off, positive where lifted
     pub gap: f64,
     /// the point is in contact
@@ -236,6 +239,8 @@ pub struct ProfileOut {
     pub w: Vec<f64>,
     /// contact pressure, positive in compression
     pub reaction: Vec<f64>,
+    /// post-processed: the element mean of the contact pressure (as [`ProbeOut::reaction_mean`])
+    pub reaction_mean: Vec<f64>,
     /// lift-off, positive where lifted
     pub gap: Vec<f64>,
     /// bending moment mx (sagging positive)

@@ -91,6 +91,7 @@ impl Bell {
             y,
             w: p.w,
             reaction: self.modulus * p.w.max(0.0),
+            reaction_mean: self.modulus * p.w.max(0.0),
             gap: (-p.w).max(0.0),
             in_contact: p.w > 0.0,
             mx: p.mx,
@@ -110,6 +111,7 @@ impl Bell {
             out.y.push(pr.y);
             out.w.push(pr.w);
             out.reaction.push(pr.reaction);
+            out.reaction_mean.push(pr.reaction_mean);
             out.gap.push(pr.gap);
             out.mx.push(pr.mx);
             out.my.push(pr.my);

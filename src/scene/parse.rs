@@ -24,7 +24,8 @@ const ROOT_KEYS: &[&str] =
     &["schema", "title", "plate", "mesh", "foundation", "support", "load", "probe", "profile", "solver"];
 const PLATE_KEYS: &[&str] = &["theory", "lx", "ly", "thickness", "young", "poisson", "shear_factor"];
 const MESH_KEYS: &[&str] = &["nx", "ny", "symmetry"];
-const FOUNDATION_KEYS: &[&str] = &["model", "modulus", "interpolation", "young", "poisson", "contact"];
+const FOUNDATION_KEYS: &[&str] =
+    &["model", "modulus", "interpolation", "young", "poisson", "contact", "pressure"];
 const SUPPORT_KEYS: &[&str] = &["edge", "kind"];
 const LOAD_KEYS: &[&str] = &["kind", "x", "y", "force", "pressure", "edge", "moment"];
 const PROBE_KEYS: &[&str] = &["name", "x", "y"];
@@ -563,6 +564,7 @@ fn parse_foundation(cx: &mut Cx<'_>, t: &Tab<'_, '_>) -> Res<Foundation> {
             f.modulus = t.num(cx, "modulus", "Winkler modulus, pressure per unit deflection, > 0")?;
             f.interpolation = t.opt_named(cx, "interpolation")?.unwrap_or_default();
             f.contact = t.opt_named(cx, "contact")?.unwrap_or_default();
+            f.pressure = t.opt_named(cx, "pressure")?.unwrap_or_default();
         }
         FoundationModel::HalfSpace => {
             t.refuse_present(cx, &["modulus", "interpolation"], |k| {
@@ -574,14 +576,19 @@ fn parse_foundation(cx: &mut Cx<'_>, t: &Tab<'_, '_>) -> Res<Foundation> {
             f.young = t.num(cx, "young", "Young's modulus of the half-space, > 0")?;
             f.poisson = t.num(cx, "poisson", "Poisson's ratio of the half-space, 0 ≤ ν ≤ 0.5")?;
             f.contact = t.opt_named(cx, "contact")?.unwrap_or_default();
+            f.pressure = t.opt_named(cx, "pressure")?.unwrap_or_default();
         }
         FoundationModel::None => {
-            t.refuse_present(cx, &["modulus", "interpolation", "young", "poisson", "contact"], |k| {
-                format!(
-                    "`{k}` describes a foundation, but model = \"none\" has none (only \
+            t.refuse_present(
+                cx,
+                &["modulus", "interpolation", "young", "poisson", "contact", "pressure"],
+                |k| {
+                    format!(
+                        "`{k}` describes a foundation, but model = \"none\" has none (only \
                          `model` is allowed)"
-                )
-            })?;
+                    )
+                },
+            )?;
         }
     }
     Ok(f)

@@ -78,11 +78,17 @@ pub(crate) fn to_toml(s: &Scene) -> String {
             w!("modulus = {}", fmt_num(f.modulus));
             w!("interpolation = \"{}\"", f.interpolation);
             w!("contact = \"{}\"", f.contact);
+            if f.pressure != crate::scene::Pressure::Bilinear {
+                w!("pressure = \"{}\"", f.pressure);
+            }
         }
         FoundationModel::HalfSpace => {
             w!("young = {}", fmt_num(f.young));
             w!("poisson = {}", fmt_num(f.poisson));
             w!("contact = \"{}\"", f.contact);
+            if f.pressure != crate::scene::Pressure::Bilinear {
+                w!("pressure = \"{}\"", f.pressure);
+            }
         }
         FoundationModel::None => {}
     }
