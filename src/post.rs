@@ -44,6 +44,8 @@ pub struct Solved<'a> {
     settlement_scale: f64,
     /// one constant pressure per element: `r` and `gap` are per element (`Model::elements`)
     per_element: bool,
+    /// [`Solved::patch_means`] (post-processed pressure, per vertex of the modelled part)
+    patch_mean: Vec<f64>,
 }
 
 /// The foundation's settlement under the load spread uniformly over the plate,
@@ -107,7 +109,7 @@ impl<'a> Solved<'a> {
         let n_full = (f.r.len() as f64 * copies).max(1.0);
         let r_roundoff =
             if p_scale.is_finite() { crate::report::contour::ROUNDOFF * n_full * p_scale } else { 0.0 };
-        Solved {
+        let mut s = Solved {
             model,
             u: model.expand(&f.u),
             r: f.r.clone(),
@@ -119,7 +121,12 @@ impl<'a> Solved<'a> {
             winkler,
             settlement_scale: settlement_scale(model, sys, &f.r),
             per_element: sys.pressure != crate::scene::Pressure::Bilinear,
+            patch_mean: Vec::new(),
+        };
+        if !s.r.is_empty() {
+            s.patch_mean = s.patch_means();
         }
+        s
     }
 
     /// The full-plate vertex grid with w, reaction and gap only (moments zero, contact flags
@@ -175,23 +182,30 @@ impl<'a> Solved<'a> {
         (g, contact)
     }
 
-    /// The element mean of the contact pressure, $\bar r_e = \int_e r_b\,dS/|e|$, averaged over
-    /// the elements `hits` that contain a point: the mean of the four corner values for the
-    /// bilinear field (a supported corner carries 0), the element's own value for one pressure
-    /// per element. A post-processed field (docs/method/foundations.md §6.3): its element
-    /// resultants are those of the certified field.
-    fn element_mean(&self, hits: &[(usize, f64, f64)]) -> f64 {
-        let k = hits.len() as f64;
-        hits.iter()
-            .map(|&(e, _, _)| {
-                if self.per_element {
-                    self.r[e]
-                } else {
-                    (0..4).filter_map(|c| self.corner_contact(e, c)).map(|c| self.r[c]).sum::<f64>() / 4.0
-                }
-            })
-            .sum::<f64>()
-            / k
+    /// The element mean $\bar r_e = \int_e r_b\,dS/|e|$ of the certified pressure: the mean of
+    /// the four corner values for the bilinear field (a supported corner carries 0), the
+    /// element's own value for one pressure per element.
+    fn element_mean(&self, e: usize) -> f64 {
+        if self.per_element {
+            self.r[e]
+        } else {
+            (0..4).filter_map(|c| self.corner_contact(e, c)).map(|c| self.r[c]).sum::<f64>() / 4.0
+        }
+    }
+
+    /// The patch means $\tilde r_v = \sum_{e\ni v}\int_e r_b / \sum_{e \ni v}|e|$ of every vertex
+    /// of the modelled part (lattice order): the certified pressure averaged over the elements
+    /// that share the vertex (docs/method/foundations.md §6.3).
+    fn patch_means(&self) -> Vec<f64> {
+        let m = self.model;
+        let mut out = Vec::with_capacity((m.nx + 1) * (m.ny + 1));
+        for iy in 0..=m.ny {
+            for ix in 0..=m.nx {
+                let adj = self.adjacent_elements(ix, iy);
+                out.push(adj.iter().map(|&e| self.element_mean(e)).sum::<f64>() / adj.len() as f64);
+            }
+        }
+        out
     }
 
     /// The elements of the modelled part that share the vertex (ix, iy).
@@ -279,7 +293,14 @@ impl<'a> Solved<'a> {
         let (e, xi, eta) = hits[0];
         let h = bilinear(xi, eta);
         let (mut reaction, mut gap, mut ind, mut any) = (0.0, 0.0, 0.0, false);
-        let reaction_mean = self.element_mean(&hits);
+        let reaction_mean = {
+            let el = &m.elements[e];
+            let v = |c: usize| {
+                let (dx, dy) = [(0, 0), (1, 0), (1, 1), (0, 1)][c];
+                (el.iy + dy) * (m.nx + 1) + el.ix + dx
+            };
+            (0..4).map(|c| h[c] * self.patch_mean.get(v(c)).copied().unwrap_or(0.0)).sum::<f64>()
+        };
         if self.per_element {
             for &(e, _, _) in &hits {
                 reaction += self.r[e] / k;

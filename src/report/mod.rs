@@ -207,8 +207,9 @@ pub struct ProbeOut {
     pub w: f64,
     /// contact pressure, positive in compression
     pub reaction: f64,
-    /// post-processed: the element mean of the contact pressure, ∫_e r_b / |e| over the
-    /// element(s) containing the point (docs/method/foundations.md §6.3); 0 where lifted
+    /// post-processed: the patch mean of the contact pressure (the certified field averaged
+    /// over the elements around each vertex, interpolated bilinearly; docs/method/foundations.md
+    /// §6.3); 0 where lifted
     pub reaction_mean: f64,
     /// lift-off, positive where lifted
     pub gap: f64,
@@ -239,7 +240,7 @@ pub struct ProfileOut {
     pub w: Vec<f64>,
     /// contact pressure, positive in compression
     pub reaction: Vec<f64>,
-    /// post-processed: the element mean of the contact pressure (as [`ProbeOut::reaction_mean`])
+    /// post-processed: the patch mean of the contact pressure (as [`ProbeOut::reaction_mean`])
     pub reaction_mean: Vec<f64>,
     /// lift-off, positive where lifted
     pub gap: Vec<f64>,

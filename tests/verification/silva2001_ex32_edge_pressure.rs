@@ -155,13 +155,11 @@ fn silva2001_ex32_edge_pressure_cause() {
     }
 }
 
-/// Element means along y = 0 at the centres of the elements from x = a/2 to the edge.
+/// The patch means along y = 0 at the vertices from x = a/2 to the edge, and at x = a/2, 3a/4.
 fn edge_means(tag: &str, n: usize) -> (Vec<f64>, f64, f64) {
     let mut s = ex32(tag, n);
-    let h = 2.0 / n as f64;
-    let m = n / 4; // elements from x = 0.5 to 1
     s.profiles.clear();
-    s = s.with_profile("edge", [0.5 + 0.5 * h, 0.0], [1.0 - 0.5 * h, 0.0], m);
+    s = s.with_profile("edge", [0.5, 0.0], [1.0, 0.0], n / 4 + 1);
     s.probes.clear();
     s = s.with_probe("half", 0.5, 0.0).with_probe("three-quarter", 0.75, 0.0);
     let r = tensionless::run::run(&s).expect("ex32 runs and is certified");
@@ -174,8 +172,8 @@ fn edge_means(tag: &str, n: usize) -> (Vec<f64>, f64, f64) {
 
 fn monotone_and_converging(meshes: &[usize]) {
     for tag in ["3", "0.03"] {
-        println!("\nex32-uniform-g{tag}: element mean of the pressure (reaction_mean) along the x axis");
-        println!("| n | at x = a/2 | at x = 3a/4 | edge element | monotone a/2 → a |");
+        println!("\nex32-uniform-g{tag}: patch mean of the pressure (reaction_mean) along the x axis");
+        println!("| n | at x = a/2 | at x = 3a/4 | at the edge | monotone a/2 → a |");
         println!("|---|---|---|---|---|");
         let mut prev: Vec<(f64, f64)> = Vec::new();
         for &n in meshes {
@@ -197,7 +195,7 @@ fn monotone_and_converging(meshes: &[usize]) {
 }
 
 #[test]
-fn silva2001_ex32_edge_pressure_element_mean_is_monotone() {
+fn silva2001_ex32_edge_pressure_patch_mean_is_monotone() {
     monotone_and_converging(&[12, 16, 24, 32, 48]);
 }
 
@@ -207,4 +205,49 @@ fn silva2001_ex32_edge_pressure_element_mean_is_monotone() {
 #[ignore]
 fn silva2001_ex32_edge_pressure_full() {
     monotone_and_converging(&[12, 16, 24, 32, 48, 64]);
+}
+
+/// A raft like the issue's: 6 × 4 m, Mindlin, t = 0.5 m, E = 30 GPa, ν = 0.2, on E_s = 50 MPa,
+/// ν_s = 0.3, uniform 100 kPa (our choice of the parameters the issue does not give).
+fn raft(nx: usize, ny: usize) -> Scene {
+    use tensionless::scene::{Load, Plate};
+    let mut s = ex32("3", 12);
+    s.title = "raft 6 x 4 m on a half-space".into();
+    s.plate = Plate::mindlin(6.0, 4.0, 0.5, 30e9, 0.2);
+    s.mesh.nx = nx;
+    s.mesh.ny = ny;
+    s.foundation = Foundation::half_space(50e6, 0.3);
+    s.loads = vec![Load::Uniform { pressure: 100e3 }];
+    s.probes.clear();
+    s.profiles.clear();
+    s.with_profile("x", [1.5, 0.0], [3.0, 0.0], nx / 4 + 1).with_profile(
+        "y",
+        [0.0, 1.0],
+        [0.0, 2.0],
+        ny / 4 + 1,
+    )
+}
+
+// Flexible plates (γ = 300, 3016) and the raft: the patch mean along the axes from the quarter
+// points to the edges has at most one local extremum beyond round-off (1e-9 of its largest
+// value) — the dip before the edge of a flexible plate — where the certified nodal field of the
+// raft alternates (asserted: at least two extrema). Meshes 24 and 48 (the raft 24 × 16, 48 × 32).
+#[test]
+fn silva2001_ex32_edge_pressure_no_alternation_flexible_and_raft() {
+    let max = |v: &[f64]| v.iter().fold(0.0f64, |a, &x| a.max(x));
+    for n in [24, 48] {
+        for tag in ["300", "3016"] {
+            let (v, _, _) = edge_means(tag, n);
+            println!("g{tag} n = {n}: {v:.4?}");
+            assert!(extrema(&v, 1e-9 * max(&v)) <= 1, "g{tag} n = {n}: {v:?}");
+        }
+        let r = tensionless::run::run(&raft(n, 2 * n / 3)).expect("the raft runs and is certified");
+        for axis in ["x", "y"] {
+            let p = &r.profiles[axis];
+            println!("raft {n}, {axis}: nodal {:.0?}\n   patch mean {:.0?}", p.reaction, p.reaction_mean);
+            assert!(extrema(&p.reaction_mean, 1e-9 * max(&p.reaction_mean)) <= 1, "raft {axis}: {p:?}");
+        }
+        let x = &r.profiles["x"].reaction;
+        assert!(extrema(x, 1e-9 * max(x)) >= 2, "the raft's nodal pressure alternates: {x:?}");
+    }
 }
