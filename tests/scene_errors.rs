@@ -163,6 +163,7 @@ const CASES: &[Case] = &[
     case("unknown foundation model", &[("model = \"winkler\"", "model = \"pasternak\"")], "foundation.model", Line("model"), "\"half-space\""),
     case("unknown interpolation", &[("modulus = 100.0\n", "modulus = 100.0\ninterpolation = \"quadratic\"\n")], "foundation.interpolation", Line("interpolation"), "\"lumped\""),
     case("unknown contact", &[("modulus = 100.0\n", "modulus = 100.0\ncontact = \"glued\"\n")], "foundation.contact", Line("contact"), "\"bilateral\""),
+    case("unknown pressure discretization", &[("modulus = 100.0\n", "modulus = 100.0\npressure = \"quadratic\"\n")], "foundation.pressure", Line("pressure = \"quadratic\""), "\"constant-collocation\""),
     case("bad edge name", &[("edge = \"x-\"", "edge = \"left\"")], "support[0].edge", Line("edge"), "\"x-\", \"x+\", \"y-\", \"y+\""),
     case("bad support kind", &[("kind = \"simple\"", "kind = \"pinned\"")], "support[0].kind", Line("pinned"), "\"clamped\""),
     case("unknown load kind", &[("kind = \"point\"", "kind = \"line\"")], "load[0].kind", Line("\"line\""), "\"edge-moment\""),
@@ -176,6 +177,7 @@ const CASES: &[Case] = &[
     case("interpolation for a half-space", &[("model = \"winkler\"\nmodulus = 100.0", "model = \"half-space\"\nyoung = 10.0\npoisson = 0.15\ninterpolation = \"lumped\"")], "foundation.interpolation", Line("interpolation"), "winkler"),
     case("half-space young for winkler", &[("modulus = 100.0\n", "modulus = 100.0\nyoung = 5.0\n")], "foundation.young", Line("young = 5.0"), "half-space"),
     case("modulus with no foundation", &[("model = \"winkler\"", "model = \"none\"")], "foundation.modulus", Line("modulus"), "model = \"none\""),
+    case("pressure with no foundation", &[("model = \"winkler\"\nmodulus = 100.0", "model = \"none\"\npressure = \"constant\"")], "foundation.pressure", Line("pressure = \"constant\""), "model = \"none\""),
     case("force on a patch load", &[("pressure = 2.0\n", "pressure = 2.0\nforce = 3.0\n")], "load[1].force", Line("force = 3.0"), "does not apply to a patch load"),
     case("pressure on a point load", &[(LOAD0, "kind = \"point\"\nx = 0.5\ny = 0.25\nforce = 1.0\npressure = 1.0\n")], "load[0].pressure", Line("pressure = 1.0"), "does not apply to a point load"),
     // --- loads --------------------------------------------------------------------------------

@@ -14,5 +14,7 @@ mod silva2001_ex31_table1;
 mod silva2001_ex32_edge_pressure;
 #[path = "verification/silva2001_ex32_half_space.rs"]
 mod silva2001_ex32_half_space;
+#[path = "verification/silva2001_ex32_pressure_variants.rs"]
+mod silva2001_ex32_pressure_variants;
 #[path = "verification/silva2001_ex33_contact.rs"]
 mod silva2001_ex33_contact;

@@ -1392,7 +1392,13 @@ pub fn profile_svg(name: &str, p: &ProfileOut) -> String {
     let lower = Panel {
         x: Axis::linear(&xlabel).tight(),
         y: Axis::linear("contact pressure").with_zero(),
-        series: vec![Series::new("reaction (compression)", &t, &p.reaction).color(PALETTE[1]).filled()],
+        series: std::iter::once(
+            Series::new("reaction (compression)", &t, &p.reaction).color(PALETTE[1]).filled(),
+        )
+        .chain((p.reaction_mean.len() == t.len()).then(|| {
+            Series::new("patch mean (post-processed)", &t, &p.reaction_mean).color(PALETTE[2]).dashed()
+        }))
+        .collect(),
         bands,
         band_label,
         hlines: vec![0.0],
