@@ -170,30 +170,7 @@ impl System {
                 }
             }
         }
-        if found == FoundationModel::HalfSpace && nc > 0 && per_element {
-            let grid = half_space::VertexGridSpec {
-                x0: model.region[0],
-                y0: model.region[2],
-                hx: model.hx,
-                hy: model.hy,
-                nx: model.nx,
-                ny: model.ny,
-            };
-            let tm = element_pressure::half_space_flexibility(
-                &grid,
-                scene.foundation.young,
-                scene.foundation.poisson,
-                model.mirror.x,
-                model.mirror.y,
-                pressure == Pressure::ConstantCollocation,
-            );
-            t.entries.reserve(nc * nc);
-            for j in 0..nc {
-                for i in 0..nc {
-                    t.push(i, j, tm[(i, j)]);
-                }
-            }
-        } else if found == FoundationModel::HalfSpace && nc > 0 {
+        if found == FoundationModel::HalfSpace && nc > 0 {
             // Dense Galerkin T of the Boussinesq kernel, with the mirror images of the modelled
             // part (src/foundation/half_space.rs).
             let grid = half_space::VertexGridSpec {
@@ -204,15 +181,22 @@ impl System {
                 nx: model.nx,
                 ny: model.ny,
             };
-            let vertices = half_space::contact_vertices(&model.vertex_contact);
-            let tm = half_space::flexibility(
-                &grid,
-                scene.foundation.young,
-                scene.foundation.poisson,
-                model.mirror.x,
-                model.mirror.y,
-                &vertices,
-            );
+            let (young, poisson) = (scene.foundation.young, scene.foundation.poisson);
+            let tm = if per_element {
+                // one constant pressure per element (src/foundation/element_pressure.rs)
+                let collocation = pressure == Pressure::ConstantCollocation;
+                element_pressure::half_space_flexibility(
+                    &grid,
+                    young,
+                    poisson,
+                    model.mirror.x,
+                    model.mirror.y,
+                    collocation,
+                )
+            } else {
+                let vertices = half_space::contact_vertices(&model.vertex_contact);
+                half_space::flexibility(&grid, young, poisson, model.mirror.x, model.mirror.y, &vertices)
+            };
             t.entries.reserve(nc * nc);
             for j in 0..nc {
                 for i in 0..nc {

@@ -9,16 +9,16 @@
 //!
 //! * **Galerkin** (`"constant"`): eqs. (21)–(22) with $H \to \chi$,
 //!   $$ A_{e,\cdot} = \int_e N_w\,dS ,\qquad
-//!      T_{ef} = \kappa\int_e\!\int_f \frac{d\boldsymbol\xi\,d\mathbf x}{|\mathbf x-\boldsymbol\xi|}
-//!      \ \text{(half-space)},\qquad T_{ef} = \delta_{ef}\,|e|/k\ \text{(Winkler)} ; $$
+//!   T_{ef} = \kappa\int_e\!\int_f \frac{d\boldsymbol\xi\,d\mathbf x}{|\mathbf x-\boldsymbol\xi|}
+//!   \ \text{(half-space)},\qquad T_{ef} = \delta_{ef}\,|e|/k\ \text{(Winkler)} ; $$
 //!   $A^\top\mathbf r$ is the consistent nodal force of the piecewise constant pressure, and
 //!   $g_e = \int_e (u_b - w)$. $T$ is symmetric positive definite by the argument of §5.3 (the
 //!   $\chi_e$ are independent).
 //! * **Collocation** (`"constant-collocation"`): the element's pressure acts through its
 //!   resultant at the element centre $\mathbf c_e$, and the gap is taken there,
 //!   $$ A_{e,\cdot} = |e|\,N_w(\mathbf c_e) ,\qquad
-//!      T_{ef} = |e|\,\kappa\int_f \frac{d\boldsymbol\xi}{|\mathbf c_e-\boldsymbol\xi|}
-//!      \ \text{(half-space)},\qquad T_{ef} = \delta_{ef}\,|e|/k\ \text{(Winkler)} , $$
+//!   T_{ef} = |e|\,\kappa\int_f \frac{d\boldsymbol\xi}{|\mathbf c_e-\boldsymbol\xi|}
+//!   \ \text{(half-space)},\qquad T_{ef} = \delta_{ef}\,|e|/k\ \text{(Winkler)} , $$
 //!   so $g_e = |e|\,(u_b(\mathbf c_e) - w(\mathbf c_e))$ with the settlement of the piecewise
 //!   constant pressure. The same $A$ on both sides of the saddle point keeps the LCP symmetric.
 //!   On the structured grid $T^{\rm coll}$ is symmetric as well: all elements are equal and

@@ -205,6 +205,34 @@ fn silva2001_formulations_agree_half_space() {
     assert_agree(&f, 1e-8, "half-space free plate");
 }
 
+/// The same with one constant pressure per element (docs/method/foundations.md §6), Galerkin and
+/// collocated, on the half-space and on Winkler springs (ex33 with an eccentric load): 12 × 12
+/// full mesh of ex32-point-g300 (36 pressure unknowns on the quarter, the edge lifts off).
+/// Tolerance: round-off of the condensations, 1e-8 as above.
+#[test]
+fn silva2001_formulations_agree_constant_pressure() {
+    use tensionless::scene::Pressure;
+    for p in [Pressure::Constant, Pressure::ConstantCollocation] {
+        let mut s =
+            Scene::from_toml_str(tensionless::scene::examples::get("ex32-point-g300").unwrap()).unwrap();
+        s.mesh.nx = 12;
+        s.mesh.ny = 12;
+        s.foundation = s.foundation.clone().with_pressure(p);
+        let (model, sys, f) = all_three(&s);
+        assert_eq!(sys.weights.len(), model.elements.len());
+        assert_eq!(model.elements.len(), 36);
+        assert!(f[1].r.contains(&0.0), "{p}: γ = 300, point load: the edge should lift off");
+        assert_agree(&f, 1e-8, &format!("half-space, pressure {p}"));
+        let w = scene(
+            &ex33(6, "mindlin", "", ECCENTRIC)
+                .replace("modulus = 0.082944", &format!("modulus = 0.082944\npressure = \"{p}\"")),
+        );
+        let (_, _, f) = all_three(&w);
+        assert!(f[1].r.contains(&0.0), "{p}: the eccentric load lifts the plate");
+        assert_agree(&f, 1e-8, &format!("Winkler, pressure {p}"));
+    }
+}
+
 /// The formulation-2 LCP of a supported plate on the half-space is symmetric positive definite
 /// (P = A K⁻¹ Aᵀ + T, eq. 31, K and T positive definite), so it is the KKT system of a convex QP:
 /// Lemke and clarabel (run at tight tolerances) must agree. Scene: the §3.1 strip (simply
