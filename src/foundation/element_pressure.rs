@@ -162,10 +162,10 @@ mod tests {
                 assert_eq!(t[(e, f)], t[(f, e)]);
             }
         }
-        // centre of element (1, 0) of the quarter of a 2 × 1 plate: (0.375, 0.25)
+        // centre of element (1, 0) of the quarter [0, 1]² of a 2 × 2 plate: (0.375, 0.25)
         let e = 1;
         let row: f64 = (0..8).map(|f| t[(e, f)]).sum::<f64>() / (0.25 * 0.5);
-        let love = crate::analytical::love::settlement(1.0, [-1.0, 1.0, -0.5, 0.5], 0.375, 0.25, 3.0, 0.2);
+        let love = crate::analytical::love::settlement(1.0, [-1.0, 1.0, -1.0, 1.0], 0.375, 0.25, 3.0, 0.2);
         assert!((row - love).abs() < 1e-12 * love, "{row} vs {love}");
     }
 }

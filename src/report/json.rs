@@ -17,7 +17,8 @@
 //!
 //! Plus the engine's extension keys (docs/scenes.md, "Result JSON"): `model.half_space`
 //! (half-space scenes), `solve.reason`, `solve.certificate_relative`, `solve.warnings` (only
-//! when non-empty) and `summary.support_reaction`. `solve.formulation` is `null` when no LCP was
+//! when non-empty), `summary.support_reaction` and the post-processed `reaction_mean` of probes
+//! and profiles. `solve.formulation` is `null` when no LCP was
 //! needed; `qx`/`qy` are absent when the engine has none (Kirchhoff plates).
 //!
 //! **Non-finite numbers** (NaN, ±∞) are written as `null`, so the document is always valid
@@ -351,9 +352,9 @@ mod tests {
         let keys: Vec<&str> = v.as_object().unwrap().keys().map(|k| k.as_str()).collect();
         assert_eq!(keys, ["model", "probes", "profiles", "schema", "solve", "summary", "title"]);
         let probe = &v["probes"]["centre"];
-        assert_eq!(probe.as_object().unwrap().len(), 11);
+        assert_eq!(probe.as_object().unwrap().len(), 12);
         let profile = &v["profiles"]["x-axis"];
-        assert_eq!(profile.as_object().unwrap().len(), 8);
+        assert_eq!(profile.as_object().unwrap().len(), 9);
     }
 
     #[test]
