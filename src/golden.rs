@@ -1007,7 +1007,7 @@ fn result_rule(p: &[Seg]) -> Rule {
         },
         "probes" | "profiles" => match key_at(p, 2) {
             "w" | "gap" => rel("deflection"),
-            "reaction" => rel("reaction"),
+            "reaction" | "reaction_mean" => rel("reaction"),
             "mx" | "my" | "mxy" => rel("moment"),
             "qx" | "qy" => {
                 Rule::Relative { tol: tol::RESULT_SHEAR, class: "shear".into(), family: "shear".into() }

@@ -323,7 +323,7 @@ fn result_factor(p: &[String]) -> Option<f64> {
     let key = |i: usize| p.get(i).map(String::as_str).unwrap_or("");
     let by_name = |k: &str| match k {
         "w" | "gap" | "x" | "y" => Some(L),
-        "reaction" => Some(F / (L * L)),
+        "reaction" | "reaction_mean" => Some(F / (L * L)),
         "mx" | "my" | "mxy" => Some(F),
         "qx" | "qy" => Some(F / L),
         _ => None,
