@@ -207,6 +207,10 @@ pub struct ProbeOut {
     pub w: f64,
     /// contact pressure, positive in compression
     pub reaction: f64,
+    /// post-processed: the patch mean of the contact pressure (the certified field averaged
+    /// over the elements around each vertex, interpolated bilinearly; docs/method/foundations.md
+    /// §6.3); 0 where lifted
+    pub reaction_mean: f64,
     /// lift-off, positive where lifted
     pub gap: f64,
     /// the point is in contact
@@ -236,6 +240,8 @@ pub struct ProfileOut {
     pub w: Vec<f64>,
     /// contact pressure, positive in compression
     pub reaction: Vec<f64>,
+    /// post-processed: the patch mean of the contact pressure (as [`ProbeOut::reaction_mean`])
+    pub reaction_mean: Vec<f64>,
     /// lift-off, positive where lifted
     pub gap: Vec<f64>,
     /// bending moment mx (sagging positive)
