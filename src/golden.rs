@@ -28,6 +28,7 @@
 //! LCP and manifest files, floats in shortest round-trip form (serde_json), so the same engine
 //! writes the same bytes.
 
+use crate::formulation::kind::{Block, PER_DOF_BLOCKS};
 use crate::lcp::Basic;
 use crate::report::{self, RunResult, Seconds};
 use crate::run::{self, Analysis};
@@ -507,11 +508,6 @@ fn dof_names(element: &str) -> &'static [&'static str] {
     }
 }
 
-/// A block of LCP variables: `len` entries from `start`.
-fn block(name: &str, start: usize, len: usize, meaning: &str) -> Value {
-    json!({ "name": name, "start": start, "len": len, "meaning": meaning })
-}
-
 /// The golden LCP document of an analysis that built an LCP, and whether its solution is
 /// degenerate. Keys (see golden/README.md):
 ///
@@ -536,35 +532,11 @@ pub fn lcp_document(case: &str, a: &Analysis) -> Option<(Value, bool)> {
     let nf = m.n_free;
     let nc = m.contact_nodes.len();
     let nr = m.rigid_modes.len();
-    let (zb, wb) = match f {
-        1 => (
-            vec![
-                block("u_plus", 0, nf, "positive part of the free plate DOFs, u = u_plus - u_minus"),
-                block("u_minus", nf, nf, "negative part of the free plate DOFs"),
-                block("r", 2 * nf, nc, "nodal contact pressure at the contact nodes"),
-            ],
-            vec![
-                block("equilibrium", 0, nf, "K u + A^T r - R (zero at a solution)"),
-                block("equilibrium_neg", nf, nf, "-(K u + A^T r - R)"),
-                block("g", 2 * nf, nc, "weighted gap g = T r - A u at the contact nodes"),
-            ],
-        ),
-        2 => {
-            let mut z = vec![block("r", 0, nc, "nodal contact pressure at the contact nodes")];
-            let mut w = vec![block("g", 0, nc, "weighted gap g = T r - A u at the contact nodes")];
-            if nr > 0 {
-                z.push(block("alpha_plus", nc, nr, "positive part of the rigid-body amplitudes"));
-                z.push(block("alpha_minus", nc + nr, nr, "negative part of the rigid-body amplitudes"));
-                w.push(block("rigid_balance", nc, nr, "G^T r - Phi^T R (zero at a solution)"));
-                w.push(block("rigid_balance_neg", nc + nr, nr, "-(G^T r - Phi^T R)"));
-            }
-            (z, w)
-        }
-        _ => (
-            vec![block("g", 0, nc, "weighted gap g = T r - A u at the contact nodes")],
-            vec![block("r", 0, nc, "nodal contact pressure at the contact nodes")],
-        ),
+    let (zb, wb) = f.variables(m);
+    let json_blocks = |b: Vec<Block>| -> Vec<Value> {
+        b.iter().map(|b| json!({ "name": b.name, "start": b.start, "len": b.len, "meaning": b.meaning })).collect()
     };
+    let (zb, wb) = (json_blocks(zb), json_blocks(wb));
     let n = lcp.n();
     let rows: Vec<Vec<f64>> = (0..n).map(|i| (0..n).map(|j| lcp.m[(i, j)]).collect()).collect();
     let dpn = m.dofs_per_node;
@@ -588,7 +560,7 @@ pub fn lcp_document(case: &str, a: &Analysis) -> Option<(Value, bool)> {
     let mut doc = json!({
         "schema": SCHEMA,
         "case": case,
-        "formulation": f,
+        "formulation": f.number(),
         "n": n,
         "variables": { "z": zb, "w": wb },
         "M": rows,
@@ -657,7 +629,7 @@ impl Layout {
                 let name = b["name"].as_str().unwrap_or("?");
                 let start = b["start"].as_u64().unwrap_or(0) as usize;
                 let len = b["len"].as_u64().unwrap_or(0) as usize;
-                let per_dof = matches!(name, "u_plus" | "u_minus" | "equilibrium" | "equilibrium_neg");
+                let per_dof = PER_DOF_BLOCKS.contains(&name);
                 for k in 0..len {
                     let class = if per_dof {
                         let c = comps.get(k).copied().unwrap_or(0);

@@ -7,12 +7,12 @@
 //! $\mathbf g = 0$ satisfy eq. 24 exactly), and the smallest symmetric part of the plate.
 
 use crate::assembly::System;
-use crate::formulation::{self, bilateral, f1, f2, f3, Fields, Outcome};
+use crate::formulation::{self, bilateral, Fields, Formulation, Outcome};
 use crate::lcp::{Settings, SolverKind};
 use crate::model::Model;
 use crate::post::Solved;
 use crate::report::{CertificateOut, ModelInfo, RunResult, Seconds, SolveInfo, Summary};
-use crate::scene::{Contact, FormulationChoice, FoundationModel, LcpChoice, Load, Scene, Theory};
+use crate::scene::{Contact, FoundationModel, LcpChoice, Load, Scene, Theory};
 use crate::sparse::{dot, norm_inf};
 use crate::Error;
 use std::collections::BTreeMap;
@@ -29,7 +29,7 @@ pub struct Analysis {
     /// the fields (recomputed on the contact set by one sparse solve)
     pub fields: Fields,
     /// the formulation used (None: no LCP)
-    pub formulation: Option<u8>,
+    pub formulation: Option<Formulation>,
     /// why this formulation (or why no LCP)
     pub reason: String,
     /// the formulation's outcome (the LCP and its solution), when an LCP was solved
@@ -49,25 +49,6 @@ pub struct Analysis {
     pub seconds: Seconds,
 }
 
-/// Choose the formulation: an explicit choice, or auto.
-fn choose(scene: &Scene, model: &Model) -> (u8, String) {
-    match scene.solver.formulation {
-        FormulationChoice::F1 => (1, "formulation 1 requested".into()),
-        FormulationChoice::F2 => (2, "formulation 2 requested".into()),
-        FormulationChoice::F3 => (3, "formulation 3 requested".into()),
-        FormulationChoice::Auto => {
-            if model.rigid_modes.is_empty() {
-                (2, "auto: K is positive definite, so formulation 2 (P = A K⁻¹ Aᵀ + T, order n_c; the paper's most robust, §3.1)".into())
-            } else {
-                (3, format!(
-                    "auto: the plate has {} rigid-body mode(s), so formulation 3 (condensation onto the contact nodes with the factor of the bilateral system already computed; order n_c, K never inverted)",
-                    model.rigid_modes.len()
-                ))
-            }
-        }
-    }
-}
-
 /// LCP solver settings of a scene.
 pub fn lcp_settings(scene: &Scene) -> Settings {
     Settings {
@@ -77,29 +58,6 @@ pub fn lcp_settings(scene: &Scene) -> Settings {
             LcpChoice::Bpp => SolverKind::Bpp,
         },
         ..Settings::default()
-    }
-}
-
-/// Recompute the fields on the LCP's contact set with a fresh factorization of the physical
-/// system, rigid modes split off ([`formulation::active_set_solve`]); keep the LCP's own fields
-/// if the recomputed ones violate a sign condition beyond round-off (a degenerate contact set).
-/// Also returns the number of rigid modes the contact set restrains.
-fn polish(model: &Model, sys: &System, raw: &Fields) -> (Fields, Option<usize>) {
-    let r_max = norm_inf(&raw.r);
-    let active: Vec<bool> = raw.r.iter().map(|&r| r > 0.0 && r > 1e-14 * r_max).collect();
-    match formulation::active_set_solve(model, sys, &active) {
-        Ok((p, rank)) => {
-            let rank = (!model.rigid_modes.is_empty()).then_some(rank);
-            let g_scale = norm_inf(&raw.g).max(f64::MIN_POSITIVE);
-            let r_ok = p.r.iter().all(|&r| r >= -1e-12 * r_max);
-            let g_ok = p.g.iter().all(|&g| g >= -1e-12 * g_scale);
-            if r_ok && g_ok {
-                (Fields { r: p.r.iter().map(|&r| r.max(0.0)).collect(), ..p }, rank)
-            } else {
-                (raw.clone(), rank)
-            }
-        }
-        Err(_) => (raw.clone(), None),
     }
 }
 
@@ -158,7 +116,7 @@ pub fn analyse_with(scene: &Scene, options: &Options) -> Result<Analysis, Error>
         let fields = Fields { r: bil.r.iter().map(|&r| r.max(0.0)).collect(), ..bil };
         (fields, None, "the bilateral solution is in compression everywhere, so it is the tensionless solution: LCP skipped".into(), None)
     } else {
-        let (first, why) = choose(scene, &model);
+        let (first, why) = Formulation::choose(scene.solver.formulation, &model);
         let solved = solve_with_fallback(scene, options, &model, &system, &bil, &factor, first, &est)?;
         lcp_secs = solved.outcome.lcp_seconds;
         rigid_rank = solved.rigid_rank;
@@ -230,7 +188,7 @@ fn translation_is_free(model: &Model) -> bool {
 /// What the fallback chain produced.
 struct LcpSolved {
     fields: Fields,
-    formulation: u8,
+    formulation: Formulation,
     outcome: Outcome,
     rigid_rank: Option<usize>,
     /// the attempts, in order ("formulation 2 + lemke: numerical_breakdown → formulation 3 + lemke: solved")
@@ -250,40 +208,29 @@ fn solve_with_fallback(
     system: &System,
     bil: &Fields,
     factor: &formulation::rigid_split::SplitFactor,
-    first: u8,
+    first: Formulation,
     est: &crate::resources::Estimate,
 ) -> Result<LcpSolved, Error> {
-    let nc = model.contact_nodes.len();
-    let order_of = |f: u8| match f {
-        1 => 2 * model.n_free + nc,
-        2 => nc + 2 * model.rigid_modes.len(),
-        _ => nc,
-    };
-    let extra_of = |f: u8| if f == 1 { 0 } else { (model.n_free + nc) * nc.min(formulation::BLOCK) };
     let base = lcp_settings(scene);
     let mut formulations = vec![first];
-    formulations.extend([3u8, 2, 1].into_iter().filter(|&f| f != first));
+    formulations.extend([Formulation::F3, Formulation::F2, Formulation::F1].into_iter().filter(|&f| f != first));
     let mut log: Vec<String> = Vec::new();
     let mut certificate_failed = false;
     for (k, &f) in formulations.iter().enumerate() {
-        let order = order_of(f);
-        let need = est.factorization + crate::resources::lcp_bytes(order, extra_of(f));
+        let order = f.order(model);
+        let need = est.factorization + crate::resources::lcp_bytes(order, f.build_workspace(model));
         if k == 0 {
-            crate::resources::check(
-                &format!("the dense LCP of formulation {f} (order {order})"),
-                need,
-                options.memory_budget,
-            )?;
+            crate::resources::check(&format!("the dense LCP of {f} (order {order})"), need, options.memory_budget)?;
         } else if crate::resources::check("", need, options.memory_budget).is_err()
-            || (f == 1 && order > F1_FALLBACK_MAX_ORDER)
+            || (f == Formulation::F1 && order > F1_FALLBACK_MAX_ORDER)
         {
-            log.push(format!("formulation {f} skipped (order {order})"));
+            log.push(format!("{f} skipped (order {order})"));
             continue;
         }
         // `auto` tries BPP on large LCPs; BPP is guaranteed only for P-matrices, and the LCPs of
         // formulation 1 (the split u⁺, u⁻ with zero blocks) and of formulation 2 on a free plate
         // (bordered by the rigid modes) are not: there use Lemke directly.
-        let not_p = f == 1 || (f == 2 && !model.rigid_modes.is_empty());
+        let not_p = !f.matrix_class(model).block_pivoting_applies();
         let mut solvers = vec![base.solver];
         let mut note = "";
         match base.solver {
@@ -298,12 +245,8 @@ fn solve_with_fallback(
         }
         for solver in solvers {
             let settings = Settings { solver, ..base.clone() };
-            let tag = format!("formulation {f} + {solver}");
-            let out = match f {
-                1 => f1::solve(system, &settings),
-                2 => f2::solve(model, system, &settings),
-                _ => f3::solve(system, factor, bil, &settings),
-            };
+            let tag = format!("{f} + {solver}");
+            let out = f.solve(model, system, factor, bil, &settings);
             let out = match out {
                 Ok(o) => o,
                 // a formulation refused before any work (size limit, unsupported case): that is
@@ -316,7 +259,7 @@ fn solve_with_fallback(
                     continue;
                 }
             };
-            let (fields, rank) = polish(model, system, &out.fields);
+            let (fields, rank) = formulation::polish(model, system, &out.fields);
             match crate::certificate::certify(model, system, &fields, true) {
                 Ok(_) => {
                     let used = out.solution.as_ref().map_or(solver.as_str(), |s| s.solver.as_str());
@@ -509,7 +452,7 @@ pub fn report(scene: &Scene, a: &Analysis) -> RunResult {
             }),
         },
         solve: SolveInfo {
-            formulation: a.formulation,
+            formulation: a.formulation.map(Formulation::number),
             lcp: lcp_name,
             lcp_order: order,
             pivots,

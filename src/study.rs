@@ -70,7 +70,7 @@
 
 use crate::analytical::beam_winkler::{brent, BeamSolution, TensionlessBeam};
 use crate::analytical::navier::NavierPlate;
-use crate::formulation::f1;
+use crate::formulation::{f1, Formulation};
 use crate::model::Model;
 use crate::post::Solved;
 use crate::report::svg::{Axis, Figure, LegendPos, Mark, Panel, Series};
@@ -642,16 +642,9 @@ fn timed(scene: &Scene, options: &run::Options) -> Result<(Analysis, RunResult, 
     Ok((a, r, post))
 }
 
-/// The LCP order each formulation would build on a model (F2 borders P with two columns per
-/// rigid-body mode; auto picks F2 for a positive definite K, else F3).
+/// The LCP order a formulation choice would build on a model (auto: the one it picks).
 fn predicted_order(model: &Model, f: FormulationChoice) -> usize {
-    let nc = model.contact_nodes.len();
-    let m = model.rigid_modes.len();
-    match f {
-        FormulationChoice::F1 => 2 * model.n_free + nc,
-        FormulationChoice::F2 => nc + 2 * m,
-        FormulationChoice::F3 | FormulationChoice::Auto => nc,
-    }
+    Formulation::from_choice(f).unwrap_or_else(|| Formulation::auto(model)).order(model)
 }
 
 /// The progress indicator on stderr: an in-place bar on a terminal, one line per run otherwise.
@@ -810,8 +803,8 @@ pub fn run(scene: &Scene, options: &StudyOptions) -> Result<StudyReport, Error> 
                     Err(e) => {
                         row.note = format!("{}: {e}", error_kind(&e));
                         if solver == LcpChoice::Bpp
-                            && f == FormulationChoice::F2
-                            && !model.rigid_modes.is_empty()
+                            && Formulation::from_choice(f) == Some(Formulation::F2)
+                            && !Formulation::F2.matrix_class(&model).block_pivoting_applies()
                         {
                             row.note.push_str(&format!(
                                 " (expected: formulation 2 of a plate with {} rigid-body mode(s) borders P with \
@@ -864,7 +857,7 @@ pub fn run(scene: &Scene, options: &StudyOptions) -> Result<StudyReport, Error> 
                 symmetry: a.model.mirror.name().to_string(),
                 dofs: a.model.n_free,
                 contact_nodes: a.model.contact_nodes.len(),
-                formulation: a.formulation,
+                formulation: a.formulation.map(Formulation::number),
                 solver: solver_used,
                 lcp_order: order,
                 pivots,

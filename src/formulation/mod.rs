@@ -19,6 +19,8 @@
 //! * [`f3`]: eqs. (32)–(35) by static condensation onto the contact nodes: variables the gap
 //!   $\mathbf g$ and the reaction $\mathbf r$, order $n_c$.
 //!
+//! [`kind::Formulation`] is the choice among them as a type (order, matrix class, variable
+//! blocks, build and solve); [`polish`] recomputes an LCP's fields on its contact set.
 //! docs/method/formulations.md derives each one.
 
 pub mod bilateral;
@@ -26,7 +28,12 @@ pub mod existence;
 pub mod f1;
 pub mod f2;
 pub mod f3;
+pub mod kind;
+pub mod polish;
 pub mod rigid_split;
+
+pub use kind::{Formulation, MatrixClass};
+pub use polish::{active_set_solve, polish};
 
 use crate::assembly::System;
 use crate::lcp::{self, Lcp, Settings, Solution, Status};
@@ -68,18 +75,6 @@ pub struct Outcome {
     pub build_seconds: f64,
     /// seconds spent in the LCP solver
     pub lcp_seconds: f64,
-}
-
-/// The active-set solve ("polish"): given the contact set $C$ that an LCP identified, the
-/// tensionless problem is the linear system
-/// $K\mathbf u + A_C^\top\mathbf r_C = R$, $A_C\mathbf u - T_{CC}\mathbf r_C = 0$,
-/// $\mathbf r_{\bar C} = 0$ — the bilateral saddle-point system restricted to the contact nodes
-/// in $C$, solved with the rigid modes split off ([`rigid_split`]) and iterative refinement:
-/// it recomputes the fields to round-off, independently of the condensation that built the LCP.
-/// Also returns how many rigid modes the set restrains ([`rigid_split::SplitFactor::rigid_rank`]).
-pub fn active_set_solve(model: &Model, sys: &System, active: &[bool]) -> Result<(Fields, usize), Error> {
-    let f = rigid_split::SplitFactor::new(model, sys, active)?;
-    Ok((f.fields(sys), f.rigid_rank()))
 }
 
 /// g = T r − A u
