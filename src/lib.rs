@@ -10,7 +10,7 @@
 //!
 //! $$ w = M z + q,\qquad z \ge 0,\quad w \ge 0,\quad z^\top w = 0, $$
 //!
-//! in one of the paper's three formulations (eqs. 26–28, 29–31, 32–35), solved by Lemke's
+//! in one of the paper's three formulations (eqs. 25–28, 29–31, 32–35), solved by Lemke's
 //! complementary pivoting algorithm and certified.
 //!
 //! Data flows one way:
@@ -34,9 +34,11 @@ pub mod model;
 pub mod post;
 pub mod report;
 pub mod resources;
+pub mod result;
 pub mod run;
 pub mod scene;
 pub mod sparse;
 pub mod study;
+pub mod truncate;
 
 pub use error::Error;

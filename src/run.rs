@@ -112,7 +112,7 @@ pub fn analyse_with(scene: &Scene, options: &Options) -> Result<Analysis, Error>
             "bilateral contact: one linear solve"
         };
         (bil, None, why.to_string(), None)
-    } else if bil.r.iter().all(|&r| r >= -1e-12 * r_scale) {
+    } else if bil.r.iter().all(|&r| r >= -formulation::polish::SIGN_REL * r_scale) {
         let fields = Fields { r: bil.r.iter().map(|&r| r.max(0.0)).collect(), ..bil };
         (fields, None, "the bilateral solution is in compression everywhere, so it is the tensionless solution: LCP skipped".into(), None)
     } else {
@@ -182,6 +182,8 @@ fn translation_is_free(model: &Model) -> bool {
     let t = model.rigid_motion_split([1.0, 0.0, 0.0]).0;
     let n2 = dot(&t, &t);
     let proj: f64 = model.rigid_modes.iter().map(|phi| dot(phi, &t).powi(2)).sum();
+    // (a ratio of two squared norms of the same vector: unit-free and independent of n; the
+    // translation is either in the span of the rigid modes, ratio 1 to round-off, or far from it)
     n2 > 0.0 && proj >= (1.0 - 1e-9) * n2
 }
 
@@ -213,14 +215,19 @@ fn solve_with_fallback(
 ) -> Result<LcpSolved, Error> {
     let base = lcp_settings(scene);
     let mut formulations = vec![first];
-    formulations.extend([Formulation::F3, Formulation::F2, Formulation::F1].into_iter().filter(|&f| f != first));
+    formulations
+        .extend([Formulation::F3, Formulation::F2, Formulation::F1].into_iter().filter(|&f| f != first));
     let mut log: Vec<String> = Vec::new();
     let mut certificate_failed = false;
     for (k, &f) in formulations.iter().enumerate() {
         let order = f.order(model);
         let need = est.factorization + crate::resources::lcp_bytes(order, f.build_workspace(model));
         if k == 0 {
-            crate::resources::check(&format!("the dense LCP of {f} (order {order})"), need, options.memory_budget)?;
+            crate::resources::check(
+                &format!("the dense LCP of {f} (order {order})"),
+                need,
+                options.memory_budget,
+            )?;
         } else if crate::resources::check("", need, options.memory_budget).is_err()
             || (f == Formulation::F1 && order > F1_FALLBACK_MAX_ORDER)
         {
@@ -287,11 +294,7 @@ const F1_FALLBACK_MAX_ORDER: usize = 2000;
 
 /// A one-line form of an error for the fallback log.
 fn short(e: &Error) -> String {
-    let s = e.to_string();
-    match s.char_indices().nth(320) {
-        Some((i, _)) => format!("{}…", &s[..i]),
-        None => s,
-    }
+    crate::truncate::truncate(&e.to_string(), 320)
 }
 
 /// Whether the nodes in contact (r > [`CERT_SIGN`] · max r) restrain the plate's rigid-body

@@ -290,10 +290,16 @@ impl Plate {
         self
     }
 
-    /// Flexural rigidity D = E t³ / (12 (1 − ν²)).
+    /// Flexural rigidity D = E t³ / (12 (1 − ν²)) ([`flexural_rigidity`]).
     pub fn flexural_rigidity(&self) -> f64 {
-        self.young * self.thickness.powi(3) / (12.0 * (1.0 - self.poisson * self.poisson))
+        flexural_rigidity(self.young, self.thickness, self.poisson)
     }
+}
+
+/// Flexural rigidity of a plate, D = E t³ / (12 (1 − ν²)): the one definition that the scene
+/// checks, the elements and the reports use.
+pub fn flexural_rigidity(young: f64, thickness: f64, poisson: f64) -> f64 {
+    young * thickness.powi(3) / (12.0 * (1.0 - poisson * poisson))
 }
 
 /// The finite-element mesh (`[mesh]`).
@@ -491,11 +497,12 @@ pub enum FormulationChoice {
     /// Let the engine choose.
     #[default]
     Auto,
-    /// Formulation 1 (plate displacements and reactions, eqs. 26–28).
+    /// Formulation 1 (plate displacements and reactions, eqs. 25–28).
     F1,
     /// Formulation 2 (reactions, eqs. 29–31).
     F2,
-    /// Formulation 3 (foundation displacements and gap, eqs. 32–35).
+    /// Formulation 3 (by condensation onto the contact nodes: z the gap, w the reaction,
+    /// eqs. 32–35).
     F3,
 }
 

@@ -34,7 +34,7 @@ pub struct Material {
 impl Material {
     /// Flexural rigidity $D = E t^3 / (12 (1-\nu^2))$.
     pub fn flexural_rigidity(&self) -> f64 {
-        self.young * self.thickness.powi(3) / (12.0 * (1.0 - self.poisson * self.poisson))
+        crate::scene::flexural_rigidity(self.young, self.thickness, self.poisson)
     }
     /// Shear rigidity $\kappa G t$ with $G = E / (2(1+\nu))$.
     pub fn shear_rigidity(&self) -> f64 {

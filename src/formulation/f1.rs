@@ -16,9 +16,9 @@
 //! it or proves it infeasible. It works for free plates as it stands ($K$ is never inverted).
 //! Order $2n_u + n_c$, dense: only for small meshes (the paper's example 3.1: 632).
 
-use super::{gap, solve_lcp, Fields, Outcome};
+use super::{gap, Fields, Outcome};
 use crate::assembly::System;
-use crate::lcp::{Lcp, Settings};
+use crate::lcp::{Lcp, Settings, Solution};
 use crate::Error;
 use faer::Mat;
 
@@ -66,19 +66,12 @@ pub fn build(sys: &System) -> Result<Lcp, Error> {
 
 /// Solve by formulation 1.
 pub fn solve(sys: &System, settings: &Settings) -> Result<Outcome, Error> {
-    let t0 = std::time::Instant::now();
-    let lcp = build(sys)?;
-    let build_seconds = t0.elapsed().as_secs_f64();
-    let (sol, lcp_seconds) = solve_lcp(&lcp, settings, "formulation 1")?;
-    let nf = sys.K.nrows;
-    let u: Vec<f64> = (0..nf).map(|i| sol.z[i] - sol.z[nf + i]).collect();
-    let r = sol.z[2 * nf..].to_vec();
-    let g = gap(sys, &u, &r);
-    Ok(Outcome {
-        fields: Fields { elastic: u.clone(), u, r, g },
-        lcp: Some(lcp),
-        solution: Some(sol),
-        build_seconds,
-        lcp_seconds,
-    })
+    let recover = |sol: &Solution, ()| {
+        let nf = sys.K.nrows;
+        let u: Vec<f64> = (0..nf).map(|i| sol.z[i] - sol.z[nf + i]).collect();
+        let r = sol.z[2 * nf..].to_vec();
+        let g = gap(sys, &u, &r);
+        Fields { elastic: u.clone(), u, r, g }
+    };
+    Outcome::of("formulation 1", settings, || Ok((build(sys)?, ())), recover)
 }

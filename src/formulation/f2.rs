@@ -11,10 +11,10 @@
 //! reactions, $\Phi^\top(R - A^\top\mathbf r) = 0$, and then
 //! $\mathbf u = X(R - A^\top\mathbf r) + \Phi\boldsymbol\alpha$ with any generalized inverse
 //! $X$ that solves $K\mathbf u = \mathbf f$ for equilibrated $\mathbf f$. We take the
-//! Moore–Penrose inverse $K^+ = P X P$: $X$ is the *pinned* inverse (fix $m$ deflection DOFs
+//! Moore–Penrose inverse $K^+ = \Pi X \Pi$: $X$ is the *pinned* inverse (fix $m$ deflection DOFs
 //! chosen so that $\Phi$ restricted to them is invertible — pivoted Gram–Schmidt on the rows of
-//! $\Phi$ — and factorize the remaining SPD matrix), $P = I - \Phi\Phi^\top$ ($\Phi$
-//! orthonormal). The pinned $X$ alone also solves the problem, but its $\tilde P$ carries the
+//! $\Phi$ — and factorize the remaining SPD matrix), $\Pi = I - \Phi\Phi^\top$ ($\Phi$
+//! orthonormal; $\Pi$, not $P$, which is the LCP matrix). The pinned $X$ alone also solves the problem, but its $\tilde P$ carries the
 //! plate's rotation about the pins and made Lemke's bases numerically singular on fine free
 //! plates; $K^+$ keeps only the bending response. With $G = A\Phi$ the problem becomes the mixed LCP
 //! $\mathbf g = \tilde P\mathbf r - \tilde H - G\boldsymbol\alpha \ge 0 \perp \mathbf r \ge 0$,
@@ -28,17 +28,17 @@
 //! with $\tilde P = A K^+ A^\top + T$, $\tilde H = A K^+ R$. $M + M^\top \succeq 0$, so Lemke either
 //! solves it or proves that no compressive reaction balances the load (net uplift).
 
-use super::{contact_w_dofs, gap, pick_pins, solve_lcp, sparse_times_dense, Fields, Outcome};
+use super::{condense, contact_w_dofs, gap, pick_pins, sparse_times_dense, Fields, Outcome};
 use crate::assembly::System;
-use crate::lcp::{Lcp, Settings};
+use crate::lcp::{Lcp, Settings, Solution};
 use crate::model::Model;
 use crate::sparse::{Factor, Triplets};
 use crate::Error;
 use faer::Mat;
 
 /// The generalized inverse of K used by formulation 2: for a plate without rigid-body modes
-/// $K^{-1}$; otherwise the Moore–Penrose inverse $K^+ = P X P$, with $X$ the pinned inverse
-/// (the pins' rows and columns of $K$ replaced by the identity) and $P = I - \Phi\Phi^\top$ the
+/// $K^{-1}$; otherwise the Moore–Penrose inverse $K^+ = \Pi X \Pi$, with $X$ the pinned inverse
+/// (the pins' rows and columns of $K$ replaced by the identity) and $\Pi = I - \Phi\Phi^\top$ the
 /// orthogonal projector onto the complement of the (orthonormal) rigid modes.
 ///
 /// Any generalized inverse gives the same $(\mathbf u, \mathbf r)$; the pinned $X$ alone is a
@@ -46,7 +46,7 @@ use faer::Mat;
 /// pins, so $\tilde P = A X A^\top + T$ carries large rigid-body entries, and Lemke met
 /// numerically singular bases on free plates (ex32-point-g3 after 70 pivots, ex33-center at
 /// 64 × 64). $K^+$ maps every load to the bending response orthogonal to the rigid modes.
-pub struct PinnedInverse {
+pub struct GeneralizedInverse {
     factor: Factor,
     pins: Vec<usize>,
     matrix: Triplets,
@@ -54,7 +54,7 @@ pub struct PinnedInverse {
     modes: Vec<Vec<f64>>,
 }
 
-impl PinnedInverse {
+impl GeneralizedInverse {
     /// Factorize K with the pinned DOFs replaced by identity rows/columns.
     pub fn new(model: &Model, sys: &System) -> Result<Self, Error> {
         let pins = pick_pins(&model.rigid_modes, &contact_w_dofs(model));
@@ -67,7 +67,7 @@ impl PinnedInverse {
         let factor = Factor::cholesky(&kp, "plate stiffness K (rigid modes pinned)")?;
         Ok(Self { factor, pins, matrix: kp, modes: model.rigid_modes.clone() })
     }
-    /// v ← P v = v − Φ (Φᵀ v)
+    /// v ← Π v = v − Φ (Φᵀ v)
     fn project(&self, v: &mut [f64]) {
         for phi in &self.modes {
             let c: f64 = phi.iter().zip(v.iter()).map(|(a, b)| a * b).sum();
@@ -84,7 +84,7 @@ impl PinnedInverse {
             }
         }
     }
-    /// X · B, columnwise (X = K⁺ = P X_pinned P).
+    /// K⁺ · B, columnwise (K⁺ = Π X_pinned Π).
     pub fn apply_mat(&self, b: &mut Mat<f64>) {
         self.project_mat(b);
         for &p in &self.pins {
@@ -100,7 +100,7 @@ impl PinnedInverse {
         }
         self.project_mat(b);
     }
-    /// X · b, with one step of iterative refinement.
+    /// K⁺ · b, with one step of iterative refinement.
     pub fn apply(&self, b: &[f64]) -> Vec<f64> {
         let mut rhs = b.to_vec();
         self.project(&mut rhs);
@@ -116,18 +116,19 @@ impl PinnedInverse {
     }
 }
 
-/// Build the LCP (and keep X for the recovery).
+/// The former name of [`GeneralizedInverse`] (it is K⁺, pinned only inside).
+pub type PinnedInverse = GeneralizedInverse;
+
+/// Build the LCP (and keep K⁺ for the recovery).
 #[allow(non_snake_case)]
-pub fn build(model: &Model, sys: &System) -> Result<(Lcp, PinnedInverse), Error> {
+pub fn build(model: &Model, sys: &System) -> Result<(Lcp, GeneralizedInverse), Error> {
     let nf = sys.K.nrows;
     let nc = sys.T.nrows;
     let m = model.rigid_modes.len();
-    let X = PinnedInverse::new(model, sys)?;
-    // P = A X Aᵀ + T, by blocks of columns of Aᵀ (bounds the dense right-hand-side memory)
-    let mut AY = Mat::<f64>::zeros(nc, nc);
-    let mut c0 = 0;
-    while c0 < nc {
-        let c1 = (c0 + super::BLOCK).min(nc);
+    let X = GeneralizedInverse::new(model, sys)?;
+    // A X Aᵀ (symmetrized), by blocks of columns of Aᵀ (bounds the dense right-hand-side
+    // memory); the LCP matrix is that plus T, bordered by the rigid modes below
+    let AXAt = condense(nc, |c0, c1| {
         let mut Y = Mat::<f64>::zeros(nf, c1 - c0);
         for &(i, j, v) in &sys.A.entries {
             if (c0..c1).contains(&i) {
@@ -135,22 +136,15 @@ pub fn build(model: &Model, sys: &System) -> Result<(Lcp, PinnedInverse), Error>
             }
         }
         X.apply_mat(&mut Y);
-        let block = sparse_times_dense(&sys.A, &Y);
-        for c in c0..c1 {
-            for i in 0..nc {
-                AY[(i, c)] = block[(i, c - c0)];
-            }
-        }
-        c0 = c1;
-    }
+        sparse_times_dense(&sys.A, &Y)
+    });
     let xr = X.apply(&sys.R);
     let H = sys.A.mul_vec(&xr);
     let n = nc + 2 * m;
     let mut M = Mat::<f64>::zeros(n, n);
     for i in 0..nc {
         for j in 0..nc {
-            // symmetrize: removes the O(ε‖P‖) asymmetry of the two triangular solves
-            M[(i, j)] = 0.5 * (AY[(i, j)] + AY[(j, i)]);
+            M[(i, j)] = AXAt[(i, j)];
         }
     }
     for &(i, j, v) in &sys.T.entries {
@@ -178,27 +172,21 @@ pub fn build(model: &Model, sys: &System) -> Result<(Lcp, PinnedInverse), Error>
 /// Solve by formulation 2.
 #[allow(non_snake_case)]
 pub fn solve(model: &Model, sys: &System, settings: &Settings) -> Result<Outcome, Error> {
-    let t0 = std::time::Instant::now();
-    let (lcp, X) = build(model, sys)?;
-    let build_seconds = t0.elapsed().as_secs_f64();
-    let (sol, lcp_seconds) = solve_lcp(&lcp, settings, "formulation 2")?;
-    let nc = sys.T.nrows;
-    let m = model.rigid_modes.len();
-    let r = sol.z[..nc].to_vec();
-    let atr = sys.A.tmul_vec(&r);
-    let f: Vec<f64> = sys.R.iter().zip(&atr).map(|(a, b)| a - b).collect();
-    let elastic = X.apply(&f);
-    let mut u = elastic.clone();
-    for (k, phi) in model.rigid_modes.iter().enumerate() {
-        let alpha = sol.z[nc + k] - sol.z[nc + m + k];
-        u.iter_mut().zip(phi).for_each(|(a, p)| *a += alpha * p);
-    }
-    let g = gap(sys, &u, &r);
-    Ok(Outcome {
-        fields: Fields { u, r, g, elastic },
-        lcp: Some(lcp),
-        solution: Some(sol),
-        build_seconds,
-        lcp_seconds,
-    })
+    let recover = |sol: &Solution, X: GeneralizedInverse| {
+        // u = K⁺ (R − Aᵀ r) + Φ α, eq. (29) with the rigid-body amplitudes α = α⁺ − α⁻
+        let nc = sys.T.nrows;
+        let m = model.rigid_modes.len();
+        let r = sol.z[..nc].to_vec();
+        let atr = sys.A.tmul_vec(&r);
+        let f: Vec<f64> = sys.R.iter().zip(&atr).map(|(a, b)| a - b).collect();
+        let elastic = X.apply(&f);
+        let mut u = elastic.clone();
+        for (k, phi) in model.rigid_modes.iter().enumerate() {
+            let alpha = sol.z[nc + k] - sol.z[nc + m + k];
+            u.iter_mut().zip(phi).for_each(|(a, p)| *a += alpha * p);
+        }
+        let g = gap(sys, &u, &r);
+        Fields { u, r, g, elastic }
+    };
+    Outcome::of("formulation 2", settings, || build(model, sys), recover)
 }

@@ -21,9 +21,9 @@
 //! perturbed that Lemke ended on a false "no solution" ray).
 
 use super::rigid_split::SplitFactor;
-use super::{solve_lcp, Fields, Outcome};
+use super::{condense, Fields, Outcome};
 use crate::assembly::System;
-use crate::lcp::{Lcp, Settings};
+use crate::lcp::{Lcp, Settings, Solution};
 use crate::Error;
 use faer::Mat;
 
@@ -32,23 +32,15 @@ use faer::Mat;
 pub fn build(sys: &System, s: &SplitFactor, r_bilateral: &[f64]) -> Result<Lcp, Error> {
     let nf = sys.K.nrows;
     let nc = sys.T.nrows;
-    let mut Mx = Mat::<f64>::zeros(nc, nc);
-    let mut c0 = 0;
-    while c0 < nc {
-        let c1 = (c0 + super::BLOCK).min(nc);
+    // M = −(S⁻¹)_rr: column c solves S x = e_{n_u + c}
+    let M = condense(nc, |c0, c1| {
         let mut rhs = Mat::<f64>::zeros(nf + nc, c1 - c0);
         for c in c0..c1 {
             rhs[(nf + c, c - c0)] = 1.0;
         }
         s.solve_mat(&mut rhs);
-        for c in c0..c1 {
-            for i in 0..nc {
-                Mx[(i, c)] = -rhs[(nf + i, c - c0)];
-            }
-        }
-        c0 = c1;
-    }
-    let M = Mat::from_fn(nc, nc, |i, j| 0.5 * (Mx[(i, j)] + Mx[(j, i)]));
+        Mat::from_fn(nc, c1 - c0, |i, k| -rhs[(nf + i, k)])
+    });
     Ok(Lcp::new(M, r_bilateral.to_vec())?)
 }
 
@@ -59,19 +51,12 @@ pub fn solve(
     bilateral: &Fields,
     settings: &Settings,
 ) -> Result<Outcome, Error> {
-    let t0 = std::time::Instant::now();
-    let lcp = build(sys, s, &bilateral.r)?;
-    let build_seconds = t0.elapsed().as_secs_f64();
-    let (sol, lcp_seconds) = solve_lcp(&lcp, settings, "formulation 3")?;
-    let g = sol.z.clone();
-    let minus_g: Vec<f64> = g.iter().map(|v| -v).collect();
-    let x = s.solve(&sys.R, &minus_g);
-    let r = sol.w.clone();
-    Ok(Outcome {
-        fields: Fields { u: x.u, r, g, elastic: x.v },
-        lcp: Some(lcp),
-        solution: Some(sol),
-        build_seconds,
-        lcp_seconds,
-    })
+    let recover = |sol: &Solution, ()| {
+        // the plate under the gap z: S [u; r] = [R; −g]
+        let g = sol.z.clone();
+        let minus_g: Vec<f64> = g.iter().map(|v| -v).collect();
+        let x = s.solve(&sys.R, &minus_g);
+        Fields { u: x.u, r: sol.w.clone(), g, elastic: x.v }
+    };
+    Outcome::of("formulation 3", settings, || Ok((build(sys, s, &bilateral.r)?, ())), recover)
 }

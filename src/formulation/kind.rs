@@ -124,7 +124,7 @@ impl Formulation {
                 "auto: the plate has {} rigid-body mode(s), so formulation 3 (condensation onto the contact nodes with the factor of the bilateral system already computed; order n_c, K never inverted)",
                 model.rigid_modes.len()
             ),
-            _ => "auto: K is positive definite, so formulation 2 (P = A K⁻¹ Aᵀ + T, order n_c; the paper's most robust, §3.1)".into(),
+            Formulation::F1 | Formulation::F2 => "auto: K is positive definite, so formulation 2 (P = A K⁻¹ Aᵀ + T, order n_c; the paper's most robust, §3.1)".into(),
         };
         (f, why)
     }

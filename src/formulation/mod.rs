@@ -77,6 +77,46 @@ pub struct Outcome {
     pub lcp_seconds: f64,
 }
 
+impl Outcome {
+    /// Time `build`, solve its LCP ([`solve_lcp`], errors named after `what`) and `recover`
+    /// the fields from the solution and what the build kept: the common path of the three
+    /// formulations.
+    pub fn of<B>(
+        what: &str,
+        settings: &Settings,
+        build: impl FnOnce() -> Result<(Lcp, B), Error>,
+        recover: impl FnOnce(&Solution, B) -> Fields,
+    ) -> Result<Outcome, Error> {
+        let t0 = std::time::Instant::now();
+        let (lcp, kept) = build()?;
+        let build_seconds = t0.elapsed().as_secs_f64();
+        let (sol, lcp_seconds) = solve_lcp(&lcp, settings, what)?;
+        let fields = recover(&sol, kept);
+        Ok(Outcome { fields, lcp: Some(lcp), solution: Some(sol), build_seconds, lcp_seconds })
+    }
+}
+
+/// The dense symmetric n_c × n_c matrix of a condensation onto the contact nodes, built
+/// [`BLOCK`] columns at a time: `columns(c0, c1)` returns its columns `c0..c1` (n_c × (c1 − c0),
+/// one linear solve per column), and the result is symmetrized, ½(X + Xᵀ), which removes the
+/// O(ε‖X‖) asymmetry of the solves. Formulation 2 condenses A K⁻¹ Aᵀ this way, formulation 3
+/// −(S⁻¹)_rr.
+pub fn condense(nc: usize, mut columns: impl FnMut(usize, usize) -> Mat<f64>) -> Mat<f64> {
+    let mut x = Mat::<f64>::zeros(nc, nc);
+    let mut c0 = 0;
+    while c0 < nc {
+        let c1 = (c0 + BLOCK).min(nc);
+        let block = columns(c0, c1);
+        for c in c0..c1 {
+            for i in 0..nc {
+                x[(i, c)] = block[(i, c - c0)];
+            }
+        }
+        c0 = c1;
+    }
+    Mat::from_fn(nc, nc, |i, j| 0.5 * (x[(i, j)] + x[(j, i)]))
+}
+
 /// g = T r − A u
 #[allow(non_snake_case)]
 pub fn gap(sys: &System, u: &[f64], r: &[f64]) -> Vec<f64> {

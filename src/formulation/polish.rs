@@ -22,7 +22,8 @@ use crate::Error;
 pub const ACTIVE_REL: f64 = 1e-14;
 
 /// A recomputed pressure or gap below −`SIGN_REL` times its field's largest magnitude is a sign
-/// violation (a degenerate contact set): then the LCP's own fields are kept. Unit-free and
+/// violation (a degenerate contact set): then the LCP's own fields are kept. (The engine skips
+/// the LCP by the same rule when the bilateral reactions are all ≥ −`SIGN_REL` · max |r|.) Unit-free and
 /// fixed for the same reason as [`ACTIVE_REL`]; stricter than the certificate's
 /// [`crate::certificate::CERT_SIGN`] (1e-9), so that polishing never trades a certified answer
 /// for a worse one.

@@ -17,7 +17,9 @@
 //! P-matrices) until $|H|$ drops below its best value again. $H = \emptyset$ is a solution,
 //! certified like every result.
 //!
-//! For a P-matrix (in particular SPD $M$, as in the plate formulations) the method terminates
+//! For a P-matrix (in particular SPD $M$: formulation 2 of a plate without rigid-body modes and
+//! formulation 3 when $K$ is positive definite; formulation 1 and the bordered formulation 2
+//! of a free plate are not P-matrices, `formulation::MatrixClass`) the method terminates
 //! with the unique solution, typically in a handful of block exchanges — each a factorization of
 //! a principal block, so about $n^3/3$ flops against Lemke's $\sim 4 n^2$ per pivot times
 //! $O(n)$ pivots. For other matrices it may meet a singular block or cycle up to the cap; that is

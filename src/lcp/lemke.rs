@@ -61,6 +61,20 @@ const NONE: usize = usize::MAX;
 /// lost (breakdown); the Harris window allows at most `tol_zero` per pivot.
 const DRIFT: f64 = 1e-9;
 
+/// Two entries of the lexicographic ratio rows tie when they differ by at most `LEX_TIE_REL`
+/// of the larger plus `LEX_TIE_FLOOR` times the rows' ∞-norm. Both are relative to the rows' own
+/// magnitudes (unit-free) and compare single entries, not sums over n terms, so they are not
+/// scaled with the order: the round-off of one entry of B⁻¹ is set by the basis' conditioning,
+/// which the refactorization on [`DRIFT`] bounds, not by n. A tie decided the other way only
+/// changes which of two (near-)degenerate rows leaves; the result is certified either way.
+const LEX_TIE_REL: f64 = 1e-9;
+/// See [`LEX_TIE_REL`].
+const LEX_TIE_FLOOR: f64 = 1e-14;
+
+/// A refactored basis whose LU has min |uᵢᵢ| ≤ `SINGULAR_PIVOT_REL` · max |uᵢᵢ| (≈ 45 ε) is
+/// numerically singular: a ratio of pivots of one factorization, independent of n and of units.
+const SINGULAR_PIVOT_REL: f64 = 1e-14;
+
 /// Runs Lemke's method on `lcp` (already validated).
 pub(crate) fn solve(lcp: &Lcp, settings: &Settings) -> Solution {
     let n = lcp.n();
@@ -420,17 +434,17 @@ impl<'a> Tableau<'a> {
     }
 
     /// Is row `i` of `B⁻¹ / si` lexicographically smaller than row `k` of `B⁻¹ / sk`? Entries
-    /// equal to a relative 1e-9 (with an absolute floor of 1e-14 times the rows' size) tie; a
+    /// equal to a relative [`LEX_TIE_REL`] (with a floor of [`LEX_TIE_FLOOR`] times the rows' size) tie; a
     /// complete tie (impossible for nonsingular `B` in exact arithmetic) prefers the larger pivot.
     fn lex_less(&self, i: usize, k: usize, si: f64, sk: f64) -> bool {
         let n = self.n;
         let ri = &self.u[i * n..(i + 1) * n];
         let rk = &self.u[k * n..(k + 1) * n];
-        let floor = 1e-14 * (inf_norm(ri) / si).max(inf_norm(rk) / sk);
+        let floor = LEX_TIE_FLOOR * (inf_norm(ri) / si).max(inf_norm(rk) / sk);
         for j in 0..n {
             let a = ri[j] / si;
             let b = rk[j] / sk;
-            if (a - b).abs() > 1e-9 * a.abs().max(b.abs()) + floor {
+            if (a - b).abs() > LEX_TIE_REL * a.abs().max(b.abs()) + floor {
                 return a < b;
             }
         }
@@ -512,7 +526,7 @@ impl<'a> Tableau<'a> {
         let udiag = lu.U();
         let dmax = (0..n).fold(0.0_f64, |a, i| a.max(udiag[(i, i)].abs()));
         let dmin = (0..n).fold(f64::INFINITY, |a, i| a.min(udiag[(i, i)].abs()));
-        if dmin.is_nan() || dmin <= 1e-14 * dmax {
+        if dmin.is_nan() || dmin <= SINGULAR_PIVOT_REL * dmax {
             return false;
         }
         let inv = lu.inverse();

@@ -410,7 +410,9 @@ impl Settings {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Basic {
-    /// $z_i$ basic ($w_i = 0$; for a plate: in contact)
+    /// $z_i$ basic ($w_i = 0$; what that means for a plate depends on the formulation: in
+    /// contact for formulations 1 and 2, where z holds r, lifted off for formulation 3, where z
+    /// is the gap)
     Z,
     /// $w_i$ basic ($z_i = 0$)
     W,

@@ -10,10 +10,10 @@
 //! (summary, probes, profiles, boundary) is filled consistently from these formulas, so the
 //! reports can be exercised without running the engine.
 
-use super::contour::{contact_area, contact_boundary};
 use super::{
     CertificateOut, ModelInfo, ProbeOut, ProfileOut, RunResult, Seconds, SolveInfo, Summary, VertexGrid,
 };
+use crate::post::contour::{contact_area, contact_boundary};
 use std::collections::BTreeMap;
 
 /// Parameters of the synthetic field (see the module docs).
@@ -105,15 +105,7 @@ impl Bell {
         let mut out = ProfileOut::default();
         for k in 0..n {
             let t = k as f64 / (n - 1) as f64;
-            let pr = self.probe(from[0] + t * (to[0] - from[0]), from[1] + t * (to[1] - from[1]));
-            out.x.push(pr.x);
-            out.y.push(pr.y);
-            out.w.push(pr.w);
-            out.reaction.push(pr.reaction);
-            out.gap.push(pr.gap);
-            out.mx.push(pr.mx);
-            out.my.push(pr.my);
-            out.mxy.push(pr.mxy);
+            out.push(&self.probe(from[0] + t * (to[0] - from[0]), from[1] + t * (to[1] - from[1])));
         }
         out
     }

@@ -11,7 +11,7 @@
 //! | `contact` | scalar (0/1) | the engine's contact flag |
 //! | `contact_indicator` | scalar | the signed indicator of [`super::contour`] (> 0 contact); contour it at 0 to get the contact boundary |
 //! | `tension` | scalar (0/1) | 1 where a bilateral foundation pulls the plate (tension indicator > 0); all 0 for a tensionless foundation |
-//! | `tension_indicator` | scalar | the signed tension indicator of [`super::contour::tension_indicator`] (> 0 tension: −w for Winkler springs, −r/k̂ for a half-space); contour it at 0 to get the tension zone |
+//! | `tension_indicator` | scalar | the signed tension indicator of [`crate::post::contact::tension_indicator`] (> 0 tension: −w for Winkler springs, −r/k̂ for a half-space); contour it at 0 to get the tension zone |
 //! | `mx`, `my`, `mxy` | scalar | bending and twisting moments per unit length |
 //! | `displacement` | vector | `(0, 0, w)`: apply *Warp By Vector* for the deformed shape |
 //!
@@ -24,8 +24,8 @@
 //! as `nan`, `inf`, `-inf`, which VTK's legacy reader parses (as ParaView ≥ 5.10 does). The title
 //! line is stripped of line breaks and cut to 255 bytes as the format requires.
 
-use super::contour::{contact_indicator, tension_indicator};
 use super::VertexGrid;
+use crate::post::contour::{contact_indicator, tension_indicator};
 use std::fmt::Write;
 
 /// Options for [`to_vtk`].

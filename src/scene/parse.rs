@@ -94,14 +94,7 @@ impl<'s> Cx<'s> {
 }
 
 fn shorten(s: &str) -> String {
-    let s = s.trim();
-    if s.chars().count() <= MAX_WRITTEN {
-        s.to_string()
-    } else {
-        let mut out: String = s.chars().take(MAX_WRITTEN).collect();
-        out.push('…');
-        out
-    }
+    crate::truncate::truncate(s.trim(), MAX_WRITTEN)
 }
 
 fn type_name(v: &DeValue<'_>) -> &'static str {

@@ -138,7 +138,7 @@ fn check_derived(s: &Scene) -> Res {
     let geo = [("plate.lx", lx, 1.0), ("plate.ly", ly, 1.0)];
     derived(lx * ly, "the plate area", "lx·ly", &geo)?;
     derived(hx * hy, "the element area", "(lx/nx)·(ly/ny)", &geo)?;
-    let d = e * t.powi(3) / (12.0 * (1.0 - nu * nu));
+    let d = super::flexural_rigidity(e, t, nu);
     let et = [("plate.young", e, 1.0), ("plate.thickness", t, 3.0)];
     derived(d, "the flexural rigidity", "D = E t³/(12(1 − ν²))", &et)?;
     let h2 = hx.min(hy).powi(2);

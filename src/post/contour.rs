@@ -1,35 +1,5 @@
-//! Contact boundary and contact area by marching squares on the vertex grid.
-//!
-//! # The contact indicator
-//!
-//! Every vertex of the [`VertexGrid`] gets a signed value `s` ([`contact_indicator`]):
-//!
-//! $$ s_i = \frac{|r_i|}{\hat k} - g_i, \qquad
-//!    \hat k = \frac{\sum_{|r_j|>0} |r_j|}{\sum_{|r_j|>0} |w_j|}, $$
-//!
-//! with `r` the contact pressure (`reaction`), `g` the `gap` and `k̂` a secant foundation
-//! stiffness estimated from the grid itself (the elastic half-space, and any grid not marked
-//! otherwise). For a tensionless Winkler foundation ([`VertexGrid::tensionless_winkler`]) the
-//! continuum problem is in contact exactly where `w > 0`, and `s` is the deflection `w` itself,
-//! so the boundary is the zero line of the linearly interpolated deflection. (The formula above
-//! gives `w` only when `r = k w` at every contact vertex — the lumped interpolation. With the
-//! consistent one the nodal pressure of the last contact vertex is a fraction of `k w`, which
-//! moved the zero toward that vertex and biased the contact area by a fraction of an element:
-//! −2.7e-3 of the contact length on example 3.1, K = 71.68, 160 elements.) When `k̂` cannot be formed (no deflection
-//! under the contact nodes) the reaction is scaled so that `max |r| / k̂ = max g`, and failing
-//! that `k̂ = max |r|`. Tension reactions (a bilateral foundation) count as contact, which is what
-//! they are: `|r|` is used.
-//!
-//! **Round-off is not contact.** A value with `|s| ≤ ε · n · S` ([`ROUNDOFF`], n the number of
-//! vertices, S = [`displacement_scale`]: the largest |w|, the largest gap and the foundation's
-//! settlement under the load, [`VertexGrid::settlement_scale`]) is set to 0, so a plate that does
-//! not move has no contact, whichever part of it was modelled. The **tension indicator**
-//! ([`tension_indicator`], bilateral foundations only) is `−w` for Winkler springs and `−r/k̂`
-//! for a half-space, with the same rule; [`tension_area`] is its positive region.
-//!
-//! **Contact is `s > 0`; `s ≤ 0` is lift-off.** A vertex with `s = 0` exactly (no pressure and no
-//! gap) lies on the boundary: interpolation along a cell edge puts the crossing on that vertex.
-//! Non-finite `s` (a NaN in the grid) is treated as `s = 0`.
+//! Contact boundary and contact area by marching squares on the vertex grid, from the
+//! signed indicators of [`super::contact`] (contact is `s > 0`, lift-off `s ≤ 0`).
 //!
 //! # Marching squares, one polygon set per cell
 //!
@@ -59,7 +29,8 @@
 //! When nothing is in contact the list is empty as well. A grid that fails
 //! [`VertexGrid::check`] gives an empty list and zero area.
 
-use super::VertexGrid;
+pub use super::contact::{contact_indicator, displacement_scale, tension_indicator, ROUNDOFF};
+use crate::result::VertexGrid;
 use std::collections::BTreeMap;
 
 /// A point of the marching-squares construction, named by where it lives so that two cells
@@ -331,109 +302,6 @@ fn shoelace(pts: &[[f64; 2]]) -> f64 {
 /// repeat of the first point is allowed and changes nothing.
 pub fn signed_area(poly: &[[f64; 2]]) -> f64 {
     shoelace(poly)
-}
-
-/// Relative round-off threshold of the indicators: a vertex whose indicator is within
-/// `ROUNDOFF · n · S` of zero (n the number of grid vertices, S the displacement scale of
-/// [`displacement_scale`]) counts as exactly zero — on the boundary, neither contact nor
-/// lift-off (nor tension).
-pub const ROUNDOFF: f64 = f64::EPSILON;
-
-/// The displacement scale S of the round-off threshold: the largest of the grid's largest
-/// |w|, its largest gap and [`VertexGrid::settlement_scale`] (the foundation's settlement
-/// under the load spread over the plate, a scale that does not vanish when the plate does not
-/// move). Non-finite values are ignored.
-pub fn displacement_scale(grid: &VertexGrid) -> f64 {
-    let fin = |v: f64| if v.is_finite() { v.abs() } else { 0.0 };
-    let s = grid.w.iter().chain(&grid.gap).fold(0.0f64, |a, &v| a.max(fin(v)));
-    s.max(fin(grid.settlement_scale))
-}
-
-/// The secant foundation stiffness k̂ of the module docs (reaction per unit deflection,
-/// estimated from the grid), with its fallbacks.
-fn secant_stiffness(grid: &VertexGrid) -> f64 {
-    let fin = |v: f64| if v.is_finite() { v } else { 0.0 };
-    let (mut sum_r, mut sum_w, mut max_r, mut max_g) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
-    for k in 0..grid.len() {
-        let r = fin(grid.reaction[k]).abs();
-        if r > 0.0 {
-            sum_r += r;
-            sum_w += fin(grid.w[k]).abs();
-        }
-        max_r = max_r.max(r);
-        max_g = max_g.max(fin(grid.gap[k]));
-    }
-    if sum_r > 0.0 && sum_w > 0.0 && (sum_r / sum_w).is_finite() {
-        sum_r / sum_w
-    } else if max_r > 0.0 && max_g > 0.0 {
-        max_r / max_g
-    } else if max_r > 0.0 {
-        max_r
-    } else {
-        1.0
-    }
-}
-
-/// Zero the values within the round-off threshold of zero (see [`ROUNDOFF`]).
-fn drop_roundoff(grid: &VertexGrid, mut s: Vec<f64>) -> Vec<f64> {
-    let tau = ROUNDOFF * grid.len() as f64 * displacement_scale(grid);
-    for v in &mut s {
-        if v.abs() <= tau {
-            *v = 0.0;
-        }
-    }
-    s
-}
-
-/// The signed contact indicator of the module docs, one value per grid vertex
-/// (`s > 0` contact, `s ≤ 0` lift-off; for a tensionless Winkler foundation `s = w`), with
-/// values within the round-off threshold of zero set to zero ([`ROUNDOFF`]): a plate that
-/// does not move (|w| at round-off of the settlement scale) is not in contact anywhere.
-/// Returns an empty vector when the grid fails [`VertexGrid::check`].
-pub fn contact_indicator(grid: &VertexGrid) -> Vec<f64> {
-    if grid.check().is_err() {
-        return Vec::new();
-    }
-    let fin = |v: f64| if v.is_finite() { v } else { 0.0 };
-    if grid.tensionless_winkler {
-        return drop_roundoff(grid, grid.w.iter().map(|&w| fin(w)).collect());
-    }
-    let k_hat = secant_stiffness(grid);
-    let s = (0..grid.len())
-        .map(|k| {
-            let (r, g) = (grid.reaction[k], grid.gap[k]);
-            if r.is_finite() && g.is_finite() {
-                r.abs() / k_hat - g
-            } else {
-                0.0
-            }
-        })
-        .collect();
-    drop_roundoff(grid, s)
-}
-
-/// The signed tension indicator, one value per grid vertex (`t > 0` where the foundation
-/// pulls the plate): for a bilateral Winkler foundation `t = −w` (the continuum reaction is
-/// `k w`, the same reading of the grid as the contact indicator `s = w` of a tensionless
-/// one), for a bilateral half-space `t = −r / k̂` (the reaction's sign, scaled to a
-/// displacement like the contact indicator); zero everywhere for a tensionless foundation
-/// (it cannot pull). Round-off is dropped as in [`contact_indicator`]. Empty for a grid that
-/// fails [`VertexGrid::check`].
-pub fn tension_indicator(grid: &VertexGrid) -> Vec<f64> {
-    if grid.check().is_err() {
-        return Vec::new();
-    }
-    if !grid.bilateral {
-        return vec![0.0; grid.len()];
-    }
-    let fin = |v: f64| if v.is_finite() { v } else { 0.0 };
-    let t = if grid.winkler {
-        grid.w.iter().map(|&w| -fin(w)).collect()
-    } else {
-        let k_hat = secant_stiffness(grid);
-        grid.reaction.iter().map(|&r| -fin(r) / k_hat).collect()
-    };
-    drop_roundoff(grid, t)
 }
 
 /// Tension area (region `t > 0` of [`tension_indicator`], marching-squares cell polygons) and

@@ -10,12 +10,20 @@
 //! * a point of a mirrored part takes the mirrored value, with the sign of the odd fields
 //!   ($\theta_x, m_{xy}, q_x$ odd in $x$; $\theta_y, m_{xy}, q_y$ odd in $y$).
 
+//!
+//! [`contact`] defines the contact indicator that every output uses; [`contour`] draws its zero
+//! line and measures its positive region (marching squares).
+
+pub mod contact;
+pub mod contour;
+
+use crate::analytical::beam_winkler::brent;
 use crate::assembly::System;
 use crate::element::PointFields;
 use crate::formulation::Fields;
 use crate::foundation::bilinear;
 use crate::model::Model;
-use crate::report::{ProbeOut, ProfileOut, VertexGrid};
+use crate::result::{ProbeOut, ProfileOut, VertexGrid};
 use crate::scene::{Contact, FoundationModel, Scene};
 
 /// Nodal results ready for interpolation.
@@ -28,10 +36,6 @@ pub struct Solved<'a> {
     pub r: Vec<f64>,
     /// nodal gap per contact node
     pub gap: Vec<f64>,
-    r_max: f64,
-    g_max: f64,
-    /// pressures at or below this are round-off: not contact (see [`Solved::indicator`])
-    r_roundoff: f64,
     /// the foundation is bilateral
     bilateral: bool,
     /// the foundation is Winkler springs (known for sure only through [`Solved::for_scene`];
@@ -39,6 +43,9 @@ pub struct Solved<'a> {
     winkler: bool,
     /// [`VertexGrid::settlement_scale`]
     settlement_scale: f64,
+    /// the full-plate vertex grid of w, reaction and gap, and its contact indicator
+    /// ([`contact::contact_indicator`]), which decides every point's contact flag
+    contact: (VertexGrid, Vec<f64>),
 }
 
 /// The foundation's settlement under the load spread uniformly over the plate,
@@ -88,43 +95,32 @@ impl<'a> Solved<'a> {
         } else {
             vec![0.0; f.g.len()]
         };
-        let r_max = f.r.iter().fold(0.0f64, |a, &v| a.max(v));
-        // gaps against the displacement scale (System::nodal_deflection_max): a gap that is
-        // round-off of a plate in contact must not count as a lift-off
-        let g_max = gap.iter().fold(0.0f64, |a, &v| a.max(v));
-        let g_max = if g_max > 0.0 { g_max.max(sys.nodal_deflection_max(&f.u)) } else { 0.0 };
-        // round-off of the pressures: ε · n times the larger of the largest |r| and the mean
-        // pressure F/A of [`settlement_scale`] (the contour's rule, in pressure units)
-        let copies = model.mirror.copies();
-        let area = (model.region[1] - model.region[0]) * (model.region[3] - model.region[2]) * copies;
-        let reaction: f64 = f.r.iter().zip(&sys.weights).map(|(r, a)| (r * a).abs()).sum::<f64>() * copies;
-        let p_scale = f.r.iter().fold(sys.total_load.abs().max(reaction) / area, |a, &v| a.max(v.abs()));
-        let n_full = (f.r.len() as f64 * copies).max(1.0);
-        let r_roundoff =
-            if p_scale.is_finite() { crate::report::contour::ROUNDOFF * n_full * p_scale } else { 0.0 };
-        Solved {
+        let mut s = Solved {
             model,
             u: model.expand(&f.u),
             r: f.r.clone(),
             gap,
-            r_max,
-            g_max,
-            r_roundoff,
             bilateral: !unilateral && !model.contact_nodes.is_empty(),
             winkler,
             settlement_scale: settlement_scale(model, sys, &f.r),
-        }
+            contact: (VertexGrid::default(), Vec::new()),
+        };
+        // the full plate: the modelled part mirrored (its region always ends at lx/2, ly/2)
+        let full = |n: usize, mirrored: bool| if mirrored { 2 * n } else { n };
+        let grid = s.contact_grid(
+            2.0 * model.region[1],
+            2.0 * model.region[3],
+            full(model.nx, model.mirror.x),
+            full(model.ny, model.mirror.y),
+        );
+        let indicator = contact::contact_indicator(&grid);
+        s.contact = (grid, indicator);
+        s
     }
 
     /// The full-plate vertex grid with w, reaction and gap only (moments zero, contact flags
-    /// unset), and the contact index of each vertex.
-    fn contact_grid(
-        &self,
-        lx: f64,
-        ly: f64,
-        full_nx: usize,
-        full_ny: usize,
-    ) -> (VertexGrid, Vec<Option<usize>>) {
+    /// unset).
+    fn contact_grid(&self, lx: f64, ly: f64, full_nx: usize, full_ny: usize) -> VertexGrid {
         let m = self.model;
         let xs: Vec<f64> = (0..=full_nx).map(|i| -lx / 2.0 + lx * i as f64 / full_nx as f64).collect();
         let ys: Vec<f64> = (0..=full_ny).map(|j| -ly / 2.0 + ly * j as f64 / full_ny as f64).collect();
@@ -142,7 +138,6 @@ impl<'a> Solved<'a> {
             mxy: vec![0.0; n],
             ..Default::default()
         };
-        let mut contact = Vec::with_capacity(n);
         let wd = m.element.w_dof();
         for &y in &ys {
             for &x in &xs {
@@ -152,10 +147,9 @@ impl<'a> Solved<'a> {
                 g.w.push(self.u[node * m.dofs_per_node + wd]);
                 g.reaction.push(c.map_or(0.0, |c| self.r[c]));
                 g.gap.push(c.map_or(0.0, |c| self.gap[c]));
-                contact.push(c);
             }
         }
-        (g, contact)
+        g
     }
 
     /// Lattice position, in the modelled part, of the full-plate vertex at (x, y).
@@ -165,19 +159,6 @@ impl<'a> Solved<'a> {
         let ix = (((px - m.region[0]) / m.hx).round().max(0.0) as usize).min(m.nx);
         let iy = (((py - m.region[2]) / m.hy).round().max(0.0) as usize).min(m.ny);
         (ix, iy)
-    }
-
-    /// Signed contact indicator at a contact node: ≥ 0 in contact, < 0 lifted off — the LCP's
-    /// discrete contact set: $r_i/r_{max} - \hat g_i/g_{max}$. When nothing has lifted off (or the
-    /// contact is bilateral) a node is in contact when it carries a pressure above round-off
-    /// (`r_roundoff`): a plate whose load goes entirely into its supports touches nothing.
-    fn indicator(&self, c: usize) -> f64 {
-        if self.g_max == 0.0 {
-            return if self.r[c].abs() > self.r_roundoff { 1.0 } else { -1.0 };
-        }
-        let rs = if self.r_max > 0.0 { self.r[c] / self.r_max } else { 0.0 };
-        let gs = if self.g_max > 0.0 { self.gap[c] / self.g_max } else { 0.0 };
-        rs - gs
     }
 
     /// Contact index of an element corner.
@@ -227,22 +208,21 @@ impl<'a> Solved<'a> {
         // pressure and gap are continuous (bilinear on the vertices): any one element will do
         let (e, xi, eta) = hits[0];
         let h = bilinear(xi, eta);
-        let (mut reaction, mut gap, mut ind, mut any) = (0.0, 0.0, 0.0, false);
+        let (mut reaction, mut gap) = (0.0, 0.0);
         for c in 0..4 {
             if let Some(ci) = self.corner_contact(e, c) {
                 reaction += h[c] * self.r[ci];
                 gap += h[c] * self.gap[ci];
-                ind += h[c] * self.indicator(ci);
-                any = true;
             }
         }
+        let (grid, indicator) = &self.contact;
         ProbeOut {
             x,
             y,
             w: f.w / k,
             reaction,
             gap,
-            in_contact: any && ind >= 0.0,
+            in_contact: contact::in_contact_at(grid, indicator, x, y),
             mx: f.mx / k,
             my: f.my / k,
             mxy: f.mxy / k * sx * sy,
@@ -251,32 +231,44 @@ impl<'a> Solved<'a> {
         }
     }
 
+    /// The lift-off point of a beam-like solution (the paper's §3.1): the first sign change of
+    /// the deflection w_h(x, 0) along the axis of a plate of length `lx` meshed with `nx`
+    /// elements along it (element interpolation sampled four times per element, then Brent's
+    /// method to 1e-14 lx), NaN when w keeps its sign.
+    pub fn lift_off_point(&self, lx: f64, nx: usize) -> f64 {
+        let m = 4 * nx.max(1);
+        let xs: Vec<f64> = (1..m).map(|i| -lx / 2.0 + lx * i as f64 / m as f64).collect();
+        let w = |x: f64| self.at(x, 0.0).w;
+        let ws: Vec<f64> = xs.iter().map(|&x| w(x)).collect();
+        for i in 0..xs.len().saturating_sub(1) {
+            if ws[i] == 0.0 {
+                return xs[i];
+            }
+            if ws[i].signum() != ws[i + 1].signum() {
+                return brent(w, xs[i], xs[i + 1], 1e-14 * lx, 200).unwrap_or(f64::NAN);
+            }
+        }
+        f64::NAN
+    }
+
     /// Fields at equally spaced points along a segment.
     pub fn profile(&self, from: [f64; 2], to: [f64; 2], points: usize) -> ProfileOut {
         let mut p = ProfileOut::default();
         for k in 0..points {
             let t = k as f64 / (points - 1) as f64;
             let (x, y) = (from[0] + t * (to[0] - from[0]), from[1] + t * (to[1] - from[1]));
-            let f = self.at(x, y);
-            p.x.push(x);
-            p.y.push(y);
-            p.w.push(f.w);
-            p.reaction.push(f.reaction);
-            p.gap.push(f.gap);
-            p.mx.push(f.mx);
-            p.my.push(f.my);
-            p.mxy.push(f.mxy);
+            p.push(&self.at(x, y));
         }
         p
     }
 
     /// Nodal fields on the full plate's vertex grid (moments averaged over the adjacent
     /// elements of the modelled part; contact values at supported vertices are zero; the
-    /// contact flag is the LCP's contact set of [`Solved::indicator`], true at supported
-    /// vertices).
+    /// contact flag is `s > 0` of the contact indicator, [`contact::in_contact`], false at
+    /// supported vertices).
     pub fn vertex_grid(&self, lx: f64, ly: f64, full_nx: usize, full_ny: usize) -> VertexGrid {
         let m = self.model;
-        let (mut g, contact) = self.contact_grid(lx, ly, full_nx, full_ny);
+        let mut g = self.contact_grid(lx, ly, full_nx, full_ny);
         g.mx.clear();
         g.my.clear();
         g.mxy.clear();
@@ -305,7 +297,19 @@ impl<'a> Solved<'a> {
                 g.mxy.push(if on_plane { 0.0 } else { mxy / cnt * sx * sy });
             }
         }
-        g.in_contact = contact.iter().map(|c| c.is_none_or(|c| self.indicator(c) >= 0.0)).collect();
+        g.in_contact = contact::in_contact(&contact::contact_indicator(&g));
         g
     }
+}
+/// Contact area, contact fraction and the contact boundary curves of a vertex grid
+/// ([`contour`]: marching squares on the signed contact indicator).
+pub fn contact_summary(grid: &VertexGrid) -> (f64, f64, Vec<Vec<[f64; 2]>>) {
+    let (area, fraction) = contour::contact_area(grid);
+    (area, fraction, contour::contact_boundary(grid))
+}
+
+/// Tension area and tension fraction of a vertex grid of a bilateral foundation
+/// ([`contour::tension_area`]); `(0, 0)` for a tensionless one.
+pub fn tension_summary(grid: &VertexGrid) -> (f64, f64) {
+    contour::tension_area(grid)
 }

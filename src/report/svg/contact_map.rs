@@ -1,0 +1,366 @@
+//! The contact map of a run ([`contact_map_svg`]) and overlaid contact boundaries
+//! ([`contact_curves_svg`]): the plate in plan, to scale.
+
+use super::*;
+
+pub(super) const CONTACT_FILL: &str = "#a6cee3";
+pub(super) const CONTACT_EDGE: &str = "#1f4e79";
+pub(super) const LIFTED_FILL: &str = "#f4f4f4";
+pub(super) const TENSION_FILL: &str = "#fdae61";
+pub(super) const TENSION_EDGE: &str = "#d95f02";
+pub(super) const LOAD: &str = "#d62728";
+
+/// Plan-view frame of a plate drawing: maps plate coordinates into a pixel rectangle.
+pub(super) struct Plan {
+    pub(super) r: Rect,
+    pub(super) hx: f64,
+    pub(super) hy: f64,
+    pub(super) k: f64,
+}
+
+impl Plan {
+    pub(super) fn x(&self, x: f64) -> f64 {
+        self.r.x + (x + self.hx) * self.k
+    }
+
+    pub(super) fn y(&self, y: f64) -> f64 {
+        self.r.y + (self.hy - y) * self.k
+    }
+
+    pub(super) fn path(&self, loops: &[Vec<[f64; 2]>]) -> String {
+        let mut d = String::new();
+        for l in loops {
+            for (i, p) in l.iter().enumerate() {
+                if !(p[0].is_finite() && p[1].is_finite()) {
+                    continue;
+                }
+                let _ =
+                    write!(d, "{}{} {}", if i == 0 { "M" } else { "L" }, px(self.x(p[0])), px(self.y(p[1])));
+            }
+            d.push('Z');
+        }
+        d
+    }
+}
+
+/// The common part of the plan-view figures: heading, plate to scale with ticks and axis labels,
+/// and room for a side block of size `side` (legend, notes) to the right of the plate, or below
+/// it for plates more than twice as long as wide. Returns the document so far, the plan mapping
+/// and the top-left corner of the side block.
+pub(super) fn plan_frame(
+    title: &str,
+    subtitle: &str,
+    plate: (f64, f64),
+    side: (f64, f64),
+) -> (String, Plan, (f64, f64)) {
+    let valid = |v: f64| v.is_finite() && v > 0.0;
+    let lx = if valid(plate.0) { plate.0 } else { 1.0 };
+    let ly = if valid(plate.1) { plate.1 } else { 1.0 };
+    // elongated plates get the width, with the legend below them
+    let below = lx / ly > 2.0;
+    let (maxw, maxh) = if below { (700.0, 440.0) } else { (520.0, 440.0) };
+    let k = (maxw / lx).min(maxh / ly);
+    let (pw, ph) = (lx * k, ly * k);
+    // the same tick spacing on both axes: one step for the longer side's count
+    let long = pw.max(ph);
+    let target = ((long / 55.0) as usize).clamp(2, 12);
+    let step_axis = resolve_linear(&Axis::linear("").range(-lx.max(ly) / 2.0, lx.max(ly) / 2.0), &[], target);
+    let step = step_axis.ticks.windows(2).map(|w| w[1].0 - w[0].0).next().unwrap_or(1.0);
+    let ticks_for = |h: f64, label: &str| {
+        let n = ((2.0 * h) / step).round().max(1.0) as usize;
+        resolve_linear(&Axis::linear(label).range(-h, h), &[], n.max(1))
+    };
+    let mut xr = ticks_for(lx / 2.0, "x");
+    let mut yr = ticks_for(ly / 2.0, "y");
+    for r in [&mut xr, &mut yr] {
+        if r.ticks.len() < 2 {
+            *r = resolve_linear(&Axis::linear(&r.label).range(r.lo, r.hi), &[], 2);
+        }
+    }
+    let tick_w = yr.ticks.iter().map(|t| text_width(&t.1, 11.0)).fold(0.0, f64::max);
+    let left = tick_w + 40.0;
+    let width0 =
+        if below { (left + pw + 28.0).max(left + side.0 + 20.0) } else { left + pw + 28.0 + side.0 + 20.0 };
+    let width = width0.max(480.0);
+    let heading = Heading::new(title, subtitle, width);
+    let top = heading.height() + 2.0;
+    let (side_x, side_y) = if below { (left, top + ph + 62.0) } else { (left + pw + 28.0, top) };
+    let height = (top + ph + 58.0).max(side_y + side.1 + 16.0);
+    let mut s = String::new();
+    svg_open(&mut s, width, height);
+    let _ = writeln!(s, "<title>{}</title>", esc(title));
+    heading.draw(&mut s, width / 2.0);
+    let plan = Plan { r: Rect { x: left, y: top, w: pw, h: ph }, hx: lx / 2.0, hy: ly / 2.0, k };
+    // ticks (outside the plate), labels
+    for (v, label) in &xr.ticks {
+        let x = plan.x(*v);
+        let y0 = top + ph;
+        let _ = writeln!(
+            s,
+            r#"<line x1="{0}" y1="{1}" x2="{0}" y2="{2}" stroke="{INK}" stroke-width="1"/>"#,
+            px(x),
+            px(y0 + 4.0),
+            px(y0 + 9.0)
+        );
+        text(&mut s, x, y0 + 22.0, 11.0, "middle", "", label);
+    }
+    for (v, label) in &yr.ticks {
+        let y = plan.y(*v);
+        let _ = writeln!(
+            s,
+            r#"<line x1="{1}" y1="{0}" x2="{2}" y2="{0}" stroke="{INK}" stroke-width="1"/>"#,
+            px(y),
+            px(left - 9.0),
+            px(left - 4.0)
+        );
+        text(&mut s, left - 12.0, y + 4.0, 11.0, "end", "", label);
+    }
+    text(&mut s, left + pw / 2.0, top + ph + 44.0, 13.0, "middle", "", &xr.label);
+    text(&mut s, left - tick_w - 22.0, top + ph / 2.0 + 4.0, 13.0, "middle", "", &yr.label);
+    (s, plan, (side_x, side_y))
+}
+
+/// Writes the clip path of the plate (1 px beyond its outline) and returns its id.
+pub(super) fn plate_clip(s: &mut String, plan: &Plan, title: &str) -> String {
+    let clip = format!("{}-plate", id_prefix(title));
+    let _ = writeln!(
+        s,
+        r#"<clipPath id="{clip}"><rect x="{}" y="{}" width="{}" height="{}"/></clipPath>"#,
+        px(plan.r.x - 1.0),
+        px(plan.r.y - 1.0),
+        px(plan.r.w + 2.0),
+        px(plan.r.h + 2.0)
+    );
+    clip
+}
+
+pub(super) fn plate_outline(s: &mut String, plan: &Plan, fill: &str) {
+    let _ = writeln!(
+        s,
+        r#"<rect x="{}" y="{}" width="{}" height="{}" fill="{fill}" stroke="none"/>"#,
+        px(plan.r.x),
+        px(plan.r.y),
+        px(plan.r.w),
+        px(plan.r.h)
+    );
+}
+
+pub(super) fn plate_border(s: &mut String, plan: &Plan) {
+    let _ = writeln!(
+        s,
+        r#"<rect x="{}" y="{}" width="{}" height="{}" fill="none" stroke="{INK}" stroke-width="1.5"/>"#,
+        px(plan.r.x),
+        px(plan.r.y),
+        px(plan.r.w),
+        px(plan.r.h)
+    );
+}
+
+pub(super) fn load_marker(s: &mut String, x: f64, y: f64) {
+    let _ = writeln!(
+        s,
+        r#"<circle cx="{0}" cy="{1}" r="5.5" fill="{LOAD}" stroke="white" stroke-width="1.2"/><path d="M{2} {1}H{3}M{0} {4}V{5}" stroke="white" stroke-width="1.2"/>"#,
+        px(x),
+        px(y),
+        px(x - 3.2),
+        px(x + 3.2),
+        px(y - 3.2),
+        px(y + 3.2)
+    );
+}
+
+/// The contact map of a run: plate to scale, contact region filled, boundary stroked, load
+/// points marked, legend and contact fraction. Drawn from `r.grid` when it is valid (region and
+/// fraction from [`super::contour`]), else from `r.summary.contact_boundary` and
+/// `r.summary.contact_fraction`. The plate is `r.plate`, or the grid's extent when `r.plate` is
+/// not set; it is assumed centred on the origin.
+pub fn contact_map_svg(r: &RunResult) -> String {
+    let grid_ok = r.grid.check().is_ok();
+    let (fill_loops, stroke_loops, area, fraction) = if grid_ok {
+        let (a, f) = contact_area(&r.grid);
+        (contact_fill_loops(&r.grid), contact_boundary(&r.grid), a, f)
+    } else {
+        (
+            r.summary.contact_boundary.clone(),
+            r.summary.contact_boundary.clone(),
+            r.summary.contact_area,
+            r.summary.contact_fraction,
+        )
+    };
+    // the tension zone of a bilateral foundation (drawn over the contact region)
+    let bilateral = r.model.contact == "bilateral" && r.model.contact_nodes > 0;
+    let (tension_loops, tension_fraction) = if !bilateral {
+        (Vec::new(), 0.0)
+    } else if grid_ok {
+        (tension_fill_loops(&r.grid), tension_area(&r.grid).1)
+    } else {
+        (Vec::new(), r.summary.tension_fraction)
+    };
+    // the plate size, or the grid's extent when the result has none
+    let valid = |v: f64| v.is_finite() && v > 0.0;
+    let plate = if valid(r.plate.0) && valid(r.plate.1) {
+        r.plate
+    } else if grid_ok {
+        let g = &r.grid;
+        (g.xs[g.nx() - 1] - g.xs[0], g.ys[g.ny() - 1] - g.ys[0])
+    } else {
+        (1.0, 1.0)
+    };
+    let subtitle = format!(
+        "Contact map · {} plate {} × {}, {} foundation, {} contact",
+        r.model.theory,
+        format_number(plate.0, 4),
+        format_number(plate.1, 4),
+        r.model.foundation,
+        r.model.contact
+    );
+    let mut entries = vec![
+        Entry::Swatch { name: "contact".into(), fill: CONTACT_FILL.into(), stroke: CONTACT_EDGE.into() },
+        Entry::Swatch { name: "lift-off".into(), fill: LIFTED_FILL.into(), stroke: "#bbb".into() },
+        Entry::Series {
+            name: "contact boundary".into(),
+            color: CONTACT_EDGE.into(),
+            line: true,
+            dash: false,
+            mark: Mark::None,
+            fill: false,
+        },
+    ];
+    if bilateral {
+        entries.insert(
+            1,
+            Entry::Swatch {
+                name: "tension (r < 0)".into(),
+                fill: TENSION_FILL.into(),
+                stroke: TENSION_EDGE.into(),
+            },
+        );
+    }
+    if !r.load_points.is_empty() {
+        entries.push(Entry::Swatch { name: "load point".into(), fill: "none".into(), stroke: "none".into() });
+    }
+    let (lw, lh) = legend_size(&entries);
+    let mut stats = vec![
+        format!("contact fraction  {:.1} %", 100.0 * fraction),
+        format!("contact area  {}", format_number(area, 4)),
+        format!("{} boundary curve{}", stroke_loops.len(), if stroke_loops.len() == 1 { "" } else { "s" }),
+    ];
+    if bilateral {
+        stats.push(format!("tension fraction  {:.1} %", 100.0 * tension_fraction));
+        stats.push(format!("min reaction  {}", format_number(r.summary.min_reaction, 4)));
+    }
+    let stats_w = stats.iter().map(|t| text_width(t, 12.0)).fold(0.0, f64::max);
+    let side = (lw.max(stats_w), lh + 18.0 * stats.len() as f64 + 16.0);
+    let (mut s, plan, (lx, top)) = plan_frame(&r.title, &subtitle, plate, side);
+    let clip = plate_clip(&mut s, &plan, &r.title);
+    plate_outline(&mut s, &plan, LIFTED_FILL);
+    let _ = writeln!(s, r#"<g clip-path="url(#{clip})">"#);
+    if !fill_loops.is_empty() {
+        let _ = writeln!(
+            s,
+            r#"<path d="{}" fill="{CONTACT_FILL}" fill-rule="nonzero" stroke="none"/>"#,
+            plan.path(&fill_loops)
+        );
+    }
+    if !tension_loops.is_empty() {
+        let _ = writeln!(
+            s,
+            r#"<path d="{}" fill="{TENSION_FILL}" fill-rule="nonzero" stroke="{TENSION_EDGE}" stroke-width="1.2" stroke-linejoin="round"/>"#,
+            plan.path(&tension_loops)
+        );
+    }
+    // faint element grid
+    if grid_ok && r.grid.nx() <= 121 && r.grid.ny() <= 121 {
+        let mut d = String::new();
+        for &x in &r.grid.xs[1..r.grid.nx() - 1] {
+            let _ = write!(d, "M{} {}V{}", px(plan.x(x)), px(plan.r.y), px(plan.r.y + plan.r.h));
+        }
+        for &y in &r.grid.ys[1..r.grid.ny() - 1] {
+            let _ = write!(d, "M{} {}H{}", px(plan.r.x), px(plan.y(y)), px(plan.r.x + plan.r.w));
+        }
+        let _ = writeln!(
+            s,
+            r#"<path d="{d}" stroke="black" stroke-opacity="0.07" stroke-width="0.7" fill="none"/>"#
+        );
+    }
+    if !stroke_loops.is_empty() {
+        let _ = writeln!(
+            s,
+            r#"<path d="{}" fill="none" stroke="{CONTACT_EDGE}" stroke-width="2" stroke-linejoin="round"/>"#,
+            plan.path(&stroke_loops)
+        );
+    }
+    s.push_str("</g>\n");
+    plate_border(&mut s, &plan);
+    for p in &r.load_points {
+        if p[0].is_finite() && p[1].is_finite() {
+            load_marker(&mut s, plan.x(p[0]), plan.y(p[1]));
+        }
+    }
+    // legend at the right of the plate
+    legend_box(&mut s, lx, top, &entries);
+    if !r.load_points.is_empty() {
+        let k = entries.len() - 1;
+        load_marker(&mut s, lx + 23.0, top + 14.0 + 18.0 * k as f64);
+    }
+    for (k, t) in stats.iter().enumerate() {
+        text(&mut s, lx + 2.0, top + lh + 24.0 + 18.0 * k as f64, 12.0, "start", "", t);
+    }
+    s.push_str("</svg>\n");
+    s
+}
+
+/// Several sets of contact boundary curves on one plate outline, one colour per set, with a
+/// legend (e.g. the boundaries for several load positions, the paper's Fig. 12). Load points,
+/// if any, are marked.
+pub fn contact_curves_svg(
+    title: &str,
+    plate: (f64, f64),
+    sets: &[(String, Vec<Vec<[f64; 2]>>)],
+    load_points: &[[f64; 2]],
+) -> String {
+    let mut entries: Vec<Entry> = sets
+        .iter()
+        .enumerate()
+        .map(|(k, (name, _))| Entry::Series {
+            name: name.clone(),
+            color: PALETTE[k % PALETTE.len()].into(),
+            line: true,
+            dash: k >= PALETTE.len(),
+            mark: Mark::None,
+            fill: false,
+        })
+        .collect();
+    if !load_points.is_empty() {
+        entries.push(Entry::Swatch { name: "load point".into(), fill: "none".into(), stroke: "none".into() });
+    }
+    let (mut s, plan, (lx, top)) = plan_frame(title, "", plate, legend_size(&entries));
+    let clip = plate_clip(&mut s, &plan, title);
+    plate_outline(&mut s, &plan, "white");
+    let _ = writeln!(s, r#"<g clip-path="url(#{clip})">"#);
+    for (k, (_, loops)) in sets.iter().enumerate() {
+        let da = if k >= PALETTE.len() { r#" stroke-dasharray="6 3""# } else { "" };
+        let _ = writeln!(
+            s,
+            r#"<path d="{}" fill="none" stroke="{}" stroke-width="2" stroke-linejoin="round"{da}/>"#,
+            plan.path(loops),
+            PALETTE[k % PALETTE.len()]
+        );
+    }
+    s.push_str("</g>\n");
+    plate_border(&mut s, &plan);
+    for p in load_points {
+        if p[0].is_finite() && p[1].is_finite() {
+            load_marker(&mut s, plan.x(p[0]), plan.y(p[1]));
+        }
+    }
+    if !entries.is_empty() {
+        legend_box(&mut s, lx, top, &entries);
+        if !load_points.is_empty() {
+            let k = entries.len() - 1;
+            load_marker(&mut s, lx + 23.0, top + 14.0 + 18.0 * k as f64);
+        }
+    }
+    s.push_str("</svg>\n");
+    s
+}

@@ -1,0 +1,162 @@
+//! The profile figures of a run: deflection and pressure ([`profile_svg`]) and moments
+//! ([`profile_moments_svg`]) along a line, lifted stretches shaded.
+
+use super::*;
+
+/// The abscissa of a profile: `x`, `y`, or distance along it, with its axis label.
+pub(super) fn profile_abscissa(p: &ProfileOut) -> (Vec<f64>, String) {
+    let n = p.x.len().min(p.y.len());
+    if n == 0 {
+        return (Vec::new(), "x".into());
+    }
+    let span = |v: &[f64]| {
+        v.iter().fold(f64::NEG_INFINITY, |m, &a| m.max(a)) - v.iter().fold(f64::INFINITY, |m, &a| m.min(a))
+    };
+    let (sx, sy) = (span(&p.x[..n]), span(&p.y[..n]));
+    let scale = sx.abs().max(sy.abs()).max(1e-300);
+    if sy <= 1e-12 * scale {
+        (p.x[..n].to_vec(), format!("x   (along y = {})", format_number(p.y[0], 4)))
+    } else if sx <= 1e-12 * scale {
+        (p.y[..n].to_vec(), format!("y   (along x = {})", format_number(p.x[0], 4)))
+    } else {
+        let mut d = vec![0.0];
+        for i in 1..n {
+            let (dx, dy) = (p.x[i] - p.x[i - 1], p.y[i] - p.y[i - 1]);
+            d.push(d[i - 1] + (dx * dx + dy * dy).sqrt());
+        }
+        (
+            d,
+            format!(
+                "distance along the profile from ({}, {})",
+                format_number(p.x[0], 4),
+                format_number(p.y[0], 4)
+            ),
+        )
+    }
+}
+
+/// Intervals of the abscissa where the profile is lifted off (same indicator as the contact
+/// map, interpolated linearly between samples).
+pub(super) fn lift_off_bands(t: &[f64], p: &ProfileOut) -> Vec<(f64, f64)> {
+    let n = t.len().min(p.reaction.len()).min(p.gap.len()).min(p.w.len());
+    if n == 0 {
+        return Vec::new();
+    }
+    let fin = |v: f64| if v.is_finite() { v } else { 0.0 };
+    let (mut sr, mut sw, mut mr, mut mg) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
+    for i in 0..n {
+        let r = fin(p.reaction[i]).abs();
+        if r > 0.0 {
+            sr += r;
+            sw += fin(p.w[i]).abs();
+        }
+        mr = mr.max(r);
+        mg = mg.max(fin(p.gap[i]));
+    }
+    let k = if sr > 0.0 && sw > 0.0 {
+        sr / sw
+    } else if mr > 0.0 && mg > 0.0 {
+        mr / mg
+    } else {
+        mr.max(1.0)
+    };
+    let s: Vec<f64> = (0..n).map(|i| fin(p.reaction[i]).abs() / k - fin(p.gap[i])).collect();
+    let lifted = |v: f64| v < 0.0;
+    let mut bands = Vec::new();
+    let mut start: Option<f64> = if lifted(s[0]) { Some(t[0]) } else { None };
+    for i in 1..n {
+        let (a, b) = (s[i - 1], s[i]);
+        if lifted(a) != lifted(b) {
+            let f = a / (a - b);
+            let tc = t[i - 1] + f * (t[i] - t[i - 1]);
+            match start.take() {
+                Some(t0) => bands.push((t0, tc)),
+                None => start = Some(tc),
+            }
+        }
+    }
+    if let Some(t0) = start {
+        bands.push((t0, t[n - 1]));
+    }
+    bands
+}
+
+pub(super) fn profile_subtitle(p: &ProfileOut) -> String {
+    let n = p.x.len().min(p.y.len());
+    if n == 0 {
+        return "no points".into();
+    }
+    format!(
+        "from ({}, {}) to ({}, {}), {} points",
+        format_number(p.x[0], 4),
+        format_number(p.y[0], 4),
+        format_number(p.x[n - 1], 4),
+        format_number(p.y[n - 1], 4),
+        n
+    )
+}
+
+/// Deflection (top, axis inverted: positive down) and contact pressure (bottom) along one
+/// profile, lifted stretches shaded. See the module docs.
+pub fn profile_svg(name: &str, p: &ProfileOut) -> String {
+    let (t, xlabel) = profile_abscissa(p);
+    let bands = lift_off_bands(&t, p);
+    let band_label = "lift-off".to_string();
+    let upper = Panel {
+        x: Axis::linear(&xlabel).tight(),
+        y: Axis::linear("deflection w\npositive down ↓ (axis inverted)").inverted(),
+        series: vec![Series::new("deflection w", &t, &p.w).color(PALETTE[0])],
+        bands: bands.clone(),
+        band_label: band_label.clone(),
+        hlines: vec![0.0],
+        legend: LegendPos::Auto,
+    };
+    let lower = Panel {
+        x: Axis::linear(&xlabel).tight(),
+        y: Axis::linear("contact pressure").with_zero(),
+        series: vec![Series::new("reaction (compression)", &t, &p.reaction).color(PALETTE[1]).filled()],
+        bands,
+        band_label,
+        hlines: vec![0.0],
+        legend: LegendPos::Auto,
+    };
+    Figure {
+        title: format!("Profile “{name}”: deflection and contact pressure"),
+        subtitle: profile_subtitle(p),
+        panel_height: 230.0,
+        panels: vec![upper, lower],
+        share_x: true,
+        ..Figure::default()
+    }
+    .to_svg()
+}
+
+/// Bending moments `mx`, `my` and twisting moment `mxy` along one profile (sagging positive).
+pub fn profile_moments_svg(name: &str, p: &ProfileOut) -> String {
+    let (t, xlabel) = profile_abscissa(p);
+    let bands = lift_off_bands(&t, p);
+    let panel = Panel {
+        x: Axis::linear(&xlabel).tight(),
+        y: Axis::linear("moment per unit length"),
+        series: vec![
+            Series::new("mx", &t, &p.mx).color(PALETTE[0]),
+            Series::new("my", &t, &p.my).color(PALETTE[1]),
+            Series::new("mxy", &t, &p.mxy).color(PALETTE[2]).dashed(),
+        ],
+        bands,
+        band_label: "lift-off".into(),
+        hlines: vec![0.0],
+        legend: LegendPos::Auto,
+    };
+    Figure {
+        title: format!("Profile “{name}”: moments (sagging positive)"),
+        subtitle: profile_subtitle(p),
+        panels: vec![panel],
+        ..Figure::default()
+    }
+    .to_svg()
+}
+
+// ---------------------------------------------------------------------------------------------
+// Contact map
+// ---------------------------------------------------------------------------------------------

@@ -1,0 +1,553 @@
+//! Rendering a [`Figure`]: the SVG document, headings, markers and the panels (frame, grid,
+//! ticks, series, bands).
+
+use super::*;
+
+/// A pixel rectangle.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Rect {
+    pub(super) x: f64,
+    pub(super) y: f64,
+    pub(super) w: f64,
+    pub(super) h: f64,
+}
+
+pub(super) fn svg_open(s: &mut String, w: f64, h: f64) {
+    let _ = writeln!(
+        s,
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}" font-family="{FONT}" font-size="12" fill="{INK}">"#,
+        w = px(w),
+        h = px(h)
+    );
+    let _ = writeln!(s, r#"<rect width="100%" height="100%" fill="white"/>"#);
+}
+
+pub(super) fn text(s: &mut String, x: f64, y: f64, size: f64, anchor: &str, extra: &str, t: &str) {
+    let _ = writeln!(
+        s,
+        r#"<text x="{}" y="{}" font-size="{}" text-anchor="{anchor}"{extra}>{}</text>"#,
+        px(x),
+        px(y),
+        size,
+        esc(t)
+    );
+}
+
+/// Word-wraps a title into at most `max_lines` lines of `max_chars`, the last one cut with "…".
+pub(super) fn wrap(s: &str, max_chars: usize, max_lines: usize) -> Vec<String> {
+    let mut lines: Vec<String> = Vec::new();
+    let mut cur = String::new();
+    for word in s.split_whitespace() {
+        let len = cur.chars().count() + word.chars().count() + usize::from(!cur.is_empty());
+        if !cur.is_empty() && len > max_chars {
+            lines.push(std::mem::take(&mut cur));
+        }
+        if !cur.is_empty() {
+            cur.push(' ');
+        }
+        cur.push_str(word);
+    }
+    if !cur.is_empty() {
+        lines.push(cur);
+    }
+    if lines.len() > max_lines {
+        let rest = lines[max_lines - 1..].join(" ");
+        lines.truncate(max_lines - 1);
+        lines.push(rest);
+    }
+    lines.into_iter().map(|l| ellipsize(&l, max_chars)).collect()
+}
+
+/// Title (bold, wrapped to two lines) and subtitle (grey) of a figure `width` px wide.
+pub(super) struct Heading {
+    pub(super) title: Vec<String>,
+    pub(super) subtitle: Vec<String>,
+}
+
+impl Heading {
+    pub(super) fn new(title: &str, subtitle: &str, width: f64) -> Self {
+        Heading {
+            title: wrap(title, (width / (15.0 * 0.62)) as usize, 2),
+            subtitle: wrap(subtitle, (width / (12.0 * 0.6)) as usize, 1),
+        }
+    }
+
+    /// Height taken above the plot area, including the margins.
+    pub(super) fn height(&self) -> f64 {
+        14.0 + 20.0 * self.title.len() as f64
+            + if self.title.is_empty() { 0.0 } else { 4.0 }
+            + 17.0 * self.subtitle.len() as f64
+            + 12.0
+    }
+
+    /// Draws the heading centred on `cx`.
+    pub(super) fn draw(&self, s: &mut String, cx: f64) {
+        let mut y = 14.0;
+        for line in &self.title {
+            y += 20.0;
+            text(s, cx, y - 4.0, 15.0, "middle", r#" font-weight="bold""#, line);
+        }
+        if !self.title.is_empty() {
+            y += 4.0;
+        }
+        for line in &self.subtitle {
+            y += 17.0;
+            text(s, cx, y - 3.0, 12.0, "middle", &format!(r#" fill="{MUTED}""#), line);
+        }
+    }
+}
+
+/// A short stable id prefix from the document title, so that several figures inlined in one
+/// HTML page do not share clip-path ids.
+pub(super) fn id_prefix(title: &str) -> String {
+    let mut h: u32 = 2166136261;
+    for b in title.bytes() {
+        h = (h ^ b as u32).wrapping_mul(16777619);
+    }
+    format!("tl{:06x}", h & 0xffffff)
+}
+
+pub(super) fn marker_svg(s: &mut String, m: Mark, x: f64, y: f64, color: &str) {
+    let r = 3.4;
+    let stroke = r#" stroke="white" stroke-width="0.8""#;
+    match m {
+        Mark::None => {}
+        Mark::Circle => {
+            let _ = writeln!(s, r#"<circle cx="{}" cy="{}" r="{r}" fill="{color}"{stroke}/>"#, px(x), px(y));
+        }
+        Mark::Ring => {
+            let _ = writeln!(
+                s,
+                r#"<circle cx="{}" cy="{}" r="{r}" fill="white" stroke="{color}" stroke-width="1.5"/>"#,
+                px(x),
+                px(y)
+            );
+        }
+        Mark::Square => {
+            let _ = writeln!(
+                s,
+                r#"<rect x="{}" y="{}" width="{}" height="{}" fill="{color}"{stroke}/>"#,
+                px(x - r),
+                px(y - r),
+                px(2.0 * r),
+                px(2.0 * r)
+            );
+        }
+        Mark::Triangle => {
+            let q = r * 1.2;
+            let _ = writeln!(
+                s,
+                r#"<path d="M{} {}L{} {}L{} {}Z" fill="{color}"{stroke}/>"#,
+                px(x),
+                px(y - q),
+                px(x + q),
+                px(y + 0.75 * q),
+                px(x - q),
+                px(y + 0.75 * q)
+            );
+        }
+        Mark::Diamond => {
+            let q = r * 1.3;
+            let _ = writeln!(
+                s,
+                r#"<path d="M{} {}L{} {}L{} {}L{} {}Z" fill="{color}"{stroke}/>"#,
+                px(x),
+                px(y - q),
+                px(x + q),
+                px(y),
+                px(x),
+                px(y + q),
+                px(x - q),
+                px(y)
+            );
+        }
+    }
+}
+
+impl Figure {
+    /// Renders the figure as a standalone SVG document.
+    pub fn to_svg(&self) -> String {
+        let n = self.panels.len().max(1);
+        let x_target = ((self.width - 120.0) / 80.0).clamp(3.0, 10.0) as usize;
+        // ---- axes
+        let xdata = |p: &Panel| -> Vec<f64> {
+            let mut v: Vec<f64> = p.series.iter().flat_map(|s| s.x.iter().copied()).collect();
+            v.extend(p.bands.iter().flat_map(|b| [b.0, b.1]));
+            v
+        };
+        let shared_x = if self.share_x && !self.panels.is_empty() {
+            let all: Vec<f64> = self.panels.iter().flat_map(xdata).collect();
+            let bottom = &self.panels[self.panels.len() - 1];
+            Some(resolve(&bottom.x, &all, x_target))
+        } else {
+            None
+        };
+        let xs: Vec<Resolved> = self
+            .panels
+            .iter()
+            .map(|p| match &shared_x {
+                Some(r) => r.clone(),
+                None => resolve(&p.x, &xdata(p), x_target),
+            })
+            .collect();
+        let target_y = if self.panel_height < 200.0 { 4 } else { 6 };
+        let ys: Vec<Resolved> = self
+            .panels
+            .iter()
+            .map(|p| {
+                let mut d: Vec<f64> = p
+                    .series
+                    .iter()
+                    .flat_map(|s| {
+                        let m = s.x.len().min(s.y.len());
+                        s.y[..m].to_vec()
+                    })
+                    .collect();
+                d.extend(p.hlines.iter().copied());
+                if p.series.iter().any(|s| s.fill) && p.y.scale == Scale::Linear {
+                    d.push(0.0);
+                }
+                resolve(&p.y, &d, target_y)
+            })
+            .collect();
+        // ---- layout
+        let tick_w =
+            ys.iter().flat_map(|r| r.ticks.iter().map(|t| text_width(&t.1, 11.0))).fold(0.0, f64::max);
+        let extra_lines = ys.iter().map(|r| r.label.lines().count().saturating_sub(1)).max().unwrap_or(0);
+        let left = (tick_w + 42.0 + 15.0 * extra_lines as f64).max(64.0);
+        let right = 24.0
+            + self
+                .panels
+                .iter()
+                .map(|p| {
+                    let e = panel_entries(p);
+                    if legend_outside(p, &e) {
+                        legend_size(&e).0 + 14.0
+                    } else {
+                        0.0
+                    }
+                })
+                .fold(0.0, f64::max);
+        let width = self.width.max(240.0);
+        let heading = Heading::new(&self.title, &self.subtitle, width);
+        let top = heading.height();
+        let gap = if self.share_x { 16.0 } else { 62.0 };
+        let x_lines = self.panels.last().map(|p| p.x.label.lines().count().max(1)).unwrap_or(1);
+        let bottom = 54.0 + 15.0 * (x_lines - 1) as f64;
+        let ph = self.panel_height.max(60.0);
+        let height = top + n as f64 * ph + (n - 1) as f64 * gap + bottom;
+        let pw = width - left - right;
+
+        let mut s = String::new();
+        svg_open(&mut s, width, height);
+        let _ = writeln!(s, "<title>{}</title>", esc(&self.title));
+        heading.draw(&mut s, left + pw / 2.0);
+        let prefix = id_prefix(&self.title);
+        for (k, p) in self.panels.iter().enumerate() {
+            let rect = Rect { x: left, y: top + k as f64 * (ph + gap), w: pw, h: ph };
+            let show_x = !self.share_x || k + 1 == self.panels.len();
+            render_panel(&mut s, p, &xs[k], &ys[k], rect, show_x, &format!("{prefix}-{k}"));
+        }
+        s.push_str("</svg>\n");
+        s
+    }
+}
+
+/// Colour and dashing of the k-th series: palette colours, dashed on the second round.
+pub(super) fn series_look(k: usize, s: &Series) -> (String, bool) {
+    let color = s.color.clone().unwrap_or_else(|| PALETTE[k % PALETTE.len()].to_string());
+    (color, s.dash || (s.color.is_none() && k >= PALETTE.len()))
+}
+
+/// The legend entries of a panel: named series, then the band label.
+pub(super) fn panel_entries(p: &Panel) -> Vec<Entry> {
+    let mut entries: Vec<Entry> = p
+        .series
+        .iter()
+        .enumerate()
+        .filter(|(_, s)| !s.name.is_empty())
+        .map(|(k, s)| {
+            let (color, dash) = series_look(k, s);
+            Entry::Series { name: s.name.clone(), color, line: s.line, dash, mark: s.mark, fill: s.fill }
+        })
+        .collect();
+    if !p.band_label.is_empty() && !p.bands.is_empty() {
+        entries.push(Entry::Swatch {
+            name: p.band_label.clone(),
+            fill: BAND.into(),
+            stroke: "#c9c9c9".into(),
+        });
+    }
+    entries
+}
+
+pub(super) fn legend_outside(p: &Panel, entries: &[Entry]) -> bool {
+    !entries.is_empty()
+        && (p.legend == LegendPos::Outside
+            || (p.legend == LegendPos::Auto && entries.len() > LEGEND_INSIDE_MAX))
+}
+
+pub(super) fn render_panel(
+    s: &mut String,
+    p: &Panel,
+    xr: &Resolved,
+    yr: &Resolved,
+    r: Rect,
+    show_x: bool,
+    id: &str,
+) {
+    let mx = |v: f64| xr.frac(v).map(|f| r.x + f * r.w);
+    let my = |v: f64| yr.frac(v).map(|f| r.y + r.h - f * r.h);
+    let _ = writeln!(
+        s,
+        r#"<clipPath id="{id}"><rect x="{}" y="{}" width="{}" height="{}"/></clipPath>"#,
+        px(r.x),
+        px(r.y),
+        px(r.w),
+        px(r.h)
+    );
+    // bands
+    for &(a, b) in &p.bands {
+        if let (Some(xa), Some(xb)) = (mx(a), mx(b)) {
+            let (x0, x1) = (xa.min(xb).max(r.x), xa.max(xb).min(r.x + r.w));
+            if x1 > x0 {
+                let _ = writeln!(
+                    s,
+                    r##"<rect x="{}" y="{}" width="{}" height="{}" fill="{BAND}"/>"##,
+                    px(x0),
+                    px(r.y),
+                    px(x1 - x0),
+                    px(r.h)
+                );
+            }
+        }
+    }
+    // grid
+    for (v, _) in &xr.ticks {
+        if let Some(x) = mx(*v) {
+            let _ = writeln!(
+                s,
+                r#"<line x1="{0}" y1="{1}" x2="{0}" y2="{2}" stroke="{GRID}" stroke-width="1"/>"#,
+                px(x),
+                px(r.y),
+                px(r.y + r.h)
+            );
+        }
+    }
+    for (v, _) in &yr.ticks {
+        if let Some(y) = my(*v) {
+            let _ = writeln!(
+                s,
+                r#"<line x1="{1}" y1="{0}" x2="{2}" y2="{0}" stroke="{GRID}" stroke-width="1"/>"#,
+                px(y),
+                px(r.x),
+                px(r.x + r.w)
+            );
+        }
+    }
+    // reference lines
+    for &v in &p.hlines {
+        if let Some(y) = my(v) {
+            let _ = writeln!(
+                s,
+                r##"<line x1="{1}" y1="{0}" x2="{2}" y2="{0}" stroke="#888" stroke-width="1"/>"##,
+                px(y),
+                px(r.x),
+                px(r.x + r.w)
+            );
+        }
+    }
+    // series
+    let _ = writeln!(s, r#"<g clip-path="url(#{id})">"#);
+    let mut pix_points: Vec<(f64, f64)> = Vec::new();
+    for (k, ser) in p.series.iter().enumerate() {
+        let (color, dash) = series_look(k, ser);
+        let m = ser.x.len().min(ser.y.len());
+        let pts: Vec<Option<(f64, f64)>> = (0..m)
+            .map(|i| match (mx(ser.x[i]), my(ser.y[i])) {
+                (Some(a), Some(b)) => Some((a, b)),
+                _ => None,
+            })
+            .collect();
+        pix_points.extend(pts.iter().flatten().copied());
+        let runs: Vec<Vec<(f64, f64)>> = pts
+            .split(|p| p.is_none())
+            .map(|run| run.iter().flatten().copied().collect::<Vec<_>>())
+            .filter(|run| !run.is_empty())
+            .collect();
+        if ser.fill {
+            let base = my(0.0).unwrap_or(r.y + r.h).clamp(r.y, r.y + r.h);
+            for run in runs.iter().filter(|run| run.len() >= 2) {
+                let mut d = format!("M{} {}", px(run[0].0), px(base));
+                for &(x, y) in run {
+                    let _ = write!(d, "L{} {}", px(x), px(y));
+                }
+                let _ = write!(d, "L{} {}Z", px(run[run.len() - 1].0), px(base));
+                let _ = writeln!(s, r#"<path d="{d}" fill="{color}" fill-opacity="0.18" stroke="none"/>"#);
+            }
+        }
+        if ser.line {
+            let da = if dash { r#" stroke-dasharray="6 3""# } else { "" };
+            for run in runs.iter().filter(|run| run.len() >= 2) {
+                let mut d = String::new();
+                for (i, &(x, y)) in run.iter().enumerate() {
+                    let _ = write!(d, "{}{} {}", if i == 0 { "M" } else { "L" }, px(x), px(y));
+                }
+                let _ = writeln!(
+                    s,
+                    r#"<path d="{d}" fill="none" stroke="{color}" stroke-width="2" stroke-linejoin="round" stroke-linecap="round"{da}/>"#
+                );
+            }
+        }
+        for &(x, y) in pts.iter().flatten() {
+            marker_svg(s, ser.mark, x, y, &color);
+        }
+    }
+    s.push_str("</g>\n");
+    // frame
+    let _ = writeln!(
+        s,
+        r#"<rect x="{}" y="{}" width="{}" height="{}" fill="none" stroke="{INK}" stroke-width="1"/>"#,
+        px(r.x),
+        px(r.y),
+        px(r.w),
+        px(r.h)
+    );
+    // ticks and labels
+    for &v in &xr.minor {
+        if let Some(x) = mx(v) {
+            let _ = writeln!(
+                s,
+                r#"<line x1="{0}" y1="{1}" x2="{0}" y2="{2}" stroke="{INK}" stroke-width="0.8"/>"#,
+                px(x),
+                px(r.y + r.h),
+                px(r.y + r.h + 3.0)
+            );
+        }
+    }
+    for &v in &yr.minor {
+        if let Some(y) = my(v) {
+            let _ = writeln!(
+                s,
+                r#"<line x1="{1}" y1="{0}" x2="{2}" y2="{0}" stroke="{INK}" stroke-width="0.8"/>"#,
+                px(y),
+                px(r.x - 3.0),
+                px(r.x)
+            );
+        }
+    }
+    for (v, label) in &xr.ticks {
+        if let Some(x) = mx(*v) {
+            let _ = writeln!(
+                s,
+                r#"<line x1="{0}" y1="{1}" x2="{0}" y2="{2}" stroke="{INK}" stroke-width="1"/>"#,
+                px(x),
+                px(r.y + r.h),
+                px(r.y + r.h + 5.0)
+            );
+            if show_x {
+                text(s, x, r.y + r.h + 18.0, 11.0, "middle", "", label);
+            }
+        }
+    }
+    let mut max_tick_w: f64 = 0.0;
+    for (v, label) in &yr.ticks {
+        if let Some(y) = my(*v) {
+            let _ = writeln!(
+                s,
+                r#"<line x1="{1}" y1="{0}" x2="{2}" y2="{0}" stroke="{INK}" stroke-width="1"/>"#,
+                px(y),
+                px(r.x - 5.0),
+                px(r.x)
+            );
+            text(s, r.x - 8.0, y + 4.0, 11.0, "end", "", label);
+            max_tick_w = max_tick_w.max(text_width(label, 11.0));
+        }
+    }
+    if show_x && !xr.label.is_empty() {
+        for (k, line) in xr.label.lines().enumerate() {
+            let (size, extra) = label_style(k);
+            let y = r.y + r.h + 40.0 + 15.0 * k as f64;
+            text(s, r.x + r.w / 2.0, y, size, "middle", &extra, line);
+        }
+    }
+    if !yr.label.is_empty() {
+        let lines: Vec<&str> = yr.label.lines().collect();
+        let ly = r.y + r.h / 2.0;
+        for (k, line) in lines.iter().enumerate() {
+            // the first line outermost, further lines toward the axis
+            let lx = r.x - max_tick_w - 22.0 - 15.0 * (lines.len() - 1 - k) as f64;
+            let (size, extra) = label_style(k);
+            // shrink a long label to fit the panel height, cut it only below 10 px
+            let chars = line.chars().count().max(1) as f64;
+            let size = (r.h / (0.6 * chars)).clamp(10.0, size).floor();
+            let max_chars = (r.h / (size * 0.6)) as usize;
+            text(
+                s,
+                lx,
+                ly,
+                size,
+                "middle",
+                &format!(r#" transform="rotate(-90 {} {})"{extra}"#, px(lx), px(ly)),
+                &ellipsize(line, max_chars),
+            );
+        }
+    }
+    // legend
+    let entries = panel_entries(p);
+    if entries.is_empty() || p.legend == LegendPos::Hidden {
+        return;
+    }
+    let (lw, lh) = legend_size(&entries);
+    if legend_outside(p, &entries) {
+        legend_box(s, r.x + r.w + 14.0, r.y, &entries);
+        return;
+    }
+    let m = 8.0;
+    let corners = [
+        (LegendPos::TopRight, r.x + r.w - lw - m, r.y + m),
+        (LegendPos::TopLeft, r.x + m, r.y + m),
+        (LegendPos::BottomRight, r.x + r.w - lw - m, r.y + r.h - lh - m),
+        (LegendPos::BottomLeft, r.x + m, r.y + r.h - lh - m),
+    ];
+    let (_, lx, ly) = match p.legend {
+        LegendPos::Auto => {
+            // fewest covered points; sample line segments too so that lines are avoided
+            let mut dense = pix_points.clone();
+            for ser in &p.series {
+                let m = ser.x.len().min(ser.y.len());
+                for i in 1..m {
+                    if let (Some(a), Some(b), Some(c), Some(d)) =
+                        (mx(ser.x[i - 1]), my(ser.y[i - 1]), mx(ser.x[i]), my(ser.y[i]))
+                    {
+                        for t in [0.25, 0.5, 0.75] {
+                            dense.push((a + t * (c - a), b + t * (d - b)));
+                        }
+                    }
+                }
+            }
+            let cover = |x: f64, y: f64| {
+                dense
+                    .iter()
+                    .filter(|&&(a, b)| a >= x - 4.0 && a <= x + lw + 4.0 && b >= y - 4.0 && b <= y + lh + 4.0)
+                    .count()
+            };
+            let mut best = corners[0];
+            let mut best_n = usize::MAX;
+            for c in corners {
+                let n = cover(c.1, c.2);
+                if n < best_n {
+                    best = c;
+                    best_n = n;
+                }
+            }
+            best
+        }
+        pos => *corners.iter().find(|c| c.0 == pos).unwrap_or(&corners[0]),
+    };
+    legend_box(s, lx, ly, &entries);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Profiles
+// ---------------------------------------------------------------------------------------------

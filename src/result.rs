@@ -1,0 +1,362 @@
+//! The result of one run: the types of the result JSON of SCENES.md (schema 1) plus the
+//! full-plate vertex grid the plots need. The engine ([`crate::run`], [`crate::post`]) fills
+//! them; [`crate::report`] writes them as JSON, VTK, SVG and text.
+
+use serde::Serialize;
+use std::collections::BTreeMap;
+
+/// `model` section of the result JSON.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct ModelInfo {
+    /// plate theory: "mindlin" | "kirchhoff"
+    pub theory: String,
+    /// foundation model: "winkler" | "half-space" | "none"
+    pub foundation: String,
+    /// "tensionless" | "bilateral"
+    pub contact: String,
+    /// the symmetric part actually modelled: "none" | "x" | "y" | "xy"
+    pub symmetry: String,
+    /// elements of the modelled part
+    pub elements: usize,
+    /// nodes of the modelled part
+    pub nodes: usize,
+    /// degrees of freedom of the modelled part
+    pub dofs: usize,
+    /// nodes where the foundation reacts (the LCP unknowns)
+    pub contact_nodes: usize,
+    /// physical effects in the model, e.g. "plate bending", "unilateral contact"
+    pub effects: Vec<String>,
+    /// elastic half-space scenes only: the dimensionless numbers of the paper's §3.2
+    /// (extension of the result contract, docs/scenes.md)
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub half_space: Option<HalfSpaceInfo>,
+}
+
+/// `model.half_space`: relative stiffness and reference settlement of a plate on an elastic
+/// half-space (Gorbunov-Possadov & Serebrjanyi 1961, as used by the paper's §3.2).
+#[derive(Debug, Clone, Copy, Serialize, PartialEq)]
+pub struct HalfSpaceInfo {
+    /// half side $a$ used in eq. (36): $l_x/2$ for a square, $\sqrt{l_x l_y}/2$ (the half side
+    /// of the square of the same area) for a rectangle
+    pub half_side: f64,
+    /// eq. (36): $\gamma = \pi E_b a^3 / (D (1-\nu_b^2))$; the plate counts as rigid for
+    /// $\gamma \le 8$
+    pub gamma: f64,
+    /// the settlement of a rigid plate under the total load $P$ (the normalisation of Figs. 7
+    /// and 9): eq. (37), $W_r = 0.913 (1-\nu_b^2) P / (2 a E_b)$, for a square plate; the rigid
+    /// punch of the engine's own $T$ ([`rigid_punch_settlement`](Self::rigid_punch_settlement))
+    /// for a rectangle
+    pub rigid_settlement: f64,
+    /// extension: which definition `rigid_settlement` is: `"eq37"` (square) or `"punch"`
+    /// (rectangle)
+    pub rigid_settlement_definition: &'static str,
+    /// extension: the rigid-punch settlement of the engine's own flexibility matrix,
+    /// $W = P / K$ with $K$ the force per unit uniform settlement of the plate's contact nodes
+    /// ($T\mathbf r = \mathbf w$, $K$ = copies · $\mathbf w^\top\mathbf r$); it converges to
+    /// $0.8678 (1-\nu_b^2) P/(2 a E_b)$ for a square (docs/method/foundations.md §5.8)
+    pub rigid_punch_settlement: f64,
+}
+
+/// `solve.certificate`: the a-posteriori check of the LCP solution.
+#[derive(Debug, Clone, Copy, Serialize, PartialEq, Default)]
+pub struct CertificateOut {
+    /// complementarity residual of the LCP solution (see `lcp::Certificate`)
+    pub complementarity: f64,
+    /// smallest component of w = M z + q (≥ 0, to round-off, when feasible)
+    pub min_w: f64,
+    /// smallest component of z (≥ 0, to round-off, when feasible)
+    pub min_z: f64,
+    /// equilibrium residual of the recovered plate fields
+    pub equilibrium: f64,
+}
+
+/// `solve.balance` (extension): the global balance of the whole plate — loads against foundation
+/// pressure plus support reactions — along each rigid motion the model can represent
+/// (see `certificate`).
+#[derive(Debug, Clone, Copy, Serialize, PartialEq, Default)]
+pub struct BalanceOut {
+    /// vertical force: load − foundation − supports (user units, full plate)
+    pub force: f64,
+    /// moment about the y axis through the centroid (the work along w = x); absent when a
+    /// symmetry plane balances it
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub moment_y: Option<f64>,
+    /// moment about the x axis through the centroid (the work along w = y); absent when a
+    /// symmetry plane balances it
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub moment_x: Option<f64>,
+    /// the load's own scale P_s = Σ|R_w| (full plate)
+    pub total_load_scale: f64,
+    /// the length scale L of the moments (the longer side)
+    pub length_scale: f64,
+    /// the largest of |force| / (P_s + floor/1e-9) and |moment| / (P_s L + floor/1e-9): ≤ 1e-9
+    /// means balanced to 1e-9 of the load plus the support sum's round-off
+    pub relative: f64,
+    /// the support sum's round-off allowance 64 ε Σ|support terms|, relative to P_s (P_s L)
+    pub roundoff_floor: f64,
+}
+
+/// `solve.seconds`: wall-clock timings.
+#[derive(Debug, Clone, Serialize, PartialEq, Default)]
+pub struct Seconds {
+    /// assembly time, s
+    pub assemble: f64,
+    /// LCP solve time, s
+    pub lcp: f64,
+    /// total run time, s
+    pub total: f64,
+}
+
+/// `solve` section.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct SolveInfo {
+    /// 1 | 2 | 3, or null when no LCP was needed
+    pub formulation: Option<u8>,
+    /// "lemke" | "bpp" | "none" (bilateral / skipped)
+    pub lcp: String,
+    /// order n of the LCP
+    pub lcp_order: usize,
+    /// pivots (or iterations) of the LCP solver
+    pub pivots: usize,
+    /// a-posteriori check of the solution
+    pub certificate: CertificateOut,
+    /// timings
+    pub seconds: Seconds,
+    /// extension: why this formulation, or why no LCP was built
+    pub reason: String,
+    /// extension: the certificate relative to its scales (complementarity / (max r ·
+    /// displacement scale), min reaction / max r, min gap / displacement scale, equilibrium as a
+    /// backward error; the displacement scale is the larger of the largest gap and the largest
+    /// nodal deflection)
+    pub certificate_relative: CertificateOut,
+    /// extension: the global balance of force and moments (see [`BalanceOut`])
+    pub balance: BalanceOut,
+    /// extension: what the user should know about a certified answer (absent when empty): e.g.
+    /// that the contact set does not restrain the plate's rigid-body motion, so the reactions
+    /// are unique but the displacements are one of many solutions
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub warnings: Vec<String>,
+}
+
+/// `summary` section.
+#[derive(Debug, Clone, Serialize, PartialEq, Default)]
+pub struct Summary {
+    /// largest w (toward the foundation)
+    pub max_deflection: f64,
+    /// smallest w (most negative: largest lift)
+    pub min_deflection: f64,
+    /// largest contact pressure
+    pub max_reaction: f64,
+    /// resultant of the applied loads, full plate
+    pub total_load: f64,
+    /// resultant of the contact pressure, full plate
+    pub total_reaction: f64,
+    /// area in contact, full plate
+    pub contact_area: f64,
+    /// contact area / plate area
+    pub contact_fraction: f64,
+    /// closed polylines separating contact from lift-off, full plate
+    pub contact_boundary: Vec<Vec<[f64; 2]>>,
+    /// extension: upward force carried by the supports (total_load = total_reaction +
+    /// support_reaction)
+    pub support_reaction: f64,
+    /// extension: smallest contact pressure (negative where a bilateral foundation pulls the
+    /// plate; ≥ 0 for a tensionless foundation; 0 without foundation)
+    pub min_reaction: f64,
+    /// extension: area where a bilateral foundation is in tension (marching squares on the
+    /// tension indicator, [`crate::post::contour::tension_area`]); 0 for a tensionless foundation
+    pub tension_area: f64,
+    /// extension: tension area / plate area
+    pub tension_fraction: f64,
+}
+
+/// Every field at one point.
+#[derive(Debug, Clone, Serialize, PartialEq, Default)]
+pub struct ProbeOut {
+    /// probe x
+    pub x: f64,
+    /// probe y
+    pub y: f64,
+    /// deflection, positive toward the foundation
+    pub w: f64,
+    /// contact pressure, positive in compression
+    pub reaction: f64,
+    /// lift-off, positive where lifted
+    pub gap: f64,
+    /// the point is in contact
+    pub in_contact: bool,
+    /// bending moment mx (sagging positive)
+    pub mx: f64,
+    /// bending moment my (sagging positive)
+    pub my: f64,
+    /// twisting moment mxy
+    pub mxy: f64,
+    /// shear force qx (absent for Kirchhoff plates)
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub qx: Option<f64>,
+    /// shear force qy (absent for Kirchhoff plates)
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub qy: Option<f64>,
+}
+
+/// Every field along a line.
+#[derive(Debug, Clone, Serialize, PartialEq, Default)]
+pub struct ProfileOut {
+    /// x of each point
+    pub x: Vec<f64>,
+    /// y of each point
+    pub y: Vec<f64>,
+    /// deflection, positive toward the foundation
+    pub w: Vec<f64>,
+    /// contact pressure, positive in compression
+    pub reaction: Vec<f64>,
+    /// lift-off, positive where lifted
+    pub gap: Vec<f64>,
+    /// bending moment mx (sagging positive)
+    pub mx: Vec<f64>,
+    /// bending moment my (sagging positive)
+    pub my: Vec<f64>,
+    /// twisting moment mxy
+    pub mxy: Vec<f64>,
+}
+
+impl ProfileOut {
+    /// Append one point's fields.
+    pub fn push(&mut self, p: &ProbeOut) {
+        self.x.push(p.x);
+        self.y.push(p.y);
+        self.w.push(p.w);
+        self.reaction.push(p.reaction);
+        self.gap.push(p.gap);
+        self.mx.push(p.mx);
+        self.my.push(p.my);
+        self.mxy.push(p.mxy);
+    }
+}
+
+/// Nodal fields on the full-plate grid of element vertices (for VTK and the contact map).
+/// Grid is `xs.len() × ys.len()`, values row-major with x fastest: index = j * xs.len() + i.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct VertexGrid {
+    /// vertex x coordinates, strictly increasing, from `-lx/2` to `lx/2`
+    pub xs: Vec<f64>,
+    /// vertex y coordinates, strictly increasing, from `-ly/2` to `ly/2`
+    pub ys: Vec<f64>,
+    /// deflection, positive toward the foundation
+    pub w: Vec<f64>,
+    /// contact pressure, positive in compression
+    pub reaction: Vec<f64>,
+    /// distance to the foundation surface, positive where lifted
+    pub gap: Vec<f64>,
+    /// the engine's contact flag per vertex
+    pub in_contact: Vec<bool>,
+    /// bending moment mx (sagging positive)
+    pub mx: Vec<f64>,
+    /// bending moment my (sagging positive)
+    pub my: Vec<f64>,
+    /// twisting moment mxy
+    pub mxy: Vec<f64>,
+    /// the foundation is tensionless Winkler springs: the contact indicator is the deflection
+    /// `w` itself (contact exactly where w > 0; [`contour`])
+    pub tensionless_winkler: bool,
+    /// the foundation is Winkler springs (tensionless or bilateral): the continuum reaction is
+    /// `k w`, so a bilateral foundation is in tension exactly where `w < 0` ([`crate::post::contact`])
+    pub winkler: bool,
+    /// the foundation is bilateral (it reacts in tension too): the tension zone of
+    /// [`crate::post::contour::tension_area`] is defined only then
+    pub bilateral: bool,
+    /// a displacement scale of the problem that does not vanish with the solution (the
+    /// foundation's settlement under the load spread uniformly over the plate); with the
+    /// grid's own largest |w| and gap it sets the round-off threshold of the contact indicator
+    /// ([`crate::post::contact::contact_indicator`]). 0: use the grid's own values only
+    pub settlement_scale: f64,
+}
+
+impl VertexGrid {
+    /// Number of vertices along x.
+    pub fn nx(&self) -> usize {
+        self.xs.len()
+    }
+
+    /// Number of vertices along y.
+    pub fn ny(&self) -> usize {
+        self.ys.len()
+    }
+
+    /// Number of vertices, `nx · ny`.
+    pub fn len(&self) -> usize {
+        self.xs.len() * self.ys.len()
+    }
+
+    /// True when the grid has no vertex.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// Index of vertex `(i, j)` in the value vectors (x fastest).
+    pub fn index(&self, i: usize, j: usize) -> usize {
+        j * self.xs.len() + i
+    }
+
+    /// Checks the shape: at least 2 × 2 vertices, finite strictly increasing coordinates, and
+    /// every value vector of length `nx · ny`. Values themselves may be non-finite.
+    pub fn check(&self) -> Result<(), String> {
+        for (name, v) in [("xs", &self.xs), ("ys", &self.ys)] {
+            if v.len() < 2 {
+                return Err(format!("vertex grid: {name} has {} coordinates, need ≥ 2", v.len()));
+            }
+            if !v.iter().all(|c| c.is_finite()) || !v.windows(2).all(|p| p[0] < p[1]) {
+                return Err(format!("vertex grid: {name} must be finite and strictly increasing"));
+            }
+        }
+        let n = self.len();
+        let lens = [
+            ("w", self.w.len()),
+            ("reaction", self.reaction.len()),
+            ("gap", self.gap.len()),
+            ("in_contact", self.in_contact.len()),
+            ("mx", self.mx.len()),
+            ("my", self.my.len()),
+            ("mxy", self.mxy.len()),
+        ];
+        for (name, len) in lens {
+            if len != n {
+                return Err(format!(
+                    "vertex grid: {name} has {len} values, expected {n} = {} × {}",
+                    self.nx(),
+                    self.ny()
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The whole result of one run: what the JSON holds plus the grids the plots need.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct RunResult {
+    /// result schema version (1)
+    pub schema: u32,
+    /// the scene title
+    pub title: String,
+    /// `model` section
+    pub model: ModelInfo,
+    /// `solve` section
+    pub solve: SolveInfo,
+    /// `summary` section
+    pub summary: Summary,
+    /// probe name → every field at that point
+    pub probes: BTreeMap<String, ProbeOut>,
+    /// profile name → every field along that line
+    pub profiles: BTreeMap<String, ProfileOut>,
+    /// nodal fields on the full-plate vertex grid, for VTK and the contact map (not part of
+    /// the JSON)
+    #[serde(skip)]
+    pub grid: VertexGrid,
+    /// plate size `(lx, ly)`, for plots (not part of the JSON)
+    #[serde(skip)]
+    pub plate: (f64, f64),
+    /// positions of the point loads, for plots (not part of the JSON)
+    #[serde(skip)]
+    pub load_points: Vec<[f64; 2]>,
+}

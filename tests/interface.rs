@@ -1,0 +1,18 @@
+//! The public interface: scenes in (line-precise errors, the reader fuzz), results out (golden files, the result extensions, report samples), the CLI and the accuracy study. One binary (issue 13): the former `golden`, `report_extensions`, `report_samples`, `scene_errors`, `reader_fuzz`, `cli` and `study` binaries are modules here.
+
+mod common;
+
+#[path = "interface/golden.rs"]
+mod golden;
+#[path = "interface/report_extensions.rs"]
+mod report_extensions;
+#[path = "interface/report_samples.rs"]
+mod report_samples;
+#[path = "interface/scene_errors.rs"]
+mod scene_errors;
+#[path = "interface/reader_fuzz.rs"]
+mod reader_fuzz;
+#[path = "interface/cli.rs"]
+mod cli;
+#[path = "interface/study.rs"]
+mod study;

@@ -1,0 +1,20 @@
+//! The LCP solvers alone (they know nothing about plates): the API contract, classic and Siconos problems, file formats, random-LCP properties, scaling, regressions, and the ignored timing. One binary (issue 13): every former `lcp_*` binary is a module here.
+
+mod lcp_support;
+
+#[path = "lcp/api.rs"]
+mod api;
+#[path = "lcp/classic.rs"]
+mod classic;
+#[path = "lcp/io.rs"]
+mod io;
+#[path = "lcp/properties.rs"]
+mod properties;
+#[path = "lcp/regressions.rs"]
+mod regressions;
+#[path = "lcp/scaling.rs"]
+mod scaling;
+#[path = "lcp/siconos.rs"]
+mod siconos;
+#[path = "lcp/timing.rs"]
+mod timing;
