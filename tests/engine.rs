@@ -1,15 +1,15 @@
 //! Engine-level tests: invariants, formulation agreement, the plate elements (patch tests, whole plates) and the elastic half-space flexibility. One binary (issue 13): the former `element_patch`, `element_plates` and `half_space` binaries are modules here.
 
-mod element_support;
 mod common;
+mod element_support;
 
-#[path = "engine/formulations.rs"]
-mod formulations;
-#[path = "engine/invariants.rs"]
-mod invariants;
 #[path = "engine/element_patch.rs"]
 mod element_patch;
 #[path = "engine/element_plates.rs"]
 mod element_plates;
+#[path = "engine/formulations.rs"]
+mod formulations;
 #[path = "engine/half_space.rs"]
 mod half_space;
+#[path = "engine/invariants.rs"]
+mod invariants;

@@ -2,17 +2,17 @@
 
 mod common;
 
+#[path = "interface/cli.rs"]
+mod cli;
 #[path = "interface/golden.rs"]
 mod golden;
+#[path = "interface/reader_fuzz.rs"]
+mod reader_fuzz;
 #[path = "interface/report_extensions.rs"]
 mod report_extensions;
 #[path = "interface/report_samples.rs"]
 mod report_samples;
 #[path = "interface/scene_errors.rs"]
 mod scene_errors;
-#[path = "interface/reader_fuzz.rs"]
-mod reader_fuzz;
-#[path = "interface/cli.rs"]
-mod cli;
 #[path = "interface/study.rs"]
 mod study;

@@ -9,7 +9,7 @@
 //! `0`. Six digits are far beyond what the meshes resolve physically (the 20 × 20 benchmarks
 //! are converged to about three digits), yet far above round-off: the discrete solution is
 //! reproducible to ~1e-10 of each family's maximum (measured by solving every case in other
-//! units, tests/golden.rs), 1000× below the last printed digit, so a snapshot changes only when
+//! units, tests/interface/golden.rs), 1000× below the last printed digit, so a snapshot changes only when
 //! the discrete problem or its solution does (a value sitting exactly on a rounding boundary
 //! aside). The golden files (`golden/`, `tensionless golden --check`) compare every value to
 //! its tolerance; these snapshots are the readable summary of the same runs.
@@ -183,6 +183,8 @@ macro_rules! snapshots {
                 snapshot($name);
             }
         )*
+        /// The names of the snapshot tests above, in order.
+        const SNAPSHOTTED: &[&str] = &[$($name),*];
     };
 }
 
@@ -209,20 +211,22 @@ snapshots! {
     ex32_point_g3016 => "ex32-point-g3016",
 }
 
-/// Every built-in scene is snapshotted or pending, so a new built-in scene cannot be forgotten
-/// here.
+/// Every built-in scene and every golden case has a snapshot test (or is pending), so a new
+/// one cannot be forgotten here: the list checked is the one the `snapshots!` macro generated
+/// the tests from, not a copy of it.
 #[test]
 fn every_built_in_scene_is_covered() {
-    let mut covered = vec!["ex31", "ex33-center", "ex33-xp25", "ex33-xp50", "ex33-xp75", "ex33-xp90"];
-    let ex32: Vec<String> = ["uniform", "point"]
-        .iter()
-        .flat_map(|k| ["0.03", "3", "30", "300", "3016"].map(|g| format!("ex32-{k}-g{g}")))
-        .collect();
-    covered.extend(ex32.iter().map(String::as_str));
     for (name, _) in tensionless::scene::examples::list() {
         assert!(
-            covered.contains(name) || golden::PENDING.contains(name),
+            SNAPSHOTTED.contains(name) || golden::PENDING.contains(name),
             "built-in scene {name} has no snapshot and is not pending"
         );
     }
+    for c in golden::cases() {
+        assert!(SNAPSHOTTED.contains(&c.name), "golden case {} has no snapshot", c.name);
+    }
+    let mut names = SNAPSHOTTED.to_vec();
+    names.sort_unstable();
+    names.dedup();
+    assert_eq!(names.len(), SNAPSHOTTED.len(), "a snapshot is listed twice");
 }

@@ -5,7 +5,7 @@
 //! Method* vol. 1, ch. 9: with boundary DOFs prescribed from an exact state that the element
 //! space contains and the corresponding consistent loads applied, the interior DOFs must come out
 //! exact and the recovered stress resultants exact at every point, to round-off.
-mod element_support;
+use crate::element_support;
 
 use element_support::{material_with_d, Mesh};
 use nalgebra::DVector;

@@ -1,7 +1,7 @@
 //! Whole-plate verification of the elements against classical solutions: the simply supported
 //! square under uniform load (Navier series), the Mindlin thin limit against Kirchhoff, the
 //! thick-plate Marcus relation, and the locking of the fully integrated Q8.
-mod element_support;
+use crate::element_support;
 
 use element_support::{material_with_d, navier_ss_square, navier_ss_square_compliance, Mesh};
 use nalgebra::{DMatrix, DVector};

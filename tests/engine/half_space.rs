@@ -2,7 +2,7 @@
 //! (Love 1929 / Steinbrenner 1934, src/analytical/love.rs), its own full model (mirror images)
 //! and the rigid square punch of Silva et al. (2001) eq. (37).
 //!
-//! Tables are printed with `cargo test --release --test half_space -- --nocapture`.
+//! Tables are printed with `cargo test --release --test engine half_space -- --nocapture`.
 
 use faer::linalg::solvers::Solve;
 use faer::{Mat, Side};
@@ -420,7 +420,7 @@ fn t_converged_in_quadrature() {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Timing (ignored: `cargo test --release --test half_space timing -- --ignored --nocapture`).
+// Timing (ignored: `cargo test --release --test engine half_space::timing -- --ignored --nocapture`).
 
 #[test]
 #[ignore]

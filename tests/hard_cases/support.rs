@@ -5,7 +5,7 @@
 //! docs/robustness.md).
 
 use faer::{Mat, Side};
-use tensionless::formulation::Fields;
+use tensionless::formulation::{Fields, Formulation};
 use tensionless::lcp::{self, Basic, Lcp, Settings, Solution, SolverKind, Status};
 use tensionless::run::{analyse, Analysis};
 use tensionless::scene::{FormulationChoice, LcpChoice, Scene};
@@ -75,7 +75,7 @@ pub fn certified(a: &Analysis, what: &str) -> Measured {
     assert!(a.fields.r.iter().all(|&v| v >= -SIGN * rmax), "{what}: a negative reaction");
     assert!(gaps(a).iter().all(|&v| v >= -SIGN * gmax), "{what}: a negative gap");
     let mut m = Measured {
-        formulation: a.formulation.map_or("–".into(), |f| format!("F{f}")),
+        formulation: a.formulation.map_or("–".into(), |f| format!("F{}", f.number())),
         solver: "none".into(),
         order: 0,
         pivots: 0,
@@ -100,7 +100,7 @@ pub fn certified(a: &Analysis, what: &str) -> Measured {
         m.order = lcp.n();
         m.pivots = sol.pivots;
         m.lcp_error = sol.certificate.relative_error;
-        let c = condition(lcp, sol, a.formulation == Some(3), a.model.rigid_modes.len());
+        let c = condition(lcp, sol, a.formulation == Some(Formulation::F3), a.model.rigid_modes.len());
         m.kappa_basis = c.0;
         m.kappa_basis_eq = c.1;
         m.kappa_m = c.2;

@@ -9,7 +9,7 @@
 //! unknown key or section, truncate at a random byte, flip a byte, insert a random character.
 //! CASES: `PROPTEST_CASES` per input family (default 400 here, so `cargo test` stays quick;
 //! docs/robustness.md records the 100 000-input run:
-//! `PROPTEST_CASES=50000 cargo test --release --test reader_fuzz`).
+//! `PROPTEST_CASES=50000 cargo test --release --test interface reader_fuzz`).
 
 use proptest::prelude::*;
 use tensionless::scene::Scene;

@@ -240,11 +240,11 @@ fn class_h_round_off_deflection_is_not_contact() {
         assert!(w < 1e-18);
         assert!(r.summary.contact_boundary.is_empty());
         assert_eq!(r.summary.tension_fraction, 0.0);
-        // the vertex flags agree: only the clamped edges' vertices (no foundation node) are flagged
+        // the vertex flags agree with the fraction: none is in contact, the clamped edges'
+        // vertices (no foundation node, indicator 0) included (post::contact: one indicator)
         let g = &r.grid;
         for k in 0..g.len() {
-            let x = g.xs[k % g.nx()];
-            assert_eq!(g.in_contact[k], x.abs() == r.plate.0 / 2.0, "vertex {k}");
+            assert!(!g.in_contact[k], "vertex {k}");
         }
         fractions.push(r.summary.contact_fraction);
     }

@@ -1,7 +1,7 @@
 //! Sample report figures from synthetic results, for looking at.
 //!
 //! Writes into `$TENSIONLESS_REPORT_SAMPLES` when set (e.g.
-//! `TENSIONLESS_REPORT_SAMPLES=/tmp/samples cargo test --release --test report_samples`), else
+//! `TENSIONLESS_REPORT_SAMPLES=/tmp/samples cargo test --release --test interface report_samples`), else
 //! into a scratch directory that is removed afterwards. Convert with
 //! `rsvg-convert -f png -o x.png x.svg` to view.
 

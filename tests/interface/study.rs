@@ -1,10 +1,10 @@
-//! The accuracy–cost study (`src/study.rs`, `tensionless study`): on small meshes it produces
+//! The accuracy–cost study (`src/study/`, `tensionless study`): on small meshes it produces
 //! the tables and the figures, its errors fall with refinement, its references are the right
 //! ones (the exact beam for §3.1, Navier for a simply supported bilateral plate, Richardson
 //! otherwise), the CSV parses and the SVG is well-formed; and the command on the paper's
 //! example 3.3 writes the table and the frontier plot. No assertion is made on any time.
 
-mod common;
+use crate::common;
 
 use std::process::Command;
 use tensionless::scene::{FormulationChoice, LcpChoice, Scene};
@@ -66,52 +66,11 @@ fn parse_csv(text: &str) -> (Vec<String>, Vec<Vec<String>>) {
     (header, rows)
 }
 
-/// A minimal XML well-formedness check: one root `<svg>`, every element closed in order,
-/// attributes quoted, no stray `<` or `&` in text.
+/// The library's well-formedness check of its SVG figures.
 fn assert_well_formed_svg(svg: &str) {
-    let body = svg.trim_start();
-    let body =
-        if body.starts_with("<?xml") { &body[body.find("?>").expect("XML declaration") + 2..] } else { body };
-    let mut stack: Vec<String> = Vec::new();
-    let mut rest = body;
-    let mut roots = 0;
-    while let Some(i) = rest.find('<') {
-        let text = &rest[..i];
-        assert!(!text.contains('>'), "stray '>' in text: {text:?}");
-        for (k, _) in text.match_indices('&') {
-            let ent = &text[k..];
-            assert!(
-                ["&amp;", "&lt;", "&gt;", "&quot;", "&apos;", "&#"].iter().any(|e| ent.starts_with(e)),
-                "bare '&' in text: {ent:.20}"
-            );
-        }
-        rest = &rest[i..];
-        if rest.starts_with("<!--") {
-            rest = &rest[rest.find("-->").expect("closed comment") + 3..];
-            continue;
-        }
-        let end = rest.find('>').expect("closed tag");
-        let tag = &rest[1..end];
-        rest = &rest[end + 1..];
-        assert_eq!(tag.matches('"').count() % 2, 0, "unbalanced quotes in <{tag}>");
-        if let Some(name) = tag.strip_prefix('/') {
-            let open = stack.pop().unwrap_or_else(|| panic!("</{name}> closes nothing"));
-            assert_eq!(open, name.trim(), "</{name}> closes <{open}>");
-        } else {
-            let name = tag.split(|c: char| c.is_whitespace() || c == '/').next().unwrap_or("").to_string();
-            assert!(!name.is_empty(), "empty tag");
-            if stack.is_empty() {
-                roots += 1;
-                assert_eq!(name, "svg", "the root element is <svg>");
-            }
-            if !tag.ends_with('/') {
-                stack.push(name);
-            }
-        }
+    if let Err(e) = tensionless::report::svg::check_well_formed(svg) {
+        panic!("{e}");
     }
-    assert!(rest.trim().is_empty(), "text after the root");
-    assert!(stack.is_empty(), "unclosed elements: {stack:?}");
-    assert_eq!(roots, 1, "exactly one root element");
 }
 
 /// The max error of the first solved run at each mesh, coarse to fine.
@@ -227,7 +186,7 @@ fn navier_reference_gives_the_expected_order_and_richardson_agrees() {
     assert!((order_w - 4.0).abs() < 0.6, "centre.w order {order_w}");
     let order_m = r.quantities[q("centre.mx")].observed_order.expect("an observed order for centre.mx");
     assert!((order_m - 2.0).abs() < 0.5, "centre.mx order {order_m}");
-    // the reaction is the nodal pressure of the bilinear contact field (src/post.rs), O(h²)
+    // the reaction is the nodal pressure of the bilinear contact field (src/post/mod.rs), O(h²)
     // against k w of the series even at a node
     let order_r = r.quantities[q("centre.reaction")].observed_order.unwrap();
     assert!((order_r - 2.0).abs() < 0.5, "reaction order {order_r}\n{}", r.markdown());

@@ -6,7 +6,7 @@
 //! (LCP test problems) is not included: its data could not be reconstructed here with
 //! confidence from a citable copy.
 #![allow(clippy::needless_range_loop)]
-mod lcp_support;
+use crate::lcp_support;
 use lcp_support::roundoff_multiple;
 use std::path::PathBuf;
 use tensionless::lcp::{self, Lcp, Settings, SolverKind, Status, Var};

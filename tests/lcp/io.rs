@@ -100,7 +100,7 @@ fn io_write_golden_ortiz() {
         serde_json::json!(
             "Siconos numerics lcp_ortiz.dat (siconos/siconos numerics/src/LCP/test/data, \
              Apache-2.0), solved by tensionless lcp (Lemke); regenerate with \
-             `cargo test --release --test lcp_io -- --ignored`"
+             `cargo test --release --test lcp -- --ignored io_write_golden_ortiz`"
         ),
     );
     std::fs::write(data("lcp/ortiz_golden.json"), serde_json::to_string_pretty(&v).unwrap() + "\n").unwrap();

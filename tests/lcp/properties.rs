@@ -31,7 +31,7 @@
 //! * combinatorial — on non-degenerate instances (continuous random data) the complementary
 //!   basis of Lemke, BPP and enumeration must be identical.
 #![allow(clippy::needless_range_loop)]
-mod lcp_support;
+use crate::lcp_support;
 use faer::Mat;
 use lcp_support::{norm_inf, roundoff_multiple};
 use proptest::collection::vec;

@@ -18,7 +18,7 @@
 //! units, solved with refinement, so agreement is ~κ·ε ≈ 1e-13; 1e-8 leaves room for the
 //! power-of-two equilibration landing on slightly different (but equivalent) scaled matrices.
 #![allow(clippy::needless_range_loop)]
-mod lcp_support;
+use crate::lcp_support;
 use faer::Mat;
 use lcp_support::{random_spd, roundoff_multiple, Rng};
 use tensionless::lcp::{self, Basic, Lcp, Settings, Solution, SolverKind, Status};

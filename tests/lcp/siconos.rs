@@ -14,7 +14,7 @@
 //! principal solve plus refinement delivers — and negative parts within 10·n·ε·κ∞(M_αα)). Known solutions (hand-derived below) are
 //! compared to 1e-12 relative: the problems are tiny and well conditioned.
 #![allow(clippy::needless_range_loop)]
-mod lcp_support;
+use crate::lcp_support;
 use lcp_support::roundoff_multiple;
 use std::path::PathBuf;
 use tensionless::lcp::{self, enumerate, Lcp, Settings, Solution, SolverKind, Status};

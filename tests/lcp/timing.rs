@@ -1,9 +1,9 @@
 //! Ad-hoc timing of Lemke and BPP on random SPD LCPs (not a timed test: `#[ignore]`d, run with
-//! `cargo test --release --test lcp_timing -- --ignored --nocapture`).
+//! `cargo test --release --test lcp timing -- --ignored --nocapture`).
 //!
 //! Data: `M = AᵀA/n + 0.1·I`, `A` and `q` uniform in [-1, 1) (SplitMix64, seed 7).
 #![allow(clippy::needless_range_loop)]
-mod lcp_support;
+use crate::lcp_support;
 use lcp_support::{random_spd, Rng};
 use tensionless::lcp::{self, Lcp, Settings, SolverKind, Status};
 

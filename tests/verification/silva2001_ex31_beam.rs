@@ -10,7 +10,7 @@
 // MESH:      nx × 1 eight-node Mindlin elements over a = 10 (x) × b = 1 (y), nx = 20 (the
 //            paper's Fig. 1b), 40, 80, 160. ν = 0, so the plate bends cylindrically and is
 //            exactly a Timoshenko beam: EI = E b t³/12, S = κ G t b (κ = 5/6, G = E/2),
-//            k = K b. (ny = 2 gives the same numbers to 1e-6: checked in the study below.)
+//            k = K b. (ny = 2 gives the same numbers: `silva2001_ex31_width_mesh_does_not_matter`.)
 //
 //      M=+100 ⟲ o---o---o--- … ---o---o ⟳ M=−100   lifted on [x_c, 5]: "a non-contact
 //             △ |   |   |         |   | △          region near the right edge"
@@ -19,7 +19,8 @@
 // PARAMETERS: the built-in scene `ex31` (t = 0.4, E = 1e6, ν = 0, simple supports at x = ±5,
 //            edge moments +100 at x−, −100 at x+), with the modulus and mesh changed.
 // FEM LIFT-OFF POINT: the zero of the FEM deflection w_h(x, 0) along the axis (element
-//            interpolation, Brent's method inside the element whose vertices change sign):
+//            interpolation sampled four times per element, Brent's method where it changes
+//            sign: post::Solved::lift_off_point, shared with the accuracy study):
 //            for a Winkler foundation the gap is −w, so contact ends where w changes sign.
 //            Also reported: x_c from the vertex deflections (linear between vertices, the
 //            area where w > 0 by report::contour::positive_region_area), and the engine's own
@@ -31,15 +32,20 @@
 //            `contact_area_consistent_interpolation_is_unbiased` below.
 // ERROR MEASURE: |x_c,h − x_c| / (x_c + a/2), relative to the contact length (x_c itself
 //            passes near 0 for soft foundations).
-// TOLERANCE: mesh-dependent (the reference is exact to 1e-13): 0.5 % at nx = 160 (the brief's
-//            target; observed ≤ 1.1e-4); least-squares observed order ≥ 1.4 over 20…160 where
+// TOLERANCE: mesh-dependent (the reference is exact to 1e-13), at nx = 160, about 3× the largest
+//            error observed over the four moduli (2026-12, issue 13; it was 0.5 %, the brief's
+//            target, which let a 40× regression pass): lift-off point 3e-4 (observed ≤ 1.03e-4),
+//            vertex-w and engine contact regions 1e-3 (≤ 2.98e-4), deflections 1.5e-4 of max |w|
+//            (≤ 4.74e-5). The factor 3 covers the oscillation of the error as the discrete
+//            contact set gains or loses a node (K = 7.168: 2e-6, 9e-6, 5e-6, 2e-7 over the
+//            meshes). Least-squares observed order ≥ 1.4 over 20…160 where
 //            the error is above round-off of the contact discretization (K ≥ 71.68). The order
 //            is not monotone mesh to mesh: the discrete contact set gains or loses a whole node
 //            as x_c moves across the elements, so the constant oscillates (≈ O(h²) overall).
-//            Deflections at x = −2.5, 0, 2.5, 4.5: 5e-4 of max |w| at nx = 160.
+//            (Deflections at x = −2.5, 0, 2.5, 4.5.)
 
 use crate::common::rel;
-use tensionless::analytical::beam_winkler::{brent, BeamSolution, TensionlessBeam};
+use tensionless::analytical::beam_winkler::{BeamSolution, TensionlessBeam};
 use tensionless::post::Solved;
 use tensionless::report::contour::positive_region_area;
 use tensionless::scene::{examples, Contact, FoundationModel, Scene};
@@ -103,13 +109,13 @@ pub fn fem_scene(s: &Scene, xs: &[f64]) -> Fem {
     let g = &r.grid;
     let n = g.xs.len();
     let nodes = (g.xs.clone(), g.w[..n].to_vec(), g.reaction[..n].to_vec());
-    let mut xc_w = f64::NAN;
-    if unilateral && s.foundation.model != FoundationModel::None {
-        // first vertex interval (after the support) where the deflection turns negative
-        if let Some(i) = (1..n - 1).find(|&i| g.w[i] > 0.0 && g.w[i + 1] <= 0.0) {
-            xc_w = brent(w, g.xs[i], g.xs[i + 1], 1e-13, 200).expect("bracketed");
-        }
-    }
+    // the engine's own definition of the FEM lift-off point (post::Solved::lift_off_point, the
+    // one the accuracy study uses): the first sign change of w_h(x, 0), by Brent's method
+    let xc_w = if unilateral && s.foundation.model != FoundationModel::None {
+        sol.lift_off_point(s.plate.lx, s.mesh.nx)
+    } else {
+        f64::NAN
+    };
     let (area_w, _) = positive_region_area(&g.xs, &g.ys, &g.w);
     Fem {
         xc_w,
@@ -167,10 +173,12 @@ fn silva2001_ex31_lift_off_converges_to_beam_solution() {
             prev = Some(e);
             errs.push(e);
             if nx == 160 {
-                assert!(e < 0.005, "K = {kk}: lift-off error {e:.2e} at nx = 160");
-                assert!(ev < 0.005, "K = {kk}: vertex-w contact-region error {ev:.2e} at nx = 160");
-                assert!(ea < 0.005, "K = {kk}: engine contact-region error {ea:.2e} at nx = 160");
-                assert!(ew < 5e-4, "K = {kk}: deflection error {ew:.2e} of max |w| at nx = 160");
+                // observed maxima over the four moduli (K = 7168 each): 1.03e-4, 2.98e-4, 2.98e-4,
+                // 4.74e-5; tolerances ≈ 3× those (TOLERANCE in the header)
+                assert!(e < 3e-4, "K = {kk}: lift-off error {e:.2e} at nx = 160");
+                assert!(ev < 1e-3, "K = {kk}: vertex-w contact-region error {ev:.2e} at nx = 160");
+                assert!(ea < 1e-3, "K = {kk}: engine contact-region error {ea:.2e} at nx = 160");
+                assert!(ew < 1.5e-4, "K = {kk}: deflection error {ew:.2e} of max |w| at nx = 160");
             }
         }
         let p = ls_order(&MESHES, &errs);
@@ -215,16 +223,27 @@ fn silva2001_ex31_fig5_tensionless_bilateral_none() {
     let kk = 7168.0;
     let b = beam(kk, true);
     let xs: Vec<f64> = (0..=40).map(|i| -5.0 + 0.25 * i as f64).collect();
+    let (mut tens_w4, mut bil_w4) = (f64::NAN, f64::NAN);
     for (name, exact, scene) in fig5_cases(kk, 80) {
         let f = fem_scene(&scene, &xs);
+        match name {
+            "tensionless" => tens_w4 = f.w[36],
+            "bilateral" => bil_w4 = f.w[36],
+            _ => {}
+        }
         let wmax = xs.iter().map(|&x| exact.w(x).abs()).fold(0.0, f64::max);
         let err = xs.iter().zip(&f.w).map(|(&x, w)| (w - exact.w(x)).abs()).fold(0.0, f64::max) / wmax;
         println!("Fig. 5, {name}: max |w_h − w| / max |w| = {err:.2e}, max |w| = {wmax:.4e}");
         assert!(err < 1e-3, "{name}: {err:.2e}");
     }
-    // the unilateral character matters (the paper's point): the lifted end rises far more
+    // the unilateral character matters (the paper's point): the lifted end rises far more —
+    // checked on the engine's own tensionless and bilateral runs (x = 4 is sample 36), against
+    // the exact solutions' ratio
     let (t, bi) = (b.solve().unwrap(), b.bilateral());
-    assert!(rel(t.w(4.0), bi.w(4.0), 0.0) > 1.0);
+    let exact_ratio = rel(t.w(4.0), bi.w(4.0), 0.0);
+    let fem_ratio = rel(tens_w4, bil_w4, 0.0);
+    println!("w(4) tensionless vs bilateral: relative difference {fem_ratio:.4} (exact {exact_ratio:.4})");
+    assert!(fem_ratio > 1.0, "{fem_ratio:.3}");
 }
 
 /// (name, exact solution, scene) of the Fig. 5 trio.
@@ -247,20 +266,46 @@ pub fn fig5_cases(kk: f64, nx: usize) -> Vec<(&'static str, BeamSolution, Scene)
 /// the deflection at x = −2.5 (largest at K = 7168, where x = −2.5 is just past lift-off).
 #[test]
 fn silva2001_ex31_shear_deformation_effect() {
-    println!("| K | x_c Euler–Bernoulli | x_c Timoshenko | Δx_c / contact length | w(−2.5) EB | w(−2.5) Timoshenko | Δw / w |");
-    println!("|---|---|---|---|---|---|---|");
+    println!("| K | x_c Euler–Bernoulli | x_c Timoshenko | Δx_c / contact length | FEM x_c (nx = 160) | FEM error / Δx_c | w(−2.5) EB | w(−2.5) Timoshenko | Δw / w |");
+    println!("|---|---|---|---|---|---|---|---|---|");
     for kk in MODULI {
         let (eb, ti) = (beam(kk, false).solve().unwrap(), exact(kk));
         let (xe, xt) = (eb.lift_off_points()[0], ti.lift_off_points()[0]);
         let dx = (xe - xt).abs() / (xt + A / 2.0);
         let dw = rel(eb.w(-2.5), ti.w(-2.5), 0.0);
+        // the engine resolves the effect: its Mindlin lift-off point is far closer to the
+        // Timoshenko beam than the Euler–Bernoulli one is (observed ratios 3e-3, 0.038, 0.13,
+        // 0.070 for the four moduli; tolerance 1/3, 2.6× the largest)
+        let xf = fem(kk, 160, &[]).xc_w;
+        let ratio = (xf - xt).abs() / (xe - xt).abs();
         println!(
-            "| {kk} | {xe:.6} | {xt:.6} | {dx:.2e} | {:.6e} | {:.6e} | {dw:.2e} |",
+            "| {kk} | {xe:.6} | {xt:.6} | {dx:.2e} | {xf:.6} | {ratio:.2e} | {:.6e} | {:.6e} | {dw:.2e} |",
             eb.w(-2.5),
             ti.w(-2.5)
         );
+        // the analytic module itself: shear moves x_c by less than 2e-3 of the contact length
+        // and w(−2.5) by less than 2 % for these moduli (observed ≤ 1.48e-3 and 1.18e-2)
         assert!(dx < 2e-3 && dw < 0.02, "K = {kk}: {dx:.2e}, {dw:.2e}");
+        assert!(ratio < 1.0 / 3.0, "K = {kk}: the FEM misses the shear effect, ratio {ratio:.2e}");
     }
+}
+
+/// The header's claim that the strip is a beam: with ν = 0 the plate bends cylindrically, so
+/// two elements across the width (ny = 2) give the lift-off point and the deflections of one
+/// (ny = 1). K = 71.68, nx = 40. Observed (2026-12): 1.9e-8 of the contact length and 2.7e-8 of
+/// max |w| — not round-off: the two meshes' LCPs differ (ny = 2 has twice the contact nodes) and
+/// each is solved to the engine's certificate tolerances; tolerance 1e-7, about 4× the
+/// observed (the header's former "to 1e-6" was never checked).
+#[test]
+fn silva2001_ex31_width_mesh_does_not_matter() {
+    let (one, two) =
+        (fem_scene(&ex31_scene(71.68, 40, 1), &PROBES), fem_scene(&ex31_scene(71.68, 40, 2), &PROBES));
+    let len = one.xc_w + A / 2.0;
+    let dx = (one.xc_w - two.xc_w).abs() / len;
+    let wmax = one.w.iter().fold(0.0f64, |m, w| m.max(w.abs()));
+    let dw = one.w.iter().zip(&two.w).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max) / wmax;
+    println!("ny = 1 vs 2: lift-off {dx:.2e} of the contact length, deflection {dw:.2e} of max |w|");
+    assert!(dx < 1e-7 && dw < 1e-7, "{dx:.2e}, {dw:.2e}");
 }
 
 /// Regression (was an engine issue): with the default consistent interpolation the contact

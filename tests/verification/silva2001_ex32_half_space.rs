@@ -32,7 +32,7 @@
 //            load, lift-off of the edge under the point load near γ = 300, and the rigid limit.
 //            Rigid plate: spread of w over the plate < 1 %
 //            (γ = 0.03 is "practically rigid"); settlement coefficient within 1 % of the
-//            converged punch coefficient 0.8678 of tests/half_space.rs::rigid_square_punch.
+//            converged punch coefficient 0.8678 of tests/engine/half_space.rs::rigid_square_punch.
 
 use crate::common::rel;
 use tensionless::report::RunResult;
