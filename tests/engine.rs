@@ -1,4 +1,6 @@
-//! Engine-level tests: invariants, formulation agreement, the plate elements (patch tests, whole plates) and the elastic half-space flexibility. One binary (issue 13): the former `element_patch`, `element_plates` and `half_space` binaries are modules here.
+//! Engine-level tests: invariants, formulation agreement, the plate elements (patch tests, whole
+//! plates) and the elastic half-space flexibility. One binary (issue 13): the former
+//! `element_patch`, `element_plates` and `half_space` binaries are modules here.
 
 mod common;
 mod element_support;

@@ -1,4 +1,7 @@
-//! The public interface: scenes in (line-precise errors, the reader fuzz), results out (golden files, the result extensions, report samples), the CLI and the accuracy study. One binary (issue 13): the former `golden`, `report_extensions`, `report_samples`, `scene_errors`, `reader_fuzz`, `cli` and `study` binaries are modules here.
+//! The public interface: scenes in (line-precise errors, the reader fuzz), results out (golden
+//! files, the result extensions, report samples), the CLI and the accuracy study. One binary (issue
+//! 13): the former `golden`, `report_extensions`, `report_samples`, `scene_errors`, `reader_fuzz`,
+//! `cli` and `study` binaries are modules here.
 
 mod common;
 

@@ -1,4 +1,8 @@
-//! The LCP solvers alone (they know nothing about plates): the API contract, classic and Siconos problems, file formats, random-LCP properties, scaling, regressions, and the ignored timing. One binary (issue 13): every former `lcp_*` binary is a module here.
+//! The LCP solvers alone (they know nothing about plates): the API contract, classic and Siconos
+//! problems, file formats, random-LCP properties, scaling, regressions, and the ignored timing. One
+//! binary (issue 13): every former `lcp_*` binary is a module here.
+// (as each former lcp_* binary did at its root: it covers the shared lcp_support module)
+#![allow(clippy::needless_range_loop)]
 
 mod lcp_support;
 
