@@ -239,7 +239,7 @@ fn fuzz_finding_support_sum_roundoff_is_within_its_allowance() {
 fn issue_10_raft_formulation_2_with_lemke_is_solved_by_formulation_2() {
     let s = scene("raft_f2_lemke");
     let a = analyse(&s).expect("certified");
-    assert_eq!(a.formulation, Some(2), "{}", a.reason);
+    assert_eq!(a.formulation, Some(tensionless::formulation::Formulation::F2), "{}", a.reason);
     assert!(!a.reason.contains("fallback"), "{}", a.reason);
     let sol = a.outcome.as_ref().and_then(|o| o.solution.as_ref()).expect("an LCP was solved");
     assert_eq!(sol.solver, tensionless::lcp::SolverKind::Lemke);
@@ -256,6 +256,6 @@ fn issue_10_raft_formulation_2_with_lemke_is_solved_by_formulation_2() {
     let mut sd = s.clone();
     sd.solver.lcp = LcpChoice::Auto;
     let d = analyse(&sd).expect("certified");
-    assert_eq!(d.formulation, Some(2), "{}", d.reason);
+    assert_eq!(d.formulation, Some(tensionless::formulation::Formulation::F2), "{}", d.reason);
     assert!(rel(&d.fields.r, &b.fields.r) <= 1e-8);
 }

@@ -19,6 +19,8 @@
 //! * [`f3`]: eqs. (32)–(35) by static condensation onto the contact nodes: variables the gap
 //!   $\mathbf g$ and the reaction $\mathbf r$, order $n_c$.
 //!
+//! [`kind::Formulation`] is the choice among them as a type (order, matrix class, variable
+//! blocks, build and solve); [`polish`] recomputes an LCP's fields on its contact set.
 //! docs/method/formulations.md derives each one.
 
 pub mod bilateral;
@@ -26,7 +28,12 @@ pub mod existence;
 pub mod f1;
 pub mod f2;
 pub mod f3;
+pub mod kind;
+pub mod polish;
 pub mod rigid_split;
+
+pub use kind::{Formulation, MatrixClass};
+pub use polish::{active_set_solve, polish};
 
 use crate::assembly::System;
 use crate::lcp::{self, Lcp, Settings, Solution, Status};
@@ -70,16 +77,44 @@ pub struct Outcome {
     pub lcp_seconds: f64,
 }
 
-/// The active-set solve ("polish"): given the contact set $C$ that an LCP identified, the
-/// tensionless problem is the linear system
-/// $K\mathbf u + A_C^\top\mathbf r_C = R$, $A_C\mathbf u - T_{CC}\mathbf r_C = 0$,
-/// $\mathbf r_{\bar C} = 0$ — the bilateral saddle-point system restricted to the contact nodes
-/// in $C$, solved with the rigid modes split off ([`rigid_split`]) and iterative refinement:
-/// it recomputes the fields to round-off, independently of the condensation that built the LCP.
-/// Also returns how many rigid modes the set restrains ([`rigid_split::SplitFactor::rigid_rank`]).
-pub fn active_set_solve(model: &Model, sys: &System, active: &[bool]) -> Result<(Fields, usize), Error> {
-    let f = rigid_split::SplitFactor::new(model, sys, active)?;
-    Ok((f.fields(sys), f.rigid_rank()))
+impl Outcome {
+    /// Time `build`, solve its LCP ([`solve_lcp`], errors named after `what`) and `recover`
+    /// the fields from the solution and what the build kept: the common path of the three
+    /// formulations.
+    pub fn of<B>(
+        what: &str,
+        settings: &Settings,
+        build: impl FnOnce() -> Result<(Lcp, B), Error>,
+        recover: impl FnOnce(&Solution, B) -> Fields,
+    ) -> Result<Outcome, Error> {
+        let t0 = std::time::Instant::now();
+        let (lcp, kept) = build()?;
+        let build_seconds = t0.elapsed().as_secs_f64();
+        let (sol, lcp_seconds) = solve_lcp(&lcp, settings, what)?;
+        let fields = recover(&sol, kept);
+        Ok(Outcome { fields, lcp: Some(lcp), solution: Some(sol), build_seconds, lcp_seconds })
+    }
+}
+
+/// The dense symmetric n_c × n_c matrix of a condensation onto the contact nodes, built
+/// [`BLOCK`] columns at a time: `columns(c0, c1)` returns its columns `c0..c1` (n_c × (c1 − c0),
+/// one linear solve per column), and the result is symmetrized, ½(X + Xᵀ), which removes the
+/// O(ε‖X‖) asymmetry of the solves. Formulation 2 condenses A K⁻¹ Aᵀ this way, formulation 3
+/// −(S⁻¹)_rr.
+pub fn condense(nc: usize, mut columns: impl FnMut(usize, usize) -> Mat<f64>) -> Mat<f64> {
+    let mut x = Mat::<f64>::zeros(nc, nc);
+    let mut c0 = 0;
+    while c0 < nc {
+        let c1 = (c0 + BLOCK).min(nc);
+        let block = columns(c0, c1);
+        for c in c0..c1 {
+            for i in 0..nc {
+                x[(i, c)] = block[(i, c - c0)];
+            }
+        }
+        c0 = c1;
+    }
+    Mat::from_fn(nc, nc, |i, j| 0.5 * (x[(i, j)] + x[(j, i)]))
 }
 
 /// g = T r − A u
