@@ -25,6 +25,7 @@ pub mod assembly;
 pub mod certificate;
 pub mod element;
 pub mod error;
+pub mod factorization;
 pub mod formulation;
 pub mod foundation;
 pub mod fuzz;

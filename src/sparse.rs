@@ -4,14 +4,15 @@
 //! * SPD matrices (plate stiffness with enough supports, pinned free-plate stiffness) by a
 //!   sparse Cholesky $K = L L^\top$ ([`Factor::Llt`]);
 //! * the symmetric quasi-definite saddle-point matrix of the mixed plate–foundation system
-//!   $S = \begin{bmatrix} K & A^\top \\ A & -T \end{bmatrix}$ by a sparse LU with partial
-//!   pivoting ([`Factor::Lu`]), after a symmetric diagonal equilibration
-//!   $\hat S = D S D$, $D_{ii} = |S_{ii}|^{-1/2}$, so that the pivot choices (and the result)
-//!   do not depend on the user's units.
+//!   $S = \begin{bmatrix} K & A^\top \\ A & -T \end{bmatrix}$ by a sparse $LDL^\top$
+//!   without pivoting under a fill-reducing symmetric ordering ([`Factor::Ldlt`],
+//!   [`crate::factorization`]), after a symmetric diagonal equilibration
+//!   $\hat S = D S D$, $D_{ii} = |S_{ii}|^{-1/2}$, so that the result does not depend on the
+//!   user's units.
 
 use crate::Error;
 use faer::linalg::solvers::Solve;
-use faer::sparse::linalg::solvers::{Llt, Lu, SymbolicLlt, SymbolicLu};
+use faer::sparse::linalg::solvers::{Llt, SymbolicLlt};
 use faer::sparse::{SparseColMat, Triplet};
 use faer::{Mat, Side};
 
@@ -90,13 +91,9 @@ pub enum Factor {
         /// the equilibration D
         d: Vec<f64>,
     },
-    /// LU factor (partial pivoting) of D S D, S the symmetric quasi-definite saddle-point matrix
-    Lu {
-        /// the factorization
-        lu: Box<Lu<usize, f64>>,
-        /// the equilibration D
-        d: Vec<f64>,
-    },
+    /// LDLᵀ factor (no pivoting, AMD ordering, equilibrated) of a symmetric quasi-definite
+    /// matrix, S the saddle-point matrix ([`crate::factorization`])
+    Ldlt(Box<crate::factorization::Ldlt>),
 }
 
 fn equilibration(diag: &[f64]) -> Vec<f64> {
@@ -125,33 +122,35 @@ impl Factor {
         })?;
         Ok(Factor::Llt { llt, d })
     }
-    /// Sparse LU with partial pivoting (for the indefinite saddle-point matrix).
-    pub fn lu(a: &Triplets, what: &str) -> Result<Self, Error> {
-        let d = equilibration(&a.diagonal());
-        let m = scaled(a, &d).to_csc();
-        let sym = SymbolicLu::try_new(m.symbolic())
-            .map_err(|e| Error::Numerical(format!("{what}: symbolic LU failed: {e:?}")))?;
-        let lu = Lu::try_new_with_symbolic(sym, m.as_ref())
-            .map_err(|e| Error::Numerical(format!("{what} is singular (LU failed: {e:?})")))?;
-        Ok(Factor::Lu { lu: Box::new(lu), d })
+    /// Sparse LDLᵀ of a symmetric quasi-definite matrix (the saddle-point matrix), with its own
+    /// symbolic analysis, or reusing `pattern`'s ([`crate::factorization`]).
+    pub fn ldlt(
+        a: &Triplets,
+        pattern: Option<&crate::factorization::Pattern>,
+        what: &str,
+    ) -> Result<Self, Error> {
+        let f = match pattern {
+            Some(p) => crate::factorization::Ldlt::with_pattern(p, a, what)?,
+            None => crate::factorization::Ldlt::new(a, what)?,
+        };
+        Ok(Factor::Ldlt(Box::new(f)))
     }
     /// Solve for several right-hand sides (columns of `b`), in place.
     pub fn solve_mat(&self, b: &mut Mat<f64>) {
-        let d = match self {
-            Factor::Llt { d, .. } | Factor::Lu { d, .. } => d,
-        };
-        for j in 0..b.ncols() {
-            for i in 0..b.nrows() {
-                b[(i, j)] *= d[i];
-            }
-        }
         match self {
-            Factor::Llt { llt, .. } => llt.solve_in_place(b.as_mut()),
-            Factor::Lu { lu, .. } => lu.solve_in_place(b.as_mut()),
-        }
-        for j in 0..b.ncols() {
-            for i in 0..b.nrows() {
-                b[(i, j)] *= d[i];
+            Factor::Ldlt(f) => f.solve_mat(b),
+            Factor::Llt { llt, d } => {
+                for j in 0..b.ncols() {
+                    for i in 0..b.nrows() {
+                        b[(i, j)] *= d[i];
+                    }
+                }
+                llt.solve_in_place(b.as_mut());
+                for j in 0..b.ncols() {
+                    for i in 0..b.nrows() {
+                        b[(i, j)] *= d[i];
+                    }
+                }
             }
         }
     }

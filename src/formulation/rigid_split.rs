@@ -49,6 +49,7 @@
 
 use super::{contact_w_dofs, pick_pins, Fields};
 use crate::assembly::System;
+use crate::factorization::Pattern;
 use crate::model::Model;
 use crate::sparse::{dot, Factor, Triplets};
 use crate::Error;
@@ -95,22 +96,63 @@ pub struct SplitSolution {
 impl SplitFactor {
     /// Factorize the system restricted to the contact nodes with `active[i]` (all `true`: the
     /// bilateral system).
-    #[allow(non_snake_case)]
     pub fn new(model: &Model, sys: &System, active: &[bool]) -> Result<Self, Error> {
+        Self::build(model, sys, active, None)
+    }
+
+    /// The same system on the contact set `active`, but laid out on *every* contact node, so
+    /// that its sparsity pattern does not depend on the set: an inactive node $i$ keeps its row
+    /// and column with explicit zeros and the equation $-T_{ii}\,r_i = 0$ (so $r_i = 0$). One
+    /// symbolic analysis ([`Self::pattern`]) then serves every contact set; pass it back as
+    /// `pattern` to refactorize numerically only. With every node active this is the bilateral
+    /// system of [`Self::new`].
+    pub fn masked(
+        model: &Model,
+        sys: &System,
+        active: &[bool],
+        pattern: Option<&Pattern>,
+    ) -> Result<Self, Error> {
+        Self::build(model, sys, active, Some(pattern))
+    }
+
+    /// The symbolic analysis of the factorized matrix (None without a foundation, where K alone
+    /// is factorized by Cholesky).
+    pub fn pattern(&self) -> Option<&Pattern> {
+        match &self.f0 {
+            Factor::Ldlt(f) => Some(f.pattern()),
+            Factor::Llt { .. } => None,
+        }
+    }
+
+    /// `masked`: None for the compact layout (rows of the active nodes only), Some(pattern to
+    /// reuse, if any) for the layout on every contact node.
+    #[allow(non_snake_case)]
+    fn build(
+        model: &Model,
+        sys: &System,
+        active: &[bool],
+        masked: Option<Option<&Pattern>>,
+    ) -> Result<Self, Error> {
         let nf = sys.K.nrows;
         let mut na = 0;
         let idx: Vec<Option<usize>> = active
             .iter()
-            .map(|&a| {
-                a.then(|| {
+            .enumerate()
+            .map(|(i, &a)| match masked {
+                Some(_) => a.then_some(i),
+                None => a.then(|| {
                     na += 1;
                     na - 1
-                })
+                }),
             })
             .collect();
+        let n_active = active.iter().filter(|&&a| a).count();
+        if masked.is_some() {
+            na = active.len();
+        }
         let modes = model.rigid_modes.clone();
         let m = modes.len();
-        if na == 0 && m > 0 {
+        if n_active == 0 && m > 0 {
             return Err(Error::IllPosed(format!(
                 "no node of the plate is in contact with the foundation and its supports leave {m} \
                  rigid-body motion(s) free (translation/rotation): it has no equilibrium; add \
@@ -121,9 +163,23 @@ impl SplitFactor {
         let mut is_pin = vec![false; nf];
         pins.iter().for_each(|&p| is_pin[p] = true);
         let mut a = Triplets::new(na, nf);
-        a.entries = sys.A.entries.iter().filter_map(|&(i, j, v)| idx[i].map(|i| (i, j, v))).collect();
         let mut t = Triplets::new(na, na);
-        t.entries = sys.T.entries.iter().filter_map(|&(i, j, v)| Some((idx[i]?, idx[j]?, v))).collect();
+        if masked.is_some() {
+            // every entry kept (the pattern), the inactive ones zeroed; −T_ii r_i = 0 off the set
+            a.entries =
+                sys.A.entries.iter().map(|&(i, j, v)| (i, j, if active[i] { v } else { 0.0 })).collect();
+            t.entries = sys
+                .T
+                .entries
+                .iter()
+                .map(|&(i, j, v)| (i, j, if active[i] && active[j] { v } else { 0.0 }))
+                .collect();
+            let diag = sys.T.diagonal();
+            t.entries.extend((0..na).map(|i| (i, i, if active[i] { 0.0 } else { diag[i] })));
+        } else {
+            a.entries = sys.A.entries.iter().filter_map(|&(i, j, v)| idx[i].map(|i| (i, j, v))).collect();
+            t.entries = sys.T.entries.iter().filter_map(|&(i, j, v)| Some((idx[i]?, idx[j]?, v))).collect();
+        }
         let mut s0 = Triplets::new(nf + na, nf + na);
         s0.entries.extend(sys.K.entries.iter().copied().filter(|&(i, j, _)| !is_pin[i] && !is_pin[j]));
         for &p in &pins {
@@ -138,10 +194,11 @@ impl SplitFactor {
         for &(i, j, v) in &t.entries {
             s0.entries.push((nf + i, nf + j, -v));
         }
+        let what = "plate–foundation matrix [K Aᵀ; A −T] (rigid modes split off)";
         let f0 = if na == 0 {
             Factor::cholesky(&s0, "plate stiffness K")?
         } else {
-            Factor::lu(&s0, "plate–foundation matrix [K Aᵀ; A −T] (rigid modes split off)")?
+            Factor::ldlt(&s0, masked.flatten(), what)?
         };
         let G: Vec<Vec<f64>> = modes.iter().map(|phi| a.mul_vec(phi)).collect();
         let mut Y = Mat::<f64>::zeros(nf + na, m);

@@ -1,0 +1,225 @@
+//! Sparse symmetric factorizations that fit the plate matrices: $LDL^\top$ of a symmetric
+//! quasi-definite matrix (and $LL^\top$, its special case), with a fill-reducing symmetric
+//! ordering, the symbolic analysis computed once per sparsity pattern and reused by every
+//! numeric refactorization.
+//!
+//! **Why $LDL^\top$ without pivoting is safe here.** The saddle-point matrix of eqs. (23)–(24)
+//! on a contact set, with the rigid modes split off ([`crate::formulation::rigid_split`]),
+//!
+//! $$ S_0 = \begin{bmatrix} K_{\rm pin} & A_C^\top\\ A_C & -T_{CC}\end{bmatrix},\qquad
+//!    K_{\rm pin}\succ 0,\ T_{CC}\succ 0, $$
+//!
+//! is *quasi-definite*. Vanderbei (1995, "Symmetric quasidefinite matrices", SIAM J. Optim.
+//! 5(1), 100–113) shows that every symmetric permutation $\Pi S_0\Pi^\top$ of such a matrix has
+//! an $LDL^\top$ factorization with $D$ diagonal ($n_u$ positive and $n_c$ negative entries), so
+//! the ordering can be chosen for fill alone (AMD) and no pivoting is needed. (faer's
+//! general sparse LU with COLAMD, used before, ignored the symmetry: twice the factor, an
+//! unsymmetric ordering, and partial pivoting that a quasi-definite matrix does not need.)
+//!
+//! The matrix is equilibrated first, $\hat S = D S D$ with $D_{ii} = |S_{ii}|^{-1/2}$, so that
+//! the factorization does not depend on the user's units.
+//!
+//! **Reuse.** [`Pattern`] is the symbolic analysis (ordering, elimination tree, supernodes) of a
+//! sparsity pattern; [`Ldlt::with_pattern`] factorizes numerically any matrix with that exact
+//! pattern (explicit zeros included). The sparse active-set solver
+//! ([`crate::formulation::active_set`]) keeps one pattern for all its iterations: an inactive
+//! contact row is masked by values, never by removing entries.
+//!
+//! A zero pivot is a typed error ([`crate::Error::Numerical`]) naming the matrix; a wrong-signed
+//! pivot cannot be detected cheaply here, which is why every solve is followed by iterative
+//! refinement and the certificate ([`crate::certificate`]) checks the result.
+
+use crate::sparse::Triplets;
+use crate::Error;
+use faer::dyn_stack::{MemBuffer, MemStack};
+use faer::linalg::cholesky::ldlt::factor::LdltRegularization;
+use faer::sparse::linalg::cholesky::{
+    factorize_symbolic_cholesky, CholeskySymbolicParams, SymbolicCholesky, SymmetricOrdering,
+};
+use faer::sparse::{SparseColMat, Triplet};
+use faer::{Conj, Mat, Par, Side};
+use std::sync::Arc;
+
+/// The symbolic analysis of one sparsity pattern (lower triangle), shareable between
+/// factorizations.
+#[derive(Debug, Clone)]
+pub struct Pattern {
+    symbolic: Arc<SymbolicCholesky<usize>>,
+    /// the pattern's column pointers and row indices (lower triangle, compressed), to check that
+    /// a matrix handed to [`Ldlt::with_pattern`] has this pattern
+    col_ptr: Arc<Vec<usize>>,
+    row_idx: Arc<Vec<usize>>,
+}
+
+impl Pattern {
+    /// Order of the matrix.
+    pub fn n(&self) -> usize {
+        self.symbolic.nrows()
+    }
+    /// Entries of the factor L (its fill), a measure of the factorization's memory.
+    pub fn factor_entries(&self) -> usize {
+        self.symbolic.len_val()
+    }
+}
+
+/// A numeric $LDL^\top$ factorization of an equilibrated symmetric quasi-definite matrix.
+pub struct Ldlt {
+    pattern: Pattern,
+    values: Vec<f64>,
+    /// the equilibration D
+    d: Vec<f64>,
+}
+
+fn equilibration(a: &Triplets) -> Vec<f64> {
+    a.diagonal()
+        .iter()
+        .map(|&v| if v.abs() > 0.0 && v.is_finite() { 1.0 / v.abs().sqrt() } else { 1.0 })
+        .collect()
+}
+
+/// Lower triangle of D A D in compressed columns (duplicates summed, explicit zeros kept).
+fn lower_scaled(a: &Triplets, d: &[f64]) -> SparseColMat<usize, f64> {
+    let t: Vec<Triplet<usize, usize, f64>> = a
+        .entries
+        .iter()
+        .filter(|&&(i, j, _)| i >= j)
+        .map(|&(i, j, v)| Triplet::new(i, j, d[i] * v * d[j]))
+        .collect();
+    SparseColMat::try_new_from_triplets(a.nrows, a.ncols, &t)
+        .expect("triplet indices are in range by construction")
+}
+
+impl Ldlt {
+    /// Symbolic analysis (AMD ordering) and numeric factorization of a symmetric quasi-definite
+    /// (or positive definite) matrix given by its triplets (both triangles or the lower one:
+    /// only the lower triangle is read).
+    pub fn new(a: &Triplets, what: &str) -> Result<Self, Error> {
+        let d = equilibration(a);
+        let m = lower_scaled(a, &d);
+        let symbolic = factorize_symbolic_cholesky(
+            m.symbolic(),
+            Side::Lower,
+            SymmetricOrdering::Amd,
+            CholeskySymbolicParams::default(),
+        )
+        .map_err(|e| Error::Numerical(format!("{what}: symbolic factorization failed: {e:?}")))?;
+        let pattern = Pattern {
+            symbolic: Arc::new(symbolic),
+            col_ptr: Arc::new(m.symbolic().col_ptr().to_vec()),
+            row_idx: Arc::new(m.symbolic().row_idx().to_vec()),
+        };
+        Self::numeric(pattern, &m, d, what)
+    }
+
+    /// Numeric factorization reusing the symbolic analysis of a matrix with the same pattern.
+    pub fn with_pattern(pattern: &Pattern, a: &Triplets, what: &str) -> Result<Self, Error> {
+        let d = equilibration(a);
+        let m = lower_scaled(a, &d);
+        if m.symbolic().col_ptr() != pattern.col_ptr.as_slice()
+            || m.symbolic().row_idx() != pattern.row_idx.as_slice()
+        {
+            return Err(Error::Numerical(format!(
+                "{what}: the matrix does not have the sparsity pattern of the symbolic factorization"
+            )));
+        }
+        Self::numeric(pattern.clone(), &m, d, what)
+    }
+
+    fn numeric(
+        pattern: Pattern,
+        m: &SparseColMat<usize, f64>,
+        d: Vec<f64>,
+        what: &str,
+    ) -> Result<Self, Error> {
+        let sym = &pattern.symbolic;
+        let mut values = vec![0.0; sym.len_val()];
+        let par = Par::Seq;
+        let req = sym.factorize_numeric_ldlt_scratch::<f64>(par, Default::default());
+        let mut buf = MemBuffer::try_new(req)
+            .map_err(|_| Error::Resource(format!("{what}: out of memory for the factorization workspace")))?;
+        sym.factorize_numeric_ldlt(
+            &mut values,
+            m.as_ref(),
+            Side::Lower,
+            LdltRegularization::default(),
+            par,
+            MemStack::new(&mut buf),
+            Default::default(),
+        )
+        .map_err(|e| Error::Numerical(format!("{what} is singular (LDLᵀ met a zero pivot: {e:?})")))?;
+        if values.iter().any(|v| !v.is_finite()) {
+            return Err(Error::Numerical(format!(
+                "{what}: LDLᵀ produced non-finite values (singular matrix)"
+            )));
+        }
+        Ok(Self { pattern, values, d })
+    }
+
+    /// The symbolic analysis, for reuse.
+    pub fn pattern(&self) -> &Pattern {
+        &self.pattern
+    }
+
+    /// Solve for several right-hand sides (columns of `b`), in place.
+    pub fn solve_mat(&self, b: &mut Mat<f64>) {
+        for j in 0..b.ncols() {
+            for i in 0..b.nrows() {
+                b[(i, j)] *= self.d[i];
+            }
+        }
+        let sym = &self.pattern.symbolic;
+        let par = Par::Seq;
+        let req = sym.solve_in_place_scratch::<f64>(b.ncols(), par);
+        let mut buf = MemBuffer::new(req);
+        faer::sparse::linalg::cholesky::LdltRef::new(sym, &self.values).solve_in_place_with_conj(
+            Conj::No,
+            b.as_mut(),
+            par,
+            MemStack::new(&mut buf),
+        );
+        for j in 0..b.ncols() {
+            for i in 0..b.nrows() {
+                b[(i, j)] *= self.d[i];
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A 2 × 2 quasi-definite matrix [[4, 1], [1, −2]] and its inverse applied to e₁, e₂
+    /// (exact values: det = −9); tolerance 1e-15, a few ε of entries of order 1.
+    #[test]
+    fn quasi_definite_solve_and_pattern_reuse() {
+        let mut a = Triplets::new(2, 2);
+        a.entries = vec![(0, 0, 4.0), (1, 0, 1.0), (0, 1, 1.0), (1, 1, -2.0)];
+        let f = Ldlt::new(&a, "test").unwrap();
+        let mut b = Mat::from_fn(2, 2, |i, j| if i == j { 1.0 } else { 0.0 });
+        f.solve_mat(&mut b);
+        let inv = [[2.0 / 9.0, 1.0 / 9.0], [1.0 / 9.0, -4.0 / 9.0]];
+        for i in 0..2 {
+            for j in 0..2 {
+                assert!((b[(i, j)] - inv[i][j]).abs() < 1e-15, "{i} {j}: {}", b[(i, j)]);
+            }
+        }
+        // same pattern, new values (the off-diagonal zeroed but kept): [[4, 0], [0, −2]]
+        a.entries = vec![(0, 0, 4.0), (1, 0, 0.0), (0, 1, 0.0), (1, 1, -2.0)];
+        let g = Ldlt::with_pattern(f.pattern(), &a, "test").unwrap();
+        let mut x = Mat::from_fn(2, 1, |_, _| 1.0);
+        g.solve_mat(&mut x);
+        assert!((x[(0, 0)] - 0.25).abs() < 1e-15 && (x[(1, 0)] + 0.5).abs() < 1e-15);
+        // another pattern is refused
+        a.entries = vec![(0, 0, 4.0), (1, 1, -2.0)];
+        assert!(Ldlt::with_pattern(f.pattern(), &a, "test").is_err());
+    }
+
+    /// A singular matrix is a typed error, not a panic or a silent answer.
+    #[test]
+    fn zero_pivot_is_an_error() {
+        let mut a = Triplets::new(2, 2);
+        a.entries = vec![(0, 0, 1.0), (1, 0, 1.0), (0, 1, 1.0), (1, 1, 1.0)];
+        assert!(Ldlt::new(&a, "singular").is_err());
+    }
+}
