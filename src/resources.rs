@@ -96,3 +96,11 @@ pub fn check(what: &str, bytes: u64, budget: u64) -> Result<(), Error> {
     }
     Ok(())
 }
+
+/// Peak resident memory of this process so far (`VmHWM` of /proc/self/status), bytes; None where
+/// the OS does not report it.
+pub fn peak_resident_bytes() -> Option<u64> {
+    let s = std::fs::read_to_string("/proc/self/status").ok()?;
+    let kb = s.lines().find(|l| l.starts_with("VmHWM:"))?.split_whitespace().nth(1)?.parse::<u64>().ok()?;
+    Some(kb * 1024)
+}

@@ -47,6 +47,8 @@ pub struct Analysis {
     pub rigid_rank: Option<usize>,
     /// time per stage
     pub seconds: Seconds,
+    /// the sparse active-set solver's record, when it ran (its answer, or the hand-over)
+    pub active_set: Option<formulation::active_set::Info>,
 }
 
 /// Choose the formulation: an explicit choice, or auto.
@@ -72,7 +74,8 @@ fn choose(scene: &Scene, model: &Model) -> (u8, String) {
 pub fn lcp_settings(scene: &Scene) -> Settings {
     Settings {
         solver: match scene.solver.lcp {
-            LcpChoice::Auto => SolverKind::Auto,
+            // (active-set: the reference path after a hand-over chooses its solver as auto does)
+            LcpChoice::Auto | LcpChoice::ActiveSet => SolverKind::Auto,
             LcpChoice::Lemke => SolverKind::Lemke,
             LcpChoice::Bpp => SolverKind::Bpp,
         },
@@ -125,6 +128,7 @@ pub fn analyse(scene: &Scene) -> Result<Analysis, Error> {
 pub fn analyse_with(scene: &Scene, options: &Options) -> Result<Analysis, Error> {
     scene.validate()?;
     let t0 = Instant::now();
+    let mut seconds = Seconds::default();
     let model = Model::new(scene);
     let est = crate::resources::estimate_model(&model, scene.foundation.model == FoundationModel::HalfSpace);
     crate::resources::check(
@@ -142,11 +146,13 @@ pub fn analyse_with(scene: &Scene, options: &Options) -> Result<Analysis, Error>
     if tensionless && !model.rigid_modes.is_empty() {
         refuse_if_unsolvable(&model, &system)?;
     }
-    let assemble = t0.elapsed().as_secs_f64();
+    seconds.assemble = t0.elapsed().as_secs_f64();
+    let tf = Instant::now();
     let (bil, factor) = bilateral::solve(&model, &system)?;
+    seconds.factorize = tf.elapsed().as_secs_f64();
     let r_scale = norm_inf(&bil.r);
-    let mut lcp_secs = 0.0;
     let mut rigid_rank = None;
+    let mut active_set = None;
     let (fields, formulation, reason, outcome) = if !tensionless {
         let why = if scene.foundation.model == FoundationModel::None {
             "no foundation: one linear solve"
@@ -158,15 +164,50 @@ pub fn analyse_with(scene: &Scene, options: &Options) -> Result<Analysis, Error>
         let fields = Fields { r: bil.r.iter().map(|&r| r.max(0.0)).collect(), ..bil };
         (fields, None, "the bilateral solution is in compression everywhere, so it is the tensionless solution: LCP skipped".into(), None)
     } else {
-        let (first, why) = choose(scene, &model);
-        let solved = solve_with_fallback(scene, options, &model, &system, &bil, &factor, first, &est)?;
-        lcp_secs = solved.outcome.lcp_seconds;
-        rigid_rank = solved.rigid_rank;
-        let reason = if solved.log.is_empty() { why } else { format!("{why}; {}", solved.log) };
-        (solved.fields, Some(solved.formulation), reason, Some(solved.outcome))
+        let sparse = formulation::active_set::choose(scene, model.contact_nodes.len())?;
+        let attempt = match &sparse {
+            Some(why) => {
+                let (out, log) = try_active_set(&model, &system, &factor, &bil, &mut seconds)?;
+                active_set = Some(log);
+                out.map(|(fields, rank)| (fields, rank, why.clone()))
+            }
+            None => None,
+        };
+        match attempt {
+            Some((fields, rank, why)) => {
+                rigid_rank = (!model.rigid_modes.is_empty()).then_some(rank);
+                (fields, Some(2), why, None)
+            }
+            None => {
+                let (first, why) = choose(scene, &model);
+                let solved = solve_with_fallback(
+                    scene,
+                    options,
+                    &model,
+                    &system,
+                    &bil,
+                    &factor,
+                    first,
+                    &est,
+                    &mut seconds,
+                )?;
+                rigid_rank = solved.rigid_rank;
+                let mut reason = if solved.log.is_empty() { why } else { format!("{why}; {}", solved.log) };
+                if let Some(log) = &active_set {
+                    reason = format!(
+                        "the active-set solver ended {} ({}): handed over to the reference path; {reason}",
+                        log.status.as_str(),
+                        log.diagnosis
+                    );
+                }
+                (solved.fields, Some(solved.formulation), reason, Some(solved.outcome))
+            }
+        }
     };
+    let tc = Instant::now();
     let c = crate::certificate::certify(&model, &system, &fields, tensionless)?;
-    let total = t0.elapsed().as_secs_f64();
+    seconds.certificate += tc.elapsed().as_secs_f64();
+    seconds.total = t0.elapsed().as_secs_f64();
     Ok(Analysis {
         model,
         system,
@@ -179,8 +220,40 @@ pub fn analyse_with(scene: &Scene, options: &Options) -> Result<Analysis, Error>
         support_reaction: c.support_reaction,
         balance: c.balance,
         rigid_rank,
-        seconds: Seconds { assemble, lcp: lcp_secs, total },
+        seconds,
+        active_set,
     })
+}
+
+/// Run the active-set solver ([`formulation::active_set`]) and certify its answer; `None` (with
+/// the solver's record saying why) when it did not reach a certified solution, for the hand-over
+/// to the reference path.
+#[allow(clippy::type_complexity)]
+fn try_active_set(
+    model: &Model,
+    system: &System,
+    factor: &formulation::rigid_split::SplitFactor,
+    bil: &Fields,
+    seconds: &mut Seconds,
+) -> Result<(Option<(Fields, usize)>, formulation::active_set::Info), Error> {
+    let settings = formulation::active_set::Settings::default();
+    let (out, mut info) = formulation::active_set::solve(model, system, factor, bil, &settings)?;
+    seconds.lcp += info.factor_seconds + info.solve_seconds;
+    let out = match out {
+        Some(found) if info.status == formulation::active_set::Status::Solved => found,
+        _ => return Ok((None, info)),
+    };
+    let tc = Instant::now();
+    let certified = crate::certificate::certify(model, system, &out.0, true);
+    seconds.certificate += tc.elapsed().as_secs_f64();
+    match certified {
+        Ok(_) => Ok((Some(out), info)),
+        Err(e) => {
+            info.status = formulation::active_set::Status::NumericalError;
+            info.diagnosis = format!("{}; its point was refused: {}", info.diagnosis, short(&e));
+            Ok((None, info))
+        }
+    }
 }
 
 /// Refuse, before any solve, a tensionless scene that has no solution: net uplift or no net
@@ -252,6 +325,7 @@ fn solve_with_fallback(
     factor: &formulation::rigid_split::SplitFactor,
     first: u8,
     est: &crate::resources::Estimate,
+    seconds: &mut Seconds,
 ) -> Result<LcpSolved, Error> {
     let nc = model.contact_nodes.len();
     let order_of = |f: u8| match f {
@@ -299,11 +373,21 @@ fn solve_with_fallback(
         for solver in solvers {
             let settings = Settings { solver, ..base.clone() };
             let tag = format!("formulation {f} + {solver}");
+            let ts = Instant::now();
             let out = match f {
                 1 => f1::solve(system, &settings),
                 2 => f2::solve(model, system, &settings),
                 _ => f3::solve(system, factor, bil, &settings),
             };
+            // a formulation that failed inside its build or solve: its whole time is attributed
+            // to the build (the LCP time is known only for a returned outcome)
+            match &out {
+                Ok(o) => {
+                    seconds.condense += (ts.elapsed().as_secs_f64() - o.lcp_seconds).max(0.0);
+                    seconds.lcp += o.lcp_seconds;
+                }
+                Err(_) => seconds.condense += ts.elapsed().as_secs_f64(),
+            }
             let out = match out {
                 Ok(o) => o,
                 // a formulation refused before any work (size limit, unsupported case): that is
@@ -316,8 +400,13 @@ fn solve_with_fallback(
                     continue;
                 }
             };
+            let tp = Instant::now();
             let (fields, rank) = polish(model, system, &out.fields);
-            match crate::certificate::certify(model, system, &fields, true) {
+            let tc = Instant::now();
+            seconds.polish += (tc - tp).as_secs_f64();
+            let certified = crate::certificate::certify(model, system, &fields, true);
+            seconds.certificate += tc.elapsed().as_secs_f64();
+            match certified {
                 Ok(_) => {
                     let used = out.solution.as_ref().map_or(solver.as_str(), |s| s.solver.as_str());
                     log.push(format!("{tag}: solved by {used}"));
@@ -464,13 +553,17 @@ pub fn report(scene: &Scene, a: &Analysis) -> RunResult {
     if a.formulation.is_some() {
         effects.push("unilateral contact".into());
     }
-    let (lcp_name, order, pivots) = match &a.outcome {
-        Some(o) => (
+    let (lcp_name, order, pivots) = match (&a.outcome, &a.active_set) {
+        (Some(o), _) => (
             o.solution.as_ref().map_or("none".to_string(), |s| s.solver.as_str().to_string()),
             o.lcp.as_ref().map_or(0, |l| l.q.len()),
             o.solution.as_ref().map_or(0, |s| s.pivots),
         ),
-        None => ("none".to_string(), 0, 0),
+        // the active-set solver's LCP (formulation 2's, never formed) has one pair per contact node
+        (None, Some(i)) if a.formulation.is_some() => {
+            ("active-set".to_string(), a.model.contact_nodes.len(), i.iterations)
+        }
+        _ => ("none".to_string(), 0, 0),
     };
     let load_points = scene
         .loads
@@ -519,6 +612,13 @@ pub fn report(scene: &Scene, a: &Analysis) -> RunResult {
             certificate_relative: a.relative,
             balance: a.balance,
             warnings: warnings(a),
+            active_set: a.active_set.as_ref().map(|i| crate::report::ActiveSetOut {
+                status: i.status.as_str().into(),
+                iterations: i.iterations,
+                murty_steps: i.murty_steps,
+                infeasible: i.infeasible.clone(),
+            }),
+            peak_memory_mb: None,
         },
         summary: Summary {
             max_deflection: max_w,
@@ -549,6 +649,12 @@ pub fn run(scene: &Scene) -> Result<RunResult, Error> {
 
 /// Analyse and report.
 pub fn run_with(scene: &Scene, options: &Options) -> Result<RunResult, Error> {
+    let t0 = Instant::now();
     let a = analyse_with(scene, options)?;
-    Ok(report(scene, &a))
+    let tp = Instant::now();
+    let mut r = report(scene, &a);
+    r.solve.seconds.post = tp.elapsed().as_secs_f64();
+    r.solve.seconds.total = t0.elapsed().as_secs_f64();
+    r.solve.peak_memory_mb = crate::resources::peak_resident_bytes().map(|b| b as f64 / (1u64 << 20) as f64);
+    Ok(r)
 }

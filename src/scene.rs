@@ -545,8 +545,11 @@ pub enum LcpChoice {
     Lemke,
     /// block principal pivoting
     Bpp,
+    /// the sparse active-set solver of Winkler foundations ([`crate::formulation::active_set`]):
+    /// formulation 2's LCP solved on the sparse system, no dense matrix
+    ActiveSet,
 }
-named_enum!(LcpChoice { Auto => "auto", Lemke => "lemke", Bpp => "bpp" });
+named_enum!(LcpChoice { Auto => "auto", Lemke => "lemke", Bpp => "bpp", ActiveSet => "active-set" });
 
 /// Solver choices (`[solver]`); defaults auto/auto.
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]

@@ -21,6 +21,7 @@
 //!
 //! docs/method/formulations.md derives each one.
 
+pub mod active_set;
 pub mod bilateral;
 pub mod existence;
 pub mod f1;

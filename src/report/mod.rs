@@ -122,15 +122,49 @@ pub struct BalanceOut {
     pub roundoff_floor: f64,
 }
 
-/// `solve.seconds`: wall-clock timings.
+/// `solve.seconds`: wall-clock timings per stage; the stages add up to `total` (to within the
+/// few bookkeeping instructions between them).
 #[derive(Debug, Clone, Serialize, PartialEq, Default)]
 pub struct Seconds {
-    /// assembly time, s
+    /// model, memory estimate, assembly of K, R, A, T and the existence test, s
     pub assemble: f64,
-    /// LCP solve time, s
+    /// extension: the bilateral factorization and solve (rigid modes split off), s
+    pub factorize: f64,
+    /// extension: building the formulation's LCP (condensation, P, its factorizations), every
+    /// attempt of the fallback chain, s
+    pub condense: f64,
+    /// LCP solve time (the pivoting solver's, or the active-set solver's iterations), s
     pub lcp: f64,
+    /// extension: the active-set recomputation of the fields on the LCP's contact set, s
+    pub polish: f64,
+    /// extension: the certificates (of every attempt and the final one), s
+    pub certificate: f64,
+    /// extension: post-processing into the result (probes, profiles, grid, contact boundary);
+    /// zero when only the analysis ran ([`crate::run::analyse`]), s
+    pub post: f64,
     /// total run time, s
     pub total: f64,
+}
+
+impl Seconds {
+    /// The sum of the stages (everything but `total`).
+    pub fn stages(&self) -> f64 {
+        self.assemble + self.factorize + self.condense + self.lcp + self.polish + self.certificate + self.post
+    }
+}
+
+/// `solve.active_set` (extension): what the sparse active-set solver did
+/// ([`crate::formulation::active_set`]).
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct ActiveSetOut {
+    /// "solved" | "max_iterations" | "numerical_error"
+    pub status: String,
+    /// iterations (refactorizations) after the warm start
+    pub iterations: usize,
+    /// how many were single (Murty) pivots
+    pub murty_steps: usize,
+    /// infeasible nodes at each point, the warm start's first
+    pub infeasible: Vec<usize>,
 }
 
 /// `solve` section.
@@ -162,6 +196,14 @@ pub struct SolveInfo {
     /// are unique but the displacements are one of many solutions
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub warnings: Vec<String>,
+    /// extension: the sparse active-set solver's record (absent when it did not run)
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub active_set: Option<ActiveSetOut>,
+    /// extension: peak resident memory of the process (VmHWM of /proc/self/status), MiB; set by
+    /// [`crate::run::run_with`] (absent where the OS does not report it, and from
+    /// [`crate::run::report`] alone, which golden files use)
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub peak_memory_mb: Option<f64>,
 }
 
 /// `summary` section.

@@ -56,11 +56,23 @@ pub fn summary(r: &RunResult) -> String {
     for w in &v.warnings {
         let _ = writeln!(s, "warning   {w}");
     }
+    let t = &v.seconds;
     let _ = writeln!(
         s,
-        "time      assemble {:.3} s, LCP {:.3} s, total {:.3} s",
-        v.seconds.assemble, v.seconds.lcp, v.seconds.total
+        "time      assemble {:.3} s, factorize {:.3} s, condense {:.3} s, LCP {:.3} s, polish {:.3} s, \
+         certificate {:.3} s, post {:.3} s, total {:.3} s",
+        t.assemble, t.factorize, t.condense, t.lcp, t.polish, t.certificate, t.post, t.total
     );
+    if let Some(a) = &v.active_set {
+        let _ = writeln!(
+            s,
+            "active    set {}: {} iteration(s) ({} Murty), infeasible nodes {:?}",
+            a.status, a.iterations, a.murty_steps, a.infeasible
+        );
+    }
+    if let Some(mb) = v.peak_memory_mb {
+        let _ = writeln!(s, "memory    peak resident {mb:.0} MiB");
+    }
     let u = &r.summary;
     let _ = writeln!(s, "deflection max {:.6e}, min {:.6e}", u.max_deflection, u.min_deflection);
     let _ = writeln!(

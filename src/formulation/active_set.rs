@@ -1,0 +1,257 @@
+//! The sparse tensionless solver: block principal pivoting (a primal–dual active-set method)
+//! on the full sparse plate–foundation system, with no dense contact matrix.
+//!
+//! Formulation 2's LCP (eqs. 29–31) in the reactions, $\mathbf g = P\mathbf r - H \ge 0 \perp
+//! \mathbf r \ge 0$ with $P = AK^{-1}A^\top + T$, is never formed. For a guess $C$ of the contact
+//! set, the principal-pivoting point ($\mathbf g_C = 0$, $\mathbf r_{\bar C} = 0$) is the
+//! solution of the saddle-point system of eqs. (23)–(24) restricted to $C$,
+//!
+//! $$ \begin{bmatrix}K & A_C^\top\\ A_C & -T_{CC}\end{bmatrix}
+//!    \begin{bmatrix}\mathbf u\\ \mathbf r_C\end{bmatrix} = \begin{bmatrix}R\\ 0\end{bmatrix},
+//!    \qquad \mathbf g_{\bar C} = T_{\bar C C}\mathbf r_C - A_{\bar C}\mathbf u , $$
+//!
+//! because eliminating $\mathbf u$ gives $P_{CC}\mathbf r_C = H_C$ — so each iteration is one
+//! sparse $LDL^\top$ refactorization and a few solves, in the layout of
+//! [`super::rigid_split::SplitFactor::masked`] (one sparsity pattern for every $C$: the symbolic
+//! analysis of the bilateral factorization is reused), with the plate's rigid modes split off
+//! exactly (a free plate's balance rows $\Phi^\top$ are part of every solve, which is
+//! formulation 2's bordered LCP for free plates without its $\boldsymbol\alpha^\pm$ split).
+//!
+//! **The iteration** (Kostreva 1978; Júdice & Pires 1994; the same rules as [`crate::lcp::bpp`]):
+//! start from the bilateral solution's compressed nodes $C_0 = \{i : r^{\rm bil}_i > 0\}$; at
+//! the point of $C_k$ find the infeasible nodes
+//! $H = \{i\in C: r_i < 0\}\cup\{i\notin C: g_i < 0\}$ (signs judged against the certificate's
+//! scales, [`Settings::sign_tol`]); $H = \emptyset$ is the solution; otherwise exchange all of
+//! $H$ between $C$ and $\bar C$ while $|H|$ reaches new minima, up to [`Settings::max_stall`]
+//! times without one, then only the largest index of $H$ (Murty's single principal pivot,
+//! finite for the P-matrix $P$ of a supported plate) until $|H|$ drops below its best value.
+//! Exchanging all of $H$ is the primal–dual active-set step of Hintermüller, Ito & Kunisch
+//! (2003), i.e. a semismooth Newton step on $\min(\mathbf r, \mathbf g) = 0$ — the method of
+//! deal.II's step-41; docs/method/active-set.md derives it.
+//!
+//! **Termination** is guaranteed by the cap [`Settings::max_iterations`]; reaching it, or
+//! meeting a contact set that leaves the plate without equilibrium, is a status, and the caller
+//! ([`crate::run`]) then hands the problem over to the condensed LCP (formulation 3 + Lemke)
+//! when that fits in memory. The answer is certified by [`crate::certificate`] like every other
+//! path.
+
+use super::rigid_split::SplitFactor;
+use super::Fields;
+use crate::assembly::System;
+use crate::certificate::CERT_SIGN;
+use crate::model::Model;
+use crate::sparse::norm_inf;
+use crate::Error;
+use std::time::Instant;
+
+/// Settings of the active-set solver.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Settings {
+    /// iteration cap (0: [`default_cap`] of the number of contact nodes)
+    pub max_iterations: usize,
+    /// block exchanges without a new minimum of |H| before single (Murty) pivots
+    pub max_stall: usize,
+    /// a reaction (gap) is negative when below −`sign_tol` times the certificate's reaction
+    /// (displacement) scale; 100× tighter than the certificate's [`CERT_SIGN`], so that an
+    /// accepted point passes it with margin
+    pub sign_tol: f64,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Settings { max_iterations: 0, max_stall: 3, sign_tol: 1e-2 * CERT_SIGN }
+    }
+}
+
+impl Settings {
+    /// Check the settings.
+    pub fn validate(&self) -> Result<(), Error> {
+        if !(self.sign_tol > 0.0 && self.sign_tol < 1e-3) {
+            return Err(Error::Numerical(format!(
+                "active-set settings: sign_tol = {} must be in (0, 1e-3)",
+                self.sign_tol
+            )));
+        }
+        Ok(())
+    }
+}
+
+/// The default cap for `n` contact nodes: max(50, ⌈2√n⌉), as for [`crate::lcp::bpp`] (each
+/// iteration here costs one sparse refactorization, about one bilateral solve).
+pub fn default_cap(n: usize) -> usize {
+    50.max((2.0 * (n as f64).sqrt()).ceil() as usize)
+}
+
+/// How the solver ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Status {
+    /// no infeasible node: the point solves the LCP
+    Solved,
+    /// the iteration cap was reached
+    MaxIterations,
+    /// a contact set left the plate without equilibrium, or a factorization failed
+    NumericalError,
+}
+
+impl Status {
+    /// Name used in the result.
+    pub fn as_str(&self) -> &'static str {
+        match self {
+            Status::Solved => "solved",
+            Status::MaxIterations => "max_iterations",
+            Status::NumericalError => "numerical_error",
+        }
+    }
+}
+
+/// What the solver did.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Info {
+    /// final status
+    pub status: Status,
+    /// iterations (one refactorization each; 0: the warm start was the solution)
+    pub iterations: usize,
+    /// how many of them were single Murty pivots
+    pub murty_steps: usize,
+    /// |H| at each point, starting with the warm start's
+    pub infeasible: Vec<usize>,
+    /// nodes in contact at the end
+    pub contact: usize,
+    /// seconds in numeric refactorizations
+    pub factor_seconds: f64,
+    /// seconds in solves and sign checks
+    pub solve_seconds: f64,
+    /// a sentence on how it ended
+    pub diagnosis: String,
+}
+
+/// Solve the tensionless problem from the bilateral factorization `bilateral` (whose symbolic
+/// analysis is reused) and its fields `bil`. Returns the fields of the last point (the solution
+/// when the status is [`Status::Solved`]) and the rigid rank of its contact set
+/// ([`SplitFactor::rigid_rank`]), with the info.
+pub fn solve(
+    model: &Model,
+    sys: &System,
+    bilateral: &SplitFactor,
+    bil: &Fields,
+    settings: &Settings,
+) -> Result<(Option<(Fields, usize)>, Info), Error> {
+    settings.validate()?;
+    let nc = sys.T.nrows;
+    let cap = if settings.max_iterations == 0 { default_cap(nc) } else { settings.max_iterations };
+    let pattern = bilateral.pattern().cloned();
+    let mut active: Vec<bool> = bil.r.iter().map(|&r| r > 0.0).collect();
+    let mut info = Info {
+        status: Status::NumericalError,
+        iterations: 0,
+        murty_steps: 0,
+        infeasible: Vec::new(),
+        contact: 0,
+        factor_seconds: 0.0,
+        solve_seconds: 0.0,
+        diagnosis: String::new(),
+    };
+    let (mut best, mut stall) = (usize::MAX, settings.max_stall);
+    loop {
+        let t0 = Instant::now();
+        let factor = match SplitFactor::masked(model, sys, &active, pattern.as_ref()) {
+            Ok(f) => f,
+            Err(e) => {
+                info.diagnosis = format!("iteration {}: {e}", info.iterations);
+                return Ok((None, info));
+            }
+        };
+        let t1 = Instant::now();
+        info.factor_seconds += (t1 - t0).as_secs_f64();
+        let f = factor.fields(sys);
+        let h = infeasible(sys, &f, &active, settings.sign_tol);
+        info.solve_seconds += t1.elapsed().as_secs_f64();
+        info.infeasible.push(h.len());
+        if h.is_empty() {
+            info.status = Status::Solved;
+            info.contact = active.iter().filter(|&&a| a).count();
+            info.diagnosis = format!(
+                "no infeasible node after {} iteration(s) ({} of them single Murty pivots); {} of {nc} \
+                 nodes in contact",
+                info.iterations, info.murty_steps, info.contact
+            );
+            let fields = Fields { r: f.r.iter().map(|&r| r.max(0.0)).collect(), ..f };
+            return Ok((Some((fields, factor.rigid_rank())), info));
+        }
+        if info.iterations >= cap {
+            info.status = Status::MaxIterations;
+            info.diagnosis = format!("iteration cap ({cap}) reached with {} infeasible node(s)", h.len());
+            return Ok((Some((f, factor.rigid_rank())), info));
+        }
+        info.iterations += 1;
+        if h.len() < best {
+            best = h.len();
+            stall = settings.max_stall;
+            h.iter().for_each(|&i| active[i] = !active[i]);
+        } else if stall > 0 {
+            stall -= 1;
+            h.iter().for_each(|&i| active[i] = !active[i]);
+        } else {
+            info.murty_steps += 1;
+            if let Some(&i) = h.last() {
+                active[i] = !active[i];
+            }
+        }
+    }
+}
+
+/// The infeasible nodes of a point, in increasing order: a negative reaction on the set, a
+/// negative gap off it, judged against the certificate's scales (reactions against the
+/// largest, gaps per unit area against the larger of the largest gap and the largest nodal
+/// deflection).
+fn infeasible(sys: &System, f: &Fields, active: &[bool], tol: f64) -> Vec<usize> {
+    let r_max = norm_inf(&f.r);
+    let gap: Vec<f64> = f.g.iter().zip(&sys.weights).map(|(g, a)| g / a).collect();
+    let g_max = norm_inf(&gap).max(sys.nodal_deflection_max(&f.u));
+    (0..active.len())
+        .filter(|&i| if active[i] { f.r[i] < -tol * r_max } else { gap[i] < -tol * g_max })
+        .collect()
+}
+
+/// Above this many contact nodes `solver.lcp = "auto"` (with `formulation = "auto"`) takes the
+/// active-set solver on a Winkler foundation: the dense LCP of order n_c costs n_c² memory and
+/// its condensation n_c sparse solves, while Lemke stays the cheap reference below
+/// (the same size as [`crate::lcp::Settings::auto_lemke_max_n`]).
+pub const AUTO_MIN_CONTACT_NODES: usize = 800;
+
+/// Whether a scene is solved by the active-set solver, and why (None: the paper's
+/// formulations and Lemke). An explicit `solver.lcp = "active-set"` that the scene cannot use is
+/// refused, naming the keys.
+pub fn choose(scene: &crate::scene::Scene, nc: usize) -> Result<Option<String>, Error> {
+    use crate::scene::{FormulationChoice, FoundationModel, LcpChoice};
+    let winkler = scene.foundation.model == FoundationModel::Winkler;
+    let formulation_ok = matches!(scene.solver.formulation, FormulationChoice::Auto | FormulationChoice::F2);
+    match scene.solver.lcp {
+        LcpChoice::ActiveSet if !winkler => Err(Error::Unsupported(format!(
+            "solver.lcp = \"active-set\" needs foundation.model = \"winkler\" (a sparse T); this \
+             scene has foundation.model = \"{}\": use lcp = \"auto\", \"lemke\" or \"bpp\"",
+            scene.foundation.model
+        ))),
+        LcpChoice::ActiveSet if !formulation_ok => Err(Error::Unsupported(format!(
+            "solver.lcp = \"active-set\" solves formulation 2's LCP on the sparse system; \
+             solver.formulation = {} asks for another: use formulation = \"auto\" or 2",
+            scene.solver.formulation
+        ))),
+        LcpChoice::ActiveSet => Ok(Some(
+            "lcp active-set requested: formulation 2's LCP solved on the sparse system by block principal \
+             pivoting (one sparse LDLᵀ refactorization per iteration, warm start from the bilateral contact set)"
+                .into(),
+        )),
+        LcpChoice::Auto
+            if winkler && scene.solver.formulation == FormulationChoice::Auto && nc > AUTO_MIN_CONTACT_NODES =>
+        {
+            Ok(Some(format!(
+                "auto: {nc} contact nodes on a Winkler foundation (more than {AUTO_MIN_CONTACT_NODES}): \
+                 formulation 2's LCP solved on the sparse system by the active-set solver (no dense \
+                 n_c × n_c matrix; one sparse LDLᵀ refactorization per iteration, warm start from the \
+                 bilateral contact set)"
+            )))
+        }
+        _ => Ok(None),
+    }
+}

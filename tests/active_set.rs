@@ -1,0 +1,112 @@
+//! The sparse active-set solver (src/formulation/active_set.rs) against the paper's reference
+//! path, formulation 2 / 3 + Lemke (Silva, Silveira & Gonçalves 2001, eqs. 29–35).
+//!
+//! GOAL: on random small tensionless Winkler scenes — consistent and lumped T, free plates and
+//! supported ones, point / patch / uniform loads anywhere including near and on edges and
+//! corners (the differential fuzzer's generator, src/fuzz/gen.rs) — the active-set solver
+//! returns the same contact set and the same u and r as `formulation = "auto"` (2 for a
+//! supported plate, 3 for a free one) with `lcp = "lemke"`.
+//!
+//! MESH: 2 … 12 elements per side (the generator's default), Mindlin Q8 and Kirchhoff BFS.
+//!
+//! TOLERANCE: 1e-8 relative (∞-norm of the difference over the ∞-norm of the reference), the
+//! issue's requirement. Both answers are the active-set solve of the same saddle-point system
+//! on the same contact set (the reference after its polish), factorized differently, so they
+//! agree to the round-off of that solve (≈ κ ε); 1e-8 leaves room for κ up to ~1e7. When the
+//! final contact set does not restrain the plate's rigid motion the displacement is not unique
+//! (the engine warns): there only r is compared.
+//!
+//! COUNTS: scenes are drawn until 240 of them needed an LCP (the bilateral answer had tension)
+//! and were solved by both paths; scenes that either path refuses must be refused by both.
+
+use tensionless::fuzz::gen::{generate, scene_seed, GenOptions};
+use tensionless::run::analyse;
+use tensionless::scene::{Contact, FormulationChoice, FoundationModel, Interpolation, LcpChoice, Scene};
+
+fn rel_diff(a: &[f64], b: &[f64]) -> f64 {
+    let scale = b.iter().fold(0.0_f64, |m, v| m.max(v.abs())).max(f64::MIN_POSITIVE);
+    a.iter().zip(b).fold(0.0_f64, |m, (x, y)| m.max((x - y).abs())) / scale
+}
+
+#[test]
+fn active_set_equals_lemke_on_random_winkler_scenes() {
+    const WANTED: usize = 240;
+    let (mut compared, mut free, mut supported, mut consistent, mut lumped) = (0, 0, 0, 0, 0);
+    let (mut refused_both, mut iterations_max) = (0, 0);
+    let mut failures = Vec::new();
+    for index in 0..20_000u64 {
+        if compared >= WANTED {
+            break;
+        }
+        let seed = scene_seed(0x5eed_ac71_5e75_0001, index);
+        let base: Scene = generate(seed, &GenOptions::default());
+        if base.foundation.model != FoundationModel::Winkler
+            || base.foundation.contact != Contact::Tensionless
+        {
+            continue;
+        }
+        let sparse = base.clone().with_solver(FormulationChoice::Auto, LcpChoice::ActiveSet);
+        let reference = base.clone().with_solver(FormulationChoice::Auto, LcpChoice::Lemke);
+        let (a, b) = match (analyse(&sparse), analyse(&reference)) {
+            (Ok(a), Ok(b)) => (a, b),
+            (Err(_), Err(_)) => {
+                refused_both += 1;
+                continue;
+            }
+            (Ok(_), Err(e)) => {
+                failures
+                    .push(format!("{seed:#018x}: the reference failed ({e}) where the active set solved"));
+                continue;
+            }
+            (Err(e), Ok(_)) => {
+                failures.push(format!("{seed:#018x}: the active set failed: {e}"));
+                continue;
+            }
+        };
+        if b.formulation.is_none() {
+            // the bilateral solution was the answer: no LCP, nothing to compare
+            assert!(a.active_set.is_none(), "{seed:#018x}: the active-set solver ran without tension");
+            continue;
+        }
+        let info = a.active_set.as_ref().expect("the active-set solver ran");
+        if b.outcome.is_none() || a.outcome.is_some() {
+            failures.push(format!("{seed:#018x}: the active set handed over ({})", info.diagnosis));
+            continue;
+        }
+        iterations_max = iterations_max.max(info.iterations);
+        let set = |r: &[f64]| r.iter().map(|&v| v > 0.0).collect::<Vec<_>>();
+        if set(&a.fields.r) != set(&b.fields.r) {
+            failures.push(format!("{seed:#018x}: contact sets differ"));
+            continue;
+        }
+        let dr = rel_diff(&a.fields.r, &b.fields.r);
+        let unique = b.rigid_rank.is_none_or(|k| k == b.model.rigid_modes.len())
+            && tensionless::run::contact_restrains_rigid_modes(&b.model, &b.system, &b.fields.r);
+        let du = if unique { rel_diff(&a.fields.u, &b.fields.u) } else { 0.0 };
+        if dr > 1e-8 || du > 1e-8 {
+            failures.push(format!("{seed:#018x}: |Δr| {dr:.2e}, |Δu| {du:.2e}"));
+            continue;
+        }
+        compared += 1;
+        if b.model.rigid_modes.is_empty() {
+            supported += 1;
+        } else {
+            free += 1;
+        }
+        match base.foundation.interpolation {
+            Interpolation::Consistent => consistent += 1,
+            Interpolation::Lumped => lumped += 1,
+        }
+    }
+    println!(
+        "compared {compared} (free {free}, supported {supported}; consistent {consistent}, lumped {lumped}), \
+         refused by both {refused_both}, at most {iterations_max} active-set iterations"
+    );
+    assert!(failures.is_empty(), "{} failure(s):\n{}", failures.len(), failures.join("\n"));
+    assert_eq!(compared, WANTED);
+    for (what, n) in
+        [("free", free), ("supported", supported), ("consistent", consistent), ("lumped", lumped)]
+    {
+        assert!(n >= 40, "only {n} {what} scenes among the {compared} compared");
+    }
+}
