@@ -94,15 +94,49 @@ impl Ldlt {
     /// (or positive definite) matrix given by its triplets (both triangles or the lower one:
     /// only the lower triangle is read).
     pub fn new(a: &Triplets, what: &str) -> Result<Self, Error> {
+        Self::ordered(a, None, what)
+    }
+
+    /// [`Ldlt::new`] for a saddle matrix whose trailing rows $n_\ell + k$ (the contact
+    /// pressures) each belong to a group of leading rows `anchors[k]` (the DOFs of the contact
+    /// node): AMD orders the leading $n_\ell \times n_\ell$ block (the plate), and each trailing
+    /// row is placed right after the last of its anchors. A contact row couples exactly the
+    /// DOFs its node couples in K (the elements around the node), so this is an ordering of
+    /// the plate's graph with each pressure merged into its node; AMD on the whole saddle
+    /// matrix, misled by the denser contact rows, gave 3.3× the fill of K's factor on ex33
+    /// (57 × 57: 14.5 M against 4.4 M entries).
+    pub fn with_anchors(
+        a: &Triplets,
+        n_lead: usize,
+        anchors: &[Vec<usize>],
+        what: &str,
+    ) -> Result<Self, Error> {
+        Self::ordered(a, Some((n_lead, anchors)), what)
+    }
+
+    fn ordered(a: &Triplets, anchors: Option<(usize, &[Vec<usize>])>, what: &str) -> Result<Self, Error> {
         let d = equilibration(a);
         let m = lower_scaled(a, &d);
+        let fail = |e: faer::sparse::FaerError| {
+            Error::Numerical(format!("{what}: symbolic factorization failed: {e:?}"))
+        };
+        let perm = match anchors {
+            Some((n_lead, anchors)) => Some(anchored_ordering(a, n_lead, anchors).map_err(fail)?),
+            None => None,
+        };
+        let ordering = match &perm {
+            Some((fwd, inv)) => {
+                SymmetricOrdering::Custom(faer::perm::PermRef::new_checked(fwd, inv, a.nrows))
+            }
+            None => SymmetricOrdering::Amd,
+        };
         let symbolic = factorize_symbolic_cholesky(
             m.symbolic(),
             Side::Lower,
-            SymmetricOrdering::Amd,
+            ordering,
             CholeskySymbolicParams::default(),
         )
-        .map_err(|e| Error::Numerical(format!("{what}: symbolic factorization failed: {e:?}")))?;
+        .map_err(fail)?;
         let pattern = Pattern {
             symbolic: Arc::new(symbolic),
             col_ptr: Arc::new(m.symbolic().col_ptr().to_vec()),
@@ -156,6 +190,7 @@ impl Ldlt {
     }
 
     /// The symbolic analysis, for reuse.
+    #[inline]
     pub fn pattern(&self) -> &Pattern {
         &self.pattern
     }
@@ -183,6 +218,55 @@ impl Ldlt {
             }
         }
     }
+}
+
+/// The permutation of [`Ldlt::with_anchors`] (forward, inverse).
+fn anchored_ordering(
+    a: &Triplets,
+    n_lead: usize,
+    anchors: &[Vec<usize>],
+) -> Result<(Vec<usize>, Vec<usize>), faer::sparse::FaerError> {
+    let n = a.nrows;
+    // AMD on the leading block's pattern (lower triangle; AMD orders A + Aᵀ)
+    let t: Vec<Triplet<usize, usize, f64>> = a
+        .entries
+        .iter()
+        .filter(|&&(i, j, _)| i >= j && i < n_lead)
+        .map(|&(i, j, _)| Triplet::new(i, j, 1.0))
+        .collect();
+    let lead = SparseColMat::try_new_from_triplets(n_lead, n_lead, &t)
+        .map_err(|_| faer::sparse::FaerError::IndexOverflow)?;
+    let (mut fwd, mut inv) = (vec![0usize; n_lead], vec![0usize; n_lead]);
+    let req = faer::sparse::linalg::amd::order_maybe_unsorted_scratch::<usize>(n_lead, lead.compute_nnz());
+    let mut buf = MemBuffer::try_new(req).map_err(|_| faer::sparse::FaerError::OutOfMemory)?;
+    faer::sparse::linalg::amd::order_maybe_unsorted(
+        &mut fwd,
+        &mut inv,
+        lead.symbolic(),
+        Default::default(),
+        MemStack::new(&mut buf),
+    )?;
+    // trailing row k goes right after the latest position of its anchors (first, if none)
+    let mut after: Vec<Vec<usize>> = vec![Vec::new(); n_lead + 1];
+    for (k, group) in anchors.iter().enumerate() {
+        let slot = group.iter().map(|&r| inv[r] + 1).max().unwrap_or(0);
+        after[slot].push(n_lead + k);
+    }
+    let mut order = Vec::with_capacity(n);
+    order.extend(after[0].iter().copied());
+    for pos in 0..n_lead {
+        order.push(fwd[pos]);
+        order.extend(after[pos + 1].iter().copied());
+    }
+    // rows beyond the anchored ones (none in the engine's matrices) go last
+    let mut placed = vec![false; n];
+    order.iter().for_each(|&r| placed[r] = true);
+    order.extend((0..n).filter(|&r| !placed[r]));
+    let mut inverse = vec![0usize; n];
+    for (p, &r) in order.iter().enumerate() {
+        inverse[r] = p;
+    }
+    Ok((order, inverse))
 }
 
 #[cfg(test)]

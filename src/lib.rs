@@ -33,6 +33,7 @@ pub mod golden;
 pub mod lcp;
 pub mod model;
 pub mod post;
+pub mod progress;
 pub mod report;
 pub mod resources;
 pub mod run;

@@ -5,10 +5,10 @@
 //! * assembly: the triplets of $K$ ($n_e\, n_{de}^2$ entries of 24 bytes) and of $A$ and $T$;
 //!   for an elastic half-space $T$ is dense: the $n_c \times n_c$ matrix (8 bytes per entry)
 //!   plus its triplets (24) and compressed copy (16);
-//! * sparse factorization: a band estimate of the fill, $n \cdot b$ with $b$ the DOFs of
-//!   $2\min(n_x, n_y)$ node rows (an upper bound for the fill-reducing orderings faer uses on
-//!   structured 2-D meshes), times 2 for LU; a dense $T$ adds its dense block to the LU
-//!   factors ($2 n_c^2$ entries);
+//! * sparse factorization: the fill of the $LDL^\top$ factor of the saddle matrix under AMD,
+//!   $n \cdot k(\log_2 n - 7.5)$ entries ([`factor_entries_per_row`], measured), 16 bytes each
+//!   (values, indices and workspace), per factorization alive at once (two for a tensionless
+//!   scene); a dense $T$ adds its dense block;
 //! * LCP: the dense $M$ ($n^2$), the solver's working matrix ($n^2$) and its equilibrated copy
 //!   ($n^2$), plus the dense right-hand-side blocks of the condensation.
 //!
@@ -57,24 +57,112 @@ fn gb(b: u64) -> f64 {
     b as f64 / (1u64 << 30) as f64
 }
 
-/// Estimate the assembly and factorization of a model; `dense_t` when the foundation's
-/// flexibility matrix is dense (elastic half-space).
-pub fn estimate_model(model: &Model, dense_t: bool) -> Estimate {
-    let nde = (model.element.node_ref_coords().len() * model.dofs_per_node) as u64;
-    let ne = model.elements.len() as u64;
-    let nc = model.contact_nodes.len() as u64;
-    let n = (model.n_free as u64) + nc;
-    let assembly = ne * nde * nde * 24 * 2 + ne * 4 * nde * 24 + ne * 16 * 24;
-    let nodes_per_row = (model.nodes.len() as u64) / (model.ny.min(model.nx) as u64 + 1).max(1);
-    let band = 2 * nodes_per_row.max(1) * model.dofs_per_node as u64;
-    let band = band.min(n);
-    let mut factorization = n * band * 8 * 2;
-    let mut assembly = assembly;
+/// The sizes an estimate needs.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Counts {
+    /// elements of the modelled part
+    pub elements: u64,
+    /// DOFs per element
+    pub element_dofs: u64,
+    /// DOFs per node (3 Mindlin, 4 Kirchhoff BFS)
+    pub dofs_per_node: u64,
+    /// free DOFs
+    pub dofs: u64,
+    /// contact nodes
+    pub contact_nodes: u64,
+}
+
+/// Entries per row of the sparse factor L of the saddle matrix of order `n` (the plate ordered
+/// by AMD, each contact row after its node: [`crate::factorization::Ldlt::with_anchors`]), an
+/// upper bound of the fill measured on the paper's square plates (ex33, full, symmetry none):
+/// $k\,(\log_2 n - 7.5)$ with $k = 40$ for Mindlin Q8 (measured 121 / 158 / 196 / 365 at
+/// n = 4.3k / 16.6k / 65k / 146k: AMD's fill grows faster than the $\log n$ of nested
+/// dissection on the largest mesh) and $k = 26$ for Kirchhoff BFS (measured 90 / 130 / 169 / 195
+/// at n = 2.2k / 8.4k / 33k / 73k).
+pub fn factor_entries_per_row(n: u64, dofs_per_node: u64) -> f64 {
+    let k = if dofs_per_node == 3 { 40.0 } else { 26.0 };
+    (k * ((n.max(2) as f64).log2() - 7.5)).max(2.0 * dofs_per_node as f64).min(n as f64)
+}
+
+/// Estimate of the assembly and factorizations from the sizes; `dense_t` when the foundation's
+/// flexibility matrix is dense (elastic half-space), `factors` the sparse factorizations alive
+/// at once (1 bilateral or without foundation; 2 for a tensionless scene: the bilateral one and
+/// the active-set or polish one).
+pub fn estimate_counts(c: &Counts, dense_t: bool, factors: u64) -> Estimate {
+    let (ne, nde, nc) = (c.elements, c.element_dofs, c.contact_nodes);
+    let n = c.dofs + nc;
+    // K's triplets (and K_fixed's) and the saddle matrix's copy of them, 24 bytes per entry;
+    // A and T triplets
+    let mut assembly = ne * nde * nde * 24 * 2 + ne * 4 * nde * 24 + ne * 16 * 24;
+    // per factor: L's values (8 bytes), its row indices and the supernodal workspace (as much
+    // again), the compressed lower triangle (16 bytes per entry), the rigid-mode columns Y
+    let fill = (n as f64 * factor_entries_per_row(n, c.dofs_per_node)) as u64;
+    let mut factorization = factors * (fill * 16 + ne * nde * nde * 8 + n * 8 * 8);
     if dense_t {
         assembly += nc * nc * (8 + 24 + 16);
-        factorization += 2 * nc * nc * 8;
+        factorization += factors * nc * nc * 16;
     }
     Estimate { assembly, factorization, lcp: 0 }
+}
+
+/// Estimate the assembly and one factorization of a model ([`estimate_counts`]).
+pub fn estimate_model(model: &Model, dense_t: bool) -> Estimate {
+    estimate_run(model, dense_t, false)
+}
+
+/// Estimate the assembly and factorizations of a run on a model: two factorizations alive at
+/// once when `tensionless` ([`estimate_counts`]).
+pub fn estimate_run(model: &Model, dense_t: bool, tensionless: bool) -> Estimate {
+    let c = Counts {
+        elements: model.elements.len() as u64,
+        element_dofs: (model.element.node_ref_coords().len() * model.dofs_per_node) as u64,
+        dofs_per_node: model.dofs_per_node as u64,
+        dofs: model.n_free as u64,
+        contact_nodes: model.contact_nodes.len() as u64,
+    };
+    estimate_counts(&c, dense_t, if tensionless { 2 } else { 1 })
+}
+
+/// The sizes of a scene's model, a lower bound from the scene alone: the full plate's counts
+/// divided by the largest reduction its symmetry setting allows (4 for `auto` and `xy`); and
+/// whether it is tensionless.
+fn scene_sizes(scene: &crate::scene::Scene) -> (Counts, bool) {
+    use crate::scene::{Contact, FoundationModel, Symmetry, Theory};
+    let (nx, ny) = (scene.mesh.nx as u64, scene.mesh.ny as u64);
+    let reduction = match scene.mesh.symmetry {
+        Symmetry::None => 1,
+        Symmetry::X | Symmetry::Y => 2,
+        Symmetry::Xy | Symmetry::Auto => 4,
+    };
+    let vertices = (nx + 1) * (ny + 1);
+    let (dofs_per_node, nodes, element_nodes) = match scene.plate.theory {
+        Theory::Mindlin => (3, (2 * nx + 1) * (ny + 1) + (nx + 1) * ny, 8),
+        Theory::Kirchhoff => (4, vertices, 4),
+    };
+    let foundation = scene.foundation.model != FoundationModel::None;
+    let c = Counts {
+        elements: nx * ny / reduction,
+        element_dofs: element_nodes * dofs_per_node,
+        dofs_per_node,
+        dofs: nodes * dofs_per_node / reduction,
+        contact_nodes: if foundation { vertices / reduction } else { 0 },
+    };
+    (c, foundation && scene.foundation.contact == Contact::Tensionless)
+}
+
+/// A lower bound of [`estimate_run`] from the scene alone ([`scene_sizes`]), for the refusal of
+/// a scene far over the budget before any large allocation (a 2000 × 2000 mesh's model alone
+/// takes gigabytes).
+pub fn estimate_scene(scene: &crate::scene::Scene) -> Estimate {
+    let (c, tensionless) = scene_sizes(scene);
+    let dense_t = scene.foundation.model == crate::scene::FoundationModel::HalfSpace;
+    estimate_counts(&c, dense_t, if tensionless { 2 } else { 1 })
+}
+
+/// The (lower-bound) DOFs and contact nodes [`estimate_scene`] assumed, for messages.
+pub fn scene_counts(scene: &crate::scene::Scene) -> (u64, u64) {
+    let (c, _) = scene_sizes(scene);
+    (c.dofs, c.contact_nodes)
 }
 
 /// Dense LCP of order `n` with `extra` further dense entries (condensation blocks).
@@ -103,4 +191,14 @@ pub fn peak_resident_bytes() -> Option<u64> {
     let s = std::fs::read_to_string("/proc/self/status").ok()?;
     let kb = s.lines().find(|l| l.starts_with("VmHWM:"))?.split_whitespace().nth(1)?.parse::<u64>().ok()?;
     Some(kb * 1024)
+}
+
+/// A rough prediction of a run's seconds from its estimate, for the progress display only
+/// ([`crate::progress`]): one sparse factorization costs about 4e-8 s per factor entry on the
+/// 2-core machines of docs/accuracy-cost.md (ex33 at 80 × 80, 27 M entries: 1 to 4 s depending
+/// on the load), and the tensionless solve about six of them.
+pub fn predicted_seconds(e: &Estimate, tensionless: bool) -> f64 {
+    // factorization bytes are 16 per factor entry and per factorization alive
+    let entries = e.factorization as f64 / 16.0 / if tensionless { 2.0 } else { 1.0 };
+    entries * 4e-8 * if tensionless { 6.0 } else { 1.0 }
 }

@@ -49,6 +49,8 @@ pub struct Analysis {
     pub seconds: Seconds,
     /// the sparse active-set solver's record, when it ran (its answer, or the hand-over)
     pub active_set: Option<formulation::active_set::Info>,
+    /// the memory estimate the run was admitted with ([`crate::resources`])
+    pub estimate: crate::resources::Estimate,
 }
 
 /// Choose the formulation: an explicit choice, or auto.
@@ -129,8 +131,25 @@ pub fn analyse_with(scene: &Scene, options: &Options) -> Result<Analysis, Error>
     scene.validate()?;
     let t0 = Instant::now();
     let mut seconds = Seconds::default();
+    let tensionless =
+        scene.foundation.model != FoundationModel::None && scene.foundation.contact == Contact::Tensionless;
+    // before the model is built: a lower bound from the scene's sizes alone
+    let pre = crate::resources::estimate_scene(scene);
+    let (dofs, nc) = crate::resources::scene_counts(scene);
+    crate::resources::check(
+        &format!(
+            "a {} × {} mesh (assembling and factorizing at least {dofs} DOFs and {nc} contact nodes)",
+            scene.mesh.nx, scene.mesh.ny
+        ),
+        pre.assembly + pre.factorization,
+        options.memory_budget,
+    )?;
     let model = Model::new(scene);
-    let est = crate::resources::estimate_model(&model, scene.foundation.model == FoundationModel::HalfSpace);
+    let est = crate::resources::estimate_run(
+        &model,
+        scene.foundation.model == FoundationModel::HalfSpace,
+        tensionless,
+    );
     crate::resources::check(
         &format!(
             "assembling and factorizing {} DOFs and {} contact nodes",
@@ -140,14 +159,16 @@ pub fn analyse_with(scene: &Scene, options: &Options) -> Result<Analysis, Error>
         est.assembly + est.factorization,
         options.memory_budget,
     )?;
+    let progress =
+        crate::progress::Progress::for_prediction(crate::resources::predicted_seconds(&est, tensionless));
+    progress.stage(&format!("assembling {} DOFs, {} contact nodes", model.n_free, model.contact_nodes.len()));
     let system = System::assemble(&model, scene);
-    let tensionless =
-        scene.foundation.model != FoundationModel::None && scene.foundation.contact == Contact::Tensionless;
     if tensionless && !model.rigid_modes.is_empty() {
         refuse_if_unsolvable(&model, &system)?;
     }
     seconds.assemble = t0.elapsed().as_secs_f64();
     let tf = Instant::now();
+    progress.stage("factorizing the bilateral system");
     let (bil, factor) = bilateral::solve(&model, &system)?;
     seconds.factorize = tf.elapsed().as_secs_f64();
     let r_scale = norm_inf(&bil.r);
@@ -167,7 +188,7 @@ pub fn analyse_with(scene: &Scene, options: &Options) -> Result<Analysis, Error>
         let sparse = formulation::active_set::choose(scene, model.contact_nodes.len())?;
         let attempt = match &sparse {
             Some(why) => {
-                let (out, log) = try_active_set(&model, &system, &factor, &bil, &mut seconds)?;
+                let (out, log) = try_active_set(&model, &system, &factor, &bil, &mut seconds, &progress)?;
                 active_set = Some(log);
                 out.map(|(fields, rank)| (fields, rank, why.clone()))
             }
@@ -180,6 +201,7 @@ pub fn analyse_with(scene: &Scene, options: &Options) -> Result<Analysis, Error>
             }
             None => {
                 let (first, why) = choose(scene, &model);
+                progress.stage(&format!("formulation {first}: building and solving the LCP"));
                 let solved = solve_with_fallback(
                     scene,
                     options,
@@ -205,6 +227,7 @@ pub fn analyse_with(scene: &Scene, options: &Options) -> Result<Analysis, Error>
         }
     };
     let tc = Instant::now();
+    progress.stage("certifying");
     let c = crate::certificate::certify(&model, &system, &fields, tensionless)?;
     seconds.certificate += tc.elapsed().as_secs_f64();
     seconds.total = t0.elapsed().as_secs_f64();
@@ -222,6 +245,7 @@ pub fn analyse_with(scene: &Scene, options: &Options) -> Result<Analysis, Error>
         rigid_rank,
         seconds,
         active_set,
+        estimate: est,
     })
 }
 
@@ -235,9 +259,10 @@ fn try_active_set(
     factor: &formulation::rigid_split::SplitFactor,
     bil: &Fields,
     seconds: &mut Seconds,
+    progress: &crate::progress::Progress,
 ) -> Result<(Option<(Fields, usize)>, formulation::active_set::Info), Error> {
     let settings = formulation::active_set::Settings::default();
-    let (out, mut info) = formulation::active_set::solve(model, system, factor, bil, &settings)?;
+    let (out, mut info) = formulation::active_set::solve(model, system, factor, bil, &settings, progress)?;
     seconds.lcp += info.factor_seconds + info.solve_seconds;
     let out = match out {
         Some(found) if info.status == formulation::active_set::Status::Solved => found,
@@ -619,6 +644,7 @@ pub fn report(scene: &Scene, a: &Analysis) -> RunResult {
                 infeasible: i.infeasible.clone(),
             }),
             peak_memory_mb: None,
+            memory_estimate_mb: None,
         },
         summary: Summary {
             max_deflection: max_w,
@@ -655,6 +681,8 @@ pub fn run_with(scene: &Scene, options: &Options) -> Result<RunResult, Error> {
     let mut r = report(scene, &a);
     r.solve.seconds.post = tp.elapsed().as_secs_f64();
     r.solve.seconds.total = t0.elapsed().as_secs_f64();
-    r.solve.peak_memory_mb = crate::resources::peak_resident_bytes().map(|b| b as f64 / (1u64 << 20) as f64);
+    let mib = |b: u64| b as f64 / (1u64 << 20) as f64;
+    r.solve.peak_memory_mb = crate::resources::peak_resident_bytes().map(mib);
+    r.solve.memory_estimate_mb = Some(mib(a.estimate.total()));
     Ok(r)
 }

@@ -124,14 +124,19 @@ impl Factor {
     }
     /// Sparse LDLᵀ of a symmetric quasi-definite matrix (the saddle-point matrix), with its own
     /// symbolic analysis, or reusing `pattern`'s ([`crate::factorization`]).
+    /// `anchors`: the ordering of [`crate::factorization::Ldlt::with_anchors`] (leading rows,
+    /// and each trailing row's group), else AMD on the whole matrix.
     pub fn ldlt(
         a: &Triplets,
         pattern: Option<&crate::factorization::Pattern>,
+        anchors: Option<(usize, &[Vec<usize>])>,
         what: &str,
     ) -> Result<Self, Error> {
-        let f = match pattern {
-            Some(p) => crate::factorization::Ldlt::with_pattern(p, a, what)?,
-            None => crate::factorization::Ldlt::new(a, what)?,
+        use crate::factorization::Ldlt;
+        let f = match (pattern, anchors) {
+            (Some(p), _) => Ldlt::with_pattern(p, a, what)?,
+            (None, Some((n, groups))) => Ldlt::with_anchors(a, n, groups, what)?,
+            (None, None) => Ldlt::new(a, what)?,
         };
         Ok(Factor::Ldlt(Box::new(f)))
     }

@@ -135,6 +135,7 @@ pub fn solve(
     bilateral: &SplitFactor,
     bil: &Fields,
     settings: &Settings,
+    progress: &crate::progress::Progress,
 ) -> Result<(Option<(Fields, usize)>, Info), Error> {
     settings.validate()?;
     let nc = sys.T.nrows;
@@ -153,6 +154,12 @@ pub fn solve(
     };
     let (mut best, mut stall) = (usize::MAX, settings.max_stall);
     loop {
+        progress.stage(&format!(
+            "active set: iteration {}, {} nodes in contact, infeasible before: {:?}",
+            info.iterations,
+            active.iter().filter(|&&a| a).count(),
+            info.infeasible.last()
+        ));
         let t0 = Instant::now();
         let factor = match SplitFactor::masked(model, sys, &active, pattern.as_ref()) {
             Ok(f) => f,

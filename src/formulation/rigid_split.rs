@@ -198,7 +198,20 @@ impl SplitFactor {
         let f0 = if na == 0 {
             Factor::cholesky(&s0, "plate stiffness K")?
         } else {
-            Factor::ldlt(&s0, masked.flatten(), what)?
+            // each contact row ordered with its node's DOFs (factorization::Ldlt::with_anchors)
+            let dpn = model.dofs_per_node;
+            let node_of_row: Vec<usize> = match masked {
+                Some(_) => (0..na).collect(),
+                None => (0..active.len()).filter(|&i| active[i]).collect(),
+            };
+            let anchors: Vec<Vec<usize>> = node_of_row
+                .iter()
+                .map(|&c| {
+                    let node = model.contact_nodes[c];
+                    (0..dpn).filter_map(|d| model.free_index[node * dpn + d]).collect()
+                })
+                .collect();
+            Factor::ldlt(&s0, masked.flatten(), Some((nf, &anchors)), what)?
         };
         let G: Vec<Vec<f64>> = modes.iter().map(|phi| a.mul_vec(phi)).collect();
         let mut Y = Mat::<f64>::zeros(nf + na, m);

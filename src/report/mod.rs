@@ -204,6 +204,10 @@ pub struct SolveInfo {
     /// [`crate::run::report`] alone, which golden files use)
     #[serde(skip_serializing_if = "Option::is_none")]
     pub peak_memory_mb: Option<f64>,
+    /// extension: the memory estimate the run was admitted with ([`crate::resources`]), MiB;
+    /// set by [`crate::run::run_with`] like `peak_memory_mb`
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub memory_estimate_mb: Option<f64>,
 }
 
 /// `summary` section.

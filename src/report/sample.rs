@@ -204,6 +204,7 @@ impl Bell {
                 warnings: Vec::new(),
                 active_set: None,
                 peak_memory_mb: None,
+                memory_estimate_mb: None,
             },
             summary: Summary {
                 max_deflection: max_w,

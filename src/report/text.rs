@@ -71,7 +71,8 @@ pub fn summary(r: &RunResult) -> String {
         );
     }
     if let Some(mb) = v.peak_memory_mb {
-        let _ = writeln!(s, "memory    peak resident {mb:.0} MiB");
+        let est = v.memory_estimate_mb.map_or(String::new(), |e| format!(" (estimated {e:.0} MiB)"));
+        let _ = writeln!(s, "memory    peak resident {mb:.0} MiB{est}");
     }
     let u = &r.summary;
     let _ = writeln!(s, "deflection max {:.6e}, min {:.6e}", u.max_deflection, u.min_deflection);

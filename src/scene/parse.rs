@@ -457,7 +457,33 @@ fn guess_key(src: &str, line: usize) -> String {
 
 /// Parses a scene file into a [`Scene`] (defaults filled, not yet validated) and the locations
 /// of its keys.
+/// Refuse, before the TOML parser builds its tree (for 10⁶ tables that alone costs seconds and
+/// gigabytes), a document with more than [`MAX_ITEMS`] `[[load]]`, `[[probe]]` or `[[profile]]`
+/// headers, naming the line of the first one too many. (Inline arrays of tables are counted
+/// after parsing, by [`array_of_tables`].)
+fn count_headers(text: &str) -> Res<()> {
+    const NAMES: [&str; 3] = ["load", "probe", "profile"];
+    let mut counts = [0usize; 3];
+    for (i, line) in text.lines().enumerate() {
+        let Some(rest) = line.trim_start().strip_prefix("[[") else { continue };
+        let name = rest.split("]]").next().unwrap_or("").trim();
+        if let Some(k) = NAMES.iter().position(|&n| n == name) {
+            counts[k] += 1;
+            if counts[k] > MAX_ITEMS {
+                return Err(SceneError {
+                    key: name.into(),
+                    value: String::new(),
+                    line: Some(i + 1),
+                    message: format!("at most {MAX_ITEMS} [[{name}]] tables are allowed (this is one more)"),
+                });
+            }
+        }
+    }
+    Ok(())
+}
+
 pub(crate) fn parse(text: &str) -> Res<(Scene, Locations)> {
+    count_headers(text)?;
     let doc = DeTable::parse(text).map_err(|e| syntax_error(text, &e))?;
     let mut cx = Cx::new(text);
     let root = Tab { path: String::new(), line: None, t: doc.get_ref() };

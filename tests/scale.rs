@@ -1,0 +1,87 @@
+//! Issue 9, "every second and byte accounted for": the stages of `solve.seconds` add up to the
+//! total, the result carries the peak resident memory and the estimate, and scenes far over the
+//! memory budget are refused before anything large is built.
+
+use tensionless::run::{analyse_with, run_with, Options};
+use tensionless::scene::{examples, Contact, Scene, Symmetry};
+
+fn ex33(n: usize, contact: Contact) -> Scene {
+    let mut s = Scene::from_toml_str(examples::get("ex33-center").unwrap()).unwrap();
+    s.mesh.nx = n;
+    s.mesh.ny = n;
+    s.mesh.symmetry = Symmetry::None;
+    s.foundation.contact = contact;
+    s
+}
+
+/// GOAL: the stages of `solve.seconds` add up to `total` within 5 % (the issue's bound; what
+/// is left is bookkeeping between the timed calls). Scene: ex33 (Silva et al. 2001, §3.3),
+/// full plate 36 × 36 (1369 contact nodes: the active-set solver), and the same on the
+/// reference path (formulation 3 + Lemke, ex33 at 12 × 12), so every stage of both paths is
+/// exercised; runs of 0.1–2 s, long enough that timer resolution is no part of the 5 %.
+#[test]
+fn stages_add_up_to_the_total() {
+    let sparse = ex33(36, Contact::Tensionless);
+    let mut reference = ex33(12, Contact::Tensionless);
+    reference.solver.lcp = tensionless::scene::LcpChoice::Lemke;
+    for (what, s) in [("active set", sparse), ("reference", reference)] {
+        let r = run_with(&s, &Options::default()).unwrap();
+        let t = &r.solve.seconds;
+        println!("{what}: {t:?}, sum {:.4}", t.stages());
+        assert!(t.total > 0.0 && (t.stages() - t.total).abs() <= 0.05 * t.total, "{what}: {t:?}");
+        assert!(t.factorize > 0.0 && t.lcp > 0.0 && t.certificate > 0.0 && t.post > 0.0, "{what}: {t:?}");
+        if what == "active set" {
+            let a = r.solve.active_set.as_ref().expect("the active-set solver ran");
+            assert_eq!(r.solve.lcp, "active-set");
+            assert_eq!(a.status, "solved");
+            assert_eq!(r.solve.pivots, a.iterations);
+        } else {
+            assert!(t.condense > 0.0 && t.polish > 0.0, "{t:?}");
+        }
+        let peak = r.solve.peak_memory_mb.expect("Linux reports VmHWM");
+        let est = r.solve.memory_estimate_mb.expect("run_with sets the estimate");
+        println!("{what}: peak {peak:.1} MiB, estimate {est:.1} MiB");
+        assert!(peak > 0.0 && est > 0.0);
+    }
+}
+
+/// GOAL: a 2000 × 2000 mesh is refused by the memory guard from the scene's sizes alone,
+/// before the model (gigabytes by itself at that size) is built; the message names the counts.
+/// Budget: the default (half the machine) — the estimate is hundreds of GiB.
+#[test]
+fn a_huge_mesh_is_refused_before_the_model_is_built() {
+    let mut s = ex33(2000, Contact::Tensionless);
+    s.mesh.symmetry = Symmetry::Auto;
+    let t0 = std::time::Instant::now();
+    match analyse_with(&s, &Options::default()) {
+        Err(tensionless::Error::Resource(m)) => {
+            println!("refused in {:.3} s: {m}", t0.elapsed().as_secs_f64());
+            assert!(m.contains("2000 × 2000") && m.contains("contact nodes") && m.contains("GiB"), "{m}");
+        }
+        Err(e) => panic!("expected a resource refusal, got {e}"),
+        Ok(_) => panic!("a 2000 × 2000 mesh was solved under the default budget"),
+    }
+}
+
+/// GOAL: a scene with more `[[load]]` tables than allowed is refused by the reader before the
+/// TOML parser builds its tree, with the key and the line of the first table too many.
+#[test]
+fn too_many_load_tables_are_refused_with_their_line() {
+    let head = examples::get("ex31").unwrap();
+    let mut text = String::from(head);
+    let extra = tensionless::scene::MAX_ITEMS + 1;
+    for _ in 0..extra {
+        text.push_str("\n[[load]]\nkind = \"point\"\nx = 0.0\ny = 0.0\nforce = 1.0\n");
+    }
+    let e = Scene::from_toml_str(&text).expect_err("too many loads");
+    assert_eq!(e.key, "load");
+    assert!(e.message.contains("at most"), "{e}");
+    // the file's own loads come first: the table refused is the (MAX_ITEMS + 1)-th header
+    let header_lines: Vec<usize> = text
+        .lines()
+        .enumerate()
+        .filter(|(_, l)| l.trim_start().starts_with("[[load]]"))
+        .map(|(i, _)| i + 1)
+        .collect();
+    assert_eq!(e.line, Some(header_lines[tensionless::scene::MAX_ITEMS]));
+}
