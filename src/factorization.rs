@@ -36,7 +36,7 @@ use faer::linalg::cholesky::ldlt::factor::LdltRegularization;
 use faer::sparse::linalg::cholesky::{
     factorize_symbolic_cholesky, CholeskySymbolicParams, SymbolicCholesky, SymmetricOrdering,
 };
-use faer::sparse::{SparseColMat, Triplet};
+use faer::sparse::{SparseColMat, SymbolicSparseColMat, Triplet};
 use faer::{Conj, Mat, Par, Side};
 use std::sync::Arc;
 
@@ -45,10 +45,12 @@ use std::sync::Arc;
 #[derive(Debug, Clone)]
 pub struct Pattern {
     symbolic: Arc<SymbolicCholesky<usize>>,
-    /// the pattern's column pointers and row indices (lower triangle, compressed), to check that
-    /// a matrix handed to [`Ldlt::with_pattern`] has this pattern
-    col_ptr: Arc<Vec<usize>>,
-    row_idx: Arc<Vec<usize>>,
+    /// the compressed lower triangle's structure
+    lower: Arc<SymbolicSparseColMat<usize>>,
+    /// for each lower-triangle triplet of the matrix the pattern was made from, in order, its
+    /// position among the compressed values: a matrix with the same triplet structure is
+    /// scattered straight into place, without sorting ([`Ldlt::with_pattern`])
+    slots: Arc<Vec<usize>>,
 }
 
 impl Pattern {
@@ -77,14 +79,15 @@ fn equilibration(a: &Triplets) -> Vec<f64> {
         .collect()
 }
 
+/// The lower-triangle triplets of `a`, in order.
+fn lower_entries(a: &Triplets) -> impl Iterator<Item = (usize, usize, f64)> + '_ {
+    a.entries.iter().copied().filter(|&(i, j, _)| i >= j)
+}
+
 /// Lower triangle of D A D in compressed columns (duplicates summed, explicit zeros kept).
 fn lower_scaled(a: &Triplets, d: &[f64]) -> SparseColMat<usize, f64> {
-    let t: Vec<Triplet<usize, usize, f64>> = a
-        .entries
-        .iter()
-        .filter(|&&(i, j, _)| i >= j)
-        .map(|&(i, j, v)| Triplet::new(i, j, d[i] * v * d[j]))
-        .collect();
+    let t: Vec<Triplet<usize, usize, f64>> =
+        lower_entries(a).map(|(i, j, v)| Triplet::new(i, j, d[i] * v * d[j])).collect();
     SparseColMat::try_new_from_triplets(a.nrows, a.ncols, &t)
         .expect("triplet indices are in range by construction")
 }
@@ -137,25 +140,46 @@ impl Ldlt {
             CholeskySymbolicParams::default(),
         )
         .map_err(fail)?;
+        let (cp, ri) = (m.symbolic().col_ptr(), m.symbolic().row_idx());
+        let slots: Vec<usize> = lower_entries(a)
+            .map(|(i, j, _)| cp[j] + ri[cp[j]..cp[j + 1]].partition_point(|&r| r < i))
+            .collect();
         let pattern = Pattern {
             symbolic: Arc::new(symbolic),
-            col_ptr: Arc::new(m.symbolic().col_ptr().to_vec()),
-            row_idx: Arc::new(m.symbolic().row_idx().to_vec()),
+            lower: Arc::new(m.symbolic().to_owned().map_err(fail)?),
+            slots: Arc::new(slots),
         };
         Self::numeric(pattern, &m, d, what)
     }
 
     /// Numeric factorization reusing the symbolic analysis of a matrix with the same pattern.
+    /// `a` must have the triplet structure — the same (row, column) sequence of its lower
+    /// triangle — of the matrix the pattern was made from (checked: another one is an error).
     pub fn with_pattern(pattern: &Pattern, a: &Triplets, what: &str) -> Result<Self, Error> {
         let d = equilibration(a);
-        let m = lower_scaled(a, &d);
-        if m.symbolic().col_ptr() != pattern.col_ptr.as_slice()
-            || m.symbolic().row_idx() != pattern.row_idx.as_slice()
-        {
-            return Err(Error::Numerical(format!(
+        let (cp, ri) = (pattern.lower.col_ptr(), pattern.lower.row_idx());
+        let mut values = vec![0.0; ri.len()];
+        let mut k = 0;
+        let mismatch = || {
+            Error::Numerical(format!(
                 "{what}: the matrix does not have the sparsity pattern of the symbolic factorization"
-            )));
+            ))
+        };
+        if a.nrows != pattern.n() || a.ncols != pattern.n() {
+            return Err(mismatch());
         }
+        for (i, j, v) in lower_entries(a) {
+            let slot = *pattern.slots.get(k).ok_or_else(mismatch)?;
+            if !(cp[j]..cp[j + 1]).contains(&slot) || ri[slot] != i {
+                return Err(mismatch());
+            }
+            values[slot] += d[i] * v * d[j];
+            k += 1;
+        }
+        if k != pattern.slots.len() {
+            return Err(mismatch());
+        }
+        let m = SparseColMat::new((*pattern.lower).clone(), values);
         Self::numeric(pattern.clone(), &m, d, what)
     }
 

@@ -29,7 +29,9 @@ pub fn factorize(model: &Model, sys: &System) -> Result<SplitFactor, Error> {
             model.rigid_modes.len()
         )));
     }
-    SplitFactor::new(model, sys, &vec![true; sys.T.nrows])
+    // the masked layout (every node active): its symbolic analysis serves the active-set
+    // solver's refactorizations ([`super::active_set`])
+    SplitFactor::masked(model, sys, &vec![true; sys.T.nrows], None)
 }
 
 /// Solve the bilateral problem.
