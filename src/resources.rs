@@ -6,9 +6,9 @@
 //!   for an elastic half-space $T$ is dense: the $n_c \times n_c$ matrix (8 bytes per entry)
 //!   plus its triplets (24) and compressed copy (16);
 //! * sparse factorization: the fill of the $LDL^\top$ factor of the saddle matrix under AMD,
-//!   $n \cdot k(\log_2 n - 7.5)$ entries ([`factor_entries_per_row`], measured), 16 bytes each
-//!   (values, indices and workspace), per factorization alive at once (two for a tensionless
-//!   scene); a dense $T$ adds its dense block;
+//!   $n \cdot k(\log_2 n - 7.5)$ entries ([`factor_entries_per_row`], measured), 8 bytes each
+//!   per factorization alive at once (two for a tensionless scene: they share one symbolic
+//!   analysis) plus 8 once (indices and workspace); a dense $T$ adds its dense block;
 //! * LCP: the dense $M$ ($n^2$), the solver's working matrix ($n^2$) and its equilibrated copy
 //!   ($n^2$), plus the dense right-hand-side blocks of the condensation.
 //!
@@ -75,12 +75,13 @@ pub struct Counts {
 /// Entries per row of the sparse factor L of the saddle matrix of order `n` (the plate ordered
 /// by AMD, each contact row after its node: [`crate::factorization::Ldlt::with_anchors`]), an
 /// upper bound of the fill measured on the paper's square plates (ex33, full, symmetry none):
-/// $k\,(\log_2 n - 7.5)$ with $k = 40$ for Mindlin Q8 (measured 121 / 158 / 196 / 365 at
+/// $k\,(\log_2 n - 7.5)$ with $k = 55$ for Mindlin Q8 (measured 121 / 158 / 196 / 365 at
 /// n = 4.3k / 16.6k / 65k / 146k: AMD's fill grows faster than the $\log n$ of nested
-/// dissection on the largest mesh) and $k = 26$ for Kirchhoff BFS (measured 90 / 130 / 169 / 195
+/// dissection on the larger meshes; $k = 40$ and 50 underestimated the peak of ex33 at 100 × 100
+/// bilateral, 1104 MiB against 905 and 1044) and $k = 26$ for Kirchhoff BFS (measured 90 / 130 / 169 / 195
 /// at n = 2.2k / 8.4k / 33k / 73k).
 pub fn factor_entries_per_row(n: u64, dofs_per_node: u64) -> f64 {
-    let k = if dofs_per_node == 3 { 40.0 } else { 26.0 };
+    let k = if dofs_per_node == 3 { 55.0 } else { 26.0 };
     (k * ((n.max(2) as f64).log2() - 7.5)).max(2.0 * dofs_per_node as f64).min(n as f64)
 }
 
@@ -94,10 +95,11 @@ pub fn estimate_counts(c: &Counts, dense_t: bool, factors: u64) -> Estimate {
     // K's triplets (and K_fixed's) and the saddle matrix's copy of them, 24 bytes per entry;
     // A and T triplets
     let mut assembly = ne * nde * nde * 24 * 2 + ne * 4 * nde * 24 + ne * 16 * 24;
-    // per factor: L's values (8 bytes), its row indices and the supernodal workspace (as much
-    // again), the compressed lower triangle (16 bytes per entry), the rigid-mode columns Y
+    // per factor: L's values (8 bytes per entry), the compressed lower triangle, the rigid-mode
+    // columns Y; once (the factors share their symbolic analysis): L's row indices and the
+    // supernodal workspace, as much again as one factor's values
     let fill = (n as f64 * factor_entries_per_row(n, c.dofs_per_node)) as u64;
-    let mut factorization = factors * (fill * 16 + ne * nde * nde * 8 + n * 8 * 8);
+    let mut factorization = fill * 8 * (factors + 1) + factors * (ne * nde * nde * 8 + n * 8 * 8);
     if dense_t {
         assembly += nc * nc * (8 + 24 + 16);
         factorization += factors * nc * nc * 16;
