@@ -4,8 +4,8 @@
 //! Groups (each a row family of the README; the large Winkler rows are `benches/winkler.rs`,
 //! whose runs of seconds each do not fit criterion's ten samples):
 //! * `table1`: example 3.1 (the paper's Table 1) end to end by formulations 1, 2 and 3;
-//! * `lcp/N`: formulation 2's LCP (P = A K⁻¹ Aᵀ + T, SPD) of a simply supported ex33 plate with
-//!   N ≈ 1000 / 2000 contact nodes, by Lemke, BPP and clarabel.
+//! * `lcp/N`: formulation 2's LCP (P = A K⁻¹ Aᵀ + T, SPD) of the ex33 plate simply supported on
+//!   two opposite edges, with N ≈ 1000 / 2000 contact nodes, by Lemke, BPP and clarabel.
 //!
 //! `TENSIONLESS_BENCH_LCP` (default "1000", add 2000: Lemke ≈ 14 s a run).
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
@@ -39,7 +39,11 @@ fn lcp_solvers(c: &mut Criterion) {
     for nc in env_list("TENSIONLESS_BENCH_LCP", "1000") {
         // contact nodes (n + 1)² ≥ nc
         let n = ((nc as f64).sqrt().ceil() as usize).saturating_sub(1).max(2);
-        let s = ex33(n, Contact::Tensionless).with_support(Edge::XMinus, SupportKind::Simple);
+        // two opposite edges simply supported: no rigid mode, so P is SPD (one edge would leave
+        // the rotation about it free, and formulation 2's LCP bordered and unsymmetric)
+        let s = ex33(n, Contact::Tensionless)
+            .with_support(Edge::XMinus, SupportKind::Simple)
+            .with_support(Edge::XPlus, SupportKind::Simple);
         let model = Model::new(&s);
         let sys = System::assemble(&model, &s);
         let (lcp, _) = f2::build(&model, &sys).expect("K is SPD with a support");
