@@ -5,6 +5,8 @@
 mod common;
 mod element_support;
 
+#[path = "engine/active_set.rs"]
+mod active_set;
 #[path = "engine/element_patch.rs"]
 mod element_patch;
 #[path = "engine/element_plates.rs"]

@@ -15,6 +15,8 @@ mod reader_fuzz;
 mod report_extensions;
 #[path = "interface/report_samples.rs"]
 mod report_samples;
+#[path = "interface/scale.rs"]
+mod scale;
 #[path = "interface/scene_errors.rs"]
 mod scene_errors;
 #[path = "interface/study.rs"]

@@ -23,6 +23,7 @@
 //! blocks, build and solve); [`polish`] recomputes an LCP's fields on its contact set.
 //! docs/method/formulations.md derives each one.
 
+pub mod active_set;
 pub mod bilateral;
 pub mod existence;
 pub mod f1;
