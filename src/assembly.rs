@@ -45,11 +45,12 @@ pub struct System {
     pub model_load: f64,
 }
 
-/// Total vertical load of a scene on the full plate.
+/// Total vertical load of a scene on the full plate (the self-weight included).
 pub fn total_load(scene: &Scene) -> f64 {
     scene
         .loads
         .iter()
+        .chain(scene.self_weight().as_ref())
         .map(|l| match l {
             Load::Point { force, .. } => *force,
             Load::Uniform { pressure } => pressure * scene.plate.lx * scene.plate.ly,
@@ -172,7 +173,7 @@ impl System {
         }
         // Loads.
         let mut model_load = 0.0;
-        for load in &scene.loads {
+        for load in scene.loads.iter().chain(scene.self_weight().as_ref()) {
             model_load += add_load(model, load, &mut f_all);
         }
         let mut r = vec![0.0; nf];

@@ -23,6 +23,7 @@
 pub mod analytical;
 pub mod assembly;
 pub mod certificate;
+pub mod combinations;
 pub mod element;
 pub mod error;
 pub mod formulation;

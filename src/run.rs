@@ -124,6 +124,11 @@ pub fn analyse(scene: &Scene) -> Result<Analysis, Error> {
 /// Run the analysis of a scene (validated first).
 pub fn analyse_with(scene: &Scene, options: &Options) -> Result<Analysis, Error> {
     scene.validate()?;
+    if scene.has_cases() {
+        return Err(Error::Unsupported(
+            "a scene with [[case]]s is solved per combination (crate::combinations::run_all)".into(),
+        ));
+    }
     let t0 = Instant::now();
     let model = Model::new(scene);
     let est = crate::resources::estimate_model(&model, scene.foundation.model == FoundationModel::HalfSpace);

@@ -47,6 +47,9 @@
 
 use serde::{Deserialize, Serialize};
 
+pub use cases::{Case, Combination, SELF_WEIGHT};
+
+mod cases;
 pub mod examples;
 mod parse;
 mod validate;
@@ -263,6 +266,10 @@ pub struct Plate {
     pub poisson: f64,
     /// Mindlin only; default 5/6. Ignored (and kept at 5/6 by the constructors) for Kirchhoff.
     pub shear_factor: f64,
+    /// Mass density ρ (mass per unit volume), ≥ 0; default 0 (weightless). With the scene's
+    /// [`Scene::gravity`] g it adds the self-weight ρ g t as a uniform pressure
+    /// ([`Scene::self_weight`]).
+    pub density: f64,
 }
 
 impl Plate {
@@ -276,6 +283,7 @@ impl Plate {
             young,
             poisson,
             shear_factor: DEFAULT_SHEAR_FACTOR,
+            density: 0.0,
         }
     }
 
@@ -580,6 +588,12 @@ pub struct Scene {
     pub profiles: Vec<Profile>,
     /// Solver choices.
     pub solver: Solver,
+    /// Acceleration of gravity g (top-level `gravity`), > 0 when `plate.density` is set, else 0.
+    pub gravity: f64,
+    /// Named load cases (`[[case]]`); when present the top-level `loads` are empty.
+    pub cases: Vec<Case>,
+    /// Load combinations (`[[combination]]`); each is solved as its own tensionless problem.
+    pub combinations: Vec<Combination>,
 }
 
 impl Scene {
@@ -597,6 +611,9 @@ impl Scene {
             probes: Vec::new(),
             profiles: Vec::new(),
             solver: Solver::default(),
+            gravity: 0.0,
+            cases: Vec::new(),
+            combinations: Vec::new(),
         }
     }
 

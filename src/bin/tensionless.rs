@@ -22,8 +22,11 @@ struct Cli {
 enum Command {
     /// Run a scene (no SCENE: the embedded default, the paper's example 3.3 with a central load)
     Run {
-        /// scene file (TOML, schema 1)
-        scene: Option<PathBuf>,
+        /// scene file (TOML, schema 1) or the name of a built-in scene (`tensionless example`)
+        scene: Option<String>,
+        /// solve only this combination of a scene with [[case]]s (default: all)
+        #[arg(long)]
+        combination: Option<String>,
         /// write result.json, result.vtk and SVG plots into this directory
         #[arg(long)]
         out: Option<PathBuf>,
@@ -118,9 +121,17 @@ enum Command {
     },
 }
 
-fn load_scene(path: &Option<PathBuf>) -> Result<Scene, Error> {
+/// A scene file, or a built-in scene by name (a file of that name wins).
+fn scene_by_name(name: &str) -> Result<Scene, Error> {
+    match (std::path::Path::new(name).is_file(), examples::get(name)) {
+        (false, Some(text)) => Ok(Scene::from_toml_str(text)?),
+        _ => Scene::from_file(name),
+    }
+}
+
+fn load_scene(path: &Option<String>) -> Result<Scene, Error> {
     match path {
-        Some(p) => Ok(Scene::from_file(p)?),
+        Some(p) => scene_by_name(p),
         None => {
             let text = examples::get(examples::DEFAULT).expect("the default example exists");
             Ok(Scene::from_toml_str(text)?)
@@ -175,13 +186,49 @@ fn lcp_outcome(sol: &tensionless::lcp::Solution) -> Result<(), Error> {
     }
 }
 
+/// `run` on a scene with load cases: every combination (or one), then the envelope.
+fn run_combinations(
+    scene: &Scene,
+    options: &tensionless::run::Options,
+    only: Option<&str>,
+    out: Option<PathBuf>,
+    json: bool,
+) -> Result<(), Error> {
+    if !scene.has_cases() {
+        return Err(Error::Scene(tensionless::scene::SceneError::new(
+            "--combination",
+            only.unwrap_or(""),
+            "the scene has no [[case]]s, so it has no combinations",
+        )));
+    }
+    let result = tensionless::combinations::run_all(scene, options, only)?;
+    if let Some(dir) = out {
+        let io = |e| Error::Io { context: format!("writing outputs into {}", dir.display()), source: e };
+        let files = result.output_files().map_err(io)?;
+        let written = tensionless::report::write::write_file_set(&files, &dir).map_err(io)?;
+        if !json {
+            for f in written {
+                eprintln!("wrote {}", f.display());
+            }
+        }
+    }
+    if json {
+        emit(&result.to_json_string())
+    } else {
+        emit(&result.summary())
+    }
+}
+
 fn execute(cmd: Command) -> Result<(), Error> {
     match cmd {
-        Command::Run { scene, out, json, memory_mb } => {
+        Command::Run { scene, combination, out, json, memory_mb } => {
             let scene = load_scene(&scene)?;
             let mut options = tensionless::run::Options::default();
             if let Some(mb) = memory_mb {
                 options.memory_budget = (mb.max(0.0) * 1024.0 * 1024.0) as u64;
+            }
+            if scene.has_cases() || combination.is_some() {
+                return run_combinations(&scene, &options, combination.as_deref(), out, json);
             }
             let result = tensionless::run::run_with(&scene, &options)?;
             if let Some(dir) = out {
@@ -235,10 +282,7 @@ fn execute(cmd: Command) -> Result<(), Error> {
         }
         Command::Study { scene, meshes, formulations, solvers, repeats, time_limit, out, memory_mb } => {
             use tensionless::scene::{FormulationChoice, LcpChoice};
-            let s = match (std::path::Path::new(&scene).is_file(), examples::get(&scene)) {
-                (false, Some(text)) => Scene::from_toml_str(text)?,
-                _ => Scene::from_file(&scene)?,
-            };
+            let s = scene_by_name(&scene)?;
             let bad = |key: &str, value: &str, message: &str| {
                 Error::Scene(tensionless::scene::SceneError::new(key, value, message))
             };

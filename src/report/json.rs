@@ -45,9 +45,14 @@ pub fn to_json(r: &RunResult) -> Value {
 
 /// The result document, pretty-printed (see the module docs), ending with a newline.
 pub fn to_json_string(r: &RunResult) -> String {
+    to_pretty_string(r)
+}
+
+/// Any document (string keys only) pretty-printed as [`to_json_string`] does, with a newline.
+pub fn to_pretty_string<T: Serialize + ?Sized>(r: &T) -> String {
     let mut buf = Vec::new();
     let mut ser = serde_json::Serializer::with_formatter(&mut buf, CompactLeaves::default());
-    r.serialize(&mut ser).expect("a RunResult always serializes: string keys, in-memory writer");
+    r.serialize(&mut ser).expect("a result always serializes: string keys, in-memory writer");
     buf.push(b'\n');
     String::from_utf8(buf).expect("serde_json writes UTF-8")
 }

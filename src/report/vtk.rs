@@ -93,7 +93,7 @@ pub fn to_vtk(grid: &VertexGrid, title: &str, opts: VtkOptions) -> Result<String
 }
 
 /// Values, nine to a line.
-fn write_rows(s: &mut String, values: &[f64]) {
+pub(crate) fn write_rows(s: &mut String, values: &[f64]) {
     for row in values.chunks(9) {
         let line: Vec<String> = row.iter().map(|&v| num(v)).collect();
         let _ = writeln!(s, "{}", line.join(" "));
@@ -101,7 +101,7 @@ fn write_rows(s: &mut String, values: &[f64]) {
 }
 
 /// A number as VTK's reader expects it.
-fn num(v: f64) -> String {
+pub(crate) fn num(v: f64) -> String {
     if v.is_nan() {
         "nan".into()
     } else if v.is_infinite() {

@@ -85,7 +85,11 @@ pub fn output_files(r: &RunResult) -> io::Result<Vec<(String, String)>> {
 /// Writes `result.json`, `result.vtk`, `contact.svg` and one `profile-NAME.svg` per profile
 /// into `dir`, atomically (see the module docs). Returns the final paths, in writing order.
 pub fn write_outputs(r: &RunResult, dir: &Path) -> Result<Vec<PathBuf>, io::Error> {
-    let files = output_files(r)?;
+    write_file_set(&output_files(r)?, dir)
+}
+
+/// Writes `(file name, content)` pairs into `dir`, atomically as [`write_outputs`] does.
+pub fn write_file_set(files: &[(String, String)], dir: &Path) -> Result<Vec<PathBuf>, io::Error> {
     let exists = match fs::metadata(dir) {
         Ok(m) if m.is_dir() => true,
         Ok(_) => {
@@ -100,12 +104,12 @@ pub fn write_outputs(r: &RunResult, dir: &Path) -> Result<Vec<PathBuf>, io::Erro
     let finals: Vec<PathBuf> = files.iter().map(|(n, _)| dir.join(n)).collect();
     if exists {
         let tmp = make_temp_dir(dir, "tensionless")?;
-        let staged = stage(&tmp, &files);
+        let staged = stage(&tmp, files);
         if let Err(e) = staged {
             let _ = fs::remove_dir_all(&tmp);
             return Err(e);
         }
-        let result = move_files(&tmp, dir, &files);
+        let result = move_files(&tmp, dir, files);
         let _ = fs::remove_dir_all(&tmp);
         result.map(|_| finals)
     } else {
@@ -127,7 +131,7 @@ pub fn write_outputs(r: &RunResult, dir: &Path) -> Result<Vec<PathBuf>, io::Erro
         }
         let stem = dir.file_name().map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|| "out".into());
         let tmp = make_temp_dir(&base, &stem)?;
-        if let Err(e) = stage(&tmp, &files) {
+        if let Err(e) = stage(&tmp, files) {
             let _ = fs::remove_dir_all(&tmp);
             return Err(e);
         }
@@ -139,7 +143,7 @@ pub fn write_outputs(r: &RunResult, dir: &Path) -> Result<Vec<PathBuf>, io::Erro
             Ok(()) => Ok(finals),
             Err(_) if dir.is_dir() => {
                 // created concurrently: fall back to replacing file by file
-                let result = move_files(&tmp, dir, &files);
+                let result = move_files(&tmp, dir, files);
                 let _ = fs::remove_dir_all(&tmp);
                 result.map(|_| finals)
             }

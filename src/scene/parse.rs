@@ -10,9 +10,9 @@ use toml::de::{DeString, DeTable, DeValue};
 use toml::Spanned;
 
 use super::{
-    Edge, FormulationChoice, Foundation, FoundationModel, LcpChoice, Load, Mesh, Named, Plate, Probe,
-    Profile, Scene, SceneError, Solver, Support, SupportKind, Symmetry, Theory, DEFAULT_SHEAR_FACTOR,
-    MAX_ITEMS, SCHEMA,
+    Case, Combination, Edge, FormulationChoice, Foundation, FoundationModel, LcpChoice, Load, Mesh, Named,
+    Plate, Probe, Profile, Scene, SceneError, Solver, Support, SupportKind, Symmetry, Theory,
+    DEFAULT_SHEAR_FACTOR, MAX_ITEMS, SCHEMA,
 };
 
 type Res<T> = Result<T, SceneError>;
@@ -20,9 +20,25 @@ type Res<T> = Result<T, SceneError>;
 /// Longest value quoted back in an error message.
 const MAX_WRITTEN: usize = 80;
 
-const ROOT_KEYS: &[&str] =
-    &["schema", "title", "plate", "mesh", "foundation", "support", "load", "probe", "profile", "solver"];
-const PLATE_KEYS: &[&str] = &["theory", "lx", "ly", "thickness", "young", "poisson", "shear_factor"];
+const ROOT_KEYS: &[&str] = &[
+    "schema",
+    "title",
+    "gravity",
+    "plate",
+    "mesh",
+    "foundation",
+    "support",
+    "load",
+    "case",
+    "combination",
+    "probe",
+    "profile",
+    "solver",
+];
+const PLATE_KEYS: &[&str] =
+    &["theory", "lx", "ly", "thickness", "young", "poisson", "shear_factor", "density"];
+const CASE_KEYS: &[&str] = &["name", "load"];
+const COMBINATION_KEYS: &[&str] = &["name", "factors"];
 const MESH_KEYS: &[&str] = &["nx", "ny", "symmetry"];
 const FOUNDATION_KEYS: &[&str] = &["model", "modulus", "interpolation", "young", "poisson", "contact"];
 const SUPPORT_KEYS: &[&str] = &["edge", "kind"];
@@ -342,7 +358,8 @@ fn table<'a, 'i>(cx: &mut Cx<'_>, root: &Tab<'a, 'i>, k: &str) -> Res<Option<Tab
     }
 }
 
-/// The tables of the array of tables `k` (`[[k]]`) of the top level, empty when absent.
+/// The tables of the array of tables `k` (`[[k]]`) of `root` (the top level or a `[[case]]`),
+/// empty when absent.
 fn array_of_tables<'a, 'i>(cx: &mut Cx<'_>, root: &Tab<'a, 'i>, k: &str) -> Res<Vec<Tab<'a, 'i>>> {
     let Some(leaf) = root.get(cx, k) else {
         return Ok(Vec::new());
@@ -361,7 +378,7 @@ fn array_of_tables<'a, 'i>(cx: &mut Cx<'_>, root: &Tab<'a, 'i>, k: &str) -> Res<
     }
     let mut out = Vec::with_capacity(a.len());
     for (i, e) in a.iter().enumerate() {
-        let path = format!("{k}[{i}]");
+        let path = format!("{}[{i}]", root.key(k));
         let line = cx.line(e.span().start);
         let DeValue::Table(t) = e.get_ref() else {
             return Err(SceneError {
@@ -484,8 +501,8 @@ pub(crate) fn parse(text: &str) -> Res<(Scene, Locations)> {
         None => String::new(),
     };
 
-    let t = req_table(&mut cx, &root, "plate")?;
-    let plate = parse_plate(&mut cx, &t)?;
+    let t_plate = req_table(&mut cx, &root, "plate")?;
+    let plate = parse_plate(&mut cx, &t_plate)?;
     let t = req_table(&mut cx, &root, "mesh")?;
     let mesh = parse_mesh(&mut cx, &t)?;
     let t = req_table(&mut cx, &root, "foundation")?;
@@ -510,9 +527,49 @@ pub(crate) fn parse(text: &str) -> Res<(Scene, Locations)> {
         Some(t) => parse_solver(&mut cx, &t)?,
         None => Solver::default(),
     };
+    let gravity = match root.get(&mut cx, "gravity") {
+        Some(l) if !plate_has_density(&t_plate) => {
+            return Err(
+                l.err("gravity applies only to a plate with a density: set plate.density or remove gravity")
+            )
+        }
+        Some(l) => l.num()?,
+        None if plate.density != 0.0 => {
+            return Err(SceneError {
+                key: "gravity".into(),
+                value: String::new(),
+                line: None,
+                message: "plate.density needs the top-level `gravity` (the acceleration of gravity in \
+                          the scene's units, e.g. gravity = 9.81 for kg/m³, m and N)"
+                    .into(),
+            })
+        }
+        None => 0.0,
+    };
+    let cases = array_of_tables(&mut cx, &root, "case")?
+        .iter()
+        .map(|t| parse_case(&mut cx, t))
+        .collect::<Res<Vec<_>>>()?;
+    let combinations = array_of_tables(&mut cx, &root, "combination")?
+        .iter()
+        .map(|t| parse_combination(&mut cx, t))
+        .collect::<Res<Vec<_>>>()?;
 
-    let scene =
-        Scene { schema: SCHEMA, title, plate, mesh, foundation, supports, loads, probes, profiles, solver };
+    let scene = Scene {
+        schema: SCHEMA,
+        title,
+        plate,
+        mesh,
+        foundation,
+        supports,
+        loads,
+        probes,
+        profiles,
+        solver,
+        gravity,
+        cases,
+        combinations,
+    };
     Ok((scene, cx.locs))
 }
 
@@ -535,7 +592,40 @@ fn parse_plate(cx: &mut Cx<'_>, t: &Tab<'_, '_>) -> Res<Plate> {
         Some(l) => l.num()?,
         None => DEFAULT_SHEAR_FACTOR,
     };
-    Ok(Plate { theory, lx, ly, thickness, young, poisson, shear_factor })
+    let density = match t.get(cx, "density") {
+        Some(l) => l.num()?,
+        None => 0.0,
+    };
+    Ok(Plate { theory, lx, ly, thickness, young, poisson, shear_factor, density })
+}
+
+/// Whether `[plate]` has a `density` key (then `gravity` is required).
+fn plate_has_density(t: &Tab<'_, '_>) -> bool {
+    t.t.get("density").is_some()
+}
+
+fn parse_case(cx: &mut Cx<'_>, t: &Tab<'_, '_>) -> Res<Case> {
+    t.check_unknown(cx, CASE_KEYS)?;
+    let name = t.require(cx, "name", "a unique, non-empty name")?.string()?.to_string();
+    let loads = array_of_tables(cx, t, "load")?.iter().map(|l| parse_load(cx, l)).collect::<Res<Vec<_>>>()?;
+    Ok(Case { name, loads })
+}
+
+fn parse_combination(cx: &mut Cx<'_>, t: &Tab<'_, '_>) -> Res<Combination> {
+    t.check_unknown(cx, COMBINATION_KEYS)?;
+    let name = t.require(cx, "name", "a unique, non-empty name")?.string()?.to_string();
+    let leaf = t.require(cx, "factors", "a table of factors per case: factors = { CASE = FACTOR }")?;
+    let DeValue::Table(ft) = leaf.v.get_ref() else {
+        return Err(leaf.type_err("a table of factors per case (factors = { dead = 1.35, live = 1.5 })"));
+    };
+    let ft = Tab { path: leaf.key.clone(), line: Some(leaf.line), t: ft };
+    let mut factors = Vec::new();
+    for (k, _) in ft.entries() {
+        let case: &str = k.get_ref().as_ref();
+        let f = ft.require(cx, case, "a factor")?.num()?;
+        factors.push((case.to_string(), f));
+    }
+    Ok(Combination { name, factors })
 }
 
 fn parse_mesh(cx: &mut Cx<'_>, t: &Tab<'_, '_>) -> Res<Mesh> {

@@ -16,6 +16,11 @@ fn fail(key: impl Into<String>, value: impl Into<String>, message: impl Into<Str
     Err(SceneError::new(key, value, message))
 }
 
+/// [`fail`] for the other validation files of the module.
+pub(crate) fn fail_key(key: impl Into<String>, value: impl Into<String>, message: impl Into<String>) -> Res {
+    fail(key, value, message)
+}
+
 fn positive(key: &str, v: f64, what: &str) -> Res {
     if v.is_finite() && v > 0.0 {
         Ok(())
@@ -74,7 +79,7 @@ fn count(key: &str, n: usize, lo: usize, hi: usize, what: &str) -> Res {
 
 /// A probe or profile name: non-empty, at most [`MAX_NAME_BYTES`] bytes, no control characters
 /// (profile names become file names; characters outside `A–Z a–z 0–9 . _ -` are replaced there).
-fn name(key: &str, v: &str, what: &str) -> Res {
+pub(crate) fn name(key: &str, v: &str, what: &str) -> Res {
     if v.trim().is_empty() {
         return fail(key, fmt_str(v), format!("a {what} needs a non-empty name"));
     }
@@ -166,6 +171,14 @@ fn check_derived(s: &Scene) -> Res {
             derived(es * lx.max(ly), "the half-space stiffness of the plate", "E_s L/(1 − ν_s²)", &k)?;
         }
         FoundationModel::None => {}
+    }
+    if let Some(Load::Uniform { pressure }) = s.self_weight() {
+        derived(
+            pressure * lx * ly,
+            "the self-weight of the plate",
+            "ρ g t·lx·ly",
+            &[("plate.density", p.density, 1.0), ("gravity", s.gravity, 1.0), ("plate.lx", lx, 2.0)],
+        )?;
     }
     for (i, load) in s.loads.iter().enumerate() {
         let k = |f: &str| format!("load[{i}].{f}");
@@ -400,6 +413,25 @@ impl Scene {
                 "the shear correction factor must be in (0, 1] (default 5/6)",
             );
         }
+        if !(p.density.is_finite() && p.density >= 0.0) {
+            return fail(
+                "plate.density",
+                fmt_num(p.density),
+                "the plate's density must be a finite number ≥ 0",
+            );
+        }
+        if p.density > 0.0 {
+            positive("gravity", s.gravity, "with plate.density, the acceleration of gravity")?;
+        } else if s.gravity != 0.0 {
+            return fail(
+                "gravity",
+                fmt_num(s.gravity),
+                "gravity applies only to a plate with a density: set plate.density or remove gravity",
+            );
+        }
+        if !s.cases.is_empty() || !s.combinations.is_empty() {
+            return s.validate_cases();
+        }
         let bounds = Bounds { hx: p.lx / 2.0, hy: p.ly / 2.0, tol: mirror_tolerance(s) };
 
         // [mesh]
@@ -479,8 +511,8 @@ impl Scene {
         }
 
         // [[load]]
-        if s.loads.is_empty() {
-            return fail("load", "", "at least one [[load]] is required");
+        if s.loads.is_empty() && s.self_weight().is_none() {
+            return fail("load", "", "at least one [[load]] (or a plate.density) is required");
         }
         if s.loads.len() > MAX_ITEMS {
             return fail("load", "", format!("at most {MAX_ITEMS} [[load]] tables are allowed"));

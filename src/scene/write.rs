@@ -52,6 +52,9 @@ pub(crate) fn to_toml(s: &Scene) -> String {
     }
     w!("schema = {}", s.schema);
     w!("title = {}", fmt_str(&s.title));
+    if s.gravity != 0.0 {
+        w!("gravity = {}", fmt_num(s.gravity));
+    }
 
     let p = &s.plate;
     w!("\n[plate]");
@@ -63,6 +66,9 @@ pub(crate) fn to_toml(s: &Scene) -> String {
     w!("poisson = {}", fmt_num(p.poisson));
     if p.theory == Theory::Mindlin {
         w!("shear_factor = {}", fmt_num(p.shear_factor));
+    }
+    if p.density != 0.0 {
+        w!("density = {}", fmt_num(p.density));
     }
 
     w!("\n[mesh]");
@@ -94,27 +100,23 @@ pub(crate) fn to_toml(s: &Scene) -> String {
     }
 
     for load in &s.loads {
-        w!("\n[[load]]");
-        w!("kind = \"{}\"", load.kind_name());
-        match load {
-            Load::Point { x, y, force } => {
-                w!("x = {}", fmt_num(*x));
-                w!("y = {}", fmt_num(*y));
-                w!("force = {}", fmt_num(*force));
-            }
-            Load::Uniform { pressure } => {
-                w!("pressure = {}", fmt_num(*pressure));
-            }
-            Load::Patch { x, y, pressure } => {
-                w!("x = {}", fmt_pair(*x));
-                w!("y = {}", fmt_pair(*y));
-                w!("pressure = {}", fmt_num(*pressure));
-            }
-            Load::EdgeMoment { edge, moment } => {
-                w!("edge = \"{edge}\"");
-                w!("moment = {}", fmt_num(*moment));
-            }
+        write_load(&mut o, "load", load);
+    }
+
+    for case in &s.cases {
+        w!("\n[[case]]");
+        w!("name = {}", fmt_str(&case.name));
+        for load in &case.loads {
+            write_load(&mut o, "case.load", load);
         }
+    }
+
+    for c in &s.combinations {
+        w!("\n[[combination]]");
+        w!("name = {}", fmt_str(&c.name));
+        let f: Vec<String> =
+            c.factors.iter().map(|(n, v)| format!("{} = {}", fmt_str(n), fmt_num(*v))).collect();
+        w!("factors = {{ {} }}", f.join(", "));
     }
 
     for pr in &s.probes {
@@ -139,4 +141,32 @@ pub(crate) fn to_toml(s: &Scene) -> String {
     }
     w!("lcp = \"{}\"", s.solver.lcp);
     o
+}
+
+/// One `[[HEADER]]` load table.
+fn write_load(o: &mut String, header: &str, load: &Load) {
+    macro_rules! w {
+        ($($t:tt)*) => {{ let _ = writeln!(o, $($t)*); }};
+    }
+    w!("\n[[{header}]]");
+    w!("kind = \"{}\"", load.kind_name());
+    match load {
+        Load::Point { x, y, force } => {
+            w!("x = {}", fmt_num(*x));
+            w!("y = {}", fmt_num(*y));
+            w!("force = {}", fmt_num(*force));
+        }
+        Load::Uniform { pressure } => {
+            w!("pressure = {}", fmt_num(*pressure));
+        }
+        Load::Patch { x, y, pressure } => {
+            w!("x = {}", fmt_pair(*x));
+            w!("y = {}", fmt_pair(*y));
+            w!("pressure = {}", fmt_num(*pressure));
+        }
+        Load::EdgeMoment { edge, moment } => {
+            w!("edge = \"{edge}\"");
+            w!("moment = {}", fmt_num(*moment));
+        }
+    }
 }

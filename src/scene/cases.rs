@@ -1,0 +1,233 @@
+//! Load cases, combinations and self-weight: how a scene with several load sets becomes the
+//! plain scenes that are solved.
+//!
+//! A *case* k is a named set of loads $L_k$ (`[[case]]` with its `[[case.load]]` tables); a
+//! *combination* c is a name and a factor $f_{ck}$ per case (`[[combination]]`,
+//! `factors = { dead = 1.35, live = 1.5 }`). The combination applies the loads
+//! $\sum_k f_{ck} L_k$ — every load of case k with its force, pressure or moment multiplied by
+//! $f_{ck}$ — and **is solved as its own tensionless problem**. The contact problem is
+//! nonlinear (eq. 24: the contact set depends on the load), so the response to a combination is
+//! not the combination of the responses, $\mathbf u(\sum_k f_k L_k) \ne \sum_k f_k
+//! \mathbf u(L_k)$, as soon as any part of the plate lifts off; superposing case results would
+//! give reactions of the wrong sign where one case lifts the plate and another presses it.
+//!
+//! *Self-weight*: `plate.density` ρ with the top-level `gravity` g adds the uniform pressure
+//! $\rho\, g\, t$ (t the thickness) to the scene's loads ([`Scene::self_weight`]), so a plate
+//! of area $l_x l_y$ weighs $\rho g t l_x l_y$. In a combination it is the pseudo-case
+//! [`SELF_WEIGHT`] (`"self-weight"`), with factor 1 unless the combination lists it.
+//!
+//! Without `[[combination]]`, every case is solved alone (factor 1) and named after it.
+
+use super::validate::fail_key;
+use super::{Load, Scene, SceneError, MAX_ITEMS};
+use serde::{Deserialize, Serialize};
+use std::collections::HashMap;
+
+/// The name of the self-weight in a combination's `factors`.
+pub const SELF_WEIGHT: &str = "self-weight";
+
+/// A named load case (`[[case]]`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Case {
+    /// Unique, non-empty name (not [`SELF_WEIGHT`]).
+    pub name: String,
+    /// Its loads (`[[case.load]]`), at least one.
+    pub loads: Vec<Load>,
+}
+
+/// A load combination (`[[combination]]`): a factor per case.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Combination {
+    /// Unique, non-empty name.
+    pub name: String,
+    /// `(case name, factor)` in file order; cases not listed have factor 0, the self-weight
+    /// ([`SELF_WEIGHT`]) factor 1.
+    pub factors: Vec<(String, f64)>,
+}
+
+impl Load {
+    /// This load with its force, pressure or moment multiplied by `factor`.
+    pub fn scaled(&self, factor: f64) -> Load {
+        match *self {
+            Load::Point { x, y, force } => Load::Point { x, y, force: force * factor },
+            Load::Uniform { pressure } => Load::Uniform { pressure: pressure * factor },
+            Load::Patch { x, y, pressure } => Load::Patch { x, y, pressure: pressure * factor },
+            Load::EdgeMoment { edge, moment } => Load::EdgeMoment { edge, moment: moment * factor },
+        }
+    }
+}
+
+impl Combination {
+    /// The factor of case `name` (0 when not listed; 1 for an unlisted [`SELF_WEIGHT`]).
+    pub fn factor(&self, name: &str) -> f64 {
+        let default = if name == SELF_WEIGHT { 1.0 } else { 0.0 };
+        self.factors.iter().find(|(n, _)| n == name).map_or(default, |(_, f)| *f)
+    }
+}
+
+impl Scene {
+    /// The self-weight as a uniform load, pressure ρ g t (`plate.density` × `gravity` ×
+    /// `plate.thickness`), when the plate has a density.
+    pub fn self_weight(&self) -> Option<Load> {
+        (self.plate.density > 0.0)
+            .then(|| Load::uniform(self.plate.density * self.gravity * self.plate.thickness))
+    }
+
+    /// Whether the scene has load cases (then `run` solves its combinations).
+    pub fn has_cases(&self) -> bool {
+        !self.cases.is_empty()
+    }
+
+    /// The combinations `run` solves: the `[[combination]]`s, or, when there are none, one per
+    /// case with factor 1, named after the case.
+    pub fn effective_combinations(&self) -> Vec<Combination> {
+        if self.combinations.is_empty() {
+            self.cases
+                .iter()
+                .map(|c| Combination { name: c.name.clone(), factors: vec![(c.name.clone(), 1.0)] })
+                .collect()
+        } else {
+            self.combinations.clone()
+        }
+    }
+
+    /// The plain scene (no cases) of combination `c`: the loads of every case times its factor
+    /// (factor 0 drops them), the density times the self-weight factor, the title suffixed with
+    /// the combination's name.
+    pub fn combination_scene(&self, c: &Combination) -> Scene {
+        let mut s = self.clone();
+        s.cases.clear();
+        s.combinations.clear();
+        s.loads = self
+            .cases
+            .iter()
+            .flat_map(|case| {
+                let f = c.factor(&case.name);
+                case.loads.iter().filter(move |_| f != 0.0).map(move |l| l.scaled(f))
+            })
+            .collect();
+        s.plate.density = self.plate.density * c.factor(SELF_WEIGHT);
+        if s.plate.density == 0.0 {
+            s.gravity = 0.0;
+        }
+        s.title = format!("{} [combination {}]", self.title, c.name);
+        s
+    }
+
+    /// The checks of a scene with cases or combinations: names, factors, no top-level loads;
+    /// then each case's loads (as a plain scene, keys `case[i].load[j]…`) and each combination
+    /// (its plain scene: symmetry, representable resultants) by [`Scene::validate`].
+    pub(crate) fn validate_cases(&self) -> Result<(), SceneError> {
+        let s = self;
+        if s.cases.is_empty() {
+            return fail_key(
+                "combination[0]",
+                "",
+                "a [[combination]] combines [[case]]s, but the scene has none: put the loads in \
+                 [[case]] tables",
+            );
+        }
+        if !s.loads.is_empty() {
+            return fail_key(
+                "load[0]",
+                "",
+                "with [[case]]s every load belongs to a case: move this [[load]] into a \
+                 [[case.load]] (a load present in every combination is a case with factor 1 in each)",
+            );
+        }
+        for (what, n) in [("case", s.cases.len()), ("combination", s.combinations.len())] {
+            if n > MAX_ITEMS {
+                return fail_key(what, "", format!("at most {MAX_ITEMS} [[{what}]] tables are allowed"));
+            }
+        }
+        let mut names: HashMap<&str, usize> = HashMap::new();
+        for (i, c) in s.cases.iter().enumerate() {
+            let key = format!("case[{i}].name");
+            super::validate::name(&key, &c.name, "case")?;
+            if c.name == SELF_WEIGHT {
+                return fail_key(
+                    key,
+                    super::write::fmt_str(&c.name),
+                    "\"self-weight\" is reserved: it is the plate's own weight (plate.density)",
+                );
+            }
+            if let Some(j) = names.insert(&c.name, i) {
+                return fail_key(
+                    key,
+                    super::write::fmt_str(&c.name),
+                    format!("duplicate case name, already used by case[{j}]; names must be unique"),
+                );
+            }
+            if c.loads.is_empty() {
+                return fail_key(format!("case[{i}].load"), "", "a case needs at least one [[case.load]]");
+            }
+            let mut plain = s.clone();
+            plain.cases.clear();
+            plain.combinations.clear();
+            plain.loads = c.loads.clone();
+            plain.validate().map_err(|e| match e.key.strip_prefix("load") {
+                Some(rest) => SceneError { key: format!("case[{i}].load{rest}"), ..e },
+                None => e,
+            })?;
+        }
+        let mut seen: HashMap<&str, usize> = HashMap::new();
+        for (k, c) in s.combinations.iter().enumerate() {
+            let key = format!("combination[{k}].name");
+            super::validate::name(&key, &c.name, "combination")?;
+            if let Some(j) = seen.insert(&c.name, k) {
+                return fail_key(
+                    key,
+                    super::write::fmt_str(&c.name),
+                    format!("duplicate combination name, already used by combination[{j}]"),
+                );
+            }
+            if c.factors.is_empty() {
+                return fail_key(
+                    format!("combination[{k}].factors"),
+                    "",
+                    "a combination needs at least one factor: factors = { CASE = FACTOR, ... }",
+                );
+            }
+            for (n, f) in &c.factors {
+                let fkey = format!("combination[{k}].factors.{n}");
+                let is_case = names.contains_key(n.as_str());
+                if n == SELF_WEIGHT && s.self_weight().is_none() {
+                    return fail_key(
+                        fkey,
+                        super::write::fmt_num(*f),
+                        "the plate has no self-weight: set plate.density and gravity, or remove this factor",
+                    );
+                }
+                if n != SELF_WEIGHT && !is_case {
+                    let all: Vec<&str> = s.cases.iter().map(|c| c.name.as_str()).collect();
+                    return fail_key(
+                        fkey,
+                        super::write::fmt_num(*f),
+                        format!("no such case; cases: {}", all.join(", ")),
+                    );
+                }
+                if !f.is_finite() || (n == SELF_WEIGHT && *f < 0.0) {
+                    return fail_key(
+                        fkey,
+                        super::write::fmt_num(*f),
+                        "a factor must be finite (and ≥ 0 for the self-weight)",
+                    );
+                }
+            }
+            let plain = s.combination_scene(c);
+            if plain.loads.is_empty() && plain.self_weight().is_none() {
+                return fail_key(
+                    format!("combination[{k}].factors"),
+                    "",
+                    "every factor of this combination is 0: it applies no load",
+                );
+            }
+            plain.validate().map_err(|e| SceneError {
+                key: if e.key.starts_with("load") { format!("combination[{k}]") } else { e.key },
+                message: format!("in combination \"{}\": {}", c.name, e.message),
+                ..e
+            })?;
+        }
+        Ok(())
+    }
+}
