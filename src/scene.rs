@@ -49,6 +49,11 @@ use serde::{Deserialize, Serialize};
 
 pub use cases::{Case, Combination, SELF_WEIGHT};
 
+/// A number as scene files and error messages write it (shortest round trip).
+pub fn fmt_value(v: f64) -> String {
+    write::fmt_num(v)
+}
+
 mod cases;
 pub mod examples;
 mod parse;

@@ -37,7 +37,8 @@ fn max_relative_difference(a: &RunResult, b: &RunResult) -> f64 {
         }
     };
     let (ga, gb) = (&a.grid, &b.grid);
-    for (x, y) in [(&ga.w, &gb.w), (&ga.reaction, &gb.reaction), (&ga.mx, &gb.mx), (&ga.my, &gb.my), (&ga.mxy, &gb.mxy)]
+    for (x, y) in
+        [(&ga.w, &gb.w), (&ga.reaction, &gb.reaction), (&ga.mx, &gb.mx), (&ga.my, &gb.my), (&ga.mxy, &gb.mxy)]
     {
         cmp(x, y);
     }
@@ -87,7 +88,10 @@ fn each_combination_equals_the_plain_scene_and_the_envelope_is_their_extremes() 
             assert!((e.value[i] - want).abs() <= 1e-12 * want.abs().max(1e-300), "{key} at vertex {i}");
             let by = if a[i] == b[i] { 0 } else { usize::from(want != a[i]) };
             let by_value = [a[i], b[i]][e.combination[i]];
-            assert!(e.combination[i] == by || by_value == want, "{key} governed by the wrong combination at {i}");
+            assert!(
+                e.combination[i] == by || by_value == want,
+                "{key} governed by the wrong combination at {i}"
+            );
         }
     }
     // per probe: the centre lifts off under offset-only (w < 0) and is pressed under ULS
@@ -154,7 +158,11 @@ fn self_weight_adds_density_gravity_thickness_area() {
     let weight = rho * g * p.thickness * p.lx * p.ly;
     let r = run(&heavy).unwrap();
     let want = 1.0 + weight;
-    assert!((r.summary.total_load - want).abs() <= 4.0 * f64::EPSILON * want, "{} vs {want}", r.summary.total_load);
+    assert!(
+        (r.summary.total_load - want).abs() <= 4.0 * f64::EPSILON * want,
+        "{} vs {want}",
+        r.summary.total_load
+    );
     let explicit = plain(&base, vec![base.loads[0].clone(), Load::uniform(rho * g * p.thickness)]);
     let d = max_relative_difference(&r, &run(&explicit).unwrap());
     assert!(d <= 1e-12, "self-weight differs from the explicit uniform load by {d:e}");
@@ -180,14 +188,24 @@ fn self_weight_enters_combinations_with_its_factor() {
 // Goal: malformed cases and combinations are refused naming the key and the line.
 #[test]
 fn malformed_cases_and_combinations_are_refused_with_key_and_line() {
-    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/cases/two_cases.toml")).unwrap();
+    let text =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/cases/two_cases.toml"))
+            .unwrap();
     let cases = [
         (text.replace("centre = 1.35", "centr = 1.35"), "combination[0].factors.centr", "no such case"),
         (text.replace("x = 0.25", "x = 0.75"), "case[1].load[0].x", "inside the plate"),
         (text.replace("name = \"offset\"", "name = \"centre\""), "case[1].name", "duplicate"),
-        (text.replacen("[[case]]", "[[load]]\nkind = \"uniform\"\npressure = 1.0\n\n[[case]]", 1), "load[0]", "belongs to a case"),
+        (
+            text.replacen("[[case]]", "[[load]]\nkind = \"uniform\"\npressure = 1.0\n\n[[case]]", 1),
+            "load[0]",
+            "belongs to a case",
+        ),
         (text.replace("[plate]\n", "[plate]\ndensity = 1.0\n"), "gravity", "gravity"),
-        (text.replace("force = 1.0\n\n[[case]]", "force = 1.0\ncase = 2\n\n[[case]]"), "case[0].load[0].case", "unknown key"),
+        (
+            text.replace("force = 1.0\n\n[[case]]", "force = 1.0\ncase = 2\n\n[[case]]"),
+            "case[0].load[0].case",
+            "unknown key",
+        ),
     ];
     for (t, key, msg) in cases {
         let e = Scene::from_toml_str(&t).unwrap_err();

@@ -58,6 +58,22 @@ enum Command {
         #[arg(long, default_value = "auto")]
         solver: String,
     },
+    /// Parameter sweep: solve a scene at every point of the cartesian product of the --set
+    /// value lists, in parallel; CSV and Markdown table on stdout, files and figures with --out
+    Sweep {
+        /// scene file (TOML, schema 1) or the name of a built-in scene (`tensionless example`)
+        scene: String,
+        /// KEY=V1,V2,… or KEY=START:STOP:COUNT over a numeric scene key (foundation.modulus,
+        /// load[0].x, plate.thickness, mesh.nx, …); repeat for a cartesian product
+        #[arg(long = "set", required = true)]
+        sets: Vec<String>,
+        /// write sweep.csv, sweep.md and the SVG figures into this directory
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// worker threads (default: the machine's cores)
+        #[arg(long, default_value_t = 0)]
+        threads: usize,
+    },
     /// Check (--check) or regenerate (--write) the golden files for ports (golden/README.md)
     Golden {
         /// regenerate every golden case in memory and compare it with the files; exit 1 on
@@ -325,6 +341,23 @@ fn execute(cmd: Command) -> Result<(), Error> {
                 }
             }
             emit(&format!("{}\n## CSV\n\n```csv\n{}```\n", report.markdown(), report.csv()))
+        }
+        Command::Sweep { scene, sets, out, threads } => {
+            let s = scene_by_name(&scene)?;
+            let keys =
+                sets.iter().map(|a| tensionless::sweep::parse_set(a)).collect::<Result<Vec<_>, _>>()?;
+            let options = tensionless::sweep::SweepOptions { threads, progress: true, ..Default::default() };
+            let sweep = tensionless::sweep::run(&s, &keys, &options)?;
+            if let Some(dir) = out {
+                let files =
+                    tensionless::report::write::write_file_set(&sweep.output_files(), &dir).map_err(|e| {
+                        Error::Io { context: format!("writing the sweep into {}", dir.display()), source: e }
+                    })?;
+                for f in files {
+                    eprintln!("wrote {}", f.display());
+                }
+            }
+            emit(&format!("{}\n## CSV\n\n```csv\n{}```\n", sweep.markdown(), sweep.csv()))
         }
         Command::Fuzz { scenes, seed, out, max_elements, shrink } => {
             let gen = tensionless::fuzz::GenOptions { max_elements };

@@ -1,0 +1,217 @@
+//! A sweep as a table (CSV and Markdown, one row per point) and figures (SVG): each profile's
+//! deflection and pressure overlaid across the points, and each scalar output against each
+//! swept key (one series per combination of the other keys' values).
+//!
+//! Columns: the swept keys, `contact_fraction`, `contact_area`, `max_w`
+//! (`summary.max_deflection`), `max_reaction`, `max_abs_mx`, `max_abs_my` (the largest |mx|,
+//! |my| over the full plate's vertex grid), per probe NAME `lifted:NAME` (1 when the probe is
+//! lifted off, 0 in contact), `complementarity` (the certificate's max |rᵢ gᵢ|),
+//! `balance_relative` (the global balance, ≤ 1e-9 for every certified answer), `seconds`, and
+//! `error` (empty for a certified point; a failed point has only its values and its error).
+
+use super::Sweep;
+use crate::report::svg::{line_plot, Axis, Series};
+use crate::report::RunResult;
+use crate::scene::fmt_value;
+use std::fmt::Write;
+
+/// The scalar outputs of a point, in column order (name, value).
+pub fn scalars(r: &RunResult) -> Vec<(&'static str, f64)> {
+    let amax = |v: &[f64]| v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    vec![
+        ("contact_fraction", r.summary.contact_fraction),
+        ("contact_area", r.summary.contact_area),
+        ("max_w", r.summary.max_deflection),
+        ("max_reaction", r.summary.max_reaction),
+        ("max_abs_mx", amax(&r.grid.mx)),
+        ("max_abs_my", amax(&r.grid.my)),
+    ]
+}
+
+const SCALARS: [&str; 6] =
+    ["contact_fraction", "contact_area", "max_w", "max_reaction", "max_abs_mx", "max_abs_my"];
+
+impl Sweep {
+    /// Column names.
+    pub fn header(&self) -> Vec<String> {
+        let mut h: Vec<String> = self.keys.iter().map(|k| k.key.clone()).collect();
+        h.extend(SCALARS.iter().map(|s| s.to_string()));
+        h.extend(self.probes.iter().map(|p| format!("lifted:{p}")));
+        h.extend(["complementarity", "balance_relative", "seconds", "error"].map(String::from));
+        h
+    }
+
+    /// The cells of every row (numbers in shortest round-trip form).
+    pub fn rows(&self) -> Vec<Vec<String>> {
+        self.points
+            .iter()
+            .map(|p| {
+                let mut row: Vec<String> = p.values.iter().map(|&v| fmt_value(v)).collect();
+                match &p.outcome {
+                    Ok(r) => {
+                        row.extend(scalars(r).into_iter().map(|(_, v)| fmt_value(v)));
+                        row.extend(self.probes.iter().map(|n| {
+                            r.probes.get(n).map_or(String::new(), |q| u8::from(!q.in_contact).to_string())
+                        }));
+                        row.push(fmt_value(r.solve.certificate.complementarity));
+                        row.push(fmt_value(r.solve.balance.relative));
+                        row.push(format!("{:.3}", p.seconds));
+                        row.push(String::new());
+                    }
+                    Err(e) => {
+                        row.extend(std::iter::repeat_n(String::new(), SCALARS.len() + self.probes.len() + 2));
+                        row.push(format!("{:.3}", p.seconds));
+                        row.push(e.clone());
+                    }
+                }
+                row
+            })
+            .collect()
+    }
+
+    /// The table as CSV (RFC 4180 quoting where needed).
+    pub fn csv(&self) -> String {
+        let quote = |c: &str| {
+            if c.contains([',', '"', '\n']) {
+                format!("\"{}\"", c.replace('"', "\"\""))
+            } else {
+                c.to_string()
+            }
+        };
+        let mut s = String::new();
+        for row in std::iter::once(self.header()).chain(self.rows()) {
+            let cells: Vec<String> = row.iter().map(|c| quote(c)).collect();
+            let _ = writeln!(s, "{}", cells.join(","));
+        }
+        s
+    }
+
+    /// The table as Markdown.
+    pub fn markdown(&self) -> String {
+        let mut s = String::new();
+        let title = if self.title.is_empty() { "sweep" } else { &self.title };
+        let _ = writeln!(s, "# {title}: {} points\n", self.points.len());
+        let header = self.header();
+        let _ = writeln!(s, "| {} |", header.join(" | "));
+        let _ = writeln!(s, "|{}", "---|".repeat(header.len()));
+        for row in self.rows() {
+            let cells: Vec<String> = row.iter().map(|c| c.replace('|', "\\|").replace('\n', " ")).collect();
+            let _ = writeln!(s, "| {} |", cells.join(" | "));
+        }
+        s
+    }
+
+    /// A point's label in legends: `key=value, …`.
+    fn label(&self, values: &[f64], skip: Option<usize>) -> String {
+        let parts: Vec<String> = self
+            .keys
+            .iter()
+            .zip(values)
+            .enumerate()
+            .filter(|(i, _)| Some(*i) != skip)
+            .map(|(_, (k, v))| format!("{}={}", k.key, fmt_value(*v)))
+            .collect();
+        parts.join(", ")
+    }
+
+    /// Every figure as `(file name, SVG)`: `overlay-PROFILE-w.svg` and
+    /// `overlay-PROFILE-reaction.svg` per profile (one curve per certified point, against the
+    /// arc length from the profile's start), and `KEY-vs-SCALAR.svg` per swept key with at
+    /// least two values and per scalar column (log x when the values are positive and span more
+    /// than a factor 100).
+    pub fn figures(&self) -> Vec<(String, String)> {
+        let mut files = Vec::new();
+        let ok: Vec<(&[f64], &RunResult)> = self
+            .points
+            .iter()
+            .filter_map(|p| p.outcome.as_ref().ok().map(|r| (p.values.as_slice(), r)))
+            .collect();
+        if let Some((_, first)) = ok.first() {
+            for (name, _) in &first.profiles {
+                for field in ["w", "reaction"] {
+                    let series: Vec<Series> = ok
+                        .iter()
+                        .filter_map(|(v, r)| {
+                            let p = r.profiles.get(name)?;
+                            let s = arc_length(&p.x, &p.y);
+                            let y = if field == "w" { &p.w } else { &p.reaction };
+                            Some(Series::new(&self.label(v, None), &s, y))
+                        })
+                        .collect();
+                    let svg = line_plot(
+                        &format!("{field} along {name} across the sweep"),
+                        Axis::linear("arc length from the start"),
+                        Axis::linear(field),
+                        series,
+                    );
+                    let file = crate::report::write::profile_file_name(name);
+                    let stem = file.trim_start_matches("profile-").trim_end_matches(".svg");
+                    files.push((format!("overlay-{stem}-{field}.svg"), svg));
+                }
+            }
+        }
+        for (ki, key) in self.keys.iter().enumerate() {
+            if key.values.len() < 2 {
+                continue;
+            }
+            let log = key.values.iter().all(|&v| v > 0.0) && {
+                let (lo, hi) =
+                    key.values.iter().fold((f64::INFINITY, 0.0f64), |(a, b), &v| (a.min(v), b.max(v)));
+                hi / lo > 100.0
+            };
+            for (si, scalar) in SCALARS.iter().enumerate() {
+                // one series per combination of the other keys' values
+                let mut groups: Vec<(String, Vec<f64>, Vec<f64>)> = Vec::new();
+                for (v, r) in &ok {
+                    let label = self.label(v, Some(ki));
+                    let y = scalars(r)[si].1;
+                    match groups.iter_mut().find(|g| g.0 == label) {
+                        Some(g) => {
+                            g.1.push(v[ki]);
+                            g.2.push(y);
+                        }
+                        None => groups.push((label, vec![v[ki]], vec![y])),
+                    }
+                }
+                let series = groups
+                    .into_iter()
+                    .map(|(l, x, y)| {
+                        let name = if l.is_empty() { scalar.to_string() } else { l };
+                        Series::new(&name, &x, &y).marker(crate::report::svg::Mark::Circle)
+                    })
+                    .collect();
+                let x = if log { Axis::log(&key.key) } else { Axis::linear(&key.key) };
+                let svg =
+                    line_plot(&format!("{scalar} against {}", key.key), x, Axis::linear(scalar), series);
+                let stem: String = key
+                    .key
+                    .chars()
+                    .map(|c| if c.is_ascii_alphanumeric() || matches!(c, '.' | '_' | '-') { c } else { '_' })
+                    .collect();
+                files.push((format!("{stem}-vs-{scalar}.svg"), svg));
+            }
+        }
+        files
+    }
+
+    /// Every output file: `sweep.csv`, `sweep.md` and the [figures](Sweep::figures).
+    pub fn output_files(&self) -> Vec<(String, String)> {
+        let mut files =
+            vec![("sweep.csv".to_string(), self.csv()), ("sweep.md".to_string(), self.markdown())];
+        files.extend(self.figures());
+        files
+    }
+}
+
+/// Cumulative distance along the points.
+pub fn arc_length(x: &[f64], y: &[f64]) -> Vec<f64> {
+    let mut s = Vec::with_capacity(x.len());
+    let mut acc = 0.0;
+    for i in 0..x.len() {
+        if i > 0 {
+            acc += (x[i] - x[i - 1]).hypot(y[i] - y[i - 1]);
+        }
+        s.push(acc);
+    }
+    s
+}
