@@ -118,7 +118,8 @@ impl Sweep {
     /// `overlay-PROFILE-reaction.svg` per profile (one curve per certified point, against the
     /// arc length from the profile's start), and `KEY-vs-SCALAR.svg` per swept key with at
     /// least two values and per scalar column (log x when the values are positive and span more
-    /// than a factor 100).
+    /// than a factor 100), and `contact-boundaries.svg`: every point's contact boundary on the
+    /// plate outline (with the point loads marked).
     pub fn figures(&self) -> Vec<(String, String)> {
         let mut files = Vec::new();
         let ok: Vec<(&[f64], &RunResult)> = self
@@ -149,6 +150,18 @@ impl Sweep {
                     files.push((format!("overlay-{stem}-{field}.svg"), svg));
                 }
             }
+        }
+        if let Some((_, first)) = ok.first() {
+            let sets: Vec<(String, Vec<Vec<[f64; 2]>>)> =
+                ok.iter().map(|(v, r)| (self.label(v, None), r.summary.contact_boundary.clone())).collect();
+            let loads: Vec<[f64; 2]> = ok.iter().flat_map(|(_, r)| r.load_points.iter().copied()).collect();
+            let svg = crate::report::svg::contact_curves_svg(
+                "contact boundaries across the sweep",
+                first.plate,
+                &sets,
+                &loads,
+            );
+            files.push(("contact-boundaries.svg".into(), svg));
         }
         for (ki, key) in self.keys.iter().enumerate() {
             if key.values.len() < 2 {
