@@ -320,8 +320,9 @@ impl CombinedResult {
     }
 
     /// Every output file: `result.json` ([`CombinedResult::to_json_string`]), `result.vtk`
-    /// ([`CombinedResult::to_vtk`]), and per combination NAME its own figures prefixed
-    /// `NAME-` (`NAME-contact.svg`, `NAME-profile-P.svg`).
+    /// ([`CombinedResult::to_vtk`]), and per combination NAME its own figures and tables
+    /// prefixed `NAME-` (`NAME-contact.svg`, `NAME-nodes.csv`, `NAME-profile-P.svg`,
+    /// `NAME-profile-P.csv`).
     pub fn output_files(&self) -> std::io::Result<Vec<(String, String)>> {
         let mut files = vec![("result.json".to_string(), self.to_json_string())];
         if let Some(v) = self.to_vtk() {
@@ -330,7 +331,7 @@ impl CombinedResult {
         for r in &self.runs {
             let tag = vtk_name(&r.combination.name);
             for (name, content) in crate::report::write::output_files(&r.result)? {
-                if name.ends_with(".svg") {
+                if name != "result.json" && name != "result.vtk" {
                     files.push((format!("{tag}-{name}"), content));
                 }
             }

@@ -266,6 +266,9 @@ impl<'a> Solved<'a> {
             p.mx.push(f.mx);
             p.my.push(f.my);
             p.mxy.push(f.mxy);
+            p.in_contact.push(f.in_contact);
+            p.qx.extend(f.qx);
+            p.qy.extend(f.qy);
         }
         p
     }
@@ -280,12 +283,15 @@ impl<'a> Solved<'a> {
         g.mx.clear();
         g.my.clear();
         g.mxy.clear();
+        g.qx.clear();
+        g.qy.clear();
         for &y in &g.ys {
             for &x in &g.xs {
                 let ([px, py], sx, sy) = m.fold(x, y);
                 let (ix, iy) = self.vertex_of(x, y);
                 // moments: average over the elements sharing the vertex
                 let (mut mx, mut my, mut mxy, mut cnt) = (0.0, 0.0, 0.0, 0.0);
+                let (mut qx, mut qy) = (Some(0.0), Some(0.0));
                 for (ex, xi) in [(ix.wrapping_sub(1), 1.0), (ix, -1.0)] {
                     for (ey, eta) in [(iy.wrapping_sub(1), 1.0), (iy, -1.0)] {
                         if ex < m.nx && ey < m.ny {
@@ -295,6 +301,8 @@ impl<'a> Solved<'a> {
                             mx += f.mx;
                             my += f.my;
                             mxy += f.mxy;
+                            qx = qx.zip(f.qx).map(|(a, b)| a + b);
+                            qy = qy.zip(f.qy).map(|(a, b)| a + b);
                             cnt += 1.0;
                         }
                     }
@@ -303,6 +311,13 @@ impl<'a> Solved<'a> {
                 g.my.push(my / cnt);
                 let on_plane = (m.mirror.x && px.abs() < 0.5 * m.hx) || (m.mirror.y && py.abs() < 0.5 * m.hy);
                 g.mxy.push(if on_plane { 0.0 } else { mxy / cnt * sx * sy });
+                // shear forces (Mindlin): odd under the mirror of their own axis, zero on it
+                let on_x = m.mirror.x && px.abs() < 0.5 * m.hx;
+                let on_y = m.mirror.y && py.abs() < 0.5 * m.hy;
+                if let (Some(qx), Some(qy)) = (qx, qy) {
+                    g.qx.push(if on_x { 0.0 } else { qx / cnt * sx });
+                    g.qy.push(if on_y { 0.0 } else { qy / cnt * sy });
+                }
             }
         }
         g.in_contact = contact.iter().map(|c| c.is_none_or(|c| self.indicator(c) >= 0.0)).collect();

@@ -18,6 +18,7 @@
 #![warn(missing_docs)]
 
 pub mod contour;
+pub mod csv;
 pub mod json;
 pub mod sample;
 pub mod svg;
@@ -244,6 +245,16 @@ pub struct ProfileOut {
     pub my: Vec<f64>,
     /// twisting moment mxy
     pub mxy: Vec<f64>,
+    /// the contact flag of each point, as the probes' `in_contact` (for the CSV table; not in
+    /// the JSON)
+    #[serde(skip)]
+    pub in_contact: Vec<bool>,
+    /// shear forces qx (empty when the element gives none; for the CSV table, not in the JSON)
+    #[serde(skip)]
+    pub qx: Vec<f64>,
+    /// see `qx`
+    #[serde(skip)]
+    pub qy: Vec<f64>,
 }
 
 /// Nodal fields on the full-plate grid of element vertices (for VTK and the contact map).
@@ -268,6 +279,10 @@ pub struct VertexGrid {
     pub my: Vec<f64>,
     /// twisting moment mxy
     pub mxy: Vec<f64>,
+    /// transverse shear forces qx, qy (empty when the element gives none)
+    pub qx: Vec<f64>,
+    /// see `qx`
+    pub qy: Vec<f64>,
     /// the foundation is tensionless Winkler springs: the contact indicator is the deflection
     /// `w` itself (contact exactly where w > 0; [`contour`])
     pub tensionless_winkler: bool,

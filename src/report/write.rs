@@ -7,6 +7,8 @@
 //! | `result.json` | [`super::json::to_json_string`] |
 //! | `result.vtk` | [`super::vtk::to_vtk`] of the vertex grid (omitted when the run has no grid) |
 //! | `contact.svg` | [`super::svg::contact_map_svg`] |
+//! | `nodes.csv` | [`super::csv::nodes_csv`]: the vertex fields as a table (omitted without a grid) |
+//! | `profile-NAME.csv` | [`super::csv::profile_csv`]: the profile's values with arc length and contact flag |
 //! | `profile-NAME.svg` | [`super::svg::profile_svg`], one per profile |
 //!
 //! `NAME` is the profile name with every character outside `A–Z a–z 0–9 . _ -` replaced by `_`
@@ -67,6 +69,9 @@ pub fn output_files(r: &RunResult) -> io::Result<Vec<(String, String)>> {
         files.push(("result.vtk".to_string(), vtk));
     }
     files.push(("contact.svg".to_string(), contact_map_svg(r)));
+    if !r.grid.is_empty() {
+        files.push(("nodes.csv".to_string(), super::csv::nodes_csv(&r.grid)));
+    }
     let mut used: BTreeSet<String> = files.iter().map(|f| f.0.clone()).collect();
     for (name, p) in &r.profiles {
         let base = profile_file_name(name);
@@ -77,6 +82,8 @@ pub fn output_files(r: &RunResult) -> io::Result<Vec<(String, String)>> {
             k += 1;
         }
         used.insert(file.clone());
+        let csv = format!("{}.csv", file.strip_suffix(".svg").unwrap_or(&file));
+        files.push((csv, super::csv::profile_csv(p)));
         files.push((file, profile_svg(name, p)));
     }
     Ok(files)
@@ -233,14 +240,18 @@ mod tests {
             names(&dir),
             [
                 "contact.svg",
+                "nodes.csv",
+                "profile-diagonal.csv",
                 "profile-diagonal.svg",
+                "profile-x-axis.csv",
                 "profile-x-axis.svg",
+                "profile-y-axis.csv",
                 "profile-y-axis.svg",
                 "result.json",
                 "result.vtk"
             ]
         );
-        assert_eq!(paths.len(), 6);
+        assert_eq!(paths.len(), 10);
         assert!(paths.iter().all(|p| p.starts_with(&dir) && p.is_file()));
         let json: serde_json::Value =
             serde_json::from_str(&fs::read_to_string(dir.join("result.json")).unwrap()).unwrap();
@@ -263,7 +274,15 @@ mod tests {
         assert_eq!(fs::read_to_string(dir.join("notes.txt")).unwrap(), "mine");
         assert_eq!(
             names(&dir),
-            ["contact.svg", "notes.txt", "profile-x-axis.svg", "result.json", "result.vtk"]
+            [
+                "contact.svg",
+                "nodes.csv",
+                "notes.txt",
+                "profile-x-axis.csv",
+                "profile-x-axis.svg",
+                "result.json",
+                "result.vtk"
+            ]
         );
         fs::remove_dir_all(&dir).unwrap();
     }
@@ -322,8 +341,11 @@ mod tests {
         r.profiles.insert("a/b".into(), p.clone());
         r.profiles.insert("a_b".into(), p);
         let files = output_files(&r).unwrap();
-        let mut svg: Vec<&str> =
-            files.iter().map(|f| f.0.as_str()).filter(|n| n.starts_with("profile-")).collect();
+        let mut svg: Vec<&str> = files
+            .iter()
+            .map(|f| f.0.as_str())
+            .filter(|n| n.starts_with("profile-") && n.ends_with(".svg"))
+            .collect();
         svg.sort();
         assert_eq!(svg, ["profile-a_b-2.svg", "profile-a_b-3.svg", "profile-a_b.svg"]);
     }

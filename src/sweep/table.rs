@@ -134,7 +134,7 @@ impl Sweep {
                         .iter()
                         .filter_map(|(v, r)| {
                             let p = r.profiles.get(name)?;
-                            let s = arc_length(&p.x, &p.y);
+                            let s = crate::report::csv::arc_length(&p.x, &p.y);
                             let y = if field == "w" { &p.w } else { &p.reaction };
                             Some(Series::new(&self.label(v, None), &s, y))
                         })
@@ -214,17 +214,4 @@ impl Sweep {
         files.extend(self.figures());
         files
     }
-}
-
-/// Cumulative distance along the points.
-pub fn arc_length(x: &[f64], y: &[f64]) -> Vec<f64> {
-    let mut s = Vec::with_capacity(x.len());
-    let mut acc = 0.0;
-    for i in 0..x.len() {
-        if i > 0 {
-            acc += (x[i] - x[i - 1]).hypot(y[i] - y[i - 1]);
-        }
-        s.push(acc);
-    }
-    s
 }

@@ -1,0 +1,100 @@
+//! Fields as tables: `nodes.csv` (every vertex of the full plate's grid) and one
+//! `profile-NAME.csv` per profile, written by `run --out` next to the JSON.
+//!
+//! `nodes.csv` columns: `x, y, w, reaction, gap, contact, mx, my, mxy` and, when the element
+//! gives shear forces (Mindlin; the Kirchhoff BFS element's third derivatives too, as the
+//! probes' `qx`, `qy`), `qx, qy` — the values of the VTK file ([`super::vtk`]), vertex by vertex with x fastest;
+//! `contact` is the engine's contact flag (1/0). A profile's columns: `s` (the arc length from
+//! its start), `x, y, w, reaction, gap, contact, mx, my, mxy` (and `qx, qy` as above) — the
+//! JSON's profile values. Numbers are written in Rust's shortest round-trip form, so the
+//! tables parse back to exactly the result's values; non-finite values are `nan`, `inf`,
+//! `-inf`.
+
+use super::{ProfileOut, VertexGrid};
+use std::fmt::Write;
+
+fn cell(v: f64) -> String {
+    if v.is_nan() {
+        "nan".into()
+    } else {
+        format!("{v}")
+    }
+}
+
+/// Writes a header and rows of columns (all of the same length) as CSV.
+fn table(names: &[&str], columns: &[Vec<f64>]) -> String {
+    let n = columns.first().map_or(0, |c| c.len());
+    let mut s = String::with_capacity(n * 16 * names.len() + 64);
+    let _ = writeln!(s, "{}", names.join(","));
+    for i in 0..n {
+        let row: Vec<String> = columns.iter().map(|c| cell(c[i])).collect();
+        let _ = writeln!(s, "{}", row.join(","));
+    }
+    s
+}
+
+fn flags(v: &[bool]) -> Vec<f64> {
+    v.iter().map(|&c| f64::from(u8::from(c))).collect()
+}
+
+/// `nodes.csv` of a vertex grid (see the module docs).
+pub fn nodes_csv(g: &VertexGrid) -> String {
+    let n = g.len();
+    let x: Vec<f64> = (0..n).map(|k| g.xs[k % g.nx()]).collect();
+    let y: Vec<f64> = (0..n).map(|k| g.ys[k / g.nx()]).collect();
+    let mut names = vec!["x", "y", "w", "reaction", "gap", "contact", "mx", "my", "mxy"];
+    let mut cols = vec![
+        x,
+        y,
+        g.w.clone(),
+        g.reaction.clone(),
+        g.gap.clone(),
+        flags(&g.in_contact),
+        g.mx.clone(),
+        g.my.clone(),
+        g.mxy.clone(),
+    ];
+    if g.qx.len() == n && g.qy.len() == n {
+        names.extend(["qx", "qy"]);
+        cols.extend([g.qx.clone(), g.qy.clone()]);
+    }
+    table(&names, &cols)
+}
+
+/// One profile as CSV (see the module docs).
+pub fn profile_csv(p: &ProfileOut) -> String {
+    let n = p.x.len();
+    let s = arc_length(&p.x, &p.y);
+    let contact = if p.in_contact.len() == n { flags(&p.in_contact) } else { vec![f64::NAN; n] };
+    let mut names = vec!["s", "x", "y", "w", "reaction", "gap", "contact", "mx", "my", "mxy"];
+    let mut cols = vec![
+        s,
+        p.x.clone(),
+        p.y.clone(),
+        p.w.clone(),
+        p.reaction.clone(),
+        p.gap.clone(),
+        contact,
+        p.mx.clone(),
+        p.my.clone(),
+        p.mxy.clone(),
+    ];
+    if p.qx.len() == n && p.qy.len() == n && n > 0 {
+        names.extend(["qx", "qy"]);
+        cols.extend([p.qx.clone(), p.qy.clone()]);
+    }
+    table(&names, &cols)
+}
+
+/// Cumulative distance along the points.
+pub fn arc_length(x: &[f64], y: &[f64]) -> Vec<f64> {
+    let mut s = Vec::with_capacity(x.len());
+    let mut acc = 0.0;
+    for i in 0..x.len() {
+        if i > 0 {
+            acc += (x[i] - x[i - 1]).hypot(y[i] - y[i - 1]);
+        }
+        s.push(acc);
+    }
+    s
+}
