@@ -27,6 +27,10 @@ enum Command {
         /// solve only this combination of a scene with [[case]]s (default: all)
         #[arg(long)]
         combination: Option<String>,
+        /// write result.vtk with z up (away from the foundation): displacement (0, 0, −w), so
+        /// ParaView's Warp By Vector shows the plate sagging down
+        #[arg(long)]
+        vtk_z_up: bool,
         /// write result.json, result.vtk and SVG plots into this directory
         #[arg(long)]
         out: Option<PathBuf>,
@@ -45,7 +49,11 @@ enum Command {
     /// Print a built-in scene file (no NAME: list them)
     Example {
         /// name of the built-in scene
+        #[arg(conflicts_with = "list")]
         name: Option<String>,
+        /// list the built-in scenes (as without NAME)
+        #[arg(long)]
+        list: bool,
     },
     /// Solve a bare LCP file (Siconos .dat or JSON {"M": [[...]], "q": [...]})
     Lcp {
@@ -237,7 +245,7 @@ fn run_combinations(
 
 fn execute(cmd: Command) -> Result<(), Error> {
     match cmd {
-        Command::Run { scene, combination, out, json, memory_mb } => {
+        Command::Run { scene, combination, vtk_z_up, out, json, memory_mb } => {
             let scene = load_scene(&scene)?;
             let mut options = tensionless::run::Options::default();
             if let Some(mb) = memory_mb {
@@ -248,9 +256,11 @@ fn execute(cmd: Command) -> Result<(), Error> {
             }
             let result = tensionless::run::run_with(&scene, &options)?;
             if let Some(dir) = out {
-                let files = tensionless::report::write::write_outputs(&result, &dir).map_err(|e| {
-                    Error::Io { context: format!("writing outputs into {}", dir.display()), source: e }
-                })?;
+                let vtk = tensionless::report::vtk::VtkOptions { z_up: vtk_z_up, ..Default::default() };
+                let files =
+                    tensionless::report::write::write_outputs_with(&result, &dir, vtk).map_err(|e| {
+                        Error::Io { context: format!("writing outputs into {}", dir.display()), source: e }
+                    })?;
                 if !json {
                     for f in files {
                         eprintln!("wrote {}", f.display());
@@ -274,7 +284,7 @@ fn execute(cmd: Command) -> Result<(), Error> {
             );
             Ok(())
         }
-        Command::Example { name } => {
+        Command::Example { name, list: _ } => {
             match name {
                 None => {
                     for (n, d) in examples::list() {
@@ -393,12 +403,27 @@ fn execute(cmd: Command) -> Result<(), Error> {
                 emit(&format!("wrote {} golden files into {}\n", files.len(), dir.display()))
             } else {
                 debug_assert!(check);
+                if !dir.is_dir() {
+                    return Err(Error::Io {
+                        context: format!(
+                            "no golden directory {}: run from the repository's root or pass --dir PATH/golden",
+                            dir.display()
+                        ),
+                        source: std::io::Error::from(std::io::ErrorKind::NotFound),
+                    });
+                }
                 let report = tensionless::golden::check(&dir)?;
                 emit(&report.table())?;
                 if report.passed() {
                     Ok(())
                 } else {
                     eprintln!("error: golden check failed in {} (see the table above)", dir.display());
+                    if !dir.join("README.md").is_file() {
+                        eprintln!(
+                            "hint: {} does not look like the repository's golden/ directory; pass --dir",
+                            dir.display()
+                        );
+                    }
                     std::process::exit(1)
                 }
             }

@@ -13,11 +13,14 @@
 //! | `tension` | scalar (0/1) | 1 where a bilateral foundation pulls the plate (tension indicator > 0); all 0 for a tensionless foundation |
 //! | `tension_indicator` | scalar | the signed tension indicator of [`super::contour::tension_indicator`] (> 0 tension: −w for Winkler springs, −r/k̂ for a half-space); contour it at 0 to get the tension zone |
 //! | `mx`, `my`, `mxy` | scalar | bending and twisting moments per unit length |
-//! | `displacement` | vector | `(0, 0, w)`: apply *Warp By Vector* for the deformed shape |
+//! | `displacement` | vector | `(0, 0, w)`: apply *Warp By Vector* for the deformed shape; with [`VtkOptions::z_up`] (`run --vtk-z-up`) `(0, 0, −w)`, so the plate sags *down* in ParaView's default view |
 //!
 //! With [`VtkOptions::warp`] set, the points themselves are displaced to `z = warp · w` instead
 //! (a ready-warped copy; `w` is along +z, toward the foundation, so flip the camera or use a
-//! negative factor to see "down" as down).
+//! negative factor to see "down" as down, or set [`VtkOptions::z_up`]).
+//!
+//! The points are the element vertices (corner nodes); the Mindlin elements' mid-side nodes are
+//! not written (a known limitation of this structured-grid file).
 //!
 //! Numbers are written with Rust's shortest round-trip formatting (plain for 10⁻⁴ ≤ |v| < 10⁶,
 //! else with an exponent, `2.5e-7`); non-finite values are written
@@ -33,6 +36,9 @@ use std::fmt::Write;
 pub struct VtkOptions {
     /// when set, points are placed at `z = warp · w` rather than `z = 0`
     pub warp: Option<f64>,
+    /// z up (away from the foundation) instead of the scene's z toward it: `displacement` is
+    /// `(0, 0, −w)` and a warped copy sits at `z = −warp · w`; `w` itself keeps its sign
+    pub z_up: bool,
 }
 
 /// The grid as a legacy ASCII VTK structured grid (see the module docs). Returns an error
@@ -54,10 +60,11 @@ pub fn to_vtk(grid: &VertexGrid, title: &str, opts: VtkOptions) -> Result<String
     let _ = writeln!(s, "DATASET STRUCTURED_GRID");
     let _ = writeln!(s, "DIMENSIONS {} {} 1", grid.nx(), grid.ny());
     let _ = writeln!(s, "POINTS {n} double");
+    let up = if opts.z_up { -1.0 } else { 1.0 };
     for j in 0..grid.ny() {
         for i in 0..grid.nx() {
             let z = match opts.warp {
-                Some(f) => f * grid.w[grid.index(i, j)],
+                Some(f) => f * grid.w[grid.index(i, j)] * up,
                 None => 0.0,
             };
             let _ = writeln!(s, "{} {} {}", num(grid.xs[i]), num(grid.ys[j]), num(z));
@@ -87,7 +94,7 @@ pub fn to_vtk(grid: &VertexGrid, title: &str, opts: VtkOptions) -> Result<String
     }
     let _ = writeln!(s, "VECTORS displacement double");
     for &w in &grid.w {
-        let _ = writeln!(s, "0 0 {}", num(w));
+        let _ = writeln!(s, "0 0 {}", num(w * up));
     }
     Ok(s)
 }
@@ -220,13 +227,30 @@ mod tests {
         let mut r = synthetic_result();
         r.grid.w[0] = f64::NAN;
         r.grid.mx[1] = f64::INFINITY;
-        let text = to_vtk(&r.grid, "two\nlines", VtkOptions { warp: Some(100.0) }).unwrap();
+        let text =
+            to_vtk(&r.grid, "two\nlines", VtkOptions { warp: Some(100.0), ..Default::default() }).unwrap();
         assert_eq!(text.lines().nth(1), Some("two lines"));
         assert!(text.contains("\nnan "));
         let p = parse(&format!("{text} END"));
         let k = r.grid.index(2, 2);
         assert_eq!(p.points[k][2], 100.0 * r.grid.w[k]);
         assert!(p.scalars[7].1[1].is_infinite());
+    }
+
+    // Goal: z up flips the displacement vector and a warped copy, never the w field itself.
+    #[test]
+    fn z_up_flips_the_displacement_not_w() {
+        let r = synthetic_result();
+        let k = r.grid.index(2, 2);
+        let down = to_vtk(&r.grid, "t", VtkOptions::default()).unwrap();
+        let up = to_vtk(&r.grid, "t", VtkOptions { z_up: true, warp: Some(2.0) }).unwrap();
+        let (pd, pu) = (parse(&format!("{down} END")), parse(&format!("{up} END")));
+        assert_eq!(pu.points[k][2], -2.0 * r.grid.w[k]);
+        assert_eq!(pu.scalars[0], pd.scalars[0], "w keeps its sign");
+        let vec_line =
+            |t: &str| t.lines().skip_while(|l| !l.starts_with("VECTORS")).nth(k + 1).unwrap().to_string();
+        assert_eq!(vec_line(&up), format!("0 0 {}", num(-r.grid.w[k])));
+        assert_eq!(vec_line(&down), format!("0 0 {}", num(r.grid.w[k])));
     }
 
     #[test]

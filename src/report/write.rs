@@ -30,6 +30,13 @@
 //!
 //! Any failure before the moves removes the temporary directory and leaves `dir` (and its
 //! missing parents) untouched.
+//!
+//! # Stale outputs
+//!
+//! Each write also leaves the hidden list [`MANIFEST`] of the files it wrote. Writing into a
+//! directory of an earlier run then removes the files that run wrote and this one does not
+//! (the figure of a profile that was renamed, a combination that is gone), after the new set
+//! is in place; files of the user's (not in the list) are never touched.
 
 use super::json::to_json_string;
 use super::svg::{contact_map_svg, profile_svg};
@@ -62,10 +69,15 @@ pub fn profile_file_name(name: &str) -> String {
 /// Fails (with [`io::ErrorKind::InvalidData`]) only for a vertex grid that is present but
 /// malformed ([`super::VertexGrid::check`]).
 pub fn output_files(r: &RunResult) -> io::Result<Vec<(String, String)>> {
+    output_files_with(r, VtkOptions::default())
+}
+
+/// [`output_files`] with the VTK file written with `vtk` options.
+pub fn output_files_with(r: &RunResult, vtk: VtkOptions) -> io::Result<Vec<(String, String)>> {
     let mut files = vec![("result.json".to_string(), to_json_string(r))];
     if !r.grid.is_empty() {
-        let vtk = to_vtk(&r.grid, &r.title, VtkOptions::default())
-            .map_err(|e| io::Error::new(io::ErrorKind::InvalidData, e))?;
+        let vtk =
+            to_vtk(&r.grid, &r.title, vtk).map_err(|e| io::Error::new(io::ErrorKind::InvalidData, e))?;
         files.push(("result.vtk".to_string(), vtk));
     }
     files.push(("contact.svg".to_string(), contact_map_svg(r)));
@@ -95,8 +107,46 @@ pub fn write_outputs(r: &RunResult, dir: &Path) -> Result<Vec<PathBuf>, io::Erro
     write_file_set(&output_files(r)?, dir)
 }
 
-/// Writes `(file name, content)` pairs into `dir`, atomically as [`write_outputs`] does.
+/// [`write_outputs`] with the VTK file written with `vtk` options.
+pub fn write_outputs_with(r: &RunResult, dir: &Path, vtk: VtkOptions) -> Result<Vec<PathBuf>, io::Error> {
+    write_file_set(&output_files_with(r, vtk)?, dir)
+}
+
+/// The hidden list of the files the last `--out` wrote into a directory (one name a line).
+pub const MANIFEST: &str = ".tensionless-files";
+
+/// Writes `(file name, content)` pairs into `dir`, atomically as [`write_outputs`] does, with
+/// the [`MANIFEST`] of their names; then removes the files that the previous manifest of `dir`
+/// listed and this set does not have (stale figures of a profile or combination that is gone).
+/// Files this command did not write are never touched. Returns the paths written (without the
+/// manifest).
 pub fn write_file_set(files: &[(String, String)], dir: &Path) -> Result<Vec<PathBuf>, io::Error> {
+    let old: Vec<String> = fs::read_to_string(dir.join(MANIFEST))
+        .map(|t| t.lines().map(String::from).collect())
+        .unwrap_or_default();
+    let mut all = files.to_vec();
+    all.push((MANIFEST.to_string(), files.iter().map(|(n, _)| format!("{n}\n")).collect()));
+    let mut paths = write_atomic(&all, dir)?;
+    paths.pop();
+    for stale in old {
+        let plain = !stale.is_empty()
+            && !stale.starts_with('.')
+            && !stale.contains(['/', '\\'])
+            && !files.iter().any(|(n, _)| *n == stale);
+        if plain {
+            match fs::remove_file(dir.join(&stale)) {
+                Err(e) if e.kind() != io::ErrorKind::NotFound => {
+                    return Err(with_path(e, "removing the stale output", &dir.join(&stale)))
+                }
+                _ => {}
+            }
+        }
+    }
+    Ok(paths)
+}
+
+/// Writes the files into `dir` atomically (see the module docs).
+fn write_atomic(files: &[(String, String)], dir: &Path) -> Result<Vec<PathBuf>, io::Error> {
     let exists = match fs::metadata(dir) {
         Ok(m) if m.is_dir() => true,
         Ok(_) => {
@@ -225,6 +275,7 @@ mod tests {
         let mut v: Vec<String> = fs::read_dir(dir)
             .unwrap()
             .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .filter(|n| n != MANIFEST)
             .collect();
         v.sort();
         v
@@ -326,6 +377,35 @@ mod tests {
         assert!(write_outputs(&synthetic_result(), &path).is_err());
         assert_eq!(fs::read_to_string(&path).unwrap(), "x");
         fs::remove_file(&path).unwrap();
+    }
+
+    // Goal: `--out` into the directory of an earlier run removes the files that run wrote and
+    // this one does not (a profile that is gone), and keeps the user's own files.
+    #[test]
+    fn stale_outputs_of_an_earlier_run_are_removed_and_user_files_kept() {
+        let dir = scratch("stale");
+        let r = synthetic_result();
+        write_outputs(&r, &dir).unwrap();
+        assert!(dir.join("profile-diagonal.svg").is_file());
+        fs::write(dir.join("notes.txt"), "mine").unwrap();
+        let mut fewer = r.clone();
+        fewer.profiles.retain(|k, _| k == "x-axis");
+        write_outputs(&fewer, &dir).unwrap();
+        assert_eq!(
+            names(&dir),
+            [
+                "contact.svg",
+                "nodes.csv",
+                "notes.txt",
+                "profile-x-axis.csv",
+                "profile-x-axis.svg",
+                "result.json",
+                "result.vtk"
+            ]
+        );
+        let manifest = fs::read_to_string(dir.join(MANIFEST)).unwrap();
+        assert!(manifest.lines().any(|l| l == "profile-x-axis.svg") && !manifest.contains("diagonal"));
+        fs::remove_dir_all(&dir).unwrap();
     }
 
     #[test]

@@ -45,8 +45,8 @@ pub struct Sweep {
     pub points: Vec<Point>,
 }
 
-/// Options of a sweep.
-#[derive(Debug, Clone)]
+/// Options of a sweep (default: all cores, no progress, default run options).
+#[derive(Debug, Clone, Default)]
 pub struct SweepOptions {
     /// worker threads (0: the machine's available parallelism)
     pub threads: usize,
@@ -54,12 +54,6 @@ pub struct SweepOptions {
     pub progress: bool,
     /// options of each run
     pub run: Options,
-}
-
-impl Default for SweepOptions {
-    fn default() -> Self {
-        SweepOptions { threads: 0, progress: false, run: Options::default() }
-    }
 }
 
 /// The cartesian product of the value lists, the last key fastest.

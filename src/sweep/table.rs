@@ -128,7 +128,7 @@ impl Sweep {
             .filter_map(|p| p.outcome.as_ref().ok().map(|r| (p.values.as_slice(), r)))
             .collect();
         if let Some((_, first)) = ok.first() {
-            for (name, _) in &first.profiles {
+            for name in first.profiles.keys() {
                 for field in ["w", "reaction"] {
                     let series: Vec<Series> = ok
                         .iter()
