@@ -322,11 +322,29 @@ impl CombinedResult {
     /// Every output file: `result.json` ([`CombinedResult::to_json_string`]), `result.vtk`
     /// ([`CombinedResult::to_vtk`]), and per combination NAME its own figures and tables
     /// prefixed `NAME-` (`NAME-contact.svg`, `NAME-nodes.csv`, `NAME-profile-P.svg`,
-    /// `NAME-profile-P.csv`).
+    /// `NAME-profile-P.csv`), and per profile P `envelope-profile-P-{w,reaction,mx,my}.svg`:
+    /// the field along the profile for every combination, overlaid (the envelope is their
+    /// upper and lower hull).
     pub fn output_files(&self) -> std::io::Result<Vec<(String, String)>> {
         let mut files = vec![("result.json".to_string(), self.to_json_string())];
         if let Some(v) = self.to_vtk() {
             files.push(("result.vtk".into(), v));
+        }
+        if let Some(first) = self.runs.first() {
+            for name in first.result.profiles.keys() {
+                let curves: Vec<(String, &crate::report::ProfileOut)> = self
+                    .runs
+                    .iter()
+                    .filter_map(|r| Some((r.combination.name.clone(), r.result.profiles.get(name)?)))
+                    .collect();
+                let stem = crate::report::write::profile_file_name(name);
+                let stem = stem.trim_end_matches(".svg");
+                for field in ["w", "reaction", "mx", "my"] {
+                    let title = format!("{field} along {name}, every combination");
+                    let svg = crate::report::overlay::profile_overlay(&title, field, &curves);
+                    files.push((format!("envelope-{stem}-{field}.svg"), svg));
+                }
+            }
         }
         for r in &self.runs {
             let tag = vtk_name(&r.combination.name);

@@ -708,6 +708,8 @@ impl Progress {
 /// solved.
 pub fn run(scene: &Scene, options: &StudyOptions) -> Result<StudyReport, Error> {
     scene.validate()?;
+    // the analytic references read the loads: the self-weight is one of them
+    let scene = &scene.self_weight_as_load();
     let bad = |what: &str| {
         Err(Error::Scene(crate::scene::SceneError::new("study", "", format!("study options: {what}"))))
     };

@@ -37,9 +37,14 @@ fn run_solves_combinations_and_writes_the_envelope() {
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let text = String::from_utf8_lossy(&out.stdout);
     assert!(text.contains("== combination ULS") && text.contains("== envelope over 2"), "{text}");
-    for f in
-        ["result.json", "result.vtk", "ULS-contact.svg", "offset-only-nodes.csv", "ULS-profile-x-axis.csv"]
-    {
+    for f in [
+        "result.json",
+        "result.vtk",
+        "ULS-contact.svg",
+        "offset-only-nodes.csv",
+        "ULS-profile-x-axis.csv",
+        "envelope-profile-x-axis-w.svg",
+    ] {
         assert!(dir.join(f).is_file(), "missing {f}");
     }
     let vtk = std::fs::read_to_string(dir.join("result.vtk")).unwrap();

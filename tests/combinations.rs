@@ -164,6 +164,7 @@ fn self_weight_adds_density_gravity_thickness_area() {
         r.summary.total_load
     );
     let explicit = plain(&base, vec![base.loads[0].clone(), Load::uniform(rho * g * p.thickness)]);
+    assert_eq!(heavy.self_weight_as_load(), explicit, "the self-weight as an explicit load (used by study)");
     let d = max_relative_difference(&r, &run(&explicit).unwrap());
     assert!(d <= 1e-12, "self-weight differs from the explicit uniform load by {d:e}");
     // the round trip keeps density and gravity

@@ -20,6 +20,7 @@
 pub mod contour;
 pub mod csv;
 pub mod json;
+pub mod overlay;
 pub mod sample;
 pub mod svg;
 pub mod vtk;

@@ -73,6 +73,18 @@ impl Scene {
             .then(|| Load::uniform(self.plate.density * self.gravity * self.plate.thickness))
     }
 
+    /// The same scene with its self-weight as an explicit uniform `[[load]]` (density and
+    /// gravity 0): the same problem, for code that reads the loads (analytic references).
+    pub fn self_weight_as_load(&self) -> Scene {
+        let mut s = self.clone();
+        if let Some(w) = self.self_weight() {
+            s.loads.push(w);
+            s.plate.density = 0.0;
+            s.gravity = 0.0;
+        }
+        s
+    }
+
     /// Whether the scene has load cases (then `run` solves its combinations).
     pub fn has_cases(&self) -> bool {
         !self.cases.is_empty()

@@ -129,24 +129,15 @@ impl Sweep {
             .collect();
         if let Some((_, first)) = ok.first() {
             for name in first.profiles.keys() {
+                let curves: Vec<(String, &crate::report::ProfileOut)> = ok
+                    .iter()
+                    .filter_map(|(v, r)| Some((self.label(v, None), r.profiles.get(name)?)))
+                    .collect();
+                let file = crate::report::write::profile_file_name(name);
+                let stem = file.trim_start_matches("profile-").trim_end_matches(".svg");
                 for field in ["w", "reaction"] {
-                    let series: Vec<Series> = ok
-                        .iter()
-                        .filter_map(|(v, r)| {
-                            let p = r.profiles.get(name)?;
-                            let s = crate::report::csv::arc_length(&p.x, &p.y);
-                            let y = if field == "w" { &p.w } else { &p.reaction };
-                            Some(Series::new(&self.label(v, None), &s, y))
-                        })
-                        .collect();
-                    let svg = line_plot(
-                        &format!("{field} along {name} across the sweep"),
-                        Axis::linear("arc length from the start"),
-                        Axis::linear(field),
-                        series,
-                    );
-                    let file = crate::report::write::profile_file_name(name);
-                    let stem = file.trim_start_matches("profile-").trim_end_matches(".svg");
+                    let title = format!("{field} along {name} across the sweep");
+                    let svg = crate::report::overlay::profile_overlay(&title, field, &curves);
                     files.push((format!("overlay-{stem}-{field}.svg"), svg));
                 }
             }
