@@ -281,6 +281,17 @@ mod tests {
         v
     }
 
+    /// The directory after writing a result with the profile `x-axis` only, beside `notes.txt`.
+    const X_AXIS_ONLY: [&str; 7] = [
+        "contact.svg",
+        "nodes.csv",
+        "notes.txt",
+        "profile-x-axis.csv",
+        "profile-x-axis.svg",
+        "result.json",
+        "result.vtk",
+    ];
+
     #[test]
     fn writes_everything_into_a_new_directory() {
         let base = scratch("new");
@@ -323,18 +334,7 @@ mod tests {
         write_outputs(&r, &dir).unwrap();
         assert_ne!(fs::read_to_string(dir.join("result.json")).unwrap(), "old");
         assert_eq!(fs::read_to_string(dir.join("notes.txt")).unwrap(), "mine");
-        assert_eq!(
-            names(&dir),
-            [
-                "contact.svg",
-                "nodes.csv",
-                "notes.txt",
-                "profile-x-axis.csv",
-                "profile-x-axis.svg",
-                "result.json",
-                "result.vtk"
-            ]
-        );
+        assert_eq!(names(&dir), X_AXIS_ONLY);
         fs::remove_dir_all(&dir).unwrap();
     }
 
@@ -391,18 +391,7 @@ mod tests {
         let mut fewer = r.clone();
         fewer.profiles.retain(|k, _| k == "x-axis");
         write_outputs(&fewer, &dir).unwrap();
-        assert_eq!(
-            names(&dir),
-            [
-                "contact.svg",
-                "nodes.csv",
-                "notes.txt",
-                "profile-x-axis.csv",
-                "profile-x-axis.svg",
-                "result.json",
-                "result.vtk"
-            ]
-        );
+        assert_eq!(names(&dir), X_AXIS_ONLY);
         let manifest = fs::read_to_string(dir.join(MANIFEST)).unwrap();
         assert!(manifest.lines().any(|l| l == "profile-x-axis.svg") && !manifest.contains("diagonal"));
         fs::remove_dir_all(&dir).unwrap();
