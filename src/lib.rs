@@ -23,6 +23,7 @@
 pub mod analytical;
 pub mod assembly;
 pub mod certificate;
+pub mod combinations;
 pub mod element;
 pub mod error;
 pub mod factorization;
@@ -42,5 +43,6 @@ pub mod scene;
 pub mod sparse;
 pub mod study;
 pub mod truncate;
+pub mod sweep;
 
 pub use error::Error;

@@ -270,6 +270,16 @@ pub struct ProfileOut {
     pub my: Vec<f64>,
     /// twisting moment mxy
     pub mxy: Vec<f64>,
+    /// the contact flag of each point, as the probes' `in_contact` (for the CSV table; not in
+    /// the JSON)
+    #[serde(skip)]
+    pub in_contact: Vec<bool>,
+    /// shear forces qx (empty when the element gives none; for the CSV table, not in the JSON)
+    #[serde(skip)]
+    pub qx: Vec<f64>,
+    /// see `qx`
+    #[serde(skip)]
+    pub qy: Vec<f64>,
 }
 
 impl ProfileOut {
@@ -284,6 +294,9 @@ impl ProfileOut {
         self.mx.push(p.mx);
         self.my.push(p.my);
         self.mxy.push(p.mxy);
+        self.in_contact.push(p.in_contact);
+        self.qx.extend(p.qx);
+        self.qy.extend(p.qy);
     }
 }
 
@@ -309,6 +322,10 @@ pub struct VertexGrid {
     pub my: Vec<f64>,
     /// twisting moment mxy
     pub mxy: Vec<f64>,
+    /// transverse shear forces qx, qy (empty when the element gives none)
+    pub qx: Vec<f64>,
+    /// see `qx`
+    pub qy: Vec<f64>,
     /// the foundation is tensionless Winkler springs: the contact indicator is the deflection
     /// `w` itself (contact exactly where w > 0; [`contour`])
     pub tensionless_winkler: bool,

@@ -47,6 +47,14 @@
 
 use serde::{Deserialize, Serialize};
 
+pub use cases::{Case, Combination, SELF_WEIGHT};
+
+/// A number as scene files and error messages write it (shortest round trip).
+pub fn fmt_value(v: f64) -> String {
+    write::fmt_num(v)
+}
+
+mod cases;
 pub mod examples;
 mod parse;
 mod validate;
@@ -282,6 +290,10 @@ pub struct Plate {
     pub poisson: f64,
     /// Mindlin only; default 5/6. Ignored (and kept at 5/6 by the constructors) for Kirchhoff.
     pub shear_factor: f64,
+    /// Mass density ρ (mass per unit volume), ≥ 0; default 0 (weightless). With the scene's
+    /// [`Scene::gravity`] g it adds the self-weight ρ g t as a uniform pressure
+    /// ([`Scene::self_weight`]).
+    pub density: f64,
 }
 
 impl Plate {
@@ -295,6 +307,7 @@ impl Plate {
             young,
             poisson,
             shear_factor: DEFAULT_SHEAR_FACTOR,
+            density: 0.0,
         }
     }
 
@@ -619,6 +632,12 @@ pub struct Scene {
     pub profiles: Vec<Profile>,
     /// Solver choices.
     pub solver: Solver,
+    /// Acceleration of gravity g (top-level `gravity`), > 0 when `plate.density` is set, else 0.
+    pub gravity: f64,
+    /// Named load cases (`[[case]]`); when present the top-level `loads` are empty.
+    pub cases: Vec<Case>,
+    /// Load combinations (`[[combination]]`); each is solved as its own tensionless problem.
+    pub combinations: Vec<Combination>,
 }
 
 impl Scene {
@@ -636,6 +655,9 @@ impl Scene {
             probes: Vec::new(),
             profiles: Vec::new(),
             solver: Solver::default(),
+            gravity: 0.0,
+            cases: Vec::new(),
+            combinations: Vec::new(),
         }
     }
 

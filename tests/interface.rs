@@ -5,6 +5,14 @@
 
 mod common;
 
+#[path = "interface/cli_workflow.rs"]
+mod cli_workflow;
+#[path = "interface/combinations.rs"]
+mod combinations;
+#[path = "interface/fields_csv.rs"]
+mod fields_csv;
+#[path = "interface/sweep.rs"]
+mod sweep;
 #[path = "interface/cli.rs"]
 mod cli;
 #[path = "interface/golden.rs"]

@@ -22,8 +22,15 @@ struct Cli {
 enum Command {
     /// Run a scene (no SCENE: the embedded default, the paper's example 3.3 with a central load)
     Run {
-        /// scene file (TOML, schema 1)
-        scene: Option<PathBuf>,
+        /// scene file (TOML, schema 1) or the name of a built-in scene (`tensionless example`)
+        scene: Option<String>,
+        /// solve only this combination of a scene with [[case]]s (default: all)
+        #[arg(long)]
+        combination: Option<String>,
+        /// write result.vtk with z up (away from the foundation): displacement (0, 0, −w), so
+        /// ParaView's Warp By Vector shows the plate sagging down
+        #[arg(long)]
+        vtk_z_up: bool,
         /// write result.json, result.vtk and SVG plots into this directory
         #[arg(long)]
         out: Option<PathBuf>,
@@ -42,7 +49,11 @@ enum Command {
     /// Print a built-in scene file (no NAME: list them)
     Example {
         /// name of the built-in scene
+        #[arg(conflicts_with = "list")]
         name: Option<String>,
+        /// list the built-in scenes (as without NAME)
+        #[arg(long)]
+        list: bool,
     },
     /// Solve a bare LCP file (Siconos .dat or JSON {"M": [[...]], "q": [...]})
     Lcp {
@@ -54,6 +65,22 @@ enum Command {
         /// solver: auto | lemke | bpp | clarabel | enumerate
         #[arg(long, default_value = "auto")]
         solver: String,
+    },
+    /// Parameter sweep: solve a scene at every point of the cartesian product of the --set
+    /// value lists, in parallel; CSV and Markdown table on stdout, files and figures with --out
+    Sweep {
+        /// scene file (TOML, schema 1) or the name of a built-in scene (`tensionless example`)
+        scene: String,
+        /// KEY=V1,V2,… or KEY=START:STOP:COUNT over a numeric scene key (foundation.modulus,
+        /// load[0].x, plate.thickness, mesh.nx, …); repeat for a cartesian product
+        #[arg(long = "set", required = true)]
+        sets: Vec<String>,
+        /// write sweep.csv, sweep.md and the SVG figures into this directory
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// worker threads (default: the machine's cores)
+        #[arg(long, default_value_t = 0)]
+        threads: usize,
     },
     /// Check (--check) or regenerate (--write) the golden files for ports (golden/README.md)
     Golden {
@@ -118,9 +145,17 @@ enum Command {
     },
 }
 
-fn load_scene(path: &Option<PathBuf>) -> Result<Scene, Error> {
+/// A scene file, or a built-in scene by name (a file of that name wins).
+fn scene_by_name(name: &str) -> Result<Scene, Error> {
+    match (std::path::Path::new(name).is_file(), examples::get(name)) {
+        (false, Some(text)) => Ok(Scene::from_toml_str(text)?),
+        _ => Scene::from_file(name),
+    }
+}
+
+fn load_scene(path: &Option<String>) -> Result<Scene, Error> {
     match path {
-        Some(p) => Ok(Scene::from_file(p)?),
+        Some(p) => scene_by_name(p),
         None => {
             let text = examples::get(examples::DEFAULT).expect("the default example exists");
             Ok(Scene::from_toml_str(text)?)
@@ -175,19 +210,57 @@ fn lcp_outcome(sol: &tensionless::lcp::Solution) -> Result<(), Error> {
     }
 }
 
+/// `run` on a scene with load cases: every combination (or one), then the envelope.
+fn run_combinations(
+    scene: &Scene,
+    options: &tensionless::run::Options,
+    only: Option<&str>,
+    out: Option<PathBuf>,
+    json: bool,
+) -> Result<(), Error> {
+    if !scene.has_cases() {
+        return Err(Error::Scene(tensionless::scene::SceneError::new(
+            "--combination",
+            only.unwrap_or(""),
+            "the scene has no [[case]]s, so it has no combinations",
+        )));
+    }
+    let result = tensionless::combinations::run_all(scene, options, only)?;
+    if let Some(dir) = out {
+        let io = |e| Error::Io { context: format!("writing outputs into {}", dir.display()), source: e };
+        let files = result.output_files().map_err(io)?;
+        let written = tensionless::report::write::write_file_set(&files, &dir).map_err(io)?;
+        if !json {
+            for f in written {
+                eprintln!("wrote {}", f.display());
+            }
+        }
+    }
+    if json {
+        emit(&result.to_json_string())
+    } else {
+        emit(&result.summary())
+    }
+}
+
 fn execute(cmd: Command) -> Result<(), Error> {
     match cmd {
-        Command::Run { scene, out, json, memory_mb } => {
+        Command::Run { scene, combination, vtk_z_up, out, json, memory_mb } => {
             let scene = load_scene(&scene)?;
             let mut options = tensionless::run::Options::default();
             if let Some(mb) = memory_mb {
                 options.memory_budget = (mb.max(0.0) * 1024.0 * 1024.0) as u64;
             }
+            if scene.has_cases() || combination.is_some() {
+                return run_combinations(&scene, &options, combination.as_deref(), out, json);
+            }
             let result = tensionless::run::run_with(&scene, &options)?;
             if let Some(dir) = out {
-                let files = tensionless::report::write::write_outputs(&result, &dir).map_err(|e| {
-                    Error::Io { context: format!("writing outputs into {}", dir.display()), source: e }
-                })?;
+                let vtk = tensionless::report::vtk::VtkOptions { z_up: vtk_z_up, ..Default::default() };
+                let files =
+                    tensionless::report::write::write_outputs_with(&result, &dir, vtk).map_err(|e| {
+                        Error::Io { context: format!("writing outputs into {}", dir.display()), source: e }
+                    })?;
                 if !json {
                     for f in files {
                         eprintln!("wrote {}", f.display());
@@ -211,7 +284,7 @@ fn execute(cmd: Command) -> Result<(), Error> {
             );
             Ok(())
         }
-        Command::Example { name } => {
+        Command::Example { name, list: _ } => {
             match name {
                 None => {
                     for (n, d) in examples::list() {
@@ -235,10 +308,7 @@ fn execute(cmd: Command) -> Result<(), Error> {
         }
         Command::Study { scene, meshes, formulations, solvers, repeats, time_limit, out, memory_mb } => {
             use tensionless::scene::{FormulationChoice, LcpChoice};
-            let s = match (std::path::Path::new(&scene).is_file(), examples::get(&scene)) {
-                (false, Some(text)) => Scene::from_toml_str(text)?,
-                _ => Scene::from_file(&scene)?,
-            };
+            let s = scene_by_name(&scene)?;
             let bad = |key: &str, value: &str, message: &str| {
                 Error::Scene(tensionless::scene::SceneError::new(key, value, message))
             };
@@ -282,6 +352,23 @@ fn execute(cmd: Command) -> Result<(), Error> {
             }
             emit(&format!("{}\n## CSV\n\n```csv\n{}```\n", report.markdown(), report.csv()))
         }
+        Command::Sweep { scene, sets, out, threads } => {
+            let s = scene_by_name(&scene)?;
+            let keys =
+                sets.iter().map(|a| tensionless::sweep::parse_set(a)).collect::<Result<Vec<_>, _>>()?;
+            let options = tensionless::sweep::SweepOptions { threads, progress: true, ..Default::default() };
+            let sweep = tensionless::sweep::run(&s, &keys, &options)?;
+            if let Some(dir) = out {
+                let files =
+                    tensionless::report::write::write_file_set(&sweep.output_files(), &dir).map_err(|e| {
+                        Error::Io { context: format!("writing the sweep into {}", dir.display()), source: e }
+                    })?;
+                for f in files {
+                    eprintln!("wrote {}", f.display());
+                }
+            }
+            emit(&format!("{}\n## CSV\n\n```csv\n{}```\n", sweep.markdown(), sweep.csv()))
+        }
         Command::Fuzz { scenes, seed, out, max_elements, shrink } => {
             let gen = tensionless::fuzz::GenOptions { max_elements };
             let opts = tensionless::fuzz::FuzzOptions {
@@ -316,12 +403,27 @@ fn execute(cmd: Command) -> Result<(), Error> {
                 emit(&format!("wrote {} golden files into {}\n", files.len(), dir.display()))
             } else {
                 debug_assert!(check);
+                if !dir.is_dir() {
+                    return Err(Error::Io {
+                        context: format!(
+                            "no golden directory {}: run from the repository's root or pass --dir PATH/golden",
+                            dir.display()
+                        ),
+                        source: std::io::Error::from(std::io::ErrorKind::NotFound),
+                    });
+                }
                 let report = tensionless::golden::check(&dir)?;
                 emit(&report.table())?;
                 if report.passed() {
                     Ok(())
                 } else {
                     eprintln!("error: golden check failed in {} (see the table above)", dir.display());
+                    if !dir.join("README.md").is_file() {
+                        eprintln!(
+                            "hint: {} does not look like the repository's golden/ directory; pass --dir",
+                            dir.display()
+                        );
+                    }
                     std::process::exit(1)
                 }
             }

@@ -18,7 +18,9 @@
 //! foundation (down), `reaction ≥ 0` is compression, `gap ≥ 0` is lift-off.
 #![warn(missing_docs)]
 
+pub mod csv;
 pub mod json;
+pub mod overlay;
 pub mod sample;
 pub mod svg;
 pub mod vtk;

@@ -7,6 +7,8 @@
 //! | `result.json` | [`super::json::to_json_string`] |
 //! | `result.vtk` | [`super::vtk::to_vtk`] of the vertex grid (omitted when the run has no grid) |
 //! | `contact.svg` | [`super::svg::contact_map_svg`] |
+//! | `nodes.csv` | [`super::csv::nodes_csv`]: the vertex fields as a table (omitted without a grid) |
+//! | `profile-NAME.csv` | [`super::csv::profile_csv`]: the profile's values with arc length and contact flag |
 //! | `profile-NAME.svg` | [`super::svg::profile_svg`], one per profile |
 //!
 //! `NAME` is the profile name with every character outside `A–Z a–z 0–9 . _ -` replaced by `_`
@@ -28,6 +30,13 @@
 //!
 //! Any failure before the moves removes the temporary directory and leaves `dir` (and its
 //! missing parents) untouched.
+//!
+//! # Stale outputs
+//!
+//! Each write also leaves the hidden list [`MANIFEST`] of the files it wrote. Writing into a
+//! directory of an earlier run then removes the files that run wrote and this one does not
+//! (the figure of a profile that was renamed, a combination that is gone), after the new set
+//! is in place; files of the user's (not in the list) are never touched.
 
 use super::json::to_json_string;
 use super::svg::{contact_map_svg, profile_svg};
@@ -60,13 +69,21 @@ pub fn profile_file_name(name: &str) -> String {
 /// Fails (with [`io::ErrorKind::InvalidData`]) only for a vertex grid that is present but
 /// malformed ([`super::VertexGrid::check`]).
 pub fn output_files(r: &RunResult) -> io::Result<Vec<(String, String)>> {
+    output_files_with(r, VtkOptions::default())
+}
+
+/// [`output_files`] with the VTK file written with `vtk` options.
+pub fn output_files_with(r: &RunResult, vtk: VtkOptions) -> io::Result<Vec<(String, String)>> {
     let mut files = vec![("result.json".to_string(), to_json_string(r))];
     if !r.grid.is_empty() {
-        let vtk = to_vtk(&r.grid, &r.title, VtkOptions::default())
-            .map_err(|e| io::Error::new(io::ErrorKind::InvalidData, e))?;
+        let vtk =
+            to_vtk(&r.grid, &r.title, vtk).map_err(|e| io::Error::new(io::ErrorKind::InvalidData, e))?;
         files.push(("result.vtk".to_string(), vtk));
     }
     files.push(("contact.svg".to_string(), contact_map_svg(r)));
+    if !r.grid.is_empty() {
+        files.push(("nodes.csv".to_string(), super::csv::nodes_csv(&r.grid)));
+    }
     let mut used: BTreeSet<String> = files.iter().map(|f| f.0.clone()).collect();
     for (name, p) in &r.profiles {
         let base = profile_file_name(name);
@@ -77,6 +94,8 @@ pub fn output_files(r: &RunResult) -> io::Result<Vec<(String, String)>> {
             k += 1;
         }
         used.insert(file.clone());
+        let csv = format!("{}.csv", file.strip_suffix(".svg").unwrap_or(&file));
+        files.push((csv, super::csv::profile_csv(p)));
         files.push((file, profile_svg(name, p)));
     }
     Ok(files)
@@ -85,7 +104,49 @@ pub fn output_files(r: &RunResult) -> io::Result<Vec<(String, String)>> {
 /// Writes `result.json`, `result.vtk`, `contact.svg` and one `profile-NAME.svg` per profile
 /// into `dir`, atomically (see the module docs). Returns the final paths, in writing order.
 pub fn write_outputs(r: &RunResult, dir: &Path) -> Result<Vec<PathBuf>, io::Error> {
-    let files = output_files(r)?;
+    write_file_set(&output_files(r)?, dir)
+}
+
+/// [`write_outputs`] with the VTK file written with `vtk` options.
+pub fn write_outputs_with(r: &RunResult, dir: &Path, vtk: VtkOptions) -> Result<Vec<PathBuf>, io::Error> {
+    write_file_set(&output_files_with(r, vtk)?, dir)
+}
+
+/// The hidden list of the files the last `--out` wrote into a directory (one name a line).
+pub const MANIFEST: &str = ".tensionless-files";
+
+/// Writes `(file name, content)` pairs into `dir`, atomically as [`write_outputs`] does, with
+/// the [`MANIFEST`] of their names; then removes the files that the previous manifest of `dir`
+/// listed and this set does not have (stale figures of a profile or combination that is gone).
+/// Files this command did not write are never touched. Returns the paths written (without the
+/// manifest).
+pub fn write_file_set(files: &[(String, String)], dir: &Path) -> Result<Vec<PathBuf>, io::Error> {
+    let old: Vec<String> = fs::read_to_string(dir.join(MANIFEST))
+        .map(|t| t.lines().map(String::from).collect())
+        .unwrap_or_default();
+    let mut all = files.to_vec();
+    all.push((MANIFEST.to_string(), files.iter().map(|(n, _)| format!("{n}\n")).collect()));
+    let mut paths = write_atomic(&all, dir)?;
+    paths.pop();
+    for stale in old {
+        let plain = !stale.is_empty()
+            && !stale.starts_with('.')
+            && !stale.contains(['/', '\\'])
+            && !files.iter().any(|(n, _)| *n == stale);
+        if plain {
+            match fs::remove_file(dir.join(&stale)) {
+                Err(e) if e.kind() != io::ErrorKind::NotFound => {
+                    return Err(with_path(e, "removing the stale output", &dir.join(&stale)))
+                }
+                _ => {}
+            }
+        }
+    }
+    Ok(paths)
+}
+
+/// Writes the files into `dir` atomically (see the module docs).
+fn write_atomic(files: &[(String, String)], dir: &Path) -> Result<Vec<PathBuf>, io::Error> {
     let exists = match fs::metadata(dir) {
         Ok(m) if m.is_dir() => true,
         Ok(_) => {
@@ -100,12 +161,12 @@ pub fn write_outputs(r: &RunResult, dir: &Path) -> Result<Vec<PathBuf>, io::Erro
     let finals: Vec<PathBuf> = files.iter().map(|(n, _)| dir.join(n)).collect();
     if exists {
         let tmp = make_temp_dir(dir, "tensionless")?;
-        let staged = stage(&tmp, &files);
+        let staged = stage(&tmp, files);
         if let Err(e) = staged {
             let _ = fs::remove_dir_all(&tmp);
             return Err(e);
         }
-        let result = move_files(&tmp, dir, &files);
+        let result = move_files(&tmp, dir, files);
         let _ = fs::remove_dir_all(&tmp);
         result.map(|_| finals)
     } else {
@@ -127,7 +188,7 @@ pub fn write_outputs(r: &RunResult, dir: &Path) -> Result<Vec<PathBuf>, io::Erro
         }
         let stem = dir.file_name().map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|| "out".into());
         let tmp = make_temp_dir(&base, &stem)?;
-        if let Err(e) = stage(&tmp, &files) {
+        if let Err(e) = stage(&tmp, files) {
             let _ = fs::remove_dir_all(&tmp);
             return Err(e);
         }
@@ -139,7 +200,7 @@ pub fn write_outputs(r: &RunResult, dir: &Path) -> Result<Vec<PathBuf>, io::Erro
             Ok(()) => Ok(finals),
             Err(_) if dir.is_dir() => {
                 // created concurrently: fall back to replacing file by file
-                let result = move_files(&tmp, dir, &files);
+                let result = move_files(&tmp, dir, files);
                 let _ = fs::remove_dir_all(&tmp);
                 result.map(|_| finals)
             }
@@ -214,10 +275,22 @@ mod tests {
         let mut v: Vec<String> = fs::read_dir(dir)
             .unwrap()
             .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .filter(|n| n != MANIFEST)
             .collect();
         v.sort();
         v
     }
+
+    /// The directory after writing a result with the profile `x-axis` only, beside `notes.txt`.
+    const X_AXIS_ONLY: [&str; 7] = [
+        "contact.svg",
+        "nodes.csv",
+        "notes.txt",
+        "profile-x-axis.csv",
+        "profile-x-axis.svg",
+        "result.json",
+        "result.vtk",
+    ];
 
     #[test]
     fn writes_everything_into_a_new_directory() {
@@ -229,14 +302,18 @@ mod tests {
             names(&dir),
             [
                 "contact.svg",
+                "nodes.csv",
+                "profile-diagonal.csv",
                 "profile-diagonal.svg",
+                "profile-x-axis.csv",
                 "profile-x-axis.svg",
+                "profile-y-axis.csv",
                 "profile-y-axis.svg",
                 "result.json",
                 "result.vtk"
             ]
         );
-        assert_eq!(paths.len(), 6);
+        assert_eq!(paths.len(), 10);
         assert!(paths.iter().all(|p| p.starts_with(&dir) && p.is_file()));
         let json: serde_json::Value =
             serde_json::from_str(&fs::read_to_string(dir.join("result.json")).unwrap()).unwrap();
@@ -257,10 +334,7 @@ mod tests {
         write_outputs(&r, &dir).unwrap();
         assert_ne!(fs::read_to_string(dir.join("result.json")).unwrap(), "old");
         assert_eq!(fs::read_to_string(dir.join("notes.txt")).unwrap(), "mine");
-        assert_eq!(
-            names(&dir),
-            ["contact.svg", "notes.txt", "profile-x-axis.svg", "result.json", "result.vtk"]
-        );
+        assert_eq!(names(&dir), X_AXIS_ONLY);
         fs::remove_dir_all(&dir).unwrap();
     }
 
@@ -305,6 +379,24 @@ mod tests {
         fs::remove_file(&path).unwrap();
     }
 
+    // Goal: `--out` into the directory of an earlier run removes the files that run wrote and
+    // this one does not (a profile that is gone), and keeps the user's own files.
+    #[test]
+    fn stale_outputs_of_an_earlier_run_are_removed_and_user_files_kept() {
+        let dir = scratch("stale");
+        let r = synthetic_result();
+        write_outputs(&r, &dir).unwrap();
+        assert!(dir.join("profile-diagonal.svg").is_file());
+        fs::write(dir.join("notes.txt"), "mine").unwrap();
+        let mut fewer = r.clone();
+        fewer.profiles.retain(|k, _| k == "x-axis");
+        write_outputs(&fewer, &dir).unwrap();
+        assert_eq!(names(&dir), X_AXIS_ONLY);
+        let manifest = fs::read_to_string(dir.join(MANIFEST)).unwrap();
+        assert!(manifest.lines().any(|l| l == "profile-x-axis.svg") && !manifest.contains("diagonal"));
+        fs::remove_dir_all(&dir).unwrap();
+    }
+
     #[test]
     fn profile_names_are_sanitized_and_deduplicated() {
         assert_eq!(profile_file_name("x-axis"), "profile-x-axis.svg");
@@ -318,8 +410,11 @@ mod tests {
         r.profiles.insert("a/b".into(), p.clone());
         r.profiles.insert("a_b".into(), p);
         let files = output_files(&r).unwrap();
-        let mut svg: Vec<&str> =
-            files.iter().map(|f| f.0.as_str()).filter(|n| n.starts_with("profile-")).collect();
+        let mut svg: Vec<&str> = files
+            .iter()
+            .map(|f| f.0.as_str())
+            .filter(|n| n.starts_with("profile-") && n.ends_with(".svg"))
+            .collect();
         svg.sort();
         assert_eq!(svg, ["profile-a_b-2.svg", "profile-a_b-3.svg", "profile-a_b.svg"]);
     }
