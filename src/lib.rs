@@ -42,7 +42,7 @@ pub mod run;
 pub mod scene;
 pub mod sparse;
 pub mod study;
-pub mod truncate;
 pub mod sweep;
+pub mod truncate;
 
 pub use error::Error;

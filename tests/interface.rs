@@ -5,16 +5,14 @@
 
 mod common;
 
+#[path = "interface/cli.rs"]
+mod cli;
 #[path = "interface/cli_workflow.rs"]
 mod cli_workflow;
 #[path = "interface/combinations.rs"]
 mod combinations;
 #[path = "interface/fields_csv.rs"]
 mod fields_csv;
-#[path = "interface/sweep.rs"]
-mod sweep;
-#[path = "interface/cli.rs"]
-mod cli;
 #[path = "interface/golden.rs"]
 mod golden;
 #[path = "interface/reader_fuzz.rs"]
@@ -29,3 +27,5 @@ mod scale;
 mod scene_errors;
 #[path = "interface/study.rs"]
 mod study;
+#[path = "interface/sweep.rs"]
+mod sweep;

@@ -68,7 +68,9 @@ pub(super) fn timed(scene: &Scene, options: &run::Options) -> Result<(Analysis, 
 
 /// The LCP order a formulation choice would build on a model (auto: the one it picks).
 pub(super) fn predicted_order(model: &Model, f: FormulationChoice) -> usize {
-    Formulation::from_choice(f).unwrap_or_else(|| Formulation::auto(model)).order(model, model.contact_nodes.len())
+    Formulation::from_choice(f)
+        .unwrap_or_else(|| Formulation::auto(model))
+        .order(model, model.contact_nodes.len())
 }
 
 /// The progress indicator on stderr: an in-place bar on a terminal, one line per run otherwise.
