@@ -15,7 +15,7 @@
 //! Nothing is assembled that the scene does not call for: no $A$, $T$ without a foundation.
 
 use crate::element::Side;
-use crate::foundation::{half_space, winkler};
+use crate::foundation::{half_space, half_space_fft, winkler};
 use crate::model::Model;
 use crate::scene::{Edge, FoundationModel, Load, Scene};
 use crate::sparse::Triplets;
@@ -35,8 +35,11 @@ pub struct System {
     pub A: Triplets,
     /// coupling columns of the constrained DOFs, contact × fixed
     pub A_fixed: Triplets,
-    /// flexibility, contact × contact (eq. 22)
+    /// flexibility, contact × contact (eq. 22); no entries when `T_op` holds it
     pub T: Triplets,
+    /// the half-space flexibility applied matrix-free (FFT convolution,
+    /// [`half_space_fft`]); `None`: `T` holds the matrix
+    pub T_op: Option<Box<half_space_fft::FftFlexibility>>,
     /// ∫ H_i dS over the modelled region: the tributary area of each contact node
     pub weights: Vec<f64>,
     /// total vertical load on the FULL plate (from the scene)
@@ -68,8 +71,22 @@ impl System {
         au.iter().zip(&self.weights).map(|(v, a)| (v / a).abs()).fold(0.0, f64::max)
     }
 
+    /// $T\mathbf r$, by the stored matrix or the matrix-free operator.
+    pub fn t_mul(&self, r: &[f64]) -> Vec<f64> {
+        match &self.T_op {
+            Some(op) => op.apply(r),
+            None => self.T.mul_vec(r),
+        }
+    }
+
     /// Assemble K, R (and A, T when the scene has a foundation).
     pub fn assemble(model: &Model, scene: &Scene) -> Self {
+        Self::assemble_with(model, scene, false)
+    }
+
+    /// As [`Self::assemble`]; with `matrix_free`, a half-space $T$ is not stored but applied by
+    /// FFT convolution ([`half_space_fft`], $O(n_c)$ memory).
+    pub fn assemble_with(model: &Model, scene: &Scene, matrix_free: bool) -> Self {
         let el = model.element;
         let nf = model.n_free;
         let nc = model.contact_nodes.len();
@@ -143,9 +160,31 @@ impl System {
                 }
             }
         }
+        let mut t_op = None;
         if found == FoundationModel::HalfSpace && nc > 0 {
             // Dense Galerkin T of the Boussinesq kernel, with the mirror images of the modelled
             // part (src/foundation/half_space.rs).
+            let grid = half_space::VertexGridSpec {
+                x0: model.region[0],
+                y0: model.region[2],
+                hx: model.hx,
+                hy: model.hy,
+                nx: model.nx,
+                ny: model.ny,
+            };
+            let vertices = half_space::contact_vertices(&model.vertex_contact);
+            if matrix_free {
+                t_op = Some(Box::new(half_space_fft::FftFlexibility::new(
+                    &grid,
+                    scene.foundation.young,
+                    scene.foundation.poisson,
+                    model.mirror.x,
+                    model.mirror.y,
+                    &vertices,
+                )));
+            }
+        }
+        if found == FoundationModel::HalfSpace && nc > 0 && !matrix_free {
             let grid = half_space::VertexGridSpec {
                 x0: model.region[0],
                 y0: model.region[2],
@@ -192,6 +231,7 @@ impl System {
             A: a,
             A_fixed: a_fixed,
             T: t,
+            T_op: t_op,
             weights,
             total_load: total_load(scene),
             model_load,

@@ -51,10 +51,7 @@ pub fn settlement_scale(model: &Model, sys: &System, r: &[f64]) -> f64 {
         return 0.0;
     }
     let copies = model.mirror.copies();
-    let mut row = vec![0.0; sys.weights.len()];
-    for &(i, _, v) in &sys.T.entries {
-        row[i] += v;
-    }
+    let row = sys.t_mul(&vec![1.0; sys.weights.len()]);
     let per_pressure = row.iter().zip(&sys.weights).map(|(t, a)| t / a).fold(0.0f64, f64::max);
     let reaction: f64 = r.iter().zip(&sys.weights).map(|(r, a)| (r * a).abs()).sum::<f64>() * copies;
     let force = sys.total_load.abs().max(reaction);

@@ -7,7 +7,8 @@
 //! $\mathbf g = 0$ satisfy eq. 24 exactly), and the smallest symmetric part of the plate.
 
 use crate::assembly::System;
-use crate::formulation::{self, bilateral, f1, f2, f3, Fields, Outcome};
+use crate::formulation::condensed::{self, Linear};
+use crate::formulation::{self, f1, f2, f3, matrix_free, Fields, Outcome};
 use crate::lcp::{Settings, SolverKind};
 use crate::model::Model;
 use crate::post::Solved;
@@ -47,6 +48,8 @@ pub struct Analysis {
     pub rigid_rank: Option<usize>,
     /// time per stage
     pub seconds: Seconds,
+    /// what the matrix-free half-space solver did, when it solved the scene
+    pub matrix_free: Option<matrix_free::Info>,
 }
 
 /// Choose the formulation: an explicit choice, or auto.
@@ -84,10 +87,10 @@ pub fn lcp_settings(scene: &Scene) -> Settings {
 /// system, rigid modes split off ([`formulation::active_set_solve`]); keep the LCP's own fields
 /// if the recomputed ones violate a sign condition beyond round-off (a degenerate contact set).
 /// Also returns the number of rigid modes the contact set restrains.
-fn polish(model: &Model, sys: &System, raw: &Fields) -> (Fields, Option<usize>) {
+fn polish(model: &Model, sys: &System, linear: &Linear, raw: &Fields) -> (Fields, Option<usize>) {
     let r_max = norm_inf(&raw.r);
     let active: Vec<bool> = raw.r.iter().map(|&r| r > 0.0 && r > 1e-14 * r_max).collect();
-    match formulation::active_set_solve(model, sys, &active) {
+    match linear.active_set_solve(model, sys, &active) {
         Ok((p, rank)) => {
             let rank = (!model.rigid_modes.is_empty()).then_some(rank);
             let g_scale = norm_inf(&raw.g).max(f64::MIN_POSITIVE);
@@ -116,6 +119,43 @@ impl Default for Options {
     }
 }
 
+/// Which path solves a half-space scene (docs/method/half-space.md).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum HalfSpacePath {
+    /// the matrix-free path above [`MATRIX_FREE_MIN_CONTACT`] contact nodes (formulation and
+    /// LCP solver on auto, or formulation 2), the dense condensed path otherwise
+    #[default]
+    Auto,
+    /// dense T, condensed onto the contact nodes ([`formulation::condensed`])
+    Dense,
+    /// T by FFT convolution, pressures by active set + projected CG ([`matrix_free`])
+    MatrixFree,
+}
+
+/// `auto` solves a half-space matrix-free above this many contact nodes: the dense path holds
+/// several n_c² matrices (8 n_c² bytes each: 200 MB at 5000) and its dense factorizations and
+/// LCP grow like n_c³ (a dense Cholesky of order 4000 ≈ 0.6 s, ../shared/NOTES.md).
+pub const MATRIX_FREE_MIN_CONTACT: usize = 5000;
+
+/// Whether (and why) a scene is solved by the matrix-free half-space path.
+fn matrix_free_reason(scene: &Scene, model: &Model, path: HalfSpacePath) -> Option<String> {
+    let nc = model.contact_nodes.len();
+    if scene.foundation.model != FoundationModel::HalfSpace || nc == 0 {
+        return None;
+    }
+    let auto_solver = matches!(scene.solver.formulation, FormulationChoice::Auto | FormulationChoice::F2)
+        && scene.solver.lcp == LcpChoice::Auto;
+    match path {
+        HalfSpacePath::Dense => None,
+        HalfSpacePath::MatrixFree => Some("matrix-free half-space path requested".into()),
+        HalfSpacePath::Auto if auto_solver && nc > MATRIX_FREE_MIN_CONTACT => Some(format!(
+            "auto: {nc} contact nodes > {MATRIX_FREE_MIN_CONTACT} on a half-space, so the matrix-free path \
+             (the dense one holds n_c² matrices and grows like n_c³)"
+        )),
+        HalfSpacePath::Auto => None,
+    }
+}
+
 /// Run the analysis of a scene (validated first) with default options.
 pub fn analyse(scene: &Scene) -> Result<Analysis, Error> {
     analyse_with(scene, &Options::default())
@@ -123,10 +163,19 @@ pub fn analyse(scene: &Scene) -> Result<Analysis, Error> {
 
 /// Run the analysis of a scene (validated first).
 pub fn analyse_with(scene: &Scene, options: &Options) -> Result<Analysis, Error> {
+    analyse_on(scene, options, HalfSpacePath::Auto)
+}
+
+/// Run the analysis of a scene (validated first), a half-space by the given path.
+pub fn analyse_on(scene: &Scene, options: &Options, path: HalfSpacePath) -> Result<Analysis, Error> {
     scene.validate()?;
     let t0 = Instant::now();
     let model = Model::new(scene);
-    let est = crate::resources::estimate_model(&model, scene.foundation.model == FoundationModel::HalfSpace);
+    let free_why = matrix_free_reason(scene, &model, path);
+    let est = crate::resources::estimate_model(
+        &model,
+        scene.foundation.model == FoundationModel::HalfSpace && free_why.is_none(),
+    );
     crate::resources::check(
         &format!(
             "assembling and factorizing {} DOFs and {} contact nodes",
@@ -136,14 +185,46 @@ pub fn analyse_with(scene: &Scene, options: &Options) -> Result<Analysis, Error>
         est.assembly + est.factorization,
         options.memory_budget,
     )?;
-    let system = System::assemble(&model, scene);
+    let system = System::assemble_with(&model, scene, free_why.is_some());
     let tensionless =
         scene.foundation.model != FoundationModel::None && scene.foundation.contact == Contact::Tensionless;
     if tensionless && !model.rigid_modes.is_empty() {
         refuse_if_unsolvable(&model, &system)?;
     }
     let assemble = t0.elapsed().as_secs_f64();
-    let (bil, factor) = bilateral::solve(&model, &system)?;
+    if let (Some(why), Some(op)) = (&free_why, system.T_op.as_deref()) {
+        let (fields, info) =
+            matrix_free::solve(&model, &system, op, tensionless, &matrix_free::Settings::default())?;
+        let reason = format!(
+            "{why}: formulation 2 on the pressures (P = A K⁺ Aᵀ + T, K factorized once, T applied by FFT \
+             convolution, no n_c² array), primal–dual active set with projected conjugate gradients: {} \
+             active set(s), {} CG iterations, {} of {} nodes in contact",
+            info.outer,
+            info.inner,
+            info.contact,
+            model.contact_nodes.len()
+        );
+        let c = crate::certificate::certify(&model, &system, &fields, tensionless)?;
+        let total = t0.elapsed().as_secs_f64();
+        return Ok(Analysis {
+            model,
+            system,
+            fields,
+            formulation: tensionless.then_some(2),
+            reason,
+            outcome: None,
+            certificate: c.absolute,
+            relative: c.relative,
+            support_reaction: c.support_reaction,
+            balance: c.balance,
+            rigid_rank: None,
+            seconds: Seconds { assemble, lcp: info.setup_seconds + info.solve_seconds, total },
+            matrix_free: Some(info),
+        });
+    }
+    // a dense T (half-space) is never put inside a sparse factorization: condense onto it
+    let dense_t = scene.foundation.model == FoundationModel::HalfSpace;
+    let (bil, factor) = Linear::bilateral(&model, &system, dense_t)?;
     let r_scale = norm_inf(&bil.r);
     let mut lcp_secs = 0.0;
     let mut rigid_rank = None;
@@ -180,6 +261,7 @@ pub fn analyse_with(scene: &Scene, options: &Options) -> Result<Analysis, Error>
         balance: c.balance,
         rigid_rank,
         seconds: Seconds { assemble, lcp: lcp_secs, total },
+        matrix_free: None,
     })
 }
 
@@ -249,7 +331,7 @@ fn solve_with_fallback(
     model: &Model,
     system: &System,
     bil: &Fields,
-    factor: &formulation::rigid_split::SplitFactor,
+    factor: &Linear,
     first: u8,
     est: &crate::resources::Estimate,
 ) -> Result<LcpSolved, Error> {
@@ -301,8 +383,14 @@ fn solve_with_fallback(
             let tag = format!("formulation {f} + {solver}");
             let out = match f {
                 1 => f1::solve(system, &settings),
-                2 => f2::solve(model, system, &settings),
-                _ => f3::solve(system, factor, bil, &settings),
+                2 => match factor {
+                    Linear::Condensed(c) => condensed::solve_f2(model, system, c, &settings),
+                    Linear::Split(_) => f2::solve(model, system, &settings),
+                },
+                _ => match factor {
+                    Linear::Condensed(c) => condensed::solve_f3(system, c, bil, &settings),
+                    Linear::Split(s) => f3::solve(system, s, bil, &settings),
+                },
             };
             let out = match out {
                 Ok(o) => o,
@@ -316,7 +404,7 @@ fn solve_with_fallback(
                     continue;
                 }
             };
-            let (fields, rank) = polish(model, system, &out.fields);
+            let (fields, rank) = polish(model, system, factor, &out.fields);
             match crate::certificate::certify(model, system, &fields, true) {
                 Ok(_) => {
                     let used = out.solution.as_ref().map_or(solver.as_str(), |s| s.solver.as_str());
@@ -470,7 +558,10 @@ pub fn report(scene: &Scene, a: &Analysis) -> RunResult {
             o.lcp.as_ref().map_or(0, |l| l.q.len()),
             o.solution.as_ref().map_or(0, |s| s.pivots),
         ),
-        None => ("none".to_string(), 0, 0),
+        None => match &a.matrix_free {
+            Some(i) => (matrix_free::SOLVER_NAME.to_string(), a.model.contact_nodes.len(), i.inner),
+            None => ("none".to_string(), 0, 0),
+        },
     };
     let load_points = scene
         .loads
@@ -496,15 +587,22 @@ pub fn report(scene: &Scene, a: &Analysis) -> RunResult {
             contact_nodes: a.model.contact_nodes.len(),
             effects,
             half_space: (scene.foundation.model == FoundationModel::HalfSpace).then(|| {
-                crate::foundation::half_space::info(
+                let copies = a.model.mirror.copies();
+                let punch = match &a.system.T_op {
+                    Some(op) => op.rigid_punch_stiffness(&a.system.weights, copies),
+                    None => crate::foundation::half_space::rigid_punch_stiffness(
+                        &a.system.T,
+                        &a.system.weights,
+                        copies,
+                    ),
+                };
+                crate::foundation::half_space::info_with_punch(
                     scene.foundation.young,
                     scene.foundation.poisson,
                     (scene.plate.lx, scene.plate.ly),
                     a.model.material.flexural_rigidity(),
                     a.system.total_load,
-                    &a.system.T,
-                    &a.system.weights,
-                    a.model.mirror.copies(),
+                    punch,
                 )
             }),
         },

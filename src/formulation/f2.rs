@@ -28,7 +28,7 @@
 //! with $\tilde P = A K^+ A^\top + T$, $\tilde H = A K^+ R$. $M + M^\top \succeq 0$, so Lemke either
 //! solves it or proves that no compressive reaction balances the load (net uplift).
 
-use super::{contact_w_dofs, gap, pick_pins, solve_lcp, sparse_times_dense, Fields, Outcome};
+use super::{contact_w_dofs, gap, pick_pins, solve_lcp, Fields, Outcome};
 use crate::assembly::System;
 use crate::lcp::{Lcp, Settings};
 use crate::model::Model;
@@ -116,15 +116,15 @@ impl PinnedInverse {
     }
 }
 
-/// Build the LCP (and keep X for the recovery).
+/// The condensed contact matrix $\tilde P = A X A^\top + T$ (eq. 31 with $X = K^+$), dense
+/// $n_c \times n_c$, symmetrised: $X A^\top$ by blocks of [`super::BLOCK`] columns (bounds the
+/// dense right-hand-side memory), then one sparse–dense product.
 #[allow(non_snake_case)]
-pub fn build(model: &Model, sys: &System) -> Result<(Lcp, PinnedInverse), Error> {
+pub fn contact_matrix(sys: &System, X: &PinnedInverse) -> Mat<f64> {
     let nf = sys.K.nrows;
     let nc = sys.T.nrows;
-    let m = model.rigid_modes.len();
-    let X = PinnedInverse::new(model, sys)?;
-    // P = A X Aᵀ + T, by blocks of columns of Aᵀ (bounds the dense right-hand-side memory)
     let mut AY = Mat::<f64>::zeros(nc, nc);
+    let a = sys.A.to_csc();
     let mut c0 = 0;
     while c0 < nc {
         let c1 = (c0 + super::BLOCK).min(nc);
@@ -135,27 +135,52 @@ pub fn build(model: &Model, sys: &System) -> Result<(Lcp, PinnedInverse), Error>
             }
         }
         X.apply_mat(&mut Y);
-        let block = sparse_times_dense(&sys.A, &Y);
-        for c in c0..c1 {
-            for i in 0..nc {
-                AY[(i, c)] = block[(i, c - c0)];
-            }
-        }
+        faer::sparse::linalg::matmul::sparse_dense_matmul(
+            AY.as_mut().subcols_mut(c0, c1 - c0),
+            faer::Accum::Replace,
+            a.as_ref(),
+            Y.as_ref(),
+            1.0,
+            faer::Par::Seq,
+        );
         c0 = c1;
     }
+    // symmetrize: removes the O(ε‖P‖) asymmetry of the two triangular solves
+    let mut P = Mat::from_fn(nc, nc, |i, j| 0.5 * (AY[(i, j)] + AY[(j, i)]));
+    for &(i, j, v) in &sys.T.entries {
+        P[(i, j)] += v;
+    }
+    P
+}
+
+/// Build the LCP (and keep X for the recovery).
+#[allow(non_snake_case)]
+pub fn build(model: &Model, sys: &System) -> Result<(Lcp, PinnedInverse), Error> {
+    let X = PinnedInverse::new(model, sys)?;
+    let P = contact_matrix(sys, &X);
     let xr = X.apply(&sys.R);
     let H = sys.A.mul_vec(&xr);
+    Ok((bordered_lcp(model, sys, P, &H)?, X))
+}
+
+/// Formulation 2's LCP from $\tilde P$ and $\tilde H$: $\tilde P$ bordered by $\pm G$ for the
+/// rigid modes (module docs).
+#[allow(non_snake_case)]
+pub fn bordered_lcp(model: &Model, sys: &System, P: Mat<f64>, H: &[f64]) -> Result<Lcp, Error> {
+    let nc = sys.T.nrows;
+    let m = model.rigid_modes.len();
     let n = nc + 2 * m;
-    let mut M = Mat::<f64>::zeros(n, n);
-    for i in 0..nc {
+    let mut M = if m == 0 {
+        P
+    } else {
+        let mut M = Mat::<f64>::zeros(n, n);
         for j in 0..nc {
-            // symmetrize: removes the O(ε‖P‖) asymmetry of the two triangular solves
-            M[(i, j)] = 0.5 * (AY[(i, j)] + AY[(j, i)]);
+            for i in 0..nc {
+                M[(i, j)] = P[(i, j)];
+            }
         }
-    }
-    for &(i, j, v) in &sys.T.entries {
-        M[(i, j)] += v;
-    }
+        M
+    };
     let mut q = vec![0.0; n];
     for i in 0..nc {
         q[i] = -H[i];
@@ -172,7 +197,7 @@ pub fn build(model: &Model, sys: &System) -> Result<(Lcp, PinnedInverse), Error>
         q[nc + k] = -phir;
         q[nc + m + k] = phir;
     }
-    Ok((Lcp::new(M, q)?, X))
+    Ok(Lcp::new(M, q)?)
 }
 
 /// Solve by formulation 2.
@@ -180,7 +205,20 @@ pub fn build(model: &Model, sys: &System) -> Result<(Lcp, PinnedInverse), Error>
 pub fn solve(model: &Model, sys: &System, settings: &Settings) -> Result<Outcome, Error> {
     let t0 = std::time::Instant::now();
     let (lcp, X) = build(model, sys)?;
-    let build_seconds = t0.elapsed().as_secs_f64();
+    solve_built(model, sys, lcp, &X, t0.elapsed().as_secs_f64(), settings)
+}
+
+/// Solve formulation 2's LCP `lcp` (built in `build_seconds` with the generalized inverse `X`)
+/// and recover the fields.
+#[allow(non_snake_case)]
+pub fn solve_built(
+    model: &Model,
+    sys: &System,
+    lcp: Lcp,
+    X: &PinnedInverse,
+    build_seconds: f64,
+    settings: &Settings,
+) -> Result<Outcome, Error> {
     let (sol, lcp_seconds) = solve_lcp(&lcp, settings, "formulation 2")?;
     let nc = sys.T.nrows;
     let m = model.rigid_modes.len();

@@ -22,10 +22,12 @@
 //! docs/method/formulations.md derives each one.
 
 pub mod bilateral;
+pub mod condensed;
 pub mod existence;
 pub mod f1;
 pub mod f2;
 pub mod f3;
+pub mod matrix_free;
 pub mod rigid_split;
 
 use crate::assembly::System;
@@ -85,7 +87,7 @@ pub fn active_set_solve(model: &Model, sys: &System, active: &[bool]) -> Result<
 /// g = T r − A u
 #[allow(non_snake_case)]
 pub fn gap(sys: &System, u: &[f64], r: &[f64]) -> Vec<f64> {
-    let tr = sys.T.mul_vec(r);
+    let tr = sys.t_mul(r);
     let au = sys.A.mul_vec(u);
     tr.iter().zip(&au).map(|(a, b)| a - b).collect()
 }

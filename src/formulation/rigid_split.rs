@@ -281,7 +281,7 @@ impl SplitFactor {
 
 /// Pseudo-inverse of a small symmetric matrix by its eigendecomposition, eigenvalues below
 /// `1e-10 · max |λ| · m` treated as zero; returns it and the numerical rank.
-fn pseudo_inverse(c: &nalgebra::DMatrix<f64>) -> (nalgebra::DMatrix<f64>, usize) {
+pub(crate) fn pseudo_inverse(c: &nalgebra::DMatrix<f64>) -> (nalgebra::DMatrix<f64>, usize) {
     let m = c.nrows();
     if m == 0 {
         return (nalgebra::DMatrix::zeros(0, 0), 0);

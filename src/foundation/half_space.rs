@@ -206,10 +206,23 @@ pub fn info(
     weights: &[f64],
     copies: f64,
 ) -> crate::report::HalfSpaceInfo {
+    info_with_punch(young, poisson, plate, flexural_rigidity, total_load, rigid_punch_stiffness(t, weights, copies))
+}
+
+/// [`info`] with the rigid-punch stiffness already computed (by the matrix-free operator,
+/// [`super::half_space_fft::FftFlexibility::rigid_punch_stiffness`]).
+pub fn info_with_punch(
+    young: f64,
+    poisson: f64,
+    plate: (f64, f64),
+    flexural_rigidity: f64,
+    total_load: f64,
+    punch_stiffness: f64,
+) -> crate::report::HalfSpaceInfo {
     let (lx, ly) = plate;
     let square = (lx - ly).abs() <= 1e-12 * lx.max(ly);
     let half = if square { 0.5 * lx } else { 0.5 * (lx * ly).sqrt() };
-    let punch = total_load / rigid_punch_stiffness(t, weights, copies);
+    let punch = total_load / punch_stiffness;
     crate::report::HalfSpaceInfo {
         half_side: half,
         gamma: relative_stiffness(young, poisson, half, flexural_rigidity),
@@ -270,7 +283,7 @@ pub fn flexibility(
 }
 
 /// Corner positions of the corner functions relative to the element's lower-left vertex.
-const CORNER: [(i64, i64); 4] = [(0, 0), (1, 0), (1, 1), (0, 1)];
+pub(crate) const CORNER: [(i64, i64); 4] = [(0, 0), (1, 0), (1, 1), (0, 1)];
 /// Corner permutations of the reflections x → −x, y → −y and both.
 const SIGMA: [[usize; 4]; 4] = [[0, 1, 2, 3], [1, 0, 3, 2], [3, 2, 1, 0], [2, 3, 0, 1]];
 
@@ -387,14 +400,14 @@ pub fn flexibility_with(
 
 /// Element-pair matrices $M(d_i, d_j)_{ab} = \int_{e_0}\int_{e_d} N_a N_b/\rho$ (no $\kappa$) for
 /// the element offsets $|d_i| \le D_x$, $|d_j| \le D_y$, integrated for $d_i, d_j \ge 0$.
-struct PairTable {
+pub(crate) struct PairTable {
     dx: usize,
     dy: usize,
     quadrant: Vec<[[f64; 4]; 4]>,
 }
 
 impl PairTable {
-    fn new(hx: f64, hy: f64, dx: usize, dy: usize, quad: &Quadrature) -> Self {
+    pub(crate) fn new(hx: f64, hy: f64, dx: usize, dy: usize, quad: &Quadrature) -> Self {
         let near = GradedRule::new(hx, hy, quad.near_points);
         let far = GaussRule::new(hx, hy, quad.far_points);
         let h = hx.max(hy);
@@ -411,7 +424,7 @@ impl PairTable {
         PairTable { dx, dy, quadrant }
     }
 
-    fn get(&self, di: i64, dj: i64) -> [[f64; 4]; 4] {
+    pub(crate) fn get(&self, di: i64, dj: i64) -> [[f64; 4]; 4] {
         let (ai, aj) = (di.unsigned_abs() as usize, dj.unsigned_abs() as usize);
         assert!(ai <= self.dx && aj <= self.dy, "offset outside the pair table");
         let m = &self.quadrant[aj * (self.dx + 1) + ai];

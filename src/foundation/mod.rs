@@ -17,6 +17,7 @@
 //! * [`winkler`]: $D_b = 1/k$ pointwise; consistent $T$ (eq. 22) or its row-sum lumping.
 
 pub mod half_space;
+pub mod half_space_fft;
 pub mod winkler;
 
 use crate::element::{quadrature, PlateElement, Rect};

@@ -1,0 +1,305 @@
+//! Formulation 2's LCP solved **matrix-free** on the pressures, for a half-space on a regular
+//! contact grid: no $n_c^2$ array anywhere ($T$ is applied by FFT convolution,
+//! [`crate::foundation::half_space_fft`]; $K$ is factorized once by sparse Cholesky).
+//!
+//! **The problem.** With $K^+$ and the rigid modes $\Phi$ as in formulation 2 ([`super::f2`]),
+//! eqs. (29)–(31) are the convex quadratic program
+//!
+//! $$ \min_{\mathbf r \ge 0}\ \tfrac12\mathbf r^\top\tilde P\mathbf r - \tilde H^\top\mathbf r
+//!    \quad\text{s.t.}\quad G^\top\mathbf r = \Phi^\top R,\qquad
+//!    \tilde P = AK^+A^\top + T,\ \tilde H = AK^+R,\ G = A\Phi, $$
+//!
+//! whose KKT conditions are eq. (24): $\mathbf g = \tilde P\mathbf r - \tilde H - G\boldsymbol\alpha
+//! \ge 0$, $\mathbf r \ge 0$, $\mathbf g^\top\mathbf r = 0$ ($\boldsymbol\alpha$, the rigid
+//! amplitudes, are the multipliers of the balance). A product $\tilde P\mathbf v$ costs one
+//! sparse solve pair with the factor of $K$ and one FFT convolution.
+//!
+//! **Outer loop: primal–dual active set** (Hintermüller, Ito & Kunisch 2003; for the contact
+//! problem the semismooth Newton method on $\min(\mathbf r, \mathbf g) = 0$): start from the
+//! bilateral set $C$ = every node; on $C$ solve the equality-constrained problem ($\mathbf r = 0$
+//! off $C$, $\mathbf g = 0$ on $C$); then $C \leftarrow \{i \in C: r_i > 0\} \cup \{i \notin C:
+//! g_i < 0\}$, until $C$ repeats. A set that repeats satisfies every condition of eq. (24) up to
+//! the inner tolerance — the certificate ([`crate::certificate`]) then checks them in the
+//! user's units. More than [`Settings::max_outer`] sets is a typed error, never an answer.
+//!
+//! **Inner solve: projected preconditioned conjugate gradients** (Gould, Hribar & Nocedal 2001)
+//! on $\tilde P_{CC}$ with the balance as a linear constraint: the preconditioner is the
+//! diagonal $D$ of $T$, and the projection onto $G_C^\top\mathbf d = 0$ in the $D$ metric is
+//! $\mathbf z = D^{-1}(\mathbf y - G_C\boldsymbol\lambda)$, $\boldsymbol\lambda =
+//! (G_C^\top D^{-1}G_C)^{+}G_C^\top D^{-1}\mathbf y$ ($m\times m$). At convergence the
+//! gradient is $G_C\boldsymbol\lambda$, so $\boldsymbol\alpha = \boldsymbol\lambda$. It stops
+//! when $\lVert\tilde P_{CC}\mathbf r - \tilde H_C - G_C\boldsymbol\alpha\rVert_\infty \le$
+//! [`Settings::tolerance`] $\cdot \lVert\tilde H\rVert_\infty$ (the gap on the set, relative to
+//! the load's settlement), each outer step warm-started from the previous pressures.
+//!
+//! The fields are then recomputed from $\mathbf r$: $\mathbf u = K^+(R - A^\top\mathbf r) +
+//! \Phi\boldsymbol\alpha$ (refined sparse solve) and $\mathbf g = T\mathbf r - A\mathbf u$ with the
+//! FFT-applied $T$ — the certificate's inputs, computed independently of the iteration.
+
+use super::f2::PinnedInverse;
+use super::{gap, Fields};
+use crate::assembly::System;
+use crate::foundation::half_space_fft::FftFlexibility;
+use crate::model::Model;
+use crate::sparse::{dot, norm_inf};
+use crate::Error;
+use faer::Mat;
+
+/// `solve.lcp` of a result solved by this module (`solve.pivots`: its CG iterations).
+pub const SOLVER_NAME: &str = "active-set-cg";
+
+/// Settings of the matrix-free solver.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Settings {
+    /// inner stopping tolerance: gap on the set relative to ‖H̃‖∞
+    pub tolerance: f64,
+    /// at most this many active sets
+    pub max_outer: usize,
+    /// at most this many CG iterations per inner solve
+    pub max_inner: usize,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Settings { tolerance: 1e-13, max_outer: 60, max_inner: 5000 }
+    }
+}
+
+impl Settings {
+    /// Check the settings.
+    pub fn validate(&self) -> Result<(), Error> {
+        if !(self.tolerance > 0.0 && self.tolerance < 1.0) || self.max_outer == 0 || self.max_inner == 0 {
+            return Err(Error::Numerical(format!("invalid matrix-free settings {self:?}")));
+        }
+        Ok(())
+    }
+}
+
+/// How the solve ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Status {
+    /// the active set repeated, every inner solve converged
+    Solved,
+    /// an inner CG solve did not reach the tolerance
+    InnerMaxIterations,
+    /// the active sets did not repeat within `max_outer`
+    OuterMaxIterations,
+}
+
+/// What the solve did.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Info {
+    /// how it ended
+    pub status: Status,
+    /// active sets tried (outer iterations)
+    pub outer: usize,
+    /// conjugate-gradient iterations, all inner solves
+    pub inner: usize,
+    /// nodes in contact at the end
+    pub contact: usize,
+    /// final inner residual, relative (see [`Settings::tolerance`])
+    pub residual: f64,
+    /// seconds: factorization of K and the operator set-up, iterations
+    pub setup_seconds: f64,
+    /// seconds in the iterations
+    pub solve_seconds: f64,
+}
+
+struct Operator<'a> {
+    sys: &'a System,
+    op: &'a FftFlexibility,
+    x: PinnedInverse,
+}
+
+impl Operator<'_> {
+    /// P̃ v = A K⁺ Aᵀ v + T v
+    fn apply(&self, v: &[f64]) -> Vec<f64> {
+        let atv = self.sys.A.tmul_vec(v);
+        let mut y = Mat::from_fn(atv.len(), 1, |i, _| atv[i]);
+        self.x.apply_mat(&mut y);
+        let yv: Vec<f64> = (0..atv.len()).map(|i| y[(i, 0)]).collect();
+        let ay = self.sys.A.mul_vec(&yv);
+        let tv = self.op.apply(v);
+        ay.iter().zip(&tv).map(|(a, b)| a + b).collect()
+    }
+}
+
+/// Projection of the preconditioned gradient onto the balance constraint on the set.
+struct Projector {
+    /// G restricted to the set (zero off it), per mode
+    g: Vec<Vec<f64>>,
+    dinv: Vec<f64>,
+    /// (G_Cᵀ D⁻¹ G_C)⁺
+    w: nalgebra::DMatrix<f64>,
+}
+
+impl Projector {
+    fn new(g_all: &[Vec<f64>], dinv: &[f64], active: &[bool]) -> Self {
+        let g: Vec<Vec<f64>> = g_all
+            .iter()
+            .map(|gk| gk.iter().zip(active).map(|(v, &a)| if a { *v } else { 0.0 }).collect())
+            .collect();
+        let m = g.len();
+        let c = nalgebra::DMatrix::<f64>::from_fn(m, m, |p, q| {
+            g[p].iter().zip(&g[q]).zip(dinv).map(|((a, b), d)| a * b * d).sum()
+        });
+        let (w, _) = super::rigid_split::pseudo_inverse(&c);
+        Projector { g, dinv: dinv.to_vec(), w }
+    }
+    /// λ = W Gᵀ D⁻¹ y
+    fn multiplier(&self, y: &[f64]) -> Vec<f64> {
+        let m = self.g.len();
+        let gy: Vec<f64> =
+            self.g.iter().map(|gk| gk.iter().zip(y).zip(&self.dinv).map(|((a, b), d)| a * b * d).sum()).collect();
+        (0..m).map(|p| (0..m).map(|q| self.w[(p, q)] * gy[q]).sum()).collect()
+    }
+    /// z = D⁻¹ (y − G λ) on the set (zero off it), and λ
+    fn project(&self, y: &[f64], active: &[bool]) -> (Vec<f64>, Vec<f64>) {
+        let lam = self.multiplier(y);
+        let z = (0..y.len())
+            .map(|i| {
+                if !active[i] {
+                    return 0.0;
+                }
+                let gl: f64 = self.g.iter().zip(&lam).map(|(g, l)| g[i] * l).sum();
+                self.dinv[i] * (y[i] - gl)
+            })
+            .collect();
+        (z, lam)
+    }
+    /// r ← r + D⁻¹ G λ with λ making G_Cᵀ r = b
+    fn make_feasible(&self, r: &mut [f64], b: &[f64]) {
+        let m = self.g.len();
+        let res: Vec<f64> = (0..m).map(|k| b[k] - dot(&self.g[k], r)).collect();
+        let lam: Vec<f64> = (0..m).map(|p| (0..m).map(|q| self.w[(p, q)] * res[q]).sum()).collect();
+        for i in 0..r.len() {
+            let gl: f64 = self.g.iter().zip(&lam).map(|(g, l)| g[i] * l).sum();
+            r[i] += self.dinv[i] * gl;
+        }
+    }
+}
+
+/// Solve the contact problem matrix-free (`unilateral = false`: the bilateral problem, one
+/// inner solve on every node). Returns the fields and what the solve did; a solve that did not
+/// converge is an [`Error::Unsolved`] naming the counts.
+#[allow(non_snake_case)]
+pub fn solve(
+    model: &Model,
+    sys: &System,
+    op: &FftFlexibility,
+    unilateral: bool,
+    settings: &Settings,
+) -> Result<(Fields, Info), Error> {
+    settings.validate()?;
+    let t0 = std::time::Instant::now();
+    let nc = op.len();
+    let x = PinnedInverse::new(model, sys)?;
+    let H = sys.A.mul_vec(&x.apply(&sys.R));
+    let G: Vec<Vec<f64>> = model.rigid_modes.iter().map(|phi| sys.A.mul_vec(phi)).collect();
+    let b: Vec<f64> = model.rigid_modes.iter().map(|phi| dot(phi, &sys.R)).collect();
+    let p = Operator { sys, op, x };
+    let dinv: Vec<f64> = op.diagonal().iter().map(|d| 1.0 / d).collect();
+    let setup_seconds = t0.elapsed().as_secs_f64();
+    let h_scale = norm_inf(&H).max(f64::MIN_POSITIVE);
+    let mut active = vec![true; nc];
+    let mut r = vec![0.0; nc];
+    let mut alpha = vec![0.0; G.len()];
+    let mut info = Info {
+        status: Status::Solved,
+        outer: 0,
+        inner: 0,
+        contact: nc,
+        residual: 0.0,
+        setup_seconds,
+        solve_seconds: 0.0,
+    };
+    loop {
+        info.outer += 1;
+        let proj = Projector::new(&G, &dinv, &active);
+        proj.make_feasible(&mut r, &b);
+        // projected PCG on the set: gradient y = P̃ r − H̃ (on the set)
+        let pr = p.apply(&r);
+        let mut y: Vec<f64> = (0..nc).map(|i| if active[i] { pr[i] - H[i] } else { 0.0 }).collect();
+        let (mut z, mut lam) = proj.project(&y, &active);
+        let mut d: Vec<f64> = z.iter().map(|v| -v).collect();
+        let mut yz = dot(&y, &z);
+        let mut converged = false;
+        for _ in 0..settings.max_inner {
+            // the gap on the set: y − G λ
+            let res = (0..nc)
+                .filter(|&i| active[i])
+                .map(|i| (y[i] - proj.g.iter().zip(&lam).map(|(g, l)| g[i] * l).sum::<f64>()).abs())
+                .fold(0.0, f64::max);
+            info.residual = res / h_scale;
+            if info.residual <= settings.tolerance {
+                converged = true;
+                break;
+            }
+            info.inner += 1;
+            let pd_all = p.apply(&d);
+            let pd: Vec<f64> = (0..nc).map(|i| if active[i] { pd_all[i] } else { 0.0 }).collect();
+            let curv = dot(&d, &pd);
+            if !(curv > 0.0) {
+                break;
+            }
+            let step = yz / curv;
+            r.iter_mut().zip(&d).for_each(|(r, d)| *r += step * d);
+            y.iter_mut().zip(&pd).for_each(|(y, p)| *y += step * p);
+            (z, lam) = proj.project(&y, &active);
+            let yz_new = dot(&y, &z);
+            let beta = yz_new / yz;
+            yz = yz_new;
+            d.iter_mut().zip(&z).for_each(|(d, z)| *d = -z + beta * *d);
+        }
+        if !converged {
+            info.status = Status::InnerMaxIterations;
+            break;
+        }
+        alpha = lam;
+        if !unilateral {
+            break;
+        }
+        // the gap everywhere, and the next set
+        let pr = p.apply(&r);
+        let g: Vec<f64> =
+            (0..nc).map(|i| pr[i] - H[i] - G.iter().zip(&alpha).map(|(g, a)| g[i] * a).sum::<f64>()).collect();
+        let next: Vec<bool> = (0..nc).map(|i| if active[i] { r[i] > 0.0 } else { g[i] < 0.0 }).collect();
+        if next == active {
+            break;
+        }
+        if info.outer >= settings.max_outer {
+            info.status = Status::OuterMaxIterations;
+            break;
+        }
+        for i in 0..nc {
+            if !next[i] {
+                r[i] = 0.0;
+            }
+        }
+        active = next;
+    }
+    info.contact = active.iter().filter(|&&a| a).count();
+    info.solve_seconds = t0.elapsed().as_secs_f64() - setup_seconds;
+    if info.status != Status::Solved {
+        return Err(Error::Unsolved(format!(
+            "matrix-free half-space solver: {:?} after {} active set(s) and {} CG iterations (relative \
+             gap residual {:.2e}, tolerance {:.0e})",
+            info.status, info.outer, info.inner, info.residual, settings.tolerance
+        )));
+    }
+    // the fields, recomputed from the pressures
+    for v in r.iter_mut() {
+        if unilateral && *v < 0.0 {
+            *v = 0.0;
+        }
+    }
+    let atr = sys.A.tmul_vec(&r);
+    let f: Vec<f64> = sys.R.iter().zip(&atr).map(|(a, b)| a - b).collect();
+    let elastic = p.x.apply(&f);
+    let mut u = elastic.clone();
+    for (phi, &a) in model.rigid_modes.iter().zip(&alpha) {
+        u.iter_mut().zip(phi).for_each(|(u, p)| *u += a * p);
+    }
+    let g = gap(sys, &u, &r);
+    Ok((Fields { u, r, g, elastic }, info))
+}

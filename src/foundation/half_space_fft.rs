@@ -1,0 +1,360 @@
+//! The half-space flexibility $T$ of eq. (22) applied **matrix-free**, by zero-padded FFT
+//! convolution of the element-pair kernels: the same matrix as [`super::half_space::flexibility`]
+//! (same element-pair integrals), never stored ($O(n_c)$ memory).
+//!
+//! **Structure.** On the structured grid the pressure of element $E$ is
+//! $\sum_b N_b\,\rho_b(E)$ with $\rho_b(E) = r_{E + c_b}$ the value at its corner $b$
+//! (zero where the vertex carries no unknown), and
+//!
+//! $$ (T\mathbf r)_i = \kappa \sum_a \phi_a(i - c_a),\qquad
+//!    \phi_a(E) = \sum_b \sum_{E'} M_{ab}(E' - E)\,\rho_b(E'), $$
+//!
+//! the sum over $a$ running over the elements that have vertex $i$ as corner $a$, and
+//! $M_{ab}(d) = \int_{e_0}\!\int_{e_d} N_a N_b/\rho$ the element-pair matrix of the offset $d$
+//! (the table of [`super::half_space`]). Each $\phi_a$ is a sum of four 2-D discrete
+//! convolutions with the kernels $K_{ab}(d) = M_{ab}(-d)$, $|d_x| < f_x$, $|d_y| < f_y$; with
+//! the element grid zero-padded to $N_x \ge 2f_x - 1$, $N_y \ge 2f_y - 1$ the circular
+//! convolution of the FFT equals the linear one exactly (no wrap-around reaches the grid).
+//! Per product: the four fields $\rho_b$ packed two per complex array ($\rho_0 + i\rho_1$,
+//! $\rho_2 + i\rho_3$; separated in the spectrum by $\hat\rho_0(k) = (Z(k) + \overline{Z(-k)})/2$,
+//! $\hat\rho_1(k) = (Z(k) - \overline{Z(-k)})/(2i)$), 16 complex multiply–adds per frequency,
+//! the four real outputs packed two per inverse transform: four 2-D FFTs of $N_xN_y$ points.
+//! The 16 kernel spectra are computed once.
+//!
+//! **Symmetry** (a modelled half or quarter with mirror images). The mirrored pressure of the
+//! full plate settles the modelled part exactly as the image sums of
+//! [`super::half_space::flexibility`] do, so: unfold $\mathbf r$ to the full plate, apply the
+//! full plate's $T$, restrict to the modelled vertices, and divide by 2 for each mirror plane the
+//! vertex lies on (its full-plate hat function spans both sides of the plane, and the settlement
+//! is symmetric). The convolution runs over the full plate: $f_x = 2n_x$ with a mirror about
+//! $x = 0$.
+//!
+//! **Cost.** $O(N_xN_y\log(N_xN_y))$ per product and $16N_xN_y$ complex numbers for the
+//! kernels (65 MB for a 252 × 252 full-plate grid); the pair table itself is the dense
+//! assembly's ($O(f_xf_y)$ element pairs).
+
+use super::half_space::{compliance, PairTable, Quadrature, VertexGridSpec, CORNER};
+use rustfft::num_complex::Complex;
+use rustfft::{Fft, FftPlanner};
+use std::sync::Arc;
+
+/// The matrix-free Galerkin half-space flexibility of a structured vertex grid.
+pub struct FftFlexibility {
+    grid: VertexGridSpec,
+    mirror: (bool, bool),
+    /// unknown k → its vertex; vertex → unknown
+    vertices: Vec<usize>,
+    unknown: Vec<Option<usize>>,
+    kappa: f64,
+    /// full-plate elements along x, y
+    fx: usize,
+    fy: usize,
+    /// padded transform sizes
+    nx: usize,
+    ny: usize,
+    /// kernel spectra K̂_ab, index a·4 + b, layout [kx][ky] (ky fastest)
+    kernels: Vec<Vec<Complex<f64>>>,
+    fwd_x: Arc<dyn Fft<f64>>,
+    fwd_y: Arc<dyn Fft<f64>>,
+    inv_x: Arc<dyn Fft<f64>>,
+    inv_y: Arc<dyn Fft<f64>>,
+    /// diagonal of T (for preconditioning)
+    diag: Vec<f64>,
+}
+
+impl FftFlexibility {
+    /// The operator over the listed vertices (the numbering of
+    /// [`super::half_space::flexibility`]), default [`Quadrature`].
+    pub fn new(grid: &VertexGridSpec, young: f64, poisson: f64, mirror_x: bool, mirror_y: bool, vertices: &[usize]) -> Self {
+        Self::with(grid, young, poisson, mirror_x, mirror_y, vertices, &Quadrature::default())
+    }
+
+    /// As [`Self::new`] with an explicit quadrature.
+    #[allow(clippy::too_many_arguments)]
+    pub fn with(
+        grid: &VertexGridSpec,
+        young: f64,
+        poisson: f64,
+        mirror_x: bool,
+        mirror_y: bool,
+        vertices: &[usize],
+        quad: &Quadrature,
+    ) -> Self {
+        let fx = grid.nx * if mirror_x { 2 } else { 1 };
+        let fy = grid.ny * if mirror_y { 2 } else { 1 };
+        let (nx, ny) = (2 * fx, 2 * fy);
+        let pairs = PairTable::new(grid.hx, grid.hy, fx, fy, quad);
+        let mut planner = FftPlanner::<f64>::new();
+        let (fwd_x, fwd_y) = (planner.plan_fft_forward(nx), planner.plan_fft_forward(ny));
+        let (inv_x, inv_y) = (planner.plan_fft_inverse(nx), planner.plan_fft_inverse(ny));
+        let mut unknown = vec![None; grid.n_vertices()];
+        for (k, &v) in vertices.iter().enumerate() {
+            unknown[v] = Some(k);
+        }
+        let mut op = FftFlexibility {
+            grid: *grid,
+            mirror: (mirror_x, mirror_y),
+            vertices: vertices.to_vec(),
+            unknown,
+            kappa: compliance(young, poisson),
+            fx,
+            fy,
+            nx,
+            ny,
+            kernels: Vec::new(),
+            fwd_x,
+            fwd_y,
+            inv_x,
+            inv_y,
+            diag: Vec::new(),
+        };
+        // kernel K_ab(d) = M_ab(−d) at d mod N (layout [y][x] before the transform)
+        let mut kernels = Vec::with_capacity(16);
+        for a in 0..4 {
+            for b in 0..4 {
+                let mut k = vec![Complex::new(0.0, 0.0); nx * ny];
+                for dy in -(fy as i64 - 1)..fy as i64 {
+                    for dx in -(fx as i64 - 1)..fx as i64 {
+                        let m = pairs.get(-dx, -dy);
+                        let (ix, iy) = (dx.rem_euclid(nx as i64) as usize, dy.rem_euclid(ny as i64) as usize);
+                        k[iy * nx + ix] = Complex::new(m[a][b], 0.0);
+                    }
+                }
+                op.forward(&mut k);
+                kernels.push(k);
+            }
+        }
+        op.kernels = kernels;
+        op.diag = op.diagonal_from(&pairs);
+        op
+    }
+
+    /// Number of unknowns $n_c$.
+    pub fn len(&self) -> usize {
+        self.vertices.len()
+    }
+
+    /// Whether there are no unknowns.
+    pub fn is_empty(&self) -> bool {
+        self.vertices.is_empty()
+    }
+
+    /// The diagonal $T_{kk}$.
+    pub fn diagonal(&self) -> &[f64] {
+        &self.diag
+    }
+
+    /// Full-plate vertex (I, J) of a modelled lattice position (i, j).
+    fn full_of(&self, i: usize, j: usize) -> (usize, usize) {
+        (if self.mirror.0 { i + self.grid.nx } else { i }, if self.mirror.1 { j + self.grid.ny } else { j })
+    }
+
+    /// Modelled lattice position of a full-plate vertex (I, J).
+    fn model_of(&self, fi: usize, fj: usize) -> (usize, usize) {
+        let i = if self.mirror.0 { fi.abs_diff(self.grid.nx) } else { fi };
+        let j = if self.mirror.1 { fj.abs_diff(self.grid.ny) } else { fj };
+        (i, j)
+    }
+
+    /// 2-D forward transform in place: rows (x) on layout [y][x], then transposed to [x][y]
+    /// and the columns (y) transformed. Output layout [kx][ky].
+    fn forward(&self, data: &mut Vec<Complex<f64>>) {
+        self.fwd_x.process(data);
+        let mut t = transpose(data, self.nx, self.ny);
+        self.fwd_y.process(&mut t);
+        *data = t;
+    }
+
+    /// Inverse of [`Self::forward`] (unnormalized): layout [kx][ky] in, [y][x] out.
+    fn inverse(&self, data: &mut Vec<Complex<f64>>) {
+        self.inv_y.process(data);
+        let mut t = transpose(data, self.ny, self.nx);
+        self.inv_x.process(&mut t);
+        *data = t;
+    }
+
+    /// $T\mathbf r$ ($\mathbf r$ over the unknowns, in their order).
+    pub fn apply(&self, r: &[f64]) -> Vec<f64> {
+        assert_eq!(r.len(), self.vertices.len(), "one pressure per unknown");
+        let (fx, fy, nx, ny) = (self.fx, self.fy, self.nx, self.ny);
+        // unfolded full-plate vertex values
+        let stride = fx + 1;
+        let mut full = vec![0.0; (fx + 1) * (fy + 1)];
+        for fj in 0..=fy {
+            for fi in 0..=fx {
+                let (i, j) = self.model_of(fi, fj);
+                if let Some(k) = self.unknown[self.grid.index(i, j)] {
+                    full[fj * stride + fi] = r[k];
+                }
+            }
+        }
+        // ρ_b(E) = r(E + c_b), packed: z0 = ρ0 + iρ1, z1 = ρ2 + iρ3 (layout [y][x])
+        let mut z = [vec![Complex::new(0.0, 0.0); nx * ny], vec![Complex::new(0.0, 0.0); nx * ny]];
+        for ey in 0..fy {
+            for ex in 0..fx {
+                let at = |b: usize| full[(ey + CORNER[b].1 as usize) * stride + ex + CORNER[b].0 as usize];
+                z[0][ey * nx + ex] = Complex::new(at(0), at(1));
+                z[1][ey * nx + ex] = Complex::new(at(2), at(3));
+            }
+        }
+        self.forward(&mut z[0]);
+        self.forward(&mut z[1]);
+        // spectra of the four real fields, and the four outputs packed two by two
+        let mut w = [vec![Complex::new(0.0, 0.0); nx * ny], vec![Complex::new(0.0, 0.0); nx * ny]];
+        let half = Complex::new(0.5, 0.0);
+        let mhalf_i = Complex::new(0.0, -0.5);
+        let i_unit = Complex::new(0.0, 1.0);
+        for kx in 0..nx {
+            let mx = (nx - kx) % nx;
+            for ky in 0..ny {
+                let my = (ny - ky) % ny;
+                let (p, q) = (kx * ny + ky, mx * ny + my);
+                let mut rho = [Complex::new(0.0, 0.0); 4];
+                for s in 0..2 {
+                    let (zk, zm) = (z[s][p], z[s][q].conj());
+                    rho[2 * s] = (zk + zm) * half;
+                    rho[2 * s + 1] = (zk - zm) * mhalf_i;
+                }
+                let mut phi = [Complex::new(0.0, 0.0); 4];
+                for (a, out) in phi.iter_mut().enumerate() {
+                    for (b, rb) in rho.iter().enumerate() {
+                        *out += self.kernels[a * 4 + b][p] * rb;
+                    }
+                }
+                w[0][p] = phi[0] + i_unit * phi[1];
+                w[1][p] = phi[2] + i_unit * phi[3];
+            }
+        }
+        self.inverse(&mut w[0]);
+        self.inverse(&mut w[1]);
+        let scale = self.kappa / (nx * ny) as f64;
+        let phi_at = |a: usize, ex: i64, ey: i64| -> f64 {
+            if ex < 0 || ey < 0 || ex >= fx as i64 || ey >= fy as i64 {
+                return 0.0;
+            }
+            let c = w[a / 2][ey as usize * nx + ex as usize];
+            if a % 2 == 0 {
+                c.re
+            } else {
+                c.im
+            }
+        };
+        self.vertices
+            .iter()
+            .map(|&v| {
+                let (i, j) = self.grid.lattice(v);
+                let (fi, fj) = self.full_of(i, j);
+                let s: f64 = (0..4)
+                    .map(|a| phi_at(a, fi as i64 - CORNER[a].0, fj as i64 - CORNER[a].1))
+                    .sum();
+                s * scale / self.multiplicity(i, j)
+            })
+            .collect()
+    }
+
+    /// 2 per mirror plane the modelled vertex (i, j) lies on.
+    fn multiplicity(&self, i: usize, j: usize) -> f64 {
+        let mx = if self.mirror.0 && i == 0 { 2.0 } else { 1.0 };
+        let my = if self.mirror.1 && j == 0 { 2.0 } else { 1.0 };
+        mx * my
+    }
+
+    /// $T_{kk}$ from the pair table: the full-plate row of vertex k against its own images.
+    fn diagonal_from(&self, pairs: &PairTable) -> Vec<f64> {
+        let (fx, fy) = (self.fx as i64, self.fy as i64);
+        self.vertices
+            .iter()
+            .map(|&v| {
+                let (i, j) = self.grid.lattice(v);
+                let (fi, fj) = self.full_of(i, j);
+                let (fi, fj) = (fi as i64, fj as i64);
+                // the distinct images of the vertex on the full plate
+                let mut images = vec![(fi, fj)];
+                if self.mirror.0 && i > 0 {
+                    images.push((2 * self.grid.nx as i64 - fi, fj));
+                }
+                let n = images.len();
+                if self.mirror.1 && j > 0 {
+                    for k in 0..n {
+                        images.push((images[k].0, 2 * self.grid.ny as i64 - fj));
+                    }
+                }
+                let mut s = 0.0;
+                for &(gi, gj) in &images {
+                    for a in 0..4 {
+                        let (ex, ey) = (fi - CORNER[a].0, fj - CORNER[a].1);
+                        if ex < 0 || ey < 0 || ex >= fx || ey >= fy {
+                            continue;
+                        }
+                        for b in 0..4 {
+                            let (sx, sy) = (gi - CORNER[b].0, gj - CORNER[b].1);
+                            if sx < 0 || sy < 0 || sx >= fx || sy >= fy {
+                                continue;
+                            }
+                            s += pairs.get(sx - ex, sy - ey)[a][b];
+                        }
+                    }
+                }
+                self.kappa * s / self.multiplicity(i, j)
+            })
+            .collect()
+    }
+
+    /// Solve $T\mathbf x = \mathbf b$ by conjugate gradients preconditioned with the diagonal,
+    /// to the relative residual `tol` ($\lVert\mathbf b - T\mathbf x\rVert_2 \le$ `tol`
+    /// $\lVert\mathbf b\rVert_2$); `None` if `max_iter` iterations do not reach it.
+    pub fn solve_cg(&self, b: &[f64], tol: f64, max_iter: usize) -> Option<Vec<f64>> {
+        let n = b.len();
+        let nb = b.iter().map(|v| v * v).sum::<f64>().sqrt();
+        let mut x = vec![0.0; n];
+        let mut res = b.to_vec();
+        let mut z: Vec<f64> = res.iter().zip(&self.diag).map(|(r, d)| r / d).collect();
+        let mut p = z.clone();
+        let mut rz: f64 = res.iter().zip(&z).map(|(a, b)| a * b).sum();
+        for _ in 0..max_iter {
+            if res.iter().map(|v| v * v).sum::<f64>().sqrt() <= tol * nb {
+                return Some(x);
+            }
+            let tp = self.apply(&p);
+            let step = rz / p.iter().zip(&tp).map(|(a, b)| a * b).sum::<f64>();
+            x.iter_mut().zip(&p).for_each(|(x, p)| *x += step * p);
+            res.iter_mut().zip(&tp).for_each(|(r, t)| *r -= step * t);
+            z = res.iter().zip(&self.diag).map(|(r, d)| r / d).collect();
+            let rz_new: f64 = res.iter().zip(&z).map(|(a, b)| a * b).sum();
+            let beta = rz_new / rz;
+            rz = rz_new;
+            p.iter_mut().zip(&z).for_each(|(p, z)| *p = z + beta * *p);
+        }
+        None
+    }
+
+    /// [`super::half_space::rigid_punch_stiffness`] by [`Self::solve_cg`] (relative residual
+    /// 1e-12); NaN if it does not converge in 2000 iterations.
+    pub fn rigid_punch_stiffness(&self, weights: &[f64], copies: f64) -> f64 {
+        match self.solve_cg(weights, 1e-12, 2000) {
+            Some(r) => copies * weights.iter().zip(&r).map(|(w, r)| w * r).sum::<f64>(),
+            None => f64::NAN,
+        }
+    }
+
+    /// Bytes held by the operator (kernel spectra and plans' scratch excluded).
+    pub fn bytes(&self) -> u64 {
+        (16 * self.nx * self.ny * std::mem::size_of::<Complex<f64>>()) as u64
+    }
+}
+
+/// Transpose a row-major `rows × cols` array (row length `cols`) into `cols × rows`.
+fn transpose(a: &[Complex<f64>], cols: usize, rows: usize) -> Vec<Complex<f64>> {
+    let mut t = vec![Complex::new(0.0, 0.0); a.len()];
+    const B: usize = 32;
+    for r0 in (0..rows).step_by(B) {
+        for c0 in (0..cols).step_by(B) {
+            for r in r0..(r0 + B).min(rows) {
+                for c in c0..(c0 + B).min(cols) {
+                    t[c * rows + r] = a[r * cols + c];
+                }
+            }
+        }
+    }
+    t
+}
