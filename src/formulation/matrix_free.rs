@@ -23,14 +23,20 @@
 //! user's units. More than [`Settings::max_outer`] sets is a typed error, never an answer.
 //!
 //! **Inner solve: projected preconditioned conjugate gradients** (Gould, Hribar & Nocedal 2001)
-//! on $\tilde P_{CC}$ with the balance as a linear constraint: the preconditioner is the
-//! diagonal $D$ of $T$, and the projection onto $G_C^\top\mathbf d = 0$ in the $D$ metric is
-//! $\mathbf z = D^{-1}(\mathbf y - G_C\boldsymbol\lambda)$, $\boldsymbol\lambda =
-//! (G_C^\top D^{-1}G_C)^{+}G_C^\top D^{-1}\mathbf y$ ($m\times m$). At convergence the
-//! gradient is $G_C\boldsymbol\lambda$, so $\boldsymbol\alpha = \boldsymbol\lambda$. It stops
-//! when $\lVert\tilde P_{CC}\mathbf r - \tilde H_C - G_C\boldsymbol\alpha\rVert_\infty \le$
-//! [`Settings::tolerance`] $\cdot \lVert\tilde H\rVert_\infty$ (the gap on the set, relative to
-//! the load's settlement), each outer step warm-started from the previous pressures.
+//! on $\tilde P_{CC}$ with the balance as a linear constraint. The preconditioner $B \approx
+//! T^{-1}$ is the inverse of the circulant embedding of the half-space's vertex stencil
+//! ([`FftFlexibility::precondition`]): $\tilde P = T + AK^+A^\top$ and the plate term is
+//! smooth — its eigenvalues fall like $|\mathbf k|^{-4}$ against $T$'s $|\mathbf k|^{-1}$ — so
+//! $B\tilde P$ is the identity plus a few outliers. The projection onto $G_C^\top\mathbf d = 0$
+//! in the $B$ metric is $\mathbf z = B_C(\mathbf y - G_C\boldsymbol\lambda)$,
+//! $\boldsymbol\lambda = (G_C^\top B_CG_C)^{+}G_C^\top B_C\mathbf y$ ($m\times m$), with the
+//! residual reset $\mathbf y \leftarrow \mathbf y - G_C\boldsymbol\lambda$ of §6 of that paper
+//! (without it the component of $\mathbf y$ along $G$ grows and the iteration diverges); the
+//! multipliers accumulate into $\boldsymbol\alpha$. It stops when the gap on the set
+//! $\lVert\tilde P_{CC}\mathbf r - \tilde H_C - G_C\boldsymbol\alpha\rVert_\infty \le$
+//! [`Settings::tolerance`] times the settlement scale $\max(\lVert\tilde P\mathbf r\rVert_\infty,
+//! \lVert\tilde H\rVert_\infty)$ on the set, each outer step warm-started from the previous
+//! pressures.
 //!
 //! The fields are then recomputed from $\mathbf r$: $\mathbf u = K^+(R - A^\top\mathbf r) +
 //! \Phi\boldsymbol\alpha$ (refined sparse solve) and $\mathbf g = T\mathbf r - A\mathbf u$ with the
@@ -51,7 +57,7 @@ pub const SOLVER_NAME: &str = "active-set-cg";
 /// Settings of the matrix-free solver.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Settings {
-    /// inner stopping tolerance: gap on the set relative to ‖H̃‖∞
+    /// inner stopping tolerance: gap on the set relative to max(‖P̃ r‖∞, ‖H̃‖∞) on the set
     pub tolerance: f64,
     /// at most this many active sets
     pub max_outer: usize,
@@ -61,7 +67,7 @@ pub struct Settings {
 
 impl Default for Settings {
     fn default() -> Self {
-        Settings { tolerance: 1e-13, max_outer: 60, max_inner: 5000 }
+        Settings { tolerance: 1e-12, max_outer: 60, max_inner: 5000 }
     }
 }
 
@@ -124,57 +130,50 @@ impl Operator<'_> {
     }
 }
 
-/// Projection of the preconditioned gradient onto the balance constraint on the set.
-struct Projector {
+/// Projection of the preconditioned gradient onto the balance constraint on the set, in the
+/// metric of the preconditioner $B$ (restricted to the set: $B_C = E_C B E_C^\top$).
+struct Projector<'a> {
     /// G restricted to the set (zero off it), per mode
     g: Vec<Vec<f64>>,
-    dinv: Vec<f64>,
-    /// (G_Cᵀ D⁻¹ G_C)⁺
+    /// B_C G_C, per mode
+    bg: Vec<Vec<f64>>,
+    /// (G_Cᵀ B_C G_C)⁺
     w: nalgebra::DMatrix<f64>,
+    active: &'a [bool],
+    precond: &'a dyn Fn(&[f64]) -> Vec<f64>,
 }
 
-impl Projector {
-    fn new(g_all: &[Vec<f64>], dinv: &[f64], active: &[bool]) -> Self {
-        let g: Vec<Vec<f64>> = g_all
-            .iter()
-            .map(|gk| gk.iter().zip(active).map(|(v, &a)| if a { *v } else { 0.0 }).collect())
-            .collect();
+impl<'a> Projector<'a> {
+    fn new(g_all: &[Vec<f64>], active: &'a [bool], precond: &'a dyn Fn(&[f64]) -> Vec<f64>) -> Self {
+        let mask = |v: &[f64]| -> Vec<f64> { v.iter().zip(active).map(|(v, &a)| if a { *v } else { 0.0 }).collect() };
+        let g: Vec<Vec<f64>> = g_all.iter().map(|gk| mask(gk)).collect();
+        let bg: Vec<Vec<f64>> = g.iter().map(|gk| mask(&precond(gk))).collect();
         let m = g.len();
-        let c = nalgebra::DMatrix::<f64>::from_fn(m, m, |p, q| {
-            g[p].iter().zip(&g[q]).zip(dinv).map(|((a, b), d)| a * b * d).sum()
-        });
+        let c = nalgebra::DMatrix::<f64>::from_fn(m, m, |p, q| 0.5 * (dot(&g[p], &bg[q]) + dot(&g[q], &bg[p])));
         let (w, _) = super::rigid_split::pseudo_inverse(&c);
-        Projector { g, dinv: dinv.to_vec(), w }
+        Projector { g, bg, w, active, precond }
     }
-    /// λ = W Gᵀ D⁻¹ y
-    fn multiplier(&self, y: &[f64]) -> Vec<f64> {
+    /// z = B_C (y − G λ) on the set, λ = W G_Cᵀ B_C y
+    fn project(&self, y: &[f64]) -> (Vec<f64>, Vec<f64>) {
         let m = self.g.len();
-        let gy: Vec<f64> =
-            self.g.iter().map(|gk| gk.iter().zip(y).zip(&self.dinv).map(|((a, b), d)| a * b * d).sum()).collect();
-        (0..m).map(|p| (0..m).map(|q| self.w[(p, q)] * gy[q]).sum()).collect()
-    }
-    /// z = D⁻¹ (y − G λ) on the set (zero off it), and λ
-    fn project(&self, y: &[f64], active: &[bool]) -> (Vec<f64>, Vec<f64>) {
-        let lam = self.multiplier(y);
-        let z = (0..y.len())
-            .map(|i| {
-                if !active[i] {
-                    return 0.0;
-                }
-                let gl: f64 = self.g.iter().zip(&lam).map(|(g, l)| g[i] * l).sum();
-                self.dinv[i] * (y[i] - gl)
-            })
-            .collect();
+        let masked: Vec<f64> = y.iter().zip(self.active).map(|(v, &a)| if a { *v } else { 0.0 }).collect();
+        let by: Vec<f64> =
+            (self.precond)(&masked).iter().zip(self.active).map(|(v, &a)| if a { *v } else { 0.0 }).collect();
+        let gy: Vec<f64> = self.g.iter().map(|gk| dot(gk, &by)).collect();
+        let lam: Vec<f64> = (0..m).map(|p| (0..m).map(|q| self.w[(p, q)] * gy[q]).sum()).collect();
+        let mut z = by;
+        for (bg, l) in self.bg.iter().zip(&lam) {
+            z.iter_mut().zip(bg).for_each(|(z, b)| *z -= l * b);
+        }
         (z, lam)
     }
-    /// r ← r + D⁻¹ G λ with λ making G_Cᵀ r = b
+    /// r ← r + B_C G μ with μ making G_Cᵀ r = b
     fn make_feasible(&self, r: &mut [f64], b: &[f64]) {
         let m = self.g.len();
         let res: Vec<f64> = (0..m).map(|k| b[k] - dot(&self.g[k], r)).collect();
-        let lam: Vec<f64> = (0..m).map(|p| (0..m).map(|q| self.w[(p, q)] * res[q]).sum()).collect();
-        for i in 0..r.len() {
-            let gl: f64 = self.g.iter().zip(&lam).map(|(g, l)| g[i] * l).sum();
-            r[i] += self.dinv[i] * gl;
+        let mu: Vec<f64> = (0..m).map(|p| (0..m).map(|q| self.w[(p, q)] * res[q]).sum()).collect();
+        for (bg, l) in self.bg.iter().zip(&mu) {
+            r.iter_mut().zip(bg).for_each(|(r, b)| *r += l * b);
         }
     }
 }
@@ -198,7 +197,7 @@ pub fn solve(
     let G: Vec<Vec<f64>> = model.rigid_modes.iter().map(|phi| sys.A.mul_vec(phi)).collect();
     let b: Vec<f64> = model.rigid_modes.iter().map(|phi| dot(phi, &sys.R)).collect();
     let p = Operator { sys, op, x };
-    let dinv: Vec<f64> = op.diagonal().iter().map(|d| 1.0 / d).collect();
+    let precond = |v: &[f64]| op.precondition(v);
     let setup_seconds = t0.elapsed().as_secs_f64();
     let h_scale = norm_inf(&H).max(f64::MIN_POSITIVE);
     let mut active = vec![true; nc];
@@ -215,12 +214,14 @@ pub fn solve(
     };
     loop {
         info.outer += 1;
-        let proj = Projector::new(&G, &dinv, &active);
+        let proj = Projector::new(&G, &active, &precond);
         proj.make_feasible(&mut r, &b);
         // projected PCG on the set: gradient y = P̃ r − H̃ (on the set)
         let pr = p.apply(&r);
         let mut y: Vec<f64> = (0..nc).map(|i| if active[i] { pr[i] - H[i] } else { 0.0 }).collect();
-        let (mut z, mut lam) = proj.project(&y, &active);
+        let (mut z, mut lam) = proj.project(&y);
+        // the multiplier accumulated over the resets: y + G α_acc is the true gradient
+        let mut alpha_acc = vec![0.0; G.len()];
         let mut d: Vec<f64> = z.iter().map(|v| -v).collect();
         let mut yz = dot(&y, &z);
         let mut converged = false;
@@ -230,7 +231,9 @@ pub fn solve(
                 .filter(|&i| active[i])
                 .map(|i| (y[i] - proj.g.iter().zip(&lam).map(|(g, l)| g[i] * l).sum::<f64>()).abs())
                 .fold(0.0, f64::max);
-            info.residual = res / h_scale;
+            // relative to the settlement scale on the set: ‖P̃ r‖ (= ‖y + H̃‖) and ‖H̃‖
+            let p_scale = (0..nc).filter(|&i| active[i]).map(|i| (y[i] + H[i]).abs()).fold(h_scale, f64::max);
+            info.residual = res / p_scale;
             if info.residual <= settings.tolerance {
                 converged = true;
                 break;
@@ -245,7 +248,16 @@ pub fn solve(
             let step = yz / curv;
             r.iter_mut().zip(&d).for_each(|(r, d)| *r += step * d);
             y.iter_mut().zip(&pd).for_each(|(y, p)| *y += step * p);
-            (z, lam) = proj.project(&y, &active);
+            (z, lam) = proj.project(&y);
+            // residual resetting (Gould, Hribar & Nocedal 2001, §6): keep y − G λ, so that the
+            // component of y along G does not grow and spoil the recurrences
+            for i in 0..nc {
+                if active[i] {
+                    y[i] -= proj.g.iter().zip(&lam).map(|(g, l)| g[i] * l).sum::<f64>();
+                }
+            }
+            alpha_acc.iter_mut().zip(&lam).for_each(|(a, l)| *a += l);
+            lam = vec![0.0; lam.len()];
             let yz_new = dot(&y, &z);
             let beta = yz_new / yz;
             yz = yz_new;
@@ -255,7 +267,7 @@ pub fn solve(
             info.status = Status::InnerMaxIterations;
             break;
         }
-        alpha = lam;
+        alpha = alpha_acc.iter().zip(&lam).map(|(a, l)| a + l).collect();
         if !unilateral {
             break;
         }

@@ -60,6 +60,11 @@ pub struct FftFlexibility {
     inv_y: Arc<dyn Fft<f64>>,
     /// diagonal of T (for preconditioning)
     diag: Vec<f64>,
+    /// preconditioner: 1/ĉ of the circulant of the vertex stencil, [kx][ky], and its sizes
+    pre: Vec<f64>,
+    px: usize,
+    py: usize,
+    pre_plans: [Arc<dyn Fft<f64>>; 4],
 }
 
 impl FftFlexibility {
@@ -83,7 +88,8 @@ impl FftFlexibility {
         let fx = grid.nx * if mirror_x { 2 } else { 1 };
         let fy = grid.ny * if mirror_y { 2 } else { 1 };
         let (nx, ny) = (2 * fx, 2 * fy);
-        let pairs = PairTable::new(grid.hx, grid.hy, fx, fy, quad);
+        // (offsets up to f + 1 for the vertex stencil of the preconditioner)
+        let pairs = PairTable::new(grid.hx, grid.hy, fx + 1, fy + 1, quad);
         let mut planner = FftPlanner::<f64>::new();
         let (fwd_x, fwd_y) = (planner.plan_fft_forward(nx), planner.plan_fft_forward(ny));
         let (inv_x, inv_y) = (planner.plan_fft_inverse(nx), planner.plan_fft_inverse(ny));
@@ -107,6 +113,15 @@ impl FftFlexibility {
             inv_x,
             inv_y,
             diag: Vec::new(),
+            pre: Vec::new(),
+            px: 2 * (fx + 1),
+            py: 2 * (fy + 1),
+            pre_plans: [
+                planner.plan_fft_forward(2 * (fx + 1)),
+                planner.plan_fft_forward(2 * (fy + 1)),
+                planner.plan_fft_inverse(2 * (fx + 1)),
+                planner.plan_fft_inverse(2 * (fy + 1)),
+            ],
         };
         // kernel K_ab(d) = M_ab(−d) at d mod N (layout [y][x] before the transform)
         let mut kernels = Vec::with_capacity(16);
@@ -126,7 +141,72 @@ impl FftFlexibility {
         }
         op.kernels = kernels;
         op.diag = op.diagonal_from(&pairs);
+        op.pre = op.circulant_inverse(&pairs);
         op
+    }
+
+    /// $1/\hat c$: the spectrum of the circulant embedding of the interior vertex stencil
+    /// $t(d) = \kappa\sum_{ab} M_{ab}(d + c_a - c_b)$ (the plane's $T$ on the vertex lattice)
+    /// on the full plate's vertex grid zero-padded to twice its size; values below
+    /// $10^{-6}\max\hat c$ in modulus are raised to it (the preconditioner stays SPD).
+    fn circulant_inverse(&self, pairs: &PairTable) -> Vec<f64> {
+        let (fx, fy, px, py) = (self.fx as i64, self.fy as i64, self.px, self.py);
+        let mut k = vec![Complex::new(0.0, 0.0); px * py];
+        for dy in -fy..=fy {
+            for dx in -fx..=fx {
+                let mut t = 0.0;
+                for a in 0..4 {
+                    for b in 0..4 {
+                        t += pairs.get(dx + CORNER[a].0 - CORNER[b].0, dy + CORNER[a].1 - CORNER[b].1)[a][b];
+                    }
+                }
+                let (ix, iy) = (dx.rem_euclid(px as i64) as usize, dy.rem_euclid(py as i64) as usize);
+                k[iy * px + ix] = Complex::new(self.kappa * t, 0.0);
+            }
+        }
+        self.pre_plans[0].process(&mut k);
+        let mut t = transpose(&k, px, py);
+        self.pre_plans[1].process(&mut t);
+        let cmax = t.iter().fold(0.0_f64, |m, c| m.max(c.re.abs()));
+        t.iter().map(|c| 1.0 / c.re.abs().max(1e-6 * cmax)).collect()
+    }
+
+    /// The preconditioner $B \approx T^{-1}$: $B = \frac1c D_m U^\top (E\,C^{-1}E^\top) U D_m$
+    /// with $U$ the unfolding to the full plate, $E$ the zero padding, $C$ the circulant of
+    /// [`Self::circulant_inverse`], $D_m$ the mirror multiplicities and $c$ the copies —
+    /// symmetric positive definite (the Strang/Chan circulant preconditioner of a two-level
+    /// Toeplitz matrix, Chan & Ng 1996, here for the Galerkin half-space operator).
+    pub fn precondition(&self, v: &[f64]) -> Vec<f64> {
+        assert_eq!(v.len(), self.vertices.len(), "one value per unknown");
+        let (px, py) = (self.px, self.py);
+        let copies = (if self.mirror.0 { 2.0 } else { 1.0 }) * (if self.mirror.1 { 2.0 } else { 1.0 });
+        let mut z = vec![Complex::new(0.0, 0.0); px * py];
+        for fj in 0..=self.fy {
+            for fi in 0..=self.fx {
+                let (i, j) = self.model_of(fi, fj);
+                if let Some(k) = self.unknown[self.grid.index(i, j)] {
+                    z[fj * px + fi] = Complex::new(v[k] * self.multiplicity(i, j), 0.0);
+                }
+            }
+        }
+        self.pre_plans[0].process(&mut z);
+        let mut t = transpose(&z, px, py);
+        self.pre_plans[1].process(&mut t);
+        t.iter_mut().zip(&self.pre).for_each(|(c, p)| *c *= p);
+        self.pre_plans[3].process(&mut t);
+        let mut z = transpose(&t, py, px);
+        self.pre_plans[2].process(&mut z);
+        let scale = 1.0 / ((px * py) as f64 * copies);
+        let mut out = vec![0.0; self.vertices.len()];
+        for fj in 0..=self.fy {
+            for fi in 0..=self.fx {
+                let (i, j) = self.model_of(fi, fj);
+                if let Some(k) = self.unknown[self.grid.index(i, j)] {
+                    out[k] += z[fj * px + fi].re * scale * self.multiplicity(i, j);
+                }
+            }
+        }
+        out
     }
 
     /// Number of unknowns $n_c$.
