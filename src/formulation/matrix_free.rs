@@ -47,7 +47,7 @@ use super::{gap, Fields};
 use crate::assembly::System;
 use crate::foundation::half_space_fft::FftFlexibility;
 use crate::model::Model;
-use crate::sparse::{dot, norm_inf};
+use crate::sparse::dot;
 use crate::Error;
 use faer::Mat;
 
@@ -199,7 +199,6 @@ pub fn solve(
     let p = Operator { sys, op, x };
     let precond = |v: &[f64]| op.precondition(v);
     let setup_seconds = t0.elapsed().as_secs_f64();
-    let h_scale = norm_inf(&H).max(f64::MIN_POSITIVE);
     let mut active = vec![true; nc];
     let mut r = vec![0.0; nc];
     let mut alpha = vec![0.0; G.len()];
@@ -215,59 +214,13 @@ pub fn solve(
     loop {
         info.outer += 1;
         let proj = Projector::new(&G, &active, &precond);
-        proj.make_feasible(&mut r, &b);
-        // projected PCG on the set: gradient y = P̃ r − H̃ (on the set)
-        let pr = p.apply(&r);
-        let mut y: Vec<f64> = (0..nc).map(|i| if active[i] { pr[i] - H[i] } else { 0.0 }).collect();
-        let (mut z, mut lam) = proj.project(&y);
-        // the multiplier accumulated over the resets: y + G α_acc is the true gradient
-        let mut alpha_acc = vec![0.0; G.len()];
-        let mut d: Vec<f64> = z.iter().map(|v| -v).collect();
-        let mut yz = dot(&y, &z);
-        let mut converged = false;
-        for _ in 0..settings.max_inner {
-            // the gap on the set: y − G λ
-            let res = (0..nc)
-                .filter(|&i| active[i])
-                .map(|i| (y[i] - proj.g.iter().zip(&lam).map(|(g, l)| g[i] * l).sum::<f64>()).abs())
-                .fold(0.0, f64::max);
-            // relative to the settlement scale on the set: ‖P̃ r‖ (= ‖y + H̃‖) and ‖H̃‖
-            let p_scale = (0..nc).filter(|&i| active[i]).map(|i| (y[i] + H[i]).abs()).fold(h_scale, f64::max);
-            info.residual = res / p_scale;
-            if info.residual <= settings.tolerance {
-                converged = true;
+        match pcg(&p, &proj, &active, &H, &b, &mut r, settings, &mut info) {
+            Some(a) => alpha = a,
+            None => {
+                info.status = Status::InnerMaxIterations;
                 break;
             }
-            info.inner += 1;
-            let pd_all = p.apply(&d);
-            let pd: Vec<f64> = (0..nc).map(|i| if active[i] { pd_all[i] } else { 0.0 }).collect();
-            let curv = dot(&d, &pd);
-            if !(curv > 0.0) {
-                break;
-            }
-            let step = yz / curv;
-            r.iter_mut().zip(&d).for_each(|(r, d)| *r += step * d);
-            y.iter_mut().zip(&pd).for_each(|(y, p)| *y += step * p);
-            (z, lam) = proj.project(&y);
-            // residual resetting (Gould, Hribar & Nocedal 2001, §6): keep y − G λ, so that the
-            // component of y along G does not grow and spoil the recurrences
-            for i in 0..nc {
-                if active[i] {
-                    y[i] -= proj.g.iter().zip(&lam).map(|(g, l)| g[i] * l).sum::<f64>();
-                }
-            }
-            alpha_acc.iter_mut().zip(&lam).for_each(|(a, l)| *a += l);
-            lam = vec![0.0; lam.len()];
-            let yz_new = dot(&y, &z);
-            let beta = yz_new / yz;
-            yz = yz_new;
-            d.iter_mut().zip(&z).for_each(|(d, z)| *d = -z + beta * *d);
         }
-        if !converged {
-            info.status = Status::InnerMaxIterations;
-            break;
-        }
-        alpha = alpha_acc.iter().zip(&lam).map(|(a, l)| a + l).collect();
         if !unilateral {
             break;
         }
@@ -299,19 +252,109 @@ pub fn solve(
             info.status, info.outer, info.inner, info.residual, settings.tolerance
         )));
     }
-    // the fields, recomputed from the pressures
-    for v in r.iter_mut() {
-        if unilateral && *v < 0.0 {
-            *v = 0.0;
-        }
-    }
+    // the fields from the pressures, then two steps of iterative refinement on the full
+    // system's residuals (u kept as an unknown, as in [`super::condensed`]): the iterations
+    // used the unrefined K⁺, whose forward error the physical gap would show
+    let nf = sys.R.len();
     let atr = sys.A.tmul_vec(&r);
     let f: Vec<f64> = sys.R.iter().zip(&atr).map(|(a, b)| a - b).collect();
-    let elastic = p.x.apply(&f);
-    let mut u = elastic.clone();
-    for (phi, &a) in model.rigid_modes.iter().zip(&alpha) {
+    let mut v = p.x.apply(&f);
+    let proj = Projector::new(&G, &active, &precond);
+    for _ in 0..2 {
+        let u = assemble_u(model, &v, &alpha);
+        let g = gap(sys, &u, &r);
+        let kv = sys.K.mul_vec(&v);
+        let atr = sys.A.tmul_vec(&r);
+        let rho: Vec<f64> = (0..nf).map(|i| sys.R[i] - kv[i] - atr[i]).collect();
+        let xrho = p.x.apply(&rho);
+        let axrho = sys.A.mul_vec(&xrho);
+        let h: Vec<f64> = (0..nc).map(|i| if active[i] { axrho[i] - g[i] } else { 0.0 }).collect();
+        let bres: Vec<f64> = (0..G.len()).map(|k| b[k] - dot(&proj.g[k], &r)).collect();
+        let mut dr = vec![0.0; nc];
+        let Some(da) = pcg(&p, &proj, &active, &h, &bres, &mut dr, settings, &mut info) else { break };
+        let xatdr = p.x.apply(&sys.A.tmul_vec(&dr));
+        for i in 0..nf {
+            v[i] += xrho[i] - xatdr[i];
+        }
+        r.iter_mut().zip(&dr).for_each(|(a, d)| *a += d);
+        alpha.iter_mut().zip(&da).for_each(|(a, d)| *a += d);
+    }
+    let u = assemble_u(model, &v, &alpha);
+    let g = gap(sys, &u, &r);
+    info.solve_seconds = t0.elapsed().as_secs_f64() - setup_seconds;
+    Ok((Fields { u, r, g, elastic: v }, info))
+}
+
+/// u = v + Φ α
+fn assemble_u(model: &Model, v: &[f64], alpha: &[f64]) -> Vec<f64> {
+    let mut u = v.to_vec();
+    for (phi, &a) in model.rigid_modes.iter().zip(alpha) {
         u.iter_mut().zip(phi).for_each(|(u, p)| *u += a * p);
     }
-    let g = gap(sys, &u, &r);
-    Ok((Fields { u, r, g, elastic }, info))
+    u
+}
+
+/// Projected PCG on the set: $\tilde P_{CC}\mathbf r - G_C\boldsymbol\alpha = \mathbf h_C$,
+/// $G_C^\top\mathbf r = \mathbf b$, from `r` (made feasible first; zero off the set). Returns
+/// $\boldsymbol\alpha$, or `None` when [`Settings::max_inner`] iterations do not reach the
+/// tolerance (module docs).
+#[allow(clippy::too_many_arguments)]
+fn pcg(
+    p: &Operator,
+    proj: &Projector,
+    active: &[bool],
+    h: &[f64],
+    b: &[f64],
+    r: &mut [f64],
+    settings: &Settings,
+    info: &mut Info,
+) -> Option<Vec<f64>> {
+    let nc = r.len();
+    let h_scale = (0..nc).filter(|&i| active[i]).map(|i| h[i].abs()).fold(f64::MIN_POSITIVE, f64::max);
+    proj.make_feasible(r, b);
+    // gradient y = P̃ r − h (on the set)
+    let pr = p.apply(r);
+    let mut y: Vec<f64> = (0..nc).map(|i| if active[i] { pr[i] - h[i] } else { 0.0 }).collect();
+    let (mut z, mut lam) = proj.project(&y);
+    // the multiplier accumulated over the resets: y + G α_acc is the true gradient
+    let mut alpha_acc = vec![0.0; lam.len()];
+    let mut d: Vec<f64> = z.iter().map(|v| -v).collect();
+    let mut yz = dot(&y, &z);
+    for _ in 0..=settings.max_inner {
+        // the gap on the set: y − G λ, relative to the settlement scale ‖P̃ r‖ (= ‖y + h‖), ‖h‖
+        let res = (0..nc)
+            .filter(|&i| active[i])
+            .map(|i| (y[i] - proj.g.iter().zip(&lam).map(|(g, l)| g[i] * l).sum::<f64>()).abs())
+            .fold(0.0, f64::max);
+        let p_scale = (0..nc).filter(|&i| active[i]).map(|i| (y[i] + h[i]).abs()).fold(h_scale, f64::max);
+        info.residual = res / p_scale;
+        if info.residual <= settings.tolerance {
+            return Some(alpha_acc.iter().zip(&lam).map(|(a, l)| a + l).collect());
+        }
+        info.inner += 1;
+        let pd_all = p.apply(&d);
+        let pd: Vec<f64> = (0..nc).map(|i| if active[i] { pd_all[i] } else { 0.0 }).collect();
+        let curv = dot(&d, &pd);
+        if !(curv > 0.0) {
+            return None;
+        }
+        let step = yz / curv;
+        r.iter_mut().zip(&d).for_each(|(r, d)| *r += step * d);
+        y.iter_mut().zip(&pd).for_each(|(y, p)| *y += step * p);
+        (z, lam) = proj.project(&y);
+        // residual resetting (Gould, Hribar & Nocedal 2001, §6): keep y − G λ, so that the
+        // component of y along G does not grow and spoil the recurrences
+        for i in 0..nc {
+            if active[i] {
+                y[i] -= proj.g.iter().zip(&lam).map(|(g, l)| g[i] * l).sum::<f64>();
+            }
+        }
+        alpha_acc.iter_mut().zip(&lam).for_each(|(a, l)| *a += l);
+        lam.iter_mut().for_each(|l| *l = 0.0);
+        let yz_new = dot(&y, &z);
+        let beta = yz_new / yz;
+        yz = yz_new;
+        d.iter_mut().zip(&z).for_each(|(d, z)| *d = -z + beta * *d);
+    }
+    None
 }
