@@ -52,7 +52,14 @@ fn cases(n: usize) -> Vec<(usize, usize, f64, f64, bool, bool, bool)> {
 fn check(n: usize, every_column: bool) -> f64 {
     let mut worst: f64 = 0.0;
     for (nx, ny, hx, hy, mx, my, drop_edge) in cases(n) {
-        let grid = VertexGridSpec { x0: if mx { 0.0 } else { -0.5 }, y0: if my { 0.0 } else { -0.5 }, hx, hy, nx, ny };
+        let grid = VertexGridSpec {
+            x0: if mx { 0.0 } else { -0.5 },
+            y0: if my { 0.0 } else { -0.5 },
+            hx,
+            hy,
+            nx,
+            ny,
+        };
         // a simply supported edge x = x_max carries no pressure unknown
         let vertices: Vec<usize> =
             grid.all_vertices().into_iter().filter(|&v| !(drop_edge && grid.lattice(v).0 == nx)).collect();

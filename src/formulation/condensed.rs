@@ -45,8 +45,8 @@
 use super::f2::PinnedInverse;
 use super::rigid_split::SplitFactor;
 use super::{gap, solve_lcp, Fields, Outcome};
-use crate::lcp::{Lcp, Settings};
 use crate::assembly::System;
+use crate::lcp::{Lcp, Settings};
 use crate::model::Model;
 use crate::sparse::dot;
 use crate::Error;
@@ -246,8 +246,11 @@ impl Condensed {
         let rhs: Vec<f64> = (0..nc).map(|i| pr[i] - self.H[i] - g[i]).collect();
         let gg = nalgebra::DMatrix::<f64>::from_fn(m, m, |p, q| dot(&self.G[p], &self.G[q]));
         let gb = nalgebra::DVector::<f64>::from_fn(m, |p, _| dot(&self.G[p], &rhs));
-        let alpha: Vec<f64> =
-            if m == 0 { Vec::new() } else { gg.lu().solve(&gb).map_or(vec![0.0; m], |a| a.iter().copied().collect()) };
+        let alpha: Vec<f64> = if m == 0 {
+            Vec::new()
+        } else {
+            gg.lu().solve(&gb).map_or(vec![0.0; m], |a| a.iter().copied().collect())
+        };
         let (u, elastic) = self.displacement(sys, r, &alpha);
         let g = gap(sys, &u, r);
         Fields { u, r: r.to_vec(), g, elastic }
@@ -263,7 +266,12 @@ pub fn solve_f2(model: &Model, sys: &System, c: &Condensed, settings: &Settings)
 
 /// Formulation 3 on the condensed operator: $M = -(S^{-1})_{rr}$ by dense Cholesky
 /// ([`Condensed::f3_matrix`]), $q$ the bilateral reactions.
-pub fn solve_f3(sys: &System, c: &Condensed, bilateral: &Fields, settings: &Settings) -> Result<Outcome, Error> {
+pub fn solve_f3(
+    sys: &System,
+    c: &Condensed,
+    bilateral: &Fields,
+    settings: &Settings,
+) -> Result<Outcome, Error> {
     let t0 = std::time::Instant::now();
     let lcp = Lcp::new(c.f3_matrix()?, bilateral.r.clone())?;
     let build_seconds = t0.elapsed().as_secs_f64();
@@ -277,7 +285,7 @@ pub fn solve_f3(sys: &System, c: &Condensed, bilateral: &Fields, settings: &Sett
 /// operator of this module (dense $T$: the half-space).
 pub enum Linear {
     /// sparse factor of [K Aᵀ; A −T] (rigid modes split off)
-    Split(SplitFactor),
+    Split(Box<SplitFactor>),
     /// K factorized once, dense P̃ = A K⁺ Aᵀ + T
     Condensed(Box<Condensed>),
 }
@@ -292,12 +300,17 @@ impl Linear {
             Ok((fields, Linear::Condensed(Box::new(c))))
         } else {
             let (fields, f) = super::bilateral::solve(model, sys)?;
-            Ok((fields, Linear::Split(f)))
+            Ok((fields, Linear::Split(Box::new(f))))
         }
     }
 
     /// The active-set solve on the contact set `active` ([`super::active_set_solve`]).
-    pub fn active_set_solve(&self, model: &Model, sys: &System, active: &[bool]) -> Result<(Fields, usize), Error> {
+    pub fn active_set_solve(
+        &self,
+        model: &Model,
+        sys: &System,
+        active: &[bool],
+    ) -> Result<(Fields, usize), Error> {
         match self {
             Linear::Split(_) => super::active_set_solve(model, sys, active),
             Linear::Condensed(c) => c.active_set_solve(sys, active),

@@ -145,11 +145,14 @@ struct Projector<'a> {
 
 impl<'a> Projector<'a> {
     fn new(g_all: &[Vec<f64>], active: &'a [bool], precond: &'a dyn Fn(&[f64]) -> Vec<f64>) -> Self {
-        let mask = |v: &[f64]| -> Vec<f64> { v.iter().zip(active).map(|(v, &a)| if a { *v } else { 0.0 }).collect() };
+        let mask = |v: &[f64]| -> Vec<f64> {
+            v.iter().zip(active).map(|(v, &a)| if a { *v } else { 0.0 }).collect()
+        };
         let g: Vec<Vec<f64>> = g_all.iter().map(|gk| mask(gk)).collect();
         let bg: Vec<Vec<f64>> = g.iter().map(|gk| mask(&precond(gk))).collect();
         let m = g.len();
-        let c = nalgebra::DMatrix::<f64>::from_fn(m, m, |p, q| 0.5 * (dot(&g[p], &bg[q]) + dot(&g[q], &bg[p])));
+        let c =
+            nalgebra::DMatrix::<f64>::from_fn(m, m, |p, q| 0.5 * (dot(&g[p], &bg[q]) + dot(&g[q], &bg[p])));
         let (w, _) = super::rigid_split::pseudo_inverse(&c);
         Projector { g, bg, w, active, precond }
     }
@@ -226,8 +229,9 @@ pub fn solve(
         }
         // the gap everywhere, and the next set
         let pr = p.apply(&r);
-        let g: Vec<f64> =
-            (0..nc).map(|i| pr[i] - H[i] - G.iter().zip(&alpha).map(|(g, a)| g[i] * a).sum::<f64>()).collect();
+        let g: Vec<f64> = (0..nc)
+            .map(|i| pr[i] - H[i] - G.iter().zip(&alpha).map(|(g, a)| g[i] * a).sum::<f64>())
+            .collect();
         let next: Vec<bool> = (0..nc).map(|i| if active[i] { r[i] > 0.0 } else { g[i] < 0.0 }).collect();
         if next == active {
             break;
@@ -335,7 +339,7 @@ fn pcg(
         let pd_all = p.apply(&d);
         let pd: Vec<f64> = (0..nc).map(|i| if active[i] { pd_all[i] } else { 0.0 }).collect();
         let curv = dot(&d, &pd);
-        if !(curv > 0.0) {
+        if curv.is_nan() || curv <= 0.0 {
             return None;
         }
         let step = yz / curv;

@@ -206,7 +206,14 @@ pub fn info(
     weights: &[f64],
     copies: f64,
 ) -> crate::report::HalfSpaceInfo {
-    info_with_punch(young, poisson, plate, flexural_rigidity, total_load, rigid_punch_stiffness(t, weights, copies))
+    info_with_punch(
+        young,
+        poisson,
+        plate,
+        flexural_rigidity,
+        total_load,
+        rigid_punch_stiffness(t, weights, copies),
+    )
 }
 
 /// [`info`] with the rigid-punch stiffness already computed (by the matrix-free operator,

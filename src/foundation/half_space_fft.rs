@@ -70,7 +70,14 @@ pub struct FftFlexibility {
 impl FftFlexibility {
     /// The operator over the listed vertices (the numbering of
     /// [`super::half_space::flexibility`]), default [`Quadrature`].
-    pub fn new(grid: &VertexGridSpec, young: f64, poisson: f64, mirror_x: bool, mirror_y: bool, vertices: &[usize]) -> Self {
+    pub fn new(
+        grid: &VertexGridSpec,
+        young: f64,
+        poisson: f64,
+        mirror_x: bool,
+        mirror_y: bool,
+        vertices: &[usize],
+    ) -> Self {
         Self::with(grid, young, poisson, mirror_x, mirror_y, vertices, &Quadrature::default())
     }
 
@@ -324,9 +331,8 @@ impl FftFlexibility {
             .map(|&v| {
                 let (i, j) = self.grid.lattice(v);
                 let (fi, fj) = self.full_of(i, j);
-                let s: f64 = (0..4)
-                    .map(|a| phi_at(a, fi as i64 - CORNER[a].0, fj as i64 - CORNER[a].1))
-                    .sum();
+                let s: f64 =
+                    (0..4).map(|a| phi_at(a, fi as i64 - CORNER[a].0, fj as i64 - CORNER[a].1)).sum();
                 s * scale / self.multiplicity(i, j)
             })
             .collect()
