@@ -7,12 +7,13 @@
 //! $\mathbf g = 0$ satisfy eq. 24 exactly), and the smallest symmetric part of the plate.
 
 use crate::assembly::System;
-use crate::formulation::{self, bilateral, Fields, Formulation, Outcome};
+use crate::formulation::condensed::Linear;
+use crate::formulation::{self, matrix_free, Fields, Formulation, Outcome};
 use crate::lcp::{Settings, SolverKind};
 use crate::model::Model;
 use crate::post::Solved;
 use crate::report::{CertificateOut, ModelInfo, RunResult, Seconds, SolveInfo, Summary};
-use crate::scene::{Contact, FoundationModel, LcpChoice, Load, Scene, Theory};
+use crate::scene::{Contact, FormulationChoice, FoundationModel, LcpChoice, Load, Scene, Theory};
 use crate::sparse::{dot, norm_inf};
 use crate::Error;
 use std::collections::BTreeMap;
@@ -51,6 +52,8 @@ pub struct Analysis {
     pub active_set: Option<formulation::active_set::Info>,
     /// the memory estimate the run was admitted with ([`crate::resources`])
     pub estimate: crate::resources::Estimate,
+    /// what the matrix-free half-space solver did, when it solved the scene
+    pub matrix_free: Option<matrix_free::Info>,
 }
 
 /// LCP solver settings of a scene.
@@ -79,6 +82,47 @@ impl Default for Options {
     }
 }
 
+/// Which path solves a half-space scene (docs/method/half-space.md).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum HalfSpacePath {
+    /// the matrix-free path above [`MATRIX_FREE_MIN_CONTACT`] contact nodes (formulation and
+    /// LCP solver on auto, or formulation 2), the dense condensed path otherwise
+    #[default]
+    Auto,
+    /// dense T, condensed onto the contact nodes ([`formulation::condensed`])
+    Dense,
+    /// T by FFT convolution, pressures by active set + projected CG ([`matrix_free`])
+    MatrixFree,
+}
+
+/// `auto` solves a half-space matrix-free above this many contact nodes: the dense path holds
+/// several n_c² matrices (8 n_c² bytes each: 200 MB at 5000) and its dense factorizations and
+/// LCP grow like n_c³ (a dense Cholesky of order 4000 ≈ 0.6 s, ../shared/NOTES.md).
+pub const MATRIX_FREE_MIN_CONTACT: usize = 5000;
+
+/// Whether (and why) a scene is solved by the matrix-free half-space path.
+fn matrix_free_reason(scene: &Scene, model: &Model, path: HalfSpacePath) -> Option<String> {
+    let nc = model.contact_nodes.len();
+    // the FFT kernels are those of the vertex-bilinear pressure
+    if scene.foundation.model != FoundationModel::HalfSpace
+        || nc == 0
+        || scene.foundation.pressure != crate::scene::Pressure::Bilinear
+    {
+        return None;
+    }
+    let auto_solver = matches!(scene.solver.formulation, FormulationChoice::Auto | FormulationChoice::F2)
+        && scene.solver.lcp == LcpChoice::Auto;
+    match path {
+        HalfSpacePath::Dense => None,
+        HalfSpacePath::MatrixFree => Some("matrix-free half-space path requested".into()),
+        HalfSpacePath::Auto if auto_solver && nc > MATRIX_FREE_MIN_CONTACT => Some(format!(
+            "auto: {nc} contact nodes > {MATRIX_FREE_MIN_CONTACT} on a half-space, so the matrix-free path \
+             (the dense one holds n_c² matrices and grows like n_c³)"
+        )),
+        HalfSpacePath::Auto => None,
+    }
+}
+
 /// Run the analysis of a scene (validated first) with default options.
 pub fn analyse(scene: &Scene) -> Result<Analysis, Error> {
     analyse_with(scene, &Options::default())
@@ -86,6 +130,11 @@ pub fn analyse(scene: &Scene) -> Result<Analysis, Error> {
 
 /// Run the analysis of a scene (validated first).
 pub fn analyse_with(scene: &Scene, options: &Options) -> Result<Analysis, Error> {
+    analyse_on(scene, options, HalfSpacePath::Auto)
+}
+
+/// Run the analysis of a scene (validated first), a half-space by the given path.
+pub fn analyse_on(scene: &Scene, options: &Options, path: HalfSpacePath) -> Result<Analysis, Error> {
     scene.validate()?;
     if scene.has_cases() {
         return Err(Error::Unsupported(
@@ -108,9 +157,10 @@ pub fn analyse_with(scene: &Scene, options: &Options) -> Result<Analysis, Error>
         options.memory_budget,
     )?;
     let model = Model::new(scene);
+    let free_why = matrix_free_reason(scene, &model, path);
     let est = crate::resources::estimate_run(
         &model,
-        scene.foundation.model == FoundationModel::HalfSpace,
+        scene.foundation.model == FoundationModel::HalfSpace && free_why.is_none(),
         tensionless,
     );
     crate::resources::check(
@@ -125,14 +175,52 @@ pub fn analyse_with(scene: &Scene, options: &Options) -> Result<Analysis, Error>
     let progress =
         crate::progress::Progress::for_prediction(crate::resources::predicted_seconds(&est, tensionless));
     progress.stage(&format!("assembling {} DOFs, {} contact nodes", model.n_free, model.contact_nodes.len()));
-    let system = System::assemble(&model, scene);
+    let system = System::assemble_with(&model, scene, free_why.is_some());
     if tensionless && !model.rigid_modes.is_empty() {
         refuse_if_unsolvable(&model, &system)?;
     }
     seconds.assemble = t0.elapsed().as_secs_f64();
+    if let (Some(why), Some(op)) = (&free_why, system.T_op.as_deref()) {
+        progress.stage("matrix-free half-space: active set with projected conjugate gradients");
+        let (fields, info) =
+            matrix_free::solve(&model, &system, op, tensionless, &matrix_free::Settings::default())?;
+        let reason = format!(
+            "{why}: formulation 2 on the pressures (P = A K⁺ Aᵀ + T, K factorized once, T applied by FFT \
+             convolution, no n_c² array), primal–dual active set with projected conjugate gradients: {} \
+             active set(s), {} CG iterations, {} of {} nodes in contact",
+            info.outer,
+            info.inner,
+            info.contact,
+            model.contact_nodes.len()
+        );
+        seconds.lcp = info.setup_seconds + info.solve_seconds;
+        let tc = Instant::now();
+        let c = crate::certificate::certify(&model, &system, &fields, tensionless)?;
+        seconds.certificate = tc.elapsed().as_secs_f64();
+        seconds.total = t0.elapsed().as_secs_f64();
+        return Ok(Analysis {
+            model,
+            system,
+            fields,
+            formulation: tensionless.then_some(Formulation::F2),
+            reason,
+            outcome: None,
+            certificate: c.absolute,
+            relative: c.relative,
+            support_reaction: c.support_reaction,
+            balance: c.balance,
+            rigid_rank: None,
+            seconds,
+            active_set: None,
+            estimate: est,
+            matrix_free: Some(info),
+        });
+    }
     let tf = Instant::now();
     progress.stage("factorizing the bilateral system");
-    let (bil, factor) = bilateral::solve(&model, &system)?;
+    // a dense T (half-space) is never put inside a sparse factorization: condense onto it
+    let dense_t = scene.foundation.model == FoundationModel::HalfSpace;
+    let (bil, factor) = Linear::bilateral(&model, &system, dense_t)?;
     seconds.factorize = tf.elapsed().as_secs_f64();
     let r_scale = norm_inf(&bil.r);
     let mut rigid_rank = None;
@@ -149,13 +237,14 @@ pub fn analyse_with(scene: &Scene, options: &Options) -> Result<Analysis, Error>
         (fields, None, "the bilateral solution is in compression everywhere, so it is the tensionless solution: LCP skipped".into(), None)
     } else {
         let sparse = formulation::active_set::choose(scene, system.weights.len())?;
-        let attempt = match &sparse {
-            Some(why) => {
-                let (out, log) = try_active_set(&model, &system, &factor, &bil, &mut seconds, &progress)?;
+        // (the active-set solver is for Winkler foundations, whose factor is always the split one)
+        let attempt = match (&sparse, &factor) {
+            (Some(why), Linear::Split(split)) => {
+                let (out, log) = try_active_set(&model, &system, split, &bil, &mut seconds, &progress)?;
                 active_set = Some(log);
                 out.map(|(fields, rank)| (fields, rank, why.clone()))
             }
-            None => None,
+            _ => None,
         };
         match attempt {
             Some((fields, rank, why)) => {
@@ -209,6 +298,7 @@ pub fn analyse_with(scene: &Scene, options: &Options) -> Result<Analysis, Error>
         seconds,
         active_set,
         estimate: est,
+        matrix_free: None,
     })
 }
 
@@ -312,7 +402,7 @@ fn solve_with_fallback(
     model: &Model,
     system: &System,
     bil: &Fields,
-    factor: &formulation::rigid_split::SplitFactor,
+    factor: &Linear,
     first: Formulation,
     est: &crate::resources::Estimate,
     seconds: &mut Seconds,
@@ -382,7 +472,7 @@ fn solve_with_fallback(
                 }
             };
             let tp = Instant::now();
-            let (fields, rank) = formulation::polish(model, system, &out.fields);
+            let (fields, rank) = formulation::polish(model, system, factor, &out.fields);
             let tc = Instant::now();
             seconds.polish += (tc - tp).as_secs_f64();
             let certified = crate::certificate::certify(model, system, &fields, true);
@@ -540,7 +630,10 @@ pub fn report(scene: &Scene, a: &Analysis) -> RunResult {
         (None, Some(i)) if a.formulation.is_some() => {
             ("active-set".to_string(), a.model.contact_nodes.len(), i.iterations)
         }
-        _ => ("none".to_string(), 0, 0),
+        (None, _) => match &a.matrix_free {
+            Some(i) => (matrix_free::SOLVER_NAME.to_string(), a.model.contact_nodes.len(), i.inner),
+            None => ("none".to_string(), 0, 0),
+        },
     };
     let load_points = scene
         .loads
@@ -566,15 +659,22 @@ pub fn report(scene: &Scene, a: &Analysis) -> RunResult {
             contact_nodes: a.system.weights.len(),
             effects,
             half_space: (scene.foundation.model == FoundationModel::HalfSpace).then(|| {
-                crate::foundation::half_space::info(
+                let copies = a.model.mirror.copies();
+                let punch = match &a.system.T_op {
+                    Some(op) => op.rigid_punch_stiffness(&a.system.weights, copies),
+                    None => crate::foundation::half_space::rigid_punch_stiffness(
+                        &a.system.T,
+                        &a.system.weights,
+                        copies,
+                    ),
+                };
+                crate::foundation::half_space::info_with_punch(
                     scene.foundation.young,
                     scene.foundation.poisson,
                     (scene.plate.lx, scene.plate.ly),
                     a.model.material.flexural_rigidity(),
                     a.system.total_load,
-                    &a.system.T,
-                    &a.system.weights,
-                    a.model.mirror.copies(),
+                    punch,
                 )
             }),
         },

@@ -15,6 +15,10 @@ mod element_plates;
 mod formulations;
 #[path = "engine/half_space.rs"]
 mod half_space;
+#[path = "engine/half_space_fft.rs"]
+mod half_space_fft;
+#[path = "engine/half_space_matrix_free.rs"]
+mod half_space_matrix_free;
 #[path = "engine/invariants.rs"]
 mod invariants;
 #[path = "engine/sampling.rs"]

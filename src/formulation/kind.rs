@@ -12,7 +12,7 @@
 //! matches on formulation numbers: the scene's number becomes a [`Formulation`] here, and the
 //! result's number comes from [`Formulation::number`].
 
-use super::rigid_split::SplitFactor;
+use super::condensed::{self, Linear};
 use super::{f1, f2, f3, Fields, Outcome};
 use crate::assembly::System;
 use crate::lcp::Settings;
@@ -192,19 +192,23 @@ impl Formulation {
     }
 
     /// Build its LCP, solve it with `settings` and recover the fields. `factor` and `bilateral`
-    /// are the bilateral solve's factor and fields (formulation 3 condenses with them).
+    /// are the bilateral solve's factor and fields (formulation 3 condenses with them); with a
+    /// half-space the factor is the condensed one ([`Linear::Condensed`]: K factorized once, the
+    /// dense P̃ = A K⁺ Aᵀ + T), and formulations 2 and 3 are built from it.
     pub fn solve(
         self,
         model: &Model,
         system: &System,
-        factor: &SplitFactor,
+        factor: &Linear,
         bilateral: &Fields,
         settings: &Settings,
     ) -> Result<Outcome, Error> {
-        match self {
-            Formulation::F1 => f1::solve(system, settings),
-            Formulation::F2 => f2::solve(model, system, settings),
-            Formulation::F3 => f3::solve(system, factor, bilateral, settings),
+        match (self, factor) {
+            (Formulation::F1, _) => f1::solve(system, settings),
+            (Formulation::F2, Linear::Split(_)) => f2::solve(model, system, settings),
+            (Formulation::F2, Linear::Condensed(c)) => condensed::solve_f2(model, system, c, settings),
+            (Formulation::F3, Linear::Split(s)) => f3::solve(system, s, bilateral, settings),
+            (Formulation::F3, Linear::Condensed(c)) => condensed::solve_f3(system, c, bilateral, settings),
         }
     }
 }

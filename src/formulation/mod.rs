@@ -25,11 +25,13 @@
 
 pub mod active_set;
 pub mod bilateral;
+pub mod condensed;
 pub mod existence;
 pub mod f1;
 pub mod f2;
 pub mod f3;
 pub mod kind;
+pub mod matrix_free;
 pub mod polish;
 pub mod rigid_split;
 
@@ -121,7 +123,7 @@ pub fn condense(nc: usize, mut columns: impl FnMut(usize, usize) -> Mat<f64>) ->
 /// g = T r − A u
 #[allow(non_snake_case)]
 pub fn gap(sys: &System, u: &[f64], r: &[f64]) -> Vec<f64> {
-    let tr = sys.T.mul_vec(r);
+    let tr = sys.t_mul(r);
     let au = sys.A.mul_vec(u);
     tr.iter().zip(&au).map(|(a, b)| a - b).collect()
 }

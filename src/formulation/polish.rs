@@ -8,6 +8,7 @@
 //! rigid modes split off ([`super::rigid_split`]) and iterative refinement: it recomputes the
 //! fields to round-off, independently of the condensation that built the LCP.
 
+use super::condensed::Linear;
 use super::{rigid_split, Fields};
 use crate::assembly::System;
 use crate::model::Model;
@@ -41,10 +42,10 @@ pub fn active_set_solve(model: &Model, sys: &System, active: &[bool]) -> Result<
 /// the recomputed ones violate a sign condition beyond round-off ([`SIGN_REL`]). Also returns
 /// the number of rigid modes the contact set restrains (None: no rigid modes, or the solve
 /// failed).
-pub fn polish(model: &Model, sys: &System, raw: &Fields) -> (Fields, Option<usize>) {
+pub fn polish(model: &Model, sys: &System, linear: &Linear, raw: &Fields) -> (Fields, Option<usize>) {
     let r_max = norm_inf(&raw.r);
     let active: Vec<bool> = raw.r.iter().map(|&r| r > 0.0 && r > ACTIVE_REL * r_max).collect();
-    match active_set_solve(model, sys, &active) {
+    match linear.active_set_solve(model, sys, &active) {
         Ok((p, rank)) => {
             let rank = (!model.rigid_modes.is_empty()).then_some(rank);
             let g_scale = norm_inf(&raw.g).max(f64::MIN_POSITIVE);

@@ -22,6 +22,7 @@
 
 pub mod element_pressure;
 pub mod half_space;
+pub mod half_space_fft;
 pub mod winkler;
 
 use crate::element::{quadrature, PlateElement, Rect};
