@@ -212,37 +212,27 @@ impl System {
                     model.mirror.y,
                     &vertices,
                 )));
-            }
-        }
-        if found == FoundationModel::HalfSpace && nc > 0 && !matrix_free {
-            let grid = half_space::VertexGridSpec {
-                x0: model.region[0],
-                y0: model.region[2],
-                hx: model.hx,
-                hy: model.hy,
-                nx: model.nx,
-                ny: model.ny,
-            };
-            let (young, poisson) = (scene.foundation.young, scene.foundation.poisson);
-            let tm = if per_element {
-                // one constant pressure per element (src/foundation/element_pressure.rs)
-                let collocation = pressure == Pressure::ConstantCollocation;
-                element_pressure::half_space_flexibility(
-                    &grid,
-                    young,
-                    poisson,
-                    model.mirror.x,
-                    model.mirror.y,
-                    collocation,
-                )
             } else {
-                let vertices = half_space::contact_vertices(&model.vertex_contact);
-                half_space::flexibility(&grid, young, poisson, model.mirror.x, model.mirror.y, &vertices)
-            };
-            t.entries.reserve(nc * nc);
-            for j in 0..nc {
-                for i in 0..nc {
-                    t.push(i, j, tm[(i, j)]);
+                let tm = if per_element {
+                    // one constant pressure per element (src/foundation/element_pressure.rs)
+                    let collocation = pressure == Pressure::ConstantCollocation;
+                    element_pressure::half_space_flexibility(
+                        &grid,
+                        young,
+                        poisson,
+                        model.mirror.x,
+                        model.mirror.y,
+                        collocation,
+                    )
+                } else {
+                    let vertices = half_space::contact_vertices(&model.vertex_contact);
+                    half_space::flexibility(&grid, young, poisson, model.mirror.x, model.mirror.y, &vertices)
+                };
+                t.entries.reserve(nc * nc);
+                for j in 0..nc {
+                    for i in 0..nc {
+                        t.push(i, j, tm[(i, j)]);
+                    }
                 }
             }
         }
