@@ -88,8 +88,8 @@ mod reference;
 pub use reference::*;
 mod quantities;
 use quantities::*;
-mod sweep;
-pub use sweep::*;
+mod driver;
+pub use driver::*;
 mod render;
 pub use render::*;
 
