@@ -28,7 +28,7 @@
 //! with $\tilde P = A K^+ A^\top + T$, $\tilde H = A K^+ R$. $M + M^\top \succeq 0$, so Lemke either
 //! solves it or proves that no compressive reaction balances the load (net uplift).
 
-use super::{contact_w_dofs, gap, pick_pins, solve_lcp, Fields, Outcome};
+use super::{condense, contact_w_dofs, gap, pick_pins, solve_lcp, Fields, Outcome};
 use crate::assembly::System;
 use crate::lcp::{Lcp, Settings};
 use crate::model::Model;
@@ -118,16 +118,13 @@ impl PinnedInverse {
 
 /// The condensed contact matrix $\tilde P = A X A^\top + T$ (eq. 31 with $X = K^+$), dense
 /// $n_c \times n_c$, symmetrised: $X A^\top$ by blocks of [`super::BLOCK`] columns (bounds the
-/// dense right-hand-side memory), then one sparse–dense product.
+/// dense right-hand-side memory), one sparse–dense product per block ([`super::condense`]).
 #[allow(non_snake_case)]
 pub fn contact_matrix(sys: &System, X: &PinnedInverse) -> Mat<f64> {
     let nf = sys.K.nrows;
     let nc = sys.T.nrows;
-    let mut AY = Mat::<f64>::zeros(nc, nc);
     let a = sys.A.to_csc();
-    let mut c0 = 0;
-    while c0 < nc {
-        let c1 = (c0 + super::BLOCK).min(nc);
+    let mut P = condense(nc, |c0, c1| {
         let mut Y = Mat::<f64>::zeros(nf, c1 - c0);
         for &(i, j, v) in &sys.A.entries {
             if (c0..c1).contains(&i) {
@@ -135,18 +132,17 @@ pub fn contact_matrix(sys: &System, X: &PinnedInverse) -> Mat<f64> {
             }
         }
         X.apply_mat(&mut Y);
+        let mut AY = Mat::<f64>::zeros(nc, c1 - c0);
         faer::sparse::linalg::matmul::sparse_dense_matmul(
-            AY.as_mut().subcols_mut(c0, c1 - c0),
+            AY.as_mut(),
             faer::Accum::Replace,
             a.as_ref(),
             Y.as_ref(),
             1.0,
             faer::Par::Seq,
         );
-        c0 = c1;
-    }
-    // symmetrize: removes the O(ε‖P‖) asymmetry of the two triangular solves
-    let mut P = Mat::from_fn(nc, nc, |i, j| 0.5 * (AY[(i, j)] + AY[(j, i)]));
+        AY
+    });
     for &(i, j, v) in &sys.T.entries {
         P[(i, j)] += v;
     }

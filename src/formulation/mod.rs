@@ -41,7 +41,6 @@ pub use polish::{active_set_solve, polish};
 use crate::assembly::System;
 use crate::lcp::{self, Lcp, Settings, Solution, Status};
 use crate::model::Model;
-use crate::sparse::Triplets;
 use crate::Error;
 use faer::Mat;
 
@@ -126,17 +125,6 @@ pub fn gap(sys: &System, u: &[f64], r: &[f64]) -> Vec<f64> {
     let tr = sys.t_mul(r);
     let au = sys.A.mul_vec(u);
     tr.iter().zip(&au).map(|(a, b)| a - b).collect()
-}
-
-/// Dense product `S · X` for a sparse `S` and dense `X`.
-pub fn sparse_times_dense(s: &Triplets, x: &Mat<f64>) -> Mat<f64> {
-    let mut y = Mat::zeros(s.nrows, x.ncols());
-    for &(i, j, v) in &s.entries {
-        for c in 0..x.ncols() {
-            y[(i, c)] += v * x[(j, c)];
-        }
-    }
-    y
 }
 
 /// Solve an LCP built by a formulation; a ray or another failure becomes a typed error.
