@@ -259,3 +259,24 @@ fn issue_10_raft_formulation_2_with_lemke_is_solved_by_formulation_2() {
     assert_eq!(d.formulation, Some(tensionless::formulation::Formulation::F2), "{}", d.reason);
     assert!(rel(&d.fields.r, &b.fields.r) <= 1e-8);
 }
+
+// Fuzz findings of 2026-12-18 (`tensionless fuzz --scenes 6000 --seed 123456 --max-elements 6`,
+// tests/data/regressions/README.md): a point load exactly on a simply supported edge, on a soft
+// foundation (k·L⁴/D ≈ 1e-3). In the fuzzer's second unit system the load's reference coordinate
+// came out 1 − O(ε) instead of 1, ~ε of the load reached free nodes, and the soft foundation
+// turned that into deflections up to 2.2e-5 of max |w| that depended on the units. Now points
+// within `model::ON_SIDE` of an element side are snapped onto it. The test reruns the fuzzer's
+// own classifier on each shrunk scene with the scene's second unit system (Units::random of the
+// seed in the file name): all 12 runs (F1/F2/F3 × Lemke/BPP × two unit systems) must agree to
+// the fuzzer's field tolerance (1e-6 relative, with the round-off floors of
+// fuzz::field_floors), as every other scene of that campaign did.
+#[test]
+fn fuzz_finding_load_on_a_supported_edge_is_unit_independent() {
+    use tensionless::fuzz::{evaluate, Class, Config, Units};
+    for seed in ["8e71486631fe2eb1", "df7952a135579789", "d1383e3b65c68557"] {
+        let s = scene(&format!("load_on_support_units_{seed}"));
+        let seed = u64::from_str_radix(seed, 16).unwrap();
+        let report = evaluate(seed, &s, Units::random(seed), &Config::all());
+        assert_ne!(report.class, Class::Disagree, "{seed:x}: {} {}", report.kind, report.detail);
+    }
+}

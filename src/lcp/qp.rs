@@ -9,7 +9,12 @@
 //! tol_feas = 1e-12`; at clarabel's defaults complementarity reaches only $10^{-7}\dots10^{-5}$),
 //! retried once at `1e-10` when clarabel stalls at `1e-12` (`InsufficientProgress`, about 0.2 % of
 //! small random SPD problems).
-//! The result is `z = x`, `w = q + M z`, certified like every other solver; clarabel's
+//! clarabel's tolerances are absolute as well as relative, so the QP is first put in the
+//! equilibrated units of [`super::scaling`] (symmetric Ruiz, $\tilde M = D M D$, $\tilde q =
+//! \sigma D q$ with $\lVert\tilde q\rVert_\infty \approx 1$; skipped when
+//! `Settings::equilibrate` is off): without it a problem with $\lVert q\rVert_\infty = 7\cdot10^{-4}$
+//! stopped on the absolute gap $10^{-12}$ with $z$ off by $10^{-6}$ of its scale.
+//! The result is `z = D z̃ / σ = x`, `w = q + M z` in the caller's units, certified like every other solver; clarabel's
 //! `Solved`/`AlmostSolved`/`InsufficientProgress` (the last iterate is often accurate at these
 //! tolerances) is `Solved` if the certificate passes and [`Status::Inaccurate`] if not. A dual-infeasible
 //! QP (unbounded below) means, for PSD $M$, that the LCP has no feasible point:
@@ -19,6 +24,7 @@
 //! KKT system is a different LCP. Positive semidefiniteness is not checked; clarabel reports
 //! trouble on an indefinite $P$ as a status.
 
+use super::scaling::Scaling;
 use super::{Info, Lcp, LcpError, Settings, Solution, SolverKind, Status};
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{DefaultSettingsBuilder, DefaultSolver, IPSolver, NonnegativeConeT, SolverStatus};
@@ -54,13 +60,19 @@ pub(crate) fn solve(lcp: &Lcp, settings: &Settings) -> Result<Solution, LcpError
             Info::default(),
         ));
     }
+    // the symmetric part (M is symmetric to 1e-12 relative), in equilibrated units
+    let msym = faer::Mat::from_fn(n, n, |i, j| 0.5 * (lcp.m[(i, j)] + lcp.m[(j, i)]));
+    let scaling =
+        if settings.equilibrate { Scaling::equilibrate(&msym, &lcp.q) } else { Scaling::identity(n) };
+    let mt = scaling.scale_matrix(&msym);
+    let qt = scaling.scale_q(&lcp.q);
     // P: upper triangle, column by column
     let mut colptr = vec![0usize];
     let mut rowval = Vec::new();
     let mut nzval = Vec::new();
     for j in 0..n {
         for i in 0..=j {
-            let v = 0.5 * (lcp.m[(i, j)] + lcp.m[(j, i)]);
+            let v = mt[(i, j)];
             if v != 0.0 {
                 rowval.push(i);
                 nzval.push(v);
@@ -84,18 +96,19 @@ pub(crate) fn solve(lcp: &Lcp, settings: &Settings) -> Result<Solution, LcpError
             .tol_feas(tol)
             .build()
             .map_err(|e| LcpError::Settings(format!("clarabel settings: {e}")))?;
-        let mut solver = DefaultSolver::new(&p, &lcp.q, &a, &b, &[NonnegativeConeT(n)], cs)
+        let mut solver = DefaultSolver::new(&p, &qt, &a, &b, &[NonnegativeConeT(n)], cs)
             .map_err(|e| LcpError::Settings(format!("clarabel rejected the problem: {e}")))?;
         solver.solve();
         iterations += solver.solution.iterations as usize;
         Ok((solver.solution.status, solver.solution.x.clone()))
     };
-    let (mut cstatus, mut z) = attempt(1e-12)?;
+    let (mut cstatus, mut zt) = attempt(1e-12)?;
     let mut retried = "";
     if matches!(cstatus, SolverStatus::InsufficientProgress | SolverStatus::NumericalError) {
-        (cstatus, z) = attempt(1e-10)?;
+        (cstatus, zt) = attempt(1e-10)?;
         retried = " (retried at 1e-10 after stalling at 1e-12)";
     }
+    let z = scaling.unscale_z(&zt);
     let (claimed, on_fail) = match cstatus {
         SolverStatus::Solved | SolverStatus::AlmostSolved | SolverStatus::InsufficientProgress => {
             (Status::Solved, Status::Inaccurate)

@@ -342,7 +342,10 @@ impl Model {
         modes
     }
 
-    /// The element containing a point of the modelled region, and the reference coordinates.
+    /// The element containing a point of the modelled region, and the reference coordinates
+    /// (snapped onto the element's sides, [`snap_reference`]). A point on an inter-element side
+    /// takes the element with the larger index along x (and y); since the plate elements are
+    /// conforming in w, the nodal load of a point load on a side is the same from either element.
     pub fn locate(&self, x: f64, y: f64) -> (usize, f64, f64) {
         let fx = ((x - self.region[0]) / self.hx).floor();
         let fy = ((y - self.region[2]) / self.hy).floor();
@@ -350,21 +353,20 @@ impl Model {
         let iy = (fy.max(0.0) as usize).min(self.ny - 1);
         let e = iy * self.nx + ix;
         let (xi, eta) = self.elements[e].rect.to_reference(x, y);
-        (e, xi.clamp(-1.0, 1.0), eta.clamp(-1.0, 1.0))
+        (e, snap_reference(xi), snap_reference(eta))
     }
 
     /// Every element whose closed rectangle contains the point (1 inside an element, 2 on an
     /// inter-element side, up to 4 at a vertex), with the point's reference coordinates in each.
     /// Fields that are discontinuous between elements (moments, shears) are averaged over these,
     /// which keeps the reported values independent of the element numbering — and hence of the
-    /// symmetry used.
+    /// symmetry used. "On a side" is [`ON_SIDE`] in units of the element size.
     pub fn locate_all(&self, x: f64, y: f64) -> Vec<(usize, f64, f64)> {
-        let tol = 1e-9;
         let fx = (x - self.region[0]) / self.hx;
         let fy = (y - self.region[2]) / self.hy;
         let cand = |f: f64, n: usize| -> Vec<usize> {
             let r = f.round();
-            if (f - r).abs() <= tol {
+            if (f - r).abs() <= ON_SIDE {
                 let k = r as i64;
                 [k - 1, k].into_iter().filter(|&i| i >= 0 && (i as usize) < n).map(|i| i as usize).collect()
             } else {
@@ -376,7 +378,7 @@ impl Model {
             for ix in cand(fx, self.nx) {
                 let e = iy * self.nx + ix;
                 let (xi, eta) = self.elements[e].rect.to_reference(x, y);
-                out.push((e, xi.clamp(-1.0, 1.0), eta.clamp(-1.0, 1.0)));
+                out.push((e, snap_reference(xi), snap_reference(eta)));
             }
         }
         out
@@ -406,5 +408,25 @@ impl Model {
     /// Expand a free-DOF vector to all DOFs (constrained DOFs are zero).
     pub fn expand(&self, u_free: &[f64]) -> Vec<f64> {
         self.free_index.iter().map(|fi| fi.map_or(0.0, |i| u_free[i])).collect()
+    }
+}
+
+/// A point within `ON_SIDE` element sizes of an element side lies on it. The scene's
+/// coordinates and the generated node coordinates each carry rounding of a few ε·L/h (below
+/// 1e-12 for meshes of up to 10⁴ elements a side), so a load typed at a node or on a mesh line,
+/// in any unit system, is found exactly there; without the snap a load on a supported edge
+/// leaked ~ε of itself into the free nodes, which a soft foundation amplified into deflections
+/// that depended on the units (fuzz findings of 2026-12-18, tests/data/regressions/README.md).
+pub const ON_SIDE: f64 = 1e-9;
+
+/// A reference coordinate clamped to [−1, 1] and snapped onto ±1 within `2·ON_SIDE` (the
+/// reference interval is two element sizes long).
+pub fn snap_reference(xi: f64) -> f64 {
+    if (xi - 1.0).abs() <= 2.0 * ON_SIDE {
+        1.0
+    } else if (xi + 1.0).abs() <= 2.0 * ON_SIDE {
+        -1.0
+    } else {
+        xi.clamp(-1.0, 1.0)
     }
 }

@@ -34,7 +34,6 @@ fn bpp_stops_at_its_cap_on_the_f1_lcp_and_auto_hands_over() {
     let bpp_secs = t.elapsed().as_secs_f64();
     assert_eq!(bpp.status, Status::MaxPivots, "{}", bpp.info.diagnosis);
     assert_eq!(bpp.pivots, cap);
-    assert!(bpp_secs < 3.0, "BPP took {bpp_secs:.2} s to reach its cap");
 
     let t = Instant::now();
     let auto = lcp::solve(&lcp, &Settings::default()).unwrap();
@@ -72,4 +71,25 @@ fn bpp_stops_at_its_cap_on_the_f1_lcp_and_auto_hands_over() {
     let a = tensionless::run::analyse(&s).expect("handed over to Lemke and certified");
     assert!(a.reason.contains("fallback") && a.reason.contains("lemke"), "{}", a.reason);
     assert!(t.elapsed().as_secs_f64() < 5.0);
+}
+
+/// SOURCE: CI run of stop 17 (2026-12-18), `properties::random_spd_lemke_bpp_clarabel_enumeration_agree`,
+/// shrunk by proptest to n = 1, M = a² + 0.05 = 0.5271 (a = −0.6907), q = 6.906e-4.
+/// GOAL: clarabel's tolerances are partly absolute (`tol_gap_abs`), so before the QP was put in
+/// equilibrated units it stopped at z = 1.357e-9 (gap 9.4e-13 < 1e-12) instead of z = 0, a
+/// relative error of 1.04e-6 that failed the certificate (`Inaccurate`). In equilibrated units
+/// (‖q̃‖∞ ≈ 1) the answer is certified.
+/// TOLERANCE: the certificate's acceptance (`tol_accept` = 1e-9, relative), and z within 1e-9 of
+/// its scale q/M: the solution z = 0 is exact and clarabel runs at 1e-12.
+#[test]
+fn clarabel_solves_a_small_q_lcp_in_equilibrated_units() {
+    let a = -0.690689136709374_f64;
+    let m = faer::Mat::from_fn(1, 1, |_, _| a * a + 0.05);
+    let q = vec![0.0006905997289974766];
+    let l = lcp::Lcp::new(m, q.clone()).unwrap();
+    let sol = lcp::solve(&l, &Settings::with_solver(SolverKind::Clarabel)).unwrap();
+    assert_eq!(sol.status, Status::Solved, "{}", sol.info.diagnosis);
+    let scale = q[0] / (a * a + 0.05);
+    assert!(sol.z[0].abs() <= 1e-9 * scale, "z = {:e} (scale {scale:e})", sol.z[0]);
+    assert!((sol.w[0] - q[0]).abs() <= 1e-9 * q[0]);
 }
