@@ -1,5 +1,11 @@
 //! Property tests on random LCPs (proptest, 64 cases per property).
 //!
+//! DETERMINISM: the spec check draws the same cases on every run (a fixed seed, [`config`]), so
+//! a red CI run is a regression, not a new draw; `PROPTEST_RNG_SEED=N PROPTEST_CASES=M cargo
+//! test --release --test lcp properties` explores other draws (done for 60 × 64 fresh seeds
+//! per property on 2026-12-18 with no failure after the clarabel scaling fix). Failures found so
+//! far are replayed first from `properties.proptest-regressions`.
+//!
 //! SOURCES of the guarantees checked: Cottle, Pang & Stone (1992), *The Linear Complementarity
 //! Problem*: Thm 3.3.7 (P-matrix ⇔ unique solution for every q), Thm 4.4.13 (copositive-plus M:
 //! Lemke ends in a solution or in a secondary ray that proves infeasibility), §4.9
@@ -145,8 +151,18 @@ fn assert_same_basis_as_enumeration(lcp: &Lcp, sol: &Solution) -> Result<(), Tes
     Ok(())
 }
 
+/// 64 cases (or `PROPTEST_CASES`), a fixed seed unless `PROPTEST_RNG_SEED` is set.
+fn config() -> ProptestConfig {
+    let cases = std::env::var("PROPTEST_CASES").ok().and_then(|s| s.parse().ok()).unwrap_or(64);
+    let mut c = ProptestConfig { cases, ..ProptestConfig::default() };
+    if std::env::var_os("PROPTEST_RNG_SEED").is_none() {
+        c.rng_seed = proptest::test_runner::RngSeed::Fixed(20_261_218);
+    }
+    c
+}
+
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(64))]
+    #![proptest_config(config())]
 
     /// SPD: Lemke, BPP, clarabel and enumeration agree.
     #[test]
