@@ -280,3 +280,20 @@ fn fuzz_finding_load_on_a_supported_edge_is_unit_independent() {
         assert_ne!(report.class, Class::Disagree, "{seed:x}: {} {}", report.kind, report.detail);
     }
 }
+// Fuzz findings of 2026-12-18 once the generator drew `foundation.pressure = "constant"` and
+// `"constant-collocation"` (`tensionless fuzz --scenes 1000 --seed 777 --max-elements 6`: 124 of
+// 1000 scenes panicked): with one pressure unknown per element, the ordering of the saddle
+// matrix looked up each contact row's anchor DOFs as if the row were a contact *node*
+// (`model.contact_nodes[c]`), out of bounds when supports leave fewer contact vertices than
+// elements (here a 2 × 2 plate supported on all four edges). Now a per-element row is anchored
+// to its element's DOFs. And the fuzzer's own balance check integrated every pressure as
+// vertex-bilinear (same out-of-bounds, or a wrong balance). GOAL: all 12 runs certified and in
+// agreement (the fuzzer's classifier and tolerances, docs/robustness.md §6).
+#[test]
+fn fuzz_finding_constant_pressure_on_a_supported_plate_is_solved() {
+    use tensionless::fuzz::{evaluate, Class, Config, Units};
+    let s = scene("constant_pressure_supported_panic");
+    let seed = 0x52aa56b7b86a3783u64;
+    let report = evaluate(seed, &s, Units::random(seed), &Config::all());
+    assert_eq!(report.class, Class::Agree, "{}: {}", report.kind, report.detail);
+}

@@ -198,17 +198,25 @@ impl SplitFactor {
         let f0 = if na == 0 {
             Factor::cholesky(&s0, "plate stiffness K")?
         } else {
-            // each contact row ordered with its node's DOFs (factorization::Ldlt::with_anchors)
+            // each contact row ordered with the DOFs it couples (factorization::Ldlt::with_anchors):
+            // its node's, or its element's for one constant pressure per element
             let dpn = model.dofs_per_node;
-            let node_of_row: Vec<usize> = match masked {
+            let unknown_of_row: Vec<usize> = match masked {
                 Some(_) => (0..na).collect(),
                 None => (0..active.len()).filter(|&i| active[i]).collect(),
             };
-            let anchors: Vec<Vec<usize>> = node_of_row
+            let free_dofs = |nodes: &[usize]| -> Vec<usize> {
+                nodes.iter().flat_map(|&n| (0..dpn).filter_map(move |d| model.free_index[n * dpn + d])).collect()
+            };
+            let per_element = sys.pressure != crate::scene::Pressure::Bilinear;
+            let anchors: Vec<Vec<usize>> = unknown_of_row
                 .iter()
                 .map(|&c| {
-                    let node = model.contact_nodes[c];
-                    (0..dpn).filter_map(|d| model.free_index[node * dpn + d]).collect()
+                    if per_element {
+                        free_dofs(&model.elements[c].nodes)
+                    } else {
+                        free_dofs(&[model.contact_nodes[c]])
+                    }
                 })
                 .collect();
             Factor::ldlt(&s0, masked.flatten(), Some((nf, &anchors)), what)?

@@ -8,7 +8,10 @@
 //! with load(v) = ∫ q v dA from the **scene's** loads (not the assembled load vector),
 //! reaction(v) = ∫ p v dA of the contact pressure p = Σᵢ rᵢ Hᵢ (bilinear on the element
 //! vertices, integrated here element by element with a 2 × 2 Gauss rule, exact for
-//! bilinear × linear; not the engine's weights or A), and support(v) the virtual work of the
+//! bilinear × linear; not the engine's weights or A) — or, for one constant pressure per
+//! element (`foundation.pressure = "constant"`, `"constant-collocation"`), p = Σₑ rₑ χₑ, whose
+//! work is Σₑ rₑ |e| v(cₑ) exactly (v is linear; the collocated resultant |e| rₑ at the centre
+//! does the same work), and support(v) the virtual work of the
 //! support reactions R_fixed − K_fixed u − A_fixedᵀ r (K_fixed u formed as K_fixed v, v the
 //! elastic part: analytically equal) against v on the constrained DOFs (the
 //! support force, and for clamped or Kirchhoff slope DOFs the reaction couples). v = 1 gives the
@@ -87,10 +90,23 @@ fn load_scale(scene: &Scene) -> f64 {
 }
 
 /// ∫ p (c₀ + c₁x + c₂y) dA over the modelled region, p bilinear on the vertices (r at the
-/// contact vertices, 0 at the others).
+/// contact vertices, 0 at the others), or constant per element.
 fn reaction_work(a: &Analysis, c: [f64; 3]) -> f64 {
     let m = &a.model;
     let r = &a.fields.r;
+    if a.system.pressure != crate::scene::Pressure::Bilinear {
+        // one constant pressure per element, r[e] for element e (Model::elements order)
+        return m
+            .elements
+            .iter()
+            .zip(r)
+            .map(|(e, re)| {
+                let x = m.region[0] + (e.ix as f64 + 0.5) * m.hx;
+                let y = m.region[2] + (e.iy as f64 + 0.5) * m.hy;
+                re * m.hx * m.hy * (c[0] + c[1] * x + c[2] * y)
+            })
+            .sum();
+    }
     let g = 1.0 / 3f64.sqrt();
     let mut total = 0.0;
     for e in &m.elements {

@@ -2,8 +2,8 @@
 //! random small scenes, plus the consistent change of units the runner solves a second time.
 
 use crate::scene::{
-    Contact, Edge, Foundation, FoundationModel, Interpolation, Load, Mesh, Plate, Scene, SupportKind,
-    Symmetry, Theory,
+    Contact, Edge, Foundation, FoundationModel, Interpolation, Load, Mesh, Plate, Pressure, Scene,
+    SupportKind, Symmetry, Theory,
 };
 
 /// splitmix64 (Steele, Lea & Flood 2014): a 64-bit state, passes BigCrush, and every seed gives
@@ -234,6 +234,12 @@ fn try_generate(rng: &mut Rng, opts: &GenOptions) -> Scene {
     };
     if rng.chance(0.15) {
         foundation = foundation.with_contact(Contact::Bilateral);
+    }
+    // the pressure discretization (docs/method/foundations.md §6): 20 % one constant pressure
+    // per element, Galerkin or collocated
+    if rng.chance(0.2) {
+        let p = if rng.chance(0.5) { Pressure::Constant } else { Pressure::ConstantCollocation };
+        foundation = foundation.with_pressure(p);
     }
     let mut scene = Scene::new(plate, Mesh::new(nx, ny), foundation);
     // symmetric scenes (so that `symmetry = "auto"` models a half or a quarter)
