@@ -19,6 +19,7 @@ use crate::foundation::{element_pressure, half_space, half_space_fft, winkler};
 use crate::model::Model;
 use crate::scene::{Edge, FoundationModel, Load, Pressure, Scene};
 use crate::sparse::Triplets;
+use nalgebra::DVector;
 
 /// The assembled system.
 #[allow(non_snake_case)]
@@ -239,7 +240,11 @@ impl System {
         // Loads.
         let mut model_load = 0.0;
         for load in scene.loads.iter().chain(scene.self_weight().as_ref()) {
-            model_load += add_load(model, load, &mut f_all);
+            model_load += add_load(model, load, &mut |e, fe| {
+                for (l, g) in model.element_dofs(&model.elements[e]).into_iter().enumerate() {
+                    f_all[g] += fe[l];
+                }
+            });
         }
         let mut r = vec![0.0; nf];
         let mut r_fixed = vec![0.0; model.n_fixed];
@@ -272,17 +277,28 @@ impl System {
     }
 }
 
-/// Scatter one load's consistent nodal forces into `f` (all DOFs); returns its vertical
-/// resultant on the modelled part.
-fn add_load(model: &Model, load: &Load, f: &mut [f64]) -> f64 {
+/// The consistent load vector of element `e` (local DOF order): the sum of what every load of
+/// the scene (the self-weight included) puts on that element, as assembled into $R$. For the
+/// golden element data (src/golden/matrices.rs).
+pub fn element_load(model: &Model, scene: &Scene, e: usize) -> DVector<f64> {
+    let n = model.element.node_ref_coords().len() * model.dofs_per_node;
+    let mut out = DVector::zeros(n);
+    for load in scene.loads.iter().chain(scene.self_weight().as_ref()) {
+        add_load(model, load, &mut |k, fe| {
+            if k == e {
+                out += fe;
+            }
+        });
+    }
+    out
+}
+
+/// Hand one load's consistent nodal forces, element by element (element index, element load
+/// vector), to `sink`; returns its vertical resultant on the modelled part.
+fn add_load(model: &Model, load: &Load, sink: &mut dyn FnMut(usize, &DVector<f64>)) -> f64 {
     let el = model.element;
     let [x0, x1, y0, y1] = model.region;
     let tol = 1e-9 * model.hx.min(model.hy);
-    let scatter = |f: &mut [f64], e: usize, fe: &nalgebra::DVector<f64>| {
-        for (l, g) in model.element_dofs(&model.elements[e]).into_iter().enumerate() {
-            f[g] += fe[l];
-        }
-    };
     match load {
         Load::Point { x, y, force } => {
             if *x < x0 - tol || *y < y0 - tol {
@@ -297,12 +313,12 @@ fn add_load(model: &Model, load: &Load, f: &mut [f64]) -> f64 {
             }
             let (e, xi, eta) = model.locate(*x, *y);
             let n = el.w_shape(&model.elements[e].rect, xi, eta);
-            scatter(f, e, &(n * (force * factor)));
+            sink(e, &(n * (force * factor)));
             force * factor
         }
         Load::Uniform { pressure } => {
             for (e, elem) in model.elements.iter().enumerate() {
-                scatter(f, e, &el.pressure_load(&elem.rect, *pressure, (-1.0, 1.0), (-1.0, 1.0)));
+                sink(e, &el.pressure_load(&elem.rect, *pressure, (-1.0, 1.0), (-1.0, 1.0)));
             }
             pressure * (x1 - x0) * (y1 - y0)
         }
@@ -319,7 +335,7 @@ fn add_load(model: &Model, load: &Load, f: &mut [f64]) -> f64 {
                 }
                 let (xi0, eta0) = r.to_reference(cx0, cy0);
                 let (xi1, eta1) = r.to_reference(cx1, cy1);
-                scatter(f, e, &el.pressure_load(r, *pressure, (xi0, xi1), (eta0, eta1)));
+                sink(e, &el.pressure_load(r, *pressure, (xi0, xi1), (eta0, eta1)));
                 total += pressure * (cx1 - cx0) * (cy1 - cy0);
             }
             total
@@ -334,7 +350,7 @@ fn add_load(model: &Model, load: &Load, f: &mut [f64]) -> f64 {
             };
             for (e, elem) in model.elements.iter().enumerate() {
                 if pick(elem.ix, elem.iy) {
-                    scatter(f, e, &el.edge_moment_load(&elem.rect, side, *moment));
+                    sink(e, &el.edge_moment_load(&elem.rect, side, *moment));
                 }
             }
             0.0

@@ -64,10 +64,29 @@ pub(super) fn index_at(p: &[Seg], i: usize) -> Option<usize> {
     }
 }
 
-/// The rule for a path of a result JSON.
-pub(super) fn result_rule(p: &[Seg]) -> Rule {
+/// The rule for a path of a result JSON; `u` gives the DOFs per node and the component names
+/// of the `discrete` block's `u` ([`u_components`]).
+pub(super) fn result_rule(p: &[Seg], u: &(usize, Vec<String>)) -> Rule {
     let rel = |class: &str| Rule::Relative { tol: tol::RESULT, class: class.into(), family: class.into() };
     match key_at(p, 0) {
+        "discrete" => match key_at(p, 1) {
+            "u" => {
+                let (dpn, names) = u;
+                let c = index_at(p, 2).map(|i| i % (*dpn).max(1)).unwrap_or(0);
+                // one class per unit, as mx, my, mxy share one: the slopes θx, θy (w_x, w_y)
+                // together (a beam-like plate's θy is round-off beside its θx)
+                match names.get(c).map_or("?", String::as_str) {
+                    "theta_x" | "theta_y" | "w_x" | "w_y" => rel("u.slope"),
+                    other => rel(&format!("u.{other}")),
+                }
+            }
+            "r" => rel("reaction"),
+            // g = T r − A u: measured against A u (with the plate in contact everywhere the
+            // gaps themselves are round-off)
+            "g" | "au" => rel("weighted deflection"),
+            "model" => ordering_rule(&p[2..]),
+            _ => Rule::Exact,
+        },
         "solve" => match key_at(p, 1) {
             "seconds" => Rule::Ignored("timings (zeroed in golden files)"),
             "certificate" | "certificate_relative" | "balance" => Rule::Ignored("round-off diagnostics"),
@@ -126,13 +145,18 @@ pub(super) fn lcp_rule(p: &[Seg], layout: &Layout) -> Rule {
         }
         "basis" | "pivots" => Rule::ExactUnlessDegenerate,
         "degenerate" => Rule::Ignored("derived from z and w"),
-        "model" => match key_at(p, 1) {
-            "nodes" | "region" => rel(tol::GEOMETRY, "model.nodes".into(), "model.nodes".into()),
-            "contact_weights" => {
-                rel(tol::GEOMETRY, "model.contact_weights".into(), "model.contact_weights".into())
-            }
-            _ => Rule::Exact,
-        },
+        "model" => ordering_rule(&p[1..]),
+        _ => Rule::Exact,
+    }
+}
+
+/// The rule for a path inside an ordering block ([`ordering`]): geometry relative, the rest
+/// exact.
+pub(super) fn ordering_rule(p: &[Seg]) -> Rule {
+    let rel = |class: &str| Rule::Relative { tol: tol::GEOMETRY, class: class.into(), family: class.into() };
+    match key_at(p, 0) {
+        "nodes" | "region" => rel("model.nodes"),
+        "contact_weights" => rel("model.contact_weights"),
         _ => Rule::Exact,
     }
 }
@@ -569,7 +593,8 @@ pub fn compare_result_text(
         (Ok(g), Ok(f)) => (g, f),
         (Err(e), _) | (_, Err(e)) => return (error_row(file, FileStatus::Error, e), vec![]),
     };
-    let rule = result_rule;
+    let u = u_components(&fresh);
+    let rule = |p: &[Seg]| result_rule(p, &u);
     let mut cmp = Cmp::new(file, "result", &rule);
     cmp.degenerate_problem = degenerate;
     cmp.run(&golden, &fresh)
@@ -702,6 +727,17 @@ pub fn check_generation(dir: &Path, g: &Generation) -> Result<Report, Error> {
                 None => report.files.push(error_row(&rel, FileStatus::Missing, String::new())),
                 Some(t) => {
                     let (row, cs) = compare_lcp_text(&rel, &t, doc);
+                    merge(cs);
+                    report.files.push(row);
+                }
+            }
+        }
+        if let Some(doc) = &c.matrices {
+            let rel = format!("matrices/{name}.json");
+            match read(&rel)? {
+                None => report.files.push(error_row(&rel, FileStatus::Missing, String::new())),
+                Some(t) => {
+                    let (row, cs) = compare_matrices_text(&rel, &t, doc);
                     merge(cs);
                     report.files.push(row);
                 }

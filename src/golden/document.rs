@@ -22,21 +22,14 @@ pub(super) fn dof_names(element: &str) -> &'static [&'static str] {
 ///   (`"z"`/`"w"` per index: which one is basic), `scaling` (`{row, col, q_scale}` or `null`);
 /// * `contact`: the contact nodes (indices into `model.contact_nodes`) with a positive reaction;
 ///   `degenerate`: the LCP indices where `zᵢ` and `wᵢ` are both zero to [`tol::DEGENERATE`];
-/// * `model`: `theory`, `element`, `symmetry`, `copies`, `region` `[x0, x1, y0, y1]`, `nx`,
-///   `ny` (elements of the modelled part), `dofs_per_node`, `dof_names`, `nodes` (`[x, y]` per
-///   node id), `free_dofs` (`[node, component]` per free DOF index), `contact_nodes` (node ids),
-///   `contact_vertices` (`[ix, iy]` vertex lattice indices), `contact_weights` (∫Hᵢ dS over the
-///   modelled part: gapᵢ = gᵢ / weightᵢ), `rigid_modes` (their number).
+/// * `model`: the ordering block ([`ordering`]).
 pub fn lcp_document(case: &str, a: &Analysis) -> Option<(Value, bool)> {
     let outcome = a.outcome.as_ref()?;
     let lcp = outcome.lcp.as_ref()?;
     let sol = outcome.solution.as_ref()?;
     let f = a.formulation?;
-    let m = &a.model;
-    let nf = m.n_free;
     let nc = a.system.weights.len();
-    let nr = m.rigid_modes.len();
-    let (zb, wb) = f.variables(m, nc);
+    let (zb, wb) = f.variables(&a.model, nc);
     let json_blocks = |b: Vec<Block>| -> Vec<Value> {
         b.iter()
             .map(|b| json!({ "name": b.name, "start": b.start, "len": b.len, "meaning": b.meaning }))
@@ -45,22 +38,6 @@ pub fn lcp_document(case: &str, a: &Analysis) -> Option<(Value, bool)> {
     let (zb, wb) = (json_blocks(zb), json_blocks(wb));
     let n = lcp.n();
     let rows: Vec<Vec<f64>> = (0..n).map(|i| (0..n).map(|j| lcp.m[(i, j)]).collect()).collect();
-    let dpn = m.dofs_per_node;
-    let free_dofs: Vec<[usize; 2]> = {
-        let mut v = vec![[0, 0]; nf];
-        for (g, fi) in m.free_index.iter().enumerate() {
-            if let Some(i) = fi {
-                v[*i] = [g / dpn, g % dpn];
-            }
-        }
-        v
-    };
-    let mut vertices = vec![[0usize, 0usize]; nc];
-    for (k, c) in m.vertex_contact.iter().enumerate() {
-        if let Some(c) = c {
-            vertices[*c] = [k % (m.nx + 1), k / (m.nx + 1)];
-        }
-    }
     let basis: Option<Vec<&str>> =
         sol.info.basis.as_ref().map(|b| b.iter().map(|v| if *v == Basic::Z { "z" } else { "w" }).collect());
     let mut doc = json!({
@@ -78,23 +55,7 @@ pub fn lcp_document(case: &str, a: &Analysis) -> Option<(Value, bool)> {
         "w": sol.w,
         "basis": basis,
         "scaling": sol.info.scaling.as_ref().map(|s| json!({ "row": s.row, "col": s.col, "q_scale": s.q_scale })),
-        "model": {
-            "theory": if m.element.name() == "kirchhoff-bfs" { "kirchhoff" } else { "mindlin" },
-            "element": m.element.name(),
-            "symmetry": m.mirror.name(),
-            "copies": m.mirror.copies(),
-            "region": m.region,
-            "nx": m.nx,
-            "ny": m.ny,
-            "dofs_per_node": dpn,
-            "dof_names": dof_names(m.element.name()),
-            "nodes": m.nodes,
-            "free_dofs": free_dofs,
-            "contact_nodes": m.contact_nodes,
-            "contact_vertices": vertices,
-            "contact_weights": a.system.weights,
-            "rigid_modes": nr,
-        },
+        "model": ordering(a),
     });
     let layout = Layout::of(&doc);
     let (contact, degenerate) = layout.contact_and_degenerate(&doc);
@@ -226,6 +187,9 @@ pub fn manifest(g: &Generation) -> Value {
                 vec![format!("scenes/{}.toml", c.case.name), format!("results/{}.json", c.case.name)];
             if c.lcp.is_some() {
                 files.push(format!("lcp/{}.json", c.case.name));
+            }
+            if c.matrices.is_some() {
+                files.push(format!("matrices/{}.json", c.case.name));
             }
             json!({
                 "name": c.case.name,

@@ -1,89 +1,18 @@
-//! Golden files on disk: the deterministic pretty JSON they are written in ([`pretty`]), the
-//! list of files of a generation and their atomic writing.
+//! Golden files on disk: the JSON they are written in ([`pretty`], the report layer's writer),
+//! the list of files of a generation and their atomic writing.
 
 use super::*;
 
-/// Scalars per line in the compact arrays of [`pretty`].
-pub(super) const PER_LINE: usize = 8;
-
-/// Deterministic pretty JSON: objects with sorted keys, one per line; arrays of scalars on
-/// compact lines of `PER_LINE` values; arrays of containers one element per line (arrays of
-/// short scalar arrays, like `[x, y]` points, `PER_LINE` per line). Ends with a newline.
+/// The golden JSON layout: `report::json::to_pretty_string` (the result files' writer) of a
+/// `serde_json::Value`, so objects have sorted keys, one per line, arrays of scalars sit on
+/// compact lines of `report::json::VALUES_PER_LINE` values, arrays of containers one element
+/// per line. Ends with a newline.
 pub fn pretty(v: &Value) -> String {
-    let mut s = String::new();
-    write_value(&mut s, v, 0);
-    s.push('\n');
-    s
+    report::json::to_pretty_string(v)
 }
 
 pub(super) fn is_scalar(v: &Value) -> bool {
     !matches!(v, Value::Array(_) | Value::Object(_))
-}
-
-pub(super) fn indent(s: &mut String, depth: usize) {
-    s.push('\n');
-    for _ in 0..depth {
-        s.push_str("  ");
-    }
-}
-
-pub(super) fn write_value(s: &mut String, v: &Value, depth: usize) {
-    match v {
-        Value::Object(m) => {
-            if m.is_empty() {
-                s.push_str("{}");
-                return;
-            }
-            s.push('{');
-            let keys: BTreeSet<&String> = m.keys().collect();
-            for (k, key) in keys.into_iter().enumerate() {
-                if k > 0 {
-                    s.push(',');
-                }
-                indent(s, depth + 1);
-                s.push_str(&Value::String(key.clone()).to_string());
-                s.push_str(": ");
-                write_value(s, &m[key], depth + 1);
-            }
-            indent(s, depth);
-            s.push('}');
-        }
-        Value::Array(a) if a.is_empty() => s.push_str("[]"),
-        Value::Array(a) if a.iter().all(is_scalar) => {
-            s.push('[');
-            for (k, e) in a.iter().enumerate() {
-                if k > 0 {
-                    s.push(',');
-                    if k % PER_LINE == 0 {
-                        indent(s, depth + 1);
-                    } else {
-                        s.push(' ');
-                    }
-                }
-                s.push_str(&e.to_string());
-            }
-            s.push(']');
-        }
-        Value::Array(a) => {
-            let short =
-                a.iter().all(|e| matches!(e, Value::Array(x) if x.len() <= 4 && x.iter().all(is_scalar)));
-            s.push('[');
-            for (k, e) in a.iter().enumerate() {
-                if k > 0 {
-                    s.push(',');
-                }
-                if !short || k % PER_LINE == 0 {
-                    indent(s, depth + 1);
-                } else {
-                    s.push(' ');
-                }
-                write_value(s, e, depth + 1);
-            }
-            indent(s, depth);
-            s.push(']');
-        }
-        _ => s.push_str(&v.to_string()),
-    }
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -102,13 +31,16 @@ pub fn files(g: &Generation) -> Vec<(String, String)> {
         if let Some(t) = c.lcp_text() {
             out.push((format!("lcp/{}.json", c.case.name), t));
         }
+        if let Some(m) = &c.matrices {
+            out.push((format!("matrices/{}.json", c.case.name), pretty(m)));
+        }
     }
     out.push(("manifest.json".into(), pretty(&manifest(g))));
     out
 }
 
 /// Subdirectories of the golden directory that [`write()`] owns: every file in them is expected.
-pub const SUBDIRS: &[&str] = &["scenes", "results", "lcp"];
+pub const SUBDIRS: &[&str] = &["scenes", "results", "lcp", "matrices"];
 
 /// Files in the owned subdirectories (relative paths, sorted).
 pub(super) fn existing_files(dir: &Path) -> Result<BTreeSet<String>, Error> {

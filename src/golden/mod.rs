@@ -9,7 +9,8 @@
 //! | file | content |
 //! |---|---|
 //! | `scenes/NAME.toml` | the scene (schema 1) |
-//! | `results/NAME.json` | its result JSON (SCENES.md "Result JSON"), `solve.seconds` zeroed |
+//! | `results/NAME.json` | its result JSON (SCENES.md "Result JSON"), `solve.seconds` zeroed, and the discrete solution `discrete` ([`discrete_block`]) |
+//! | `matrices/NAME.json` | the small port cases ([`MATRICES`]): one element's matrices and the assembled K, R, A, T as triplets ([`matrices_document`]) |
 //! | `lcp/NAME.json` | when an LCP is built: `M`, `q`, `z`, `w`, basis, pivots, scaling, formulation and the ordering metadata that interprets `z` ([`lcp_document`]) |
 //! | `manifest.json` | the list of cases and pending scenes ([`manifest`]) |
 //!
@@ -47,6 +48,10 @@ mod io;
 pub use io::*;
 mod compare;
 pub use compare::*;
+mod solution;
+pub use solution::*;
+mod matrices;
+pub use matrices::*;
 
 /// Schema version of the golden LCP and manifest files.
 pub const SCHEMA: u32 = 1;
@@ -71,6 +76,13 @@ pub mod tol {
     /// plate's lifted part is nearly a rigid motion); measured under a change of units:
     /// ≤ 1.1e-9.
     pub const LCP_SOLUTION: f64 = 1e-7;
+    /// Element matrices and the assembled K, R, A, T (`matrices/NAME.json`): relative to the
+    /// largest magnitude of the same block and unit class. Round-off ladder: an element entry is
+    /// a Gauss sum of at most 25 products of a few shape-function factors, an assembled entry
+    /// the sum of at most 4 element entries, so a different arithmetic path moves it by
+    /// ~n·ε ≈ 1e-14 of the block's largest entry; measured under a change of units: ≤ 1.4e-15
+    /// (the `tolerances_hold_under_a_change_of_units` test prints it).
+    pub const MATRIX: f64 = 1e-12;
     /// Mesh geometry in the LCP metadata (node coordinates, contact weights ∫Hᵢ): relative to
     /// the largest magnitude. Measured: ≤ 4e-16.
     pub const GEOMETRY: f64 = 1e-12;
@@ -131,6 +143,8 @@ pub struct Generated {
     pub result_text: String,
     /// the golden LCP document, when an LCP was built
     pub lcp: Option<Value>,
+    /// the golden matrices document ([`matrices_document`]), for the cases of [`MATRICES`]
+    pub matrices: Option<Value>,
     /// the LCP solution has a degenerate index ([`tol::DEGENERATE`]): pivots are not compared
     pub degenerate: bool,
 }
@@ -167,12 +181,16 @@ pub fn generate(case: &Case) -> Result<Generated, Error> {
     let analysis = run::analyse(&scene)?;
     let mut result = run::report(&scene, &analysis);
     result.solve.seconds = Seconds::default();
-    let result_text = report::json::to_json_string(&result);
+    let result_text = result_file_text(&result, &discrete_block(&analysis));
     let (lcp, degenerate) = match lcp_document(case.name, &analysis) {
         Some((doc, degenerate)) => (Some(doc), degenerate),
         None => (None, false),
     };
-    Ok(Generated { case: *case, scene, result, result_text, lcp, degenerate })
+    let matrices = MATRICES
+        .iter()
+        .find(|(n, _)| *n == case.name)
+        .map(|&(_, assembled)| matrices_document(case.name, &scene, &analysis, assembled));
+    Ok(Generated { case: *case, scene, result, result_text, lcp, matrices, degenerate })
 }
 
 /// Regenerate every case and try every pending scene.

@@ -319,6 +319,35 @@ fn unscale(v: &mut Value, factor: &dyn Fn(&[String]) -> Option<f64>, path: &mut 
     }
 }
 
+/// Length exponent of a DOF component (w: length, slopes: 1, w_xy: 1 / length).
+fn dof_length(dof: &str) -> i32 {
+    match dof {
+        "w" => 1,
+        "w_xy" => -1,
+        _ => 0, // slopes
+    }
+}
+
+/// The unit factor of a path of the `discrete` block (`u` by its DOF component, given the
+/// component names per DOF of a node).
+fn discrete_factor(p: &[String], names: &[String]) -> Option<f64> {
+    let key = |i: usize| p.get(i).map(String::as_str).unwrap_or("");
+    match key(1) {
+        "u" => {
+            let k: usize = key(2).parse().ok()?;
+            Some(L.powi(dof_length(&names[k % names.len()])))
+        }
+        "r" => Some(F / (L * L)),
+        "g" | "au" => Some(L * L * L),
+        "model" => match key(2) {
+            "nodes" | "region" => Some(L),
+            "contact_weights" => Some(L * L),
+            _ => None,
+        },
+        _ => None,
+    }
+}
+
 fn result_factor(p: &[String]) -> Option<f64> {
     let key = |i: usize| p.get(i).map(String::as_str).unwrap_or("");
     let by_name = |k: &str| match k {
@@ -347,11 +376,7 @@ fn result_factor(p: &[String]) -> Option<f64> {
 
 /// Units (exponents of length and force) of an LCP class, from the variable blocks.
 fn class_units(block: &str, dof: &str) -> (i32, i32) {
-    let dof_len = match dof {
-        "w" => 1,
-        "w_xy" => -1,
-        _ => 0, // slopes
-    };
+    let dof_len = dof_length(dof);
     match block {
         "g" => (3, 0),
         "r" => (-2, 1),
@@ -397,6 +422,77 @@ fn unit(e: (i32, i32)) -> f64 {
     L.powi(e.0) * F.powi(e.1)
 }
 
+/// Map a matrices document of the scaled scene back to the golden units: an entry of K or Ke
+/// (row DOF i, column DOF j) has units force · length^(1 − dᵢ − dⱼ), of R force · length^(1 − dᵢ),
+/// of A length^(3 − dⱼ), of T length⁵ / force (dᵢ the length exponent of the DOF).
+fn unscale_matrices(doc: &mut Value) {
+    let names = |v: &Value| -> Vec<i32> {
+        v["dof_names"].as_array().unwrap().iter().map(|x| dof_length(x.as_str().unwrap())).collect()
+    };
+    let e = &mut doc["element"];
+    let (d, dpn) = (names(e), e["dofs_per_node"].as_u64().unwrap() as usize);
+    let dl = |i: usize| d[i % dpn];
+    let n = e["dofs"].as_array().unwrap().len();
+    for i in 0..n {
+        for j in 0..n {
+            let x = e["Ke"][i][j].as_f64().unwrap();
+            e["Ke"][i][j] = (x / unit((1 - dl(i) - dl(j), 1))).into();
+        }
+        let x = e["Re"][i].as_f64().unwrap();
+        e["Re"][i] = (x / unit((1 - dl(i), 1))).into();
+        for k in ["Ae_constant", "Ae_constant_collocation"] {
+            let x = e[k][i].as_f64().unwrap();
+            e[k][i] = (x / unit((3 - dl(i), 0))).into();
+        }
+        for c in 0..4 {
+            let x = e["Ae"][c][i].as_f64().unwrap();
+            e["Ae"][c][i] = (x / unit((3 - dl(i), 0))).into();
+        }
+    }
+    for k in ["Te_consistent", "Te_lumped"] {
+        for a in 0..4 {
+            for b in 0..4 {
+                let x = e[k][a][b].as_f64().unwrap();
+                e[k][a][b] = (x / unit((5, -1))).into();
+            }
+        }
+    }
+    for k in ["xc", "yc", "hx", "hy"] {
+        let x = e["rect"][k].as_f64().unwrap();
+        e["rect"][k] = (x / L).into();
+    }
+    for k in ["young", "thickness", "modulus"] {
+        let (el, f) = match k {
+            "young" => (&mut e["material"][k], F / (L * L)),
+            "thickness" => (&mut e["material"][k], L),
+            _ => (&mut e[k], F / (L * L * L)),
+        };
+        *el = (el.as_f64().unwrap() / f).into();
+    }
+    if doc.get("assembled").is_none() {
+        return;
+    }
+    let s = &mut doc["assembled"];
+    let d = names(s);
+    let comps: Vec<usize> =
+        s["components"].as_array().unwrap().iter().map(|c| c.as_u64().unwrap() as usize).collect();
+    let dl = |i: &Value| d[comps[i.as_u64().unwrap() as usize]];
+    for (key, units) in [("K", 0), ("A", 1), ("T", 2)] {
+        for t in s[key].as_array_mut().unwrap() {
+            let e = match units {
+                0 => (1 - dl(&t[0]) - dl(&t[1]), 1),
+                1 => (3 - dl(&t[1]), 0),
+                _ => (5, -1),
+            };
+            t[2] = (t[2].as_f64().unwrap() / unit(e)).into();
+        }
+    }
+    for i in 0..comps.len() {
+        let x = s["R"][i].as_f64().unwrap();
+        s["R"][i] = (x / unit((1 - d[comps[i]], 1))).into();
+    }
+}
+
 /// Each small case (and two benchmarks) in other units, mapped back, passes the golden
 /// comparison: the tolerances admit the round-off of a different arithmetic path. Prints the
 /// largest deviation per field family (the numbers behind golden/README.md's margins).
@@ -408,8 +504,22 @@ fn tolerances_hold_under_a_change_of_units() {
         let a = tensionless::run::analyse(&scene).unwrap();
         let mut r = tensionless::run::report(&scene, &a);
         r.solve.seconds = Default::default();
-        let mut v: Value = serde_json::from_str(&tensionless::report::json::to_json_string(&r)).unwrap();
-        unscale(&mut v, &result_factor, &mut vec![]);
+        let text = golden::result_file_text(&r, &golden::discrete_block(&a));
+        let mut v: Value = serde_json::from_str(&text).unwrap();
+        let names: Vec<String> = v["discrete"]["model"]["dof_names"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_str().unwrap().to_string())
+            .collect();
+        let factor = |p: &[String]| {
+            if p.first().map(String::as_str) == Some("discrete") {
+                discrete_factor(p, &names)
+            } else {
+                result_factor(p)
+            }
+        };
+        unscale(&mut v, &factor, &mut vec![]);
         let (row, classes) =
             golden::compare_result_text(c.case.name, &c.result_text, &v.to_string(), c.degenerate);
         assert_eq!(row.status, FileStatus::Pass, "{}: {:?}", c.case.name, row.failures);
@@ -419,6 +529,18 @@ fn tolerances_hold_under_a_change_of_units() {
             }
             let e = worst.entry(cl.class).or_insert(0.0);
             *e = e.max(cl.deviation);
+        }
+        if let Some(golden_doc) = &c.matrices {
+            let assembled = golden_doc.get("assembled").is_some();
+            let mut doc = golden::matrices_document(c.case.name, &scene, &a, assembled);
+            unscale_matrices(&mut doc);
+            let (row, classes) =
+                golden::compare_matrices_text(c.case.name, &golden::pretty(golden_doc), &doc);
+            assert_eq!(row.status, FileStatus::Pass, "{} matrices: {:?}", c.case.name, row.failures);
+            for cl in classes {
+                let e = worst.entry(cl.class).or_insert(0.0);
+                *e = e.max(cl.deviation);
+            }
         }
         if let Some(golden_doc) = &c.lcp {
             let (mut doc, _) = golden::lcp_document(c.case.name, &a).unwrap();
@@ -460,5 +582,117 @@ fn tolerances_hold_under_a_change_of_units() {
     }
     for (k, v) in &worst {
         println!("{k:<28} {v:.2e}");
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The golden files are self-consistent: what a port compares step by step fits together.
+
+fn floats(v: &Value) -> Vec<f64> {
+    v.as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect()
+}
+
+/// `y = M x` for a matrix stored as `[i, j, v]` triplets with `rows` rows (`transpose`: Mᵀ x).
+fn triplet_mul(t: &Value, rows: usize, x: &[f64], transpose: bool) -> Vec<f64> {
+    let mut y = vec![0.0; rows];
+    for e in t.as_array().unwrap() {
+        let (i, j, v) =
+            (e[0].as_u64().unwrap() as usize, e[1].as_u64().unwrap() as usize, e[2].as_f64().unwrap());
+        if transpose {
+            y[j] += v * x[i];
+        } else {
+            y[i] += v * x[j];
+        }
+    }
+    y
+}
+
+fn max_abs(x: &[f64]) -> f64 {
+    x.iter().fold(0.0, |m, v| m.max(v.abs()))
+}
+
+/// golden/README.md, "Porting order": from the golden files alone (the assembled K, R, A, T of
+/// `matrices/`, the discrete solution of `results/`), the solution satisfies eq. (23)
+/// K u + Aᵀ r = R as a normwise backward error below the certificate's 1e-10 (the
+/// documented scale ‖K‖∞‖u‖∞ + max(‖Aᵀ1‖∞, ‖A‖∞)‖r‖∞ + ‖R‖∞), the stored `au` and `g` are
+/// A u and T r − A u (eq. 24a) to round-off (10³ ε of max |A u|: a sum of at most 16 products
+/// per row), and r ≥ 0, ĝ ≥ 0 to the certificate's sign threshold 1e-9. The element block's
+/// stiffness is symmetric and its load vector carries the element's share of the load.
+#[test]
+fn golden_discrete_solution_satisfies_the_golden_system() {
+    for (name, assembled) in golden::MATRICES {
+        let res = read_json(&repo_golden().join(format!("results/{name}.json")));
+        let mat = read_json(&repo_golden().join(format!("matrices/{name}.json")));
+        let d = &res["discrete"];
+        let m = &d["model"];
+        // u over the free DOFs, in the order of `free_dofs`
+        let u_all = floats(&d["u"]);
+        let dpn = m["dofs_per_node"].as_u64().unwrap() as usize;
+        let u: Vec<f64> = m["free_dofs"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|p| u_all[p[0].as_u64().unwrap() as usize * dpn + p[1].as_u64().unwrap() as usize])
+            .collect();
+        assert_eq!(u_all.len(), m["nodes"].as_array().unwrap().len() * dpn, "{name}: u is the full vector");
+        let (r, g, au) = (floats(&d["r"]), floats(&d["g"]), floats(&d["au"]));
+        assert_eq!(r.len(), m["contact_nodes"].as_array().unwrap().len());
+        let e = &mat["element"];
+        let ke = e["Ke"].as_array().unwrap();
+        for (i, row) in ke.iter().enumerate() {
+            for (j, v) in floats(row).iter().enumerate() {
+                let vt = ke[j][i].as_f64().unwrap();
+                assert!((v - vt).abs() <= 1e-14 * v.abs().max(vt.abs()).max(1.0), "{name}: Ke not symmetric");
+            }
+        }
+        if !assembled {
+            continue;
+        }
+        let s = &mat["assembled"];
+        let (nf, nc) = (s["n_free"].as_u64().unwrap() as usize, s["n_contact"].as_u64().unwrap() as usize);
+        assert_eq!((nf, nc), (u.len(), r.len()), "{name}");
+        let ku = triplet_mul(&s["K"], nf, &u, false);
+        let atr = triplet_mul(&s["A"], nf, &r, true);
+        let rhs = floats(&s["R"]);
+        let res_eq: Vec<f64> = (0..nf).map(|i| ku[i] + atr[i] - rhs[i]).collect();
+        let mut k_norm = vec![0.0; nf];
+        for t in s["K"].as_array().unwrap() {
+            k_norm[t[0].as_u64().unwrap() as usize] += t[2].as_f64().unwrap().abs();
+        }
+        let mut a_rows = vec![0.0; nc];
+        for t in s["A"].as_array().unwrap() {
+            a_rows[t[0].as_u64().unwrap() as usize] += t[2].as_f64().unwrap().abs();
+        }
+        let a_cols = triplet_mul(&s["A"], nf, &vec![1.0; nc], true);
+        let scale = max_abs(&k_norm) * max_abs(&u)
+            + max_abs(&a_cols).max(max_abs(&a_rows)) * max_abs(&r)
+            + max_abs(&rhs);
+        let backward = max_abs(&res_eq) / scale;
+        assert!(backward <= 1e-10, "{name}: equilibrium backward error {backward:e}");
+        let au2 = triplet_mul(&s["A"], nc, &u, false);
+        let tr = triplet_mul(&s["T"], nc, &r, false);
+        let g_scale = max_abs(&au);
+        for i in 0..nc {
+            assert!((au2[i] - au[i]).abs() <= 1e3 * f64::EPSILON * g_scale, "{name}: au[{i}]");
+            assert!((tr[i] - au[i] - g[i]).abs() <= 1e3 * f64::EPSILON * g_scale, "{name}: g[{i}]");
+        }
+        let weights = floats(&m["contact_weights"]);
+        let gap: Vec<f64> = g.iter().zip(&weights).map(|(g, a)| g / a).collect();
+        let r_min = r.iter().copied().fold(f64::INFINITY, f64::min);
+        let gap_scale =
+            max_abs(&gap).max(au.iter().zip(&weights).map(|(v, a)| (v / a).abs()).fold(0.0, f64::max));
+        assert!(r_min >= -1e-9 * max_abs(&r), "{name}: min r {r_min:e}");
+        if res["model"]["contact"] == "tensionless" {
+            let g_min = gap.iter().copied().fold(f64::INFINITY, f64::min);
+            assert!(g_min >= -1e-9 * gap_scale, "{name}: min gap {g_min:e}");
+        }
+        // the element's load vector carries its share of the load: the w rows of the shape
+        // functions are a partition of unity, so Σ Re_w is the point load inside the element
+        // (kirchhoff-free-4x4) or p·|Ωe|, the total over the element count (uniform load)
+        let re_w: f64 = floats(&e["Re"]).iter().step_by(dpn).sum();
+        let total = res["summary"]["total_load"].as_f64().unwrap();
+        let elements = res["model"]["elements"].as_f64().unwrap();
+        let share = if *name == "kirchhoff-free-4x4" { total } else { total / elements };
+        assert!((re_w - share).abs() <= 1e-13 * total.abs(), "{name}: Σ Re_w = {re_w}, expected {share}");
     }
 }
