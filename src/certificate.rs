@@ -166,21 +166,24 @@ pub fn certify(model: &Model, sys: &System, f: &Fields, unilateral: bool) -> Res
         let min_z = f.r.iter().copied().fold(f64::INFINITY, f64::min).min(0.0);
         let min_w = gap.iter().copied().fold(f64::INFINITY, f64::min).min(0.0);
         (
-            CertificateOut { complementarity: compl, min_w, min_z, equilibrium: eq },
+            CertificateOut { complementarity: compl, min_w, min_z, equilibrium: eq, ..Default::default() },
             CertificateOut {
                 complementarity: if r_max > 0.0 && g_max > 0.0 { compl / (r_max * g_max) } else { 0.0 },
                 min_w: if g_max > 0.0 { min_w / g_max } else { 0.0 },
                 min_z: if r_max > 0.0 { min_z / r_max } else { 0.0 },
                 equilibrium: residual,
+                ..Default::default()
             },
         )
     } else {
         let w_max = norm_inf(&f.u).max(f64::MIN_POSITIVE);
         (
-            CertificateOut { complementarity: g_raw, min_w: 0.0, min_z: 0.0, equilibrium: eq },
-            CertificateOut { complementarity: g_raw / w_max, min_w: 0.0, min_z: 0.0, equilibrium: residual },
+            CertificateOut { complementarity: g_raw, equilibrium: eq, ..Default::default() },
+            CertificateOut { complementarity: g_raw / w_max, equilibrium: residual, ..Default::default() },
         )
     };
+    let named = |c: CertificateOut| CertificateOut { min_reaction: c.min_z, min_gap: c.min_w, ..c };
+    let (abs, rel) = (named(abs), named(rel));
     let failed = !(rel.complementarity <= CERT_COMPLEMENTARITY
         && rel.min_w >= -CERT_SIGN
         && rel.min_z >= -CERT_SIGN

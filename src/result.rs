@@ -57,17 +57,25 @@ pub struct HalfSpaceInfo {
     pub rigid_punch_settlement: f64,
 }
 
-/// `solve.certificate`: the a-posteriori check of the LCP solution.
+/// `solve.certificate`: the engine's a-posteriori check of the solution against the plate
+/// problem, eqs. (23)–(24) (`certificate`; definitions, norms and scales in
+/// docs/method/verification.md).
 #[derive(Debug, Clone, Copy, Serialize, PartialEq, Default)]
 pub struct CertificateOut {
-    /// complementarity residual of the LCP solution (see `lcp::Certificate`)
+    /// complementarity of the plate problem: max |rᵢ ĝᵢ| (tensionless), max |ĝᵢ| (bilateral)
     pub complementarity: f64,
-    /// smallest component of w = M z + q (≥ 0, to round-off, when feasible)
+    /// smallest nodal gap min(0, min ĝᵢ), ĝᵢ = gᵢ / ∫Hᵢ (0 for a bilateral foundation): the
+    /// contract's name, whatever the formulation (in formulation 3's LCP, w is the reaction)
     pub min_w: f64,
-    /// smallest component of z (≥ 0, to round-off, when feasible)
+    /// smallest nodal contact pressure min(0, min rᵢ) (0 for a bilateral foundation): the
+    /// contract's name, whatever the formulation (in formulation 3's LCP, z is the gap)
     pub min_z: f64,
-    /// equilibrium residual of the recovered plate fields
+    /// equilibrium residual ‖K v + Aᵀ r − R‖∞ of the recovered plate fields
     pub equilibrium: f64,
+    /// (extension) the same number as `min_z`, named after the plate problem
+    pub min_reaction: f64,
+    /// (extension) the same number as `min_w`, named after the plate problem
+    pub min_gap: f64,
 }
 
 /// `solve.balance` (extension): the global balance of the whole plate — loads against foundation

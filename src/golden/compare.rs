@@ -712,32 +712,29 @@ pub fn check_generation(dir: &Path, g: &Generation) -> Result<Report, Error> {
                 },
             },
         });
-        let rel = format!("results/{name}.json");
-        match read(&rel)? {
-            None => report.files.push(error_row(&rel, FileStatus::Missing, String::new())),
-            Some(t) => {
-                let (row, cs) = compare_result_text(&rel, &t, &c.result_text, c.degenerate);
-                merge(cs);
-                report.files.push(row);
-            }
-        }
+        // the JSON files of the case, each with its comparison
+        type Compare<'c> = Box<dyn Fn(&str, &str) -> (FileReport, Vec<ClassMax>) + 'c>;
+        let mut jsons: Vec<(String, Compare)> = vec![(
+            format!("results/{name}.json"),
+            Box::new(|rel: &str, t: &str| compare_result_text(rel, t, &c.result_text, c.degenerate)),
+        )];
         if let Some(doc) = &c.lcp {
-            let rel = format!("lcp/{name}.json");
-            match read(&rel)? {
-                None => report.files.push(error_row(&rel, FileStatus::Missing, String::new())),
-                Some(t) => {
-                    let (row, cs) = compare_lcp_text(&rel, &t, doc);
-                    merge(cs);
-                    report.files.push(row);
-                }
-            }
+            jsons.push((
+                format!("lcp/{name}.json"),
+                Box::new(move |rel: &str, t: &str| compare_lcp_text(rel, t, doc)),
+            ));
         }
         if let Some(doc) = &c.matrices {
-            let rel = format!("matrices/{name}.json");
+            jsons.push((
+                format!("matrices/{name}.json"),
+                Box::new(move |rel: &str, t: &str| compare_matrices_text(rel, t, doc)),
+            ));
+        }
+        for (rel, compare) in jsons {
             match read(&rel)? {
                 None => report.files.push(error_row(&rel, FileStatus::Missing, String::new())),
                 Some(t) => {
-                    let (row, cs) = compare_matrices_text(&rel, &t, doc);
+                    let (row, cs) = compare(&rel, &t);
                     merge(cs);
                     report.files.push(row);
                 }
