@@ -154,10 +154,11 @@ fn scene_sizes(scene: &crate::scene::Scene) -> (Counts, bool) {
 
 /// A lower bound of [`estimate_run`] from the scene alone ([`scene_sizes`]), for the refusal of
 /// a scene far over the budget before any large allocation (a 2000 × 2000 mesh's model alone
-/// takes gigabytes).
-pub fn estimate_scene(scene: &crate::scene::Scene) -> Estimate {
+/// takes gigabytes). `dense_t`: a half-space scene solved by the dense path (false: the
+/// matrix-free one, [`crate::run`], or another foundation).
+pub fn estimate_scene(scene: &crate::scene::Scene, dense_t: bool) -> Estimate {
     let (c, tensionless) = scene_sizes(scene);
-    let dense_t = scene.foundation.model == crate::scene::FoundationModel::HalfSpace;
+    let dense_t = dense_t && scene.foundation.model == crate::scene::FoundationModel::HalfSpace;
     estimate_counts(&c, dense_t, if tensionless { 2 } else { 1 })
 }
 

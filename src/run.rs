@@ -101,8 +101,9 @@ pub enum HalfSpacePath {
 pub const MATRIX_FREE_MIN_CONTACT: usize = 5000;
 
 /// Whether (and why) a scene is solved by the matrix-free half-space path.
-fn matrix_free_reason(scene: &Scene, model: &Model, path: HalfSpacePath) -> Option<String> {
-    let nc = model.contact_nodes.len();
+/// `nc`: the model's contact nodes (or, before the model is built, the lower bound of
+/// [`crate::resources::scene_counts`]: a scene over the threshold by it is over it by the model).
+fn matrix_free_reason(scene: &Scene, nc: usize, path: HalfSpacePath) -> Option<String> {
     // the FFT kernels are those of the vertex-bilinear pressure
     if scene.foundation.model != FoundationModel::HalfSpace
         || nc == 0
@@ -146,8 +147,10 @@ pub fn analyse_on(scene: &Scene, options: &Options, path: HalfSpacePath) -> Resu
     let tensionless =
         scene.foundation.model != FoundationModel::None && scene.foundation.contact == Contact::Tensionless;
     // before the model is built: a lower bound from the scene's sizes alone
-    let pre = crate::resources::estimate_scene(scene);
     let (dofs, nc) = crate::resources::scene_counts(scene);
+    // (a scene the matrix-free path will solve holds no n_c² matrix)
+    let pre_dense_t = matrix_free_reason(scene, nc as usize, path).is_none();
+    let pre = crate::resources::estimate_scene(scene, pre_dense_t);
     crate::resources::check(
         &format!(
             "a {} × {} mesh (assembling and factorizing at least {dofs} DOFs and {nc} contact nodes)",
@@ -157,7 +160,7 @@ pub fn analyse_on(scene: &Scene, options: &Options, path: HalfSpacePath) -> Resu
         options.memory_budget,
     )?;
     let model = Model::new(scene);
-    let free_why = matrix_free_reason(scene, &model, path);
+    let free_why = matrix_free_reason(scene, model.contact_nodes.len(), path);
     let est = crate::resources::estimate_run(
         &model,
         scene.foundation.model == FoundationModel::HalfSpace && free_why.is_none(),
@@ -252,7 +255,11 @@ pub fn analyse_on(scene: &Scene, options: &Options, path: HalfSpacePath) -> Resu
                 (fields, Some(Formulation::F2), why, None)
             }
             None => {
-                let (first, why) = Formulation::choose(scene.solver.formulation, &model);
+                let (first, why) = Formulation::choose(
+                    scene.solver.formulation,
+                    &model,
+                    matches!(factor, Linear::Condensed(_)),
+                );
                 progress.stage(&format!("{first}: building and solving the LCP"));
                 let solved = solve_with_fallback(
                     scene,

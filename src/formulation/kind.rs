@@ -113,13 +113,18 @@ impl Formulation {
         }
     }
 
-    /// The formulation of a choice, and why.
-    pub fn choose(choice: FormulationChoice, model: &Model) -> (Formulation, String) {
+    /// The formulation of a choice, and why; `condensed`: the run's factor is the condensed
+    /// operator of a half-space ([`Linear::Condensed`]), from which formulation 3 is built.
+    pub fn choose(choice: FormulationChoice, model: &Model, condensed: bool) -> (Formulation, String) {
         if let Some(f) = Formulation::from_choice(choice) {
             return (f, format!("formulation {} requested", f.number()));
         }
         let f = Formulation::auto(model);
         let why = match f {
+            Formulation::F3 if condensed => format!(
+                "auto: the plate has {} rigid-body mode(s), so formulation 3 (M = P̃⁻¹ − Y C⁺ Yᵀ from the condensed half-space operator P̃ = A K⁺ Aᵀ + T: K factorized once with the rigid modes pinned, P̃ by dense Cholesky; order n_c)",
+                model.rigid_modes.len()
+            ),
             Formulation::F3 => format!(
                 "auto: the plate has {} rigid-body mode(s), so formulation 3 (condensation onto the contact nodes with the factor of the bilateral system already computed; order n_c, K never inverted)",
                 model.rigid_modes.len()

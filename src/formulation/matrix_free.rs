@@ -49,6 +49,7 @@ use crate::foundation::half_space_fft::FftFlexibility;
 use crate::model::Model;
 use crate::sparse::dot;
 use crate::Error;
+use faer::sparse::SparseColMat;
 use faer::Mat;
 
 /// `solve.lcp` of a result solved by this module (`solve.pivots`: its CG iterations).
@@ -59,6 +60,9 @@ pub const SOLVER_NAME: &str = "active-set-cg";
 pub struct Settings {
     /// inner stopping tolerance: gap on the set relative to max(‖P̃ r‖∞, ‖H̃‖∞) on the set
     pub tolerance: f64,
+    /// the looser inner tolerance of the sets before the first repeat (inexact semismooth
+    /// Newton, module docs); at most `tolerance` means every set is solved to `tolerance`
+    pub loose_tolerance: f64,
     /// at most this many active sets
     pub max_outer: usize,
     /// at most this many CG iterations per inner solve
@@ -67,14 +71,16 @@ pub struct Settings {
 
 impl Default for Settings {
     fn default() -> Self {
-        Settings { tolerance: 1e-12, max_outer: 60, max_inner: 5000 }
+        Settings { tolerance: 1e-12, loose_tolerance: 1e-4, max_outer: 60, max_inner: 5000 }
     }
 }
 
 impl Settings {
     /// Check the settings.
     pub fn validate(&self) -> Result<(), Error> {
-        if !(self.tolerance > 0.0 && self.tolerance < 1.0) || self.max_outer == 0 || self.max_inner == 0 {
+        let unit = |t: f64| t > 0.0 && t < 1.0;
+        if !unit(self.tolerance) || !unit(self.loose_tolerance) || self.max_outer == 0 || self.max_inner == 0
+        {
             return Err(Error::Numerical(format!("invalid matrix-free settings {self:?}")));
         }
         Ok(())
@@ -112,7 +118,8 @@ pub struct Info {
 }
 
 struct Operator<'a> {
-    sys: &'a System,
+    /// A compressed by columns (duplicates summed): A y scatters, Aᵀ v gathers per column
+    a: SparseColMat<usize, f64>,
     op: &'a FftFlexibility,
     x: PinnedInverse,
 }
@@ -120,13 +127,17 @@ struct Operator<'a> {
 impl Operator<'_> {
     /// P̃ v = A K⁺ Aᵀ v + T v
     fn apply(&self, v: &[f64]) -> Vec<f64> {
-        let atv = self.sys.A.tmul_vec(v);
-        let mut y = Mat::from_fn(atv.len(), 1, |i, _| atv[i]);
+        let a = self.a.as_ref();
+        let mut y = Mat::from_fn(a.ncols(), 1, |j, _| {
+            a.row_idx_of_col(j).zip(a.val_of_col(j)).map(|(i, w)| w * v[i]).sum::<f64>()
+        });
         self.x.apply_mat(&mut y);
-        let yv: Vec<f64> = (0..atv.len()).map(|i| y[(i, 0)]).collect();
-        let ay = self.sys.A.mul_vec(&yv);
-        let tv = self.op.apply(v);
-        ay.iter().zip(&tv).map(|(a, b)| a + b).collect()
+        let mut out = self.op.apply(v);
+        for j in 0..a.ncols() {
+            let yj = y[(j, 0)];
+            a.row_idx_of_col(j).zip(a.val_of_col(j)).for_each(|(i, w)| out[i] += w * yj);
+        }
+        out
     }
 }
 
@@ -199,7 +210,7 @@ pub fn solve(
     let H = sys.A.mul_vec(&x.apply(&sys.R));
     let G: Vec<Vec<f64>> = model.rigid_modes.iter().map(|phi| sys.A.mul_vec(phi)).collect();
     let b: Vec<f64> = model.rigid_modes.iter().map(|phi| dot(phi, &sys.R)).collect();
-    let p = Operator { sys, op, x };
+    let p = Operator { a: sys.A.to_csc(), op, x };
     let precond = |v: &[f64]| op.precondition(v);
     let setup_seconds = t0.elapsed().as_secs_f64();
     let mut active = vec![true; nc];
@@ -214,10 +225,13 @@ pub fn solve(
         setup_seconds,
         solve_seconds: 0.0,
     };
+    // inexact solves until the set first repeats, then `tolerance` (bilateral: one exact solve)
+    let mut tol =
+        if unilateral { settings.loose_tolerance.max(settings.tolerance) } else { settings.tolerance };
     loop {
         info.outer += 1;
         let proj = Projector::new(&G, &active, &precond);
-        match pcg(&p, &proj, &active, &H, &b, &mut r, settings, &mut info) {
+        match pcg(&p, &proj, &active, &H, &b, &mut r, tol, settings.max_inner, &mut info) {
             Some(a) => alpha = a,
             None => {
                 info.status = Status::InnerMaxIterations;
@@ -234,7 +248,13 @@ pub fn solve(
             .collect();
         let next: Vec<bool> = (0..nc).map(|i| if active[i] { r[i] > 0.0 } else { g[i] < 0.0 }).collect();
         if next == active {
-            break;
+            if tol <= settings.tolerance {
+                break;
+            }
+            // the set repeated under the loose tolerance: solve it (warm) to the tight one and
+            // look again — only a set that repeats under `tolerance` ends the loop
+            tol = settings.tolerance;
+            continue;
         }
         if info.outer >= settings.max_outer {
             info.status = Status::OuterMaxIterations;
@@ -246,6 +266,9 @@ pub fn solve(
             }
         }
         active = next;
+        // each new set is solved ten times tighter (the loose sets alone can cycle on the nodes
+        // whose sign the loose solve does not resolve)
+        tol = (tol * 0.1).max(settings.tolerance);
     }
     info.contact = active.iter().filter(|&&a| a).count();
     info.solve_seconds = t0.elapsed().as_secs_f64() - setup_seconds;
@@ -275,7 +298,11 @@ pub fn solve(
         let h: Vec<f64> = (0..nc).map(|i| if active[i] { axrho[i] - g[i] } else { 0.0 }).collect();
         let bres: Vec<f64> = (0..G.len()).map(|k| b[k] - dot(&proj.g[k], &r)).collect();
         let mut dr = vec![0.0; nc];
-        let Some(da) = pcg(&p, &proj, &active, &h, &bres, &mut dr, settings, &mut info) else { break };
+        let Some(da) =
+            pcg(&p, &proj, &active, &h, &bres, &mut dr, settings.tolerance, settings.max_inner, &mut info)
+        else {
+            break;
+        };
         let xatdr = p.x.apply(&sys.A.tmul_vec(&dr));
         for i in 0..nf {
             v[i] += xrho[i] - xatdr[i];
@@ -310,7 +337,8 @@ fn pcg(
     h: &[f64],
     b: &[f64],
     r: &mut [f64],
-    settings: &Settings,
+    tolerance: f64,
+    max_inner: usize,
     info: &mut Info,
 ) -> Option<Vec<f64>> {
     let nc = r.len();
@@ -324,7 +352,7 @@ fn pcg(
     let mut alpha_acc = vec![0.0; lam.len()];
     let mut d: Vec<f64> = z.iter().map(|v| -v).collect();
     let mut yz = dot(&y, &z);
-    for _ in 0..=settings.max_inner {
+    for _ in 0..=max_inner {
         // the gap on the set: y − G λ, relative to the settlement scale ‖P̃ r‖ (= ‖y + h‖), ‖h‖
         let res = (0..nc)
             .filter(|&i| active[i])
@@ -332,7 +360,7 @@ fn pcg(
             .fold(0.0, f64::max);
         let p_scale = (0..nc).filter(|&i| active[i]).map(|i| (y[i] + h[i]).abs()).fold(h_scale, f64::max);
         info.residual = res / p_scale;
-        if info.residual <= settings.tolerance {
+        if info.residual <= tolerance {
             return Some(alpha_acc.iter().zip(&lam).map(|(a, l)| a + l).collect());
         }
         info.inner += 1;

@@ -342,8 +342,7 @@ pub fn flexibility_with(
             let t = &mut tab[a * 4 + b];
             for (iy, dy) in (dy_lo..=dy_hi).enumerate() {
                 for (ix, dx) in (dx_lo..=dx_hi).enumerate() {
-                    let m = pairs.get(dx + CORNER[a].0 - CORNER[b].0, dy + CORNER[a].1 - CORNER[b].1);
-                    t[iy * wx + ix] = m[a][b];
+                    t[iy * wx + ix] = pairs.vertex_entry(a, b, dx, dy);
                 }
             }
         }
@@ -429,6 +428,13 @@ impl PairTable {
             }
         }
         PairTable { dx, dy, quadrant }
+    }
+
+    /// The vertex-offset entry $M(\mathbf d + c_a - c_b)_{ab}$: the coupling of corner $a$ of a
+    /// vertex's element with corner $b$ of the element of the vertex at lattice offset
+    /// $\mathbf d = (d_x, d_y)$ (summed over $a, b$: the interior vertex stencil of $T/\kappa$).
+    pub(crate) fn vertex_entry(&self, a: usize, b: usize, dx: i64, dy: i64) -> f64 {
+        self.get(dx + CORNER[a].0 - CORNER[b].0, dy + CORNER[a].1 - CORNER[b].1)[a][b]
     }
 
     pub(crate) fn get(&self, di: i64, dj: i64) -> [[f64; 4]; 4] {

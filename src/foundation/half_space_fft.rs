@@ -94,7 +94,11 @@ impl FftFlexibility {
     ) -> Self {
         let fx = grid.nx * if mirror_x { 2 } else { 1 };
         let fy = grid.ny * if mirror_y { 2 } else { 1 };
-        let (nx, ny) = (2 * fx, 2 * fy);
+        // the smallest 7-smooth sizes with no wrap-around (module docs): 2f − 1 for the kernels
+        // of offsets |d| < f, 2f + 1 for the vertex stencil's |d| ≤ f (a 2f + 2 = 506 of the
+        // 252 × 252 plate was 2·11·23, a quarter of the iterations' time in radix-23 butterflies)
+        let (nx, ny) = (fft_size(2 * fx - 1), fft_size(2 * fy - 1));
+        let (px, py) = (fft_size(2 * fx + 1), fft_size(2 * fy + 1));
         // (offsets up to f + 1 for the vertex stencil of the preconditioner)
         let pairs = PairTable::new(grid.hx, grid.hy, fx + 1, fy + 1, quad);
         let mut planner = FftPlanner::<f64>::new();
@@ -121,13 +125,13 @@ impl FftFlexibility {
             inv_y,
             diag: Vec::new(),
             pre: Vec::new(),
-            px: 2 * (fx + 1),
-            py: 2 * (fy + 1),
+            px,
+            py,
             pre_plans: [
-                planner.plan_fft_forward(2 * (fx + 1)),
-                planner.plan_fft_forward(2 * (fy + 1)),
-                planner.plan_fft_inverse(2 * (fx + 1)),
-                planner.plan_fft_inverse(2 * (fy + 1)),
+                planner.plan_fft_forward(px),
+                planner.plan_fft_forward(py),
+                planner.plan_fft_inverse(px),
+                planner.plan_fft_inverse(py),
             ],
         };
         // kernel K_ab(d) = M_ab(−d) at d mod N (layout [y][x] before the transform)
@@ -142,7 +146,7 @@ impl FftFlexibility {
                         k[iy * nx + ix] = Complex::new(m[a][b], 0.0);
                     }
                 }
-                op.forward(&mut k);
+                op.forward(&mut k, ny);
                 kernels.push(k);
             }
         }
@@ -154,19 +158,14 @@ impl FftFlexibility {
 
     /// $1/\hat c$: the spectrum of the circulant embedding of the interior vertex stencil
     /// $t(d) = \kappa\sum_{ab} M_{ab}(d + c_a - c_b)$ (the plane's $T$ on the vertex lattice)
-    /// on the full plate's vertex grid zero-padded to twice its size; values below
+    /// on the full plate's vertex grid zero-padded to a 7-smooth size $\ge 2f + 1$ (no wrap-around); values below
     /// $10^{-6}\max\hat c$ in modulus are raised to it (the preconditioner stays SPD).
     fn circulant_inverse(&self, pairs: &PairTable) -> Vec<f64> {
         let (fx, fy, px, py) = (self.fx as i64, self.fy as i64, self.px, self.py);
         let mut k = vec![Complex::new(0.0, 0.0); px * py];
         for dy in -fy..=fy {
             for dx in -fx..=fx {
-                let mut t = 0.0;
-                for a in 0..4 {
-                    for b in 0..4 {
-                        t += pairs.get(dx + CORNER[a].0 - CORNER[b].0, dy + CORNER[a].1 - CORNER[b].1)[a][b];
-                    }
-                }
+                let t: f64 = (0..16).map(|ab| pairs.vertex_entry(ab / 4, ab % 4, dx, dy)).sum();
                 let (ix, iy) = (dx.rem_euclid(px as i64) as usize, dy.rem_euclid(py as i64) as usize);
                 k[iy * px + ix] = Complex::new(self.kappa * t, 0.0);
             }
@@ -196,13 +195,15 @@ impl FftFlexibility {
                 }
             }
         }
-        self.pre_plans[0].process(&mut z);
+        // (rows fj > f_y are zero in and unread out: their x transforms are skipped)
+        let rows = (self.fy + 1) * px;
+        self.pre_plans[0].process(&mut z[..rows]);
         let mut t = transpose(&z, px, py);
         self.pre_plans[1].process(&mut t);
         t.iter_mut().zip(&self.pre).for_each(|(c, p)| *c *= p);
         self.pre_plans[3].process(&mut t);
         let mut z = transpose(&t, py, px);
-        self.pre_plans[2].process(&mut z);
+        self.pre_plans[2].process(&mut z[..rows]);
         let scale = 1.0 / ((px * py) as f64 * copies);
         let mut out = vec![0.0; self.vertices.len()];
         for fj in 0..=self.fy {
@@ -244,19 +245,21 @@ impl FftFlexibility {
     }
 
     /// 2-D forward transform in place: rows (x) on layout [y][x], then transposed to [x][y]
-    /// and the columns (y) transformed. Output layout [kx][ky].
-    fn forward(&self, data: &mut Vec<Complex<f64>>) {
-        self.fwd_x.process(data);
+    /// and the columns (y) transformed. Output layout [kx][ky]. Only the first `rows` rows may
+    /// be nonzero (the others' transforms, zero, are skipped).
+    fn forward(&self, data: &mut Vec<Complex<f64>>, rows: usize) {
+        self.fwd_x.process(&mut data[..rows * self.nx]);
         let mut t = transpose(data, self.nx, self.ny);
         self.fwd_y.process(&mut t);
         *data = t;
     }
 
-    /// Inverse of [`Self::forward`] (unnormalized): layout [kx][ky] in, [y][x] out.
-    fn inverse(&self, data: &mut Vec<Complex<f64>>) {
+    /// Inverse of [`Self::forward`] (unnormalized): layout [kx][ky] in, [y][x] out, exact on
+    /// the first `rows` rows only (the others' last transforms are skipped).
+    fn inverse(&self, data: &mut Vec<Complex<f64>>, rows: usize) {
         self.inv_y.process(data);
         let mut t = transpose(data, self.ny, self.nx);
-        self.inv_x.process(&mut t);
+        self.inv_x.process(&mut t[..rows * self.nx]);
         *data = t;
     }
 
@@ -284,18 +287,22 @@ impl FftFlexibility {
                 z[1][ey * nx + ex] = Complex::new(at(2), at(3));
             }
         }
-        self.forward(&mut z[0]);
-        self.forward(&mut z[1]);
+        self.forward(&mut z[0], fy);
+        self.forward(&mut z[1], fy);
         // spectra of the four real fields, and the four outputs packed two by two
         let mut w = [vec![Complex::new(0.0, 0.0); nx * ny], vec![Complex::new(0.0, 0.0); nx * ny]];
         let half = Complex::new(0.5, 0.0);
         let mhalf_i = Complex::new(0.0, -0.5);
         let i_unit = Complex::new(0.0, 1.0);
+        // (the outputs are real, so φ̂_a(−k) = conj φ̂_a(k): each pair k, −k is computed once)
         for kx in 0..nx {
             let mx = (nx - kx) % nx;
             for ky in 0..ny {
                 let my = (ny - ky) % ny;
                 let (p, q) = (kx * ny + ky, mx * ny + my);
+                if q < p {
+                    continue;
+                }
                 let mut rho = [Complex::new(0.0, 0.0); 4];
                 for s in 0..2 {
                     let (zk, zm) = (z[s][p], z[s][q].conj());
@@ -310,10 +317,12 @@ impl FftFlexibility {
                 }
                 w[0][p] = phi[0] + i_unit * phi[1];
                 w[1][p] = phi[2] + i_unit * phi[3];
+                w[0][q] = phi[0].conj() + i_unit * phi[1].conj();
+                w[1][q] = phi[2].conj() + i_unit * phi[3].conj();
             }
         }
-        self.inverse(&mut w[0]);
-        self.inverse(&mut w[1]);
+        self.inverse(&mut w[0], fy);
+        self.inverse(&mut w[1], fy);
         let scale = self.kappa / (nx * ny) as f64;
         let phi_at = |a: usize, ex: i64, ey: i64| -> f64 {
             if ex < 0 || ey < 0 || ex >= fx as i64 || ey >= fy as i64 {
@@ -386,15 +395,16 @@ impl FftFlexibility {
             .collect()
     }
 
-    /// Solve $T\mathbf x = \mathbf b$ by conjugate gradients preconditioned with the diagonal,
-    /// to the relative residual `tol` ($\lVert\mathbf b - T\mathbf x\rVert_2 \le$ `tol`
+    /// Solve $T\mathbf x = \mathbf b$ by conjugate gradients preconditioned with the circulant
+    /// [`Self::precondition`] (41 iterations on the ex32-point-g300 quarter meshed 176 × 176,
+    /// n_c = 7921), to the relative residual `tol` ($\lVert\mathbf b - T\mathbf x\rVert_2 \le$ `tol`
     /// $\lVert\mathbf b\rVert_2$); `None` if `max_iter` iterations do not reach it.
     pub fn solve_cg(&self, b: &[f64], tol: f64, max_iter: usize) -> Option<Vec<f64>> {
         let n = b.len();
         let nb = b.iter().map(|v| v * v).sum::<f64>().sqrt();
         let mut x = vec![0.0; n];
         let mut res = b.to_vec();
-        let mut z: Vec<f64> = res.iter().zip(&self.diag).map(|(r, d)| r / d).collect();
+        let mut z = self.precondition(&res);
         let mut p = z.clone();
         let mut rz: f64 = res.iter().zip(&z).map(|(a, b)| a * b).sum();
         for _ in 0..max_iter {
@@ -405,7 +415,7 @@ impl FftFlexibility {
             let step = rz / p.iter().zip(&tp).map(|(a, b)| a * b).sum::<f64>();
             x.iter_mut().zip(&p).for_each(|(x, p)| *x += step * p);
             res.iter_mut().zip(&tp).for_each(|(r, t)| *r -= step * t);
-            z = res.iter().zip(&self.diag).map(|(r, d)| r / d).collect();
+            z = self.precondition(&res);
             let rz_new: f64 = res.iter().zip(&z).map(|(a, b)| a * b).sum();
             let beta = rz_new / rz;
             rz = rz_new;
@@ -427,6 +437,19 @@ impl FftFlexibility {
     pub fn bytes(&self) -> u64 {
         (16 * self.nx * self.ny * std::mem::size_of::<Complex<f64>>()) as u64
     }
+}
+
+/// The smallest $N \ge$ `min` whose prime factors are 2, 3, 5 and 7 (fast transforms).
+fn fft_size(min: usize) -> usize {
+    let smooth = |mut n: usize| {
+        for p in [2, 3, 5, 7] {
+            while n % p == 0 {
+                n /= p;
+            }
+        }
+        n == 1
+    };
+    (min.max(1)..).find(|&n| smooth(n)).expect("a 7-smooth number exists above any bound")
 }
 
 /// Transpose a row-major `rows × cols` array (row length `cols`) into `cols × rows`.
