@@ -21,6 +21,12 @@
 //! g_i < 0\}$, until $C$ repeats. A set that repeats satisfies every condition of eq. (24) up to
 //! the inner tolerance — the certificate ([`crate::certificate`]) then checks them in the
 //! user's units. More than [`Settings::max_outer`] sets is a typed error, never an answer.
+//! The inner solves are **inexact** while the set moves (an inexact semismooth Newton method):
+//! the first to [`Settings::loose_tolerance`], each new set ten times tighter, down to
+//! [`Settings::tolerance`]; a set that repeats before that is solved again to
+//! [`Settings::tolerance`] and looked at once more, so only a set that repeats under the tight
+//! tolerance ends the loop (ex32-point-g300 at n_c = 16129: 454 CG iterations against 582 with
+//! every set exact; a fixed loose tolerance made the sets cycle on the nodes it does not resolve).
 //!
 //! **Inner solve: projected preconditioned conjugate gradients** (Gould, Hribar & Nocedal 2001)
 //! on $\tilde P_{CC}$ with the balance as a linear constraint. The preconditioner $B \approx
