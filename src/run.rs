@@ -97,8 +97,9 @@ pub enum HalfSpacePath {
 
 /// `auto` solves a half-space matrix-free above this many contact nodes: the dense path holds
 /// several n_c² matrices (8 n_c² bytes each: 200 MB at 5000) and its dense factorizations and
-/// LCP grow like n_c³ (a dense Cholesky of order 4000 ≈ 0.6 s, ../shared/NOTES.md).
-pub const MATRIX_FREE_MIN_CONTACT: usize = 5000;
+/// LCP grow like n_c³, and the matrix-free path was already the faster one at 1024 contact
+/// nodes in the same-run benchmark (0.66×; 0.27× at 4096: benches/README-half-space.md).
+pub const MATRIX_FREE_MIN_CONTACT: usize = 1000;
 
 /// Whether (and why) a scene is solved by the matrix-free half-space path.
 /// `nc`: the model's contact nodes (or, before the model is built, the lower bound of
