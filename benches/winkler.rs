@@ -8,15 +8,22 @@
 //! active-set iterations and each analysis's stages. Meshes: `TENSIONLESS_BENCH_MESHES`
 //! (default "57,115,166": ≈ 30k, 120k, 250k DOFs).
 //!
-//! Cholesky row: [`f2::PinnedInverse`] — K with its rigid modes pinned (SPD), symbolic analysis,
-//! numeric factorization and one refined solve; the bilateral and tensionless rows: the whole
-//! [`analyse`] (model, assembly, factorizations, solve, certificate).
+//! Cholesky rows: [`f2::PinnedInverse`] — K with its rigid modes pinned (SPD), symbolic analysis
+//! (faer's AMD), numeric factorization and one refined solve; and the same pinned K factorized
+//! by [`Ldlt::with_anchors`] under the engine's nested-dissection ordering, with one solve
+//! ("K, ND": the floor the saddle factorization is compared with). The bilateral and
+//! tensionless rows: the whole [`analyse`] (model, assembly, factorizations, solve,
+//! certificate).
 use std::time::Instant;
 use tensionless::assembly::System;
+use tensionless::factorization::nested_dissection::dof_positions;
+use tensionless::factorization::{Anchors, Ldlt};
 use tensionless::formulation::f2;
+use tensionless::formulation::{contact_w_dofs, pick_pins};
 use tensionless::model::Model;
 use tensionless::run::analyse;
 use tensionless::scene::Contact;
+use tensionless::sparse::Triplets;
 
 mod common;
 use common::{env_list, ex33};
@@ -26,26 +33,47 @@ fn median(mut v: Vec<f64>) -> f64 {
     v[v.len() / 2]
 }
 
+/// One factorization of K with its rigid modes pinned, ordered by nested dissection, and one
+/// solve with the load.
+fn cholesky_nd(model: &Model, sys: &System) -> Vec<f64> {
+    let pins = pick_pins(&model.rigid_modes, &contact_w_dofs(model));
+    let nf = sys.K.nrows;
+    let mut is_pin = vec![false; nf];
+    pins.iter().for_each(|&p| is_pin[p] = true);
+    let mut k = Triplets::new(nf, nf);
+    k.entries.extend(sys.K.entries.iter().copied().filter(|&(i, j, _)| !is_pin[i] && !is_pin[j]));
+    pins.iter().for_each(|&p| k.push(p, p, 1.0));
+    let coords = dof_positions(&model.nodes, model.dofs_per_node, &model.free_index, nf);
+    let f = Ldlt::with_anchors(&k, Anchors { n_lead: nf, rows: &[], coords: Some(&coords) }, "K pinned")
+        .expect("K pinned is SPD");
+    let mut b = faer::Mat::from_fn(nf, 1, |i, _| if is_pin[i] { 0.0 } else { sys.R[i] });
+    f.solve_mat(&mut b);
+    (0..nf).map(|i| b[(i, 0)]).collect()
+}
+
 fn main() {
     if std::env::args().any(|a| a == "--list") {
         return;
     }
     faer::set_global_parallelism(faer::Par::Seq);
     let repeat = env_list("TENSIONLESS_BENCH_REPEAT", "3").first().copied().unwrap_or(3).max(1);
-    println!("| mesh | DOFs | contact nodes | Cholesky of K (s) | bilateral (s) | tensionless (s) | bilateral / Cholesky | tensionless / Cholesky | tensionless / bilateral | active-set iterations |");
-    println!("|---|---|---|---|---|---|---|---|---|---|");
+    println!("| mesh | DOFs | contact nodes | Cholesky of K, AMD (s) | K, ND (s) | bilateral (s) | tensionless (s) | bilateral / K ND | tensionless / K ND | tensionless / bilateral | active-set iterations |");
+    println!("|---|---|---|---|---|---|---|---|---|---|---|");
     for n in env_list("TENSIONLESS_BENCH_MESHES", "57,115,166") {
         let bil = ex33(n, Contact::Bilateral);
         let ten = ex33(n, Contact::Tensionless);
         let model = Model::new(&bil);
         let sys = System::assemble(&model, &bil);
-        let (mut tc, mut tb, mut tt) = (Vec::new(), Vec::new(), Vec::new());
+        let (mut tc, mut tn, mut tb, mut tt) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
         let mut iterations = 0;
         for _ in 0..repeat {
             let t = Instant::now();
             let x = f2::PinnedInverse::new(&model, &sys).expect("K pinned is SPD").apply(&sys.R);
             tc.push(t.elapsed().as_secs_f64());
             std::hint::black_box(x);
+            let t = Instant::now();
+            std::hint::black_box(cholesky_nd(&model, &sys));
+            tn.push(t.elapsed().as_secs_f64());
             let t = Instant::now();
             let a = analyse(&bil).expect("the bilateral plate solves");
             tb.push(t.elapsed().as_secs_f64());
@@ -57,13 +85,13 @@ fn main() {
             iterations = a.active_set.as_ref().map_or(0, |i| i.iterations);
             eprintln!("n = {n} tensionless stages: {:?}; {}", a.seconds, a.reason);
         }
-        let (c, b, t) = (median(tc), median(tb), median(tt));
+        let (c, nd, b, t) = (median(tc), median(tn), median(tb), median(tt));
         println!(
-            "| {n} × {n} | {} | {} | {c:.3} | {b:.3} | {t:.3} | {:.2} | {:.2} | {:.2} | {iterations} |",
+            "| {n} × {n} | {} | {} | {c:.3} | {nd:.3} | {b:.3} | {t:.3} | {:.2} | {:.2} | {:.2} | {iterations} |",
             model.n_free,
             model.contact_nodes.len(),
-            b / c,
-            t / c,
+            b / nd,
+            t / nd,
             t / b
         );
     }

@@ -19,12 +19,14 @@ use crate::foundation::{element_pressure, half_space, half_space_fft, winkler};
 use crate::model::Model;
 use crate::scene::{Edge, FoundationModel, Load, Pressure, Scene};
 use crate::sparse::Triplets;
+use std::sync::Arc;
 
 /// The assembled system.
 #[allow(non_snake_case)]
 pub struct System {
-    /// stiffness, free × free
-    pub K: Triplets,
+    /// stiffness, free × free (shared, not copied, by the factorizations that keep it for
+    /// their residuals: [`crate::formulation::rigid_split`])
+    pub K: Arc<Triplets>,
     /// stiffness rows of the constrained DOFs, fixed × free
     pub K_fixed: Triplets,
     /// loads on the free DOFs
@@ -251,7 +253,7 @@ impl System {
             }
         }
         System {
-            K: k,
+            K: Arc::new(k),
             K_fixed: k_fixed,
             R: r,
             R_fixed: r_fixed,

@@ -19,11 +19,17 @@
 //! The matrix is equilibrated first, $\hat S = D S D$ with $D_{ii} = |S_{ii}|^{-1/2}$, so that
 //! the factorization does not depend on the user's units.
 //!
+//! **Ordering.** The engine's saddle matrices are ordered by nested dissection of the plate mesh
+//! ([`nested_dissection`], George 1973), each contact row right after its node's DOFs
+//! ([`Ldlt::with_anchors`]); AMD remains for matrices without node positions.
+//!
 //! **Reuse.** [`Pattern`] is the symbolic analysis (ordering, elimination tree, supernodes) of a
 //! sparsity pattern; [`Ldlt::with_pattern`] factorizes numerically any matrix with that exact
-//! pattern (explicit zeros included). The sparse active-set solver
-//! ([`crate::formulation::active_set`]) keeps one pattern for all its iterations: an inactive
-//! contact row is masked by values, never by removing entries.
+//! pattern (explicit zeros included), and [`Ldlt::refactor`] does so into the storage of a
+//! factor no longer needed, from a matrix given in parts ([`Stacked`]: K is read in place, never
+//! copied). The sparse active-set solver ([`crate::formulation::active_set`]) keeps one pattern
+//! for all its iterations: an inactive contact row is masked by values, never by removing
+//! entries.
 //!
 //! A zero pivot is a typed error ([`crate::Error::Numerical`]) naming the matrix; a wrong-signed
 //! pivot cannot be detected cheaply here, which is why every solve is followed by iterative
@@ -36,9 +42,24 @@ use faer::linalg::cholesky::ldlt::factor::LdltRegularization;
 use faer::sparse::linalg::cholesky::{
     factorize_symbolic_cholesky, CholeskySymbolicParams, SymbolicCholesky, SymmetricOrdering,
 };
-use faer::sparse::{SparseColMat, SymbolicSparseColMat, Triplet};
+use faer::sparse::{SparseColMat, SparseColMatRef, SymbolicSparseColMat, Triplet};
 use faer::{Conj, Mat, Par, Side};
 use std::sync::Arc;
+
+pub mod nested_dissection;
+
+/// How the leading (plate) rows of a saddle matrix are ordered and where its trailing
+/// (contact) rows go: [`Ldlt::with_anchors`].
+#[derive(Debug, Clone, Copy)]
+pub struct Anchors<'a> {
+    /// number of leading rows (the plate's DOFs)
+    pub n_lead: usize,
+    /// for each trailing row, the leading rows of its node
+    pub rows: &'a [Vec<usize>],
+    /// position of each leading row's node: nested dissection of the plate
+    /// ([`nested_dissection`]); None: AMD
+    pub coords: Option<&'a [[f64; 2]]>,
+}
 
 /// The symbolic analysis of one sparsity pattern (lower triangle), shareable between
 /// factorizations.
@@ -72,24 +93,55 @@ pub struct Ldlt {
     d: Vec<f64>,
 }
 
-fn equilibration(a: &Triplets) -> Vec<f64> {
-    a.diagonal()
-        .iter()
-        .map(|&v| if v.abs() > 0.0 && v.is_finite() { 1.0 / v.abs().sqrt() } else { 1.0 })
-        .collect()
+/// A square matrix given as the concatenation of triplet lists, read as one sequence of
+/// entries (duplicates summed), leaving out the entries of the *first* list in the rows and
+/// columns flagged in `skip`: the saddle matrix as the system's K without its pins, then the
+/// pins' unit diagonal and the contact rows, without a copy of K.
+#[derive(Debug, Clone, Copy)]
+pub struct Stacked<'a> {
+    /// order
+    pub n: usize,
+    /// the lists, in order
+    pub parts: &'a [&'a [(usize, usize, f64)]],
+    /// rows (and columns) whose entries in the first list are left out (indices beyond its
+    /// length are kept)
+    pub skip: &'a [bool],
+}
+
+impl<'a> Stacked<'a> {
+    fn entries(self) -> impl Iterator<Item = (usize, usize, f64)> + Clone + 'a {
+        let skip = self.skip;
+        let kept = move |i: usize| !skip.get(i).copied().unwrap_or(false);
+        let (first, rest) = self.parts.split_first().map_or((&[][..], &[][..]), |(f, r)| (*f, r));
+        first
+            .iter()
+            .copied()
+            .filter(move |&(i, j, _)| kept(i) && kept(j))
+            .chain(rest.iter().flat_map(|p| p.iter().copied()))
+    }
+}
+
+fn equilibration(a: Stacked<'_>) -> Vec<f64> {
+    let mut diag = vec![0.0; a.n];
+    a.entries().filter(|&(i, j, _)| i == j).for_each(|(i, _, v)| diag[i] += v);
+    diag.iter().map(|&v| if v.abs() > 0.0 && v.is_finite() { 1.0 / v.abs().sqrt() } else { 1.0 }).collect()
 }
 
 /// The lower-triangle triplets of `a`, in order.
-fn lower_entries(a: &Triplets) -> impl Iterator<Item = (usize, usize, f64)> + '_ {
-    a.entries.iter().copied().filter(|&(i, j, _)| i >= j)
+fn lower_entries(a: Stacked<'_>) -> impl Iterator<Item = (usize, usize, f64)> + Clone + '_ {
+    a.entries().filter(|&(i, j, _)| i >= j)
 }
 
 /// Lower triangle of D A D in compressed columns (duplicates summed, explicit zeros kept).
-fn lower_scaled(a: &Triplets, d: &[f64]) -> SparseColMat<usize, f64> {
+fn lower_scaled(a: Stacked<'_>, d: &[f64]) -> SparseColMat<usize, f64> {
     let t: Vec<Triplet<usize, usize, f64>> =
         lower_entries(a).map(|(i, j, v)| Triplet::new(i, j, d[i] * v * d[j])).collect();
-    SparseColMat::try_new_from_triplets(a.nrows, a.ncols, &t)
-        .expect("triplet indices are in range by construction")
+    SparseColMat::try_new_from_triplets(a.n, a.n, &t).expect("triplet indices are in range by construction")
+}
+
+fn stacked<'a>(a: &'a Triplets, parts: &'a [&'a [(usize, usize, f64)]; 1]) -> Stacked<'a> {
+    debug_assert_eq!(a.nrows, a.ncols);
+    Stacked { n: a.nrows, parts, skip: &[] }
 }
 
 impl Ldlt {
@@ -97,7 +149,7 @@ impl Ldlt {
     /// (or positive definite) matrix given by its triplets (both triangles or the lower one:
     /// only the lower triangle is read).
     pub fn new(a: &Triplets, what: &str) -> Result<Self, Error> {
-        Self::ordered(a, None, what)
+        Self::ordered(stacked(a, &[&a.entries]), None, what)
     }
 
     /// [`Ldlt::new`] for a saddle matrix whose trailing rows $n_\ell + k$ (the contact
@@ -108,29 +160,32 @@ impl Ldlt {
     /// the plate's graph with each pressure merged into its node; AMD on the whole saddle
     /// matrix, misled by the denser contact rows, gave 3.3× the fill of K's factor on ex33
     /// (57 × 57: 14.5 M against 4.4 M entries).
-    pub fn with_anchors(
-        a: &Triplets,
-        n_lead: usize,
-        anchors: &[Vec<usize>],
-        what: &str,
-    ) -> Result<Self, Error> {
-        Self::ordered(a, Some((n_lead, anchors)), what)
+    ///
+    /// With the rows' positions ([`Anchors::coords`]) the plate block is ordered by nested
+    /// dissection instead of AMD ([`nested_dissection`]), as the engine does: on ex33's Q8
+    /// saddle matrix the factor has 12.1 M entries against AMD's 12.8 M at 80 × 80, and 20.2 M
+    /// against 77.2 M at 100 × 100 (numeric factorization 6× faster there; benches/README.md).
+    pub fn with_anchors(a: &Triplets, anchors: Anchors<'_>, what: &str) -> Result<Self, Error> {
+        Self::ordered(stacked(a, &[&a.entries]), Some(anchors), what)
     }
 
-    fn ordered(a: &Triplets, anchors: Option<(usize, &[Vec<usize>])>, what: &str) -> Result<Self, Error> {
+    /// [`Ldlt::with_anchors`] of a matrix given in parts.
+    pub fn with_anchors_stacked(a: Stacked<'_>, anchors: Anchors<'_>, what: &str) -> Result<Self, Error> {
+        Self::ordered(a, Some(anchors), what)
+    }
+
+    fn ordered(a: Stacked<'_>, anchors: Option<Anchors<'_>>, what: &str) -> Result<Self, Error> {
         let d = equilibration(a);
         let m = lower_scaled(a, &d);
         let fail = |e: faer::sparse::FaerError| {
             Error::Numerical(format!("{what}: symbolic factorization failed: {e:?}"))
         };
         let perm = match anchors {
-            Some((n_lead, anchors)) => Some(anchored_ordering(a, n_lead, anchors).map_err(fail)?),
+            Some(anchors) => Some(anchored_ordering(a, anchors).map_err(fail)?),
             None => None,
         };
         let ordering = match &perm {
-            Some((fwd, inv)) => {
-                SymmetricOrdering::Custom(faer::perm::PermRef::new_checked(fwd, inv, a.nrows))
-            }
+            Some((fwd, inv)) => SymmetricOrdering::Custom(faer::perm::PermRef::new_checked(fwd, inv, a.n)),
             None => SymmetricOrdering::Amd,
         };
         let symbolic = factorize_symbolic_cholesky(
@@ -149,13 +204,24 @@ impl Ldlt {
             lower: Arc::new(m.symbolic().to_owned().map_err(fail)?),
             slots: Arc::new(slots),
         };
-        Self::numeric(pattern, &m, d, what)
+        Self::numeric(pattern, m.as_ref(), d, Vec::new(), what)
     }
 
     /// Numeric factorization reusing the symbolic analysis of a matrix with the same pattern.
     /// `a` must have the triplet structure — the same (row, column) sequence of its lower
     /// triangle — of the matrix the pattern was made from (checked: another one is an error).
     pub fn with_pattern(pattern: &Pattern, a: &Triplets, what: &str) -> Result<Self, Error> {
+        if a.nrows != a.ncols {
+            return Err(Error::Numerical(format!("{what}: the matrix is not square")));
+        }
+        Self::refactor(pattern, stacked(a, &[&a.entries]), Vec::new(), what)
+    }
+
+    /// [`Ldlt::with_pattern`] writing the factor into `buffer`, the storage of a factorization
+    /// no longer needed ([`Ldlt::into_buffer`]): a refactorization then allocates nothing of
+    /// the factor's size (at 80 × 80 on ex33, 12 M entries, ~100 MB whose fresh pages cost
+    /// as much to fault in as a tenth of the factorization).
+    pub fn refactor(pattern: &Pattern, a: Stacked<'_>, buffer: Vec<f64>, what: &str) -> Result<Self, Error> {
         let d = equilibration(a);
         let (cp, ri) = (pattern.lower.col_ptr(), pattern.lower.row_idx());
         let mut values = vec![0.0; ri.len()];
@@ -165,7 +231,7 @@ impl Ldlt {
                 "{what}: the matrix does not have the sparsity pattern of the symbolic factorization"
             ))
         };
-        if a.nrows != pattern.n() || a.ncols != pattern.n() {
+        if a.n != pattern.n() {
             return Err(mismatch());
         }
         for (i, j, v) in lower_entries(a) {
@@ -179,25 +245,33 @@ impl Ldlt {
         if k != pattern.slots.len() {
             return Err(mismatch());
         }
-        let m = SparseColMat::new((*pattern.lower).clone(), values);
-        Self::numeric(pattern.clone(), &m, d, what)
+        let m = SparseColMatRef::new(SymbolicSparseColMat::as_ref(&pattern.lower), &values);
+        Self::numeric(pattern.clone(), m, d, buffer, what)
+    }
+
+    /// The factor's storage, for [`Ldlt::refactor`].
+    pub fn into_buffer(self) -> Vec<f64> {
+        self.values
     }
 
     fn numeric(
         pattern: Pattern,
-        m: &SparseColMat<usize, f64>,
+        m: SparseColMatRef<'_, usize, f64>,
         d: Vec<f64>,
+        buffer: Vec<f64>,
         what: &str,
     ) -> Result<Self, Error> {
         let sym = &pattern.symbolic;
-        let mut values = vec![0.0; sym.len_val()];
+        let mut values = buffer;
+        values.clear();
+        values.resize(sym.len_val(), 0.0);
         let par = Par::Seq;
         let req = sym.factorize_numeric_ldlt_scratch::<f64>(par, Default::default());
         let mut buf = MemBuffer::try_new(req)
             .map_err(|_| Error::Resource(format!("{what}: out of memory for the factorization workspace")))?;
         sym.factorize_numeric_ldlt(
             &mut values,
-            m.as_ref(),
+            m,
             Side::Lower,
             LdltRegularization::default(),
             par,
@@ -246,33 +320,25 @@ impl Ldlt {
 
 /// The permutation of [`Ldlt::with_anchors`] (forward, inverse).
 fn anchored_ordering(
-    a: &Triplets,
-    n_lead: usize,
-    anchors: &[Vec<usize>],
+    a: Stacked<'_>,
+    anchors: Anchors<'_>,
 ) -> Result<(Vec<usize>, Vec<usize>), faer::sparse::FaerError> {
-    let n = a.nrows;
-    // AMD on the leading block's pattern (lower triangle; AMD orders A + Aᵀ)
-    let t: Vec<Triplet<usize, usize, f64>> = a
-        .entries
-        .iter()
-        .filter(|&&(i, j, _)| i >= j && i < n_lead)
-        .map(|&(i, j, _)| Triplet::new(i, j, 1.0))
-        .collect();
-    let lead = SparseColMat::try_new_from_triplets(n_lead, n_lead, &t)
-        .map_err(|_| faer::sparse::FaerError::IndexOverflow)?;
-    let (mut fwd, mut inv) = (vec![0usize; n_lead], vec![0usize; n_lead]);
-    let req = faer::sparse::linalg::amd::order_maybe_unsorted_scratch::<usize>(n_lead, lead.compute_nnz());
-    let mut buf = MemBuffer::try_new(req).map_err(|_| faer::sparse::FaerError::OutOfMemory)?;
-    faer::sparse::linalg::amd::order_maybe_unsorted(
-        &mut fwd,
-        &mut inv,
-        lead.symbolic(),
-        Default::default(),
-        MemStack::new(&mut buf),
-    )?;
+    let n = a.n;
+    let n_lead = anchors.n_lead;
+    let (fwd, inv) = match anchors.coords {
+        Some(coords) => {
+            let lead = a.entries().filter(|&(i, j, _)| i > j && i < n_lead).map(|(i, j, _)| (i, j));
+            let graph = nested_dissection::Graph::from_entries(n_lead, lead);
+            let fwd = nested_dissection::order(&graph, &coords[..n_lead]);
+            let mut inv = vec![0usize; n_lead];
+            fwd.iter().enumerate().for_each(|(p, &v)| inv[v] = p);
+            (fwd, inv)
+        }
+        None => amd_lead(a, n_lead)?,
+    };
     // trailing row k goes right after the latest position of its anchors (first, if none)
     let mut after: Vec<Vec<usize>> = vec![Vec::new(); n_lead + 1];
-    for (k, group) in anchors.iter().enumerate() {
+    for (k, group) in anchors.rows.iter().enumerate() {
         let slot = group.iter().map(|&r| inv[r] + 1).max().unwrap_or(0);
         after[slot].push(n_lead + k);
     }
@@ -291,6 +357,28 @@ fn anchored_ordering(
         inverse[r] = p;
     }
     Ok((order, inverse))
+}
+
+/// AMD on the leading block's pattern (lower triangle; AMD orders A + Aᵀ): (forward, inverse).
+fn amd_lead(a: Stacked<'_>, n_lead: usize) -> Result<(Vec<usize>, Vec<usize>), faer::sparse::FaerError> {
+    let t: Vec<Triplet<usize, usize, f64>> = a
+        .entries()
+        .filter(|&(i, j, _)| i >= j && i < n_lead)
+        .map(|(i, j, _)| Triplet::new(i, j, 1.0))
+        .collect();
+    let lead = SparseColMat::try_new_from_triplets(n_lead, n_lead, &t)
+        .map_err(|_| faer::sparse::FaerError::IndexOverflow)?;
+    let (mut fwd, mut inv) = (vec![0usize; n_lead], vec![0usize; n_lead]);
+    let req = faer::sparse::linalg::amd::order_maybe_unsorted_scratch::<usize>(n_lead, lead.compute_nnz());
+    let mut buf = MemBuffer::try_new(req).map_err(|_| faer::sparse::FaerError::OutOfMemory)?;
+    faer::sparse::linalg::amd::order_maybe_unsorted(
+        &mut fwd,
+        &mut inv,
+        lead.symbolic(),
+        Default::default(),
+        MemStack::new(&mut buf),
+    )?;
+    Ok((fwd, inv))
 }
 
 #[cfg(test)]

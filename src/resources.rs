@@ -5,7 +5,8 @@
 //! * assembly: the triplets of $K$ ($n_e\, n_{de}^2$ entries of 24 bytes) and of $A$ and $T$;
 //!   for an elastic half-space $T$ is dense: the $n_c \times n_c$ matrix (8 bytes per entry)
 //!   plus its triplets (24) and compressed copy (16);
-//! * sparse factorization: the fill of the $LDL^\top$ factor of the saddle matrix under AMD,
+//! * sparse factorization: the fill of the $LDL^\top$ factor of the saddle matrix under nested
+//!   dissection,
 //!   $n \cdot k(\log_2 n - 7.5)$ entries ([`factor_entries_per_row`], measured), 8 bytes each
 //!   per factorization alive at once (two for a tensionless scene: they share one symbolic
 //!   analysis) plus 8 once (indices and workspace); a dense $T$ adds its dense block;
@@ -73,15 +74,15 @@ pub struct Counts {
 }
 
 /// Entries per row of the sparse factor L of the saddle matrix of order `n` (the plate ordered
-/// by AMD, each contact row after its node: [`crate::factorization::Ldlt::with_anchors`]), an
-/// upper bound of the fill measured on the paper's square plates (ex33, full, symmetry none):
-/// $k\,(\log_2 n - 7.5)$ with $k = 55$ for Mindlin Q8 (measured 121 / 158 / 196 / 365 at
-/// n = 4.3k / 16.6k / 65k / 146k: AMD's fill grows faster than the $\log n$ of nested
-/// dissection on the larger meshes; $k = 40$ and 50 underestimated the peak of ex33 at 100 × 100
-/// bilateral, 1104 MiB against 905 and 1044) and $k = 26$ for Kirchhoff BFS (measured 90 / 130 / 169 / 195
-/// at n = 2.2k / 8.4k / 33k / 73k).
+/// by nested dissection of the mesh, each contact row after its node:
+/// [`crate::factorization::Ldlt::with_anchors`]), an upper bound of the fill measured on the
+/// paper's square plates (ex33, full, symmetry none): $k\,(\log_2 n - 7.5)$ with $k = 28$ for
+/// Mindlin Q8 (measured 186 / 199 / 228 at n = 65k / 101k / 278k, i.e. $k \approx 22$; under
+/// AMD, before, 196 / 762 at 65k / 101k: AMD's fill grew much faster than the $\log n$ of nested
+/// dissection) and $k = 26$ for Kirchhoff BFS (measured under AMD 90 / 130 / 169 / 195 at
+/// n = 2.2k / 8.4k / 33k / 73k).
 pub fn factor_entries_per_row(n: u64, dofs_per_node: u64) -> f64 {
-    let k = if dofs_per_node == 3 { 55.0 } else { 26.0 };
+    let k = if dofs_per_node == 3 { 28.0 } else { 26.0 };
     (k * ((n.max(2) as f64).log2() - 7.5)).max(2.0 * dofs_per_node as f64).min(n as f64)
 }
 

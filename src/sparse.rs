@@ -129,13 +129,13 @@ impl Factor {
     pub fn ldlt(
         a: &Triplets,
         pattern: Option<&crate::factorization::Pattern>,
-        anchors: Option<(usize, &[Vec<usize>])>,
+        anchors: Option<crate::factorization::Anchors<'_>>,
         what: &str,
     ) -> Result<Self, Error> {
         use crate::factorization::Ldlt;
         let f = match (pattern, anchors) {
             (Some(p), _) => Ldlt::with_pattern(p, a, what)?,
-            (None, Some((n, groups))) => Ldlt::with_anchors(a, n, groups, what)?,
+            (None, Some(anchors)) => Ldlt::with_anchors(a, anchors, what)?,
             (None, None) => Ldlt::new(a, what)?,
         };
         Ok(Factor::Ldlt(Box::new(f)))

@@ -16,6 +16,10 @@
 //! analysis of the bilateral factorization is reused), with the plate's rigid modes split off
 //! exactly (a free plate's balance rows $\Phi^\top$ are part of every solve, which is
 //! formulation 2's bordered LCP for free plates without its $\boldsymbol\alpha^\pm$ split).
+//! A refactorization reads K in place and writes into the previous factor's storage
+//! ([`super::rigid_split::Refactor`]); the point of an intermediate set is computed with one
+//! step of iterative refinement (its signs only choose the next exchange), a point that looks
+//! feasible with the two steps of every other solve before it is accepted.
 //!
 //! **The iteration** (Kostreva 1978; Júdice & Pires 1994; the same rules as [`crate::lcp::bpp`]):
 //! start from the bilateral solution's compressed nodes $C_0 = \{i : r^{\rm bil}_i > 0\}$; at
@@ -35,7 +39,7 @@
 //! when that fits in memory. The answer is certified by [`crate::certificate`] like every other
 //! path.
 
-use super::rigid_split::SplitFactor;
+use super::rigid_split::{Refactor, SplitFactor};
 use super::Fields;
 use crate::assembly::System;
 use crate::certificate::CERT_SIGN;
@@ -140,7 +144,9 @@ pub fn solve(
     settings.validate()?;
     let nc = sys.T.nrows;
     let cap = if settings.max_iterations == 0 { default_cap(nc) } else { settings.max_iterations };
-    let pattern = bilateral.pattern().cloned();
+    // the symbolic analysis, K's part of the matrix and the factor's storage, shared by every
+    // refactorization (None without an LDLᵀ pattern: each set then factorizes afresh)
+    let mut work = Refactor::new(bilateral);
     let mut active: Vec<bool> = bil.r.iter().map(|&r| r > 0.0).collect();
     let mut info = Info {
         status: Status::NumericalError,
@@ -161,7 +167,11 @@ pub fn solve(
             info.infeasible.last()
         ));
         let t0 = Instant::now();
-        let factor = match SplitFactor::masked(model, sys, &active, pattern.as_ref()) {
+        let made = match work.as_mut() {
+            Some(w) => SplitFactor::refactor(model, sys, &active, w),
+            None => SplitFactor::masked(model, sys, &active, None),
+        };
+        let factor = match made {
             Ok(f) => f,
             Err(e) => {
                 info.diagnosis = format!("iteration {}: {e}", info.iterations);
@@ -170,8 +180,16 @@ pub fn solve(
         };
         let t1 = Instant::now();
         info.factor_seconds += (t1 - t0).as_secs_f64();
-        let f = factor.fields(sys);
-        let h = infeasible(sys, &f, &active, settings.sign_tol);
+        // one step of iterative refinement decides the exchanges; a point that looks feasible
+        // gets the second step of every other solve ([`SplitFactor::solve`]) before it is judged
+        let zero = vec![0.0; factor.contact_rows()];
+        let s1 = factor.solve_steps(&sys.R, &zero, 1);
+        let mut f = factor.to_fields(sys, s1.clone());
+        let mut h = infeasible(sys, &f, &active, settings.sign_tol);
+        if h.is_empty() {
+            f = factor.to_fields(sys, factor.refine(s1, &sys.R, &zero, 1));
+            h = infeasible(sys, &f, &active, settings.sign_tol);
+        }
         info.solve_seconds += t1.elapsed().as_secs_f64();
         info.infeasible.push(h.len());
         if h.is_empty() {
@@ -191,6 +209,9 @@ pub fn solve(
             return Ok((Some((f, factor.rigid_rank())), info));
         }
         info.iterations += 1;
+        if let Some(w) = work.as_mut() {
+            w.recycle(factor);
+        }
         if h.len() < best {
             best = h.len();
             stall = settings.max_stall;

@@ -49,11 +49,12 @@
 
 use super::{contact_w_dofs, pick_pins, Fields};
 use crate::assembly::System;
-use crate::factorization::Pattern;
+use crate::factorization::{Anchors, Ldlt, Pattern, Stacked};
 use crate::model::Model;
 use crate::sparse::{dot, Factor, Triplets};
 use crate::Error;
 use faer::Mat;
+use std::sync::Arc;
 
 /// The factor of the plate–foundation system on a contact set, with the rigid modes split off.
 #[allow(non_snake_case)]
@@ -77,7 +78,32 @@ pub struct SplitFactor {
     a: Triplets,
     /// T restricted to the active rows and columns
     t: Triplets,
-    k: Triplets,
+    /// the system's K, shared, for the residuals
+    k: Arc<Triplets>,
+}
+
+/// What the refactorizations of the masked layout on successive contact sets share
+/// ([`SplitFactor::refactor`]): the symbolic analysis and the storage of the previous factor.
+/// The matrix is read from the system's K (without its pins) and the contact rows, the only
+/// part rebuilt per set — nothing of the size of K or of the factor is allocated.
+pub struct Refactor {
+    pattern: Pattern,
+    buffer: Vec<f64>,
+}
+
+impl Refactor {
+    /// The workspace for refactorizing `bilateral` (a masked factorization, [`SplitFactor::masked`])
+    /// on other contact sets; None when it has no LDLᵀ pattern (no foundation).
+    pub fn new(bilateral: &SplitFactor) -> Option<Self> {
+        Some(Refactor { pattern: bilateral.pattern()?.clone(), buffer: Vec::new() })
+    }
+
+    /// Give back the storage of a factorization no longer needed.
+    pub fn recycle(&mut self, f: SplitFactor) {
+        if let Factor::Ldlt(l) = f.f0 {
+            self.buffer = l.into_buffer();
+        }
+    }
 }
 
 /// One solution of the split system.
@@ -97,7 +123,7 @@ impl SplitFactor {
     /// Factorize the system restricted to the contact nodes with `active[i]` (all `true`: the
     /// bilateral system).
     pub fn new(model: &Model, sys: &System, active: &[bool]) -> Result<Self, Error> {
-        Self::build(model, sys, active, None)
+        Self::build(model, sys, active, None, None)
     }
 
     /// The same system on the contact set `active`, but laid out on *every* contact node, so
@@ -112,7 +138,21 @@ impl SplitFactor {
         active: &[bool],
         pattern: Option<&Pattern>,
     ) -> Result<Self, Error> {
-        Self::build(model, sys, active, Some(pattern))
+        Self::build(model, sys, active, Some(pattern), None)
+    }
+
+    /// [`Self::masked`] on the contact set `active`, refactorizing numerically with the
+    /// workspace `work` (the symbolic analysis and the leading block of a previous masked
+    /// factorization, [`Refactor::new`]); give the factor back with [`Refactor::recycle`] when
+    /// it is no longer needed.
+    pub fn refactor(
+        model: &Model,
+        sys: &System,
+        active: &[bool],
+        work: &mut Refactor,
+    ) -> Result<Self, Error> {
+        let pattern = work.pattern.clone();
+        Self::build(model, sys, active, Some(Some(&pattern)), Some(work))
     }
 
     /// The symbolic analysis of the factorized matrix (None without a foundation, where K alone
@@ -132,6 +172,7 @@ impl SplitFactor {
         sys: &System,
         active: &[bool],
         masked: Option<Option<&Pattern>>,
+        work: Option<&mut Refactor>,
     ) -> Result<Self, Error> {
         let nf = sys.K.nrows;
         let mut na = 0;
@@ -180,23 +221,32 @@ impl SplitFactor {
             a.entries = sys.A.entries.iter().filter_map(|&(i, j, v)| idx[i].map(|i| (i, j, v))).collect();
             t.entries = sys.T.entries.iter().filter_map(|&(i, j, v)| Some((idx[i]?, idx[j]?, v))).collect();
         }
-        let mut s0 = Triplets::new(nf + na, nf + na);
-        s0.entries.extend(sys.K.entries.iter().copied().filter(|&(i, j, _)| !is_pin[i] && !is_pin[j]));
-        for &p in &pins {
-            s0.push(p, p, 1.0);
-        }
+        // the matrix: K without the pins' rows and columns, a unit diagonal at each pin, then
+        // the contact rows (one sequence of entries; K is not copied)
+        let pin_diag: Vec<(usize, usize, f64)> = pins.iter().map(|&p| (p, p, 1.0)).collect();
+        let mut contact = Vec::with_capacity(2 * a.entries.len() + t.entries.len());
         for &(i, j, v) in &a.entries {
             if !is_pin[j] {
-                s0.entries.push((nf + i, j, v));
-                s0.entries.push((j, nf + i, v));
+                contact.push((nf + i, j, v));
+                contact.push((j, nf + i, v));
             }
         }
         for &(i, j, v) in &t.entries {
-            s0.entries.push((nf + i, nf + j, -v));
+            contact.push((nf + i, nf + j, -v));
         }
+        let parts: [&[(usize, usize, f64)]; 3] = [&sys.K.entries, &pin_diag, &contact];
+        let s0 = Stacked { n: nf + na, parts: &parts, skip: &is_pin };
         let what = "plate–foundation matrix [K Aᵀ; A −T] (rigid modes split off)";
         let f0 = if na == 0 {
-            Factor::cholesky(&s0, "plate stiffness K")?
+            let mut k0 = Triplets::new(nf, nf);
+            k0.entries.extend(sys.K.entries.iter().copied().filter(|&(i, j, _)| !is_pin[i] && !is_pin[j]));
+            k0.entries.extend_from_slice(&pin_diag);
+            Factor::cholesky(&k0, "plate stiffness K")?
+        } else if let Some(w) = work {
+            let buffer = std::mem::take(&mut w.buffer);
+            Factor::Ldlt(Box::new(Ldlt::refactor(&w.pattern, s0, buffer, what)?))
+        } else if let Some(p) = masked.flatten() {
+            Factor::Ldlt(Box::new(Ldlt::refactor(p, s0, Vec::new(), what)?))
         } else {
             // each contact row ordered with its node's DOFs (factorization::Ldlt::with_anchors)
             let dpn = model.dofs_per_node;
@@ -211,7 +261,15 @@ impl SplitFactor {
                     (0..dpn).filter_map(|d| model.free_index[node * dpn + d]).collect()
                 })
                 .collect();
-            Factor::ldlt(&s0, masked.flatten(), Some((nf, &anchors)), what)?
+            // the plate block by nested dissection of the mesh (each DOF at its node)
+            let coords = crate::factorization::nested_dissection::dof_positions(
+                &model.nodes,
+                dpn,
+                &model.free_index,
+                nf,
+            );
+            let anchors = Anchors { n_lead: nf, rows: &anchors, coords: Some(&coords) };
+            Factor::Ldlt(Box::new(Ldlt::with_anchors_stacked(s0, anchors, what)?))
         };
         let G: Vec<Vec<f64>> = modes.iter().map(|phi| a.mul_vec(phi)).collect();
         let mut Y = Mat::<f64>::zeros(nf + na, m);
@@ -288,9 +346,22 @@ impl SplitFactor {
     /// with two steps of iterative refinement on the split system, whose residuals are computed
     /// with $K\mathbf v$ (never $K\Phi$).
     pub fn solve(&self, b_u: &[f64], b_r: &[f64]) -> SplitSolution {
+        self.solve_steps(b_u, b_r, 2)
+    }
+
+    /// [`Self::solve`] with `steps` steps of iterative refinement.
+    pub fn solve_steps(&self, b_u: &[f64], b_r: &[f64], steps: usize) -> SplitSolution {
         let bb: Vec<f64> = self.modes.iter().map(|phi| dot(phi, b_u)).collect();
-        let (mut v, mut r, mut alpha) = self.bordered(b_u, b_r, &bb);
-        for _ in 0..2 {
+        let (v, r, alpha) = self.bordered(b_u, b_r, &bb);
+        self.refine(SplitSolution { u: Vec::new(), v, alpha, r_active: r }, b_u, b_r, steps)
+    }
+
+    /// `steps` more steps of iterative refinement of a solution of the same right-hand side:
+    /// `solve_steps(b, 1)` refined by one step is `solve_steps(b, 2)`, operation for operation.
+    pub fn refine(&self, s: SplitSolution, b_u: &[f64], b_r: &[f64], steps: usize) -> SplitSolution {
+        let bb: Vec<f64> = self.modes.iter().map(|phi| dot(phi, b_u)).collect();
+        let SplitSolution { mut v, mut alpha, r_active: mut r, .. } = s;
+        for _ in 0..steps {
             // residuals of the split system
             let kv = self.k.mul_vec(&v);
             let atr = self.a.tmul_vec(&r);
@@ -341,8 +412,13 @@ impl SplitFactor {
         self.to_fields(sys, s)
     }
 
+    /// Contact rows of the split system (the active nodes; every contact node when masked).
+    pub fn contact_rows(&self) -> usize {
+        self.na
+    }
+
     /// Fields of a split solution (reactions scattered to all contact nodes, gap recomputed).
-    fn to_fields(&self, sys: &System, s: SplitSolution) -> Fields {
+    pub fn to_fields(&self, sys: &System, s: SplitSolution) -> Fields {
         let r: Vec<f64> = self.idx.iter().map(|i| i.map_or(0.0, |i| s.r_active[i])).collect();
         let g = super::gap(sys, &s.u, &r);
         Fields { u: s.u, r, g, elastic: s.v }

@@ -1,0 +1,215 @@
+//! Nested-dissection ordering of a plate mesh's stiffness graph by coordinate bisection.
+//!
+//! **The math.** Let $G = (V, E)$ be the graph of the symmetric matrix $K$ (an edge for every
+//! structural nonzero $K_{ij}$, $i\ne j$), each vertex (DOF) at the position of its node. Split
+//! $V$ by a line $x = c$ (or $y = c$, across the longer side of the bounding box) at the median
+//! position: $L = \{v : x_v < c\}$, $R = V\setminus L$, and let the separator be the vertices of
+//! $R$ with a neighbour in $L$, $S = \{v\in R : \exists (v,w)\in E,\ w\in L\}$. No edge joins $L$
+//! and $R\setminus S$, so ordering $L$ first, then $R\setminus S$, then $S$ makes the Cholesky
+//! (or quasi-definite $LDL^\top$) factor block-diagonal on $L$ and $R\setminus S$: no fill
+//! crosses the separator. Recursing on both halves is George's nested dissection (George 1973,
+//! "Nested dissection of a regular finite element mesh", SIAM J. Numer. Anal. 10(2), 345–363):
+//! on an $N\times N$ mesh it gives $O(N^2\log N)$ entries in the factor and $O(N^3)$
+//! operations, the optimum for 2-D meshes, where minimum-degree orderings (AMD) grow faster on
+//! the large, regular meshes of a raft. On a mesh of rectangular elements a cut through a line of
+//! nodes makes $S$ exactly that line (elements on either side share only its nodes); the cut is
+//! chosen among the distinct positions next to the median as the one with the smallest
+//! separator.
+//!
+//! Pieces of at most [`LEAF`] vertices are left in their given order (their fill is small).
+//! The ordering is only a permutation: any symmetric permutation of a quasi-definite matrix has
+//! an $LDL^\top$ factorization ([`super`]), so correctness does not depend on it, only fill.
+
+/// Subgraphs of at most this many vertices are not dissected further.
+pub const LEAF: usize = 48;
+
+/// The symmetric adjacency of a graph in compressed rows.
+pub struct Graph {
+    /// row pointers (length n + 1)
+    pub ptr: Vec<usize>,
+    /// neighbours
+    pub adj: Vec<usize>,
+}
+
+impl Graph {
+    /// Graph of the structural nonzeros (i, j), i ≠ j, both < n, symmetrized; duplicates kept
+    /// (they do not change the separators).
+    pub fn from_entries(n: usize, entries: impl Iterator<Item = (usize, usize)> + Clone) -> Self {
+        let mut deg = vec![0usize; n + 1];
+        for (i, j) in entries.clone() {
+            if i != j && i < n && j < n {
+                deg[i] += 1;
+                deg[j] += 1;
+            }
+        }
+        let mut ptr = vec![0usize; n + 1];
+        for v in 0..n {
+            ptr[v + 1] = ptr[v] + deg[v];
+        }
+        let mut fill = ptr.clone();
+        let mut adj = vec![0usize; ptr[n]];
+        for (i, j) in entries {
+            if i != j && i < n && j < n {
+                adj[fill[i]] = j;
+                fill[i] += 1;
+                adj[fill[j]] = i;
+                fill[j] += 1;
+            }
+        }
+        Graph { ptr, adj }
+    }
+
+    fn neighbours(&self, v: usize) -> &[usize] {
+        &self.adj[self.ptr[v]..self.ptr[v + 1]]
+    }
+}
+
+/// The position of each free DOF: that of its node (`free_index[node · dofs_per_node + d]`
+/// numbers the free DOFs, `n_free` of them).
+pub fn dof_positions(
+    nodes: &[[f64; 2]],
+    dofs_per_node: usize,
+    free_index: &[Option<usize>],
+    n_free: usize,
+) -> Vec<[f64; 2]> {
+    let mut coords = vec![[0.0; 2]; n_free];
+    for (node, p) in nodes.iter().enumerate() {
+        for d in 0..dofs_per_node {
+            if let Some(&Some(f)) = free_index.get(node * dofs_per_node + d) {
+                coords[f] = *p;
+            }
+        }
+    }
+    coords
+}
+
+/// The nested-dissection order of the graph's vertices (position → vertex), every vertex at
+/// `coords[v]`.
+pub fn order(graph: &Graph, coords: &[[f64; 2]]) -> Vec<usize> {
+    let n = coords.len();
+    // how far each vertex reaches along x and y: only vertices within that distance of a cut
+    // can have a neighbour across it
+    let reach: Vec<[f64; 2]> = (0..n)
+        .map(|v| {
+            graph.neighbours(v).iter().fold([0.0f64; 2], |r, &w| {
+                [r[0].max((coords[w][0] - coords[v][0]).abs()), r[1].max((coords[w][1] - coords[v][1]).abs())]
+            })
+        })
+        .collect();
+    let mut d = Dissection { graph, coords, reach, stamp: vec![0; n], call: 0, out: Vec::with_capacity(n) };
+    d.dissect((0..n).collect());
+    d.out
+}
+
+struct Dissection<'a> {
+    graph: &'a Graph,
+    coords: &'a [[f64; 2]],
+    reach: Vec<[f64; 2]>,
+    /// `stamp[v] == call`: v is on the low side of the cut being evaluated
+    stamp: Vec<u32>,
+    call: u32,
+    out: Vec<usize>,
+}
+
+impl Dissection<'_> {
+    fn dissect(&mut self, verts: Vec<usize>) {
+        if verts.len() <= LEAF {
+            self.out.extend(verts);
+            return;
+        }
+        let (lo, hi) = verts.iter().fold(([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]), |(lo, hi), &v| {
+            let p = self.coords[v];
+            ([lo[0].min(p[0]), lo[1].min(p[1])], [hi[0].max(p[0]), hi[1].max(p[1])])
+        });
+        let axis = usize::from(hi[1] - lo[1] > hi[0] - lo[0]);
+        let mut pos: Vec<f64> = verts.iter().map(|&v| self.coords[v][axis]).collect();
+        let mid = pos.len() / 2;
+        let (_, &mut median, _) = pos.select_nth_unstable_by(mid, |a, b| a.total_cmp(b));
+        // candidate cuts: the median position and the nearest distinct positions either side
+        let below = pos.iter().copied().filter(|&p| p < median).fold(f64::NEG_INFINITY, f64::max);
+        let above = pos.iter().copied().filter(|&p| p > median).fold(f64::INFINITY, f64::min);
+        let mut best: Option<(usize, Vec<usize>, f64)> = None;
+        for c in [median, below, above] {
+            if !c.is_finite() || c <= lo[axis] {
+                continue;
+            }
+            let sep = self.separator(&verts, axis, c);
+            let n_low = verts.iter().filter(|&&v| self.coords[v][axis] < c).count();
+            let n_high = verts.len() - n_low - sep.len();
+            // a cut that leaves one side nearly empty does not dissect
+            if n_low.min(n_high) * 8 < verts.len() {
+                continue;
+            }
+            if best.as_ref().is_none_or(|b| sep.len() < b.0) {
+                best = Some((sep.len(), sep, c));
+            }
+        }
+        let Some((_, sep, c)) = best else {
+            self.out.extend(verts);
+            return;
+        };
+        self.call += 1;
+        let call = self.call;
+        for &v in &sep {
+            self.stamp[v] = call;
+        }
+        let (low, high): (Vec<usize>, Vec<usize>) =
+            verts.into_iter().filter(|&v| self.stamp[v] != call).partition(|&v| self.coords[v][axis] < c);
+        self.dissect(low);
+        self.dissect(high);
+        self.out.extend(sep);
+    }
+
+    /// The vertices at or beyond `c` with a neighbour below it.
+    fn separator(&mut self, verts: &[usize], axis: usize, c: f64) -> Vec<usize> {
+        self.call += 1;
+        let call = self.call;
+        for &v in verts {
+            if self.coords[v][axis] < c {
+                self.stamp[v] = call;
+            }
+        }
+        verts
+            .iter()
+            .copied()
+            .filter(|&v| {
+                let x = self.coords[v][axis];
+                x >= c
+                    && x - c <= self.reach[v][axis]
+                    && self.graph.neighbours(v).iter().any(|&w| self.stamp[w] == call)
+            })
+            .collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A 9 × 9 grid of vertices, 8-connected (the graph of bilinear elements): the order is a
+    /// permutation, and its first cut is the middle line x = 4 (9 vertices, ordered last).
+    #[test]
+    fn grid_is_cut_through_the_middle_line() {
+        let m = 9;
+        let id = |i: usize, j: usize| j * m + i;
+        let mut e = Vec::new();
+        for j in 0..m - 1 {
+            for i in 0..m - 1 {
+                let q = [id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)];
+                for &a in &q {
+                    for &b in &q {
+                        e.push((a, b));
+                    }
+                }
+            }
+        }
+        let coords: Vec<[f64; 2]> = (0..m * m).map(|v| [(v % m) as f64, (v / m) as f64]).collect();
+        let g = Graph::from_entries(m * m, e.iter().copied());
+        let o = order(&g, &coords);
+        let mut seen = o.clone();
+        seen.sort_unstable();
+        assert_eq!(seen, (0..m * m).collect::<Vec<_>>());
+        let last: Vec<usize> = o[m * m - m..].to_vec();
+        assert!(last.iter().all(|&v| coords[v][0] == 4.0), "{last:?}");
+    }
+}
