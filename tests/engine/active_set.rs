@@ -16,6 +16,8 @@
 //! final contact set does not restrain the plate's rigid motion the displacement is not unique
 //! (the engine warns): there only r is compared.
 //!
+//! CONTACT SET: nodes with r > `CERT_SIGN` · max r (1e-9, the certificate's sign tolerance).
+//!
 //! COUNTS: scenes are drawn until 240 of them needed an LCP (the bilateral answer had tension)
 //! and were solved by both paths; scenes that either path refuses must be refused by both.
 
@@ -74,7 +76,13 @@ fn active_set_equals_lemke_on_random_winkler_scenes() {
             continue;
         }
         iterations_max = iterations_max.max(info.iterations);
-        let set = |r: &[f64]| r.iter().map(|&v| v > 0.0).collect::<Vec<_>>();
+        // in contact: r above the certificate's sign tolerance relative to the largest r (as
+        // run::contact_restrains_rigid_modes); a degenerate node, r = 0 = g to round-off (seen:
+        // 2e-15 against −8e-13 with max r 3.5, constant pressure per element), is on either side
+        let set = |r: &[f64]| {
+            let rmax = r.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+            r.iter().map(|&v| v > tensionless::certificate::CERT_SIGN * rmax).collect::<Vec<_>>()
+        };
         if set(&a.fields.r) != set(&b.fields.r) {
             failures.push(format!("{seed:#018x}: contact sets differ"));
             continue;
