@@ -348,13 +348,64 @@ impl CombinedResult {
         }
         for r in &self.runs {
             let tag = vtk_name(&r.combination.name);
-            for (name, content) in crate::report::write::output_files(&r.result)? {
+            let vtk = crate::report::vtk::VtkOptions::default();
+            for (name, content) in crate::report::write::run_files_with(&r.result, vtk)? {
                 if name != "result.json" && name != "result.vtk" {
                     files.push((format!("{tag}-{name}"), content));
                 }
             }
         }
+        let html = self.report_html(&files);
+        files.push(("report.html".into(), html));
         Ok(files)
+    }
+
+    /// `report.html` of a scene with cases: each combination's sections (factors, model,
+    /// certificate, summary, probes), the envelope over the plate and per probe with the
+    /// governing combination, and every figure among `files`.
+    pub fn report_html(&self, files: &[(String, String)]) -> String {
+        use crate::report::html::{num, run_sections_titled, Page};
+        let names = self.names();
+        let mut p = Page::new(&self.title);
+        p.para(&format!(
+            "{} combination(s), each solved as its own tensionless problem (never by superposing case results): {}.",
+            names.len(),
+            names.join(", ")
+        ));
+        for r in &self.runs {
+            let f: Vec<String> = r.combination.factors.iter().map(|(n, f)| format!("{f} × {n}")).collect();
+            p.section(&format!("Combination {}: {}", r.combination.name, f.join(" + ")));
+            run_sections_titled(&mut p, &r.result, &format!("{}: ", r.combination.name));
+        }
+        p.section("Envelope over the plate");
+        let rows: Vec<Vec<String>> = QUANTITIES
+            .iter()
+            .zip(&self.envelope.vertices)
+            .filter(|(_, e)| !e.value.is_empty())
+            .map(|((key, _, max), e)| {
+                let (v, i) = govern(e.value.iter().copied(), *max);
+                vec![(*key).to_string(), num(v), names[e.combination[i]].to_string()]
+            })
+            .collect();
+        p.table(&["quantity".into(), "value".into(), "governing combination".into()], &rows);
+        if !self.envelope.probes.is_empty() {
+            p.section("Envelope at the probes");
+            let mut header = vec!["probe".to_string()];
+            header.extend(QUANTITIES.iter().map(|q| q.0.to_string()));
+            let rows: Vec<Vec<String>> = self
+                .envelope
+                .probes
+                .iter()
+                .map(|(name, per)| {
+                    let mut row = vec![name.clone()];
+                    row.extend(per.iter().map(|(v, c)| format!("{} ({})", num(*v), names[*c])));
+                    row
+                })
+                .collect();
+            p.table(&header, &rows);
+        }
+        crate::report::html::figure_sections(&mut p, files);
+        p.finish()
     }
 }
 

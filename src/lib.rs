@@ -26,6 +26,7 @@ pub mod certificate;
 pub mod combinations;
 pub mod element;
 pub mod error;
+pub mod estimate;
 pub mod factorization;
 pub mod formulation;
 pub mod foundation;

@@ -2,6 +2,7 @@
 //! full-plate vertex grid the plots need. The engine ([`crate::run`], [`crate::post`]) fills
 //! them; [`crate::report`] writes them as JSON, VTK, SVG and text.
 
+use crate::scene::{Load, Scene, Units};
 use serde::Serialize;
 use std::collections::BTreeMap;
 
@@ -429,4 +430,79 @@ pub struct RunResult {
     /// positions of the point loads, for plots (not part of the JSON)
     #[serde(skip)]
     pub load_points: Vec<[f64; 2]>,
+    /// what is applied and how the plate is held, for the plan maps (not part of the JSON)
+    #[serde(skip)]
+    pub applied: Applied,
+    /// the scene's `[units]` names (labels only); in the JSON only when the scene names some
+    #[serde(skip_serializing_if = "Units::is_empty")]
+    pub units: Units,
+    /// the discretization error estimate of `run --estimate-error` (in the JSON only then)
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub error_estimate: Option<ErrorEstimate>,
+}
+
+/// The estimated discretization error of a run (`run --estimate-error`): the scene solved
+/// again on coarser meshes, and Richardson extrapolation per quantity (docs/scenes.md,
+/// "Is my mesh fine enough?").
+#[derive(Debug, Clone, PartialEq, Serialize, Default)]
+pub struct ErrorEstimate {
+    /// elements per side along x of each mesh, the run's own first, then coarser
+    pub meshes: Vec<[usize; 2]>,
+    /// one entry per summary quantity and probe value
+    pub quantities: Vec<QuantityError>,
+}
+
+/// The error estimate of one quantity.
+#[derive(Debug, Clone, PartialEq, Serialize, Default)]
+pub struct QuantityError {
+    /// `summary.contact_area`, `summary.max_deflection`, `probe.NAME.w`, …
+    pub name: String,
+    /// the value on each mesh of [`ErrorEstimate::meshes`] (the run's own first)
+    pub values: Vec<f64>,
+    /// the extrapolated mesh limit (None when not estimated)
+    pub limit: Option<f64>,
+    /// the estimated error of the run's value, |limit − value| (None when not estimated)
+    pub error: Option<f64>,
+    /// the order p used (None when not estimated; infinite when the values agree)
+    pub order: Option<f64>,
+    /// `observed` (three meshes), `documented` (two meshes: the element's documented order),
+    /// `mesh-independent`, or `not estimated`
+    pub order_source: String,
+    /// why the quantity is not estimated, or a caveat (empty when none)
+    pub note: String,
+}
+
+/// The loads and supports of a scene as the plan maps draw them (full-plate coordinates).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Applied {
+    /// point loads: position and force
+    pub points: Vec<([f64; 2], f64)>,
+    /// patch loads: x range, y range, pressure
+    pub patches: Vec<([f64; 2], [f64; 2], f64)>,
+    /// the uniform pressure over the whole plate (the `uniform` loads and the self-weight)
+    pub uniform: f64,
+    /// supported edges: edge (`x-`, `x+`, `y-`, `y+`) and kind (`simple`, `clamped`)
+    pub supports: Vec<(String, String)>,
+    /// edge moments: edge and moment per unit length
+    pub edge_moments: Vec<(String, f64)>,
+}
+
+impl Applied {
+    /// The loads (with the plate's self-weight as a uniform pressure) and supports of `scene`.
+    pub fn from_scene(scene: &Scene) -> Applied {
+        let mut a = Applied {
+            uniform: scene.plate.density * scene.gravity * scene.plate.thickness,
+            ..Applied::default()
+        };
+        for l in &scene.loads {
+            match l {
+                Load::Point { x, y, force } => a.points.push(([*x, *y], *force)),
+                Load::Uniform { pressure } => a.uniform += pressure,
+                Load::Patch { x, y, pressure } => a.patches.push((*x, *y, *pressure)),
+                Load::EdgeMoment { edge, moment } => a.edge_moments.push((edge.to_string(), *moment)),
+            }
+        }
+        a.supports = scene.supports.iter().map(|s| (s.edge.to_string(), s.kind.to_string())).collect();
+        a
+    }
 }

@@ -717,6 +717,9 @@ pub fn report(scene: &Scene, a: &Analysis) -> RunResult {
         grid,
         plate: (scene.plate.lx, scene.plate.ly),
         load_points,
+        applied: crate::result::Applied::from_scene(scene),
+        units: scene.units.clone(),
+        error_estimate: None,
     }
 }
 

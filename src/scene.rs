@@ -48,6 +48,7 @@
 use serde::{Deserialize, Serialize};
 
 pub use cases::{Case, Combination, SELF_WEIGHT};
+pub use units::Units;
 
 /// A number as scene files and error messages write it (shortest round trip).
 pub fn fmt_value(v: f64) -> String {
@@ -57,6 +58,7 @@ pub fn fmt_value(v: f64) -> String {
 mod cases;
 pub mod examples;
 mod parse;
+mod units;
 mod validate;
 mod write;
 
@@ -638,6 +640,9 @@ pub struct Scene {
     pub cases: Vec<Case>,
     /// Load combinations (`[[combination]]`); each is solved as its own tensionless problem.
     pub combinations: Vec<Combination>,
+    /// Unit names for the labels of the outputs (`[units]`, optional; [`Units`]).
+    #[serde(default, skip_serializing_if = "Units::is_empty")]
+    pub units: Units,
 }
 
 impl Scene {
@@ -658,6 +663,7 @@ impl Scene {
             gravity: 0.0,
             cases: Vec::new(),
             combinations: Vec::new(),
+            units: Units::default(),
         }
     }
 

@@ -11,6 +11,8 @@ mod active_set;
 mod element_patch;
 #[path = "engine/element_plates.rs"]
 mod element_plates;
+#[path = "engine/estimate_error.rs"]
+mod estimate_error;
 #[path = "engine/formulations.rs"]
 mod formulations;
 #[path = "engine/half_space.rs"]

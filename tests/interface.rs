@@ -19,6 +19,8 @@ mod golden;
 mod reader_fuzz;
 #[path = "interface/report_extensions.rs"]
 mod report_extensions;
+#[path = "interface/report_html.rs"]
+mod report_html;
 #[path = "interface/report_samples.rs"]
 mod report_samples;
 #[path = "interface/scale.rs"]

@@ -40,6 +40,10 @@ enum Command {
         /// memory budget in MiB (default: TENSIONLESS_MEMORY_MB, else half of the machine's memory)
         #[arg(long)]
         memory_mb: Option<f64>,
+        /// also solve on the mesh with half the elements per side (LEVELS = 3: and a quarter)
+        /// and report the estimated discretization error of every summary and probe value
+        #[arg(long, value_name = "LEVELS", num_args = 0..=1, default_missing_value = "2")]
+        estimate_error: Option<usize>,
     },
     /// Validate a scene without solving it
     Check {
@@ -245,16 +249,26 @@ fn run_combinations(
 
 fn execute(cmd: Command) -> Result<(), Error> {
     match cmd {
-        Command::Run { scene, combination, vtk_z_up, out, json, memory_mb } => {
+        Command::Run { scene, combination, vtk_z_up, out, json, memory_mb, estimate_error } => {
             let scene = load_scene(&scene)?;
             let mut options = tensionless::run::Options::default();
             if let Some(mb) = memory_mb {
                 options.memory_budget = (mb.max(0.0) * 1024.0 * 1024.0) as u64;
             }
             if scene.has_cases() || combination.is_some() {
+                if estimate_error.is_some() {
+                    return Err(Error::Unsupported(
+                        "--estimate-error on a scene with [[case]]s: estimate one combination's loads as a plain scene"
+                            .into(),
+                    ));
+                }
                 return run_combinations(&scene, &options, combination.as_deref(), out, json);
             }
-            let result = tensionless::run::run_with(&scene, &options)?;
+            let mut result = tensionless::run::run_with(&scene, &options)?;
+            if let Some(levels) = estimate_error {
+                result.error_estimate =
+                    Some(tensionless::estimate::estimate_error(&scene, &result, &options, levels)?);
+            }
             if let Some(dir) = out {
                 let vtk = tensionless::report::vtk::VtkOptions { z_up: vtk_z_up, ..Default::default() };
                 let files =

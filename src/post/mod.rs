@@ -15,10 +15,12 @@
 
 //!
 //! [`contact`] defines the contact indicator that every output uses; [`contour`] draws its zero
-//! line and measures its positive region (marching squares).
+//! line and measures its positive region (marching squares); [`principal`] gives the principal
+//! moments of the maps.
 
 pub mod contact;
 pub mod contour;
+pub mod principal;
 
 use crate::analytical::beam_winkler::brent;
 use crate::assembly::System;

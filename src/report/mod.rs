@@ -9,16 +9,18 @@
 //! |---|---|
 //! | [`json`] | the result JSON of `SCENES.md` (schema 1) |
 //! | [`vtk`] | a legacy ASCII `.vtk` structured grid of the [`VertexGrid`] for ParaView |
-//! | [`svg`] | hand-written SVG figures: profiles, the contact map, a generic line plot |
+//! | [`svg`] | hand-written SVG figures: profiles, the contact map, colour maps of the fields, a generic line plot |
 //! | [`write`](mod@write) | all of the above into a directory, atomically |
 //! | [`sample`] | a synthetic [`RunResult`] for tests, examples and documentation |
 //! | [`text`] | the readable summary printed by `tensionless run` |
+//! | [`html`] | `report.html`: one static page with the tables and every figure inlined |
 //!
 //! Conventions: the plate occupies `[-lx/2, lx/2] × [-ly/2, ly/2]`, `w` is positive toward the
 //! foundation (down), `reaction ≥ 0` is compression, `gap ≥ 0` is lift-off.
 #![warn(missing_docs)]
 
 pub mod csv;
+pub mod html;
 pub mod json;
 pub mod overlay;
 pub mod sample;

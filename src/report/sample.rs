@@ -218,6 +218,9 @@ impl Bell {
             grid,
             plate: (self.lx, self.ly),
             load_points: vec![[self.x0, 0.0]],
+            applied: crate::result::Applied { points: vec![([self.x0, 0.0], 1.0)], ..Default::default() },
+            units: Default::default(),
+            error_estimate: None,
         }
     }
 }

@@ -75,15 +75,21 @@ pub fn summary(r: &RunResult) -> String {
         let _ = writeln!(s, "memory    peak resident {mb:.0} MiB{est}");
     }
     let u = &r.summary;
-    let _ = writeln!(s, "deflection max {:.6e}, min {:.6e}", u.max_deflection, u.min_deflection);
+    let (ul, up, uf, ua) = (
+        r.units.suffix("length"),
+        r.units.suffix("pressure"),
+        r.units.suffix("force"),
+        r.units.suffix("area"),
+    );
+    let _ = writeln!(s, "deflection max {:.6e}{ul}, min {:.6e}{ul}", u.max_deflection, u.min_deflection);
     let _ = writeln!(
         s,
-        "reaction  max {:.6e}, min {:.6e}; total {:.6e} of load {:.6e}",
+        "reaction  max {:.6e}{up}, min {:.6e}{up}; total {:.6e}{uf} of load {:.6e}{uf}",
         u.max_reaction, u.min_reaction, u.total_reaction, u.total_load
     );
     let _ = writeln!(
         s,
-        "contact   area {:.6e} ({:.1} % of the plate), {} boundary curve(s)",
+        "contact   area {:.6e}{ua} ({:.1} % of the plate), {} boundary curve(s)",
         u.contact_area,
         100.0 * u.contact_fraction,
         u.contact_boundary.len()
@@ -91,16 +97,17 @@ pub fn summary(r: &RunResult) -> String {
     if m.contact == "bilateral" && m.contact_nodes > 0 {
         let _ = writeln!(
             s,
-            "tension   area {:.6e} ({:.1} % of the plate) where the bilateral foundation pulls the plate (min reaction {:.6e})",
+            "tension   area {:.6e}{ua} ({:.1} % of the plate) where the bilateral foundation pulls the plate (min reaction {:.6e}{up})",
             u.tension_area,
             100.0 * u.tension_fraction,
             u.min_reaction
         );
     }
+    let un = &r.units;
     for (name, p) in &r.probes {
         let _ = writeln!(
             s,
-            "probe {name} ({}, {}): w {:.6e}, reaction {:.6e}, gap {:.6e}, {}, mx {:.6e}, my {:.6e}, mxy {:.6e}",
+            "probe {name} ({}, {}){ul}: w {:.6e}{ul}, reaction {:.6e}{up}, gap {:.6e}{ul}, {}, mx {:.6e}{um}, my {:.6e}{um}, mxy {:.6e}{um}",
             p.x,
             p.y,
             p.w,
@@ -109,8 +116,51 @@ pub fn summary(r: &RunResult) -> String {
             if p.in_contact { "in contact" } else { "lifted off" },
             p.mx,
             p.my,
-            p.mxy
+            p.mxy,
+            um = un.suffix("moment"),
         );
     }
+    if let Some(e) = &r.error_estimate {
+        error_lines(&mut s, e, un);
+    }
     s
+}
+
+/// The lines of the error estimate of `run --estimate-error`.
+fn error_lines(s: &mut String, e: &super::ErrorEstimate, units: &crate::scene::Units) {
+    let meshes: Vec<String> = e.meshes.iter().map(|m| format!("{} × {}", m[0], m[1])).collect();
+    let _ =
+        writeln!(s, "error     estimate from the meshes {} (GCI; the run's mesh first):", meshes.join(", "));
+    for q in &e.quantities {
+        let field = q.name.rsplit('.').next().unwrap_or("");
+        let unit = units.suffix(match field {
+            "w" | "max_deflection" | "min_deflection" => "length",
+            "reaction" | "max_reaction" => "pressure",
+            "mx" | "my" => "moment",
+            "contact_area" => "area",
+            _ => "",
+        });
+        let value = q.values.first().copied().unwrap_or(f64::NAN);
+        match (q.error, q.limit) {
+            (Some(err), Some(limit)) => {
+                let p = q.order.map_or("—".to_string(), |p| {
+                    if p.is_finite() {
+                        format!("{p:.2}")
+                    } else {
+                        "∞".into()
+                    }
+                });
+                let _ = writeln!(
+                    s,
+                    "  {:<28} {value:.6e}{unit} ± {err:.2e} (limit {limit:.6e}, order {p} {}{})",
+                    q.name,
+                    q.order_source,
+                    if q.note.is_empty() { String::new() } else { format!("; {}", q.note) }
+                );
+            }
+            _ => {
+                let _ = writeln!(s, "  {:<28} {value:.6e}{unit} not estimated: {}", q.name, q.note);
+            }
+        }
+    }
 }

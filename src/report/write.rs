@@ -6,10 +6,12 @@
 //! |---|---|
 //! | `result.json` | [`super::json::to_json_string`] |
 //! | `result.vtk` | [`super::vtk::to_vtk`] of the vertex grid (omitted when the run has no grid) |
-//! | `contact.svg` | [`super::svg::contact_map_svg`] |
+//! | `contact.svg` | [`super::svg::contact_map_svg`] (omitted for a run without a foundation) |
 //! | `nodes.csv` | [`super::csv::nodes_csv`]: the vertex fields as a table (omitted without a grid) |
+//! | `map-{w,pressure,mx,my,m1,m2}.svg` | [`super::svg::field_map_svg`]: colour maps of deflection, contact pressure (not without a foundation), moments and principal moments (omitted without a grid) |
 //! | `profile-NAME.csv` | [`super::csv::profile_csv`]: the profile's values with arc length and contact flag |
 //! | `profile-NAME.svg` | [`super::svg::profile_svg`], one per profile |
+//! | `report.html` | [`super::html::run_report_html`]: the tables and every figure above on one static page |
 //!
 //! `NAME` is the profile name with every character outside `A–Z a–z 0–9 . _ -` replaced by `_`
 //! and cut to [`MAX_NAME_BYTES`] characters (scene validation refuses longer names already);
@@ -39,7 +41,7 @@
 //! is in place; files of the user's (not in the list) are never touched.
 
 use super::json::to_json_string;
-use super::svg::{contact_map_svg, profile_svg};
+use super::svg::{contact_map_svg, field_map_svg, map_fields, profile_svg_in};
 use super::vtk::{to_vtk, VtkOptions};
 use super::RunResult;
 use std::collections::BTreeSet;
@@ -74,15 +76,28 @@ pub fn output_files(r: &RunResult) -> io::Result<Vec<(String, String)>> {
 
 /// [`output_files`] with the VTK file written with `vtk` options.
 pub fn output_files_with(r: &RunResult, vtk: VtkOptions) -> io::Result<Vec<(String, String)>> {
+    let mut files = run_files_with(r, vtk)?;
+    let html = super::html::run_report_html(r, &files);
+    files.push(("report.html".to_string(), html));
+    Ok(files)
+}
+
+/// [`output_files_with`] without `report.html` (for pages that gather several runs).
+pub fn run_files_with(r: &RunResult, vtk: VtkOptions) -> io::Result<Vec<(String, String)>> {
     let mut files = vec![("result.json".to_string(), to_json_string(r))];
     if !r.grid.is_empty() {
         let vtk =
             to_vtk(&r.grid, &r.title, vtk).map_err(|e| io::Error::new(io::ErrorKind::InvalidData, e))?;
         files.push(("result.vtk".to_string(), vtk));
     }
-    files.push(("contact.svg".to_string(), contact_map_svg(r)));
+    if r.model.foundation != "none" {
+        files.push(("contact.svg".to_string(), contact_map_svg(r)));
+    }
     if !r.grid.is_empty() {
         files.push(("nodes.csv".to_string(), super::csv::nodes_csv(&r.grid)));
+        for f in map_fields(r) {
+            files.push((f.file_name().to_string(), field_map_svg(r, f)));
+        }
     }
     let mut used: BTreeSet<String> = files.iter().map(|f| f.0.clone()).collect();
     for (name, p) in &r.profiles {
@@ -96,7 +111,7 @@ pub fn output_files_with(r: &RunResult, vtk: VtkOptions) -> io::Result<Vec<(Stri
         used.insert(file.clone());
         let csv = format!("{}.csv", file.strip_suffix(".svg").unwrap_or(&file));
         files.push((csv, super::csv::profile_csv(p)));
-        files.push((file, profile_svg(name, p)));
+        files.push((file, profile_svg_in(name, p, &r.units)));
     }
     Ok(files)
 }
@@ -281,16 +296,21 @@ mod tests {
         v
     }
 
-    /// The directory after writing a result with the profile `x-axis` only, beside `notes.txt`.
-    const X_AXIS_ONLY: [&str; 7] = [
-        "contact.svg",
-        "nodes.csv",
-        "notes.txt",
-        "profile-x-axis.csv",
-        "profile-x-axis.svg",
-        "result.json",
-        "result.vtk",
-    ];
+    /// The sorted file names of a run of the synthetic result with these profiles, plus `extra`.
+    fn expected(profiles: &[&str], extra: &[&str]) -> Vec<String> {
+        let mut v: Vec<String> = ["contact.svg", "nodes.csv", "report.html", "result.json", "result.vtk"]
+            .iter()
+            .chain(extra)
+            .map(|s| s.to_string())
+            .collect();
+        v.extend(["m1", "m2", "mx", "my", "pressure", "w"].iter().map(|m| format!("map-{m}.svg")));
+        for p in profiles {
+            v.push(format!("profile-{p}.csv"));
+            v.push(format!("profile-{p}.svg"));
+        }
+        v.sort();
+        v
+    }
 
     #[test]
     fn writes_everything_into_a_new_directory() {
@@ -298,22 +318,9 @@ mod tests {
         let dir = base.join("nested").join("run");
         let r = synthetic_result();
         let paths = write_outputs(&r, &dir).unwrap();
-        assert_eq!(
-            names(&dir),
-            [
-                "contact.svg",
-                "nodes.csv",
-                "profile-diagonal.csv",
-                "profile-diagonal.svg",
-                "profile-x-axis.csv",
-                "profile-x-axis.svg",
-                "profile-y-axis.csv",
-                "profile-y-axis.svg",
-                "result.json",
-                "result.vtk"
-            ]
-        );
-        assert_eq!(paths.len(), 10);
+        let all = expected(&["diagonal", "x-axis", "y-axis"], &[]);
+        assert_eq!(names(&dir), all);
+        assert_eq!(paths.len(), all.len());
         assert!(paths.iter().all(|p| p.starts_with(&dir) && p.is_file()));
         let json: serde_json::Value =
             serde_json::from_str(&fs::read_to_string(dir.join("result.json")).unwrap()).unwrap();
@@ -334,7 +341,7 @@ mod tests {
         write_outputs(&r, &dir).unwrap();
         assert_ne!(fs::read_to_string(dir.join("result.json")).unwrap(), "old");
         assert_eq!(fs::read_to_string(dir.join("notes.txt")).unwrap(), "mine");
-        assert_eq!(names(&dir), X_AXIS_ONLY);
+        assert_eq!(names(&dir), expected(&["x-axis"], &["notes.txt"]));
         fs::remove_dir_all(&dir).unwrap();
     }
 
@@ -391,7 +398,7 @@ mod tests {
         let mut fewer = r.clone();
         fewer.profiles.retain(|k, _| k == "x-axis");
         write_outputs(&fewer, &dir).unwrap();
-        assert_eq!(names(&dir), X_AXIS_ONLY);
+        assert_eq!(names(&dir), expected(&["x-axis"], &["notes.txt"]));
         let manifest = fs::read_to_string(dir.join(MANIFEST)).unwrap();
         assert!(manifest.lines().any(|l| l == "profile-x-axis.svg") && !manifest.contains("diagonal"));
         fs::remove_dir_all(&dir).unwrap();

@@ -34,6 +34,7 @@ const ROOT_KEYS: &[&str] = &[
     "probe",
     "profile",
     "solver",
+    "units",
 ];
 const PLATE_KEYS: &[&str] =
     &["theory", "lx", "ly", "thickness", "young", "poisson", "shear_factor", "density"];
@@ -589,6 +590,7 @@ pub(crate) fn parse(text: &str) -> Res<(Scene, Locations)> {
         gravity,
         cases,
         combinations,
+        units: super::units::parse_units(text)?,
     };
     Ok((scene, cx.locs))
 }

@@ -389,6 +389,7 @@ impl Scene {
     /// model) are ignored. The error's `line` is `None`; [`Scene::from_toml_str`] fills it in.
     pub fn validate(&self) -> Result<(), SceneError> {
         let s = self;
+        s.units.validate()?;
         if s.schema != SCHEMA {
             return fail(
                 "schema",

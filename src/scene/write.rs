@@ -146,6 +146,7 @@ pub(crate) fn to_toml(s: &Scene) -> String {
         None => w!("formulation = \"auto\""),
     }
     w!("lcp = \"{}\"", s.solver.lcp);
+    o.push_str(&s.units.to_toml());
     o
 }
 

@@ -26,8 +26,9 @@ fn sample_run_outputs() {
     let _ = std::fs::remove_dir_all(&dir);
     let r = synthetic_result();
     let paths = write_outputs(&r, &dir).expect("write outputs");
-    // result.json, result.vtk, contact.svg, nodes.csv, and a .svg and a .csv per profile (3)
-    assert_eq!(paths.len(), 10);
+    // result.json, result.vtk, contact.svg, nodes.csv, six maps, a .svg and a .csv per profile
+    // (3), report.html
+    assert_eq!(paths.len(), 17);
     for p in &paths {
         let text = std::fs::read_to_string(p).unwrap();
         assert!(!text.is_empty(), "{}", p.display());

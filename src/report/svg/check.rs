@@ -17,6 +17,13 @@ pub fn check_well_formed(svg: &str) -> Result<(), String> {
     if svg.contains("NaN\"") || svg.contains("inf\"") {
         return Err("non-finite coordinate".into());
     }
+    check_tree(body, "svg")
+}
+
+/// The element tree of `body` (after any prolog): exactly one root element named `root`,
+/// every element closed in order, attributes quoted, no stray `<`, `>` or bare `&` in text,
+/// comments closed. [`check_well_formed`] for SVG, `report.html` for its page.
+pub fn check_tree(body: &str, root: &str) -> Result<(), String> {
     let mut stack: Vec<String> = Vec::new();
     let mut rest = body;
     let mut roots = 0;
@@ -57,8 +64,8 @@ pub fn check_well_formed(svg: &str) -> Result<(), String> {
             }
             if stack.is_empty() {
                 roots += 1;
-                if name != "svg" {
-                    return Err(format!("the root element is <{name}>, not <svg>"));
+                if name != root {
+                    return Err(format!("the root element is <{name}>, not <{root}>"));
                 }
             }
             if !tag.ends_with('/') {

@@ -52,6 +52,7 @@ pub(super) fn plan_frame(
     subtitle: &str,
     plate: (f64, f64),
     side: (f64, f64),
+    units: &crate::scene::Units,
 ) -> (String, Plan, (f64, f64)) {
     let valid = |v: f64| v.is_finite() && v > 0.0;
     let lx = if valid(plate.0) { plate.0 } else { 1.0 };
@@ -70,8 +71,8 @@ pub(super) fn plan_frame(
         let n = ((2.0 * h) / step).round().max(1.0) as usize;
         resolve_linear(&Axis::linear(label).range(-h, h), &[], n.max(1))
     };
-    let mut xr = ticks_for(lx / 2.0, "x");
-    let mut yr = ticks_for(ly / 2.0, "y");
+    let mut xr = ticks_for(lx / 2.0, &units.label("x", "length"));
+    let mut yr = ticks_for(ly / 2.0, &units.label("y", "length"));
     for r in [&mut xr, &mut yr] {
         if r.ticks.len() < 2 {
             *r = resolve_linear(&Axis::linear(&r.label).range(r.lo, r.hi), &[], 2);
@@ -236,22 +237,27 @@ pub fn contact_map_svg(r: &RunResult) -> String {
             },
         );
     }
-    if !r.load_points.is_empty() {
-        entries.push(Entry::Swatch { name: "load point".into(), fill: "none".into(), stroke: "none".into() });
+    entries.extend(applied_entries(&r.applied));
+    if r.applied.points.is_empty() && !r.load_points.is_empty() {
+        entries.push(Entry::Swatch { name: LOAD_ENTRY.into(), fill: "none".into(), stroke: "none".into() });
     }
     let (lw, lh) = legend_size(&entries);
     let mut stats = vec![
         format!("contact fraction  {:.1} %", 100.0 * fraction),
-        format!("contact area  {}", format_number(area, 4)),
+        format!("contact area  {}{}", format_number(area, 4), r.units.suffix("area")),
         format!("{} boundary curve{}", stroke_loops.len(), if stroke_loops.len() == 1 { "" } else { "s" }),
     ];
     if bilateral {
         stats.push(format!("tension fraction  {:.1} %", 100.0 * tension_fraction));
-        stats.push(format!("min reaction  {}", format_number(r.summary.min_reaction, 4)));
+        stats.push(format!(
+            "min reaction  {}{}",
+            format_number(r.summary.min_reaction, 4),
+            r.units.suffix("pressure")
+        ));
     }
     let stats_w = stats.iter().map(|t| text_width(t, 12.0)).fold(0.0, f64::max);
     let side = (lw.max(stats_w), lh + 18.0 * stats.len() as f64 + 16.0);
-    let (mut s, plan, (lx, top)) = plan_frame(&r.title, &subtitle, plate, side);
+    let (mut s, plan, (lx, top)) = plan_frame(&r.title, &subtitle, plate, side, &r.units);
     let clip = plate_clip(&mut s, &plan, &r.title);
     plate_outline(&mut s, &plan, LIFTED_FILL);
     let _ = writeln!(s, r#"<g clip-path="url(#{clip})">"#);
@@ -292,17 +298,18 @@ pub fn contact_map_svg(r: &RunResult) -> String {
     }
     s.push_str("</g>\n");
     plate_border(&mut s, &plan);
-    for p in &r.load_points {
-        if p[0].is_finite() && p[1].is_finite() {
-            load_marker(&mut s, plan.x(p[0]), plan.y(p[1]));
+    draw_applied(&mut s, &plan, &r.applied, &r.units);
+    if r.applied.points.is_empty() {
+        // a result built in code with load points only
+        for p in &r.load_points {
+            if p[0].is_finite() && p[1].is_finite() {
+                load_marker(&mut s, plan.x(p[0]), plan.y(p[1]));
+            }
         }
     }
     // legend at the right of the plate
     legend_box(&mut s, lx, top, &entries);
-    if !r.load_points.is_empty() {
-        let k = entries.len() - 1;
-        load_marker(&mut s, lx + 23.0, top + 14.0 + 18.0 * k as f64);
-    }
+    mark_load_entry(&mut s, lx, top, &entries);
     for (k, t) in stats.iter().enumerate() {
         text(&mut s, lx + 2.0, top + lh + 24.0 + 18.0 * k as f64, 12.0, "start", "", t);
     }
@@ -334,7 +341,7 @@ pub fn contact_curves_svg(
     if !load_points.is_empty() {
         entries.push(Entry::Swatch { name: "load point".into(), fill: "none".into(), stroke: "none".into() });
     }
-    let (mut s, plan, (lx, top)) = plan_frame(title, "", plate, legend_size(&entries));
+    let (mut s, plan, (lx, top)) = plan_frame(title, "", plate, legend_size(&entries), &Default::default());
     let clip = plate_clip(&mut s, &plan, title);
     plate_outline(&mut s, &plan, "white");
     let _ = writeln!(s, r#"<g clip-path="url(#{clip})">"#);

@@ -47,7 +47,7 @@
 //! that cannot be drawn (non-finite, or ≤ 0 on a log axis) break the line. The legend goes to
 //! the inner corner that hides the fewest data points.
 
-use super::{ProfileOut, RunResult};
+use super::{ProfileOut, RunResult, VertexGrid};
 use crate::post::contour::{
     contact_area, contact_boundary, contact_fill_loops, tension_area, tension_fill_loops,
 };
@@ -58,17 +58,25 @@ pub use figure::*;
 mod format;
 pub use format::*;
 mod check;
-pub use check::check_well_formed;
+pub use check::{check_tree, check_well_formed};
 mod axes;
 use axes::*;
 mod render;
 use render::*;
+mod panel;
+use panel::*;
 mod legend;
 use legend::*;
 mod profiles;
 pub use profiles::*;
 mod contact_map;
 pub use contact_map::*;
+mod applied;
+use applied::*;
+mod colour_bar;
+use colour_bar::*;
+mod field_map;
+pub use field_map::*;
 
 // ---------------------------------------------------------------------------------------------
 // Public plot description

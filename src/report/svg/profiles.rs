@@ -2,6 +2,7 @@
 //! ([`profile_moments_svg`]) along a line, lifted stretches shaded.
 
 use super::*;
+use crate::scene::Units;
 
 /// The abscissa of a profile: `x`, `y`, or distance along it, with its axis label.
 pub(super) fn profile_abscissa(p: &ProfileOut) -> (Vec<f64>, String) {
@@ -99,12 +100,35 @@ pub(super) fn profile_subtitle(p: &ProfileOut) -> String {
 /// Deflection (top, axis inverted: positive down) and contact pressure (bottom) along one
 /// profile, lifted stretches shaded. See the module docs.
 pub fn profile_svg(name: &str, p: &ProfileOut) -> String {
+    profile_svg_in(name, p, &Units::default())
+}
+
+/// The abscissa label of a profile with the length unit after its first word (`x [m]   (along
+/// y = 0)`, `distance [m] along the profile from …`).
+fn abscissa_label(label: &str, units: &Units) -> String {
+    let unit = units.of("length");
+    if unit.is_empty() {
+        return label.to_string();
+    }
+    match label.split_once(' ') {
+        Some((first, rest)) => format!("{first} [{unit}] {rest}"),
+        None => format!("{label} [{unit}]"),
+    }
+}
+
+/// [`profile_svg`] with the axes labelled in `units`.
+pub fn profile_svg_in(name: &str, p: &ProfileOut, units: &Units) -> String {
     let (t, xlabel) = profile_abscissa(p);
+    let xlabel = abscissa_label(&xlabel, units);
     let bands = lift_off_bands(&t, p);
     let band_label = "lift-off".to_string();
     let upper = Panel {
         x: Axis::linear(&xlabel).tight(),
-        y: Axis::linear("deflection w\npositive down ↓ (axis inverted)").inverted(),
+        y: Axis::linear(&format!(
+            "{}\npositive down ↓ (axis inverted)",
+            units.label("deflection w", "length")
+        ))
+        .inverted(),
         series: vec![Series::new("deflection w", &t, &p.w).color(PALETTE[0])],
         bands: bands.clone(),
         band_label: band_label.clone(),
@@ -113,7 +137,7 @@ pub fn profile_svg(name: &str, p: &ProfileOut) -> String {
     };
     let lower = Panel {
         x: Axis::linear(&xlabel).tight(),
-        y: Axis::linear("contact pressure").with_zero(),
+        y: Axis::linear(&units.label("contact pressure", "pressure")).with_zero(),
         series: std::iter::once(
             Series::new("reaction (compression)", &t, &p.reaction).color(PALETTE[1]).filled(),
         )
@@ -139,11 +163,17 @@ pub fn profile_svg(name: &str, p: &ProfileOut) -> String {
 
 /// Bending moments `mx`, `my` and twisting moment `mxy` along one profile (sagging positive).
 pub fn profile_moments_svg(name: &str, p: &ProfileOut) -> String {
+    profile_moments_svg_in(name, p, &Units::default())
+}
+
+/// [`profile_moments_svg`] with the axes labelled in `units`.
+pub fn profile_moments_svg_in(name: &str, p: &ProfileOut, units: &Units) -> String {
     let (t, xlabel) = profile_abscissa(p);
+    let xlabel = abscissa_label(&xlabel, units);
     let bands = lift_off_bands(&t, p);
     let panel = Panel {
         x: Axis::linear(&xlabel).tight(),
-        y: Axis::linear("moment per unit length"),
+        y: Axis::linear(&units.label("moment per unit length", "moment")),
         series: vec![
             Series::new("mx", &t, &p.mx).color(PALETTE[0]),
             Series::new("my", &t, &p.my).color(PALETTE[1]),

@@ -1,0 +1,352 @@
+//! `report.html`: one self-contained static page per `--out` directory — the scene summary,
+//! model and effects, the certificate, the summary and probe tables, the error estimate (when
+//! asked for), the envelope (scenes with combinations) and every figure of the run, inlined as
+//! SVG. No script, no style sheet or font from elsewhere, no image file: it opens offline and
+//! prints as it shows ([`check_offline`]). It is XHTML-clean (every element closed), so
+//! [`check_html_well_formed`] checks it with the same walker as the SVG figures.
+//!
+//! Numbers are printed with 6 significant digits (`{:.6e}` in the tables, as the text
+//! summary); labels carry the scene's `[units]` ([`crate::scene::Units`]).
+
+use super::svg::check_tree;
+use super::{ErrorEstimate, RunResult};
+use std::fmt::Write;
+
+const STYLE: &str =
+    "body{font-family:DejaVu Sans,Helvetica,Arial,sans-serif;max-width:1100px;margin:2em auto;\
+padding:0 1em;color:#222}h1{font-size:1.5em}h2{font-size:1.2em;border-bottom:1px solid #ccc;margin-top:2em}\
+table{border-collapse:collapse;margin:0.5em 0;font-size:0.9em}td,th{border:1px solid #ccc;padding:2px 8px;\
+text-align:left}td.n{text-align:right;font-variant-numeric:tabular-nums}figure{margin:1em 0}\
+figcaption{color:#666;font-size:0.85em}svg{max-width:100%;height:auto}.warn{color:#a40000}";
+
+/// Escapes text for HTML character data and attribute values.
+pub fn esc(s: &str) -> String {
+    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+}
+
+/// `{:.6e}` of a value (an empty cell for a non-finite one… written as such).
+pub fn num(v: f64) -> String {
+    if v.is_finite() {
+        format!("{v:.6e}")
+    } else {
+        format!("{v}")
+    }
+}
+
+/// A page under construction.
+pub struct Page {
+    body: String,
+    title: String,
+}
+
+impl Page {
+    /// An empty page with this title (the `<title>` and the top heading).
+    pub fn new(title: &str) -> Page {
+        let title = if title.trim().is_empty() { "tensionless run".to_string() } else { title.to_string() };
+        let mut p = Page { body: String::new(), title };
+        let _ = writeln!(p.body, "<h1>{}</h1>", esc(&p.title));
+        p
+    }
+
+    /// A section heading (`<h2>`).
+    pub fn section(&mut self, title: &str) {
+        let _ = writeln!(self.body, "<h2>{}</h2>", esc(title));
+    }
+
+    /// A paragraph of text (escaped).
+    pub fn para(&mut self, text: &str) {
+        let _ = writeln!(self.body, "<p>{}</p>", esc(text));
+    }
+
+    /// A paragraph shown as a warning.
+    pub fn warning(&mut self, text: &str) {
+        let _ = writeln!(self.body, "<p class=\"warn\">{}</p>", esc(text));
+    }
+
+    /// A table: header cells, then rows; cells that parse as numbers are right-aligned.
+    pub fn table(&mut self, header: &[String], rows: &[Vec<String>]) {
+        self.body.push_str("<table>\n<tr>");
+        for h in header {
+            let _ = write!(self.body, "<th>{}</th>", esc(h));
+        }
+        self.body.push_str("</tr>\n");
+        for row in rows {
+            self.body.push_str("<tr>");
+            for c in row {
+                let numeric = c.parse::<f64>().is_ok();
+                let _ = write!(self.body, "<td{}>{}</td>", if numeric { " class=\"n\"" } else { "" }, esc(c));
+            }
+            self.body.push_str("</tr>\n");
+        }
+        self.body.push_str("</table>\n");
+    }
+
+    /// A key–value table.
+    pub fn pairs(&mut self, rows: &[(String, String)]) {
+        let rows: Vec<Vec<String>> = rows.iter().map(|(k, v)| vec![k.clone(), v.clone()]).collect();
+        self.table(&["".into(), "".into()], &rows);
+    }
+
+    /// An inline SVG figure with its file name as caption (an XML declaration is dropped).
+    pub fn figure(&mut self, name: &str, svg: &str) {
+        let svg = svg.trim_start();
+        let svg = match svg.strip_prefix("<?xml") {
+            Some(rest) => rest.split_once("?>").map_or("", |x| x.1),
+            None => svg,
+        };
+        let _ = writeln!(
+            self.body,
+            "<figure id=\"{}\">\n{}<figcaption>{}</figcaption>\n</figure>",
+            esc(&figure_id(name)),
+            svg.trim(),
+            esc(name)
+        );
+    }
+
+    /// The finished document.
+    pub fn finish(self) -> String {
+        format!(
+            "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\"/>\n<title>{}</title>\n\
+             <style>{STYLE}</style>\n</head>\n<body>\n{}<p class=\"foot\">Written by tensionless {}; \
+             a static page: no scripts, no external resources.</p>\n</body>\n</html>\n",
+            esc(&self.title),
+            self.body,
+            env!("CARGO_PKG_VERSION")
+        )
+    }
+}
+
+/// The `id` of a figure's element: `fig-` and the file name with `.` → `-`.
+pub fn figure_id(name: &str) -> String {
+    format!("fig-{}", name.replace('.', "-"))
+}
+
+/// The scene, model, certificate, summary, probe and error-estimate sections of one run.
+pub fn run_sections(p: &mut Page, r: &RunResult) {
+    run_sections_titled(p, r, "")
+}
+
+/// [`run_sections`] with every section title prefixed by `prefix` (a combination's name).
+pub fn run_sections_titled(p: &mut Page, r: &RunResult, prefix: &str) {
+    let u = &r.units;
+    let m = &r.model;
+    p.section(&format!("{prefix}Scene and model"));
+    let mut rows = vec![
+        ("title".to_string(), r.title.clone()),
+        ("plate".into(), format!("{} plate {} × {}{}", m.theory, r.plate.0, r.plate.1, u.suffix("length"))),
+        ("foundation".into(), format!("{} ({} contact)", m.foundation, m.contact)),
+        ("symmetry".into(), m.symmetry.clone()),
+        (
+            "mesh".into(),
+            format!(
+                "{} elements, {} nodes, {} DOFs, {} contact nodes",
+                m.elements, m.nodes, m.dofs, m.contact_nodes
+            ),
+        ),
+        ("effects".into(), m.effects.join(", ")),
+    ];
+    if !u.is_empty() {
+        rows.push(("units".into(), format!("length {}, force {}", or_dash(&u.length), or_dash(&u.force))));
+    }
+    if let Some(h) = &m.half_space {
+        rows.push(("half-space γ (eq. 36)".into(), format!("{:.4}", h.gamma)));
+        rows.push((
+            "rigid-plate settlement".into(),
+            format!("{}{}", num(h.rigid_settlement), u.suffix("length")),
+        ));
+    }
+    p.pairs(&rows);
+
+    p.section(&format!("{prefix}Solve and certificate"));
+    let v = &r.solve;
+    let c = &v.certificate;
+    let rel = &v.certificate_relative;
+    let mut rows = vec![
+        (
+            "LCP".into(),
+            match v.formulation {
+                Some(f) => format!(
+                    "formulation {f}, {} on an LCP of order {}, {} pivots",
+                    v.lcp, v.lcp_order, v.pivots
+                ),
+                None => "no LCP needed (linear solve)".into(),
+            },
+        ),
+        (
+            "complementarity".into(),
+            format!("{} (relative {})", num(c.complementarity), num(rel.complementarity)),
+        ),
+        ("min gap".into(), format!("{} (relative {})", num(c.min_w), num(rel.min_w))),
+        ("min reaction".into(), format!("{} (relative {})", num(c.min_z), num(rel.min_z))),
+        (
+            "equilibrium residual".into(),
+            format!("{} (relative {})", num(c.equilibrium), num(rel.equilibrium)),
+        ),
+        ("force balance".into(), format!("{} (relative {})", num(v.balance.force), num(v.balance.relative))),
+        ("total time".into(), format!("{:.3} s", v.seconds.total)),
+    ];
+    if !v.reason.is_empty() {
+        rows.push(("solver choice".into(), v.reason.clone()));
+    }
+    p.pairs(&rows);
+    for w in &v.warnings {
+        p.warning(&format!("warning: {w}"));
+    }
+
+    p.section(&format!("{prefix}Summary"));
+    let s = &r.summary;
+    let rows: Vec<(String, String)> = vec![
+        (u.label("max deflection", "length"), num(s.max_deflection)),
+        (u.label("min deflection", "length"), num(s.min_deflection)),
+        (u.label("max reaction", "pressure"), num(s.max_reaction)),
+        (u.label("min reaction", "pressure"), num(s.min_reaction)),
+        (u.label("total load", "force"), num(s.total_load)),
+        (u.label("total reaction", "force"), num(s.total_reaction)),
+        (u.label("support reaction", "force"), num(s.support_reaction)),
+        (u.label("contact area", "area"), num(s.contact_area)),
+        ("contact fraction".into(), format!("{:.1} %", 100.0 * s.contact_fraction)),
+    ];
+    p.pairs(&rows);
+
+    if !r.probes.is_empty() {
+        p.section(&format!("{prefix}Probes"));
+        let header: Vec<String> = vec![
+            "probe".into(),
+            u.label("x", "length"),
+            u.label("y", "length"),
+            u.label("w", "length"),
+            u.label("reaction", "pressure"),
+            u.label("gap", "length"),
+            "contact".into(),
+            u.label("mx", "moment"),
+            u.label("my", "moment"),
+            u.label("mxy", "moment"),
+        ];
+        let rows: Vec<Vec<String>> = r
+            .probes
+            .iter()
+            .map(|(name, q)| {
+                vec![
+                    name.clone(),
+                    format!("{}", q.x),
+                    format!("{}", q.y),
+                    num(q.w),
+                    num(q.reaction),
+                    num(q.gap),
+                    if q.in_contact { "in contact" } else { "lifted off" }.into(),
+                    num(q.mx),
+                    num(q.my),
+                    num(q.mxy),
+                ]
+            })
+            .collect();
+        p.table(&header, &rows);
+    }
+    if let Some(e) = &r.error_estimate {
+        error_section(p, e);
+    }
+}
+
+fn or_dash(s: &str) -> &str {
+    if s.is_empty() {
+        "—"
+    } else {
+        s
+    }
+}
+
+/// The error-estimate table of `run --estimate-error`.
+pub fn error_section(p: &mut Page, e: &ErrorEstimate) {
+    p.section("Discretization error estimate");
+    let meshes: Vec<String> = e.meshes.iter().map(|m| format!("{} × {}", m[0], m[1])).collect();
+    p.para(&format!(
+        "The scene solved on the meshes {} (the run's own first); Richardson extrapolation of each \
+         quantity to its mesh limit; the error is |limit − value on the run's mesh|.",
+        meshes.join(", ")
+    ));
+    let mut header: Vec<String> = vec!["quantity".into()];
+    header.extend(meshes.iter().map(|m| format!("on {m}")));
+    header.extend([
+        "limit".into(),
+        "estimated error".into(),
+        "order p".into(),
+        "order from".into(),
+        "note".into(),
+    ]);
+    let opt = |v: Option<f64>| v.map_or("—".to_string(), num);
+    let rows: Vec<Vec<String>> = e
+        .quantities
+        .iter()
+        .map(|q| {
+            let mut row = vec![q.name.clone()];
+            row.extend((0..e.meshes.len()).map(|k| q.values.get(k).map_or("—".into(), |v| num(*v))));
+            row.push(opt(q.limit));
+            row.push(opt(q.error));
+            row.push(q.order.map_or("—".into(), |p| {
+                if p.is_finite() {
+                    format!("{p:.2}")
+                } else {
+                    "∞".into()
+                }
+            }));
+            row.push(q.order_source.clone());
+            row.push(q.note.clone());
+            row
+        })
+        .collect();
+    p.table(&header, &rows);
+}
+
+/// The figures of `files` (every `.svg`), in order.
+pub fn figure_sections(p: &mut Page, files: &[(String, String)]) {
+    let figures: Vec<&(String, String)> = files.iter().filter(|(n, _)| n.ends_with(".svg")).collect();
+    if figures.is_empty() {
+        return;
+    }
+    p.section("Figures");
+    for (name, svg) in figures {
+        p.figure(name, svg);
+    }
+}
+
+/// The report of one run, with the figures among `files`.
+pub fn run_report_html(r: &RunResult, files: &[(String, String)]) -> String {
+    let mut p = Page::new(&r.title);
+    run_sections(&mut p, r);
+    figure_sections(&mut p, files);
+    p.finish()
+}
+
+/// Checks that `html` is `<!DOCTYPE html>` and one `<html>` element, every element closed in
+/// order, attributes quoted, no stray `<`, `>` or bare `&` in text (the rules of
+/// [`super::svg::check_well_formed`]).
+pub fn check_html_well_formed(html: &str) -> Result<(), String> {
+    let body = html.trim_start();
+    let body = body.strip_prefix("<!DOCTYPE html>").ok_or("the page does not open with <!DOCTYPE html>")?;
+    check_tree(body, "html")
+}
+
+/// Checks that `html` needs nothing from elsewhere: no `<script>`, no `<link>`, `<img>`,
+/// `<iframe>`, `<object>` or `<embed>`, no `src=` or `href=` attribute, no CSS `url(` or
+/// `@import` other than a fragment (`url(#…)`), and no address other than the SVG namespace.
+pub fn check_offline(html: &str) -> Result<(), String> {
+    let lower = html.to_ascii_lowercase();
+    for bad in ["<script", "<link", "<img", "<iframe", "<object", "<embed", " src=", " href=", "@import"] {
+        if lower.contains(bad) {
+            return Err(format!("the page contains `{bad}`"));
+        }
+    }
+    if lower.match_indices("url(").any(|(i, _)| !lower[i + 4..].starts_with('#')) {
+        return Err("the page has a CSS url( to something other than a fragment".into());
+    }
+    let svg_ns = "http://www.w3.org/2000/svg";
+    let stripped = lower.replace(svg_ns, "");
+    if stripped.contains("http:")
+        || stripped.contains("https:")
+        || stripped.contains("file:")
+        || stripped.contains("//www")
+    {
+        return Err("the page refers to an address".into());
+    }
+    Ok(())
+}

@@ -1,0 +1,141 @@
+//! What is applied to the plate and how it is held, drawn on a plan view ([`Plan`]): patch
+//! loads (dashed, lightly filled rectangles), point loads (red discs with a cross), supported
+//! edges (a green bar outside the edge; clamped edges hatched) and edge moments (a purple dashed
+//! line further out, labelled with the moment), with their legend entries.
+
+use super::*;
+use crate::result::Applied;
+
+pub(super) const SUPPORT: &str = "#2ca02c";
+pub(super) const EDGE_MOMENT: &str = "#7b3294";
+pub(super) const PATCH: &str = "#d62728";
+/// The legend name of the point loads.
+pub(super) const LOAD_ENTRY: &str = "load point";
+
+/// The pixel segment of `edge` (`x-`, `x+`, `y-`, `y+`) moved `off` px outward, and its outward
+/// normal in pixels.
+/// A pixel segment `(x0, y0, x1, y1)` and a pixel direction `(nx, ny)`.
+type Segment = ((f64, f64, f64, f64), (f64, f64));
+
+fn edge_segment(plan: &Plan, edge: &str, off: f64) -> Option<Segment> {
+    let (x0, x1, y0, y1) = (plan.r.x, plan.r.x + plan.r.w, plan.r.y, plan.r.y + plan.r.h);
+    Some(match edge {
+        "x-" => ((x0 - off, y0, x0 - off, y1), (-1.0, 0.0)),
+        "x+" => ((x1 + off, y0, x1 + off, y1), (1.0, 0.0)),
+        "y-" => ((x0, y1 + off, x1, y1 + off), (0.0, 1.0)),
+        "y+" => ((x0, y0 - off, x1, y0 - off), (0.0, -1.0)),
+        _ => return None,
+    })
+}
+
+/// Draws the patches, supports and edge moments, then the point loads on top.
+pub(super) fn draw_applied(s: &mut String, plan: &Plan, a: &Applied, units: &crate::scene::Units) {
+    for (x, y, _) in &a.patches {
+        if !(x.iter().chain(y).all(|v| v.is_finite())) {
+            continue;
+        }
+        let (px0, px1) = (plan.x(x[0]), plan.x(x[1]));
+        let (py0, py1) = (plan.y(y[1]), plan.y(y[0]));
+        let _ = writeln!(
+            s,
+            r#"<rect x="{}" y="{}" width="{}" height="{}" fill="{PATCH}" fill-opacity="0.12" stroke="{PATCH}" stroke-width="1.5" stroke-dasharray="5 3"/>"#,
+            px(px0),
+            px(py0),
+            px((px1 - px0).max(1.0)),
+            px((py1 - py0).max(1.0))
+        );
+    }
+    for (edge, kind) in &a.supports {
+        let Some(((x0, y0, x1, y1), (nx, ny))) = edge_segment(plan, edge, 3.0) else { continue };
+        let _ = writeln!(
+            s,
+            r#"<line x1="{}" y1="{}" x2="{}" y2="{}" stroke="{SUPPORT}" stroke-width="4"/>"#,
+            px(x0),
+            px(y0),
+            px(x1),
+            px(y1)
+        );
+        if kind == "clamped" {
+            let len = (x1 - x0).hypot(y1 - y0);
+            let n = (len / 8.0).floor() as usize;
+            let mut d = String::new();
+            for k in 0..=n {
+                let t = k as f64 / n.max(1) as f64;
+                let (cx, cy) = (x0 + t * (x1 - x0), y0 + t * (y1 - y0));
+                let _ = write!(
+                    d,
+                    "M{} {}L{} {}",
+                    px(cx + 2.0 * nx),
+                    px(cy + 2.0 * ny),
+                    px(cx + 7.0 * nx + 4.0 * ny.abs()),
+                    px(cy + 7.0 * ny + 4.0 * nx.abs())
+                );
+            }
+            let _ = writeln!(s, r#"<path d="{d}" stroke="{SUPPORT}" stroke-width="1.2" fill="none"/>"#);
+        }
+    }
+    for (edge, m) in &a.edge_moments {
+        let Some(((x0, y0, x1, y1), (nx, ny))) = edge_segment(plan, edge, 12.0) else { continue };
+        let _ = writeln!(
+            s,
+            r#"<line x1="{}" y1="{}" x2="{}" y2="{}" stroke="{EDGE_MOMENT}" stroke-width="2" stroke-dasharray="7 3"/>"#,
+            px(x0),
+            px(y0),
+            px(x1),
+            px(y1)
+        );
+        let (cx, cy) = (0.5 * (x0 + x1) + 9.0 * nx, 0.5 * (y0 + y1) + 9.0 * ny + 4.0);
+        let anchor = if nx < 0.0 {
+            "end"
+        } else if nx > 0.0 {
+            "start"
+        } else {
+            "middle"
+        };
+        let label = format!("M = {}{}", format_number(*m, 3), units.suffix("moment"));
+        text(s, cx, cy, 10.0, anchor, &format!(r#" fill="{EDGE_MOMENT}""#), &label);
+    }
+    for ([x, y], _) in &a.points {
+        if x.is_finite() && y.is_finite() {
+            load_marker(s, plan.x(*x), plan.y(*y));
+        }
+    }
+}
+
+/// Legend entries for what [`draw_applied`] draws (only the kinds present); the load-point
+/// entry, when present, is last (its marker is drawn over the legend by [`mark_load_entry`]).
+pub(super) fn applied_entries(a: &Applied) -> Vec<Entry> {
+    let line = |name: &str, color: &str, dash: bool| Entry::Series {
+        name: name.into(),
+        color: color.into(),
+        line: true,
+        dash,
+        mark: Mark::None,
+        fill: false,
+    };
+    let mut e = Vec::new();
+    if !a.patches.is_empty() {
+        e.push(Entry::Swatch { name: "patch load".into(), fill: "#f6d0d0".into(), stroke: PATCH.into() });
+    }
+    if a.supports.iter().any(|s| s.1 == "simple") {
+        e.push(line("simple support", SUPPORT, false));
+    }
+    if a.supports.iter().any(|s| s.1 == "clamped") {
+        e.push(line("clamped support (hatched)", SUPPORT, false));
+    }
+    if !a.edge_moments.is_empty() {
+        e.push(line("edge moment", EDGE_MOMENT, true));
+    }
+    if !a.points.is_empty() {
+        e.push(Entry::Swatch { name: LOAD_ENTRY.into(), fill: "none".into(), stroke: "none".into() });
+    }
+    e
+}
+
+/// Draws the load marker over the last entry of a legend at (x, y) when that entry is the
+/// point load of [`applied_entries`].
+pub(super) fn mark_load_entry(s: &mut String, x: f64, y: f64, entries: &[Entry]) {
+    if entries.last().is_some_and(|e| e.name() == LOAD_ENTRY) {
+        load_marker(s, x + 23.0, y + 14.0 + 18.0 * (entries.len() - 1) as f64);
+    }
+}

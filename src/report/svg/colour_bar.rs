@@ -1,0 +1,169 @@
+//! Colour scales of the plan maps and their colour bar.
+//!
+//! * sequential ([`ColourScale::Sequential`], a field of one sign, give or take 1 %): the perceptually uniform
+//!   *viridis* ramp, low = dark blue-violet, high = yellow;
+//! * diverging ([`ColourScale::Diverging`], a field that changes sign, the smaller side above 1 %
+//!   of the larger): blue (negative) – white (0) –
+//!   red (positive), on the symmetric range `[−a, a]`, `a = max |v|`, so that white is zero.
+//!
+//! Both interpolate linearly in sRGB between anchor colours.
+
+use super::*;
+
+const VIRIDIS: [[u8; 3]; 9] = [
+    [68, 1, 84],
+    [71, 44, 122],
+    [59, 81, 139],
+    [44, 113, 142],
+    [33, 144, 141],
+    [39, 173, 129],
+    [92, 200, 99],
+    [170, 220, 50],
+    [253, 231, 37],
+];
+const BLUE_WHITE_RED: [[u8; 3]; 7] = [
+    [33, 102, 172],
+    [103, 169, 207],
+    [209, 229, 240],
+    [247, 247, 247],
+    [253, 219, 199],
+    [239, 138, 98],
+    [178, 24, 43],
+];
+
+/// The colour scale of a map and its value range.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) enum ColourScale {
+    Sequential { lo: f64, hi: f64 },
+    Diverging { a: f64 },
+}
+
+impl ColourScale {
+    /// The scale for finite values `v`: diverging when they change sign, else sequential
+    /// (a constant field gets a small range around its value).
+    pub(super) fn for_values(v: &[f64]) -> ColourScale {
+        let (lo, hi) = v
+            .iter()
+            .filter(|x| x.is_finite())
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| (a.min(x), b.max(x)));
+        if !(lo.is_finite() && hi.is_finite()) {
+            return ColourScale::Sequential { lo: 0.0, hi: 1.0 };
+        }
+        // diverging when both signs matter: the smaller side above 1 % of the larger (a field
+        // of one sign with round-off of the other stays sequential)
+        if lo < 0.0 && hi > 0.0 && lo.abs().min(hi) > 0.01 * lo.abs().max(hi) {
+            return ColourScale::Diverging { a: lo.abs().max(hi) };
+        }
+        if hi - lo <= 1e-12 * hi.abs().max(lo.abs()).max(f64::MIN_POSITIVE) {
+            let d = if hi == 0.0 { 1.0 } else { 0.05 * hi.abs() };
+            return ColourScale::Sequential { lo: lo - d, hi: hi + d };
+        }
+        ColourScale::Sequential { lo, hi }
+    }
+
+    pub(super) fn range(&self) -> (f64, f64) {
+        match *self {
+            ColourScale::Sequential { lo, hi } => (lo, hi),
+            ColourScale::Diverging { a } => (-a, a),
+        }
+    }
+
+    /// The colour of value `v` as `#rrggbb` (grey for a non-finite value).
+    pub(super) fn colour(&self, v: f64) -> String {
+        if !v.is_finite() {
+            return "#bdbdbd".into();
+        }
+        let (lo, hi) = self.range();
+        let t = ((v - lo) / (hi - lo)).clamp(0.0, 1.0);
+        let ramp: &[[u8; 3]] = match self {
+            ColourScale::Sequential { .. } => &VIRIDIS,
+            ColourScale::Diverging { .. } => &BLUE_WHITE_RED,
+        };
+        let f = t * (ramp.len() - 1) as f64;
+        let k = (f.floor() as usize).min(ramp.len() - 2);
+        let u = f - k as f64;
+        let c: Vec<u8> = (0..3)
+            .map(|i| (ramp[k][i] as f64 + u * (ramp[k + 1][i] as f64 - ramp[k][i] as f64)).round() as u8)
+            .collect();
+        format!("#{:02x}{:02x}{:02x}", c[0], c[1], c[2])
+    }
+}
+
+/// Size of the colour bar drawn by [`colour_bar`] (width including tick labels, height
+/// including its label).
+pub(super) fn colour_bar_size(scale: &ColourScale, label: &str) -> (f64, f64) {
+    let r = bar_axis(scale, label);
+    let tick_w = r.ticks.iter().map(|t| text_width(&t.1, 11.0)).fold(0.0, f64::max);
+    ((18.0 + 8.0 + tick_w).max(text_width(&r.label, 12.0)), 22.0 + BAR_HEIGHT)
+}
+
+const BAR_HEIGHT: f64 = 220.0;
+
+fn bar_axis(scale: &ColourScale, label: &str) -> Resolved {
+    let (lo, hi) = scale.range();
+    resolve_linear(&Axis::linear(label).range(lo, hi), &[], 5)
+}
+
+/// A vertical colour bar with its top-left corner at (x, y): the label (with the axis's common
+/// factor, e.g. `w [m] (×10⁻³)`) above, the ramp in 48 steps, ticks and values on the right.
+pub(super) fn colour_bar(s: &mut String, x: f64, y: f64, scale: &ColourScale, label: &str) {
+    let r = bar_axis(scale, label);
+    text(s, x, y + 12.0, 12.0, "start", "", &r.label);
+    let top = y + 22.0;
+    let (lo, hi) = (r.lo, r.hi);
+    let steps = 48;
+    for k in 0..steps {
+        let v = lo + (hi - lo) * (k as f64 + 0.5) / steps as f64;
+        let y1 = top + BAR_HEIGHT * (1.0 - (k + 1) as f64 / steps as f64);
+        let _ = writeln!(
+            s,
+            r#"<rect x="{}" y="{}" width="18" height="{}" fill="{}"/>"#,
+            px(x),
+            px(y1),
+            px(BAR_HEIGHT / steps as f64 + 0.4),
+            scale.colour(v)
+        );
+    }
+    let _ = writeln!(
+        s,
+        r#"<rect x="{}" y="{}" width="18" height="{}" fill="none" stroke="{INK}" stroke-width="0.8"/>"#,
+        px(x),
+        px(top),
+        px(BAR_HEIGHT)
+    );
+    for (v, t) in &r.ticks {
+        let f = (v - lo) / (hi - lo);
+        if !(-1e-9..=1.0 + 1e-9).contains(&f) {
+            continue;
+        }
+        let ty = top + BAR_HEIGHT * (1.0 - f);
+        let _ = writeln!(
+            s,
+            r#"<line x1="{0}" y1="{1}" x2="{2}" y2="{1}" stroke="{INK}" stroke-width="1"/>"#,
+            px(x + 18.0),
+            px(ty),
+            px(x + 22.0)
+        );
+        text(s, x + 25.0, ty + 4.0, 11.0, "start", "", t);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn scales_and_colours() {
+        assert_eq!(ColourScale::for_values(&[-1.0, 3.0]), ColourScale::Diverging { a: 3.0 });
+        assert_eq!(ColourScale::for_values(&[-1e-5, 3.0]), ColourScale::Sequential { lo: -1e-5, hi: 3.0 });
+        let d = ColourScale::Diverging { a: 2.0 };
+        assert_eq!(d.colour(0.0), "#f7f7f7", "white is zero");
+        assert_eq!(d.colour(-5.0), "#2166ac");
+        assert_eq!(d.colour(2.0), "#b2182b");
+        assert_eq!(d.colour(f64::NAN), "#bdbdbd");
+        let c = ColourScale::for_values(&[4.0, 4.0]);
+        let (lo, hi) = c.range();
+        assert!(lo < 4.0 && hi > 4.0);
+        assert_eq!(ColourScale::for_values(&[]), ColourScale::Sequential { lo: 0.0, hi: 1.0 });
+    }
+}

@@ -1,0 +1,156 @@
+//! `report.html` and the colour maps (issue 12, items 4 and 5): for every built-in scene the
+//! outputs of `--out` include `report.html` and the maps, every figure is well-formed, the page
+//! is well-formed, holds every figure of the run inline and needs nothing from elsewhere; a run
+//! without a foundation draws deflection and moment maps and no contact map; `[units]` label
+//! the axes, colour bars, tables and summary lines.
+
+use tensionless::report::html::{check_html_well_formed, check_offline, figure_id};
+use tensionless::report::svg::check_well_formed;
+use tensionless::report::write::output_files;
+use tensionless::run::run;
+use tensionless::scene::{examples, Scene};
+
+fn files_of(scene: &Scene) -> Vec<(String, String)> {
+    output_files(&run(scene).unwrap()).unwrap()
+}
+
+fn check_files(name: &str, files: &[(String, String)]) {
+    let html =
+        &files.iter().find(|f| f.0 == "report.html").unwrap_or_else(|| panic!("{name}: no report.html")).1;
+    check_html_well_formed(html).unwrap_or_else(|e| panic!("{name}: report.html: {e}"));
+    check_offline(html).unwrap_or_else(|e| panic!("{name}: report.html: {e}"));
+    for (file, svg) in files.iter().filter(|f| f.0.ends_with(".svg")) {
+        check_well_formed(svg).unwrap_or_else(|e| panic!("{name}: {file}: {e}"));
+        assert!(html.contains(&format!("id=\"{}\"", figure_id(file))), "{name}: {file} not in report.html");
+    }
+    for section in ["Scene and model", "Solve and certificate", "Summary", "Figures"] {
+        assert!(html.contains(&format!("<h2>{section}</h2>")), "{name}: no {section}");
+    }
+    for map in ["map-w.svg", "map-mx.svg", "map-my.svg", "map-m1.svg", "map-m2.svg"] {
+        assert!(files.iter().any(|f| f.0 == map), "{name}: no {map}");
+    }
+}
+
+#[test]
+fn every_built_in_scene_has_a_well_formed_report_and_maps() {
+    for (name, _) in examples::list() {
+        let scene = Scene::from_toml_str(examples::get(name).unwrap()).unwrap();
+        let files = files_of(&scene);
+        check_files(name, &files);
+        let has = |f: &str| files.iter().any(|x| x.0 == f);
+        assert!(has("contact.svg") && has("map-pressure.svg"), "{name}: a foundation, so a contact map");
+        let html = &files.iter().find(|f| f.0 == "report.html").unwrap().1;
+        if !scene.probes.is_empty() {
+            assert!(html.contains("<h2>Probes</h2>"), "{name}");
+        }
+    }
+}
+
+#[test]
+fn a_run_without_foundation_draws_deflection_and_moment_maps() {
+    let text = examples::get("ex33-center").unwrap().replace(
+        "[foundation]\nmodel = \"winkler\"\nmodulus = 0.082944\ncontact = \"tensionless\"",
+        "[foundation]\nmodel = \"none\"\n\n[[support]]\nedge = \"x-\"\nkind = \"clamped\"\n\n[[support]]\nedge = \"x+\"\nkind = \"simple\"",
+    );
+    let scene = Scene::from_toml_str(&text).unwrap();
+    let files = files_of(&scene);
+    check_files("no foundation", &files);
+    assert!(!files.iter().any(|f| f.0 == "contact.svg" || f.0 == "map-pressure.svg"));
+    let w = &files.iter().find(|f| f.0 == "map-w.svg").unwrap().1;
+    // the supports are drawn and named in the legend; no contact boundary without a foundation
+    assert!(w.contains("simple support") && w.contains("clamped support"));
+    assert!(!w.contains("contact boundary"));
+}
+
+#[test]
+fn units_label_axes_colour_bars_tables_and_summary() {
+    let base = examples::get("ex33-center").unwrap();
+    let with_patch = format!(
+        "{base}\n[[load]]\nkind = \"patch\"\nx = [0.1, 0.3]\ny = [-0.1, 0.1]\npressure = 2.0\n\n[units]\nlength = \"m\"\nforce = \"kN\"\n"
+    );
+    let scene = Scene::from_toml_str(&with_patch).unwrap();
+    assert_eq!(scene.units, tensionless::scene::Units::new("m", "kN"));
+    // the scene writer keeps the table
+    assert_eq!(Scene::from_toml_str(&scene.to_toml_string()).unwrap(), scene);
+    let r = run(&scene).unwrap();
+    let files = output_files(&r).unwrap();
+    let get = |f: &str| &files.iter().find(|x| x.0 == f).unwrap().1;
+    assert!(get("map-w.svg").contains("w [m]") && get("map-w.svg").contains("x [m]"));
+    assert!(get("map-pressure.svg").contains("pressure [kN/m²]"));
+    assert!(get("map-mx.svg").contains("mx [kN·m/m]"));
+    assert!(get("map-w.svg").contains("patch load"), "the patch is drawn and named");
+    assert!(get("contact.svg").contains("y [m]") && get("contact.svg").contains(" m²"));
+    assert!(get("profile-x-axis.svg").contains("[m]"));
+    let html = get("report.html");
+    assert!(html.contains("w [m]") && html.contains("contact area [m²]") && html.contains("total load [kN]"));
+    let text = tensionless::report::text::summary(&r);
+    assert!(text.contains("of load 1.000000e0 kN") || text.contains(" kN"), "{text}");
+    assert!(text.contains(" m²"), "{text}");
+    let json = tensionless::report::json::to_json(&r);
+    assert_eq!(json["units"]["force"], "kN");
+    // without the table: no unit anywhere, no `units` key
+    let plain = run(&Scene::from_toml_str(base).unwrap()).unwrap();
+    let plain_files = output_files(&plain).unwrap();
+    let w = &plain_files.iter().find(|x| x.0 == "map-w.svg").unwrap().1;
+    assert!(!w.contains("[m]"));
+    assert!(tensionless::report::json::to_json(&plain).get("units").is_none());
+    // a bad unit is a typed error naming the key and line
+    let bad = format!("{base}\n[units]\nlength = 3\n");
+    let e = Scene::from_toml_str(&bad).unwrap_err();
+    assert_eq!(e.key, "units.length");
+    assert!(e.line.is_some());
+}
+
+#[test]
+fn a_scene_with_combinations_has_one_report_with_the_envelope() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/cases/two_cases.toml");
+    let scene = Scene::from_file(path).unwrap();
+    let combined = tensionless::combinations::run_all(&scene, &Default::default(), None).unwrap();
+    let files = combined.output_files().unwrap();
+    assert_eq!(
+        files.iter().filter(|f| f.0.ends_with("report.html")).count(),
+        1,
+        "one page, not one per combination"
+    );
+    let html = &files.iter().find(|f| f.0 == "report.html").unwrap().1;
+    check_html_well_formed(html).unwrap();
+    check_offline(html).unwrap();
+    assert!(html.contains("<h2>Envelope over the plate</h2>") && html.contains("governing combination"));
+    for name in combined.names() {
+        assert!(html.contains(&format!("<h2>{name}: Summary</h2>")), "{name}");
+        assert!(files.iter().any(|f| f.0 == format!("{name}-map-w.svg")), "{name}: no map");
+    }
+    for (file, svg) in files.iter().filter(|f| f.0.ends_with(".svg")) {
+        check_well_formed(svg).unwrap_or_else(|e| panic!("{file}: {e}"));
+        assert!(html.contains(&format!("id=\"{}\"", figure_id(file))), "{file} not in report.html");
+    }
+}
+
+#[test]
+fn run_estimate_error_writes_the_estimate_into_json_summary_and_report() {
+    let dir = std::env::temp_dir().join(format!("tensionless-report-html-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let bin = env!("CARGO_BIN_EXE_tensionless");
+    let out = std::process::Command::new(bin)
+        .args(["run", "ex33-center", "--estimate-error", "--out"])
+        .arg(&dir)
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains("error     estimate from the meshes 20 × 20, 10 × 10"), "{text}");
+    let html = std::fs::read_to_string(dir.join("report.html")).unwrap();
+    assert!(html.contains("Discretization error estimate"));
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("result.json")).unwrap()).unwrap();
+    assert_eq!(json["error_estimate"]["meshes"][1][0], 10);
+    // three levels: 20 × 20, 10 × 10 and 5 × 5
+    let three = std::process::Command::new(bin)
+        .args(["run", "ex33-center", "--estimate-error", "3", "--json"])
+        .output()
+        .unwrap();
+    assert!(three.status.success(), "{}", String::from_utf8_lossy(&three.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&three.stdout).unwrap();
+    assert_eq!(v["error_estimate"]["meshes"].as_array().unwrap().len(), 3);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
