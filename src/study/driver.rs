@@ -1,125 +1,14 @@
-//! The study loop: meshes × formulations × solvers, each run timed and its refusals noted
-//! ([`run()`]), with the progress indicator.
+//! The study loop: meshes × formulations × solvers ([`run()`]). Each combination is refused
+//! or attempted ([`budget`](super::budget)), timed ([`timing`](super::timing)) and recorded as a
+//! row; then the references are chosen ([`reference`](super::reference)), the errors filled
+//! ([`errors`](super::errors)) and the notes written ([`notes`](super::notes)).
 
 use super::*;
-
-/// One sentence describing the scene.
-pub(super) fn describe(scene: &Scene) -> String {
-    let p = &scene.plate;
-    let f = &scene.foundation;
-    let found = match f.model {
-        FoundationModel::None => "no foundation".to_string(),
-        FoundationModel::Winkler => {
-            let kbar = f.modulus * (p.lx.max(p.ly) / 2.0).powi(4) / p.flexural_rigidity();
-            format!(
-                "{} Winkler foundation k = {} (k a⁴/D = {:.4} with a = half the longer side), {} interpolation",
-                f.contact,
-                crate::report::svg::format_number(f.modulus, 6),
-                kbar,
-                f.interpolation
-            )
-        }
-        FoundationModel::HalfSpace => format!("{} half-space", f.contact),
-    };
-    let supports = if scene.supports.is_empty() {
-        "free edges".to_string()
-    } else {
-        scene.supports.iter().map(|s| format!("{} {}", s.edge, s.kind)).collect::<Vec<_>>().join(", ")
-    };
-    let loads: Vec<String> = scene
-        .loads
-        .iter()
-        .map(|l| match l {
-            Load::Point { x, y, force } => format!("point {force} at ({x}, {y})"),
-            Load::Uniform { pressure } => format!("uniform {pressure}"),
-            Load::Patch { x, y, pressure } => format!("patch {pressure} on {x:?} × {y:?}"),
-            Load::EdgeMoment { edge, moment } => format!("edge moment {moment} on {edge}"),
-        })
-        .collect();
-    format!(
-        "{} plate {} × {}, t = {}, E = {}, ν = {}; {}; {}; loads: {}",
-        p.theory,
-        p.lx,
-        p.ly,
-        p.thickness,
-        crate::report::svg::format_number(p.young, 6),
-        p.poisson,
-        supports,
-        found,
-        loads.join(", ")
-    )
-}
 
 pub(super) fn formulation_label(f: FormulationChoice) -> String {
     match f.number() {
         Some(n) => format!("F{n}"),
         None => "auto".into(),
-    }
-}
-
-/// One timed run: analysis and report.
-pub(super) fn timed(scene: &Scene, options: &run::Options) -> Result<(Analysis, RunResult, f64), Error> {
-    let a = run::analyse_with(scene, options)?;
-    let t1 = Instant::now();
-    let r = run::report(scene, &a);
-    let post = t1.elapsed().as_secs_f64();
-    Ok((a, r, post))
-}
-
-/// The LCP order a formulation choice would build on a model (auto: the one it picks).
-pub(super) fn predicted_order(model: &Model, f: FormulationChoice) -> usize {
-    Formulation::from_choice(f)
-        .unwrap_or_else(|| Formulation::auto(model))
-        .order(model, model.contact_nodes.len())
-}
-
-/// The progress indicator on stderr: an in-place bar on a terminal, one line per run otherwise.
-pub(super) struct Progress {
-    pub(super) on: bool,
-    pub(super) tty: bool,
-    pub(super) total: usize,
-}
-
-impl Progress {
-    pub(super) fn new(on: bool, total: usize) -> Self {
-        use std::io::IsTerminal;
-        Progress { on, tty: on && std::io::stderr().is_terminal(), total }
-    }
-
-    pub(super) fn bar(&self, k: usize) -> String {
-        let width = 20;
-        let full = (k * width).checked_div(self.total).unwrap_or(width);
-        format!("[{}{}] {k}/{}", "#".repeat(full), ".".repeat(width - full), self.total)
-    }
-
-    /// Run `k` (1-based) starts.
-    pub(super) fn start(&self, k: usize, what: &str) {
-        if self.tty {
-            use std::io::Write;
-            eprint!("\r\x1b[2K{} {what} …", self.bar(k - 1));
-            let _ = std::io::stderr().flush();
-        }
-    }
-
-    /// Run `k` ended with `result`.
-    pub(super) fn done(&self, k: usize, what: &str, result: &str) {
-        if self.tty {
-            use std::io::Write;
-            let mut line = format!("{} {what}: {result}", self.bar(k));
-            if line.chars().count() > 150 {
-                line = line.chars().take(149).collect::<String>() + "…";
-            }
-            eprint!("\r\x1b[2K{line}");
-            let _ = std::io::stderr().flush();
-        } else if self.on {
-            eprintln!("[{k}/{}] {what}: {result}", self.total);
-        }
-    }
-
-    pub(super) fn finish(&self) {
-        if self.tty {
-            eprintln!();
-        }
     }
 }
 
@@ -147,16 +36,13 @@ pub fn run(scene: &Scene, options: &StudyOptions) -> Result<StudyReport, Error> 
     let run_options = run::Options { memory_budget: options.memory_budget };
     let combos: Vec<(FormulationChoice, LcpChoice)> =
         options.formulations.iter().flat_map(|&f| options.solvers.iter().map(move |&s| (f, s))).collect();
-    let total = meshes.len() * combos.len();
-    let progress = Progress::new(options.progress, total);
+    let progress = Progress::new(options.progress, meshes.len() * combos.len());
     let mut rows = Vec::new();
-    let mut notes = Vec::new();
     let mut first_error: Option<Error> = None;
-    // per mesh: the values of the first solved run, and its result (for scales)
-    let mut per_mesh: Vec<(usize, Vec<f64>, RunResult)> = Vec::new();
+    let mut per_mesh: Vec<MeshValues> = Vec::new();
     let mut k = 0;
-    // per combination: (LCP order, total seconds) of its last solved run
-    let mut last: Vec<Option<(usize, f64, f64)>> = vec![None; combos.len()];
+    // per combination: its last solved run
+    let mut last: Vec<Option<LastRun>> = vec![None; combos.len()];
     for &n in &meshes {
         let (nx, ny) = mesh_for(scene, n);
         let mut s = scene.clone();
@@ -177,91 +63,31 @@ pub fn run(scene: &Scene, options: &StudyOptions) -> Result<StudyReport, Error> 
             sc.solver.formulation = f;
             sc.solver.lcp = solver;
             let want = predicted_order(&model, f);
-            let refusal = if f == FormulationChoice::F1 && want > f1::MAX_ORDER {
-                Some(format!(
-                    "refused: formulation 1 would be a dense LCP of order {want} (limit {}, f1::MAX_ORDER)",
-                    f1::MAX_ORDER
-                ))
-            } else {
-                last[ci].and_then(|(o, t, lcp): (usize, f64, f64)| {
-                    let ratio = want as f64 / o.max(1) as f64;
-                    let predicted = lcp * ratio.powi(4) + (t - lcp).max(0.0) * ratio.powi(2);
-                    (predicted > options.time_limit_seconds).then(|| {
-                        format!(
-                            "skipped: predicted {predicted:.0} s (the previous mesh's LCP {lcp:.2} s × (order {want} / {o})⁴ \
-                             + the rest {:.2} s × (order ratio)²) > the {} s limit",
-                            (t - lcp).max(0.0),
-                            options.time_limit_seconds
-                        )
-                    })
-                })
-            };
-            if let Some(why) = refusal {
+            if let Some(why) = refusal(f, want, last[ci], options.time_limit_seconds) {
                 progress.done(k, &what, &why);
                 row.note = why;
                 rows.push(row);
                 continue;
             }
             progress.start(k, &what);
-            let mut times: Vec<StageTimes> = Vec::new();
-            let mut outcome = None;
-            for rep in 0..options.repeats.max(1) {
-                match timed(&sc, &run_options) {
-                    Ok((a, r, post)) => {
-                        let out = a.outcome.as_ref();
-                        let build = out.map_or(0.0, |o| o.build_seconds);
-                        let lcp = out.map_or(0.0, |o| o.lcp_seconds);
-                        let t = StageTimes {
-                            assemble: a.seconds.assemble,
-                            build,
-                            lcp,
-                            other: (a.seconds.total - a.seconds.assemble - build - lcp).max(0.0),
-                            post,
-                            total: a.seconds.total + post,
-                        };
-                        times.push(t);
-                        let slow = t.total > options.repeat_limit_seconds;
-                        if rep == 0 {
-                            outcome = Some((a, r));
-                        }
-                        if slow {
-                            break;
-                        }
-                    }
-                    Err(e) => {
-                        row.note = format!("{}: {e}", error_kind(&e));
-                        if solver == LcpChoice::Bpp
-                            && Formulation::from_choice(f) == Some(Formulation::F2)
-                            && !Formulation::F2.matrix_class(&model).block_pivoting_applies()
-                        {
-                            row.note.push_str(&format!(
-                                " (expected: formulation 2 of a plate with {} rigid-body mode(s) borders P with \
-                                 their columns, a zero diagonal block, so its M is not a P-matrix, which block \
-                                 principal pivoting needs; Lemke processes it)",
-                                model.rigid_modes.len()
-                            ));
-                        }
-                        if first_error.is_none() {
-                            first_error = Some(e);
-                        }
-                        break;
-                    }
+            let mut failed = |e: Error, row: &mut StudyRow| {
+                row.note = format!("{}: {e}", error_kind(&e));
+                row.note.push_str(&expected_failure(&model, f, solver).unwrap_or_default());
+                first_error.get_or_insert(e);
+            };
+            let m = match measure(&sc, &run_options, options.repeats, options.repeat_limit_seconds) {
+                Ok(m) => m,
+                Err(e) => {
+                    failed(e, &mut row);
+                    progress.done(k, &what, &row.note);
+                    rows.push(row);
+                    continue;
                 }
+            };
+            if let Some(e) = m.later_error {
+                failed(e, &mut row);
             }
-            let Some((a, r)) = outcome else {
-                progress.done(k, &what, &row.note);
-                rows.push(row);
-                continue;
-            };
-            let med = |g: fn(&StageTimes) -> f64| median(&mut times.iter().map(g).collect::<Vec<_>>());
-            let t = StageTimes {
-                assemble: med(|t| t.assemble),
-                build: med(|t| t.build),
-                lcp: med(|t| t.lcp),
-                other: med(|t| t.other),
-                post: med(|t| t.post),
-                total: med(|t| t.total),
-            };
+            let (a, r, t) = (m.analysis, m.result, m.times);
             let values = quantity_values(&sc, &a, &r, lift_off);
             // what run::report already extracted from the analysis
             let (solver_used, order, pivots) = (r.solve.lcp.clone(), r.solve.lcp_order, r.solve.pivots);
@@ -277,9 +103,9 @@ pub fn run(scene: &Scene, options: &StudyOptions) -> Result<StudyReport, Error> 
                     "no LCP needed (one linear solve); the same run for every formulation and solver".into();
             }
             progress.done(k, &what, &format!("LCP order {order}, {pivots} pivots, {:.3} s", t.total));
-            last[ci] = Some((want.max(1), t.total, t.lcp));
-            if !per_mesh.iter().any(|(m, _, _)| *m == n) {
-                per_mesh.push((n, values.clone(), r.clone()));
+            last[ci] = Some(LastRun { order: want.max(1), total: t.total, lcp: t.lcp });
+            if !per_mesh.iter().any(|m| m.n == n) {
+                per_mesh.push(MeshValues { n, values: values.clone(), result: r.clone() });
             }
             row.solved = Some(SolvedRun {
                 symmetry: a.model.mirror.name().to_string(),
@@ -290,7 +116,7 @@ pub fn run(scene: &Scene, options: &StudyOptions) -> Result<StudyReport, Error> 
                 lcp_order: order,
                 pivots,
                 times: t,
-                repeats: times.len(),
+                repeats: m.repeats,
                 values,
                 errors: Vec::new(),
                 certificate: a.relative,
@@ -302,115 +128,17 @@ pub fn run(scene: &Scene, options: &StudyOptions) -> Result<StudyReport, Error> 
     if per_mesh.is_empty() {
         return Err(first_error.unwrap_or_else(|| Error::Unsolved("no run of the study solved".into())));
     }
-    // references
-    let finest = &per_mesh.last().expect("non-empty").2;
-    let scales = quantity_scales(scene, &names, finest);
-    let navier = navier_reference(scene);
-    let exact = match (&navier, &beam) {
-        (Some(v), _) => Some((v.clone(), Reference::Navier)),
-        (None, Some(b)) => Some((beam_values(scene, b, lift_off), Reference::Beam)),
-        (None, None) => None,
-    };
-    let mut quantities = Vec::new();
-    for (qi, name) in names.iter().enumerate() {
-        let scale = scales[qi];
-        let (reference, source) = match &exact {
-            Some((v, src)) => (Some(v[qi]), src.clone()),
-            None => {
-                let h: Vec<f64> = per_mesh.iter().map(|(n, _, _)| 1.0 / *n as f64).collect();
-                let f: Vec<f64> = per_mesh.iter().map(|(_, v, _)| v[qi]).collect();
-                if f.iter().any(|v| !v.is_finite()) {
-                    quantities.push(Quantity {
-                        name: name.clone(),
-                        reference: None,
-                        source: Reference::None("not defined on every mesh".into()),
-                        scale,
-                        observed_order: None,
-                    });
-                    continue;
-                }
-                let used: Vec<usize> =
-                    per_mesh.iter().rev().take(3.min(per_mesh.len())).rev().map(|(n, _, _)| *n).collect();
-                match richardson(&h, &f, 1e-10 * scale) {
-                    Ok((fi, p, _)) if p.is_infinite() => (Some(fi), Reference::MeshIndependent),
-                    Ok((fi, p, observed)) => {
-                        (Some(fi), Reference::Richardson { meshes: used, order: p, observed })
-                    }
-                    Err(why) => (None, Reference::None(why)),
-                }
-            }
-        };
-        quantities.push(Quantity { name: name.clone(), reference, source, scale, observed_order: None });
-    }
-    for row in rows.iter_mut() {
-        if let Some(s) = row.solved.as_mut() {
-            s.errors = quantities
-                .iter()
-                .zip(&s.values)
-                .map(|(q, v)| {
-                    q.reference.filter(|_| v.is_finite()).map(|r| (v - r).abs() / r.abs().max(q.scale))
-                })
-                .collect();
-        }
-    }
-    // observed order from the errors against an exact reference (two finest meshes)
-    for (qi, q) in quantities.iter_mut().enumerate() {
-        if !q.source.is_exact() || per_mesh.len() < 2 {
-            continue;
-        }
-        let r = q.reference.expect("an exact reference has values");
-        let m = per_mesh.len();
-        let (n1, v1) = (per_mesh[m - 2].0 as f64, per_mesh[m - 2].1[qi]);
-        let (n2, v2) = (per_mesh[m - 1].0 as f64, per_mesh[m - 1].1[qi]);
-        let (e1, e2) = ((v1 - r).abs(), (v2 - r).abs());
-        if e1 > 0.0 && e2 > 0.0 && e2 > 1e-13 * r.abs().max(q.scale) && e1.is_finite() && e2.is_finite() {
-            q.observed_order = Some((e1 / e2).ln() / (n2 / n1).ln());
-        }
-    }
-    let (nx0, ny0) = (scene.mesh.nx, scene.mesh.ny);
-    let mesh_rule = format!(
-        "nx = n, ny = max(1, round(n · {ny0}/{nx0})) (the scene's own {nx0} × {ny0} mesh ratio){}",
-        if scene.mesh.symmetry.mirrors_x() || scene.mesh.symmetry.mirrors_y() {
-            ", rounded up to even along a mirrored axis"
-        } else {
-            ""
-        }
-    );
-    if rows.iter().any(|r| r.solved.as_ref().is_some_and(|s| s.formulation.is_none())) {
-        notes.push(
-            "Some meshes needed no LCP (bilateral contact, no foundation, or a bilateral solution in \
-             compression everywhere): one row per mesh stands for every formulation and solver."
-                .into(),
-        );
-    }
-    match exact.as_ref().map(|e| &e.1) {
-        Some(Reference::Navier) => notes.push(
-            "Reference: the Navier double series (simply supported rectangle, uniform load; src/analytical/navier.rs)."
-                .into(),
-        ),
-        Some(_) => {
-            let b = beam.as_ref().expect("the beam reference");
-            notes.push(format!(
-                "Reference: the exact {} beam (ν = 0: the plate bends cylindrically; EI = D b, k = K b; \
-                 src/analytical/beam_winkler.rs){}. `lift_off.x` is the first sign change of the FEM \
-                 deflection w_h(x, 0) along the axis; its error is relative to the length of the contact stretch.",
-                if b.beam.shear.is_finite() { "Timoshenko (S = κ G t b)" } else { "Euler–Bernoulli" },
-                match b.lift_off_points().as_slice() {
-                    [x] => format!(", lift-off point x_c = {x:.6}"),
-                    _ => String::new(),
-                }
-            ));
-        }
-        None => {}
-    }
+    let (mut quantities, exact) = references(scene, &names, &per_mesh, beam.as_ref(), lift_off);
+    fill_errors(&mut rows, &quantities);
+    observed_orders(&mut quantities, &per_mesh);
     Ok(StudyReport {
         title: scene.title.clone(),
         scene: describe(scene),
-        mesh_rule,
+        mesh_rule: mesh_rule(scene),
         repeats: options.repeats.max(1),
         quantities,
+        notes: notes(&rows, exact.as_ref(), beam.as_ref()),
         rows,
-        notes,
     })
 }
 

@@ -90,6 +90,16 @@ mod quantities;
 use quantities::*;
 mod driver;
 pub use driver::*;
+mod budget;
+use budget::*;
+mod errors;
+use errors::*;
+mod notes;
+use notes::*;
+mod progress;
+use progress::*;
+mod timing;
+use timing::*;
 mod render;
 pub use render::*;
 
@@ -279,18 +289,6 @@ pub fn mesh_for(scene: &Scene, n: usize) -> (usize, usize) {
         nx += 1;
     }
     (nx, ny)
-}
-
-fn median(v: &mut [f64]) -> f64 {
-    v.sort_by(|a, b| a.partial_cmp(b).unwrap_or(std::cmp::Ordering::Equal));
-    let n = v.len();
-    if n == 0 {
-        0.0
-    } else if n % 2 == 1 {
-        v[n / 2]
-    } else {
-        0.5 * (v[n / 2 - 1] + v[n / 2])
-    }
 }
 
 #[cfg(test)]

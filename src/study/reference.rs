@@ -222,3 +222,62 @@ impl Reference {
         }
     }
 }
+
+/// The values of the quantities of interest on one mesh of a study: the mesh parameter n, the
+/// values ([`StudyReport::quantities`] order) of the first run that solved at that mesh, and
+/// its result (for the error floors).
+pub(super) struct MeshValues {
+    pub(super) n: usize,
+    pub(super) values: Vec<f64>,
+    pub(super) result: RunResult,
+}
+
+/// The reference of one quantity from its values `f` on the meshes `ns` (coarse to fine,
+/// h = 1/n): Richardson from the three finest ([`richardson`], values equal to 1e-10 of `scale`
+/// count as equal), mesh-independent when they agree, none when a value is not finite or the
+/// values are not asymptotic (module docs of [`super`]).
+pub fn extrapolated(ns: &[usize], f: &[f64], scale: f64) -> (Option<f64>, Reference) {
+    if f.iter().any(|v| !v.is_finite()) {
+        return (None, Reference::None("not defined on every mesh".into()));
+    }
+    let h: Vec<f64> = ns.iter().map(|&n| 1.0 / n as f64).collect();
+    let used = ns[ns.len().saturating_sub(3)..].to_vec();
+    match richardson(&h, f, 1e-10 * scale) {
+        Ok((fi, p, _)) if p.is_infinite() => (Some(fi), Reference::MeshIndependent),
+        Ok((fi, p, observed)) => (Some(fi), Reference::Richardson { meshes: used, order: p, observed }),
+        Err(why) => (None, Reference::None(why)),
+    }
+}
+
+/// The quantities of interest with their references: the exact one (Navier, else the beam)
+/// when the scene has one, else [`extrapolated`] from the meshes that solved; and the exact
+/// reference's kind, if any (for the notes).
+pub(super) fn references(
+    scene: &Scene,
+    names: &[String],
+    per_mesh: &[MeshValues],
+    beam: Option<&BeamSolution>,
+    lift_off: bool,
+) -> (Vec<Quantity>, Option<Reference>) {
+    let finest = &per_mesh.last().expect("non-empty").result;
+    let scales = quantity_scales(scene, names, finest);
+    let exact = match (navier_reference(scene), beam) {
+        (Some(v), _) => Some((v, Reference::Navier)),
+        (None, Some(b)) => Some((beam_values(scene, b, lift_off), Reference::Beam)),
+        (None, None) => None,
+    };
+    let ns: Vec<usize> = per_mesh.iter().map(|m| m.n).collect();
+    let quantities = names
+        .iter()
+        .enumerate()
+        .map(|(qi, name)| {
+            let scale = scales[qi];
+            let (reference, source) = match &exact {
+                Some((v, src)) => (Some(v[qi]), src.clone()),
+                None => extrapolated(&ns, &per_mesh.iter().map(|m| m.values[qi]).collect::<Vec<_>>(), scale),
+            };
+            Quantity { name: name.clone(), reference, source, scale, observed_order: None }
+        })
+        .collect();
+    (quantities, exact.map(|(_, src)| src))
+}
