@@ -558,6 +558,9 @@ fn full_column_rank(rows: &[Vec<f64>]) -> bool {
     }
     let scaled = nalgebra::DMatrix::<f64>::from_fn(m, m, |a, b| gram[(a, b)] / (d[a] * d[b]));
     let ev = scaled.symmetric_eigenvalues();
+    // the Jacobi-scaled Gram matrix has unit diagonal, so ‖·‖ ≤ m: the threshold scales with the
+    // order m (rows of dependent columns give λ_min at round-off, ≈ m ε; independent ones give
+    // O(1) here) and leaves a margin of 1e-10 / ε ≈ 5e5 above round-off
     ev.iter().copied().fold(f64::INFINITY, f64::min) > 1e-10 * m as f64
 }
 

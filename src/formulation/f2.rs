@@ -11,10 +11,10 @@
 //! reactions, $\Phi^\top(R - A^\top\mathbf r) = 0$, and then
 //! $\mathbf u = X(R - A^\top\mathbf r) + \Phi\boldsymbol\alpha$ with any generalized inverse
 //! $X$ that solves $K\mathbf u = \mathbf f$ for equilibrated $\mathbf f$. We take the
-//! Moore–Penrose inverse $K^+ = P X P$: $X$ is the *pinned* inverse (fix $m$ deflection DOFs
+//! Moore–Penrose inverse $K^+ = \Pi X \Pi$: $X$ is the *pinned* inverse (fix $m$ deflection DOFs
 //! chosen so that $\Phi$ restricted to them is invertible — pivoted Gram–Schmidt on the rows of
-//! $\Phi$ — and factorize the remaining SPD matrix), $P = I - \Phi\Phi^\top$ ($\Phi$
-//! orthonormal). The pinned $X$ alone also solves the problem, but its $\tilde P$ carries the
+//! $\Phi$ — and factorize the remaining SPD matrix), $\Pi = I - \Phi\Phi^\top$ ($\Phi$
+//! orthonormal; $\Pi$, not $P$, which is the contact matrix). The pinned $X$ alone also solves the problem, but its $\tilde P$ carries the
 //! plate's rotation about the pins and made Lemke's bases numerically singular on fine free
 //! plates; $K^+$ keeps only the bending response. With $G = A\Phi$ the problem becomes the mixed LCP
 //! $\mathbf g = \tilde P\mathbf r - \tilde H - G\boldsymbol\alpha \ge 0 \perp \mathbf r \ge 0$,
@@ -37,9 +37,10 @@ use crate::Error;
 use faer::Mat;
 
 /// The generalized inverse of K used by formulation 2: for a plate without rigid-body modes
-/// $K^{-1}$; otherwise the Moore–Penrose inverse $K^+ = P X P$, with $X$ the pinned inverse
-/// (the pins' rows and columns of $K$ replaced by the identity) and $P = I - \Phi\Phi^\top$ the
-/// orthogonal projector onto the complement of the (orthonormal) rigid modes.
+/// $K^{-1}$; otherwise the Moore–Penrose inverse $K^+ = \Pi X \Pi$, with $X$ the pinned inverse
+/// (the pins' rows and columns of $K$ replaced by the identity) and $\Pi = I - \Phi\Phi^\top$ the
+/// orthogonal projector onto the complement of the (orthonormal) rigid modes. The type is named
+/// for how it is built (the pinned factorization); what it applies is $K^+$.
 ///
 /// Any generalized inverse gives the same $(\mathbf u, \mathbf r)$; the pinned $X$ alone is a
 /// poor choice for the LCP: for an unbalanced load it returns the plate's rotation about the
@@ -67,7 +68,7 @@ impl PinnedInverse {
         let factor = Factor::cholesky(&kp, "plate stiffness K (rigid modes pinned)")?;
         Ok(Self { factor, pins, matrix: kp, modes: model.rigid_modes.clone() })
     }
-    /// v ← P v = v − Φ (Φᵀ v)
+    /// v ← Π v = v − Φ (Φᵀ v)
     fn project(&self, v: &mut [f64]) {
         for phi in &self.modes {
             let c: f64 = phi.iter().zip(v.iter()).map(|(a, b)| a * b).sum();
@@ -84,7 +85,7 @@ impl PinnedInverse {
             }
         }
     }
-    /// X · B, columnwise (X = K⁺ = P X_pinned P).
+    /// X · B, columnwise (X = K⁺ = Π X_pinned Π).
     pub fn apply_mat(&self, b: &mut Mat<f64>) {
         self.project_mat(b);
         for &p in &self.pins {
@@ -132,16 +133,17 @@ pub fn contact_matrix(sys: &System, X: &PinnedInverse) -> Mat<f64> {
             }
         }
         X.apply_mat(&mut Y);
-        let mut AY = Mat::<f64>::zeros(nc, c1 - c0);
+        // columns c0..c1 of A X Aᵀ
+        let mut AXAt = Mat::<f64>::zeros(nc, c1 - c0);
         faer::sparse::linalg::matmul::sparse_dense_matmul(
-            AY.as_mut(),
+            AXAt.as_mut(),
             faer::Accum::Replace,
             a.as_ref(),
             Y.as_ref(),
             1.0,
             faer::Par::Seq,
         );
-        AY
+        AXAt
     });
     for &(i, j, v) in &sys.T.entries {
         P[(i, j)] += v;

@@ -60,6 +60,13 @@ const NONE: usize = usize::MAX;
 
 /// Basic values below `−DRIFT · max(1, ‖b̄‖∞)` mean the tableau drifted (refactor) or the path was
 /// lost (breakdown); the Harris window allows at most `tol_zero` per pivot.
+///
+/// Fixed, not scaled with n: it is already relative to ‖b̄‖∞ and tests one entry at a time, and
+/// it is a *trigger* — a refactorization recomputes b̄ = B⁻¹q from scratch, after which the
+/// accepted round-off is the order- and conditioning-dependent bound `ROUNDOFF_GAMMA · ε · κ∞(B)`
+/// (DRIFT only floors it). 1e-9 sits far above the drift of a well-conditioned tableau over
+/// thousands of pivots (≈ pivots · ε · growth ≲ 1e-11 on the golden cases) and far below any
+/// violation a certificate would accept as solved.
 const DRIFT: f64 = 1e-9;
 
 /// After a fresh factorization, basic values within `ROUNDOFF_GAMMA · ε · κ∞(B)` (relative) of

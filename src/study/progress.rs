@@ -33,10 +33,7 @@ impl Progress {
     pub(super) fn done(&self, k: usize, what: &str, result: &str) {
         if self.tty {
             use std::io::Write;
-            let mut line = format!("{} {what}: {result}", self.bar(k));
-            if line.chars().count() > 150 {
-                line = line.chars().take(149).collect::<String>() + "…";
-            }
+            let line = crate::truncate::fit(&format!("{} {what}: {result}", self.bar(k)), 150);
             eprint!("\r\x1b[2K{line}");
             let _ = std::io::stderr().flush();
         } else if self.on {
