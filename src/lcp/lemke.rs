@@ -216,40 +216,29 @@ pub(crate) fn solve(lcp: &Lcp, settings: &Settings) -> Solution {
         Ending::Solved => {
             let basis = t.complementary_basis();
             let p = principal::point(lcp, &mt, &qt, &scaling, &basis, lcp.is_symmetric());
-            if p.singular() {
-                let info = Info {
-                    basis: Some(basis),
-                    diagnosis: format!(
+            let (claimed, diagnosis) = if p.singular() {
+                (
+                    Status::NumericalBreakdown,
+                    format!(
                         "z0 left the basis after {pivots} pivots{refac}, but the final \
                          complementary basis is numerically singular (pivot ratio {:.1e})",
                         p.pivot_ratio
                     ),
-                    ..info
-                };
-                return Solution::certified(
-                    lcp,
-                    settings,
-                    Status::NumericalBreakdown,
-                    Status::NumericalBreakdown,
-                    p.z,
-                    p.w,
-                    SolverKind::Lemke,
-                    pivots,
-                    info,
-                );
-            }
-            let info = Info {
-                basis: Some(basis),
-                diagnosis: format!(
-                    "z0 left the basis after {pivots} pivots{refac}; the solution was recomputed \
-                     from the final complementary basis (fresh factorization, one refinement step)"
-                ),
-                ..info
+                )
+            } else {
+                (
+                    Status::Solved,
+                    format!(
+                        "z0 left the basis after {pivots} pivots{refac}; the solution was recomputed \
+                         from the final complementary basis (fresh factorization, one refinement step)"
+                    ),
+                )
             };
+            let info = Info { basis: Some(basis), diagnosis, ..info };
             Solution::certified(
                 lcp,
                 settings,
-                Status::Solved,
+                claimed,
                 Status::NumericalBreakdown,
                 p.z,
                 p.w,

@@ -161,19 +161,17 @@ impl Model {
                 let on_xp = (p[0] - lx / 2.0).abs() < tol;
                 let on_ym = (p[1] - (-ly / 2.0)).abs() < tol && !mirror.y;
                 let on_yp = (p[1] - ly / 2.0).abs() < tol;
-                for (on, edge) in [(on_xm, Edge::XMinus), (on_xp, Edge::XPlus)] {
+                // simple: the DOFs with no derivative across the edge (a = 0 on x = const, b = 0 on
+                // y = const); clamped: every DOF
+                for (on, edge, simple) in [
+                    (on_xm, Edge::XMinus, a == 0),
+                    (on_xp, Edge::XPlus, a == 0),
+                    (on_ym, Edge::YMinus, b == 0),
+                    (on_yp, Edge::YPlus, b == 0),
+                ] {
                     if on {
                         match support(edge) {
-                            Some(SupportKind::Simple) => fix |= a == 0,
-                            Some(SupportKind::Clamped) => fix = true,
-                            None => {}
-                        }
-                    }
-                }
-                for (on, edge) in [(on_ym, Edge::YMinus), (on_yp, Edge::YPlus)] {
-                    if on {
-                        match support(edge) {
-                            Some(SupportKind::Simple) => fix |= b == 0,
+                            Some(SupportKind::Simple) => fix |= simple,
                             Some(SupportKind::Clamped) => fix = true,
                             None => {}
                         }
