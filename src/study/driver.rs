@@ -63,7 +63,12 @@ pub fn run(scene: &Scene, options: &StudyOptions) -> Result<StudyReport, Error> 
             sc.solver.formulation = f;
             sc.solver.lcp = solver;
             let want = predicted_order(&model, f);
-            if let Some(why) = refusal(f, want, last[ci], options.time_limit_seconds) {
+            // the sparse active set will answer this run (no dense contact matrix): predict with
+            // the scalable exponent even when the previous mesh was dense
+            let sparse_next = crate::formulation::active_set::choose(&sc, model.contact_nodes.len())
+                .is_ok_and(|why| why.is_some());
+            let last_run = last[ci].map(|l| LastRun { scalable: l.scalable || sparse_next, ..l });
+            if let Some(why) = refusal(f, want, last_run, options.time_limit_seconds) {
                 progress.done(k, &what, &why);
                 row.note = why;
                 rows.push(row);
@@ -103,7 +108,8 @@ pub fn run(scene: &Scene, options: &StudyOptions) -> Result<StudyReport, Error> 
                     "no LCP needed (one linear solve); the same run for every formulation and solver".into();
             }
             progress.done(k, &what, &format!("LCP order {order}, {pivots} pivots, {:.3} s", t.total));
-            last[ci] = Some(LastRun { order: want.max(1), total: t.total, lcp: t.lcp });
+            last[ci] =
+                Some(LastRun { order: want.max(1), total: t.total, lcp: t.lcp, scalable: scalable(&a) });
             if !per_mesh.iter().any(|m| m.n == n) {
                 per_mesh.push(MeshValues { n, values: values.clone(), result: r.clone() });
             }

@@ -120,7 +120,9 @@ pub struct StudyOptions {
     /// LCP time on the previous mesh times the fourth power of the ratio of LCP orders (a dense
     /// pivot costs O(order²) and the pivots grow with the order; measured on formulation 1 of
     /// ex33 and ex32, the growth is close to the fourth power), plus the rest of that run's
-    /// time times the square of the ratio (the dense condensed matrix)
+    /// time times the square of the ratio (the dense condensed matrix); after a run that took a
+    /// scalable path (sparse active set, matrix-free half-space) its total time times the 1.5th
+    /// power of the ratio (src/study/budget.rs)
     pub time_limit_seconds: f64,
     /// the engine's memory budget in bytes ([`crate::resources::default_budget`])
     pub memory_budget: u64,
