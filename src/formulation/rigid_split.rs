@@ -256,7 +256,10 @@ impl SplitFactor {
                 None => (0..active.len()).filter(|&i| active[i]).collect(),
             };
             let free_dofs = |nodes: &[usize]| -> Vec<usize> {
-                nodes.iter().flat_map(|&n| (0..dpn).filter_map(move |d| model.free_index[n * dpn + d])).collect()
+                nodes
+                    .iter()
+                    .flat_map(|&n| (0..dpn).filter_map(move |d| model.free_index[n * dpn + d]))
+                    .collect()
             };
             let per_element = sys.pressure != crate::scene::Pressure::Bilinear;
             let anchors: Vec<Vec<usize>> = unknown_of_row

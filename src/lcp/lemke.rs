@@ -60,6 +60,13 @@ const NONE: usize = usize::MAX;
 
 /// Basic values below `−DRIFT · max(1, ‖b̄‖∞)` mean the tableau drifted (refactor) or the path was
 /// lost (breakdown); the Harris window allows at most `tol_zero` per pivot.
+///
+/// Fixed, not scaled with n: it is already relative to ‖b̄‖∞ and tests one entry at a time, and
+/// it is a *trigger* — a refactorization recomputes b̄ = B⁻¹q from scratch, after which the
+/// accepted round-off is the order- and conditioning-dependent bound `ROUNDOFF_GAMMA · ε · κ∞(B)`
+/// (DRIFT only floors it). 1e-9 sits far above the drift of a well-conditioned tableau over
+/// thousands of pivots (≈ pivots · ε · growth ≲ 1e-11 on the golden cases) and far below any
+/// violation a certificate would accept as solved.
 const DRIFT: f64 = 1e-9;
 
 /// After a fresh factorization, basic values within `ROUNDOFF_GAMMA · ε · κ∞(B)` (relative) of
@@ -209,40 +216,29 @@ pub(crate) fn solve(lcp: &Lcp, settings: &Settings) -> Solution {
         Ending::Solved => {
             let basis = t.complementary_basis();
             let p = principal::point(lcp, &mt, &qt, &scaling, &basis, lcp.is_symmetric());
-            if p.singular() {
-                let info = Info {
-                    basis: Some(basis),
-                    diagnosis: format!(
+            let (claimed, diagnosis) = if p.singular() {
+                (
+                    Status::NumericalBreakdown,
+                    format!(
                         "z0 left the basis after {pivots} pivots{refac}, but the final \
                          complementary basis is numerically singular (pivot ratio {:.1e})",
                         p.pivot_ratio
                     ),
-                    ..info
-                };
-                return Solution::certified(
-                    lcp,
-                    settings,
-                    Status::NumericalBreakdown,
-                    Status::NumericalBreakdown,
-                    p.z,
-                    p.w,
-                    SolverKind::Lemke,
-                    pivots,
-                    info,
-                );
-            }
-            let info = Info {
-                basis: Some(basis),
-                diagnosis: format!(
-                    "z0 left the basis after {pivots} pivots{refac}; the solution was recomputed \
-                     from the final complementary basis (fresh factorization, one refinement step)"
-                ),
-                ..info
+                )
+            } else {
+                (
+                    Status::Solved,
+                    format!(
+                        "z0 left the basis after {pivots} pivots{refac}; the solution was recomputed \
+                         from the final complementary basis (fresh factorization, one refinement step)"
+                    ),
+                )
             };
+            let info = Info { basis: Some(basis), diagnosis, ..info };
             Solution::certified(
                 lcp,
                 settings,
-                Status::Solved,
+                claimed,
                 Status::NumericalBreakdown,
                 p.z,
                 p.w,

@@ -90,6 +90,16 @@ mod quantities;
 use quantities::*;
 mod driver;
 pub use driver::*;
+mod budget;
+use budget::*;
+mod errors;
+use errors::*;
+mod notes;
+use notes::*;
+mod progress;
+use progress::*;
+mod timing;
+use timing::*;
 mod render;
 pub use render::*;
 
@@ -110,7 +120,9 @@ pub struct StudyOptions {
     /// LCP time on the previous mesh times the fourth power of the ratio of LCP orders (a dense
     /// pivot costs O(order²) and the pivots grow with the order; measured on formulation 1 of
     /// ex33 and ex32, the growth is close to the fourth power), plus the rest of that run's
-    /// time times the square of the ratio (the dense condensed matrix)
+    /// time times the square of the ratio (the dense condensed matrix); after a run that took a
+    /// scalable path (sparse active set, matrix-free half-space) its total time times the 1.5th
+    /// power of the ratio (src/study/budget.rs)
     pub time_limit_seconds: f64,
     /// the engine's memory budget in bytes ([`crate::resources::default_budget`])
     pub memory_budget: u64,
@@ -279,18 +291,6 @@ pub fn mesh_for(scene: &Scene, n: usize) -> (usize, usize) {
         nx += 1;
     }
     (nx, ny)
-}
-
-fn median(v: &mut [f64]) -> f64 {
-    v.sort_by(|a, b| a.partial_cmp(b).unwrap_or(std::cmp::Ordering::Equal));
-    let n = v.len();
-    if n == 0 {
-        0.0
-    } else if n % 2 == 1 {
-        v[n / 2]
-    } else {
-        0.5 * (v[n / 2 - 1] + v[n / 2])
-    }
 }
 
 #[cfg(test)]
