@@ -191,7 +191,8 @@ pub fn dot(x: &[f64], y: &[f64]) -> f64 {
     x.iter().zip(y).map(|(a, b)| a * b).sum()
 }
 
-/// ‖x‖∞
+/// ‖x‖∞, NaN if any entry is NaN (`f64::max` would drop it, and a NaN must never vanish from a
+/// norm that a certificate or a tolerance is built on).
 pub fn norm_inf(x: &[f64]) -> f64 {
-    x.iter().fold(0.0, |a, &v| a.max(v.abs()))
+    x.iter().fold(0.0, |a: f64, &v| if a.is_nan() || v.is_nan() { f64::NAN } else { a.max(v.abs()) })
 }

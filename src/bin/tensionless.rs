@@ -129,15 +129,17 @@ enum Command {
         /// formulations: 1, 2, 3 or auto
         #[arg(long, default_value = "1,2,3", value_delimiter = ',')]
         formulations: Vec<String>,
-        /// LCP solvers: lemke, bpp or auto
+        /// LCP solvers: lemke, bpp, active-set or auto
         #[arg(long, default_value = "lemke,bpp", value_delimiter = ',')]
         solvers: Vec<String>,
         /// runs per combination (times are medians)
         #[arg(long, default_value_t = 3)]
         repeats: usize,
-        /// skip a combination on a mesh where its predicted time (from the previous mesh: the
-        /// LCP time times the fourth power of the ratio of LCP orders, the rest times its
-        /// square) exceeds this many seconds
+        /// skip a combination on a mesh where its predicted time exceeds this many seconds
+        /// (from the previous mesh: for the dense paths the LCP time times the fourth power of
+        /// the ratio of LCP orders and the rest times its square; for a run answered by the
+        /// sparse active set or the matrix-free half-space path the whole time times the ratio
+        /// to the power 1.5)
         #[arg(long, default_value_t = 20.0)]
         time_limit: f64,
         /// write study.md, study.csv, study_frontier.svg and study_convergence.svg into this directory
@@ -348,7 +350,7 @@ fn execute(cmd: Command) -> Result<(), Error> {
             }
             for v in &solvers {
                 let choice = LcpChoice::from_name(v.trim())
-                    .ok_or_else(|| bad("--solvers", v, "expected lemke, bpp or auto"))?;
+                    .ok_or_else(|| bad("--solvers", v, "expected lemke, bpp, active-set or auto"))?;
                 options.solvers.push(choice);
             }
             if let Some(mb) = memory_mb {

@@ -39,9 +39,9 @@
 //! than n), and it is more than 4 times the largest count observed; the √n term lets the slowly growing block-exchange counts of Júdice & Pires' large
 //! problems through (n = 10⁴: 200).
 
-use super::certificate::inf_norm;
 use super::principal;
 use super::{Basic, Info, Lcp, Scaling, Settings, Solution, SolverKind, Status};
+use crate::sparse::norm_inf;
 
 /// BPP's default iteration cap for order `n`: max(50, ⌈2√n⌉) (see the module docs).
 pub fn default_cap(n: usize) -> usize {
@@ -58,7 +58,7 @@ pub(crate) fn solve(lcp: &Lcp, settings: &Settings) -> Solution {
     let symmetric = lcp.is_symmetric();
     let cap = settings.bpp_cap(n);
     let feas_tol = 1e-2 * settings.tol_accept;
-    let nq = inf_norm(&qt);
+    let nq = norm_inf(&qt);
     let nm = (0..n)
         .map(|i| (0..n).map(|j| mt[(i, j)].abs()).sum::<f64>())
         .fold(0.0, f64::max)
@@ -102,7 +102,7 @@ pub(crate) fn solve(lcp: &Lcp, settings: &Settings) -> Solution {
         // signs are judged in equilibrated units, against the certificate's scales
         let zt: Vec<f64> = (0..n).map(|i| scaling.q_scale * p.z[i] / scaling.col[i]).collect();
         let wt: Vec<f64> = (0..n).map(|i| scaling.q_scale * p.w[i] * scaling.row[i]).collect();
-        let nz = inf_norm(&zt);
+        let nz = norm_inf(&zt);
         let sz = nz.max(nq / nm).max(f64::MIN_POSITIVE);
         let sw = nq.max(nm * nz).max(f64::MIN_POSITIVE);
         let infeasible: Vec<usize> = (0..n)

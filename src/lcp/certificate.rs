@@ -56,6 +56,7 @@
 //! the caller's units, for people to read; the decision uses $e$ and $a$.
 
 use super::{Certificate, Lcp, Scaling};
+use crate::sparse::norm_inf;
 
 /// Largest accepted amplification (see the module docs): $10^{-6}/\varepsilon$.
 pub const MAX_AMPLIFICATION: f64 = 1e-6 / f64::EPSILON;
@@ -99,7 +100,7 @@ pub(crate) fn certify_with(lcp: &Lcp, z: &[f64], w: &[f64], scaling: Option<&Sca
     let nm = (0..n)
         .map(|i| (0..n).map(|j| (s.row[i] * lcp.m[(i, j)] * s.col[j]).abs()).sum::<f64>())
         .fold(0.0, f64::max);
-    let nz = inf_norm(&zt);
+    let nz = norm_inf(&zt);
     let sz = nz.max(if nm > 0.0 { nq / nm } else { 0.0 });
     let sw = nq.max(nm * nz);
     let sz = if sz > 0.0 { sz } else { 1.0 };
@@ -115,11 +116,6 @@ pub(crate) fn certify_with(lcp: &Lcp, z: &[f64], w: &[f64], scaling: Option<&Sca
     c.relative_error = e;
     c.amplification = if nq > 0.0 { nm * nz / nq } else { 0.0 };
     c
-}
-
-/// `‖v‖∞` (NaN if any entry is NaN).
-pub(crate) fn inf_norm(v: &[f64]) -> f64 {
-    v.iter().fold(0.0, |a, x| nan_max(a, x.abs()))
 }
 
 /// max that propagates NaN (f64::max drops it).

@@ -16,10 +16,10 @@
 //! [`Status::NumericalBreakdown`] otherwise. This is a test oracle, not a production solver.
 
 use super::certificate::certify_with;
-use super::certificate::inf_norm;
 use super::principal;
 use super::Status;
 use super::{Basic, Certificate, Info, Lcp, LcpError, Scaling, Settings, Solution, SolverKind};
+use crate::sparse::norm_inf;
 
 /// Largest order accepted ($2^{12} = 4096$ bases).
 pub const MAX_N: usize = 12;
@@ -61,7 +61,7 @@ pub fn enumerate(lcp: &Lcp, tol: f64) -> Result<Enumeration, LcpError> {
     let mt = scaling.scale_matrix(&lcp.m);
     let qt = scaling.scale_q(&lcp.q);
     let symmetric = lcp.is_symmetric();
-    let nq = inf_norm(&qt);
+    let nq = norm_inf(&qt);
     let nm = (0..n).map(|i| (0..n).map(|j| mt[(i, j)].abs()).sum::<f64>()).fold(0.0, f64::max);
     let mut solutions: Vec<Enumerated> = Vec::new();
     let mut singular = 0;
@@ -87,7 +87,7 @@ pub fn enumerate(lcp: &Lcp, tol: f64) -> Result<Enumeration, LcpError> {
         let (zp, wp) = tilde(&p.z, &p.w);
         let same = |s: &Enumerated| {
             let (zs, ws) = tilde(&s.z, &s.w);
-            let nz = inf_norm(&zp).max(inf_norm(&zs));
+            let nz = norm_inf(&zp).max(norm_inf(&zs));
             let sz = nz.max(nq / nm.max(f64::MIN_POSITIVE));
             let sw = nq.max(nm * nz);
             (0..n).all(|i| (zp[i] - zs[i]).abs() <= tol * sz && (wp[i] - ws[i]).abs() <= tol * sw)

@@ -50,9 +50,9 @@
 //! fresh solve's forward-error bound $16\,\varepsilon\,\kappa_\infty(B)$ of zero are zero; if they
 //! are still infeasible beyond it, the path is lost: breakdown.
 
-use super::certificate::inf_norm;
 use super::principal;
 use super::{Basic, Info, Lcp, Ray, Scaling, Settings, Solution, SolverKind, Status, Var};
+use crate::sparse::norm_inf;
 use faer::linalg::solvers::{DenseSolveCore, Solve};
 use faer::{Mat, Side};
 
@@ -116,7 +116,7 @@ pub(crate) fn solve(lcp: &Lcp, settings: &Settings) -> Solution {
         None => vec![1.0; n],
         Some(d) => d.iter().zip(&scaling.row).map(|(a, r)| a * r).collect(),
     };
-    let dmax = inf_norm(&d);
+    let dmax = norm_inf(&d);
     d.iter_mut().for_each(|v| *v /= dmax);
 
     let mut t = Tableau::new(&mt, &qt, d);
@@ -147,7 +147,7 @@ pub(crate) fn solve(lcp: &Lcp, settings: &Settings) -> Solution {
                 continue;
             }
             // a ray is only a ray from a feasible basis; otherwise the path was lost
-            let scale = inf_norm(&t.b).max(1.0);
+            let scale = norm_inf(&t.b).max(1.0);
             let worst = t.b.iter().fold(0.0_f64, |a, v| a.min(*v));
             if worst < -DRIFT * scale {
                 break Ending::Breakdown(format!(
@@ -174,7 +174,7 @@ pub(crate) fn solve(lcp: &Lcp, settings: &Settings) -> Solution {
             break Ending::Solved;
         };
         entering = e;
-        let scale = inf_norm(&t.b).max(1.0);
+        let scale = norm_inf(&t.b).max(1.0);
         let worst = t.b.iter().fold(0.0_f64, |a, v| a.min(*v));
         if worst < -DRIFT * scale {
             if !t.refactor() {
@@ -184,7 +184,7 @@ pub(crate) fn solve(lcp: &Lcp, settings: &Settings) -> Solution {
             }
             refactors += 1;
             let worst = t.b.iter().fold(0.0_f64, |a, v| a.min(*v));
-            let bscale = inf_norm(&t.b).max(1.0);
+            let bscale = norm_inf(&t.b).max(1.0);
             let noise = (ROUNDOFF_GAMMA * f64::EPSILON * t.condition()).max(DRIFT);
             if worst >= -noise * bscale {
                 // numerically zero: below the forward-error bound of the fresh solve
@@ -404,12 +404,12 @@ impl<'a> Tableau<'a> {
         let n = self.n;
         // denominators: first step (z0 entering, c = −d̃ < 0) uses −c
         let sgn = if first { -1.0 } else { 1.0 };
-        let cmax = inf_norm(&self.c);
+        let cmax = norm_inf(&self.c);
         if cmax.is_nan() || cmax <= 0.0 {
             return None;
         }
         let ptol = settings.tol_pivot * cmax;
-        let delta = settings.tol_zero * inf_norm(&self.b).max(1.0);
+        let delta = settings.tol_zero * norm_inf(&self.b).max(1.0);
         let mut theta = f64::INFINITY;
         for i in 0..n {
             let s = sgn * self.c[i];
@@ -450,7 +450,7 @@ impl<'a> Tableau<'a> {
         let n = self.n;
         let ri = &self.u[i * n..(i + 1) * n];
         let rk = &self.u[k * n..(k + 1) * n];
-        let floor = LEX_TIE_FLOOR * (inf_norm(ri) / si).max(inf_norm(rk) / sk);
+        let floor = LEX_TIE_FLOOR * (norm_inf(ri) / si).max(norm_inf(rk) / sk);
         for j in 0..n {
             let a = ri[j] / si;
             let b = rk[j] / sk;
@@ -612,7 +612,7 @@ impl<'a> Tableau<'a> {
             }
         }
         let mut dz: Vec<f64> = dzt.iter().zip(&s.col).map(|(v, c)| v * c).collect();
-        let nz = inf_norm(&dz);
+        let nz = norm_inf(&dz);
         if nz > 0.0 {
             dz.iter_mut().for_each(|v| *v /= nz);
         }
@@ -627,7 +627,7 @@ impl<'a> Tableau<'a> {
 fn farkas(lcp: &Lcp, dz: &[f64], tol: f64) -> Option<Vec<f64>> {
     let n = lcp.n();
     let y: Vec<f64> = dz.iter().map(|v| v.max(0.0)).collect();
-    let ny = inf_norm(&y);
+    let ny = norm_inf(&y);
     let y1: f64 = y.iter().sum();
     if ny == 0.0 {
         return None;
@@ -640,7 +640,7 @@ fn farkas(lcp: &Lcp, dz: &[f64], tol: f64) -> Option<Vec<f64>> {
         }
     }
     let qty: f64 = lcp.q.iter().zip(&y).map(|(a, b)| a * b).sum();
-    (qty < -tol.sqrt() * inf_norm(&lcp.q) * y1).then_some(y)
+    (qty < -tol.sqrt() * norm_inf(&lcp.q) * y1).then_some(y)
 }
 
 /// Is the symmetric part of `M` positive semidefinite? Tested on `D (M + Mᵀ)/2 D` with
