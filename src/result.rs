@@ -432,6 +432,11 @@ pub struct RunResult {
     /// the JSON)
     #[serde(skip)]
     pub grid: VertexGrid,
+    /// the fields at every node of the mesh, for the VTK file: for Mindlin Q8 elements the
+    /// grid of vertices, mid-side nodes and element centres (`Solved::node_grid`); empty when
+    /// the vertex grid holds every node (Kirchhoff) (not part of the JSON)
+    #[serde(skip)]
+    pub node_grid: VertexGrid,
     /// plate size `(lx, ly)`, for plots (not part of the JSON)
     #[serde(skip)]
     pub plate: (f64, f64),

@@ -594,6 +594,12 @@ fn warnings(a: &Analysis) -> Vec<String> {
 pub fn report(scene: &Scene, a: &Analysis) -> RunResult {
     let s = Solved::for_scene(scene, &a.model, &a.system, &a.fields);
     let grid = s.vertex_grid(scene.plate.lx, scene.plate.ly, scene.mesh.nx, scene.mesh.ny);
+    // Mindlin Q8: the mid-side nodes too, for the VTK file
+    let node_grid = if scene.plate.theory == Theory::Mindlin && !grid.is_empty() {
+        s.node_grid(scene.plate.lx, scene.plate.ly, scene.mesh.nx, scene.mesh.ny, 2)
+    } else {
+        crate::result::VertexGrid::default()
+    };
     let probes: BTreeMap<_, _> = scene.probes.iter().map(|p| (p.name.clone(), s.at(p.x, p.y))).collect();
     let profiles: BTreeMap<_, _> =
         scene.profiles.iter().map(|p| (p.name.clone(), s.profile(p.from, p.to, p.points))).collect();
@@ -726,6 +732,7 @@ pub fn report(scene: &Scene, a: &Analysis) -> RunResult {
         probes,
         profiles,
         grid,
+        node_grid,
         plate: (scene.plate.lx, scene.plate.ly),
         load_points,
         applied: crate::result::Applied::from_scene(scene),

@@ -31,3 +31,5 @@ mod scene_errors;
 mod study;
 #[path = "interface/sweep.rs"]
 mod sweep;
+#[path = "interface/vtk_nodes.rs"]
+mod vtk_nodes;

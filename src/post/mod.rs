@@ -396,6 +396,45 @@ impl<'a> Solved<'a> {
         g.in_contact = contact::in_contact(&contact::contact_indicator(&g));
         g
     }
+
+    /// Every field on a structured grid `refine` times finer than the vertex grid, sampled by
+    /// [`Self::at`] (shared points averaged, pressure and gap as a complementary pair). With
+    /// `refine = 2` and Mindlin Q8 elements its points are all the element nodes — vertices and
+    /// mid-side nodes, where `w` is the nodal value — plus the element centres, where the fields
+    /// are interpolated (Q8 has no centre node). The contact flag is the one indicator's, as on
+    /// the vertex grid. For the VTK file ([`crate::report::vtk`]).
+    pub fn node_grid(&self, lx: f64, ly: f64, full_nx: usize, full_ny: usize, refine: usize) -> VertexGrid {
+        let (nx, ny) = (full_nx * refine, full_ny * refine);
+        let xs: Vec<f64> = (0..=nx).map(|i| -lx / 2.0 + lx * i as f64 / nx as f64).collect();
+        let ys: Vec<f64> = (0..=ny).map(|j| -ly / 2.0 + ly * j as f64 / ny as f64).collect();
+        let mut g = VertexGrid {
+            xs: xs.clone(),
+            ys: ys.clone(),
+            tensionless_winkler: self.model.tensionless_winkler,
+            winkler: self.winkler,
+            bilateral: self.bilateral,
+            settlement_scale: self.settlement_scale,
+            in_contact: vec![false; xs.len() * ys.len()],
+            ..Default::default()
+        };
+        for &y in &ys {
+            for &x in &xs {
+                let p = self.at(x, y);
+                g.w.push(p.w);
+                g.reaction.push(p.reaction);
+                g.gap.push(p.gap);
+                g.mx.push(p.mx);
+                g.my.push(p.my);
+                g.mxy.push(p.mxy);
+                if let (Some(qx), Some(qy)) = (p.qx, p.qy) {
+                    g.qx.push(qx);
+                    g.qy.push(qy);
+                }
+            }
+        }
+        g.in_contact = contact::in_contact(&contact::contact_indicator(&g));
+        g
+    }
 }
 /// Contact area, contact fraction and the contact boundary curves of a vertex grid
 /// ([`contour`]: marching squares on the signed contact indicator).

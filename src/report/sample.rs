@@ -216,6 +216,7 @@ impl Bell {
             probes,
             profiles,
             grid,
+            node_grid: VertexGrid::default(),
             plate: (self.lx, self.ly),
             load_points: vec![[self.x0, 0.0]],
             applied: crate::result::Applied { points: vec![([self.x0, 0.0], 1.0)], ..Default::default() },

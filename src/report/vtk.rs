@@ -19,8 +19,11 @@
 //! (a ready-warped copy; `w` is along +z, toward the foundation, so flip the camera or use a
 //! negative factor to see "down" as down, or set [`VtkOptions::z_up`]).
 //!
-//! The points are the element vertices (corner nodes); the Mindlin elements' mid-side nodes are
-//! not written (a known limitation of this structured-grid file).
+//! The grid written by `run --out` holds every node of the mesh: for Kirchhoff elements the
+//! element vertices, for Mindlin Q8 elements the grid twice as fine (`RunResult::node_grid`,
+//! `post::Solved::node_grid`) — vertices, mid-side nodes (where `w` is the nodal value) and the
+//! element centres (interpolated; Q8 has no centre node). The per-combination VTK of a scene with
+//! load cases stays on the vertex grid.
 //!
 //! Numbers are written with Rust's shortest round-trip formatting (plain for 10⁻⁴ ≤ |v| < 10⁶,
 //! else with an exponent, `2.5e-7`); non-finite values are written

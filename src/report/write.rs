@@ -5,7 +5,7 @@
 //! | file | content |
 //! |---|---|
 //! | `result.json` | [`super::json::to_json_string`] |
-//! | `result.vtk` | [`super::vtk::to_vtk`] of the vertex grid (omitted when the run has no grid) |
+//! | `result.vtk` | [`super::vtk::to_vtk`] of the node grid (Mindlin: vertices, mid-side nodes and element centres) or the vertex grid (Kirchhoff) (omitted when the run has no grid) |
 //! | `contact.svg` | [`super::svg::contact_map_svg`] (omitted for a run without a foundation) |
 //! | `nodes.csv` | [`super::csv::nodes_csv`]: the vertex fields as a table (omitted without a grid) |
 //! | `map-{w,pressure,mx,my,m1,m2}.svg` | [`super::svg::field_map_svg`]: colour maps of deflection, contact pressure (not without a foundation), moments and principal moments (omitted without a grid) |
@@ -86,8 +86,8 @@ pub fn output_files_with(r: &RunResult, vtk: VtkOptions) -> io::Result<Vec<(Stri
 pub fn run_files_with(r: &RunResult, vtk: VtkOptions) -> io::Result<Vec<(String, String)>> {
     let mut files = vec![("result.json".to_string(), to_json_string(r))];
     if !r.grid.is_empty() {
-        let vtk =
-            to_vtk(&r.grid, &r.title, vtk).map_err(|e| io::Error::new(io::ErrorKind::InvalidData, e))?;
+        let vtk = to_vtk(if r.node_grid.is_empty() { &r.grid } else { &r.node_grid }, &r.title, vtk)
+            .map_err(|e| io::Error::new(io::ErrorKind::InvalidData, e))?;
         files.push(("result.vtk".to_string(), vtk));
     }
     if r.model.foundation != "none" {
