@@ -352,6 +352,18 @@ pub struct VertexGrid {
 }
 
 impl VertexGrid {
+    /// Append one sample point's w, reaction, gap, contact flag and moments (x fastest; the
+    /// shear forces, when wanted, are pushed by the caller).
+    pub fn push_sample(&mut self, p: &ProbeOut) {
+        self.w.push(p.w);
+        self.reaction.push(p.reaction);
+        self.gap.push(p.gap);
+        self.in_contact.push(p.in_contact);
+        self.mx.push(p.mx);
+        self.my.push(p.my);
+        self.mxy.push(p.mxy);
+    }
+
     /// Number of vertices along x.
     pub fn nx(&self) -> usize {
         self.xs.len()

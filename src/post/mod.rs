@@ -414,18 +414,12 @@ impl<'a> Solved<'a> {
             winkler: self.winkler,
             bilateral: self.bilateral,
             settlement_scale: self.settlement_scale,
-            in_contact: vec![false; xs.len() * ys.len()],
             ..Default::default()
         };
         for &y in &ys {
             for &x in &xs {
                 let p = self.at(x, y);
-                g.w.push(p.w);
-                g.reaction.push(p.reaction);
-                g.gap.push(p.gap);
-                g.mx.push(p.mx);
-                g.my.push(p.my);
-                g.mxy.push(p.mxy);
+                g.push_sample(&p);
                 if let (Some(qx), Some(qy)) = (p.qx, p.qy) {
                     g.qx.push(qx);
                     g.qy.push(qy);

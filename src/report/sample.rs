@@ -120,14 +120,7 @@ impl Bell {
         let mut g = VertexGrid { xs: xs.clone(), ys: ys.clone(), ..VertexGrid::default() };
         for &y in &ys {
             for &x in &xs {
-                let p = self.probe(x, y);
-                g.w.push(p.w);
-                g.reaction.push(p.reaction);
-                g.gap.push(p.gap);
-                g.in_contact.push(p.in_contact);
-                g.mx.push(p.mx);
-                g.my.push(p.my);
-                g.mxy.push(p.mxy);
+                g.push_sample(&self.probe(x, y));
             }
         }
         g
