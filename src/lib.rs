@@ -47,3 +47,8 @@ pub mod sweep;
 pub mod truncate;
 
 pub use error::Error;
+
+/// The spec check's proptest configuration (fixed seed), shared with the integration tests.
+#[cfg(test)]
+#[path = "../tests/common/proptest_config.rs"]
+pub(crate) mod proptest_config;

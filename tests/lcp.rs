@@ -5,6 +5,8 @@
 #![allow(clippy::needless_range_loop)]
 
 mod lcp_support;
+#[path = "common/proptest_config.rs"]
+mod proptest_config;
 
 #[path = "lcp/api.rs"]
 mod api;

@@ -529,6 +529,7 @@ mod tests {
     }
 
     proptest! {
+        #![proptest_config(crate::proptest_config::proptest_config(256))]
         // Goal: random rectangles/materials: K symmetric, rigid modes in its kernel, PSD on random
         // vectors, w_shape reproduces any bicubic (here x³y² + x y³) at random points.
         #[test]

@@ -699,6 +699,7 @@ mod tests {
     }
 
     proptest! {
+        #![proptest_config(crate::proptest_config::proptest_config(256))]
         // Goal: for random rectangles and materials, K is symmetric, annihilates the three rigid
         // modes, w_shape reproduces rigid w, and x Kᵀ x ≥ 0 for random x. Tolerances relative to
         // the largest entry of K (round-off of the Gauss sums).

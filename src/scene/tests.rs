@@ -479,9 +479,8 @@ const ODD_VALUES: &[&str] = &[
 
 proptest! {
     #![proptest_config(ProptestConfig {
-        cases: 256,
         max_global_rejects: 1_000_000,
-        ..ProptestConfig::default()
+        ..crate::proptest_config::proptest_config(256)
     })]
 
     #[test]

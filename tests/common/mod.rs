@@ -3,6 +3,11 @@
 
 use tensionless::scene::Scene;
 
+#[path = "proptest_config.rs"]
+mod proptest_config_def;
+#[allow(unused_imports)] // used by the interface binary's reader fuzz only
+pub use proptest_config_def::proptest_config;
+
 /// Parse a scene from TOML, panicking with the error (tests only).
 pub fn scene(text: &str) -> Scene {
     Scene::from_toml_str(text).unwrap_or_else(|e| panic!("test scene does not parse: {e}\n{text}"))

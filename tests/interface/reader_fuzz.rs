@@ -175,12 +175,8 @@ fn names_place(msg: &str) -> bool {
             .any(|k| msg.contains(k))
 }
 
-fn cases() -> u32 {
-    std::env::var("PROPTEST_CASES").ok().and_then(|s| s.parse().ok()).unwrap_or(400)
-}
-
 proptest! {
-    #![proptest_config(ProptestConfig { cases: cases(), failure_persistence: None, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { failure_persistence: None, ..crate::common::proptest_config(400) })]
 
     #[test]
     fn scene_reader_never_panics_and_names_the_place(k in any::<usize>(), edits in prop::collection::vec(edit(), 1..7)) {

@@ -1,7 +1,7 @@
 //! Property tests on random LCPs (proptest, 64 cases per property).
 //!
-//! DETERMINISM: the spec check draws the same cases on every run (a fixed seed, [`config`]), so
-//! a red CI run is a regression, not a new draw; `PROPTEST_RNG_SEED=N PROPTEST_CASES=M cargo
+//! DETERMINISM: the spec check draws the same cases on every run (a fixed seed,
+//! tests/common/proptest_config.rs), so a red CI run is a regression, not a new draw; `PROPTEST_RNG_SEED=N PROPTEST_CASES=M cargo
 //! test --release --test lcp properties` explores other draws (done for 60 × 64 fresh seeds
 //! per property on 2026-12-18 with no failure after the clarabel scaling fix). Failures found so
 //! far are replayed first from `properties.proptest-regressions`.
@@ -151,18 +151,8 @@ fn assert_same_basis_as_enumeration(lcp: &Lcp, sol: &Solution) -> Result<(), Tes
     Ok(())
 }
 
-/// 64 cases (or `PROPTEST_CASES`), a fixed seed unless `PROPTEST_RNG_SEED` is set.
-fn config() -> ProptestConfig {
-    let cases = std::env::var("PROPTEST_CASES").ok().and_then(|s| s.parse().ok()).unwrap_or(64);
-    let mut c = ProptestConfig { cases, ..ProptestConfig::default() };
-    if std::env::var_os("PROPTEST_RNG_SEED").is_none() {
-        c.rng_seed = proptest::test_runner::RngSeed::Fixed(20_261_218);
-    }
-    c
-}
-
 proptest! {
-    #![proptest_config(config())]
+    #![proptest_config(crate::proptest_config::proptest_config(64))]
 
     /// SPD: Lemke, BPP, clarabel and enumeration agree.
     #[test]
