@@ -47,14 +47,7 @@ pub(super) fn draw_applied(s: &mut String, plan: &Plan, a: &Applied, units: &cra
     }
     for (edge, kind) in &a.supports {
         let Some(((x0, y0, x1, y1), (nx, ny))) = edge_segment(plan, edge, 3.0) else { continue };
-        let _ = writeln!(
-            s,
-            r#"<line x1="{}" y1="{}" x2="{}" y2="{}" stroke="{SUPPORT}" stroke-width="4"/>"#,
-            px(x0),
-            px(y0),
-            px(x1),
-            px(y1)
-        );
+        draw_line(s, (x0, y0), (x1, y1), SUPPORT, 4.0, "");
         if kind == "clamped" {
             let len = (x1 - x0).hypot(y1 - y0);
             let n = (len / 8.0).floor() as usize;
@@ -76,14 +69,7 @@ pub(super) fn draw_applied(s: &mut String, plan: &Plan, a: &Applied, units: &cra
     }
     for (edge, m) in &a.edge_moments {
         let Some(((x0, y0, x1, y1), (nx, ny))) = edge_segment(plan, edge, 12.0) else { continue };
-        let _ = writeln!(
-            s,
-            r#"<line x1="{}" y1="{}" x2="{}" y2="{}" stroke="{EDGE_MOMENT}" stroke-width="2" stroke-dasharray="7 3"/>"#,
-            px(x0),
-            px(y0),
-            px(x1),
-            px(y1)
-        );
+        draw_line(s, (x0, y0), (x1, y1), EDGE_MOMENT, 2.0, r#" stroke-dasharray="7 3""#);
         let (cx, cy) = (0.5 * (x0 + x1) + 9.0 * nx, 0.5 * (y0 + y1) + 9.0 * ny + 4.0);
         let anchor = if nx < 0.0 {
             "end"

@@ -137,13 +137,7 @@ pub(super) fn colour_bar(s: &mut String, x: f64, y: f64, scale: &ColourScale, la
             continue;
         }
         let ty = top + BAR_HEIGHT * (1.0 - f);
-        let _ = writeln!(
-            s,
-            r#"<line x1="{0}" y1="{1}" x2="{2}" y2="{1}" stroke="{INK}" stroke-width="1"/>"#,
-            px(x + 18.0),
-            px(ty),
-            px(x + 22.0)
-        );
+        draw_line(s, (x + 18.0, ty), (x + 22.0, ty), INK, 1.0, "");
         text(s, x + 25.0, ty + 4.0, 11.0, "start", "", t);
     }
 }

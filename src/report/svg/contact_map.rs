@@ -96,24 +96,12 @@ pub(super) fn plan_frame(
     for (v, label) in &xr.ticks {
         let x = plan.x(*v);
         let y0 = top + ph;
-        let _ = writeln!(
-            s,
-            r#"<line x1="{0}" y1="{1}" x2="{0}" y2="{2}" stroke="{INK}" stroke-width="1"/>"#,
-            px(x),
-            px(y0 + 4.0),
-            px(y0 + 9.0)
-        );
+        draw_line(&mut s, (x, y0 + 4.0), (x, y0 + 9.0), INK, 1.0, "");
         text(&mut s, x, y0 + 22.0, 11.0, "middle", "", label);
     }
     for (v, label) in &yr.ticks {
         let y = plan.y(*v);
-        let _ = writeln!(
-            s,
-            r#"<line x1="{1}" y1="{0}" x2="{2}" y2="{0}" stroke="{INK}" stroke-width="1"/>"#,
-            px(y),
-            px(left - 9.0),
-            px(left - 4.0)
-        );
+        draw_line(&mut s, (left - 9.0, y), (left - 4.0, y), INK, 1.0, "");
         text(&mut s, left - 12.0, y + 4.0, 11.0, "end", "", label);
     }
     text(&mut s, left + pw / 2.0, top + ph + 44.0, 13.0, "middle", "", &xr.label);

@@ -45,6 +45,20 @@ pub(super) fn px(v: f64) -> String {
     }
 }
 
+/// One `<line>` from `a` to `b` (pixels) with `stroke` and `stroke-width`; `extra` is appended to
+/// the attributes as written (e.g. `r#" stroke-dasharray="6 3""#`, or "").
+pub(super) fn draw_line(s: &mut String, a: (f64, f64), b: (f64, f64), color: &str, width: f64, extra: &str) {
+    use std::fmt::Write;
+    let _ = writeln!(
+        s,
+        r#"<line x1="{}" y1="{}" x2="{}" y2="{}" stroke="{color}" stroke-width="{width}"{extra}/>"#,
+        px(a.0),
+        px(a.1),
+        px(b.0),
+        px(b.1)
+    );
+}
+
 pub(super) fn superscript(n: i32) -> String {
     const D: [char; 10] = ['⁰', '¹', '²', '³', '⁴', '⁵', '⁶', '⁷', '⁸', '⁹'];
     let mut s = String::new();

@@ -43,14 +43,7 @@ pub(super) fn legend_box(s: &mut String, x: f64, y: f64, entries: &[Entry]) {
                 }
                 if *line {
                     let da = if *dash { r#" stroke-dasharray="6 3""# } else { "" };
-                    let _ = writeln!(
-                        s,
-                        r#"<line x1="{}" y1="{}" x2="{}" y2="{}" stroke="{color}" stroke-width="2"{da}/>"#,
-                        px(x0),
-                        px(cy),
-                        px(x1),
-                        px(cy)
-                    );
+                    draw_line(s, (x0, cy), (x1, cy), color, 2.0, da);
                 }
                 marker_svg(s, *mark, (x0 + x1) / 2.0, cy, color);
             }

@@ -24,23 +24,11 @@ impl PanelMap<'_> {
 }
 
 fn vline(s: &mut String, x: f64, y0: f64, y1: f64, color: &str, width: f64) {
-    let _ = writeln!(
-        s,
-        r#"<line x1="{0}" y1="{1}" x2="{0}" y2="{2}" stroke="{color}" stroke-width="{width}"/>"#,
-        px(x),
-        px(y0),
-        px(y1)
-    );
+    draw_line(s, (x, y0), (x, y1), color, width, "");
 }
 
 fn hline(s: &mut String, y: f64, x0: f64, x1: f64, color: &str, width: f64) {
-    let _ = writeln!(
-        s,
-        r#"<line x1="{1}" y1="{0}" x2="{2}" y2="{0}" stroke="{color}" stroke-width="{width}"/>"#,
-        px(y),
-        px(x0),
-        px(x1)
-    );
+    draw_line(s, (x0, y), (x1, y), color, width, "");
 }
 
 /// Renders panel `p` into `r` with resolved axes `xr`, `yr`; `show_x` draws the x tick labels
