@@ -69,7 +69,8 @@ pub struct FftFlexibility {
 
 impl FftFlexibility {
     /// The operator over the listed vertices (the numbering of
-    /// [`super::half_space::flexibility`]), default [`Quadrature`].
+    /// [`super::half_space::flexibility`]), with the default [`Quadrature`] of the element-pair
+    /// kernels (the one the engine's dense T uses; no other is ever asked for on this path).
     pub fn new(
         grid: &VertexGridSpec,
         young: f64,
@@ -78,20 +79,7 @@ impl FftFlexibility {
         mirror_y: bool,
         vertices: &[usize],
     ) -> Self {
-        Self::with(grid, young, poisson, mirror_x, mirror_y, vertices, &Quadrature::default())
-    }
-
-    /// As [`Self::new`] with an explicit quadrature.
-    #[allow(clippy::too_many_arguments)]
-    pub fn with(
-        grid: &VertexGridSpec,
-        young: f64,
-        poisson: f64,
-        mirror_x: bool,
-        mirror_y: bool,
-        vertices: &[usize],
-        quad: &Quadrature,
-    ) -> Self {
+        let quad = &Quadrature::default();
         let fx = grid.nx * if mirror_x { 2 } else { 1 };
         let fy = grid.ny * if mirror_y { 2 } else { 1 };
         // the smallest 7-smooth sizes with no wrap-around (module docs): 2f − 1 for the kernels
