@@ -229,16 +229,17 @@ pub fn analyse_on(scene: &Scene, options: &Options, path: HalfSpacePath) -> Resu
     let r_scale = norm_inf(&bil.r);
     let mut rigid_rank = None;
     let mut active_set = None;
-    let (fields, formulation, reason, outcome) = if !tensionless {
+    // (the LCP paths certify their answer to accept it; that certificate is the result's)
+    let (fields, formulation, reason, outcome, accepted) = if !tensionless {
         let why = if scene.foundation.model == FoundationModel::None {
             "no foundation: one linear solve"
         } else {
             "bilateral contact: one linear solve"
         };
-        (bil, None, why.to_string(), None)
+        (bil, None, why.to_string(), None, None)
     } else if bil.r.iter().all(|&r| r >= -formulation::polish::SIGN_REL * r_scale) {
         let fields = Fields { r: bil.r.iter().map(|&r| r.max(0.0)).collect(), ..bil };
-        (fields, None, "the bilateral solution is in compression everywhere, so it is the tensionless solution: LCP skipped".into(), None)
+        (fields, None, "the bilateral solution is in compression everywhere, so it is the tensionless solution: LCP skipped".into(), None, None)
     } else {
         let sparse = formulation::active_set::choose(scene, system.weights.len())?;
         // (the active-set solver is for Winkler foundations, whose factor is always the split one)
@@ -246,14 +247,14 @@ pub fn analyse_on(scene: &Scene, options: &Options, path: HalfSpacePath) -> Resu
             (Some(why), Linear::Split(split)) => {
                 let (out, log) = try_active_set(&model, &system, split, &bil, &mut seconds, &progress)?;
                 active_set = Some(log);
-                out.map(|(fields, rank)| (fields, rank, why.clone()))
+                out.map(|(fields, rank, c)| (fields, rank, c, why.clone()))
             }
             _ => None,
         };
         match attempt {
-            Some((fields, rank, why)) => {
+            Some((fields, rank, c, why)) => {
                 rigid_rank = (!model.rigid_modes.is_empty()).then_some(rank);
-                (fields, Some(Formulation::F2), why, None)
+                (fields, Some(Formulation::F2), why, None, Some(c))
             }
             None => {
                 let (first, why) = Formulation::choose(
@@ -282,14 +283,26 @@ pub fn analyse_on(scene: &Scene, options: &Options, path: HalfSpacePath) -> Resu
                         log.diagnosis
                     );
                 }
-                (solved.fields, Some(solved.formulation), reason, Some(solved.outcome))
+                (
+                    solved.fields,
+                    Some(solved.formulation),
+                    reason,
+                    Some(solved.outcome),
+                    Some(solved.certificate),
+                )
             }
         }
     };
-    let tc = Instant::now();
-    progress.stage("certifying");
-    let c = crate::certificate::certify(&model, &system, &fields, tensionless)?;
-    seconds.certificate += tc.elapsed().as_secs_f64();
+    let c = match accepted {
+        Some(c) => c,
+        None => {
+            let tc = Instant::now();
+            progress.stage("certifying");
+            let c = crate::certificate::certify(&model, &system, &fields, tensionless)?;
+            seconds.certificate += tc.elapsed().as_secs_f64();
+            c
+        }
+    };
     seconds.total = t0.elapsed().as_secs_f64();
     Ok(Analysis {
         model,
@@ -321,7 +334,7 @@ fn try_active_set(
     bil: &Fields,
     seconds: &mut Seconds,
     progress: &crate::progress::Progress,
-) -> Result<(Option<(Fields, usize)>, formulation::active_set::Info), Error> {
+) -> Result<(Option<(Fields, usize, crate::certificate::Certified)>, formulation::active_set::Info), Error> {
     let settings = formulation::active_set::Settings::default();
     let (out, mut info) = formulation::active_set::solve(model, system, factor, bil, &settings, progress)?;
     seconds.lcp += info.factor_seconds + info.solve_seconds;
@@ -333,7 +346,7 @@ fn try_active_set(
     let certified = crate::certificate::certify(model, system, &out.0, true);
     seconds.certificate += tc.elapsed().as_secs_f64();
     match certified {
-        Ok(_) => Ok((Some(out), info)),
+        Ok(c) => Ok((Some((out.0, out.1, c)), info)),
         Err(e) => {
             info.status = formulation::active_set::Status::NumericalError;
             info.diagnosis = format!("{}; its point was refused: {}", info.diagnosis, short(&e));
@@ -394,6 +407,8 @@ struct LcpSolved {
     formulation: Formulation,
     outcome: Outcome,
     rigid_rank: Option<usize>,
+    /// the certificate that accepted `fields`
+    certificate: crate::certificate::Certified,
     /// the attempts, in order ("formulation 2 + lemke: numerical_breakdown → formulation 3 + lemke: solved")
     log: String,
 }
@@ -486,7 +501,7 @@ fn solve_with_fallback(
             let certified = crate::certificate::certify(model, system, &fields, true);
             seconds.certificate += tc.elapsed().as_secs_f64();
             match certified {
-                Ok(_) => {
+                Ok(certificate) => {
                     let used = out.solution.as_ref().map_or(solver.as_str(), |s| s.solver.as_str());
                     log.push(format!("{tag}: solved by {used}"));
                     let log = if log.len() == 1 {
@@ -494,7 +509,14 @@ fn solve_with_fallback(
                     } else {
                         format!("fallback: {}", log.join(" → "))
                     };
-                    return Ok(LcpSolved { fields, formulation: f, outcome: out, rigid_rank: rank, log });
+                    return Ok(LcpSolved {
+                        fields,
+                        formulation: f,
+                        outcome: out,
+                        rigid_rank: rank,
+                        certificate,
+                        log,
+                    });
                 }
                 Err(e) => {
                     certificate_failed = true;
