@@ -118,6 +118,9 @@ pub struct Seconds {
     pub condense: f64,
     /// LCP solve time (the pivoting solver's, or the active-set solver's iterations), s
     pub lcp: f64,
+    /// extension: the analysis of the same scene on a coarser mesh that predicts the
+    /// active-set solver's first contact set (grid sequencing, [`crate::run::coarse`]), s
+    pub warm_start: f64,
     /// extension: the active-set recomputation of the fields on the LCP's contact set, s
     pub polish: f64,
     /// extension: the certificates (of every attempt and the final one), s
@@ -132,7 +135,14 @@ pub struct Seconds {
 impl Seconds {
     /// The sum of the stages (everything but `total`).
     pub fn stages(&self) -> f64 {
-        self.assemble + self.factorize + self.condense + self.lcp + self.polish + self.certificate + self.post
+        self.assemble
+            + self.factorize
+            + self.condense
+            + self.warm_start
+            + self.lcp
+            + self.polish
+            + self.certificate
+            + self.post
     }
 }
 
@@ -148,6 +158,23 @@ pub struct ActiveSetOut {
     pub murty_steps: usize,
     /// infeasible nodes at each point, the warm start's first
     pub infeasible: Vec<usize>,
+    /// extension: where the iteration started (the bilateral solution's compressed nodes, or
+    /// the contact set of a coarser mesh), a sentence
+    pub start: String,
+    /// extension: the coarse levels that predicted the first contact set, coarsest first
+    /// (empty: the bilateral start)
+    pub coarse_levels: Vec<CoarseLevelOut>,
+}
+
+/// One coarse level of `solve.active_set.coarse_levels` (extension).
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct CoarseLevelOut {
+    /// full-plate elements along x
+    pub nx: usize,
+    /// full-plate elements along y
+    pub ny: usize,
+    /// the active-set iterations on that mesh
+    pub iterations: usize,
 }
 
 /// `solve` section.

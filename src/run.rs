@@ -4,7 +4,12 @@
 //! The engine simulates only what the scene calls for: no foundation matrices without a
 //! foundation, no LCP when the contact is bilateral or when the bilateral solution is already in
 //! compression everywhere (then it *is* the tensionless solution: $\mathbf r \ge 0$,
-//! $\mathbf g = 0$ satisfy eq. 24 exactly), and the smallest symmetric part of the plate.
+//! $\mathbf g = 0$ satisfy eq. 24 exactly), and the smallest symmetric part of the plate. Where
+//! the sparse active-set solver is chosen and the same scene on a coarser mesh lifts off, the
+//! fine bilateral solve is skipped as well: the active set starts from the coarse contact set
+//! ([`coarse`], grid sequencing).
+
+pub mod coarse;
 
 use crate::assembly::System;
 use crate::formulation::condensed::Linear;
@@ -74,11 +79,14 @@ pub fn lcp_settings(scene: &Scene) -> Settings {
 pub struct Options {
     /// memory budget in bytes ([`crate::resources::default_budget`])
     pub memory_budget: u64,
+    /// start the active-set solver from the contact set of a coarser mesh ([`coarse`]) when
+    /// there is one (default); `false`: always from the bilateral solution
+    pub coarse_start: bool,
 }
 
 impl Default for Options {
     fn default() -> Self {
-        Options { memory_budget: crate::resources::default_budget() }
+        Options { memory_budget: crate::resources::default_budget(), coarse_start: true }
     }
 }
 
@@ -220,76 +228,119 @@ pub fn analyse_on(scene: &Scene, options: &Options, path: HalfSpacePath) -> Resu
             matrix_free: Some(info),
         });
     }
-    let tf = Instant::now();
-    progress.stage("factorizing the bilateral system");
-    // a dense T (half-space) is never put inside a sparse factorization: condense onto it
-    let dense_t = scene.foundation.model == FoundationModel::HalfSpace;
-    let (bil, factor) = Linear::bilateral(&model, &system, dense_t)?;
-    seconds.factorize = tf.elapsed().as_secs_f64();
-    let r_scale = norm_inf(&bil.r);
     let mut rigid_rank = None;
     let mut active_set = None;
-    // (the LCP paths certify their answer to accept it; that certificate is the result's)
-    let (fields, formulation, reason, outcome, accepted) = if !tensionless {
-        let why = if scene.foundation.model == FoundationModel::None {
-            "no foundation: one linear solve"
-        } else {
-            "bilateral contact: one linear solve"
-        };
-        (bil, None, why.to_string(), None, None)
-    } else if bil.r.iter().all(|&r| r >= -formulation::polish::SIGN_REL * r_scale) {
-        let fields = Fields { r: bil.r.iter().map(|&r| r.max(0.0)).collect(), ..bil };
-        (fields, None, "the bilateral solution is in compression everywhere, so it is the tensionless solution: LCP skipped".into(), None, None)
-    } else {
-        let sparse = formulation::active_set::choose(scene, system.weights.len())?;
-        // (the active-set solver is for Winkler foundations, whose factor is always the split one)
-        let attempt = match (&sparse, &factor) {
-            (Some(why), Linear::Split(split)) => {
-                let (out, log) = try_active_set(&model, &system, split, &bil, &mut seconds, &progress)?;
-                active_set = Some(log);
-                out.map(|(fields, rank, c)| (fields, rank, c, why.clone()))
-            }
-            _ => None,
-        };
-        match attempt {
-            Some((fields, rank, c, why)) => {
-                rigid_rank = (!model.rigid_modes.is_empty()).then_some(rank);
-                (fields, Some(Formulation::F2), why, None, Some(c))
-            }
-            None => {
-                let (first, why) = Formulation::choose(
-                    scene.solver.formulation,
-                    &model,
-                    matches!(factor, Linear::Condensed(_)),
-                );
-                progress.stage(&format!("{first}: building and solving the LCP"));
-                let solved = solve_with_fallback(
-                    scene,
-                    options,
-                    &model,
-                    &system,
-                    &bil,
-                    &factor,
-                    first,
-                    &est,
-                    &mut seconds,
-                )?;
-                rigid_rank = solved.rigid_rank;
-                let mut reason = if solved.log.is_empty() { why } else { format!("{why}; {}", solved.log) };
-                if let Some(log) = &active_set {
-                    reason = format!(
-                        "the active-set solver ended {} ({}): handed over to the reference path; {reason}",
+    // the sparse active-set solver (Winkler springs, many contact nodes; refused here, before any
+    // solve, when the scene asks for it and cannot use it)
+    let sparse = if tensionless { formulation::active_set::choose(scene, system.weights.len())? } else { None };
+    // first from the contact set of a coarser mesh (grid sequencing, [`coarse`]): no bilateral
+    // factorization at all; the bilateral start below when there is no prediction or it failed
+    let mut warm_failed = None;
+    let mut warm = None;
+    if let (Some(why), true) = (&sparse, options.coarse_start) {
+        progress.stage("predicting the contact set on a coarser mesh");
+        if let Some(pred) = coarse::predict(scene, options, &model, &system) {
+            seconds.warm_start = pred.seconds;
+            let start = formulation::active_set::Start::Set(pred.set, pred.levels);
+            let (out, log) = try_active_set(&model, &system, start, &mut seconds, &progress)?;
+            match out {
+                Some((fields, rank, c)) => warm = Some((fields, rank, c, format!("{why}; first contact set: {}", log.start))),
+                None => {
+                    warm_failed = Some(format!(
+                        "from {} the active-set solver ended {} ({}), so it started again from the bilateral solution",
+                        log.start,
                         log.status.as_str(),
                         log.diagnosis
-                    );
+                    ))
                 }
-                (
-                    solved.fields,
-                    Some(solved.formulation),
-                    reason,
-                    Some(solved.outcome),
-                    Some(solved.certificate),
-                )
+            }
+            active_set = Some(log);
+        }
+    }
+    // (the LCP paths certify their answer to accept it; that certificate is the result's)
+    let (fields, formulation, reason, outcome, accepted) = if let Some((fields, rank, c, why)) = warm {
+        rigid_rank = (!model.rigid_modes.is_empty()).then_some(rank);
+        (fields, Some(Formulation::F2), why, None, Some(c))
+    } else {
+        let tf = Instant::now();
+        progress.stage("factorizing the bilateral system");
+        // a dense T (half-space) is never put inside a sparse factorization: condense onto it
+        let dense_t = scene.foundation.model == FoundationModel::HalfSpace;
+        let (bil, factor) = Linear::bilateral(&model, &system, dense_t)?;
+        seconds.factorize = tf.elapsed().as_secs_f64();
+        let r_scale = norm_inf(&bil.r);
+        if !tensionless {
+            let why = if scene.foundation.model == FoundationModel::None {
+                "no foundation: one linear solve"
+            } else {
+                "bilateral contact: one linear solve"
+            };
+            (bil, None, why.to_string(), None, None)
+        } else if bil.r.iter().all(|&r| r >= -formulation::polish::SIGN_REL * r_scale) {
+            let fields = Fields { r: bil.r.iter().map(|&r| r.max(0.0)).collect(), ..bil };
+            let mut why = "the bilateral solution is in compression everywhere, so it is the tensionless solution: LCP skipped".to_string();
+            if let Some(note) = &warm_failed {
+                why = format!("{note}; {why}");
+            }
+            (fields, None, why, None, None)
+        } else {
+            // (the active-set solver is for Winkler foundations, whose factor is always the split one)
+            let attempt = match (&sparse, &factor) {
+                (Some(why), Linear::Split(split)) => {
+                    let start = formulation::active_set::Start::Bilateral(split, &bil);
+                    let (out, log) = try_active_set(&model, &system, start, &mut seconds, &progress)?;
+                    active_set = Some(log);
+                    out.map(|(fields, rank, c)| (fields, rank, c, why.clone()))
+                }
+                _ => None,
+            };
+            match attempt {
+                Some((fields, rank, c, why)) => {
+                    rigid_rank = (!model.rigid_modes.is_empty()).then_some(rank);
+                    let why = match &warm_failed {
+                        Some(note) => format!("{why}; {note}"),
+                        None => why,
+                    };
+                    (fields, Some(Formulation::F2), why, None, Some(c))
+                }
+                None => {
+                    let (first, why) = Formulation::choose(
+                        scene.solver.formulation,
+                        &model,
+                        matches!(factor, Linear::Condensed(_)),
+                    );
+                    progress.stage(&format!("{first}: building and solving the LCP"));
+                    let solved = solve_with_fallback(
+                        scene,
+                        options,
+                        &model,
+                        &system,
+                        &bil,
+                        &factor,
+                        first,
+                        &est,
+                        &mut seconds,
+                    )?;
+                    rigid_rank = solved.rigid_rank;
+                    let mut reason = if solved.log.is_empty() { why } else { format!("{why}; {}", solved.log) };
+                    if let Some(log) = &active_set {
+                        reason = format!(
+                            "the active-set solver ended {} ({}): handed over to the reference path; {reason}",
+                            log.status.as_str(),
+                            log.diagnosis
+                        );
+                    }
+                    if let Some(note) = &warm_failed {
+                        reason = format!("{note}; {reason}");
+                    }
+                    (
+                        solved.fields,
+                        Some(solved.formulation),
+                        reason,
+                        Some(solved.outcome),
+                        Some(solved.certificate),
+                    )
+                }
             }
         }
     };
@@ -330,13 +381,12 @@ pub fn analyse_on(scene: &Scene, options: &Options, path: HalfSpacePath) -> Resu
 fn try_active_set(
     model: &Model,
     system: &System,
-    factor: &formulation::rigid_split::SplitFactor,
-    bil: &Fields,
+    start: formulation::active_set::Start,
     seconds: &mut Seconds,
     progress: &crate::progress::Progress,
 ) -> Result<(Option<(Fields, usize, crate::certificate::Certified)>, formulation::active_set::Info), Error> {
     let settings = formulation::active_set::Settings::default();
-    let (out, mut info) = formulation::active_set::solve(model, system, factor, bil, &settings, progress)?;
+    let (out, mut info) = formulation::active_set::solve(model, system, start, &settings, progress)?;
     seconds.lcp += info.factor_seconds + info.solve_seconds;
     let out = match out {
         Some(found) if info.status == formulation::active_set::Status::Solved => found,
@@ -733,6 +783,12 @@ pub fn report(scene: &Scene, a: &Analysis) -> RunResult {
                 iterations: i.iterations,
                 murty_steps: i.murty_steps,
                 infeasible: i.infeasible.clone(),
+                start: i.start.clone(),
+                coarse_levels: i
+                    .levels
+                    .iter()
+                    .map(|l| crate::report::CoarseLevelOut { nx: l.mesh.0, ny: l.mesh.1, iterations: l.iterations })
+                    .collect(),
             }),
             peak_memory_mb: None,
             memory_estimate_mb: None,

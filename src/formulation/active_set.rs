@@ -22,7 +22,8 @@
 //! feasible with the two steps of every other solve before it is accepted.
 //!
 //! **The iteration** (Kostreva 1978; Júdice & Pires 1994; the same rules as [`crate::lcp::bpp`]):
-//! start from the bilateral solution's compressed nodes $C_0 = \{i : r^{\rm bil}_i > 0\}$; at
+//! start from a given set ([`Start`]: the contact set of a coarser mesh, [`crate::run::coarse`])
+//! or the bilateral solution's compressed nodes $C_0 = \{i : r^{\rm bil}_i > 0\}$; at
 //! the point of $C_k$ find the infeasible nodes
 //! $H = \{i\in C: r_i < 0\}\cup\{i\notin C: g_i < 0\}$ (signs judged against the certificate's
 //! scales, [`Settings::sign_tol`]); $H = \emptyset$ is the solution; otherwise exchange all of
@@ -127,17 +128,39 @@ pub struct Info {
     pub solve_seconds: f64,
     /// a sentence on how it ended
     pub diagnosis: String,
+    /// where the iteration started ([`Start`]), a sentence
+    pub start: String,
+    /// the coarse levels of a predicted start, coarsest first (empty: the bilateral start)
+    pub levels: Vec<Level>,
 }
 
-/// Solve the tensionless problem from the bilateral factorization `bilateral` (whose symbolic
-/// analysis is reused) and its fields `bil`. Returns the fields of the last point (the solution
-/// when the status is [`Status::Solved`]) and the rigid rank of its contact set
+/// Where the iteration starts.
+pub enum Start<'a> {
+    /// the bilateral factorization (whose symbolic analysis is reused) and its fields: the
+    /// first set is the bilateral solution's compressed nodes
+    Bilateral(&'a SplitFactor, &'a Fields),
+    /// a predicted contact set (one flag per contact node; [`crate::run::coarse`] predicts it
+    /// from coarser meshes, listed coarsest first): the first factorization makes the symbolic
+    /// analysis, the others reuse it
+    Set(Vec<bool>, Vec<Level>),
+}
+
+/// One coarse level of a predicted start ([`Start::Set`]).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Level {
+    /// the coarse mesh (full-plate element counts)
+    pub mesh: (usize, usize),
+    /// the active-set iterations on it
+    pub iterations: usize,
+}
+
+/// Solve the tensionless problem from `start`. Returns the fields of the last point (the
+/// solution when the status is [`Status::Solved`]) and the rigid rank of its contact set
 /// ([`SplitFactor::rigid_rank`]), with the info.
 pub fn solve(
     model: &Model,
     sys: &System,
-    bilateral: &SplitFactor,
-    bil: &Fields,
+    start: Start,
     settings: &Settings,
     progress: &crate::progress::Progress,
 ) -> Result<(Option<(Fields, usize)>, Info), Error> {
@@ -145,9 +168,34 @@ pub fn solve(
     let nc = sys.T.nrows;
     let cap = if settings.max_iterations == 0 { default_cap(nc) } else { settings.max_iterations };
     // the symbolic analysis, K's part of the matrix and the factor's storage, shared by every
-    // refactorization (None without an LDLᵀ pattern: each set then factorizes afresh)
-    let mut work = Refactor::new(bilateral);
-    let mut active: Vec<bool> = bil.r.iter().map(|&r| r > 0.0).collect();
+    // refactorization (None until a first masked factorization exists, or without an LDLᵀ
+    // pattern: each set then factorizes afresh)
+    let (mut work, mut active, levels) = match start {
+        Start::Bilateral(bilateral, bil) => {
+            (Refactor::new(bilateral), bil.r.iter().map(|&r| r > 0.0).collect::<Vec<bool>>(), Vec::new())
+        }
+        Start::Set(set, levels) => (None, set, levels),
+    };
+    let start = match levels.last() {
+        None => "the bilateral solution's compressed nodes".to_string(),
+        Some(last) => format!(
+            "the contact set of the same scene meshed {} × {} ({} of {nc} contact nodes; coarse levels {})",
+            last.mesh.0,
+            last.mesh.1,
+            active.iter().filter(|&&a| a).count(),
+            levels
+                .iter()
+                .map(|l| format!("{} × {}: {} iteration(s)", l.mesh.0, l.mesh.1, l.iterations))
+                .collect::<Vec<_>>()
+                .join(", ")
+        ),
+    };
+    if active.len() != nc {
+        return Err(Error::Numerical(format!(
+            "active set: a start of {} flags for {nc} contact nodes",
+            active.len()
+        )));
+    }
     let mut info = Info {
         status: Status::NumericalError,
         iterations: 0,
@@ -157,6 +205,8 @@ pub fn solve(
         factor_seconds: 0.0,
         solve_seconds: 0.0,
         diagnosis: String::new(),
+        start,
+        levels,
     };
     let (mut best, mut stall) = (usize::MAX, settings.max_stall);
     loop {
@@ -178,6 +228,9 @@ pub fn solve(
                 return Ok((None, info));
             }
         };
+        if work.is_none() {
+            work = Refactor::new(&factor);
+        }
         let t1 = Instant::now();
         info.factor_seconds += (t1 - t0).as_secs_f64();
         // one step of iterative refinement decides the exchanges; a point that looks feasible
@@ -267,7 +320,7 @@ pub fn choose(scene: &crate::scene::Scene, nc: usize) -> Result<Option<String>, 
         ))),
         LcpChoice::ActiveSet => Ok(Some(
             "lcp active-set requested: formulation 2's LCP solved on the sparse system by block principal \
-             pivoting (one sparse LDLᵀ refactorization per iteration, warm start from the bilateral contact set)"
+             pivoting (one sparse LDLᵀ refactorization per iteration)"
                 .into(),
         )),
         LcpChoice::Auto
@@ -276,8 +329,7 @@ pub fn choose(scene: &crate::scene::Scene, nc: usize) -> Result<Option<String>, 
             Ok(Some(format!(
                 "auto: {nc} contact nodes on a Winkler foundation (more than {AUTO_MIN_CONTACT_NODES}): \
                  formulation 2's LCP solved on the sparse system by the active-set solver (no dense \
-                 n_c × n_c matrix; one sparse LDLᵀ refactorization per iteration, warm start from the \
-                 bilateral contact set)"
+                 n_c × n_c matrix; one sparse LDLᵀ refactorization per iteration)"
             )))
         }
         _ => Ok(None),

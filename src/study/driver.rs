@@ -33,7 +33,7 @@ pub fn run(scene: &Scene, options: &StudyOptions) -> Result<StudyReport, Error> 
     let beam = beam_reference(scene);
     let lift_off = beam.as_ref().is_some_and(|b| b.lift_off_points().len() == 1);
     let names = quantity_names(scene, lift_off);
-    let run_options = run::Options { memory_budget: options.memory_budget };
+    let run_options = run::Options { memory_budget: options.memory_budget, ..run::Options::default() };
     let combos: Vec<(FormulationChoice, LcpChoice)> =
         options.formulations.iter().flat_map(|&f| options.solvers.iter().map(move |&s| (f, s))).collect();
     let progress = Progress::new(options.progress, meshes.len() * combos.len());

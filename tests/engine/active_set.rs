@@ -118,3 +118,79 @@ fn active_set_equals_lemke_on_random_winkler_scenes() {
         assert!(n >= 40, "only {n} {what} scenes among the {compared} compared");
     }
 }
+
+/// GOAL: the active set started from the contact set of a coarser mesh (grid sequencing,
+/// src/run/coarse.rs, the default) returns the same answer as the active set started from the
+/// bilateral solution (`run::Options::coarse_start = false`): the start only chooses where the
+/// iteration begins, the LCP's solution is unique in r (and in u when the contact set restrains
+/// the rigid motion).
+///
+/// SCENES: the differential fuzzer's generator with up to 40 elements per side, kept when the
+/// coarse level exists (≥ 8 elements per side of the modelled part on the coarse mesh) and the
+/// bilateral answer has tension; 24 such scenes, `lcp = "active-set"`.
+///
+/// TOLERANCE: 1e-8 relative in r and u, as above (two solves of the same saddle-point system on
+/// the same contact set, from different factorizations' histories), the same contact set.
+#[test]
+fn coarse_start_equals_bilateral_start_on_random_winkler_scenes() {
+    use tensionless::run::{analyse_with, coarse::coarse_mesh, Options};
+    const WANTED: usize = 24;
+    let (mut compared, mut predicted, mut fewer) = (0, 0, 0);
+    let mut failures = Vec::new();
+    let coarse = Options::default();
+    let bilateral = Options { coarse_start: false, ..Options::default() };
+    for index in 0..20_000u64 {
+        if compared >= WANTED {
+            break;
+        }
+        let seed = scene_seed(0xc0a5_5e57_a7e5_0002, index);
+        let base: Scene = generate(seed, &GenOptions { max_elements: 40 });
+        if base.foundation.model != FoundationModel::Winkler || base.foundation.contact != Contact::Tensionless {
+            continue;
+        }
+        let scene = base.with_solver(FormulationChoice::Auto, LcpChoice::ActiveSet);
+        let model = tensionless::model::Model::new(&scene);
+        if scene.validate().is_err() || coarse_mesh(&scene, &model).is_none() {
+            continue;
+        }
+        let (a, b) = match (analyse_with(&scene, &coarse), analyse_with(&scene, &bilateral)) {
+            (Ok(a), Ok(b)) => (a, b),
+            (Err(_), Err(_)) => continue,
+            (a, b) => {
+                failures.push(format!("{seed:#018x}: one start failed: {:?} / {:?}", a.err(), b.err()));
+                continue;
+            }
+        };
+        if b.formulation.is_none() {
+            continue;
+        }
+        let (ia, ib) = (a.active_set.as_ref().unwrap(), b.active_set.as_ref().unwrap());
+        if ia.start.contains("coarser") || ia.start.contains("meshed") {
+            predicted += 1;
+            fewer += usize::from(ia.iterations <= ib.iterations);
+        }
+        let set = |r: &[f64]| {
+            let rmax = r.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+            r.iter().map(|&v| v > tensionless::certificate::CERT_SIGN * rmax).collect::<Vec<_>>()
+        };
+        if set(&a.fields.r) != set(&b.fields.r) {
+            failures.push(format!("{seed:#018x}: contact sets differ"));
+            continue;
+        }
+        let dr = rel_diff(&a.fields.r, &b.fields.r);
+        let unique = b.rigid_rank.is_none_or(|k| k == b.model.rigid_modes.len())
+            && tensionless::run::contact_restrains_rigid_modes(&b.model, &b.system, &b.fields.r);
+        let du = if unique { rel_diff(&a.fields.u, &b.fields.u) } else { 0.0 };
+        if dr > 1e-8 || du > 1e-8 {
+            failures.push(format!("{seed:#018x}: |Δr| {dr:.2e}, |Δu| {du:.2e}"));
+            continue;
+        }
+        compared += 1;
+    }
+    println!("compared {compared}, {predicted} started from a coarse prediction, {fewer} of them with no more iterations");
+    assert!(failures.is_empty(), "{} failure(s):\n{}", failures.len(), failures.join("\n"));
+    assert_eq!(compared, WANTED);
+    // the scenes are kept only where a coarse level exists, so most starts are predictions (a
+    // coarse mesh on which nothing lifts off gives none)
+    assert!(predicted * 2 >= WANTED, "only {predicted} of {compared} started from a prediction");
+}

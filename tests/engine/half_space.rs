@@ -471,7 +471,7 @@ fn memory_guard_refuses_a_dense_t_beyond_the_budget() {
     s.mesh.nx = 300;
     s.mesh.ny = 300;
     s.mesh.symmetry = Symmetry::None;
-    let opts = Options { memory_budget: 1 << 30 };
+    let opts = Options { memory_budget: 1 << 30, ..Options::default() };
     let t0 = std::time::Instant::now();
     match analyse_with(&s, &opts) {
         Err(tensionless::Error::Resource(m)) => {

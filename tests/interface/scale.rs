@@ -16,7 +16,8 @@ fn ex33(n: usize, contact: Contact) -> Scene {
 
 /// GOAL: the stages of `solve.seconds` add up to `total` within 5 % (the bound; what
 /// is left is bookkeeping between the timed calls). Scene: ex33 (Silva et al. 2001, §3.3),
-/// full plate 36 × 36 (1369 contact nodes: the active-set solver), and the same on the
+/// full plate 36 × 36 (1369 contact nodes: the active-set solver, started from the contact set
+/// of the same scene on 18 × 18), and the same on the
 /// reference path (formulation 3 + Lemke, ex33 at 12 × 12), so every stage of both paths is
 /// exercised; runs of 0.1–2 s, long enough that timer resolution is no part of the 5 %.
 #[test]
@@ -29,14 +30,17 @@ fn stages_add_up_to_the_total() {
         let t = &r.solve.seconds;
         println!("{what}: {t:?}, sum {:.4}", t.stages());
         assert!(t.total > 0.0 && (t.stages() - t.total).abs() <= 0.05 * t.total, "{what}: {t:?}");
-        assert!(t.factorize > 0.0 && t.lcp > 0.0 && t.certificate > 0.0 && t.post > 0.0, "{what}: {t:?}");
+        assert!(t.lcp > 0.0 && t.certificate > 0.0 && t.post > 0.0, "{what}: {t:?}");
         if what == "active set" {
             let a = r.solve.active_set.as_ref().expect("the active-set solver ran");
             assert_eq!(r.solve.lcp, "active-set");
             assert_eq!(a.status, "solved");
             assert_eq!(r.solve.pivots, a.iterations);
+            // started from the 18 × 18 mesh's contact set: no fine bilateral factorization
+            assert!(a.start.contains("18 × 18"), "{}", a.start);
+            assert!(t.warm_start > 0.0 && t.factorize == 0.0, "{t:?}");
         } else {
-            assert!(t.condense > 0.0 && t.polish > 0.0, "{t:?}");
+            assert!(t.factorize > 0.0 && t.condense > 0.0 && t.polish > 0.0, "{t:?}");
         }
         let peak = r.solve.peak_memory_mb.expect("Linux reports VmHWM");
         let est = r.solve.memory_estimate_mb.expect("run_with sets the estimate");

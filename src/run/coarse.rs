@@ -1,0 +1,93 @@
+//! Grid sequencing: the contact set of a coarser mesh as the active set's first guess.
+//!
+//! The active-set solver ([`crate::formulation::active_set`]) needs a first contact set $C_0$;
+//! every exchange after it costs one sparse refactorization of the fine system. Started from
+//! the bilateral solution, $C_0 = \{i : r^{\rm bil}_i > 0\}$ is far from the answer where the
+//! plate lifts off (ex33 at 80 × 80: 788 infeasible nodes, then 388, 116, 44, 0 — six
+//! factorizations with the bilateral one). The contact region of the same scene on a mesh twice
+//! as coarse (h → 2h) differs from the fine one only in a band about one coarse element wide
+//! along the contact boundary (the region converges with the mesh), so its prediction
+//!
+//! $$ C_0 = \{\, i : s_{2h}(\mathbf x_i) > 0 \,\}, $$
+//!
+//! with $s_{2h}$ the coarse solution's contact indicator ([`crate::post::contact`]; for Winkler
+//! springs the deflection $w_{2h}$ itself) interpolated at the fine contact points
+//! $\mathbf x_i$ ([`crate::assembly::System::points`]), leaves a few boundary nodes to exchange,
+//! and the fine bilateral factorization is not needed at all. The coarse scene is solved by
+//! the same engine ([`super::analyse_with`]) and the same active-set solver, so it predicts its
+//! own first set from a mesh coarser again, down to [`MIN_ELEMENTS`] per side, where the
+//! iteration starts from the bilateral solution: a multilevel start whose cost is a geometric
+//! series (each level about a quarter of the next). The coarse levels use the active-set solver
+//! whatever their size: on a few hundred contact nodes it is still cheaper than the paper's dense
+//! formulations (ex33 at 18 × 18 predicting 36 × 36: 0.93 s by formulation 3 against 0.57 s for
+//! the whole fine solve).
+//!
+//! The prediction only chooses where the iteration starts: the fine answer is the active-set
+//! solver's, certified like every other ([`crate::certificate`]). A coarse analysis that fails,
+//! or that has nothing lifting off (the bilateral start then decides, at the fine level,
+//! whether an LCP is needed at all), gives no prediction.
+
+use super::{analyse_with, Options};
+use crate::assembly::System;
+use crate::formulation::active_set::Level;
+use crate::model::Model;
+use crate::scene::Scene;
+use std::time::Instant;
+
+/// The coarse mesh must have at least this many elements per side of the modelled part (a
+/// coarser one would not resolve the contact boundary well enough to help).
+pub const MIN_ELEMENTS: usize = 8;
+
+/// A predicted first contact set.
+pub struct Prediction {
+    /// one flag per fine contact node
+    pub set: Vec<bool>,
+    /// the coarse levels that predicted it, coarsest first
+    pub levels: Vec<Level>,
+    /// seconds of the coarse analysis and the interpolation
+    pub seconds: f64,
+}
+
+/// The full-plate mesh of the coarse level: half the elements, even along a mirrored axis (so
+/// that the coarse model keeps the fine one's symmetry); None when the modelled part would
+/// have fewer than [`MIN_ELEMENTS`] per side.
+pub fn coarse_mesh(scene: &Scene, model: &Model) -> Option<(usize, usize)> {
+    let half = |n: usize, mirrored: bool| {
+        let c = n.div_ceil(2);
+        if mirrored && c % 2 == 1 {
+            c + 1
+        } else {
+            c
+        }
+    };
+    let (nx, ny) = (half(scene.mesh.nx, model.mirror.x), half(scene.mesh.ny, model.mirror.y));
+    let modelled = |n: usize, mirrored: bool| if mirrored { n / 2 } else { n };
+    let coarser = nx < scene.mesh.nx && ny < scene.mesh.ny;
+    (coarser && modelled(nx, model.mirror.x).min(modelled(ny, model.mirror.y)) >= MIN_ELEMENTS).then_some((nx, ny))
+}
+
+/// Predict the first contact set of `model`'s active-set solve from the same scene on
+/// [`coarse_mesh`] (None: no coarse level, the coarse analysis failed, nothing lifts off on it,
+/// or the active-set solver did not solve it).
+pub fn predict(scene: &Scene, options: &Options, model: &Model, sys: &System) -> Option<Prediction> {
+    let t0 = Instant::now();
+    let (nx, ny) = coarse_mesh(scene, model)?;
+    let mut coarse = scene.clone();
+    coarse.mesh.nx = nx;
+    coarse.mesh.ny = ny;
+    // the coarse level needs the analysis only: no probes, profiles or output; and it is solved
+    // by the active-set solver too (below its own coarse level from the bilateral start), which
+    // is cheaper than the dense reference path even on a few hundred contact nodes
+    coarse.probes.clear();
+    coarse.profiles.clear();
+    coarse.solver.lcp = crate::scene::LcpChoice::ActiveSet;
+    let a = analyse_with(&coarse, options).ok()?;
+    // no LCP on the coarse mesh: nothing lifts off there
+    a.formulation?;
+    let solved = crate::post::Solved::new(&a.model, &a.system, &a.fields, true);
+    let set: Vec<bool> = sys.points.iter().map(|&[x, y]| solved.at(x, y).in_contact).collect();
+    let info = a.active_set.filter(|i| i.status == crate::formulation::active_set::Status::Solved)?;
+    let mut levels = info.levels;
+    levels.push(Level { mesh: (nx, ny), iterations: info.iterations });
+    Some(Prediction { set, levels, seconds: t0.elapsed().as_secs_f64() })
+}
