@@ -82,11 +82,14 @@ pub struct Options {
     /// start the active-set solver from the contact set of a coarser mesh ([`coarse`]) when
     /// there is one (default); `false`: always from the bilateral solution
     pub coarse_start: bool,
+    /// sample every node of a Mindlin Q8 mesh into [`RunResult::node_grid`] (default; only the
+    /// VTK file reads it, so the command line turns it off without `--out`)
+    pub node_grid: bool,
 }
 
 impl Default for Options {
     fn default() -> Self {
-        Options { memory_budget: crate::resources::default_budget(), coarse_start: true }
+        Options { memory_budget: crate::resources::default_budget(), coarse_start: true, node_grid: true }
     }
 }
 
@@ -664,10 +667,15 @@ fn warnings(a: &Analysis) -> Vec<String> {
 
 /// Post-process an analysis into the result of SCENES.md.
 pub fn report(scene: &Scene, a: &Analysis) -> RunResult {
+    report_with(scene, a, true)
+}
+
+/// [`report`], with the node grid of a Mindlin mesh (for the VTK file) only when `node_grid`.
+pub fn report_with(scene: &Scene, a: &Analysis, node_grid: bool) -> RunResult {
     let s = Solved::for_scene(scene, &a.model, &a.system, &a.fields);
     let grid = s.vertex_grid(scene.plate.lx, scene.plate.ly, scene.mesh.nx, scene.mesh.ny);
     // Mindlin Q8: the mid-side nodes too, for the VTK file
-    let node_grid = if scene.plate.theory == Theory::Mindlin && !grid.is_empty() {
+    let node_grid = if node_grid && scene.plate.theory == Theory::Mindlin && !grid.is_empty() {
         s.node_grid(scene.plate.lx, scene.plate.ly, scene.mesh.nx, scene.mesh.ny, 2)
     } else {
         crate::result::VertexGrid::default()
@@ -829,7 +837,7 @@ pub fn run_with(scene: &Scene, options: &Options) -> Result<RunResult, Error> {
     let t0 = Instant::now();
     let a = analyse_with(scene, options)?;
     let tp = Instant::now();
-    let mut r = report(scene, &a);
+    let mut r = report_with(scene, &a, options.node_grid);
     r.solve.seconds.post = tp.elapsed().as_secs_f64();
     r.solve.seconds.total = t0.elapsed().as_secs_f64();
     let mib = |b: u64| b as f64 / (1u64 << 20) as f64;
