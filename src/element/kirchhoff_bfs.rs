@@ -30,7 +30,6 @@
 //! $q_y = -D\,\partial_y\nabla^2 w = -D(w_{,xxy}+w_{,yyy})$ (third derivatives of the bicubic,
 //! one order less accurate than the moments; exact for cubic deflections).
 
-use super::quadrature::{gauss_interval, gauss_rectangle, gauss_square};
 use super::*;
 
 /// The Bogner–Fox–Schmit conforming bicubic Kirchhoff rectangle.
@@ -133,75 +132,30 @@ fn curvature_b(rect: &Rect, xi: f64, eta: f64) -> DMatrix<f64> {
 }
 
 impl PlateElement for KirchhoffBfs {
-    fn name(&self) -> &'static str {
-        "kirchhoff-bfs"
-    }
-
-    fn node_ref_coords(&self) -> &'static [(f64, f64)] {
-        &NODES
-    }
-
-    fn dofs_per_node(&self) -> usize {
-        4
-    }
-
-    fn dof_derivatives(&self) -> &'static [(u8, u8)] {
-        &DOF_DERIVATIVES
+    fn layout(&self) -> &'static NodeLayout {
+        &NodeLayout { name: "kirchhoff-bfs", nodes: &NODES, dof_derivatives: &DOF_DERIVATIVES }
     }
 
     fn stiffness(&self, rect: &Rect, mat: &Material) -> DMatrix<f64> {
-        let d = mat.flexural_rigidity();
-        let nu = mat.poisson;
-        let db =
-            DMatrix::from_row_slice(3, 3, &[d, d * nu, 0.0, d * nu, d, 0.0, 0.0, 0.0, d * (1.0 - nu) / 2.0]);
-        let det_j = 0.25 * rect.hx * rect.hy;
-        let mut k = DMatrix::zeros(NDOF, NDOF);
-        for (xi, eta, w) in gauss_square(STIFFNESS_RULE) {
-            let b = curvature_b(rect, xi, eta);
-            k += b.transpose() * &db * &b * (w * det_j);
-        }
-        let kt = k.transpose();
-        (k + kt) * 0.5
+        let k = integrate_btdb(rect, STIFFNESS_RULE, NDOF, &mat.bending_moduli(), |xi, eta| {
+            curvature_b(rect, xi, eta)
+        });
+        symmetric_part(k)
     }
 
     fn w_shape(&self, rect: &Rect, xi: f64, eta: f64) -> DVector<f64> {
         DVector::from_row_slice(&derivative_row(rect, xi, eta, 0, 0))
     }
 
-    /// $f = p\int N_w^\top dA$ over the sub-rectangle on the 2×2 rule mapped onto it (exact: $N_w$
-    /// is cubic in each variable).
-    fn pressure_load(&self, rect: &Rect, p: f64, xi: (f64, f64), eta: (f64, f64)) -> DVector<f64> {
-        let det_j = 0.25 * rect.hx * rect.hy;
-        let mut f = DVector::zeros(NDOF);
-        for (x, y, w) in gauss_rectangle(2, xi, eta) {
-            let row = derivative_row(rect, x, y, 0, 0);
-            for i in 0..NDOF {
-                f[i] += p * row[i] * w * det_j;
-            }
-        }
-        f
-    }
-
-    /// $f = -n\,m\int_{\text{side}} \partial_n N^\top ds$ with $\partial_n = \partial_x$ on East/West,
-    /// $\partial_y$ on North/South; the normal slope along a side is the cubic Hermite
-    /// interpolation of the side's $(w_{,n}, w_{,nt})$ DOFs, so the load goes to those DOFs:
-    /// $-n m (h/2,\ \pm h^2/12)$ per node.
-    fn edge_moment_load(&self, rect: &Rect, side: Side, m: f64) -> DVector<f64> {
-        let (sign, along_xi, fixed, len) = match side {
-            Side::South => (-1.0, true, -1.0, rect.hx),
-            Side::North => (1.0, true, 1.0, rect.hx),
-            Side::East => (1.0, false, 1.0, rect.hy),
-            Side::West => (-1.0, false, -1.0, rect.hy),
+    /// $\partial_x N$ or $\partial_y N$; along a side the normal slope is the cubic Hermite
+    /// interpolation of the side's $(w_{,n}, w_{,nt})$ DOFs, so an edge moment loads those DOFs
+    /// with $-n m (h/2,\ \pm h^2/12)$ per node.
+    fn slope_shape(&self, rect: &Rect, xi: f64, eta: f64, axis: Axis) -> DVector<f64> {
+        let (p, q) = match axis {
+            Axis::X => (1, 0),
+            Axis::Y => (0, 1),
         };
-        let mut f = DVector::zeros(NDOF);
-        for (s, w) in gauss_interval(3, -1.0, 1.0) {
-            let (xi, eta, p, q) = if along_xi { (s, fixed, 0, 1) } else { (fixed, s, 1, 0) };
-            let row = derivative_row(rect, xi, eta, p, q);
-            for i in 0..NDOF {
-                f[i] += -sign * m * row[i] * w * 0.5 * len;
-            }
-        }
-        f
+        DVector::from_row_slice(&derivative_row(rect, xi, eta, p, q))
     }
 
     fn fields(&self, rect: &Rect, mat: &Material, ue: &[f64], xi: f64, eta: f64) -> PointFields {
@@ -213,15 +167,14 @@ impl PlateElement for KirchhoffBfs {
             TENSOR.iter().zip(ue).map(|(&(kx, ky), &u)| gx[kx][p] * gy[ky][q] * u).sum()
         };
         let d = mat.flexural_rigidity();
-        let nu = mat.poisson;
-        let (wxx, wyy, wxy) = (der(2, 0), der(0, 2), der(1, 1));
+        let (mx, my, mxy) = mat.moments((-der(2, 0), -der(0, 2), -2.0 * der(1, 1)));
         PointFields {
             w: der(0, 0),
             theta_x: der(1, 0),
             theta_y: der(0, 1),
-            mx: -d * (wxx + nu * wyy),
-            my: -d * (wyy + nu * wxx),
-            mxy: -d * (1.0 - nu) * wxy,
+            mx,
+            my,
+            mxy,
             qx: Some(-d * (der(3, 0) + der(1, 2))),
             qy: Some(-d * (der(2, 1) + der(0, 3))),
         }
@@ -239,16 +192,7 @@ mod tests {
     }
 
     fn rigid_modes(rect: &Rect) -> [DVector<f64>; 3] {
-        let mut r = [DVector::zeros(NDOF), DVector::zeros(NDOF), DVector::zeros(NDOF)];
-        for (i, &(xi, eta)) in NODES.iter().enumerate() {
-            let (x, y) = rect.to_physical(xi, eta);
-            r[0][4 * i] = 1.0;
-            r[1][4 * i] = x;
-            r[1][4 * i + 1] = 1.0;
-            r[2][4 * i] = y;
-            r[2][4 * i + 2] = 1.0;
-        }
-        r
+        super::test_support::rigid_modes(&KirchhoffBfs, rect)
     }
 
     /// 1-D Hermite beam matrices on [0, h] for DOFs (v0, s0, v1, s1) in physical slopes:
@@ -398,17 +342,8 @@ mod tests {
                 let rect = Rect { xc: -0.5, yc: 2.0, hx, hy };
                 let k = KirchhoffBfs.stiffness(&rect, &mat(nu));
                 assert!((&k - k.transpose()).amax() <= 1e-15 * k.amax());
-                let mut ev: Vec<f64> = k.clone().symmetric_eigenvalues().iter().copied().collect();
-                ev.sort_by(|a, b| a.partial_cmp(b).unwrap());
-                let lmax = ev[NDOF - 1];
-                let tol = 1e-12 * lmax;
-                assert!(ev[0] > -tol);
-                let zeros = ev.iter().filter(|l| l.abs() < tol).count();
-                assert_eq!(zeros, 3, "hx={hx} hy={hy} nu={nu}: {ev:?}");
-                assert!(ev[3] > 1e2 * tol, "gap {}", ev[3] / lmax);
-                for r in rigid_modes(&rect) {
-                    assert!((&k * &r).amax() <= 1e-12 * lmax * r.amax());
-                }
+                let case = format!("hx={hx} hy={hy} nu={nu}");
+                super::test_support::assert_three_rigid_modes(&KirchhoffBfs, &rect, &k, 1e-12, &case);
             }
         }
     }
@@ -429,35 +364,6 @@ mod tests {
         }
         assert_relative_eq!(f[0], p * rect.hx * rect.hy / 4.0, max_relative = 1e-14);
         assert_relative_eq!(f[5], -p * rect.hx * rect.hx * rect.hy / 24.0, max_relative = 1e-14);
-    }
-
-    // Goal: partial-patch load against Simpson's rule (exact for the cubic-in-each-variable N_w,
-    // independent of Gauss), and additivity over a partition. Tolerance 1e-14 relative to p·A.
-    #[test]
-    fn partial_pressure_load_matches_simpson_and_is_additive() {
-        let rect = Rect { xc: 0.0, yc: 0.5, hx: 2.0, hy: 0.5 };
-        let (xi, eta) = ((-0.2, 0.9), (-0.75, 0.4));
-        let f = KirchhoffBfs.pressure_load(&rect, 1.5, xi, eta);
-        let simpson = |a: f64, b: f64| {
-            let h = b - a;
-            [(a, h / 6.0), (0.5 * (a + b), 2.0 * h / 3.0), (b, h / 6.0)]
-        };
-        let det_j = 0.25 * rect.hx * rect.hy;
-        let mut g = DVector::zeros(NDOF);
-        for (x, wx) in simpson(xi.0, xi.1) {
-            for (y, wy) in simpson(eta.0, eta.1) {
-                let row = derivative_row(&rect, x, y, 0, 0);
-                for i in 0..NDOF {
-                    g[i] += 1.5 * row[i] * wx * wy * det_j;
-                }
-            }
-        }
-        let scale = 1.5 * rect.hx * rect.hy;
-        assert!((&f - &g).amax() < 1e-14 * scale);
-        let full = KirchhoffBfs.pressure_load(&rect, 1.5, (-1.0, 1.0), (-1.0, 1.0));
-        let parts = KirchhoffBfs.pressure_load(&rect, 1.5, (-1.0, 0.5), (-1.0, 1.0))
-            + KirchhoffBfs.pressure_load(&rect, 1.5, (0.5, 1.0), (-1.0, 1.0));
-        assert!((&full - &parts).amax() < 1e-14 * scale);
     }
 
     // Goal: edge moment load closed form: on side East (n = +1, θn = w_x) the w_x DOFs of nodes 1

@@ -57,7 +57,7 @@
 //! (the shear is then a Lagrange multiplier of the Kirchhoff constraint) and the element means of
 //! [`MindlinQ8::mean_shear_forces`] are the reliable values.
 
-use super::quadrature::{gauss_interval, gauss_rectangle, gauss_square};
+use super::quadrature::gauss_square;
 use super::*;
 
 /// The Reissner–Mindlin 8-node serendipity rectangle with assumed shear strains
@@ -236,24 +236,10 @@ impl TiedShear {
     }
 }
 
-/// Bending constitutive matrix $D_b = D\,[[1,\nu,0],[\nu,1,0],[0,0,(1-\nu)/2]]$.
-fn bending_moduli(mat: &Material) -> DMatrix<f64> {
-    let d = mat.flexural_rigidity();
-    let nu = mat.poisson;
-    DMatrix::from_row_slice(3, 3, &[d, d * nu, 0.0, d * nu, d, 0.0, 0.0, 0.0, d * (1.0 - nu) / 2.0])
-}
-
 impl MindlinQ8 {
     /// Bending part $K_b = \int B_b^\top D_b B_b\,dA$ on the 3×3 Gauss rule (exact).
     pub fn bending_stiffness(&self, rect: &Rect, mat: &Material) -> DMatrix<f64> {
-        let db = bending_moduli(mat);
-        let det_j = 0.25 * rect.hx * rect.hy;
-        let mut k = DMatrix::zeros(NDOF, NDOF);
-        for (xi, eta, w) in gauss_square(BENDING_RULE) {
-            let b = bending_b(rect, xi, eta);
-            k += b.transpose() * &db * &b * (w * det_j);
-        }
-        k
+        integrate_btdb(rect, BENDING_RULE, NDOF, &mat.bending_moduli(), |xi, eta| bending_b(rect, xi, eta))
     }
 
     /// Assumed shear strain matrix $\bar B_s$ (2×24) at $(\xi,\eta)$: $\bar\gamma = \bar B_s u_e$
@@ -294,9 +280,7 @@ impl MindlinQ8 {
 
     /// Element stiffness $K_b + K_s$ with the shear treatment `scheme` (exactly symmetric).
     pub fn stiffness_with(&self, rect: &Rect, mat: &Material, scheme: ShearScheme) -> DMatrix<f64> {
-        let k = self.bending_stiffness(rect, mat) + self.shear_stiffness(rect, mat, scheme);
-        let kt = k.transpose();
-        (k + kt) * 0.5
+        symmetric_part(self.bending_stiffness(rect, mat) + self.shear_stiffness(rect, mat, scheme))
     }
 
     /// Element means of the shear forces, $\kappa_s G t\,\langle\bar\gamma\rangle$ (equal to
@@ -320,20 +304,8 @@ impl MindlinQ8 {
 }
 
 impl PlateElement for MindlinQ8 {
-    fn name(&self) -> &'static str {
-        "mindlin-q8"
-    }
-
-    fn node_ref_coords(&self) -> &'static [(f64, f64)] {
-        &NODES
-    }
-
-    fn dofs_per_node(&self) -> usize {
-        3
-    }
-
-    fn dof_derivatives(&self) -> &'static [(u8, u8)] {
-        &DOF_DERIVATIVES
+    fn layout(&self) -> &'static NodeLayout {
+        &NodeLayout { name: "mindlin-q8", nodes: &NODES, dof_derivatives: &DOF_DERIVATIVES }
     }
 
     /// $K_b + K_s$ with [`ShearScheme::AssumedStrain`].
@@ -342,47 +314,16 @@ impl PlateElement for MindlinQ8 {
     }
 
     fn w_shape(&self, _rect: &Rect, xi: f64, eta: f64) -> DVector<f64> {
-        let (n, _, _) = serendipity(xi, eta);
-        let mut row = DVector::zeros(NDOF);
-        for i in 0..8 {
-            row[3 * i] = n[i];
-        }
-        row
+        serendipity_row(xi, eta, 0)
     }
 
-    /// $f = p \int N_w^\top\,dA$ over the sub-rectangle, on the 2×2 rule mapped onto it (exact:
-    /// $N_w$ is at most quadratic in each variable).
-    fn pressure_load(&self, rect: &Rect, p: f64, xi: (f64, f64), eta: (f64, f64)) -> DVector<f64> {
-        let det_j = 0.25 * rect.hx * rect.hy;
-        let mut f = DVector::zeros(NDOF);
-        for (x, y, w) in gauss_rectangle(2, xi, eta) {
-            let (n, _, _) = serendipity(x, y);
-            for i in 0..8 {
-                f[3 * i] += p * n[i] * w * det_j;
-            }
+    /// The serendipity functions on the θx or θy DOFs: an edge moment loads the θn DOF of the
+    /// side's three nodes with $-n\,m\,h\,(1/6, 2/3, 1/6)$ (corner, mid-side, corner).
+    fn slope_shape(&self, _rect: &Rect, xi: f64, eta: f64, axis: Axis) -> DVector<f64> {
+        match axis {
+            Axis::X => serendipity_row(xi, eta, 1),
+            Axis::Y => serendipity_row(xi, eta, 2),
         }
-        f
-    }
-
-    /// $f = -n\,m \int_{\text{side}} N_{\theta_n}^\top\,ds$: on the three nodes of the side the
-    /// $\theta_n$ DOF receives $-n\,m\,h\,(1/6, 2/3, 1/6)$ (corner, mid-side, corner).
-    fn edge_moment_load(&self, rect: &Rect, side: Side, m: f64) -> DVector<f64> {
-        // (outward normal sign, θn dof, side runs along ξ?, fixed reference coordinate, length)
-        let (sign, dof, along_xi, fixed, len) = match side {
-            Side::South => (-1.0, 2, true, -1.0, rect.hx),
-            Side::North => (1.0, 2, true, 1.0, rect.hx),
-            Side::East => (1.0, 1, false, 1.0, rect.hy),
-            Side::West => (-1.0, 1, false, -1.0, rect.hy),
-        };
-        let mut f = DVector::zeros(NDOF);
-        for (s, w) in gauss_interval(3, -1.0, 1.0) {
-            let (xi, eta) = if along_xi { (s, fixed) } else { (fixed, s) };
-            let (n, _, _) = serendipity(xi, eta);
-            for i in 0..8 {
-                f[3 * i + dof] += -sign * m * n[i] * w * 0.5 * len;
-            }
-        }
-        f
     }
 
     fn fields(&self, rect: &Rect, mat: &Material, ue: &[f64], xi: f64, eta: f64) -> PointFields {
@@ -401,21 +342,21 @@ impl PlateElement for MindlinQ8 {
             tyy += ny[i] * tyi;
         }
         let gam = TiedShear::new(rect).b_at(xi, eta) * DVector::from_column_slice(ue);
-        let d = mat.flexural_rigidity();
-        let nu = mat.poisson;
-        let (kx, ky, kxy) = (-txx, -tyy, -(txy + tyx));
+        let (mx, my, mxy) = mat.moments((-txx, -tyy, -(txy + tyx)));
         let s = mat.shear_rigidity();
-        PointFields {
-            w,
-            theta_x: tx,
-            theta_y: ty,
-            mx: d * (kx + nu * ky),
-            my: d * (ky + nu * kx),
-            mxy: d * (1.0 - nu) / 2.0 * kxy,
-            qx: Some(s * gam[0]),
-            qy: Some(s * gam[1]),
-        }
+        PointFields { w, theta_x: tx, theta_y: ty, mx, my, mxy, qx: Some(s * gam[0]), qy: Some(s * gam[1]) }
     }
+}
+
+/// The serendipity functions at $(\xi,\eta)$ placed on DOF `dof` (0 w, 1 θx, 2 θy) of every
+/// node: the row interpolating that field.
+fn serendipity_row(xi: f64, eta: f64, dof: usize) -> DVector<f64> {
+    let (n, _, _) = serendipity(xi, eta);
+    let mut row = DVector::zeros(NDOF);
+    for i in 0..8 {
+        row[3 * i + dof] = n[i];
+    }
+    row
 }
 
 #[cfg(test)]
@@ -430,22 +371,7 @@ mod tests {
 
     /// Rigid modes w = 1, w = x, w = y with the consistent slopes θ = ∇w.
     fn rigid_modes(rect: &Rect) -> [DVector<f64>; 3] {
-        let mut r = [DVector::zeros(NDOF), DVector::zeros(NDOF), DVector::zeros(NDOF)];
-        for (i, &(xi, eta)) in NODES.iter().enumerate() {
-            let (x, y) = rect.to_physical(xi, eta);
-            r[0][3 * i] = 1.0;
-            r[1][3 * i] = x;
-            r[1][3 * i + 1] = 1.0;
-            r[2][3 * i] = y;
-            r[2][3 * i + 2] = 1.0;
-        }
-        r
-    }
-
-    /// Simpson's rule on [a,b] (exact for cubics): an integration rule independent of Gauss.
-    fn simpson(a: f64, b: f64) -> [(f64, f64); 3] {
-        let h = b - a;
-        [(a, h / 6.0), (0.5 * (a + b), 2.0 * h / 3.0), (b, h / 6.0)]
+        super::test_support::rigid_modes(&MindlinQ8, rect)
     }
 
     // Goal: interpolation properties of the serendipity functions: N_i(ξ_j) = δ_ij, ΣN_i = 1,
@@ -508,21 +434,8 @@ mod tests {
                         assert_eq!(k, MindlinQ8.stiffness(&rect, &mat(t)));
                     }
                     assert_eq!(k, k.transpose());
-                    let mut ev: Vec<f64> = k.clone().symmetric_eigenvalues().iter().copied().collect();
-                    ev.sort_by(|a, b| a.partial_cmp(b).unwrap());
-                    let lmax = ev[NDOF - 1];
-                    let tol = 1e-13 * lmax;
-                    eprintln!(
-                        "{scheme:?} hx={hx} hy={hy} t/h={tr}: zeros/λmax {:.1e} {:.1e} {:.1e}, λ4/λmax {:.2e}",
-                        ev[0] / lmax, ev[1] / lmax, ev[2] / lmax, ev[3] / lmax
-                    );
-                    assert!(ev[0] > -tol, "negative eigenvalue {} (λmax {lmax})", ev[0]);
-                    let zeros = ev.iter().filter(|l| l.abs() < tol).count();
-                    assert_eq!(zeros, 3, "{scheme:?} hx={hx} hy={hy} t/h={tr}: eigenvalues {ev:?}");
-                    assert!(ev[3] > 1e2 * tol, "gap too small: {}", ev[3] / lmax);
-                    for r in rigid_modes(&rect) {
-                        assert!((&k * &r).amax() <= 1e-12 * lmax * r.amax());
-                    }
+                    let case = format!("{scheme:?} hx={hx} hy={hy} t/h={tr}");
+                    super::test_support::assert_three_rigid_modes(&MindlinQ8, &rect, &k, 1e-13, &case);
                 }
             }
         }
@@ -612,34 +525,6 @@ mod tests {
             assert_eq!(f[3 * i + 2], 0.0);
         }
         assert_relative_eq!(f.sum(), p * a, max_relative = 1e-14);
-    }
-
-    // Goal: partial-patch load = ∫ N p dA over a sub-rectangle, checked with Simpson's rule
-    // (exact for the quadratic-in-each-variable N, independent of the Gauss code), and
-    // additivity over a partition. Tolerance 1e-14 relative to pA.
-    #[test]
-    fn partial_pressure_load_matches_simpson_and_is_additive() {
-        let rect = Rect { xc: -0.4, yc: 0.9, hx: 1.3, hy: 0.6 };
-        let (xi, eta) = ((-0.35, 0.8), (-1.0, 0.15));
-        let f = MindlinQ8.pressure_load(&rect, 2.0, xi, eta);
-        let det_j = 0.25 * rect.hx * rect.hy;
-        let mut g = DVector::zeros(NDOF);
-        for (x, wx) in simpson(xi.0, xi.1) {
-            for (y, wy) in simpson(eta.0, eta.1) {
-                let (n, _, _) = serendipity(x, y);
-                for i in 0..8 {
-                    g[3 * i] += 2.0 * n[i] * wx * wy * det_j;
-                }
-            }
-        }
-        let scale = 2.0 * rect.hx * rect.hy;
-        assert!((&f - &g).amax() < 1e-14 * scale);
-        let full = MindlinQ8.pressure_load(&rect, 2.0, (-1.0, 1.0), (-1.0, 1.0));
-        let parts = MindlinQ8.pressure_load(&rect, 2.0, (-1.0, 0.2), (-1.0, -0.3))
-            + MindlinQ8.pressure_load(&rect, 2.0, (0.2, 1.0), (-1.0, -0.3))
-            + MindlinQ8.pressure_load(&rect, 2.0, (-1.0, 0.2), (-0.3, 1.0))
-            + MindlinQ8.pressure_load(&rect, 2.0, (0.2, 1.0), (-0.3, 1.0));
-        assert!((&full - &parts).amax() < 1e-14 * scale);
     }
 
     // Goal: edge moment load closed form: on side S the θn DOF of its nodes gets −n m h·(1/6, 2/3,
