@@ -34,6 +34,7 @@ pub mod fuzz;
 pub mod golden;
 pub mod lcp;
 pub mod model;
+mod named;
 pub mod post;
 pub mod progress;
 pub mod report;

@@ -65,8 +65,8 @@ mod units;
 mod validate;
 mod write;
 
+pub(crate) use crate::named::Named;
 pub use error::SceneError;
-pub(crate) use keywords::Named;
 pub use keywords::{
     Contact, Edge, FormulationChoice, FoundationModel, Interpolation, LcpChoice, Pressure, SupportKind,
     Symmetry, Theory,

@@ -194,25 +194,14 @@ pub enum Status {
     Inaccurate,
 }
 
-impl Status {
-    /// The snake_case name used in JSON (`"solved"`, `"ray_termination"`, …).
-    pub fn as_str(&self) -> &'static str {
-        match self {
-            Status::Solved => "solved",
-            Status::RayTermination => "ray_termination",
-            Status::MaxPivots => "max_pivots",
-            Status::NumericalBreakdown => "numerical_breakdown",
-            Status::Infeasible => "infeasible",
-            Status::Inaccurate => "inaccurate",
-        }
-    }
-}
-
-impl std::fmt::Display for Status {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(self.as_str())
-    }
-}
+crate::named::named_enum!(Status {
+    Solved => "solved",
+    RayTermination => "ray_termination",
+    MaxPivots => "max_pivots",
+    NumericalBreakdown => "numerical_breakdown",
+    Infeasible => "infeasible",
+    Inaccurate => "inaccurate",
+});
 
 /// Which solver ([`Settings::solver`]); a [`Solution`] names the one that produced it (never
 /// `Auto`).
@@ -235,37 +224,24 @@ pub enum SolverKind {
     Enumerate,
 }
 
-impl SolverKind {
-    /// The snake_case name (`"auto"`, `"lemke"`, `"bpp"`, `"clarabel"`, `"enumerate"`).
-    pub fn as_str(&self) -> &'static str {
-        match self {
-            SolverKind::Auto => "auto",
-            SolverKind::Lemke => "lemke",
-            SolverKind::Bpp => "bpp",
-            SolverKind::Clarabel => "clarabel",
-            SolverKind::Enumerate => "enumerate",
-        }
-    }
-}
-
-impl std::fmt::Display for SolverKind {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(self.as_str())
-    }
-}
+crate::named::named_enum!(SolverKind {
+    Auto => "auto",
+    Lemke => "lemke",
+    Bpp => "bpp",
+    Clarabel => "clarabel",
+    Enumerate => "enumerate",
+});
 
 impl std::str::FromStr for SolverKind {
     type Err = LcpError;
     fn from_str(s: &str) -> Result<Self, Self::Err> {
         match s.to_ascii_lowercase().as_str() {
-            "auto" => Ok(SolverKind::Auto),
-            "lemke" => Ok(SolverKind::Lemke),
-            "bpp" => Ok(SolverKind::Bpp),
-            "clarabel" | "qp" => Ok(SolverKind::Clarabel),
-            "enumerate" => Ok(SolverKind::Enumerate),
-            _ => Err(LcpError::Settings(format!(
-                "unknown LCP solver {s:?} (expected auto, lemke, bpp, clarabel or enumerate)"
-            ))),
+            "qp" => Ok(SolverKind::Clarabel),
+            lower => SolverKind::from_name(lower).ok_or_else(|| {
+                LcpError::Settings(format!(
+                    "unknown LCP solver {s:?} (expected auto, lemke, bpp, clarabel or enumerate)"
+                ))
+            }),
         }
     }
 }

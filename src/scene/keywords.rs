@@ -1,52 +1,11 @@
 //! The values a scene file spells by name (`plate.theory = "mindlin"`, `mesh.symmetry`,
 //! `foundation.model`, `support[i].edge`, `solver.lcp`, ...): one enum per key, with the spelling
-//! shared by the parser, the writer and the error messages ([`Named`]), and the formulation
+//! shared by the parser, the writer and the error messages ([`crate::named`]), and the formulation
 //! choice (`solver.formulation`, a number 1, 2, 3 or "auto").
 
 use serde::{Deserialize, Serialize};
 
-/// Spellings shared by the parser, the writer and the error messages.
-pub(crate) trait Named: Sized + Copy + 'static {
-    const ALL: &'static [Self];
-    fn name(self) -> &'static str;
-}
-
-macro_rules! named_enum {
-    ($ty:ident { $($var:ident => $name:literal),+ $(,)? }) => {
-        impl $ty {
-            /// Every variant, in the order the documentation lists them.
-            pub const ALL: &'static [$ty] = &[$($ty::$var),+];
-
-            /// The spelling used in scene files.
-            pub fn as_str(self) -> &'static str {
-                match self {
-                    $($ty::$var => $name),+
-                }
-            }
-
-            /// The variant spelled `name` in scene files, if any.
-            pub fn from_name(name: &str) -> Option<Self> {
-                match name {
-                    $($name => Some($ty::$var),)+
-                    _ => None,
-                }
-            }
-        }
-
-        impl Named for $ty {
-            const ALL: &'static [Self] = $ty::ALL;
-            fn name(self) -> &'static str {
-                self.as_str()
-            }
-        }
-
-        impl std::fmt::Display for $ty {
-            fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-                f.write_str(self.as_str())
-            }
-        }
-    };
-}
+use crate::named::named_enum;
 
 /// Plate theory (`plate.theory`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
