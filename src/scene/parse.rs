@@ -50,7 +50,7 @@ mod walk;
 
 use syntax::{count_headers, syntax_error};
 pub(crate) use walk::Locations;
-use walk::{array_of_tables, req_table, table, type_name, Cx, Tab};
+use walk::{each_table, req_table, table, type_name, Cx, Tab};
 
 /// Parses a scene file into a [`Scene`] (defaults filled, not yet validated) and the locations
 /// of its keys.
@@ -88,22 +88,10 @@ pub(crate) fn parse(text: &str) -> Res<(Scene, Locations)> {
     let mesh = parse_mesh(&mut cx, &t)?;
     let t = req_table(&mut cx, &root, "foundation")?;
     let foundation = parse_foundation(&mut cx, &t)?;
-    let supports = array_of_tables(&mut cx, &root, "support")?
-        .iter()
-        .map(|t| parse_support(&mut cx, t))
-        .collect::<Res<Vec<_>>>()?;
-    let loads = array_of_tables(&mut cx, &root, "load")?
-        .iter()
-        .map(|t| parse_load(&mut cx, t))
-        .collect::<Res<Vec<_>>>()?;
-    let probes = array_of_tables(&mut cx, &root, "probe")?
-        .iter()
-        .map(|t| parse_probe(&mut cx, t))
-        .collect::<Res<Vec<_>>>()?;
-    let profiles = array_of_tables(&mut cx, &root, "profile")?
-        .iter()
-        .map(|t| parse_profile(&mut cx, t))
-        .collect::<Res<Vec<_>>>()?;
+    let supports = each_table(&mut cx, &root, "support", parse_support)?;
+    let loads = each_table(&mut cx, &root, "load", parse_load)?;
+    let probes = each_table(&mut cx, &root, "probe", parse_probe)?;
+    let profiles = each_table(&mut cx, &root, "profile", parse_profile)?;
     let solver = match table(&mut cx, &root, "solver")? {
         Some(t) => parse_solver(&mut cx, &t)?,
         None => Solver::default(),
@@ -127,14 +115,8 @@ pub(crate) fn parse(text: &str) -> Res<(Scene, Locations)> {
         }
         None => 0.0,
     };
-    let cases = array_of_tables(&mut cx, &root, "case")?
-        .iter()
-        .map(|t| parse_case(&mut cx, t))
-        .collect::<Res<Vec<_>>>()?;
-    let combinations = array_of_tables(&mut cx, &root, "combination")?
-        .iter()
-        .map(|t| parse_combination(&mut cx, t))
-        .collect::<Res<Vec<_>>>()?;
+    let cases = each_table(&mut cx, &root, "case", parse_case)?;
+    let combinations = each_table(&mut cx, &root, "combination", parse_combination)?;
 
     let scene = Scene {
         schema: SCHEMA,
@@ -189,7 +171,7 @@ fn plate_has_density(t: &Tab<'_, '_>) -> bool {
 fn parse_case(cx: &mut Cx<'_>, t: &Tab<'_, '_>) -> Res<Case> {
     t.check_unknown(cx, CASE_KEYS)?;
     let name = t.require(cx, "name", "a unique, non-empty name")?.string()?.to_string();
-    let loads = array_of_tables(cx, t, "load")?.iter().map(|l| parse_load(cx, l)).collect::<Res<Vec<_>>>()?;
+    let loads = each_table(cx, t, "load", parse_load)?;
     Ok(Case { name, loads })
 }
 

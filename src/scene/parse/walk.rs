@@ -321,6 +321,17 @@ pub(super) fn table<'a, 'i>(cx: &mut Cx<'_>, root: &Tab<'a, 'i>, k: &str) -> Res
     }
 }
 
+/// Each table of the array of tables `k` (`[[k]]`) of `root`, read by `parse`, in file order;
+/// empty when absent.
+pub(super) fn each_table<'a, 'i, T>(
+    cx: &mut Cx<'_>,
+    root: &Tab<'a, 'i>,
+    k: &str,
+    parse: impl Fn(&mut Cx<'_>, &Tab<'a, 'i>) -> Res<T>,
+) -> Res<Vec<T>> {
+    array_of_tables(cx, root, k)?.iter().map(|t| parse(cx, t)).collect()
+}
+
 /// The tables of the array of tables `k` (`[[k]]`) of `root` (the top level or a `[[case]]`),
 /// empty when absent.
 pub(super) fn array_of_tables<'a, 'i>(cx: &mut Cx<'_>, root: &Tab<'a, 'i>, k: &str) -> Res<Vec<Tab<'a, 'i>>> {
