@@ -154,20 +154,12 @@ impl Scene {
         }
         let mut names: HashMap<&str, usize> = HashMap::new();
         for (i, c) in s.cases.iter().enumerate() {
-            let key = format!("case[{i}].name");
-            super::validate::name(&key, &c.name, "case")?;
+            new_name(&mut names, "case", i, &c.name, "; names must be unique")?;
             if c.name == SELF_WEIGHT {
                 return fail_key(
-                    key,
+                    format!("case[{i}].name"),
                     super::write::fmt_str(&c.name),
                     "\"self-weight\" is reserved: it is the plate's own weight (plate.density)",
-                );
-            }
-            if let Some(j) = names.insert(&c.name, i) {
-                return fail_key(
-                    key,
-                    super::write::fmt_str(&c.name),
-                    format!("duplicate case name, already used by case[{j}]; names must be unique"),
                 );
             }
             if c.loads.is_empty() {
@@ -184,15 +176,7 @@ impl Scene {
         }
         let mut seen: HashMap<&str, usize> = HashMap::new();
         for (k, c) in s.combinations.iter().enumerate() {
-            let key = format!("combination[{k}].name");
-            super::validate::name(&key, &c.name, "combination")?;
-            if let Some(j) = seen.insert(&c.name, k) {
-                return fail_key(
-                    key,
-                    super::write::fmt_str(&c.name),
-                    format!("duplicate combination name, already used by combination[{j}]"),
-                );
-            }
+            new_name(&mut seen, "combination", k, &c.name, "")?;
             if c.factors.is_empty() {
                 return fail_key(
                     format!("combination[{k}].factors"),
@@ -241,5 +225,27 @@ impl Scene {
             })?;
         }
         Ok(())
+    }
+}
+
+/// Checks the name of the `i`-th `what` (`case` or `combination`, key `what[i].name`) and
+/// registers it in `seen`: an error when it is not a valid name or an earlier one already has it
+/// (`note` is appended to the duplicate's message).
+fn new_name<'s>(
+    seen: &mut HashMap<&'s str, usize>,
+    what: &str,
+    i: usize,
+    name: &'s str,
+    note: &str,
+) -> Result<(), SceneError> {
+    let key = format!("{what}[{i}].name");
+    super::validate::name(&key, name, what)?;
+    match seen.insert(name, i) {
+        Some(j) => fail_key(
+            key,
+            super::write::fmt_str(name),
+            format!("duplicate {what} name, already used by {what}[{j}]{note}"),
+        ),
+        None => Ok(()),
     }
 }
