@@ -153,6 +153,18 @@ impl CompactLeaves {
     }
 }
 
+/// `write_i8` … `write_u128` of [`Formatter`]: every integer is a leaf written in decimal.
+macro_rules! integer_writers {
+    ($($name:ident: $t:ty),+) => {
+        $(
+            fn $name<W: ?Sized + Write>(&mut self, w: &mut W, value: $t) -> io::Result<()> {
+                self.before_value(w, false)?;
+                write!(w, "{value}")
+            }
+        )+
+    };
+}
+
 impl Formatter for CompactLeaves {
     fn write_null<W: ?Sized + Write>(&mut self, w: &mut W) -> io::Result<()> {
         self.before_value(w, false)?;
@@ -164,49 +176,10 @@ impl Formatter for CompactLeaves {
         w.write_all(if value { b"true" } else { b"false" })
     }
 
-    fn write_i64<W: ?Sized + Write>(&mut self, w: &mut W, value: i64) -> io::Result<()> {
-        self.before_value(w, false)?;
-        write!(w, "{value}")
-    }
-
-    fn write_u64<W: ?Sized + Write>(&mut self, w: &mut W, value: u64) -> io::Result<()> {
-        self.before_value(w, false)?;
-        write!(w, "{value}")
-    }
-
-    fn write_i32<W: ?Sized + Write>(&mut self, w: &mut W, value: i32) -> io::Result<()> {
-        self.write_i64(w, value.into())
-    }
-
-    fn write_u32<W: ?Sized + Write>(&mut self, w: &mut W, value: u32) -> io::Result<()> {
-        self.write_u64(w, value.into())
-    }
-
-    fn write_i16<W: ?Sized + Write>(&mut self, w: &mut W, value: i16) -> io::Result<()> {
-        self.write_i64(w, value.into())
-    }
-
-    fn write_u16<W: ?Sized + Write>(&mut self, w: &mut W, value: u16) -> io::Result<()> {
-        self.write_u64(w, value.into())
-    }
-
-    fn write_i8<W: ?Sized + Write>(&mut self, w: &mut W, value: i8) -> io::Result<()> {
-        self.write_i64(w, value.into())
-    }
-
-    fn write_u8<W: ?Sized + Write>(&mut self, w: &mut W, value: u8) -> io::Result<()> {
-        self.write_u64(w, value.into())
-    }
-
-    fn write_i128<W: ?Sized + Write>(&mut self, w: &mut W, value: i128) -> io::Result<()> {
-        self.before_value(w, false)?;
-        write!(w, "{value}")
-    }
-
-    fn write_u128<W: ?Sized + Write>(&mut self, w: &mut W, value: u128) -> io::Result<()> {
-        self.before_value(w, false)?;
-        write!(w, "{value}")
-    }
+    integer_writers!(
+        write_i8: i8, write_i16: i16, write_i32: i32, write_i64: i64, write_i128: i128,
+        write_u8: u8, write_u16: u16, write_u32: u32, write_u64: u64, write_u128: u128
+    );
 
     fn write_f32<W: ?Sized + Write>(&mut self, w: &mut W, value: f32) -> io::Result<()> {
         self.before_value(w, false)?;
