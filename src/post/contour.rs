@@ -312,17 +312,12 @@ pub fn tension_area(grid: &VertexGrid) -> (f64, f64) {
     positive_region_area(&grid.xs, &grid.ys, &t)
 }
 
-/// Region polygons of the tension zone for filling a map (the outline when the whole plate is
-/// in tension, nothing for a tensionless foundation). Fill with the non-zero rule.
-pub fn tension_fill_loops(grid: &VertexGrid) -> Vec<Vec<[f64; 2]>> {
-    let t = tension_indicator(grid);
-    positive_region_boundary(&grid.xs, &grid.ys, &t)
-}
-
 /// Closed boundary curves of the region `s > 0` of a field on a rectilinear grid
 /// (`xs`, `ys` strictly increasing, `s` row-major with x fastest). Counter-clockwise around the
 /// positive region, closed along the grid outline where the region reaches it; a field
-/// positive everywhere gives the outline itself. Empty for malformed input.
+/// positive everywhere gives the outline itself. Empty for malformed input. On the
+/// [`contact_indicator`] or [`tension_indicator`] of a grid: the polygons that fill the contact
+/// or tension region of a map (non-zero or even-odd rule).
 pub fn positive_region_boundary(xs: &[f64], ys: &[f64], s: &[f64]) -> Vec<Vec<[f64; 2]>> {
     match Field::new(xs, ys, s) {
         Some(f) => f.loops(),
@@ -359,13 +354,6 @@ pub fn contact_boundary(grid: &VertexGrid) -> Vec<Vec<[f64; 2]>> {
 pub fn contact_area(grid: &VertexGrid) -> (f64, f64) {
     let s = contact_indicator(grid);
     positive_region_area(&grid.xs, &grid.ys, &s)
-}
-
-/// Region polygons for filling a map: the curves of [`contact_boundary`], or the outline when
-/// the whole plate is in contact. Fill with the non-zero (or even-odd) rule.
-pub fn contact_fill_loops(grid: &VertexGrid) -> Vec<Vec<[f64; 2]>> {
-    let s = contact_indicator(grid);
-    positive_region_boundary(&grid.xs, &grid.ys, &s)
 }
 
 #[cfg(test)]
@@ -533,7 +521,7 @@ mod tests {
         assert!(contact_boundary(&g).is_empty());
         let (a, f) = contact_area(&g);
         assert!((a - 4.0).abs() < 1e-12 && (f - 1.0).abs() < 1e-12);
-        let fill = contact_fill_loops(&g);
+        let fill = positive_region_boundary(&g.xs, &g.ys, &contact_indicator(&g));
         assert_eq!(fill.len(), 1);
         assert_eq!(fill[0].len(), 5, "the outline rectangle");
 

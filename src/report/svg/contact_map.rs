@@ -167,7 +167,8 @@ pub fn contact_map_svg(r: &RunResult) -> String {
     let grid_ok = r.grid.check().is_ok();
     let (fill_loops, stroke_loops, area, fraction) = if grid_ok {
         let (a, f) = contact_area(&r.grid);
-        (contact_fill_loops(&r.grid), contact_boundary(&r.grid), a, f)
+        let fill = positive_region_boundary(&r.grid.xs, &r.grid.ys, &contact_indicator(&r.grid));
+        (fill, contact_boundary(&r.grid), a, f)
     } else {
         (
             r.summary.contact_boundary.clone(),
@@ -181,7 +182,8 @@ pub fn contact_map_svg(r: &RunResult) -> String {
     let (tension_loops, tension_fraction) = if !bilateral {
         (Vec::new(), 0.0)
     } else if grid_ok {
-        (tension_fill_loops(&r.grid), tension_area(&r.grid).1)
+        let fill = positive_region_boundary(&r.grid.xs, &r.grid.ys, &tension_indicator(&r.grid));
+        (fill, tension_area(&r.grid).1)
     } else {
         (Vec::new(), r.summary.tension_fraction)
     };

@@ -48,9 +48,8 @@
 //! the inner corner that hides the fewest data points.
 
 use super::{ProfileOut, RunResult, VertexGrid};
-use crate::post::contour::{
-    contact_area, contact_boundary, contact_fill_loops, tension_area, tension_fill_loops,
-};
+use crate::post::contact::{contact_indicator, tension_indicator};
+use crate::post::contour::{contact_area, contact_boundary, positive_region_boundary, tension_area};
 use std::fmt::Write;
 
 mod figure;
