@@ -189,11 +189,17 @@ fn silva2001_ex31_lift_off_converges_to_beam_solution() {
     }
 }
 
-/// The paper's mesh (20 × 1), K = 71.68 (Figs. 2–3): the lift-off point within 0.1 % of the
-/// contact length, the nodal reactions within 5 % of the largest (observed 2.7 %: at x = −4.5
-/// the pressure's curvature is not resolved by 0.5-long bilinear pieces), and formulations 1–3
-/// agree
-/// (tests/verification/silva2001_ex31_table1.rs checks the latter to 1e-8).
+/// The paper's mesh (20 × 1), K = 71.68 (Figs. 2–3): the lift-off point and the nodal reactions
+/// against the exact beam solution (formulations 1–3 agree: tests/verification/silva2001_ex31_table1.rs
+/// checks that to 1e-8).
+///
+/// TOLERANCE: mesh-dependent (20 elements; the reference is exact to 1e-13), each about 1.3–1.4×
+/// the observed value (2026-12-22, issue 13; they were 1e-3 and 0.05, which let 2.6× and 1.7×
+/// regressions pass), so that a regression of 2× fails; the values are deterministic to
+/// round-off, so the margin is for legitimate changes of the discretization, not for noise:
+/// lift-off point 5e-4 of the contact length (observed 3.77e-4: x_c −0.67344 vs −0.67181),
+/// nodal reactions 0.04 of the largest (observed 2.86e-2: at x = −4.5 the pressure's curvature
+/// is not resolved by 0.5-long bilinear pieces).
 #[test]
 fn silva2001_ex31_paper_mesh_figs_2_3() {
     let ex = exact(71.68);
@@ -201,7 +207,7 @@ fn silva2001_ex31_paper_mesh_figs_2_3() {
     let f = fem(71.68, 20, &PROBES);
     let e = (f.xc_w - xc).abs() / (xc + A / 2.0);
     println!("paper mesh: x_c FEM {:.5} vs beam {xc:.5} ({e:.2e}); engine area x_c {:.5}", f.xc_w, f.xc_area);
-    assert!(e < 1e-3);
+    assert!(e < 5e-4, "lift-off error {e:.2e}");
     let (xs, _, r) = &f.nodes;
     let rmax = r.iter().fold(0.0f64, |m, v| m.max(*v));
     // the supports carry no foundation unknown: their reaction is reported as zero
@@ -213,7 +219,7 @@ fn silva2001_ex31_paper_mesh_figs_2_3() {
         .fold(0.0, f64::max)
         / rmax;
     println!("paper mesh: nodal reaction error {err:.2e} of the largest");
-    assert!(err < 0.05, "{err:.2e}");
+    assert!(err < 0.04, "{err:.2e}");
 }
 
 /// The paper's Fig. 5 trio at K = 7168 (tensionless / bilateral / no foundation) on nx = 80:
