@@ -1,6 +1,6 @@
 //! The contact indicator: one definition of "in contact", used by every output — the probes'
-//! and the vertex grid's `in_contact` flags (JSON, VTK, the snapshot maps) and the contact area,
-//! fraction and boundary of [`super::contour`].
+//! and the vertex grid's `in_contact` flags (JSON, VTK, the snapshot maps), the contact area,
+//! fraction and boundary of [`super::contour`] and the lift-off bands of the profile figures.
 //!
 //! Every vertex of the [`VertexGrid`] gets a signed value `s` ([`contact_indicator`]):
 //!
@@ -151,13 +151,20 @@ pub fn in_contact(s: &[f64]) -> Vec<bool> {
     s.iter().map(|&v| v > 0.0).collect()
 }
 
-/// Whether the point (x, y) of the plate is in contact: the bilinear interpolant of the vertex
-/// indicator `s` ([`contact_indicator`] of `grid`) over the cell that holds the point is
-/// positive. Points outside the grid are clamped onto it; false for an empty or malformed `s`.
+/// Whether the point (x, y) of the plate is in contact: [`indicator_at`] is positive (false for
+/// an empty or malformed `s`).
 pub fn in_contact_at(grid: &VertexGrid, s: &[f64], x: f64, y: f64) -> bool {
+    indicator_at(grid, s, x, y) > 0.0
+}
+
+/// The indicator at the point (x, y) of the plate: the bilinear interpolant of the vertex
+/// indicator `s` ([`contact_indicator`] of `grid`) over the cell that holds the point. Points
+/// outside the grid are clamped onto it; 0 (the boundary: not in contact) for an empty or
+/// malformed `s`.
+pub fn indicator_at(grid: &VertexGrid, s: &[f64], x: f64, y: f64) -> f64 {
     let (nx, ny) = (grid.nx(), grid.ny());
     if nx < 2 || ny < 2 || s.len() != nx * ny {
-        return false;
+        return 0.0;
     }
     let cell = |c: &[f64], v: f64| -> (usize, f64) {
         let i = c.partition_point(|&t| t <= v).clamp(1, c.len() - 1) - 1;
@@ -166,9 +173,8 @@ pub fn in_contact_at(grid: &VertexGrid, s: &[f64], x: f64, y: f64) -> bool {
     };
     let ((i, tx), (j, ty)) = (cell(&grid.xs, x), cell(&grid.ys, y));
     let v = |a: usize, b: usize| s[grid.index(a, b)];
-    let value = (1.0 - tx) * (1.0 - ty) * v(i, j)
+    (1.0 - tx) * (1.0 - ty) * v(i, j)
         + tx * (1.0 - ty) * v(i + 1, j)
         + tx * ty * v(i + 1, j + 1)
-        + (1.0 - tx) * ty * v(i, j + 1);
-    value > 0.0
+        + (1.0 - tx) * ty * v(i, j + 1)
 }

@@ -111,7 +111,7 @@ pub fn run_files_with(r: &RunResult, vtk: VtkOptions) -> io::Result<Vec<(String,
         used.insert(file.clone());
         let csv = format!("{}.csv", file.strip_suffix(".svg").unwrap_or(&file));
         files.push((csv, super::csv::profile_csv(p)));
-        files.push((file, profile_svg_in(name, p, &r.units)));
+        files.push((file, profile_svg_in(name, p, &r.grid, &r.units)));
     }
     Ok(files)
 }

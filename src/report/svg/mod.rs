@@ -8,7 +8,8 @@
 //!
 //! * [`profile_svg`]: two panels sharing the abscissa, deflection `w` on top (axis **inverted**,
 //!   "down is down": `w` is positive toward the foundation, and the label says so) and the
-//!   contact pressure below, with the lifted stretches of the profile shaded in both. The
+//!   contact pressure below, with the lifted stretches of the profile shaded in both (where the
+//!   contact indicator of [`crate::post::contact`], the contact map's, is negative). The
 //!   abscissa is `x` (or `y`) when the profile runs along that axis, else the distance along the
 //!   profile from its first point. [`profile_moments_svg`] draws `mx`, `my`, `mxy` the same way.
 //! * [`contact_map_svg`]: the plate to scale in plan (x right, y up, i.e. seen from the
@@ -163,11 +164,11 @@ mod tests {
     fn profile_figures() {
         let r = synthetic_result();
         for (name, p) in &r.profiles {
-            let svg = profile_svg(name, p);
+            let svg = profile_svg(name, p, &r.grid);
             assert_well_formed(&svg);
             assert!(svg.contains("positive down"));
             assert!(svg.contains("lift-off"));
-            assert_well_formed(&profile_moments_svg(name, p));
+            assert_well_formed(&profile_moments_svg(name, p, &r.grid));
         }
         let x = &r.profiles["x-axis"];
         let (t, label) = profile_abscissa(x);
@@ -179,11 +180,11 @@ mod tests {
         assert!(label.starts_with("distance"));
         assert!((t[t.len() - 1] - (1.2f64.powi(2) + 1.0).sqrt()).abs() < 1e-12);
         // two lifted stretches at both ends of the x axis
-        let bands = lift_off_bands(&x.x, x);
+        let bands = lift_off_bands(&x.x, x, &r.grid);
         assert_eq!(bands.len(), 2);
         assert_eq!(bands[0].0, -0.6);
         assert_eq!(bands[1].1, 0.6);
-        assert_well_formed(&profile_svg("empty", &ProfileOut::default()));
+        assert_well_formed(&profile_svg("empty", &ProfileOut::default(), &VertexGrid::default()));
     }
 
     #[test]

@@ -2,6 +2,7 @@
 //! ([`profile_moments_svg`]) along a line, lifted stretches shaded.
 
 use super::*;
+use crate::post::contact::{contact_indicator, indicator_at};
 use crate::scene::Units;
 
 /// The abscissa of a profile: `x`, `y`, or distance along it, with its axis label.
@@ -36,32 +37,17 @@ pub(super) fn profile_abscissa(p: &ProfileOut) -> (Vec<f64>, String) {
     }
 }
 
-/// Intervals of the abscissa where the profile is lifted off (same indicator as the contact
-/// map, interpolated linearly between samples).
-pub(super) fn lift_off_bands(t: &[f64], p: &ProfileOut) -> Vec<(f64, f64)> {
-    let n = t.len().min(p.reaction.len()).min(p.gap.len()).min(p.w.len());
+/// Intervals of the abscissa `t` where the profile is lifted off: where the contact indicator of
+/// the contact map ([`crate::post::contact::contact_indicator`] of `grid`, interpolated at the
+/// samples by [`crate::post::contact::indicator_at`]) is negative, with the crossings
+/// interpolated linearly between samples. Empty for a grid that fails [`VertexGrid::check`].
+pub(super) fn lift_off_bands(t: &[f64], p: &ProfileOut, grid: &VertexGrid) -> Vec<(f64, f64)> {
+    let n = t.len().min(p.x.len()).min(p.y.len());
     if n == 0 {
         return Vec::new();
     }
-    let fin = |v: f64| if v.is_finite() { v } else { 0.0 };
-    let (mut sr, mut sw, mut mr, mut mg) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
-    for i in 0..n {
-        let r = fin(p.reaction[i]).abs();
-        if r > 0.0 {
-            sr += r;
-            sw += fin(p.w[i]).abs();
-        }
-        mr = mr.max(r);
-        mg = mg.max(fin(p.gap[i]));
-    }
-    let k = if sr > 0.0 && sw > 0.0 {
-        sr / sw
-    } else if mr > 0.0 && mg > 0.0 {
-        mr / mg
-    } else {
-        mr.max(1.0)
-    };
-    let s: Vec<f64> = (0..n).map(|i| fin(p.reaction[i]).abs() / k - fin(p.gap[i])).collect();
+    let indicator = contact_indicator(grid);
+    let s: Vec<f64> = (0..n).map(|i| indicator_at(grid, &indicator, p.x[i], p.y[i])).collect();
     let lifted = |v: f64| v < 0.0;
     let mut bands = Vec::new();
     let mut start: Option<f64> = if lifted(s[0]) { Some(t[0]) } else { None };
@@ -98,9 +84,10 @@ pub(super) fn profile_subtitle(p: &ProfileOut) -> String {
 }
 
 /// Deflection (top, axis inverted: positive down) and contact pressure (bottom) along one
-/// profile, lifted stretches shaded. See the module docs.
-pub fn profile_svg(name: &str, p: &ProfileOut) -> String {
-    profile_svg_in(name, p, &Units::default())
+/// profile, lifted stretches shaded (the contact indicator of `grid`, the run's vertex grid). See
+/// the module docs.
+pub fn profile_svg(name: &str, p: &ProfileOut, grid: &VertexGrid) -> String {
+    profile_svg_in(name, p, grid, &Units::default())
 }
 
 /// The abscissa label of a profile with the length unit after its first word (`x [m]   (along
@@ -117,10 +104,10 @@ fn abscissa_label(label: &str, units: &Units) -> String {
 }
 
 /// [`profile_svg`] with the axes labelled in `units`.
-pub fn profile_svg_in(name: &str, p: &ProfileOut, units: &Units) -> String {
+pub fn profile_svg_in(name: &str, p: &ProfileOut, grid: &VertexGrid, units: &Units) -> String {
     let (t, xlabel) = profile_abscissa(p);
     let xlabel = abscissa_label(&xlabel, units);
-    let bands = lift_off_bands(&t, p);
+    let bands = lift_off_bands(&t, p, grid);
     let band_label = "lift-off".to_string();
     let upper = Panel {
         x: Axis::linear(&xlabel).tight(),
@@ -162,15 +149,15 @@ pub fn profile_svg_in(name: &str, p: &ProfileOut, units: &Units) -> String {
 }
 
 /// Bending moments `mx`, `my` and twisting moment `mxy` along one profile (sagging positive).
-pub fn profile_moments_svg(name: &str, p: &ProfileOut) -> String {
-    profile_moments_svg_in(name, p, &Units::default())
+pub fn profile_moments_svg(name: &str, p: &ProfileOut, grid: &VertexGrid) -> String {
+    profile_moments_svg_in(name, p, grid, &Units::default())
 }
 
 /// [`profile_moments_svg`] with the axes labelled in `units`.
-pub fn profile_moments_svg_in(name: &str, p: &ProfileOut, units: &Units) -> String {
+pub fn profile_moments_svg_in(name: &str, p: &ProfileOut, grid: &VertexGrid, units: &Units) -> String {
     let (t, xlabel) = profile_abscissa(p);
     let xlabel = abscissa_label(&xlabel, units);
-    let bands = lift_off_bands(&t, p);
+    let bands = lift_off_bands(&t, p, grid);
     let panel = Panel {
         x: Axis::linear(&xlabel).tight(),
         y: Axis::linear(&units.label("moment per unit length", "moment")),
