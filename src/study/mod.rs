@@ -165,6 +165,14 @@ pub struct StageTimes {
     pub total: f64,
 }
 
+impl StageTimes {
+    /// The stage times in the column order of the study's tables (Markdown `assemble s` …
+    /// `total s`, CSV `assemble_s` … `total_s`).
+    pub fn columns(&self) -> [f64; 6] {
+        [self.assemble, self.build, self.lcp, self.other, self.post, self.total]
+    }
+}
+
 /// One row of the study: a mesh, a formulation and a solver.
 #[derive(Debug, Clone, PartialEq)]
 pub struct StudyRow {

@@ -122,20 +122,17 @@ impl StudyReport {
             match &r.solved {
                 Some(v) => {
                     let t = &v.times;
+                    let _ = write!(
+                        s,
+                        "{head} {} | {} | {} | {} | {} |",
+                        v.symmetry, v.dofs, v.contact_nodes, v.lcp_order, v.pivots
+                    );
+                    for x in t.columns() {
+                        let _ = write!(s, " {} |", sig(x));
+                    }
                     let _ = writeln!(
                         s,
-                        "{head} {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
-                        v.symmetry,
-                        v.dofs,
-                        v.contact_nodes,
-                        v.lcp_order,
-                        v.pivots,
-                        sig(t.assemble),
-                        sig(t.build),
-                        sig(t.lcp),
-                        sig(t.other),
-                        sig(t.post),
-                        sig(t.total),
+                        " {} | {} |",
                         v.repeats,
                         if v.solver != "none" && v.solver != r.solver.as_str() {
                             format!("solved by {}; {}", v.solver, r.note)
@@ -215,20 +212,21 @@ impl StudyReport {
                     let t = &v.times;
                     let _ = write!(
                         s,
-                        ",true,{},{},{},{},{},{},{},{:e},{:e},{:e},{:e},{:e},{:e},{},{}",
+                        ",true,{},{},{},{},{},{},{}",
                         v.symmetry,
                         v.dofs,
                         v.contact_nodes,
                         v.formulation.map_or("none".into(), |f| f.to_string()),
                         v.solver,
                         v.lcp_order,
-                        v.pivots,
-                        t.assemble,
-                        t.build,
-                        t.lcp,
-                        t.other,
-                        t.post,
-                        t.total,
+                        v.pivots
+                    );
+                    for x in t.columns() {
+                        let _ = write!(s, ",{x:e}");
+                    }
+                    let _ = write!(
+                        s,
+                        ",{},{}",
                         v.repeats,
                         v.max_error().map_or(String::new(), |e| format!("{e:e}"))
                     );
