@@ -204,17 +204,12 @@ impl System {
                 ny: model.ny,
             };
             let (young, poisson) = (scene.foundation.young, scene.foundation.poisson);
+            let mirror = (model.mirror.x, model.mirror.y);
             if matrix_free {
                 // the vertex-bilinear pressure only (run::matrix_free_reason)
                 let vertices = half_space::contact_vertices(&model.vertex_contact);
-                t_op = Some(Box::new(half_space_fft::FftFlexibility::new(
-                    &grid,
-                    young,
-                    poisson,
-                    model.mirror.x,
-                    model.mirror.y,
-                    &vertices,
-                )));
+                let surface = half_space::Surface::new(&grid, young, poisson, mirror, &vertices);
+                t_op = Some(Box::new(half_space_fft::FftFlexibility::new(&surface)));
             } else {
                 let tm = if per_element {
                     // one constant pressure per element (src/foundation/element_pressure.rs)
@@ -229,7 +224,9 @@ impl System {
                     )
                 } else {
                     let vertices = half_space::contact_vertices(&model.vertex_contact);
-                    half_space::flexibility(&grid, young, poisson, model.mirror.x, model.mirror.y, &vertices)
+                    half_space::flexibility(&half_space::Surface::new(
+                        &grid, young, poisson, mirror, &vertices,
+                    ))
                 };
                 t.entries.reserve(nc * nc);
                 for j in 0..nc {

@@ -144,7 +144,13 @@ mod tests {
             assert!((sq - sf).abs() < 1e-12 * sf, "{sq} vs {sf}");
         }
         // sum of all entries = sum of all entries of the bilinear T (both are ∫∫ 1/ρ over the plate)
-        let tb = super::super::half_space::flexibility(&full, 2.0, 0.3, false, false, &full.all_vertices());
+        let tb = super::super::half_space::flexibility(&super::super::half_space::Surface::new(
+            &full,
+            2.0,
+            0.3,
+            (false, false),
+            &full.all_vertices(),
+        ));
         let s0: f64 = (0..64).flat_map(|e| (0..64).map(move |f| (e, f))).map(|(e, f)| tf[(e, f)]).sum();
         let n = full.n_vertices();
         let s1: f64 = (0..n).flat_map(|e| (0..n).map(move |f| (e, f))).map(|(e, f)| tb[(e, f)]).sum();

@@ -276,17 +276,48 @@ pub fn tributary_weights(grid: &VertexGridSpec, vertices: &[usize]) -> Vec<f64> 
         .collect()
 }
 
-/// The half-space flexibility matrix $T$ (Galerkin, eq. 22) over the listed vertices, with the
-/// default [`Quadrature`]. See [`flexibility_with`].
-pub fn flexibility(
-    grid: &VertexGridSpec,
-    young: f64,
-    poisson: f64,
-    mirror_x: bool,
-    mirror_y: bool,
-    vertices: &[usize],
-) -> Mat<f64> {
-    flexibility_with(grid, young, poisson, mirror_x, mirror_y, vertices, &Quadrature::default())
+/// What the half-space flexibility of a structured grid depends on: the vertex grid, the
+/// half-space's material ($E_b$, $\nu_b$), the mirror planes of the modelled part and the
+/// vertices that carry a pressure unknown (row/column $k$ of $T$ belongs to `vertices[k]`,
+/// [`VertexGridSpec`] numbering; the others, e.g. supported vertices, carry no pressure). The
+/// dense [`flexibility`] and the matrix-free [`super::half_space_fft::FftFlexibility`] take it.
+///
+/// `mirror_x`: the region is the half $x \ge 0$ of a plate symmetric about $x = 0$ and the
+/// pressure's mirror image is included; likewise `mirror_y`.
+#[derive(Debug, Clone, Copy)]
+pub struct Surface<'a> {
+    /// the structured vertex grid of the modelled part
+    pub grid: VertexGridSpec,
+    /// Young's modulus of the half-space
+    pub young: f64,
+    /// Poisson's ratio of the half-space
+    pub poisson: f64,
+    /// the plane x = 0 is a mirror plane
+    pub mirror_x: bool,
+    /// the plane y = 0 is a mirror plane
+    pub mirror_y: bool,
+    /// the vertices carrying a pressure unknown, in the unknowns' order
+    pub vertices: &'a [usize],
+}
+
+impl<'a> Surface<'a> {
+    /// The half-space under `grid` with the material, the mirror planes `(x, y)` and the
+    /// pressure vertices.
+    pub fn new(
+        grid: &VertexGridSpec,
+        young: f64,
+        poisson: f64,
+        mirror: (bool, bool),
+        vertices: &'a [usize],
+    ) -> Self {
+        Surface { grid: *grid, young, poisson, mirror_x: mirror.0, mirror_y: mirror.1, vertices }
+    }
+}
+
+/// The half-space flexibility matrix $T$ (Galerkin, eq. 22) of a [`Surface`], with the default
+/// [`Quadrature`]. See [`flexibility_with`].
+pub fn flexibility(surface: &Surface) -> Mat<f64> {
+    flexibility_with(surface, &Quadrature::default())
 }
 
 /// Corner positions of the corner functions relative to the element's lower-left vertex.
@@ -295,25 +326,14 @@ pub(crate) const CORNER: [(i64, i64); 4] = [(0, 0), (1, 0), (1, 1), (0, 1)];
 const SIGMA: [[usize; 4]; 4] = [[0, 1, 2, 3], [1, 0, 3, 2], [3, 2, 1, 0], [2, 3, 0, 1]];
 
 /// The half-space flexibility matrix $T_{kl} = \kappa\int_\Omega\int_\Omega H_{v_k} H_{v_l}/\rho$
-/// (plus the mirror images), dense $n_c\times n_c$ with $n_c$ = `vertices.len()`; row/column $k$
-/// belongs to vertex `vertices[k]` ([`VertexGridSpec`] numbering; the vertices that carry no
-/// pressure unknown, e.g. supported ones, are simply left out — their pressure is zero).
-///
-/// `mirror_x`: the region is the half $x \ge 0$ of a plate symmetric about $x = 0$ and the
-/// pressure's mirror image is included; likewise `mirror_y`.
+/// (plus the mirror images), dense $n_c\times n_c$ with $n_c$ = `surface.vertices.len()`, row/column
+/// $k$ belonging to vertex `surface.vertices[k]` ([`Surface`]).
 ///
 /// # Panics
 /// If a mirror plane is not the grid's first vertex line ($x_0 = 0$ resp. $y_0 = 0$), if a
 /// vertex index is out of range, or if the grid is empty or a parameter is not positive.
-pub fn flexibility_with(
-    grid: &VertexGridSpec,
-    young: f64,
-    poisson: f64,
-    mirror_x: bool,
-    mirror_y: bool,
-    vertices: &[usize],
-    quad: &Quadrature,
-) -> Mat<f64> {
+pub fn flexibility_with(surface: &Surface, quad: &Quadrature) -> Mat<f64> {
+    let Surface { ref grid, young, poisson, mirror_x, mirror_y, vertices } = *surface;
     let (nx, ny) = (grid.nx, grid.ny);
     assert!(nx > 0 && ny > 0 && grid.hx > 0.0 && grid.hy > 0.0, "empty grid");
     assert!(young > 0.0 && poisson > -1.0 && poisson <= 0.5, "invalid half-space material");

@@ -33,7 +33,7 @@
 //! kernels (65 MB for a 252 × 252 full-plate grid); the pair table itself is the dense
 //! assembly's ($O(f_xf_y)$ element pairs).
 
-use super::half_space::{compliance, PairTable, Quadrature, VertexGridSpec, CORNER};
+use super::half_space::{compliance, PairTable, Quadrature, Surface, VertexGridSpec, CORNER};
 use rustfft::num_complex::Complex;
 use rustfft::{Fft, FftPlanner};
 use std::sync::Arc;
@@ -68,17 +68,10 @@ pub struct FftFlexibility {
 }
 
 impl FftFlexibility {
-    /// The operator over the listed vertices (the numbering of
-    /// [`super::half_space::flexibility`]), with the default [`Quadrature`] of the element-pair
+    /// The operator of a [`Surface`] (the unknowns of [`super::half_space::flexibility`]), with the default [`Quadrature`] of the element-pair
     /// kernels (the one the engine's dense T uses; no other is ever asked for on this path).
-    pub fn new(
-        grid: &VertexGridSpec,
-        young: f64,
-        poisson: f64,
-        mirror_x: bool,
-        mirror_y: bool,
-        vertices: &[usize],
-    ) -> Self {
+    pub fn new(surface: &Surface) -> Self {
+        let Surface { ref grid, young, poisson, mirror_x, mirror_y, vertices } = *surface;
         let quad = &Quadrature::default();
         let fx = grid.nx * if mirror_x { 2 } else { 1 };
         let fy = grid.ny * if mirror_y { 2 } else { 1 };

@@ -8,7 +8,7 @@ use faer::linalg::solvers::Solve;
 use faer::{Mat, Side};
 use tensionless::analytical::love;
 use tensionless::foundation::half_space::{
-    self, compliance, element_pair, flexibility, flexibility_with, tributary_weights, Quadrature,
+    self, compliance, element_pair, flexibility, flexibility_with, tributary_weights, Quadrature, Surface,
     VertexGridSpec,
 };
 
@@ -88,7 +88,7 @@ fn t_is_symmetric_and_positive_definite() {
     println!("\n{:<30} {:>5} {:>12} {:>12} {:>10}", "case", "n_c", "λ_min", "λ_max", "cond");
     for (name, g, mx, my) in cases {
         let v = g.all_vertices();
-        let t = flexibility(&g, 30e6, 0.15, mx, my, &v);
+        let t = flexibility(&Surface::new(&g, 30e6, 0.15, (mx, my), &v));
         for i in 0..t.nrows() {
             for j in 0..i {
                 assert_eq!(t[(i, j)], t[(j, i)], "{name}: T not symmetric at ({i},{j})");
@@ -121,10 +121,10 @@ fn t_is_symmetric_and_positive_definite() {
 fn vertex_subsets_and_order() {
     let g = plate_part(2.0, 2.0, 8, 8, true, true);
     let all = g.all_vertices();
-    let t = flexibility(&g, 1.0, 0.3, true, true, &all);
+    let t = flexibility(&Surface::new(&g, 1.0, 0.3, (true, true), &all));
     // drop the outer edge x = lx/2 (as if simply supported), and reverse the order
     let sub: Vec<usize> = all.iter().copied().filter(|&v| g.lattice(v).0 != g.nx).rev().collect();
-    let ts = flexibility(&g, 1.0, 0.3, true, true, &sub);
+    let ts = flexibility(&Surface::new(&g, 1.0, 0.3, (true, true), &sub));
     for (k, &vk) in sub.iter().enumerate() {
         for (l, &vl) in sub.iter().enumerate() {
             assert_eq!(ts[(k, l)], t[(vk, vl)]);
@@ -180,7 +180,7 @@ fn uniform_pressure_galerkin_settlement_is_exact() {
     ];
     for (name, g, mx, my, loaded) in cases {
         let v = g.all_vertices();
-        let tr = &flexibility(&g, e, nu, mx, my, &v) * &ones(v.len());
+        let tr = &flexibility(&Surface::new(&g, e, nu, (mx, my), &v)) * &ones(v.len());
         let reference = weighted_love(&g, loaded, e, nu);
         let scale = reference.iter().cloned().fold(0.0, f64::max);
         let err = (0..v.len()).map(|i| (tr[(i, 0)] - reference[i]).abs()).fold(0.0, f64::max) / scale;
@@ -219,7 +219,7 @@ fn uniform_pressure_nodal_settlements_converge() {
         for n in [4usize, 8, 16, 32] {
             let g = plate_part(lx, ly, n, n, false, false);
             let v = g.all_vertices();
-            let tr = &flexibility(&g, e, nu, false, false, &v) * &ones(v.len());
+            let tr = &flexibility(&Surface::new(&g, e, nu, (false, false), &v)) * &ones(v.len());
             let w = tributary_weights(&g, &v);
             let s = mass(&g).llt(Side::Lower).unwrap().solve(&tr);
             let (c, kc) = (g.index(n / 2, n / 2), g.index(0, 0));
@@ -271,13 +271,13 @@ fn mirror_images_reproduce_full_model() {
     let full = plate_part(lx, ly, n, n, false, false);
     let fv = full.all_vertices();
     let fr: Vec<f64> = fv.iter().map(|&v| full.coords(v)).map(|p| pressure(p[0], p[1])).collect();
-    let fs = &flexibility(&full, 1.0, 0.2, false, false, &fv) * &col(&fr);
+    let fs = &flexibility(&Surface::new(&full, 1.0, 0.2, (false, false), &fv)) * &col(&fr);
     let fw = tributary_weights(&full, &fv);
     for (mx, my) in [(true, false), (false, true), (true, true)] {
         let part = plate_part(lx, ly, n, n, mx, my);
         let pv = part.all_vertices();
         let pr: Vec<f64> = pv.iter().map(|&v| part.coords(v)).map(|p| pressure(p[0], p[1])).collect();
-        let ps = &flexibility(&part, 1.0, 0.2, mx, my, &pv) * &col(&pr);
+        let ps = &flexibility(&Surface::new(&part, 1.0, 0.2, (mx, my), &pv)) * &col(&pr);
         let pw = tributary_weights(&part, &pv);
         let mut err: f64 = 0.0;
         for (k, &v) in pv.iter().enumerate() {
@@ -301,7 +301,7 @@ fn punch_coefficient(nq: usize, e: f64, nu: f64) -> (f64, Vec<f64>) {
     let a = 1.0;
     let g = grid(0.0, 0.0, a, a, nq, nq);
     let v = g.all_vertices();
-    let t = flexibility(&g, e, nu, true, true, &v);
+    let t = flexibility(&Surface::new(&g, e, nu, (true, true), &v));
     let w = tributary_weights(&g, &v);
     let r = t.llt(Side::Lower).expect("T is SPD").solve(&col(&w));
     let p = 4.0 * (0..v.len()).map(|i| w[i] * r[(i, 0)]).sum::<f64>();
@@ -401,9 +401,9 @@ fn far_rule_matches_near_rule_at_threshold() {
 fn t_converged_in_quadrature() {
     let g = plate_part(2.0, 2.0, 16, 16, true, true);
     let v = g.all_vertices();
-    let t = flexibility(&g, 1.0, 0.0, true, true, &v);
+    let t = flexibility(&Surface::new(&g, 1.0, 0.0, (true, true), &v));
     let q = Quadrature { near_points: 64, far_points: 8, far_separation: 3.0 };
-    let t2 = flexibility_with(&g, 1.0, 0.0, true, true, &v, &q);
+    let t2 = flexibility_with(&Surface::new(&g, 1.0, 0.0, (true, true), &v), &q);
     let scale = (0..v.len()).map(|i| t[(i, i)]).fold(0.0, f64::max);
     let mut err: f64 = 0.0;
     for i in 0..v.len() {
@@ -414,7 +414,7 @@ fn t_converged_in_quadrature() {
     println!("T(default) vs T(finer quadrature): {:.1e} of max diagonal", err / scale);
     assert!(err < 1e-11 * scale);
     // κ scaling
-    let t3 = flexibility(&g, 2.0, 0.45, true, true, &v);
+    let t3 = flexibility(&Surface::new(&g, 2.0, 0.45, (true, true), &v));
     let ratio = compliance(2.0, 0.45) / compliance(1.0, 0.0);
     assert!((t3[(3, 7)] - ratio * t[(3, 7)]).abs() < 1e-15 * t[(3, 7)].abs());
 }
@@ -429,7 +429,7 @@ fn timing() {
         let g = if mx { grid(0.0, 0.0, 1.0, 1.0, n, n) } else { grid(-1.0, -1.0, 2.0, 2.0, n, n) };
         let v = g.all_vertices();
         let t0 = std::time::Instant::now();
-        let t = flexibility(&g, 1.0, 0.3, mx, my, &v);
+        let t = flexibility(&Surface::new(&g, 1.0, 0.3, (mx, my), &v));
         let build = t0.elapsed().as_secs_f64();
         let t1 = std::time::Instant::now();
         let ok = t.llt(Side::Lower).is_ok();

@@ -12,7 +12,7 @@
 //! element-pair integrals; the FFT adds a round-off of about ε log₂(N) per transform times the
 //! size of the kernel sums (measured: ≤ 4e-15, printed with `--nocapture`).
 
-use tensionless::foundation::half_space::{flexibility, VertexGridSpec};
+use tensionless::foundation::half_space::{flexibility, Surface, VertexGridSpec};
 use tensionless::foundation::half_space_fft::FftFlexibility;
 
 /// splitmix64 pseudo-random numbers in [−0.5, 1) (a pressure mostly positive, some negative)
@@ -64,8 +64,8 @@ fn check(n: usize, every_column: bool) -> f64 {
         let vertices: Vec<usize> =
             grid.all_vertices().into_iter().filter(|&v| !(drop_edge && grid.lattice(v).0 == nx)).collect();
         let (young, poisson) = (3.0, 0.3);
-        let t = flexibility(&grid, young, poisson, mx, my, &vertices);
-        let op = FftFlexibility::new(&grid, young, poisson, mx, my, &vertices);
+        let t = flexibility(&Surface::new(&grid, young, poisson, (mx, my), &vertices));
+        let op = FftFlexibility::new(&Surface::new(&grid, young, poisson, (mx, my), &vertices));
         let nc = vertices.len();
         let cols: Vec<Vec<f64>> = if every_column {
             (0..nc).map(|k| (0..nc).map(|i| if i == k { 1.0 } else { 0.0 }).collect()).collect()

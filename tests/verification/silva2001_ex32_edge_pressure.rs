@@ -98,7 +98,7 @@ fn punch_row(n: usize, pressure: Pressure) -> Vec<f64> {
     let (t, w, row): (faer::Mat<f64>, Vec<f64>, Vec<usize>) = match pressure {
         Pressure::Bilinear => {
             let v = grid.all_vertices();
-            let t = half_space::flexibility(&grid, 1.0, 0.0, true, true, &v);
+            let t = half_space::flexibility(&half_space::Surface::new(&grid, 1.0, 0.0, (true, true), &v));
             (t, half_space::tributary_weights(&grid, &v), (n / 2..=n).collect())
         }
         _ => {
