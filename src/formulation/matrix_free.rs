@@ -21,12 +21,17 @@
 //! g_i < 0\}$, until $C$ repeats. A set that repeats satisfies every condition of eq. (24) up to
 //! the inner tolerance — the certificate ([`crate::certificate`]) then checks them in the
 //! user's units. More than [`Settings::max_outer`] sets is a typed error, never an answer.
-//! The inner solves are **inexact** while the set moves (an inexact semismooth Newton method):
-//! the first to [`Settings::loose_tolerance`], each new set ten times tighter, down to
-//! [`Settings::tolerance`]; a set that repeats before that is solved again to
-//! [`Settings::tolerance`] and looked at once more, so only a set that repeats under the tight
-//! tolerance ends the loop (ex32-point-g300 at n_c = 16129: 454 CG iterations against 582 with
-//! every set exact; a fixed loose tolerance made the sets cycle on the nodes it does not resolve).
+//! The inner solves are **inexact** while the set moves (an inexact semismooth Newton method
+//! whose forcing term is proportional to the size of the last step, as in Eisenstat & Walker
+//! 1996): the first to [`Settings::loose_tolerance`] $\tau_0$, set $k$ to
+//! $\tau_k = \min(\tau_{k-1},\ \tau_0\,c_k/n_c)$ with $c_k$ the nodes that changed side in the
+//! last update, never below [`Settings::tolerance`] — a set that moved a little is solved
+//! tightly, one that will move a lot again is not. A set that repeats before that is solved
+//! again to [`Settings::tolerance`] and looked at once more, and every set after it is solved
+//! to that tolerance, so only a set that repeats under the tight tolerance ends the loop.
+//! ex32-point-g300 at n_c = 16129: the same 17 sets, 206 CG iterations (benches/README-half-space.md);
+//! with each set ten times tighter than the last 455, and with a fixed loose tolerance the sets
+//! cycled on the nodes it does not resolve.
 //!
 //! **Inner solve: projected preconditioned conjugate gradients** (Gould, Hribar & Nocedal 2001)
 //! on $\tilde P_{CC}$ with the balance as a linear constraint. The preconditioner $B \approx
@@ -66,8 +71,9 @@ pub const SOLVER_NAME: &str = "active-set-cg";
 pub struct Settings {
     /// inner stopping tolerance: gap on the set relative to max(‖P̃ r‖∞, ‖H̃‖∞) on the set
     pub tolerance: f64,
-    /// the looser inner tolerance of the sets before the first repeat (inexact semismooth
-    /// Newton, module docs); at most `tolerance` means every set is solved to `tolerance`
+    /// the inner tolerance τ₀ of the first set, and the constant of the later ones' τ₀ c/n_c
+    /// before the first repeat (inexact semismooth Newton, module docs); at most `tolerance`
+    /// means every set is solved to `tolerance`
     pub loose_tolerance: f64,
     /// at most this many active sets
     pub max_outer: usize,
@@ -257,7 +263,7 @@ pub fn solve(
             if tol <= settings.tolerance {
                 break;
             }
-            // the set repeated under the loose tolerance: solve it (warm) to the tight one and
+            // the set repeated under a loose tolerance: solve it (warm) to the tight one and
             // look again — only a set that repeats under `tolerance` ends the loop
             tol = settings.tolerance;
             continue;
@@ -266,15 +272,16 @@ pub fn solve(
             info.status = Status::OuterMaxIterations;
             break;
         }
+        let changed = (0..nc).filter(|&i| next[i] != active[i]).count();
         for i in 0..nc {
             if !next[i] {
                 r[i] = 0.0;
             }
         }
         active = next;
-        // each new set is solved ten times tighter (the loose sets alone can cycle on the nodes
-        // whose sign the loose solve does not resolve)
-        tol = (tol * 0.1).max(settings.tolerance);
+        // the forcing term: proportional to the share of nodes that changed side, never looser
+        // than the last set's (so after a repeat every set is solved to `tolerance`)
+        tol = tol.min(settings.loose_tolerance * changed as f64 / nc as f64).max(settings.tolerance);
     }
     info.contact = active.iter().filter(|&&a| a).count();
     info.solve_seconds = t0.elapsed().as_secs_f64() - setup_seconds;
