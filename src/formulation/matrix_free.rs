@@ -294,7 +294,11 @@ pub fn solve(
     }
     // the fields from the pressures, then two steps of iterative refinement on the full
     // system's residuals (u kept as an unknown, as in [`super::condensed`]): the iterations
-    // used the unrefined K⁺, whose forward error the physical gap would show
+    // used the unrefined K⁺, whose forward error the physical gap would show. Each correction
+    // is solved to √tolerance of its own residual: two such steps reduce a residual that is
+    // already at the inner tolerance by 10⁻⁶ each, below round-off (to `tolerance` they cost 61
+    // of 267 CG iterations on ex32-point-g300 252²)
+    let refine_tolerance = settings.tolerance.sqrt();
     let nf = sys.R.len();
     let atr = sys.A.tmul_vec(&r);
     let f: Vec<f64> = sys.R.iter().zip(&atr).map(|(a, b)| a - b).collect();
@@ -312,7 +316,7 @@ pub fn solve(
         let bres: Vec<f64> = (0..G.len()).map(|k| b[k] - dot(&proj.g[k], &r)).collect();
         let mut dr = vec![0.0; nc];
         let Some(da) =
-            pcg(&p, &proj, &active, &h, &bres, &mut dr, settings.tolerance, settings.max_inner, &mut info)
+            pcg(&p, &proj, &active, &h, &bres, &mut dr, refine_tolerance, settings.max_inner, &mut info)
         else {
             break;
         };
