@@ -29,9 +29,9 @@
 //! tightly, one that will move a lot again is not. A set that repeats before that is solved
 //! again to [`Settings::tolerance`] and looked at once more, and every set after it is solved
 //! to that tolerance, so only a set that repeats under the tight tolerance ends the loop.
-//! ex32-point-g300 at n_c = 16129: the same 17 sets, 206 CG iterations (benches/README-half-space.md);
-//! with each set ten times tighter than the last 455, and with a fixed loose tolerance the sets
-//! cycled on the nodes it does not resolve.
+//! ex32-point-g300 at n_c = 16129: the same 17 sets, 236 CG iterations in all (206 in the sets;
+//! benches/README-half-space.md) against 455 with each set ten times tighter than the last; with
+//! a fixed loose tolerance the sets cycled on the nodes it does not resolve.
 //!
 //! **Inner solve: projected preconditioned conjugate gradients** (Gould, Hribar & Nocedal 2001)
 //! on $\tilde P_{CC}$ with the balance as a linear constraint. The preconditioner $B \approx
@@ -295,9 +295,9 @@ pub fn solve(
     // the fields from the pressures, then two steps of iterative refinement on the full
     // system's residuals (u kept as an unknown, as in [`super::condensed`]): the iterations
     // used the unrefined K⁺, whose forward error the physical gap would show. Each correction
-    // is solved to √tolerance of its own residual: two such steps reduce a residual that is
-    // already at the inner tolerance by 10⁻⁶ each, below round-off (to `tolerance` they cost 61
-    // of 267 CG iterations on ex32-point-g300 252²)
+    // is solved to √tolerance relative to its own residual: after two steps the error left is
+    // 10⁻¹² of the first correction, itself the small forward error of the unrefined path (to
+    // `tolerance` the corrections took 61 of 267 CG iterations on ex32-point-g300 252²)
     let refine_tolerance = settings.tolerance.sqrt();
     let nf = sys.R.len();
     let atr = sys.A.tmul_vec(&r);
