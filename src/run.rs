@@ -196,13 +196,48 @@ pub fn analyse_on(scene: &Scene, options: &Options, path: HalfSpacePath) -> Resu
     }
     seconds.assemble = t0.elapsed().as_secs_f64();
     if let (Some(why), Some(op)) = (&free_why, system.T_op.as_deref()) {
+        // the first set and pressures from a coarser mesh (grid sequencing, [`coarse`]); from
+        // every node when there is no prediction or the solve from it failed
+        let pred = if tensionless && options.coarse_start {
+            progress.stage("predicting the contact set and pressures on a coarser mesh");
+            coarse::predict(scene, options, &model, &system)
+        } else {
+            None
+        };
+        seconds.warm_start = pred.as_ref().map_or(0.0, |p| p.seconds);
         progress.stage("matrix-free half-space: active set with projected conjugate gradients");
-        let (fields, info) =
-            matrix_free::solve(&model, &system, op, tensionless, &matrix_free::Settings::default())?;
+        let settings = matrix_free::Settings::default();
+        let mut start_note = String::new();
+        let (fields, info) = match &pred {
+            Some(p) => {
+                let start = matrix_free::Start { set: &p.set, r: &p.pressures };
+                match matrix_free::solve(&model, &system, op, tensionless, Some(start), &settings) {
+                    Ok((fields, mut info)) => {
+                        info.levels = p.levels.clone();
+                        start_note = format!(
+                            "; first set ({} of {} nodes) and pressures predicted on coarser meshes ({})",
+                            p.set.iter().filter(|&&c| c).count(),
+                            p.set.len(),
+                            coarse::describe(&p.levels)
+                        );
+                        (fields, info)
+                    }
+                    Err(e) => {
+                        start_note = format!(
+                            "; from the coarse prediction ({}) it failed ({}), so it started again from every node",
+                            coarse::describe(&p.levels),
+                            short(&e)
+                        );
+                        matrix_free::solve(&model, &system, op, tensionless, None, &settings)?
+                    }
+                }
+            }
+            None => matrix_free::solve(&model, &system, op, tensionless, None, &settings)?,
+        };
         let reason = format!(
             "{why}: formulation 2 on the pressures (P = A K⁺ Aᵀ + T, K factorized once, T applied by FFT \
              convolution, no n_c² array), primal–dual active set with projected conjugate gradients: {} \
-             active set(s), {} CG iterations, {} of {} nodes in contact",
+             active set(s), {} CG iterations, {} of {} nodes in contact{start_note}",
             info.outer,
             info.inner,
             info.contact,
@@ -235,7 +270,8 @@ pub fn analyse_on(scene: &Scene, options: &Options, path: HalfSpacePath) -> Resu
     let mut active_set = None;
     // the sparse active-set solver (Winkler springs, many contact nodes; refused here, before any
     // solve, when the scene asks for it and cannot use it)
-    let sparse = if tensionless { formulation::active_set::choose(scene, system.weights.len())? } else { None };
+    let sparse =
+        if tensionless { formulation::active_set::choose(scene, system.weights.len())? } else { None };
     // first from the contact set of a coarser mesh (grid sequencing, [`coarse`]): no bilateral
     // factorization at all; the bilateral start below when there is no prediction or it failed
     let mut warm_failed = None;
@@ -325,7 +361,8 @@ pub fn analyse_on(scene: &Scene, options: &Options, path: HalfSpacePath) -> Resu
                         &mut seconds,
                     )?;
                     rigid_rank = solved.rigid_rank;
-                    let mut reason = if solved.log.is_empty() { why } else { format!("{why}; {}", solved.log) };
+                    let mut reason =
+                        if solved.log.is_empty() { why } else { format!("{why}; {}", solved.log) };
                     if let Some(log) = &active_set {
                         reason = format!(
                             "the active-set solver ended {} ({}): handed over to the reference path; {reason}",
@@ -795,7 +832,11 @@ pub fn report_with(scene: &Scene, a: &Analysis, node_grid: bool) -> RunResult {
                 coarse_levels: i
                     .levels
                     .iter()
-                    .map(|l| crate::report::CoarseLevelOut { nx: l.mesh.0, ny: l.mesh.1, iterations: l.iterations })
+                    .map(|l| crate::report::CoarseLevelOut {
+                        nx: l.mesh.0,
+                        ny: l.mesh.1,
+                        iterations: l.iterations,
+                    })
                     .collect(),
             }),
             peak_memory_mb: None,

@@ -53,6 +53,7 @@
 //! \Phi\boldsymbol\alpha$ (refined sparse solve) and $\mathbf g = T\mathbf r - A\mathbf u$ with the
 //! FFT-applied $T$ — the certificate's inputs, computed independently of the iteration.
 
+use super::active_set::Level;
 use super::f2::PinnedInverse;
 use super::{gap, Fields};
 use crate::assembly::System;
@@ -62,6 +63,17 @@ use crate::sparse::dot;
 use crate::Error;
 use faer::sparse::SparseColMat;
 use faer::Mat;
+
+/// A first active set and first pressures for the outer loop (grid sequencing:
+/// [`crate::run::coarse::predict`]), one entry per contact node.
+#[derive(Debug, Clone, Copy)]
+pub struct Start<'a> {
+    /// the first set $C_0$
+    pub set: &'a [bool],
+    /// the first CG iterate on it (nodal pressures; negative values and values off the set are
+    /// taken as zero)
+    pub r: &'a [f64],
+}
 
 /// `solve.lcp` of a result solved by this module (`solve.pivots`: its CG iterations).
 pub const SOLVER_NAME: &str = "active-set-cg";
@@ -127,6 +139,9 @@ pub struct Info {
     pub setup_seconds: f64,
     /// seconds in the iterations
     pub solve_seconds: f64,
+    /// the coarse levels that predicted the first set and pressures, coarsest first (empty:
+    /// started from every node; set by the caller, [`crate::run::coarse`])
+    pub levels: Vec<Level>,
 }
 
 struct Operator<'a> {
@@ -205,7 +220,8 @@ impl<'a> Projector<'a> {
 }
 
 /// Solve the contact problem matrix-free (`unilateral = false`: the bilateral problem, one
-/// inner solve on every node). Returns the fields and what the solve did; a solve that did not
+/// inner solve on every node), the outer loop from `start` (None: every node, zero pressures;
+/// a start is ignored by the bilateral problem). Returns the fields and what the solve did; a solve that did not
 /// converge is an [`Error::Unsolved`] naming the counts.
 #[allow(non_snake_case)]
 pub fn solve(
@@ -213,11 +229,21 @@ pub fn solve(
     sys: &System,
     op: &FftFlexibility,
     unilateral: bool,
+    start: Option<Start>,
     settings: &Settings,
 ) -> Result<(Fields, Info), Error> {
     settings.validate()?;
-    let t0 = std::time::Instant::now();
     let nc = op.len();
+    if let Some(s) = start {
+        if s.set.len() != nc || s.r.len() != nc {
+            return Err(Error::Numerical(format!(
+                "matrix-free start of {} flags and {} pressures for {nc} contact nodes",
+                s.set.len(),
+                s.r.len()
+            )));
+        }
+    }
+    let t0 = std::time::Instant::now();
     let x = PinnedInverse::new(model, sys)?;
     let H = sys.A.mul_vec(&x.apply(&sys.R));
     let G: Vec<Vec<f64>> = model.rigid_modes.iter().map(|phi| sys.A.mul_vec(phi)).collect();
@@ -225,8 +251,13 @@ pub fn solve(
     let p = Operator { a: sys.A.to_csc(), op, x };
     let precond = |v: &[f64]| op.precondition(v);
     let setup_seconds = t0.elapsed().as_secs_f64();
-    let mut active = vec![true; nc];
-    let mut r = vec![0.0; nc];
+    // (a predicted set with no node in it would leave nothing to carry the load: every node)
+    let (mut active, mut r) = match start.filter(|s| unilateral && s.set.contains(&true)) {
+        Some(s) => {
+            (s.set.to_vec(), s.set.iter().zip(s.r).map(|(&c, &r)| if c { r.max(0.0) } else { 0.0 }).collect())
+        }
+        None => (vec![true; nc], vec![0.0; nc]),
+    };
     let mut alpha = vec![0.0; G.len()];
     let mut info = Info {
         status: Status::Solved,
@@ -236,6 +267,7 @@ pub fn solve(
         residual: 0.0,
         setup_seconds,
         solve_seconds: 0.0,
+        levels: Vec::new(),
     };
     // inexact solves until the set first repeats, then `tolerance` (bilateral: one exact solve)
     let mut tol =

@@ -27,11 +27,11 @@
 //! or that has nothing lifting off (the bilateral start then decides, at the fine level,
 //! whether an LCP is needed at all), gives no prediction.
 
-use super::{analyse_with, Options};
+use super::{analyse_on, HalfSpacePath, Options};
 use crate::assembly::System;
-use crate::formulation::active_set::Level;
+use crate::formulation::active_set::{Level, Status};
 use crate::model::Model;
-use crate::scene::Scene;
+use crate::scene::{FoundationModel, Scene};
 use std::time::Instant;
 
 /// The coarse mesh must have at least this many elements per side of the modelled part (a
@@ -42,6 +42,10 @@ pub const MIN_ELEMENTS: usize = 8;
 pub struct Prediction {
     /// one flag per fine contact node
     pub set: Vec<bool>,
+    /// the coarse pressure at each fine contact node (the bilinear field of the coarse nodal
+    /// pressures `Fields::r`, zero outside the coarse contact region): the matrix-free
+    /// path's first CG iterate
+    pub pressures: Vec<f64>,
     /// the coarse levels that predicted it, coarsest first
     pub levels: Vec<Level>,
     /// seconds of the coarse analysis and the interpolation
@@ -63,31 +67,61 @@ pub fn coarse_mesh(scene: &Scene, model: &Model) -> Option<(usize, usize)> {
     let (nx, ny) = (half(scene.mesh.nx, model.mirror.x), half(scene.mesh.ny, model.mirror.y));
     let modelled = |n: usize, mirrored: bool| if mirrored { n / 2 } else { n };
     let coarser = nx < scene.mesh.nx && ny < scene.mesh.ny;
-    (coarser && modelled(nx, model.mirror.x).min(modelled(ny, model.mirror.y)) >= MIN_ELEMENTS).then_some((nx, ny))
+    (coarser && modelled(nx, model.mirror.x).min(modelled(ny, model.mirror.y)) >= MIN_ELEMENTS)
+        .then_some((nx, ny))
 }
 
-/// Predict the first contact set of `model`'s active-set solve from the same scene on
-/// [`coarse_mesh`] (None: no coarse level, the coarse analysis failed, nothing lifts off on it,
-/// or the active-set solver did not solve it).
+/// Predict the first contact set of `model`'s solve from the same scene on [`coarse_mesh`]
+/// (None: no coarse level, the coarse analysis failed, nothing lifts off on it, or the
+/// active-set solver did not solve it).
+///
+/// Winkler springs: the coarse scene is solved by the active-set solver. A half-space: by the
+/// path `auto` chooses for its size ([`HalfSpacePath::Auto`]), so a big coarse level is
+/// matrix-free (and predicts its own start in turn) and a small one dense.
 pub fn predict(scene: &Scene, options: &Options, model: &Model, sys: &System) -> Option<Prediction> {
     let t0 = Instant::now();
     let (nx, ny) = coarse_mesh(scene, model)?;
     let mut coarse = scene.clone();
     coarse.mesh.nx = nx;
     coarse.mesh.ny = ny;
-    // the coarse level needs the analysis only: no probes, profiles or output; and it is solved
-    // by the active-set solver too (below its own coarse level from the bilateral start), which
-    // is cheaper than the dense reference path even on a few hundred contact nodes
+    // the coarse level needs the analysis only: no probes, profiles or output; on Winkler
+    // springs it is solved by the active-set solver too (below its own coarse level from the
+    // bilateral start), which is cheaper than the dense reference path even on a few hundred
+    // contact nodes
     coarse.probes.clear();
     coarse.profiles.clear();
-    coarse.solver.lcp = crate::scene::LcpChoice::ActiveSet;
-    let a = analyse_with(&coarse, options).ok()?;
+    if scene.foundation.model != FoundationModel::HalfSpace {
+        coarse.solver.lcp = crate::scene::LcpChoice::ActiveSet;
+    }
+    let a = analyse_on(&coarse, options, HalfSpacePath::Auto).ok()?;
     // no LCP on the coarse mesh: nothing lifts off there
     a.formulation?;
+    let (mut levels, iterations) = match (&a.active_set, &a.matrix_free, &a.outcome) {
+        (Some(i), _, _) if i.status == Status::Solved => (i.levels.clone(), i.iterations),
+        (Some(_), _, _) => return None,
+        (None, Some(i), _) => (i.levels.clone(), i.outer),
+        (None, None, Some(o)) => (Vec::new(), o.solution.as_ref().map_or(0, |s| s.pivots)),
+        (None, None, None) => return None,
+    };
+    levels.push(Level { mesh: (nx, ny), iterations });
     let solved = crate::post::Solved::new(&a.model, &a.system, &a.fields, true);
-    let set: Vec<bool> = sys.points.iter().map(|&[x, y]| solved.at(x, y).in_contact).collect();
-    let info = a.active_set.filter(|i| i.status == crate::formulation::active_set::Status::Solved)?;
-    let mut levels = info.levels;
-    levels.push(Level { mesh: (nx, ny), iterations: info.iterations });
-    Some(Prediction { set, levels, seconds: t0.elapsed().as_secs_f64() })
+    let (set, pressures) = sys
+        .points
+        .iter()
+        .map(|&[x, y]| {
+            let p = solved.at(x, y);
+            (p.in_contact, p.reaction)
+        })
+        .unzip();
+    Some(Prediction { set, pressures, levels, seconds: t0.elapsed().as_secs_f64() })
+}
+
+/// The levels of a prediction in words, coarsest first ("32 × 32: 12 iteration(s), …"; the
+/// iterations are a level's active sets, or its LCP pivots on a dense level).
+pub fn describe(levels: &[Level]) -> String {
+    levels
+        .iter()
+        .map(|l| format!("{} × {}: {} iteration(s)", l.mesh.0, l.mesh.1, l.iterations))
+        .collect::<Vec<_>>()
+        .join(", ")
 }
