@@ -77,3 +77,64 @@ fn matrix_free_equals_dense_mindlin_patch_and_bilateral() {
     s.foundation.contact = tensionless::scene::Contact::Bilateral;
     compare("Mindlin, central patch, bilateral", &s);
 }
+
+/// Grid sequencing on the matrix-free path (src/run/coarse.rs): started from the contact set
+/// and pressures of the same scene on a mesh twice as coarse, it must reach the same answer as
+/// from every node (`Options::coarse_start = false`) and as the dense path — a start chooses
+/// only where the outer loop begins, the loop's termination rule and the certificate are the
+/// same. Scenes whose coarse level exists (≥ 8 elements per modelled side): the paper's scene on
+/// quarter meshes 32² and 48², γ = 30 with an off-centre load on the full plate 20², and a
+/// Mindlin plate under a patch load on a quarter 32².
+///
+/// TOLERANCE: 1e-8 relative to the maxima, the same contact set, as `compare` above (two
+/// certified solutions of the same problem, reactions conditioned at about 1e4).
+#[test]
+fn coarse_start_equals_every_node_start_matrix_free() {
+    let every_node = Options { coarse_start: false, ..Options::default() };
+    let mut off_centre = g300(20, "");
+    off_centre.mesh.symmetry = tensionless::scene::Symmetry::None;
+    off_centre.foundation.young /= 10.0;
+    if let tensionless::scene::Load::Point { x, y, .. } = &mut off_centre.loads[0] {
+        *x = 0.3;
+        *y = -0.2;
+    }
+    let mut mindlin = g300(32, "");
+    mindlin.plate.theory = tensionless::scene::Theory::Mindlin;
+    mindlin.plate.thickness = 0.2;
+    mindlin.plate.young /= 1000.0;
+    mindlin.loads =
+        vec![tensionless::scene::Load::Patch { x: [-0.25, 0.25], y: [-0.25, 0.25], pressure: 4.0 }];
+    let scenes = [
+        ("ex32-point-g300 32×32", g300(32, "")),
+        ("ex32-point-g300 48×48", g300(48, "")),
+        ("full plate 20×20, γ = 30, load at (0.3, −0.2)", off_centre),
+        ("Mindlin 32×32, central patch", mindlin),
+    ];
+    for (name, scene) in &scenes {
+        let d = analyse_on(scene, &Options::default(), HalfSpacePath::Dense).expect("dense path solves");
+        let c =
+            analyse_on(scene, &Options::default(), HalfSpacePath::MatrixFree).expect("coarse start solves");
+        let e = analyse_on(scene, &every_node, HalfSpacePath::MatrixFree).expect("every-node start solves");
+        let (ic, ie) = (c.matrix_free.as_ref().unwrap(), e.matrix_free.as_ref().unwrap());
+        assert!(!ic.levels.is_empty() && c.seconds.warm_start > 0.0, "{name}: the coarse start was used");
+        assert!(ie.levels.is_empty(), "{name}: coarse_start = false starts from every node");
+        let r_max = d.fields.r.iter().fold(0.0_f64, |a, &v| a.max(v));
+        let set = |r: &[f64]| r.iter().map(|&v| v > 1e-9 * r_max).collect::<Vec<_>>();
+        let (cr, cu) = (rel(&c.fields.r, &d.fields.r), rel(&c.fields.u, &d.fields.u));
+        let (er, eu) = (rel(&c.fields.r, &e.fields.r), rel(&c.fields.u, &e.fields.u));
+        println!(
+            "{name}: n_c {}; coarse start {} sets, {} CG iterations (levels {:?}); every node {} sets, {} CG \
+             iterations; vs dense r {cr:.2e} u {cu:.2e}, vs every node r {er:.2e} u {eu:.2e}",
+            d.fields.r.len(),
+            ic.outer,
+            ic.inner,
+            ic.levels,
+            ie.outer,
+            ie.inner
+        );
+        assert!(cr <= 1e-8 && cu <= 1e-8, "{name}: coarse start vs dense: r {cr:e}, u {cu:e}");
+        assert!(er <= 1e-8 && eu <= 1e-8, "{name}: coarse start vs every node: r {er:e}, u {eu:e}");
+        assert_eq!(set(&c.fields.r), set(&d.fields.r), "{name}: the contact sets differ (dense)");
+        assert_eq!(set(&c.fields.r), set(&e.fields.r), "{name}: the contact sets differ (every node)");
+    }
+}
