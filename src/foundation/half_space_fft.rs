@@ -376,25 +376,40 @@ impl FftFlexibility {
             .collect()
     }
 
-    /// Solve $T\mathbf x = \mathbf b$ by conjugate gradients preconditioned with the circulant
-    /// [`Self::precondition`] (41 iterations on the ex32-point-g300 quarter meshed 176 × 176,
-    /// n_c = 7921), to the relative residual `tol` ($\lVert\mathbf b - T\mathbf x\rVert_2 \le$ `tol`
-    /// $\lVert\mathbf b\rVert_2$); `None` if `max_iter` iterations do not reach it.
-    pub fn solve_cg(&self, b: &[f64], tol: f64, max_iter: usize) -> Option<Vec<f64>> {
-        let n = b.len();
-        let nb = b.iter().map(|v| v * v).sum::<f64>().sqrt();
-        let mut x = vec![0.0; n];
+    /// The quadratic form $\mathbf b^\top T^{-1}\mathbf b$ by conjugate gradients preconditioned
+    /// with the circulant [`Self::precondition`], to the relative accuracy `tol`; `None` if
+    /// `max_iter` iterations do not reach it.
+    ///
+    /// From $\mathbf x_0 = 0$ the iterates' values $\mathbf b^\top\mathbf x_k$ increase to
+    /// $\mathbf b^\top\mathbf x$, and the gap is the error in the energy norm (Hestenes &
+    /// Stiefel 1952, eq. 6:2; Strakoš & Tichý 2002): $\mathbf b^\top\mathbf x - \mathbf
+    /// b^\top\mathbf x_k = \lVert\mathbf x - \mathbf x_k\rVert_T^2 = \sum_{j \ge k}\alpha_j
+    /// \mathbf r_j^\top\mathbf z_j$, each term the increase of the value in one step. The
+    /// iteration stops when the last [`QUADRATIC_FORM_WINDOW`] increases together are at most
+    /// `tol` times the value: the error left is the tail after that window — the value is
+    /// quadratic in the error of $\mathbf x_k$, so it is accurate long before the residual is
+    /// small (ex32-point-g300 252², n_c = 16129: tol 1e-12 after 30 iterations, relative residual
+    /// 1e-8; a residual of 1e-12 took 43).
+    pub fn quadratic_form_cg(&self, b: &[f64], tol: f64, max_iter: usize) -> Option<f64> {
+        let mut value = 0.0;
         let mut res = b.to_vec();
         let mut z = self.precondition(&res);
         let mut p = z.clone();
         let mut rz: f64 = res.iter().zip(&z).map(|(a, b)| a * b).sum();
-        for _ in 0..max_iter {
-            if res.iter().map(|v| v * v).sum::<f64>().sqrt() <= tol * nb {
-                return Some(x);
+        let mut window = [f64::INFINITY; QUADRATIC_FORM_WINDOW];
+        for k in 0..max_iter {
+            if rz <= 0.0 {
+                // the residual vanished (b = 0, or converged exactly)
+                return Some(value);
             }
             let tp = self.apply(&p);
             let step = rz / p.iter().zip(&tp).map(|(a, b)| a * b).sum::<f64>();
-            x.iter_mut().zip(&p).for_each(|(x, p)| *x += step * p);
+            // bᵀx_{k+1} − bᵀx_k = α_k r_kᵀz_k
+            value += step * rz;
+            window[k % QUADRATIC_FORM_WINDOW] = step * rz;
+            if window.iter().sum::<f64>() <= tol * value {
+                return Some(value);
+            }
             res.iter_mut().zip(&tp).for_each(|(r, t)| *r -= step * t);
             z = self.precondition(&res);
             let rz_new: f64 = res.iter().zip(&z).map(|(a, b)| a * b).sum();
@@ -405,11 +420,12 @@ impl FftFlexibility {
         None
     }
 
-    /// [`super::half_space::rigid_punch_stiffness`] by [`Self::solve_cg`] (relative residual
-    /// 1e-12); NaN if it does not converge in 2000 iterations.
+    /// [`super::half_space::rigid_punch_stiffness`], $c\,\mathbf w^\top T^{-1}\mathbf w$, by
+    /// [`Self::quadratic_form_cg`] to [`RIGID_PUNCH_TOLERANCE`]; NaN if it does not converge in
+    /// 2000 iterations.
     pub fn rigid_punch_stiffness(&self, weights: &[f64], copies: f64) -> f64 {
-        match self.solve_cg(weights, 1e-12, 2000) {
-            Some(r) => copies * weights.iter().zip(&r).map(|(w, r)| w * r).sum::<f64>(),
+        match self.quadratic_form_cg(weights, RIGID_PUNCH_TOLERANCE, 2000) {
+            Some(v) => copies * v,
             None => f64::NAN,
         }
     }
@@ -419,6 +435,16 @@ impl FftFlexibility {
         (16 * self.nx * self.ny * std::mem::size_of::<Complex<f64>>()) as u64
     }
 }
+
+/// Consecutive increases of the value that [`FftFlexibility::quadratic_form_cg`] sums for its
+/// error estimate (the increases are not monotone — one step can gain more than the step
+/// before — so a single one is not enough: Strakoš & Tichý 2002 use a delay of a few steps).
+pub const QUADRATIC_FORM_WINDOW: usize = 4;
+
+/// Relative accuracy of the matrix-free rigid-punch stiffness: 1e-12, far below its mesh error
+/// (docs/method/half-space.md) and the golden files' relative tolerance on the settlements,
+/// and still ≈ 10⁴ ε above the round-off of the sums.
+pub const RIGID_PUNCH_TOLERANCE: f64 = 1e-12;
 
 /// The smallest $N \ge$ `min` whose prime factors are 2, 3, 5 and 7 (fast transforms).
 fn fft_size(min: usize) -> usize {
