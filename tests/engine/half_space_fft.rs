@@ -98,3 +98,48 @@ fn fft_flexibility_equals_dense_matrix_16_and_32() {
     check(16, false);
     check(32, false);
 }
+
+/// The rigid-punch quadratic form $\mathbf b^\top T^{-1}\mathbf b$ of the matrix-free operator
+/// ([`FftFlexibility::quadratic_form_cg`], stopped by its energy-norm error estimate at
+/// [`RIGID_PUNCH_TOLERANCE`]) against a dense Cholesky solve of the dense T, on the 16 × 16 and
+/// 32 × 32 cases above, b the positive vector 1 + rand.
+///
+/// TOLERANCE: 1e-11 relative: the CG value to 1e-12 (its estimate is the sum of a window of
+/// increases, a lower bound of the error, hence a factor 10 of margin), the dense solve's
+/// round-off κ(T) ε ≈ 1e-13.
+#[test]
+fn quadratic_form_cg_equals_dense_solve() {
+    use tensionless::foundation::half_space_fft::RIGID_PUNCH_TOLERANCE;
+    let mut worst: f64 = 0.0;
+    for n in [16, 32] {
+        for (nx, ny, hx, hy, mx, my, drop_edge) in cases(n) {
+            let grid = VertexGridSpec {
+                x0: if mx { 0.0 } else { -0.5 },
+                y0: if my { 0.0 } else { -0.5 },
+                hx,
+                hy,
+                nx,
+                ny,
+            };
+            let vertices: Vec<usize> = grid
+                .all_vertices()
+                .into_iter()
+                .filter(|&v| !(drop_edge && grid.lattice(v).0 == nx))
+                .collect();
+            let surface = Surface::new(&grid, 3.0, 0.3, (mx, my), &vertices);
+            let t = flexibility(&surface);
+            let op = FftFlexibility::new(&surface);
+            let b: Vec<f64> = rand_vec(vertices.len(), 5 + n as u64).iter().map(|v| 1.0 + v).collect();
+            let rhs = faer::Mat::<f64>::from_fn(b.len(), 1, |i, _| b[i]);
+            let llt = t.llt(faer::Side::Lower).expect("T is positive definite");
+            use faer::linalg::solvers::Solve;
+            let x = llt.solve(&rhs);
+            let dense: f64 = (0..b.len()).map(|i| b[i] * x[(i, 0)]).sum();
+            let cg = op.quadratic_form_cg(&b, RIGID_PUNCH_TOLERANCE, 2000).expect("CG converges");
+            let d = (cg - dense).abs() / dense;
+            assert!(d <= 1e-11, "{nx}×{ny} mirror ({mx}, {my}): bᵀT⁻¹b {cg} vs dense {dense}: {d:e}");
+            worst = worst.max(d);
+        }
+    }
+    println!("bᵀT⁻¹b by CG on the quadratic form vs dense Cholesky: worst relative difference {worst:.2e}");
+}
