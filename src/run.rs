@@ -7,7 +7,8 @@
 //! $\mathbf g = 0$ satisfy eq. 24 exactly), and the smallest symmetric part of the plate. Where
 //! the sparse active-set solver is chosen and the same scene on a coarser mesh lifts off, the
 //! fine bilateral solve is skipped as well: the active set starts from the coarse contact set
-//! ([`coarse`], grid sequencing).
+//! ([`coarse`], grid sequencing); the matrix-free half-space path starts its outer loop from
+//! the coarse contact set and pressures the same way.
 
 pub mod coarse;
 

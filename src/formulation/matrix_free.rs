@@ -16,7 +16,9 @@
 //!
 //! **Outer loop: primal–dual active set** (Hintermüller, Ito & Kunisch 2003; for the contact
 //! problem the semismooth Newton method on $\min(\mathbf r, \mathbf g) = 0$): start from the
-//! bilateral set $C$ = every node; on $C$ solve the equality-constrained problem ($\mathbf r = 0$
+//! bilateral set $C$ = every node and $\mathbf r = 0$, or from a given set and pressures
+//! ([`Start`]: those of the same scene on a mesh twice as coarse, [`crate::run::coarse`];
+//! ex32-point-g300 at n_c = 16129: 5 sets and 77 CG iterations instead of 17 and 236); on $C$ solve the equality-constrained problem ($\mathbf r = 0$
 //! off $C$, $\mathbf g = 0$ on $C$); then $C \leftarrow \{i \in C: r_i > 0\} \cup \{i \notin C:
 //! g_i < 0\}$, until $C$ repeats. A set that repeats satisfies every condition of eq. (24) up to
 //! the inner tolerance — the certificate ([`crate::certificate`]) then checks them in the

@@ -22,6 +22,14 @@
 //! formulations (ex33 at 18 × 18 predicting 36 × 36: 0.93 s by formulation 3 against 0.57 s for
 //! the whole fine solve).
 //!
+//! A half-space solved matrix-free ([`crate::formulation::matrix_free`]) is predicted the same
+//! way, with the coarse pressure field $p_{2h}$ (bilinear in the coarse nodal pressures, zero
+//! outside the coarse contact region) at the fine contact points as its first CG iterate; its
+//! coarse levels are solved by the path `auto` chooses for their size (matrix-free above
+//! [`super::MATRIX_FREE_MIN_CONTACT`] contact nodes, recursing, dense below): ex32-point-g300 on
+//! a 252² quarter predicts from 126², 64² and 32² (dense), and the fine loop takes 5 sets and 77
+//! CG iterations instead of 17 and 236 (docs/method/half-space.md).
+//!
 //! The prediction only chooses where the iteration starts: the fine answer is the active-set
 //! solver's, certified like every other ([`crate::certificate`]). A coarse analysis that fails,
 //! or that has nothing lifting off (the bilateral start then decides, at the fine level,
