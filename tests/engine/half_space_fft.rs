@@ -49,20 +49,27 @@ fn cases(n: usize) -> Vec<(usize, usize, f64, f64, bool, bool, bool)> {
     v
 }
 
+/// The vertex grid of one case and its pressure vertices (a simply supported edge x = x_max,
+/// `drop_edge`, carries no pressure unknown).
+fn case_grid(
+    nx: usize,
+    ny: usize,
+    hx: f64,
+    hy: f64,
+    (mx, my): (bool, bool),
+    drop_edge: bool,
+) -> (VertexGridSpec, Vec<usize>) {
+    let grid =
+        VertexGridSpec { x0: if mx { 0.0 } else { -0.5 }, y0: if my { 0.0 } else { -0.5 }, hx, hy, nx, ny };
+    let vertices: Vec<usize> =
+        grid.all_vertices().into_iter().filter(|&v| !(drop_edge && grid.lattice(v).0 == nx)).collect();
+    (grid, vertices)
+}
+
 fn check(n: usize, every_column: bool) -> f64 {
     let mut worst: f64 = 0.0;
     for (nx, ny, hx, hy, mx, my, drop_edge) in cases(n) {
-        let grid = VertexGridSpec {
-            x0: if mx { 0.0 } else { -0.5 },
-            y0: if my { 0.0 } else { -0.5 },
-            hx,
-            hy,
-            nx,
-            ny,
-        };
-        // a simply supported edge x = x_max carries no pressure unknown
-        let vertices: Vec<usize> =
-            grid.all_vertices().into_iter().filter(|&v| !(drop_edge && grid.lattice(v).0 == nx)).collect();
+        let (grid, vertices) = case_grid(nx, ny, hx, hy, (mx, my), drop_edge);
         let (young, poisson) = (3.0, 0.3);
         let t = flexibility(&Surface::new(&grid, young, poisson, (mx, my), &vertices));
         let op = FftFlexibility::new(&Surface::new(&grid, young, poisson, (mx, my), &vertices));
@@ -113,19 +120,7 @@ fn quadratic_form_cg_equals_dense_solve() {
     let mut worst: f64 = 0.0;
     for n in [16, 32] {
         for (nx, ny, hx, hy, mx, my, drop_edge) in cases(n) {
-            let grid = VertexGridSpec {
-                x0: if mx { 0.0 } else { -0.5 },
-                y0: if my { 0.0 } else { -0.5 },
-                hx,
-                hy,
-                nx,
-                ny,
-            };
-            let vertices: Vec<usize> = grid
-                .all_vertices()
-                .into_iter()
-                .filter(|&v| !(drop_edge && grid.lattice(v).0 == nx))
-                .collect();
+            let (grid, vertices) = case_grid(nx, ny, hx, hy, (mx, my), drop_edge);
             let surface = Surface::new(&grid, 3.0, 0.3, (mx, my), &vertices);
             let t = flexibility(&surface);
             let op = FftFlexibility::new(&surface);
