@@ -127,6 +127,15 @@ impl System {
                 scene.foundation.interpolation,
             )
         });
+        // every element adds at most (its DOFs)² entries to K and 4 · its DOFs to A: reserved
+        // once, so that the largest lists are not regrown (each regrowth copies and faults in
+        // a fresh array; K alone is ~140 MB at 100 × 100 Q8 elements)
+        let n_el = model.elements.len();
+        let el_dofs = model.elements.first().map_or(0, |e| e.nodes.len() * model.dofs_per_node);
+        k.entries.reserve(n_el * el_dofs * el_dofs);
+        if found != FoundationModel::None {
+            a.entries.reserve(n_el * 4 * el_dofs);
+        }
         // All elements are equal rectangles: one element matrix serves the whole mesh.
         for (ie, e) in model.elements.iter().enumerate() {
             let dofs = model.element_dofs(e);

@@ -42,7 +42,7 @@ use faer::linalg::cholesky::ldlt::factor::LdltRegularization;
 use faer::sparse::linalg::cholesky::{
     factorize_symbolic_cholesky, CholeskySymbolicParams, SymbolicCholesky, SymmetricOrdering,
 };
-use faer::sparse::{SparseColMat, SparseColMatRef, SymbolicSparseColMat, Triplet};
+use faer::sparse::{SparseColMatRef, SymbolicSparseColMat, SymbolicSparseColMatRef};
 use faer::{Conj, Mat, Par, Side};
 use std::sync::Arc;
 
@@ -124,6 +124,11 @@ impl<'a> Stacked<'a> {
 fn equilibration(a: Stacked<'_>) -> Vec<f64> {
     let mut diag = vec![0.0; a.n];
     a.entries().filter(|&(i, j, _)| i == j).for_each(|(i, _, v)| diag[i] += v);
+    equilibration_of(&diag)
+}
+
+/// $D_{ii} = |S_{ii}|^{-1/2}$ (1 for a zero or non-finite diagonal).
+fn equilibration_of(diag: &[f64]) -> Vec<f64> {
     diag.iter().map(|&v| if v.abs() > 0.0 && v.is_finite() { 1.0 / v.abs().sqrt() } else { 1.0 }).collect()
 }
 
@@ -132,11 +137,63 @@ fn lower_entries(a: Stacked<'_>) -> impl Iterator<Item = (usize, usize, f64)> + 
     a.entries().filter(|&(i, j, _)| i >= j)
 }
 
-/// Lower triangle of D A D in compressed columns (duplicates summed, explicit zeros kept).
-fn lower_scaled(a: Stacked<'_>, d: &[f64]) -> SparseColMat<usize, f64> {
-    let t: Vec<Triplet<usize, usize, f64>> =
-        lower_entries(a).map(|(i, j, v)| Triplet::new(i, j, d[i] * v * d[j])).collect();
-    SparseColMat::try_new_from_triplets(a.n, a.n, &t).expect("triplet indices are in range by construction")
+/// The lower triangle of $DAD$ in compressed columns, straight from the triplet stream, with
+/// $D$ the equilibration: (structure, values, slots, D). Duplicates are summed and explicit
+/// zeros kept; `slots[k]` is the position among the values of the stream's k-th lower triplet
+/// (the [`Pattern`]'s scatter map). A counting sort by column, then a sort of each column's
+/// few entries by row: no sort of the whole stream and no copy of it as faer triplets. The
+/// per-column sort is faer's own (`try_new_from_triplets`: the stream indices of a column sorted
+/// unstably by row), and duplicates are summed in that order, so the values are bit for bit
+/// those faer's constructor gave.
+fn compress_lower(a: Stacked<'_>) -> (SymbolicSparseColMat<usize>, Vec<f64>, Vec<usize>, Vec<f64>) {
+    let n = a.n;
+    let mut diag = vec![0.0; n];
+    let mut start = vec![0usize; n + 1];
+    for (i, j, v) in lower_entries(a) {
+        if i == j {
+            diag[i] += v;
+        }
+        start[j + 1] += 1;
+    }
+    for j in 0..n {
+        start[j + 1] += start[j];
+    }
+    let d = equilibration_of(&diag);
+    let nt = start[n];
+    // the stream's rows and values by ordinal, and the ordinals bucketed by column
+    let (mut row, mut val) = (Vec::with_capacity(nt), Vec::with_capacity(nt));
+    let mut bucket = vec![0usize; nt];
+    let mut next = start.clone();
+    for (k, (i, j, v)) in lower_entries(a).enumerate() {
+        row.push(i);
+        val.push(v);
+        bucket[next[j]] = k;
+        next[j] += 1;
+    }
+    drop(next);
+    let mut slots = vec![0usize; nt];
+    let mut col_ptr = Vec::with_capacity(n + 1);
+    let mut row_idx = Vec::new();
+    let mut values: Vec<f64> = Vec::new();
+    col_ptr.push(0);
+    for j in 0..n {
+        let col = &mut bucket[start[j]..start[j + 1]];
+        col.sort_unstable_by_key(|&k| row[k]);
+        let mut last = usize::MAX;
+        for &k in col.iter() {
+            let i = row[k];
+            if i != last {
+                row_idx.push(i);
+                values.push(0.0);
+                last = i;
+            }
+            slots[k] = row_idx.len() - 1;
+            *values.last_mut().expect("pushed above") += d[i] * val[k] * d[j];
+        }
+        col_ptr.push(row_idx.len());
+    }
+    let lower = SymbolicSparseColMat::new_checked(n, n, col_ptr, None, row_idx);
+    (lower, values, slots, d)
 }
 
 fn stacked<'a>(a: &'a Triplets, parts: &'a [&'a [(usize, usize, f64)]; 1]) -> Stacked<'a> {
@@ -175,13 +232,12 @@ impl Ldlt {
     }
 
     fn ordered(a: Stacked<'_>, anchors: Option<Anchors<'_>>, what: &str) -> Result<Self, Error> {
-        let d = equilibration(a);
-        let m = lower_scaled(a, &d);
+        let (lower, values, slots, d) = compress_lower(a);
         let fail = |e: faer::sparse::FaerError| {
             Error::Numerical(format!("{what}: symbolic factorization failed: {e:?}"))
         };
         let perm = match anchors {
-            Some(anchors) => Some(anchored_ordering(a, anchors).map_err(fail)?),
+            Some(anchors) => Some(anchored_ordering(lower.as_ref(), anchors).map_err(fail)?),
             None => None,
         };
         let ordering = match &perm {
@@ -189,22 +245,16 @@ impl Ldlt {
             None => SymmetricOrdering::Amd,
         };
         let symbolic = factorize_symbolic_cholesky(
-            m.symbolic(),
+            lower.as_ref(),
             Side::Lower,
             ordering,
             CholeskySymbolicParams::default(),
         )
         .map_err(fail)?;
-        let (cp, ri) = (m.symbolic().col_ptr(), m.symbolic().row_idx());
-        let slots: Vec<usize> = lower_entries(a)
-            .map(|(i, j, _)| cp[j] + ri[cp[j]..cp[j + 1]].partition_point(|&r| r < i))
-            .collect();
-        let pattern = Pattern {
-            symbolic: Arc::new(symbolic),
-            lower: Arc::new(m.symbolic().to_owned().map_err(fail)?),
-            slots: Arc::new(slots),
-        };
-        Self::numeric(pattern, m.as_ref(), d, Vec::new(), what)
+        let pattern =
+            Pattern { symbolic: Arc::new(symbolic), lower: Arc::new(lower), slots: Arc::new(slots) };
+        let m = SparseColMatRef::new(SymbolicSparseColMat::as_ref(&pattern.lower), &values);
+        Self::numeric(pattern.clone(), m, d, Vec::new(), what)
     }
 
     /// Numeric factorization reusing the symbolic analysis of a matrix with the same pattern.
@@ -318,23 +368,36 @@ impl Ldlt {
     }
 }
 
-/// The permutation of [`Ldlt::with_anchors`] (forward, inverse).
+/// The structural entries $(i, j)$, $i > j$, of the leading $n_\ell \times n_\ell$ block of a
+/// compressed lower triangle (rows sorted within each column).
+fn lead_edges(
+    lower: SymbolicSparseColMatRef<'_, usize>,
+    n_lead: usize,
+) -> impl Iterator<Item = (usize, usize)> + Clone + '_ {
+    let (cp, ri) = (lower.col_ptr(), lower.row_idx());
+    (0..n_lead).flat_map(move |j| {
+        let col = &ri[cp[j]..cp[j + 1]];
+        col[..col.partition_point(|&i| i < n_lead)].iter().filter(move |&&i| i > j).map(move |&i| (i, j))
+    })
+}
+
+/// The permutation of [`Ldlt::with_anchors`] (forward, inverse), from the compressed lower
+/// triangle of the matrix.
 fn anchored_ordering(
-    a: Stacked<'_>,
+    lower: SymbolicSparseColMatRef<'_, usize>,
     anchors: Anchors<'_>,
 ) -> Result<(Vec<usize>, Vec<usize>), faer::sparse::FaerError> {
-    let n = a.n;
+    let n = lower.nrows();
     let n_lead = anchors.n_lead;
     let (fwd, inv) = match anchors.coords {
         Some(coords) => {
-            let lead = a.entries().filter(|&(i, j, _)| i > j && i < n_lead).map(|(i, j, _)| (i, j));
-            let graph = nested_dissection::Graph::from_entries(n_lead, lead);
+            let graph = nested_dissection::Graph::from_entries(n_lead, lead_edges(lower, n_lead));
             let fwd = nested_dissection::order(&graph, &coords[..n_lead]);
             let mut inv = vec![0usize; n_lead];
             fwd.iter().enumerate().for_each(|(p, &v)| inv[v] = p);
             (fwd, inv)
         }
-        None => amd_lead(a, n_lead)?,
+        None => amd_lead(lower, n_lead)?,
     };
     // trailing row k goes right after the latest position of its anchors (first, if none)
     let mut after: Vec<Vec<usize>> = vec![Vec::new(); n_lead + 1];
@@ -359,22 +422,30 @@ fn anchored_ordering(
     Ok((order, inverse))
 }
 
-/// AMD on the leading block's pattern (lower triangle; AMD orders A + Aᵀ): (forward, inverse).
-fn amd_lead(a: Stacked<'_>, n_lead: usize) -> Result<(Vec<usize>, Vec<usize>), faer::sparse::FaerError> {
-    let t: Vec<Triplet<usize, usize, f64>> = a
-        .entries()
-        .filter(|&(i, j, _)| i >= j && i < n_lead)
-        .map(|(i, j, _)| Triplet::new(i, j, 1.0))
-        .collect();
-    let lead = SparseColMat::try_new_from_triplets(n_lead, n_lead, &t)
-        .map_err(|_| faer::sparse::FaerError::IndexOverflow)?;
+/// AMD on the leading block's pattern (lower triangle with its diagonal; AMD orders A + Aᵀ):
+/// (forward, inverse).
+fn amd_lead(
+    lower: SymbolicSparseColMatRef<'_, usize>,
+    n_lead: usize,
+) -> Result<(Vec<usize>, Vec<usize>), faer::sparse::FaerError> {
+    let (cp, ri) = (lower.col_ptr(), lower.row_idx());
+    let mut col_ptr = Vec::with_capacity(n_lead + 1);
+    let mut row_idx = Vec::new();
+    col_ptr.push(0);
+    for j in 0..n_lead {
+        let col = &ri[cp[j]..cp[j + 1]];
+        row_idx.extend_from_slice(&col[..col.partition_point(|&i| i < n_lead)]);
+        col_ptr.push(row_idx.len());
+    }
+    let nnz = row_idx.len();
+    let lead = SymbolicSparseColMat::new_checked(n_lead, n_lead, col_ptr, None, row_idx);
     let (mut fwd, mut inv) = (vec![0usize; n_lead], vec![0usize; n_lead]);
-    let req = faer::sparse::linalg::amd::order_maybe_unsorted_scratch::<usize>(n_lead, lead.compute_nnz());
+    let req = faer::sparse::linalg::amd::order_maybe_unsorted_scratch::<usize>(n_lead, nnz);
     let mut buf = MemBuffer::try_new(req).map_err(|_| faer::sparse::FaerError::OutOfMemory)?;
     faer::sparse::linalg::amd::order_maybe_unsorted(
         &mut fwd,
         &mut inv,
-        lead.symbolic(),
+        lead.as_ref(),
         Default::default(),
         MemStack::new(&mut buf),
     )?;
