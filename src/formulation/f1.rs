@@ -15,10 +15,24 @@
 //! \succeq 0$: $M$ is positive semi-definite (copositive-plus), so Lemke's method either solves
 //! it or proves it infeasible. It works for free plates as it stands ($K$ is never inverted).
 //! Order $2n_u + n_c$, dense: only for small meshes (the paper's example 3.1: 632).
+//!
+//! **Lemke's start.** The displacements are free variables split in two, so a solution has
+//! one of $u^+_i, u^-_i$ basic for every DOF (both would make the basis singular: their columns
+//! of eq. 28 are opposite) and $\mathbf z_2 = \mathbf z_3 = 0$. Reaching that from the basis
+//! {w} costs at least one pivot of order $2n_u + n_c$ per DOF (592 of Table 1's 632 pivots). This
+//! formulation therefore hands Lemke a start block ([`crate::lcp::Settings::start`]): for each
+//! DOF $u^+_i$ or $u^-_i$ by the sign of the bilateral displacement, and $r_j$ where the
+//! bilateral reaction is compressive, all pivoted in at once (a principal pivot on that block
+//! of $M$, the mixed-LCP start). Lemke's method then runs from there with its covering vector,
+//! lexicographic rule and certificate as from {w}; only the pivots that correct the guessed
+//! signs and contact set remain. The bilateral solve is only a guess: a sign it gets wrong
+//! costs pivots, never accuracy.
 
 use super::{gap, Fields, Outcome};
 use crate::assembly::System;
+use crate::factorization::Ldlt;
 use crate::lcp::{Lcp, Settings, Solution};
+use crate::sparse::Triplets;
 use crate::Error;
 use faer::Mat;
 
@@ -64,8 +78,39 @@ pub fn build(sys: &System) -> Result<Lcp, Error> {
     Ok(Lcp::new(M, q)?)
 }
 
-/// Solve by formulation 1.
+/// Lemke's start block for the LCP of eq. (28) (module doc): the variables basic in the
+/// bilateral solution $[K\ A^\top;\ A\ -T][\mathbf u; \mathbf r] = [R; 0]$ (one sparse
+/// $LDL^\top$, [`Ldlt`]): $u^+_i$ (index i) where $u_i \ge 0$, else $u^-_i$ (index $n_u + i$),
+/// and $r_j$ (index $2n_u + j$) where $r_j > 0$. None when that system cannot be factorized (the
+/// start is then Lemke's plain one).
+fn start_block(sys: &System) -> Option<Vec<usize>> {
+    let (nf, nc) = (sys.K.nrows, sys.T.nrows);
+    let mut s = Triplets::new(nf + nc, nf + nc);
+    s.entries.extend_from_slice(&sys.K.entries);
+    for &(i, j, v) in &sys.A.entries {
+        s.entries.push((nf + i, j, v));
+        s.entries.push((j, nf + i, v));
+    }
+    s.entries.extend(sys.T.entries.iter().map(|&(i, j, v)| (nf + i, nf + j, -v)));
+    let f = Ldlt::new(&s, "formulation 1's start: the bilateral matrix [K Aᵀ; A −T]").ok()?;
+    let mut x = Mat::from_fn(nf + nc, 1, |i, _| if i < nf { sys.R[i] } else { 0.0 });
+    f.solve_mat(&mut x);
+    if !x.col(0).iter().all(|v| v.is_finite()) {
+        return None;
+    }
+    let mut block: Vec<usize> = (0..nf).map(|i| if x[(i, 0)] >= 0.0 { i } else { nf + i }).collect();
+    block.extend((0..nc).filter(|&j| x[(nf + j, 0)] > 0.0).map(|j| 2 * nf + j));
+    Some(block)
+}
+
+/// Solve by formulation 1 (with Lemke's start block of the module doc unless `settings` gives
+/// a start or a covering vector).
 pub fn solve(sys: &System, settings: &Settings) -> Result<Outcome, Error> {
+    let mut settings = settings.clone();
+    if settings.start.is_none() && settings.covering.is_none() {
+        settings.start = start_block(sys);
+    }
+    let settings = &settings;
     let recover = |sol: &Solution, ()| {
         let nf = sys.K.nrows;
         let u: Vec<f64> = (0..nf).map(|i| sol.z[i] - sol.z[nf + i]).collect();

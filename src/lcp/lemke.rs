@@ -120,6 +120,11 @@ pub(crate) fn solve(lcp: &Lcp, settings: &Settings) -> Solution {
     d.iter_mut().for_each(|v| *v /= dmax);
 
     let mut t = Tableau::new(&mt, &qt, d);
+    // the mixed-LCP start: the caller's block of z pivoted in at once (a principal pivot)
+    let started = match &settings.start {
+        Some(block) if settings.covering.is_none() => t.start_block(block),
+        _ => false,
+    };
     let cap = settings.pivot_cap(n);
     let mut pivots = 0usize;
     let mut min_pivot = f64::INFINITY;
@@ -127,91 +132,126 @@ pub(crate) fn solve(lcp: &Lcp, settings: &Settings) -> Solution {
     let mut just_refactored = false;
     let mut entering = Var::Z0;
     t.column(entering);
-    let ending: Ending = loop {
-        if pivots >= cap {
-            break Ending::Cap;
-        }
-        let first = entering == Var::Z0;
-        if !t.c.iter().all(|v| v.is_finite()) {
-            break Ending::Breakdown("the entering column became non-finite".into());
-        }
-        let Some((r, pivot_ratio)) = t.choose_row(first, settings) else {
-            if !just_refactored {
-                // confirm on a fresh factorization of the basis before believing a ray
-                if !t.refactor() {
-                    break Ending::Breakdown("no blocking row, and the basis is numerically singular".into());
-                }
-                refactors += 1;
-                just_refactored = true;
-                t.column(entering);
-                continue;
+    // a start basis already feasible is complementary: the solution, without a pivot
+    let solved_at_start = started && t.b.iter().all(|v| *v >= 0.0);
+    let ending: Ending = if solved_at_start {
+        Ending::Solved
+    } else {
+        loop {
+            if pivots >= cap {
+                break Ending::Cap;
             }
-            // a ray is only a ray from a feasible basis; otherwise the path was lost
+            let first = entering == Var::Z0;
+            if !t.c.iter().all(|v| v.is_finite()) {
+                break Ending::Breakdown("the entering column became non-finite".into());
+            }
+            let Some((r, pivot_ratio)) = t.choose_row(first, settings) else {
+                if !just_refactored {
+                    // confirm on a fresh factorization of the basis before believing a ray
+                    if !t.refactor() {
+                        break Ending::Breakdown(
+                            "no blocking row, and the basis is numerically singular".into(),
+                        );
+                    }
+                    refactors += 1;
+                    just_refactored = true;
+                    t.column(entering);
+                    continue;
+                }
+                // a ray is only a ray from a feasible basis; otherwise the path was lost
+                let scale = norm_inf(&t.b).max(1.0);
+                let worst = t.b.iter().fold(0.0_f64, |a, v| a.min(*v));
+                if worst < -DRIFT * scale {
+                    break Ending::Breakdown(format!(
+                        "no blocking row, but the basis is infeasible (a basic variable is \
+                     {worst:.3e} relative to {scale:.3e}): the pivot path was lost to round-off"
+                    ));
+                }
+                break Ending::Ray(entering);
+            };
+            let leaving = t.basis[r];
+            let next = match leaving {
+                Var::Z0 => None,
+                Var::W(i) => Some(Var::Z(i)),
+                Var::Z(i) => Some(Var::W(i)),
+            };
+            t.pivot(r, entering, next);
+            pivots += 1;
+            just_refactored = false;
+            min_pivot = min_pivot.min(pivot_ratio);
+            if !t.b.iter().all(|v| v.is_finite()) {
+                break Ending::Breakdown("the basic values became non-finite".into());
+            }
+            let Some(e) = next else {
+                break Ending::Solved;
+            };
+            entering = e;
             let scale = norm_inf(&t.b).max(1.0);
             let worst = t.b.iter().fold(0.0_f64, |a, v| a.min(*v));
             if worst < -DRIFT * scale {
-                break Ending::Breakdown(format!(
-                    "no blocking row, but the basis is infeasible (a basic variable is \
-                     {worst:.3e} relative to {scale:.3e}): the pivot path was lost to round-off"
-                ));
-            }
-            break Ending::Ray(entering);
-        };
-        let leaving = t.basis[r];
-        let next = match leaving {
-            Var::Z0 => None,
-            Var::W(i) => Some(Var::Z(i)),
-            Var::Z(i) => Some(Var::W(i)),
-        };
-        t.pivot(r, entering, next);
-        pivots += 1;
-        just_refactored = false;
-        min_pivot = min_pivot.min(pivot_ratio);
-        if !t.b.iter().all(|v| v.is_finite()) {
-            break Ending::Breakdown("the basic values became non-finite".into());
-        }
-        let Some(e) = next else {
-            break Ending::Solved;
-        };
-        entering = e;
-        let scale = norm_inf(&t.b).max(1.0);
-        let worst = t.b.iter().fold(0.0_f64, |a, v| a.min(*v));
-        if worst < -DRIFT * scale {
-            if !t.refactor() {
-                break Ending::Breakdown(
-                    "the basis became singular while pivoting (refactorization failed)".into(),
-                );
-            }
-            refactors += 1;
-            let worst = t.b.iter().fold(0.0_f64, |a, v| a.min(*v));
-            let bscale = norm_inf(&t.b).max(1.0);
-            let noise = (ROUNDOFF_GAMMA * f64::EPSILON * t.condition()).max(DRIFT);
-            if worst >= -noise * bscale {
-                // numerically zero: below the forward-error bound of the fresh solve
-                t.b.iter_mut().for_each(|v| *v = v.max(0.0));
-            }
-            let worst = t.b.iter().fold(0.0_f64, |a, v| a.min(*v));
-            if worst < -DRIFT * bscale {
-                break Ending::Breakdown(format!(
-                    "the pivot path lost feasibility: after refactoring, a basic variable is \
+                if !t.refactor() {
+                    break Ending::Breakdown(
+                        "the basis became singular while pivoting (refactorization failed)".into(),
+                    );
+                }
+                refactors += 1;
+                let worst = t.b.iter().fold(0.0_f64, |a, v| a.min(*v));
+                let bscale = norm_inf(&t.b).max(1.0);
+                let noise = (ROUNDOFF_GAMMA * f64::EPSILON * t.condition()).max(DRIFT);
+                if worst >= -noise * bscale {
+                    // numerically zero: below the forward-error bound of the fresh solve
+                    t.b.iter_mut().for_each(|v| *v = v.max(0.0));
+                }
+                let worst = t.b.iter().fold(0.0_f64, |a, v| a.min(*v));
+                if worst < -DRIFT * bscale {
+                    break Ending::Breakdown(format!(
+                        "the pivot path lost feasibility: after refactoring, a basic variable is \
                      {worst:.3e} (relative to {scale:.3e}), beyond the round-off bound {noise:.1e} \
                      of the basis (condition {:.1e})",
-                    t.condition()
-                ));
+                        t.condition()
+                    ));
+                }
+                t.column(entering);
+            } else if let Some(Var::W(j)) = next {
+                t.gather_column(j);
             }
-            t.column(entering);
-        } else if let Some(Var::W(j)) = next {
-            t.gather_column(j);
         }
     };
 
+    if started && matches!(ending, Ending::Breakdown(_) | Ending::Cap) {
+        // the start block is a guess: a path from it that breaks down (a near-singular basis
+        // on the way, as when the guessed contact set leaves a free plate's rigid modes
+        // unrestrained) or runs into the cap is abandoned for the plain path from {w}
+        let why = match &ending {
+            Ending::Breakdown(why) => why.clone(),
+            _ => format!("the pivot cap ({cap})"),
+        };
+        let mut sol = solve(lcp, &Settings { start: None, ..settings.clone() });
+        sol.pivots += pivots;
+        sol.info.diagnosis = format!(
+            "the path from the start block of {} z variable(s) ended after {pivots} pivots ({why}); \
+             from the basis {{w}}: {}",
+            t.start.len(),
+            sol.info.diagnosis
+        );
+        return sol;
+    }
     let info = Info {
         scaling: Some(scaling.clone()),
         min_pivot: min_pivot.is_finite().then_some(min_pivot),
         ..Info::default()
     };
-    let refac =
-        if refactors > 0 { format!(" ({refactors} refactorization(s) of the basis)") } else { String::new() };
+    let refac = match (refactors, started) {
+        (0, false) => String::new(),
+        (0, true) => format!(" from the start block of {} z variable(s)", t.start.len()),
+        (k, false) => format!(" ({k} refactorization(s) of the basis)"),
+        (k, true) => {
+            format!(
+                " from the start block of {} z variable(s) ({k} refactorization(s) of the basis)",
+                t.start.len()
+            )
+        }
+    };
     match ending {
         Ending::Solved => {
             let basis = t.complementary_basis();
@@ -334,6 +374,10 @@ struct Tableau<'a> {
     prow: Vec<f64>,
     /// scratch: a column of `M̃` (contiguous)
     mcol: Vec<f64>,
+    /// the start block F ([`Tableau::start_block`]; empty: the basis {w}); `in_start[j]`:
+    /// j ∈ F, so column j of the start basis B₀ is −M̃_{:,j} instead of e_j
+    start: Vec<usize>,
+    in_start: Vec<bool>,
 }
 
 impl<'a> Tableau<'a> {
@@ -357,6 +401,107 @@ impl<'a> Tableau<'a> {
             c_next: vec![0.0; n],
             prow: vec![0.0; n],
             mcol: vec![0.0; n],
+            start: Vec::new(),
+            in_start: vec![false; n],
+        }
+    }
+
+    /// The mixed-LCP start: pivot the variables $z_F$ of `block` into the basis at once, each
+    /// in place of its complement $w_j$ — the principal pivot on $\tilde M_{FF}$. With
+    /// $N$ the other rows, $P = -\tilde M_{FF}$ and $Q = -\tilde M_{NF}$ the start basis and its
+    /// inverse are
+    ///
+    /// $$ B_0 = \begin{bmatrix} P & 0\\ Q & I\end{bmatrix},\qquad
+    ///    B_0^{-1} = \begin{bmatrix} P^{-1} & 0\\ -QP^{-1} & I\end{bmatrix}
+    ///    \quad\text{(rows and columns } F, N\text{)}, $$
+    ///
+    /// one dense LU of order |F| and one product, instead of |F| pivots of order n each.
+    /// Lemke's method then runs on the principal pivot transform
+    /// $(B_0^{-1}\tilde q, \ldots)$ of the LCP, whose class it keeps (a principal pivot
+    /// transform of a positive semidefinite matrix is positive semidefinite: Cottle, Pang &
+    /// Stone 1992, §4.1), from that transform's basis {w}: the covering vector is all ones *in
+    /// the transformed problem*, $\tilde d = B_0\mathbf 1$, and the lexicographic rule compares
+    /// the rows of $B^{-1}B_0$ (the transformed tableau, [`Self::lex_less`]), so the anti-cycling
+    /// argument is the one of the plain start. `false` (and the basis {w} kept) when
+    /// $\tilde M_{FF}$ is numerically singular (pivot ratio of its LU ≤ [`SINGULAR_PIVOT_REL`])
+    /// or the block has a repeated or out-of-range index.
+    fn start_block(&mut self, block: &[usize]) -> bool {
+        let n = self.n;
+        let f = block.len();
+        let mut in_start = vec![false; n];
+        for &j in block {
+            if j >= n || in_start[j] {
+                return false;
+            }
+            in_start[j] = true;
+        }
+        if f == 0 {
+            return false;
+        }
+        let rest: Vec<usize> = (0..n).filter(|&i| !in_start[i]).collect();
+        let p = Mat::from_fn(f, f, |a, b| -self.mt[(block[a], block[b])]);
+        let lu = p.partial_piv_lu();
+        let udiag = lu.U();
+        let dmax = (0..f).fold(0.0_f64, |a, i| a.max(udiag[(i, i)].abs()));
+        let dmin = (0..f).fold(f64::INFINITY, |a, i| a.min(udiag[(i, i)].abs()));
+        if dmin.is_nan() || dmin <= SINGULAR_PIVOT_REL * dmax {
+            return false;
+        }
+        let pinv = lu.inverse();
+        // −Q P⁻¹ = M̃_{NF} P⁻¹
+        let mnf = Mat::from_fn(rest.len(), f, |a, b| self.mt[(rest[a], block[b])]);
+        let qp = &mnf * &pinv;
+        if !(pinv.col_iter().all(|c| c.iter().all(|v| v.is_finite()))
+            && qp.col_iter().all(|c| c.iter().all(|v| v.is_finite())))
+        {
+            return false;
+        }
+        self.u.iter_mut().for_each(|v| *v = 0.0);
+        for (a, &i) in block.iter().enumerate() {
+            for (b, &k) in block.iter().enumerate() {
+                self.u[i * n + k] = pinv[(a, b)];
+            }
+        }
+        for (a, &i) in rest.iter().enumerate() {
+            for (b, &k) in block.iter().enumerate() {
+                self.u[i * n + k] = qp[(a, b)];
+            }
+            self.u[i * n + i] = 1.0;
+        }
+        for i in 0..n {
+            self.b[i] = dot(&self.u[i * n..(i + 1) * n], self.qt);
+        }
+        // d̃ = B₀ 1: −M̃_{:,F} 1 + 1_N
+        let mut d = vec![0.0; n];
+        for &k in block {
+            let col = self.mt.col(k);
+            for i in 0..n {
+                d[i] -= col[i];
+            }
+        }
+        for &i in &rest {
+            d[i] += 1.0;
+        }
+        self.d = d;
+        for &j in block {
+            self.basis[j] = Var::Z(j);
+            self.row_of_z[j] = j;
+        }
+        self.start = block.to_vec();
+        self.in_start = in_start;
+        true
+    }
+
+    /// Entry `k` of row `i` of the transformed tableau $B^{-1}B_0$: $(B^{-1})_{ik}$, or
+    /// $-(B^{-1}\tilde M)_{ik}$ for k in the start block.
+    fn lex_entry(&self, i: usize, k: usize) -> f64 {
+        let n = self.n;
+        let row = &self.u[i * n..(i + 1) * n];
+        if self.in_start[k] {
+            let col = self.mt.col(k);
+            -(0..n).map(|l| row[l] * col[l]).sum::<f64>()
+        } else {
+            row[k]
         }
     }
 
@@ -446,19 +591,21 @@ impl<'a> Tableau<'a> {
     /// Is row `i` of `B⁻¹ / si` lexicographically smaller than row `k` of `B⁻¹ / sk`? Entries
     /// equal to a relative [`LEX_TIE_REL`] (with a floor of [`LEX_TIE_FLOOR`] times the rows' size) tie; a
     /// complete tie (impossible for nonsingular `B` in exact arithmetic) prefers the larger pivot.
+    ///
+    /// After a start block ([`Self::start_block`]) the rows compared are those of the
+    /// transformed tableau $B^{-1}B_0$, computed entry by entry as far as the comparison goes.
     fn lex_less(&self, i: usize, k: usize, si: f64, sk: f64) -> bool {
         let n = self.n;
-        let ri = &self.u[i * n..(i + 1) * n];
-        let rk = &self.u[k * n..(k + 1) * n];
-        let floor = LEX_TIE_FLOOR * (norm_inf(ri) / si).max(norm_inf(rk) / sk);
-        for j in 0..n {
-            let a = ri[j] / si;
-            let b = rk[j] / sk;
-            if (a - b).abs() > LEX_TIE_REL * a.abs().max(b.abs()) + floor {
-                return a < b;
-            }
+        if self.start.is_empty() {
+            let ri = &self.u[i * n..(i + 1) * n];
+            let rk = &self.u[k * n..(k + 1) * n];
+            let floor = LEX_TIE_FLOOR * (norm_inf(ri) / si).max(norm_inf(rk) / sk);
+            return lex_first_difference(n, |j| ri[j] / si, |j| rk[j] / sk, floor).unwrap_or(si > sk);
         }
-        si > sk
+        let ri: Vec<f64> = (0..n).map(|j| self.lex_entry(i, j)).collect();
+        let rk: Vec<f64> = (0..n).map(|j| self.lex_entry(k, j)).collect();
+        let floor = LEX_TIE_FLOOR * (norm_inf(&ri) / si).max(norm_inf(&rk) / sk);
+        lex_first_difference(n, |j| ri[j] / si, |j| rk[j] / sk, floor).unwrap_or(si > sk)
     }
 
     /// Pivot on row `r` with entering `e` (column in `self.c`); if `next` is a `z_j`, its column
@@ -620,6 +767,20 @@ impl<'a> Tableau<'a> {
         let m_psd = Some(symmetric_part_psd(lcp, s));
         Ray { entering, direction_z: dz, farkas, m_psd }
     }
+}
+
+/// The first of `n` entries where `a` and `b` differ beyond the tie tolerance ([`LEX_TIE_REL`],
+/// `floor`): `Some(a < b)` there, `None` on a complete tie.
+fn lex_first_difference(
+    n: usize,
+    a: impl Fn(usize) -> f64,
+    b: impl Fn(usize) -> f64,
+    floor: f64,
+) -> Option<bool> {
+    (0..n).find_map(|j| {
+        let (a, b) = (a(j), b(j));
+        ((a - b).abs() > LEX_TIE_REL * a.abs().max(b.abs()) + floor).then_some(a < b)
+    })
 }
 
 /// `y = max(dz, 0)` if it satisfies `Mᵀy ≤ tol·‖M‖₁‖y‖∞` and `qᵀy < −√tol·‖q‖∞‖y‖₁`: then no

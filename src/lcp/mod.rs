@@ -332,6 +332,12 @@ pub struct Settings {
     pub auto_lemke_max_n: usize,
     /// BPP: non-improving block exchanges allowed before Murty's single pivot (default `3`)
     pub bpp_max_stall: usize,
+    /// Lemke: a block F of z variables pivoted into the basis at once before the complementary
+    /// pivoting starts, each in place of its complement w — a principal pivot on M_FF, the
+    /// start of a mixed LCP whose free variables are z_F (formulation 1's displacements;
+    /// lemke.rs, `Tableau::start_block`). Not used with `covering`, nor when M_FF is
+    /// numerically singular (the start is then the basis {w}); default `None`
+    pub start: Option<Vec<usize>>,
 }
 
 impl Default for Settings {
@@ -347,6 +353,7 @@ impl Default for Settings {
             tol_zero: 1e-12,
             auto_lemke_max_n: 800,
             bpp_max_stall: 3,
+            start: None,
         }
     }
 }
@@ -384,6 +391,16 @@ impl Settings {
     /// [`Settings::validate`] plus the checks that need `n`.
     fn validate_for(&self, n: usize) -> Result<(), LcpError> {
         self.validate()?;
+        if let Some(block) = &self.start {
+            let mut seen = vec![false; n];
+            for &j in block {
+                if j >= n || std::mem::replace(&mut seen[j], true) {
+                    return Err(LcpError::Settings(format!(
+                        "start block: index {j} repeated or out of range (the LCP has n = {n})"
+                    )));
+                }
+            }
+        }
         if let Some(d) = &self.covering {
             if d.len() != n {
                 return Err(LcpError::Settings(format!(
