@@ -378,6 +378,9 @@ struct Tableau<'a> {
     /// j ∈ F, so column j of the start basis B₀ is −M̃_{:,j} instead of e_j
     start: Vec<usize>,
     in_start: Vec<bool>,
+    /// the transformed tableau `B⁻¹ B₀`, row-major, kept only after a start block (for the
+    /// lexicographic rule; empty otherwise)
+    ut: Vec<f64>,
 }
 
 impl<'a> Tableau<'a> {
@@ -403,6 +406,7 @@ impl<'a> Tableau<'a> {
             mcol: vec![0.0; n],
             start: Vec::new(),
             in_start: vec![false; n],
+            ut: Vec::new(),
         }
     }
 
@@ -422,7 +426,8 @@ impl<'a> Tableau<'a> {
     /// Stone 1992, §4.1), from that transform's basis {w}: the covering vector is all ones *in
     /// the transformed problem*, $\tilde d = B_0\mathbf 1$, and the lexicographic rule compares
     /// the rows of $B^{-1}B_0$ (the transformed tableau, [`Self::lex_less`]), so the anti-cycling
-    /// argument is the one of the plain start. `false` (and the basis {w} kept) when
+    /// argument is the one of the plain start (the transformed tableau $B^{-1}B_0$ is updated
+    /// by the same row operations as $B^{-1}$, one more pass per pivot). `false` (and the basis {w} kept) when
     /// $\tilde M_{FF}$ is numerically singular (pivot ratio of its LU ≤ [`SINGULAR_PIVOT_REL`])
     /// or the block has a repeated or out-of-range index.
     fn start_block(&mut self, block: &[usize]) -> bool {
@@ -487,22 +492,11 @@ impl<'a> Tableau<'a> {
             self.basis[j] = Var::Z(j);
             self.row_of_z[j] = j;
         }
+        self.ut = vec![0.0; n * n];
+        (0..n).for_each(|i| self.ut[i * n + i] = 1.0);
         self.start = block.to_vec();
         self.in_start = in_start;
         true
-    }
-
-    /// Entry `k` of row `i` of the transformed tableau $B^{-1}B_0$: $(B^{-1})_{ik}$, or
-    /// $-(B^{-1}\tilde M)_{ik}$ for k in the start block.
-    fn lex_entry(&self, i: usize, k: usize) -> f64 {
-        let n = self.n;
-        let row = &self.u[i * n..(i + 1) * n];
-        if self.in_start[k] {
-            let col = self.mt.col(k);
-            -(0..n).map(|l| row[l] * col[l]).sum::<f64>()
-        } else {
-            row[k]
-        }
     }
 
     /// Sets `c = B⁻¹ a_e` for the entering variable from scratch (`O(n²)`).
@@ -593,19 +587,22 @@ impl<'a> Tableau<'a> {
     /// complete tie (impossible for nonsingular `B` in exact arithmetic) prefers the larger pivot.
     ///
     /// After a start block ([`Self::start_block`]) the rows compared are those of the
-    /// transformed tableau $B^{-1}B_0$, computed entry by entry as far as the comparison goes.
+    /// transformed tableau $B^{-1}B_0$ (`ut`), as Lemke's rule on the transformed problem
+    /// prescribes.
     fn lex_less(&self, i: usize, k: usize, si: f64, sk: f64) -> bool {
         let n = self.n;
-        if self.start.is_empty() {
-            let ri = &self.u[i * n..(i + 1) * n];
-            let rk = &self.u[k * n..(k + 1) * n];
-            let floor = LEX_TIE_FLOOR * (norm_inf(ri) / si).max(norm_inf(rk) / sk);
-            return lex_first_difference(n, |j| ri[j] / si, |j| rk[j] / sk, floor).unwrap_or(si > sk);
+        let rows = if self.ut.is_empty() { &self.u } else { &self.ut };
+        let ri = &rows[i * n..(i + 1) * n];
+        let rk = &rows[k * n..(k + 1) * n];
+        let floor = LEX_TIE_FLOOR * (norm_inf(ri) / si).max(norm_inf(rk) / sk);
+        for j in 0..n {
+            let a = ri[j] / si;
+            let b = rk[j] / sk;
+            if (a - b).abs() > LEX_TIE_REL * a.abs().max(b.abs()) + floor {
+                return a < b;
+            }
         }
-        let ri: Vec<f64> = (0..n).map(|j| self.lex_entry(i, j)).collect();
-        let rk: Vec<f64> = (0..n).map(|j| self.lex_entry(k, j)).collect();
-        let floor = LEX_TIE_FLOOR * (norm_inf(&ri) / si).max(norm_inf(&rk) / sk);
-        lex_first_difference(n, |j| ri[j] / si, |j| rk[j] / sk, floor).unwrap_or(si > sk)
+        si > sk
     }
 
     /// Pivot on row `r` with entering `e` (column in `self.c`); if `next` is a `z_j`, its column
@@ -614,6 +611,19 @@ impl<'a> Tableau<'a> {
         let n = self.n;
         let piv = self.c[r];
         let inv = 1.0 / piv;
+        if !self.ut.is_empty() {
+            // the transformed tableau B⁻¹B₀: the same row operations
+            let prow: Vec<f64> = self.ut[r * n..(r + 1) * n].iter().map(|x| x * inv).collect();
+            for i in 0..n {
+                let f = self.c[i];
+                let row = &mut self.ut[i * n..(i + 1) * n];
+                if i == r {
+                    row.copy_from_slice(&prow);
+                } else if f != 0.0 {
+                    axpy(row, f, &prow);
+                }
+            }
+        }
         for (p, x) in self.prow.iter_mut().zip(&self.u[r * n..(r + 1) * n]) {
             *p = x * inv;
         }
@@ -692,6 +702,18 @@ impl<'a> Tableau<'a> {
                 self.u[i * n + k] = inv[(i, k)];
             }
         }
+        if !self.ut.is_empty() {
+            // B⁻¹B₀: column k of B₀ is e_k, or −M̃_{:,k} in the start block
+            for k in 0..n {
+                let col = self.in_start[k].then(|| self.mt.col(k));
+                for i in 0..n {
+                    self.ut[i * n + k] = match col {
+                        Some(c) => -(0..n).map(|l| inv[(i, l)] * c[l]).sum::<f64>(),
+                        None => inv[(i, k)],
+                    };
+                }
+            }
+        }
         let mut rhs = Mat::from_fn(n, 1, |i, _| self.qt[i]);
         lu.solve_in_place(rhs.as_mut());
         for i in 0..n {
@@ -767,20 +789,6 @@ impl<'a> Tableau<'a> {
         let m_psd = Some(symmetric_part_psd(lcp, s));
         Ray { entering, direction_z: dz, farkas, m_psd }
     }
-}
-
-/// The first of `n` entries where `a` and `b` differ beyond the tie tolerance ([`LEX_TIE_REL`],
-/// `floor`): `Some(a < b)` there, `None` on a complete tie.
-fn lex_first_difference(
-    n: usize,
-    a: impl Fn(usize) -> f64,
-    b: impl Fn(usize) -> f64,
-    floor: f64,
-) -> Option<bool> {
-    (0..n).find_map(|j| {
-        let (a, b) = (a(j), b(j));
-        ((a - b).abs() > LEX_TIE_REL * a.abs().max(b.abs()) + floor).then_some(a < b)
-    })
 }
 
 /// `y = max(dz, 0)` if it satisfies `Mᵀy ≤ tol·‖M‖₁‖y‖∞` and `qᵀy < −√tol·‖q‖∞‖y‖₁`: then no
