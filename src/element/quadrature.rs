@@ -21,6 +21,16 @@
 /// If `n == 0`.
 pub fn gauss_legendre(n: usize) -> Vec<(f64, f64)> {
     assert!(n > 0, "a Gauss rule needs at least one point");
+    // the element rules (n ≤ 16) are computed once: post-processing asks for them per point
+    static SMALL: [std::sync::OnceLock<Vec<(f64, f64)>>; 17] = [const { std::sync::OnceLock::new() }; 17];
+    match SMALL.get(n) {
+        Some(cell) => cell.get_or_init(|| newton_rule(n)).clone(),
+        None => newton_rule(n),
+    }
+}
+
+/// The rule of [`gauss_legendre`] by Newton's iteration on the roots of $P_n$.
+fn newton_rule(n: usize) -> Vec<(f64, f64)> {
     let mut rule = vec![(0.0, 0.0); n];
     // Roots are symmetric: compute the positive half (and the middle one for odd n).
     for k in 0..n.div_ceil(2) {

@@ -218,12 +218,14 @@ pub(crate) fn solve(lcp: &Lcp, settings: &Settings) -> Solution {
         }
     };
 
-    if started && matches!(ending, Ending::Breakdown(_) | Ending::Cap) {
-        // the start block is a guess: a path from it that breaks down (a near-singular basis
-        // on the way, as when the guessed contact set leaves a free plate's rigid modes
-        // unrestrained) or runs into the cap is abandoned for the plain path from {w}
+    if started && !matches!(ending, Ending::Solved) {
+        // the start block is a guess: a path from it that does not reach a solution (a
+        // near-singular basis on the way, as when the guessed contact set leaves a free plate's
+        // rigid modes unrestrained; the cap; a ray) is abandoned for the plain path from {w},
+        // whose ending — and its ray diagnosis — is the answer
         let why = match &ending {
             Ending::Breakdown(why) => why.clone(),
+            Ending::Ray(e) => format!("a ray with {e} entering"),
             _ => format!("the pivot cap ({cap})"),
         };
         let mut sol = solve(lcp, &Settings { start: None, ..settings.clone() });
