@@ -10,18 +10,19 @@
 //! ([`coarse`], grid sequencing).
 
 pub mod coarse;
+mod report;
+
+pub use report::{report, report_with};
 
 use crate::assembly::System;
 use crate::formulation::condensed::Linear;
 use crate::formulation::{self, matrix_free, Fields, Formulation, Outcome};
 use crate::lcp::{Settings, SolverKind};
 use crate::model::Model;
-use crate::post::Solved;
-use crate::report::{CertificateOut, ModelInfo, RunResult, Seconds, SolveInfo, Summary};
-use crate::scene::{Contact, FormulationChoice, FoundationModel, LcpChoice, Load, Scene, Theory};
+use crate::report::{CertificateOut, RunResult, Seconds};
+use crate::scene::{Contact, FormulationChoice, FoundationModel, LcpChoice, Scene};
 use crate::sparse::{dot, norm_inf};
 use crate::Error;
-use std::collections::BTreeMap;
 use std::time::Instant;
 
 pub use crate::certificate::{CERT_BALANCE, CERT_COMPLEMENTARITY, CERT_EQUILIBRIUM, CERT_SIGN};
@@ -235,7 +236,8 @@ pub fn analyse_on(scene: &Scene, options: &Options, path: HalfSpacePath) -> Resu
     let mut active_set = None;
     // the sparse active-set solver (Winkler springs, many contact nodes; refused here, before any
     // solve, when the scene asks for it and cannot use it)
-    let sparse = if tensionless { formulation::active_set::choose(scene, system.weights.len())? } else { None };
+    let sparse =
+        if tensionless { formulation::active_set::choose(scene, system.weights.len())? } else { None };
     // first from the contact set of a coarser mesh (grid sequencing, [`coarse`]): no bilateral
     // factorization at all; the bilateral start below when there is no prediction or it failed
     let mut warm_failed = None;
@@ -325,7 +327,8 @@ pub fn analyse_on(scene: &Scene, options: &Options, path: HalfSpacePath) -> Resu
                         &mut seconds,
                     )?;
                     rigid_rank = solved.rigid_rank;
-                    let mut reason = if solved.log.is_empty() { why } else { format!("{why}; {}", solved.log) };
+                    let mut reason =
+                        if solved.log.is_empty() { why } else { format!("{why}; {}", solved.log) };
                     if let Some(log) = &active_set {
                         reason = format!(
                             "the active-set solver ended {} ({}): handed over to the reference path; {reason}",
@@ -645,186 +648,6 @@ fn full_column_rank(rows: &[Vec<f64>]) -> bool {
     // order m (rows of dependent columns give λ_min at round-off, ≈ m ε; independent ones give
     // O(1) here) and leaves a margin of 1e-10 / ε ≈ 5e5 above round-off
     ev.iter().copied().fold(f64::INFINITY, f64::min) > 1e-10 * m as f64
-}
-
-fn warnings(a: &Analysis) -> Vec<String> {
-    let mut w = Vec::new();
-    let rank_deficient = a.rigid_rank.is_some_and(|k| k < a.model.rigid_modes.len());
-    if a.formulation.is_some()
-        && (rank_deficient || !contact_restrains_rigid_modes(&a.model, &a.system, &a.fields.r))
-    {
-        let r_max = norm_inf(&a.fields.r);
-        let n = a.fields.r.iter().filter(|&&r| r > CERT_SIGN * r_max).count();
-        w.push(format!(
-            "the {n} contact node(s) carrying the load do not restrain the plate's rigid-body motion: \
-             the reactions are unique, but the plate may tilt about them (the displacements are \
-             one of many certified solutions); a finer mesh or a softer foundation resolves the \
-             contact zone"
-        ));
-    }
-    w
-}
-
-/// Post-process an analysis into the result of SCENES.md.
-pub fn report(scene: &Scene, a: &Analysis) -> RunResult {
-    report_with(scene, a, true)
-}
-
-/// [`report`], with the node grid of a Mindlin mesh (for the VTK file) only when `node_grid`.
-pub fn report_with(scene: &Scene, a: &Analysis, node_grid: bool) -> RunResult {
-    let s = Solved::for_scene(scene, &a.model, &a.system, &a.fields);
-    let grid = s.vertex_grid(scene.plate.lx, scene.plate.ly, scene.mesh.nx, scene.mesh.ny);
-    // Mindlin Q8: the mid-side nodes too, for the VTK file
-    let node_grid = if node_grid && scene.plate.theory == Theory::Mindlin && !grid.is_empty() {
-        s.node_grid(scene.plate.lx, scene.plate.ly, scene.mesh.nx, scene.mesh.ny, 2)
-    } else {
-        crate::result::VertexGrid::default()
-    };
-    let probes: BTreeMap<_, _> = scene.probes.iter().map(|p| (p.name.clone(), s.at(p.x, p.y))).collect();
-    let profiles: BTreeMap<_, _> =
-        scene.profiles.iter().map(|p| (p.name.clone(), s.profile(p.from, p.to, p.points))).collect();
-    let copies = a.model.mirror.copies();
-    let total_reaction: f64 =
-        a.fields.r.iter().zip(&a.system.weights).map(|(r, w)| r * w).sum::<f64>() * copies;
-    let max_w = grid.w.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-    let min_w = grid.w.iter().copied().fold(f64::INFINITY, f64::min);
-    let (contact_area, contact_fraction, contact_boundary) = if a.model.contact_nodes.is_empty() {
-        (0.0, 0.0, Vec::new())
-    } else {
-        crate::report::contact_summary(&grid)
-    };
-    let (tension_area, tension_fraction) = crate::report::tension_summary(&grid);
-    let min_reaction = a.fields.r.iter().copied().fold(f64::INFINITY, f64::min);
-    let min_reaction = match (a.fields.r.is_empty(), scene.foundation.contact) {
-        (true, _) => 0.0,
-        // (within the certificate's tolerance of zero: reported as zero)
-        (false, Contact::Tensionless) => min_reaction.max(0.0),
-        (false, Contact::Bilateral) => min_reaction,
-    };
-    let max_reaction = a.fields.r.iter().copied().fold(0.0, f64::max);
-    let mut effects = vec!["plate bending".to_string()];
-    if scene.plate.theory == Theory::Mindlin {
-        effects.push("transverse shear".into());
-    }
-    match scene.foundation.model {
-        FoundationModel::Winkler => effects.push("winkler foundation".into()),
-        FoundationModel::HalfSpace => effects.push("elastic half-space foundation".into()),
-        FoundationModel::None => {}
-    }
-    if !scene.supports.is_empty() {
-        effects.push("supports".into());
-    }
-    if a.formulation.is_some() {
-        effects.push("unilateral contact".into());
-    }
-    let (lcp_name, order, pivots) = match (&a.outcome, &a.active_set) {
-        (Some(o), _) => (
-            o.solution.as_ref().map_or("none".to_string(), |s| s.solver.as_str().to_string()),
-            o.lcp.as_ref().map_or(0, |l| l.q.len()),
-            o.solution.as_ref().map_or(0, |s| s.pivots),
-        ),
-        // the active-set solver's LCP (formulation 2's, never formed) has one pair per contact node
-        (None, Some(i)) if a.formulation.is_some() => {
-            ("active-set".to_string(), a.model.contact_nodes.len(), i.iterations)
-        }
-        (None, _) => match &a.matrix_free {
-            Some(i) => (matrix_free::SOLVER_NAME.to_string(), a.model.contact_nodes.len(), i.inner),
-            None => ("none".to_string(), 0, 0),
-        },
-    };
-    let load_points = scene
-        .loads
-        .iter()
-        .filter_map(|l| if let Load::Point { x, y, .. } = l { Some([*x, *y]) } else { None })
-        .collect();
-    RunResult {
-        schema: 1,
-        title: scene.title.clone(),
-        model: ModelInfo {
-            theory: format!("{:?}", scene.plate.theory).to_lowercase(),
-            foundation: match scene.foundation.model {
-                FoundationModel::Winkler => "winkler",
-                FoundationModel::HalfSpace => "half-space",
-                FoundationModel::None => "none",
-            }
-            .into(),
-            contact: format!("{:?}", scene.foundation.contact).to_lowercase(),
-            symmetry: a.model.mirror.name().into(),
-            elements: a.model.elements.len(),
-            nodes: a.model.nodes.len(),
-            dofs: a.model.n_free,
-            contact_nodes: a.system.weights.len(),
-            effects,
-            half_space: (scene.foundation.model == FoundationModel::HalfSpace).then(|| {
-                let copies = a.model.mirror.copies();
-                let punch = match &a.system.T_op {
-                    Some(op) => op.rigid_punch_stiffness(&a.system.weights, copies),
-                    None => crate::foundation::half_space::rigid_punch_stiffness(
-                        &a.system.T,
-                        &a.system.weights,
-                        copies,
-                    ),
-                };
-                crate::foundation::half_space::info_with_punch(
-                    scene.foundation.young,
-                    scene.foundation.poisson,
-                    (scene.plate.lx, scene.plate.ly),
-                    a.model.material.flexural_rigidity(),
-                    a.system.total_load,
-                    punch,
-                )
-            }),
-        },
-        solve: SolveInfo {
-            formulation: a.formulation.map(Formulation::number),
-            lcp: lcp_name,
-            lcp_order: order,
-            pivots,
-            certificate: a.certificate,
-            seconds: a.seconds.clone(),
-            reason: a.reason.clone(),
-            certificate_relative: a.relative,
-            balance: a.balance,
-            warnings: warnings(a),
-            active_set: a.active_set.as_ref().map(|i| crate::report::ActiveSetOut {
-                status: i.status.as_str().into(),
-                iterations: i.iterations,
-                murty_steps: i.murty_steps,
-                infeasible: i.infeasible.clone(),
-                start: i.start.clone(),
-                coarse_levels: i
-                    .levels
-                    .iter()
-                    .map(|l| crate::report::CoarseLevelOut { nx: l.mesh.0, ny: l.mesh.1, iterations: l.iterations })
-                    .collect(),
-            }),
-            peak_memory_mb: None,
-            memory_estimate_mb: None,
-        },
-        summary: Summary {
-            max_deflection: max_w,
-            min_deflection: min_w,
-            max_reaction,
-            total_load: a.system.total_load,
-            total_reaction,
-            contact_area,
-            contact_fraction,
-            contact_boundary,
-            support_reaction: a.support_reaction,
-            min_reaction,
-            tension_area,
-            tension_fraction,
-        },
-        probes,
-        profiles,
-        grid,
-        node_grid,
-        plate: (scene.plate.lx, scene.plate.ly),
-        load_points,
-        applied: crate::result::Applied::from_scene(scene),
-        units: scene.units.clone(),
-        error_estimate: None,
-    }
 }
 
 /// Analyse and report, with default options.

@@ -267,8 +267,10 @@ fn execute(cmd: Command) -> Result<(), Error> {
                 return run_combinations(&scene, &options, combination.as_deref(), out, json);
             }
             // (the nodes of a Mindlin mesh are sampled for the VTK file only)
-            let mut result =
-                tensionless::run::run_with(&scene, &tensionless::run::Options { node_grid: out.is_some(), ..options })?;
+            let mut result = tensionless::run::run_with(
+                &scene,
+                &tensionless::run::Options { node_grid: out.is_some(), ..options },
+            )?;
             if let Some(levels) = estimate_error {
                 result.error_estimate =
                     Some(tensionless::estimate::estimate_error(&scene, &result, &options, levels)?);

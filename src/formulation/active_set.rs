@@ -324,7 +324,9 @@ pub fn choose(scene: &crate::scene::Scene, nc: usize) -> Result<Option<String>, 
                 .into(),
         )),
         LcpChoice::Auto
-            if winkler && scene.solver.formulation == FormulationChoice::Auto && nc > AUTO_MIN_CONTACT_NODES =>
+            if winkler
+                && scene.solver.formulation == FormulationChoice::Auto
+                && nc > AUTO_MIN_CONTACT_NODES =>
         {
             Ok(Some(format!(
                 "auto: {nc} contact nodes on a Winkler foundation (more than {AUTO_MIN_CONTACT_NODES}): \

@@ -63,7 +63,8 @@ pub fn coarse_mesh(scene: &Scene, model: &Model) -> Option<(usize, usize)> {
     let (nx, ny) = (half(scene.mesh.nx, model.mirror.x), half(scene.mesh.ny, model.mirror.y));
     let modelled = |n: usize, mirrored: bool| if mirrored { n / 2 } else { n };
     let coarser = nx < scene.mesh.nx && ny < scene.mesh.ny;
-    (coarser && modelled(nx, model.mirror.x).min(modelled(ny, model.mirror.y)) >= MIN_ELEMENTS).then_some((nx, ny))
+    (coarser && modelled(nx, model.mirror.x).min(modelled(ny, model.mirror.y)) >= MIN_ELEMENTS)
+        .then_some((nx, ny))
 }
 
 /// Predict the first contact set of `model`'s active-set solve from the same scene on

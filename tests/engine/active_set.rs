@@ -145,7 +145,9 @@ fn coarse_start_equals_bilateral_start_on_random_winkler_scenes() {
         }
         let seed = scene_seed(0xc0a5_5e57_a7e5_0002, index);
         let base: Scene = generate(seed, &GenOptions { max_elements: 40 });
-        if base.foundation.model != FoundationModel::Winkler || base.foundation.contact != Contact::Tensionless {
+        if base.foundation.model != FoundationModel::Winkler
+            || base.foundation.contact != Contact::Tensionless
+        {
             continue;
         }
         let scene = base.with_solver(FormulationChoice::Auto, LcpChoice::ActiveSet);
