@@ -4,19 +4,25 @@
 //! The engine simulates only what the scene calls for: no foundation matrices without a
 //! foundation, no LCP when the contact is bilateral or when the bilateral solution is already in
 //! compression everywhere (then it *is* the tensionless solution: $\mathbf r \ge 0$,
-//! $\mathbf g = 0$ satisfy eq. 24 exactly), and the smallest symmetric part of the plate.
+//! $\mathbf g = 0$ satisfy eq. 24 exactly), and the smallest symmetric part of the plate. Where
+//! the sparse active-set solver is chosen and the same scene on a coarser mesh lifts off, the
+//! fine bilateral solve is skipped as well: the active set starts from the coarse contact set
+//! ([`coarse`], grid sequencing).
+
+pub mod coarse;
+mod report;
+
+pub use report::{report, report_with};
 
 use crate::assembly::System;
 use crate::formulation::condensed::Linear;
 use crate::formulation::{self, matrix_free, Fields, Formulation, Outcome};
 use crate::lcp::{Settings, SolverKind};
 use crate::model::Model;
-use crate::post::Solved;
-use crate::report::{CertificateOut, ModelInfo, RunResult, Seconds, SolveInfo, Summary};
-use crate::scene::{Contact, FormulationChoice, FoundationModel, LcpChoice, Load, Scene, Theory};
+use crate::report::{CertificateOut, RunResult, Seconds};
+use crate::scene::{Contact, FormulationChoice, FoundationModel, LcpChoice, Scene};
 use crate::sparse::{dot, norm_inf};
 use crate::Error;
-use std::collections::BTreeMap;
 use std::time::Instant;
 
 pub use crate::certificate::{CERT_BALANCE, CERT_COMPLEMENTARITY, CERT_EQUILIBRIUM, CERT_SIGN};
@@ -74,11 +80,17 @@ pub fn lcp_settings(scene: &Scene) -> Settings {
 pub struct Options {
     /// memory budget in bytes ([`crate::resources::default_budget`])
     pub memory_budget: u64,
+    /// start the active-set solver from the contact set of a coarser mesh ([`coarse`]) when
+    /// there is one (default); `false`: always from the bilateral solution
+    pub coarse_start: bool,
+    /// sample every node of a Mindlin Q8 mesh into [`RunResult::node_grid`] (default; only the
+    /// VTK file reads it, so the command line turns it off without `--out`)
+    pub node_grid: bool,
 }
 
 impl Default for Options {
     fn default() -> Self {
-        Options { memory_budget: crate::resources::default_budget() }
+        Options { memory_budget: crate::resources::default_budget(), coarse_start: true, node_grid: true }
     }
 }
 
@@ -220,76 +232,121 @@ pub fn analyse_on(scene: &Scene, options: &Options, path: HalfSpacePath) -> Resu
             matrix_free: Some(info),
         });
     }
-    let tf = Instant::now();
-    progress.stage("factorizing the bilateral system");
-    // a dense T (half-space) is never put inside a sparse factorization: condense onto it
-    let dense_t = scene.foundation.model == FoundationModel::HalfSpace;
-    let (bil, factor) = Linear::bilateral(&model, &system, dense_t)?;
-    seconds.factorize = tf.elapsed().as_secs_f64();
-    let r_scale = norm_inf(&bil.r);
     let mut rigid_rank = None;
     let mut active_set = None;
-    // (the LCP paths certify their answer to accept it; that certificate is the result's)
-    let (fields, formulation, reason, outcome, accepted) = if !tensionless {
-        let why = if scene.foundation.model == FoundationModel::None {
-            "no foundation: one linear solve"
-        } else {
-            "bilateral contact: one linear solve"
-        };
-        (bil, None, why.to_string(), None, None)
-    } else if bil.r.iter().all(|&r| r >= -formulation::polish::SIGN_REL * r_scale) {
-        let fields = Fields { r: bil.r.iter().map(|&r| r.max(0.0)).collect(), ..bil };
-        (fields, None, "the bilateral solution is in compression everywhere, so it is the tensionless solution: LCP skipped".into(), None, None)
-    } else {
-        let sparse = formulation::active_set::choose(scene, system.weights.len())?;
-        // (the active-set solver is for Winkler foundations, whose factor is always the split one)
-        let attempt = match (&sparse, &factor) {
-            (Some(why), Linear::Split(split)) => {
-                let (out, log) = try_active_set(&model, &system, split, &bil, &mut seconds, &progress)?;
-                active_set = Some(log);
-                out.map(|(fields, rank, c)| (fields, rank, c, why.clone()))
-            }
-            _ => None,
-        };
-        match attempt {
-            Some((fields, rank, c, why)) => {
-                rigid_rank = (!model.rigid_modes.is_empty()).then_some(rank);
-                (fields, Some(Formulation::F2), why, None, Some(c))
-            }
-            None => {
-                let (first, why) = Formulation::choose(
-                    scene.solver.formulation,
-                    &model,
-                    matches!(factor, Linear::Condensed(_)),
-                );
-                progress.stage(&format!("{first}: building and solving the LCP"));
-                let solved = solve_with_fallback(
-                    scene,
-                    options,
-                    &model,
-                    &system,
-                    &bil,
-                    &factor,
-                    first,
-                    &est,
-                    &mut seconds,
-                )?;
-                rigid_rank = solved.rigid_rank;
-                let mut reason = if solved.log.is_empty() { why } else { format!("{why}; {}", solved.log) };
-                if let Some(log) = &active_set {
-                    reason = format!(
-                        "the active-set solver ended {} ({}): handed over to the reference path; {reason}",
+    // the sparse active-set solver (Winkler springs, many contact nodes; refused here, before any
+    // solve, when the scene asks for it and cannot use it)
+    let sparse =
+        if tensionless { formulation::active_set::choose(scene, system.weights.len())? } else { None };
+    // first from the contact set of a coarser mesh (grid sequencing, [`coarse`]): no bilateral
+    // factorization at all; the bilateral start below when there is no prediction or it failed
+    let mut warm_failed = None;
+    let mut warm = None;
+    if let (Some(why), true) = (&sparse, options.coarse_start) {
+        progress.stage("predicting the contact set on a coarser mesh");
+        if let Some(pred) = coarse::predict(scene, options, &model, &system) {
+            seconds.warm_start = pred.seconds;
+            let start = formulation::active_set::Start::Set(pred.set, pred.levels);
+            let (out, log) = try_active_set(&model, &system, start, &mut seconds, &progress)?;
+            match out {
+                Some((fields, rank, c)) => warm = Some((fields, rank, c, format!("{why}; first contact set: {}", log.start))),
+                None => {
+                    warm_failed = Some(format!(
+                        "from {} the active-set solver ended {} ({}), so it started again from the bilateral solution",
+                        log.start,
                         log.status.as_str(),
                         log.diagnosis
-                    );
+                    ))
                 }
-                (
-                    solved.fields,
-                    Some(solved.formulation),
-                    reason,
-                    Some(solved.outcome),
-                    Some(solved.certificate),
-                )
+            }
+            active_set = Some(log);
+        }
+    }
+    // (the LCP paths certify their answer to accept it; that certificate is the result's)
+    let (fields, formulation, reason, outcome, accepted) = if let Some((fields, rank, c, why)) = warm {
+        rigid_rank = (!model.rigid_modes.is_empty()).then_some(rank);
+        (fields, Some(Formulation::F2), why, None, Some(c))
+    } else {
+        let tf = Instant::now();
+        progress.stage("factorizing the bilateral system");
+        // a dense T (half-space) is never put inside a sparse factorization: condense onto it
+        let dense_t = scene.foundation.model == FoundationModel::HalfSpace;
+        let (bil, factor) = Linear::bilateral(&model, &system, dense_t)?;
+        seconds.factorize = tf.elapsed().as_secs_f64();
+        let r_scale = norm_inf(&bil.r);
+        if !tensionless {
+            let why = if scene.foundation.model == FoundationModel::None {
+                "no foundation: one linear solve"
+            } else {
+                "bilateral contact: one linear solve"
+            };
+            (bil, None, why.to_string(), None, None)
+        } else if bil.r.iter().all(|&r| r >= -formulation::polish::SIGN_REL * r_scale) {
+            let fields = Fields { r: bil.r.iter().map(|&r| r.max(0.0)).collect(), ..bil };
+            let mut why = "the bilateral solution is in compression everywhere, so it is the tensionless solution: LCP skipped".to_string();
+            if let Some(note) = &warm_failed {
+                why = format!("{note}; {why}");
+            }
+            (fields, None, why, None, None)
+        } else {
+            // (the active-set solver is for Winkler foundations, whose factor is always the split one)
+            let attempt = match (&sparse, &factor) {
+                (Some(why), Linear::Split(split)) => {
+                    let start = formulation::active_set::Start::Bilateral(split, &bil);
+                    let (out, log) = try_active_set(&model, &system, start, &mut seconds, &progress)?;
+                    active_set = Some(log);
+                    out.map(|(fields, rank, c)| (fields, rank, c, why.clone()))
+                }
+                _ => None,
+            };
+            match attempt {
+                Some((fields, rank, c, why)) => {
+                    rigid_rank = (!model.rigid_modes.is_empty()).then_some(rank);
+                    let why = match &warm_failed {
+                        Some(note) => format!("{why}; {note}"),
+                        None => why,
+                    };
+                    (fields, Some(Formulation::F2), why, None, Some(c))
+                }
+                None => {
+                    let (first, why) = Formulation::choose(
+                        scene.solver.formulation,
+                        &model,
+                        matches!(factor, Linear::Condensed(_)),
+                    );
+                    progress.stage(&format!("{first}: building and solving the LCP"));
+                    let solved = solve_with_fallback(
+                        scene,
+                        options,
+                        &model,
+                        &system,
+                        &bil,
+                        &factor,
+                        first,
+                        &est,
+                        &mut seconds,
+                    )?;
+                    rigid_rank = solved.rigid_rank;
+                    let mut reason =
+                        if solved.log.is_empty() { why } else { format!("{why}; {}", solved.log) };
+                    if let Some(log) = &active_set {
+                        reason = format!(
+                            "the active-set solver ended {} ({}): handed over to the reference path; {reason}",
+                            log.status.as_str(),
+                            log.diagnosis
+                        );
+                    }
+                    if let Some(note) = &warm_failed {
+                        reason = format!("{note}; {reason}");
+                    }
+                    (
+                        solved.fields,
+                        Some(solved.formulation),
+                        reason,
+                        Some(solved.outcome),
+                        Some(solved.certificate),
+                    )
+                }
             }
         }
     };
@@ -330,13 +387,12 @@ pub fn analyse_on(scene: &Scene, options: &Options, path: HalfSpacePath) -> Resu
 fn try_active_set(
     model: &Model,
     system: &System,
-    factor: &formulation::rigid_split::SplitFactor,
-    bil: &Fields,
+    start: formulation::active_set::Start,
     seconds: &mut Seconds,
     progress: &crate::progress::Progress,
 ) -> Result<(Option<(Fields, usize, crate::certificate::Certified)>, formulation::active_set::Info), Error> {
     let settings = formulation::active_set::Settings::default();
-    let (out, mut info) = formulation::active_set::solve(model, system, factor, bil, &settings, progress)?;
+    let (out, mut info) = formulation::active_set::solve(model, system, start, &settings, progress)?;
     seconds.lcp += info.factor_seconds + info.solve_seconds;
     let out = match out {
         Some(found) if info.status == formulation::active_set::Status::Solved => found,
@@ -594,175 +650,6 @@ fn full_column_rank(rows: &[Vec<f64>]) -> bool {
     ev.iter().copied().fold(f64::INFINITY, f64::min) > 1e-10 * m as f64
 }
 
-fn warnings(a: &Analysis) -> Vec<String> {
-    let mut w = Vec::new();
-    let rank_deficient = a.rigid_rank.is_some_and(|k| k < a.model.rigid_modes.len());
-    if a.formulation.is_some()
-        && (rank_deficient || !contact_restrains_rigid_modes(&a.model, &a.system, &a.fields.r))
-    {
-        let r_max = norm_inf(&a.fields.r);
-        let n = a.fields.r.iter().filter(|&&r| r > CERT_SIGN * r_max).count();
-        w.push(format!(
-            "the {n} contact node(s) carrying the load do not restrain the plate's rigid-body motion: \
-             the reactions are unique, but the plate may tilt about them (the displacements are \
-             one of many certified solutions); a finer mesh or a softer foundation resolves the \
-             contact zone"
-        ));
-    }
-    w
-}
-
-/// Post-process an analysis into the result of SCENES.md.
-pub fn report(scene: &Scene, a: &Analysis) -> RunResult {
-    let s = Solved::for_scene(scene, &a.model, &a.system, &a.fields);
-    let grid = s.vertex_grid(scene.plate.lx, scene.plate.ly, scene.mesh.nx, scene.mesh.ny);
-    // Mindlin Q8: the mid-side nodes too, for the VTK file
-    let node_grid = if scene.plate.theory == Theory::Mindlin && !grid.is_empty() {
-        s.node_grid(scene.plate.lx, scene.plate.ly, scene.mesh.nx, scene.mesh.ny, 2)
-    } else {
-        crate::result::VertexGrid::default()
-    };
-    let probes: BTreeMap<_, _> = scene.probes.iter().map(|p| (p.name.clone(), s.at(p.x, p.y))).collect();
-    let profiles: BTreeMap<_, _> =
-        scene.profiles.iter().map(|p| (p.name.clone(), s.profile(p.from, p.to, p.points))).collect();
-    let copies = a.model.mirror.copies();
-    let total_reaction: f64 =
-        a.fields.r.iter().zip(&a.system.weights).map(|(r, w)| r * w).sum::<f64>() * copies;
-    let max_w = grid.w.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-    let min_w = grid.w.iter().copied().fold(f64::INFINITY, f64::min);
-    let (contact_area, contact_fraction, contact_boundary) = if a.model.contact_nodes.is_empty() {
-        (0.0, 0.0, Vec::new())
-    } else {
-        crate::report::contact_summary(&grid)
-    };
-    let (tension_area, tension_fraction) = crate::report::tension_summary(&grid);
-    let min_reaction = a.fields.r.iter().copied().fold(f64::INFINITY, f64::min);
-    let min_reaction = match (a.fields.r.is_empty(), scene.foundation.contact) {
-        (true, _) => 0.0,
-        // (within the certificate's tolerance of zero: reported as zero)
-        (false, Contact::Tensionless) => min_reaction.max(0.0),
-        (false, Contact::Bilateral) => min_reaction,
-    };
-    let max_reaction = a.fields.r.iter().copied().fold(0.0, f64::max);
-    let mut effects = vec!["plate bending".to_string()];
-    if scene.plate.theory == Theory::Mindlin {
-        effects.push("transverse shear".into());
-    }
-    match scene.foundation.model {
-        FoundationModel::Winkler => effects.push("winkler foundation".into()),
-        FoundationModel::HalfSpace => effects.push("elastic half-space foundation".into()),
-        FoundationModel::None => {}
-    }
-    if !scene.supports.is_empty() {
-        effects.push("supports".into());
-    }
-    if a.formulation.is_some() {
-        effects.push("unilateral contact".into());
-    }
-    let (lcp_name, order, pivots) = match (&a.outcome, &a.active_set) {
-        (Some(o), _) => (
-            o.solution.as_ref().map_or("none".to_string(), |s| s.solver.as_str().to_string()),
-            o.lcp.as_ref().map_or(0, |l| l.q.len()),
-            o.solution.as_ref().map_or(0, |s| s.pivots),
-        ),
-        // the active-set solver's LCP (formulation 2's, never formed) has one pair per contact node
-        (None, Some(i)) if a.formulation.is_some() => {
-            ("active-set".to_string(), a.model.contact_nodes.len(), i.iterations)
-        }
-        (None, _) => match &a.matrix_free {
-            Some(i) => (matrix_free::SOLVER_NAME.to_string(), a.model.contact_nodes.len(), i.inner),
-            None => ("none".to_string(), 0, 0),
-        },
-    };
-    let load_points = scene
-        .loads
-        .iter()
-        .filter_map(|l| if let Load::Point { x, y, .. } = l { Some([*x, *y]) } else { None })
-        .collect();
-    RunResult {
-        schema: 1,
-        title: scene.title.clone(),
-        model: ModelInfo {
-            theory: format!("{:?}", scene.plate.theory).to_lowercase(),
-            foundation: match scene.foundation.model {
-                FoundationModel::Winkler => "winkler",
-                FoundationModel::HalfSpace => "half-space",
-                FoundationModel::None => "none",
-            }
-            .into(),
-            contact: format!("{:?}", scene.foundation.contact).to_lowercase(),
-            symmetry: a.model.mirror.name().into(),
-            elements: a.model.elements.len(),
-            nodes: a.model.nodes.len(),
-            dofs: a.model.n_free,
-            contact_nodes: a.system.weights.len(),
-            effects,
-            half_space: (scene.foundation.model == FoundationModel::HalfSpace).then(|| {
-                let copies = a.model.mirror.copies();
-                let punch = match &a.system.T_op {
-                    Some(op) => op.rigid_punch_stiffness(&a.system.weights, copies),
-                    None => crate::foundation::half_space::rigid_punch_stiffness(
-                        &a.system.T,
-                        &a.system.weights,
-                        copies,
-                    ),
-                };
-                crate::foundation::half_space::info_with_punch(
-                    scene.foundation.young,
-                    scene.foundation.poisson,
-                    (scene.plate.lx, scene.plate.ly),
-                    a.model.material.flexural_rigidity(),
-                    a.system.total_load,
-                    punch,
-                )
-            }),
-        },
-        solve: SolveInfo {
-            formulation: a.formulation.map(Formulation::number),
-            lcp: lcp_name,
-            lcp_order: order,
-            pivots,
-            certificate: a.certificate,
-            seconds: a.seconds.clone(),
-            reason: a.reason.clone(),
-            certificate_relative: a.relative,
-            balance: a.balance,
-            warnings: warnings(a),
-            active_set: a.active_set.as_ref().map(|i| crate::report::ActiveSetOut {
-                status: i.status.as_str().into(),
-                iterations: i.iterations,
-                murty_steps: i.murty_steps,
-                infeasible: i.infeasible.clone(),
-            }),
-            peak_memory_mb: None,
-            memory_estimate_mb: None,
-        },
-        summary: Summary {
-            max_deflection: max_w,
-            min_deflection: min_w,
-            max_reaction,
-            total_load: a.system.total_load,
-            total_reaction,
-            contact_area,
-            contact_fraction,
-            contact_boundary,
-            support_reaction: a.support_reaction,
-            min_reaction,
-            tension_area,
-            tension_fraction,
-        },
-        probes,
-        profiles,
-        grid,
-        node_grid,
-        plate: (scene.plate.lx, scene.plate.ly),
-        load_points,
-        applied: crate::result::Applied::from_scene(scene),
-        units: scene.units.clone(),
-        error_estimate: None,
-    }
-}
-
 /// Analyse and report, with default options.
 pub fn run(scene: &Scene) -> Result<RunResult, Error> {
     run_with(scene, &Options::default())
@@ -773,7 +660,7 @@ pub fn run_with(scene: &Scene, options: &Options) -> Result<RunResult, Error> {
     let t0 = Instant::now();
     let a = analyse_with(scene, options)?;
     let tp = Instant::now();
-    let mut r = report(scene, &a);
+    let mut r = report_with(scene, &a, options.node_grid);
     r.solve.seconds.post = tp.elapsed().as_secs_f64();
     r.solve.seconds.total = t0.elapsed().as_secs_f64();
     let mib = |b: u64| b as f64 / (1u64 << 20) as f64;
