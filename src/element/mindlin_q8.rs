@@ -173,6 +173,7 @@ fn shear_b(rect: &Rect, xi: f64, eta: f64) -> DMatrix<f64> {
 /// The degrees of freedom of the assumed shear strain of one element, as rows acting on $u_e$:
 /// $\gamma_x$ at $(\pm g, \pm 1)$ and $\gamma_y$ at $(\pm 1, \pm g)$ (index `2*i + j` for the
 /// signs i of the tangential and j of the normal coordinate), and the element means.
+#[derive(Clone)]
 struct TiedShear {
     tie_x: [[f64; NDOF]; 4],
     tie_y: [[f64; NDOF]; 4],
@@ -185,7 +186,30 @@ fn tie_abscissa() -> f64 {
     1.0 / 3f64.sqrt()
 }
 
+thread_local! {
+    /// The tying rows of the last element size asked for ([`TiedShear::of`]): they depend on the
+    /// element's size only, and a uniform mesh has one.
+    static LAST_TIED: std::cell::RefCell<Option<((u64, u64), TiedShear)>> = const { std::cell::RefCell::new(None) };
+}
+
 impl TiedShear {
+    /// [`TiedShear::new`] of an element of `rect`'s size, from a one-entry cache keyed by the
+    /// exact size (post-processing samples thousands of points of equal elements).
+    fn of(rect: &Rect) -> Self {
+        let key = (rect.hx.to_bits(), rect.hy.to_bits());
+        LAST_TIED.with(|c| {
+            let mut c = c.borrow_mut();
+            match &*c {
+                Some((k, t)) if *k == key => t.clone(),
+                _ => {
+                    let t = TiedShear::new(rect);
+                    *c = Some((key, t.clone()));
+                    t
+                }
+            }
+        })
+    }
+
     fn new(rect: &Rect) -> Self {
         let g = tie_abscissa();
         let mut t = TiedShear {
@@ -245,7 +269,7 @@ impl MindlinQ8 {
     /// Assumed shear strain matrix $\bar B_s$ (2×24) at $(\xi,\eta)$: $\bar\gamma = \bar B_s u_e$
     /// (module docs).
     pub fn assumed_shear_matrix(rect: &Rect, xi: f64, eta: f64) -> DMatrix<f64> {
-        TiedShear::new(rect).b_at(xi, eta)
+        TiedShear::of(rect).b_at(xi, eta)
     }
 
     /// Displacement-based shear strain matrix $B_s$ (2×24) at $(\xi,\eta)$:
@@ -261,7 +285,7 @@ impl MindlinQ8 {
         let mut k = DMatrix::zeros(NDOF, NDOF);
         match scheme {
             ShearScheme::AssumedStrain => {
-                let tied = TiedShear::new(rect);
+                let tied = TiedShear::of(rect);
                 for (xi, eta, w) in gauss_square(3) {
                     let b = tied.b_at(xi, eta);
                     k += b.transpose() * &b * (s * w * det_j);
@@ -289,7 +313,7 @@ impl MindlinQ8 {
     /// 2×2 points of a 16×16 mesh at $a/t = 10^3$), while these means stay within ≈ 0.4 %.
     pub fn mean_shear_forces(&self, rect: &Rect, mat: &Material, ue: &[f64]) -> (f64, f64) {
         assert_eq!(ue.len(), NDOF, "mindlin-q8 element vector has 24 entries");
-        let t = TiedShear::new(rect);
+        let t = TiedShear::of(rect);
         let s = mat.shear_rigidity();
         let dot = |r: &[f64; NDOF]| r.iter().zip(ue).map(|(a, b)| a * b).sum::<f64>();
         (s * dot(&t.mean_x), s * dot(&t.mean_y))
@@ -341,7 +365,7 @@ impl PlateElement for MindlinQ8 {
             tyx += nx[i] * tyi;
             tyy += ny[i] * tyi;
         }
-        let gam = TiedShear::new(rect).b_at(xi, eta) * DVector::from_column_slice(ue);
+        let gam = TiedShear::of(rect).b_at(xi, eta) * DVector::from_column_slice(ue);
         let (mx, my, mxy) = mat.moments((-txx, -tyy, -(txy + tyx)));
         let s = mat.shear_rigidity();
         PointFields { w, theta_x: tx, theta_y: ty, mx, my, mxy, qx: Some(s * gam[0]), qy: Some(s * gam[1]) }
