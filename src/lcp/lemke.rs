@@ -120,6 +120,11 @@ pub(crate) fn solve(lcp: &Lcp, settings: &Settings) -> Solution {
     d.iter_mut().for_each(|v| *v /= dmax);
 
     let mut t = Tableau::new(&mt, &qt, d);
+    // the mixed-LCP start: the caller's block of z pivoted in at once (a principal pivot)
+    let started = match &settings.start {
+        Some(block) if settings.covering.is_none() => t.start_block(block),
+        _ => false,
+    };
     let cap = settings.pivot_cap(n);
     let mut pivots = 0usize;
     let mut min_pivot = f64::INFINITY;
@@ -127,91 +132,128 @@ pub(crate) fn solve(lcp: &Lcp, settings: &Settings) -> Solution {
     let mut just_refactored = false;
     let mut entering = Var::Z0;
     t.column(entering);
-    let ending: Ending = loop {
-        if pivots >= cap {
-            break Ending::Cap;
-        }
-        let first = entering == Var::Z0;
-        if !t.c.iter().all(|v| v.is_finite()) {
-            break Ending::Breakdown("the entering column became non-finite".into());
-        }
-        let Some((r, pivot_ratio)) = t.choose_row(first, settings) else {
-            if !just_refactored {
-                // confirm on a fresh factorization of the basis before believing a ray
-                if !t.refactor() {
-                    break Ending::Breakdown("no blocking row, and the basis is numerically singular".into());
-                }
-                refactors += 1;
-                just_refactored = true;
-                t.column(entering);
-                continue;
+    // a start basis already feasible is complementary: the solution, without a pivot
+    let solved_at_start = started && t.b.iter().all(|v| *v >= 0.0);
+    let ending: Ending = if solved_at_start {
+        Ending::Solved
+    } else {
+        loop {
+            if pivots >= cap {
+                break Ending::Cap;
             }
-            // a ray is only a ray from a feasible basis; otherwise the path was lost
+            let first = entering == Var::Z0;
+            if !t.c.iter().all(|v| v.is_finite()) {
+                break Ending::Breakdown("the entering column became non-finite".into());
+            }
+            let Some((r, pivot_ratio)) = t.choose_row(first, settings) else {
+                if !just_refactored {
+                    // confirm on a fresh factorization of the basis before believing a ray
+                    if !t.refactor() {
+                        break Ending::Breakdown(
+                            "no blocking row, and the basis is numerically singular".into(),
+                        );
+                    }
+                    refactors += 1;
+                    just_refactored = true;
+                    t.column(entering);
+                    continue;
+                }
+                // a ray is only a ray from a feasible basis; otherwise the path was lost
+                let scale = norm_inf(&t.b).max(1.0);
+                let worst = t.b.iter().fold(0.0_f64, |a, v| a.min(*v));
+                if worst < -DRIFT * scale {
+                    break Ending::Breakdown(format!(
+                        "no blocking row, but the basis is infeasible (a basic variable is \
+                     {worst:.3e} relative to {scale:.3e}): the pivot path was lost to round-off"
+                    ));
+                }
+                break Ending::Ray(entering);
+            };
+            let leaving = t.basis[r];
+            let next = match leaving {
+                Var::Z0 => None,
+                Var::W(i) => Some(Var::Z(i)),
+                Var::Z(i) => Some(Var::W(i)),
+            };
+            t.pivot(r, entering, next);
+            pivots += 1;
+            just_refactored = false;
+            min_pivot = min_pivot.min(pivot_ratio);
+            if !t.b.iter().all(|v| v.is_finite()) {
+                break Ending::Breakdown("the basic values became non-finite".into());
+            }
+            let Some(e) = next else {
+                break Ending::Solved;
+            };
+            entering = e;
             let scale = norm_inf(&t.b).max(1.0);
             let worst = t.b.iter().fold(0.0_f64, |a, v| a.min(*v));
             if worst < -DRIFT * scale {
-                break Ending::Breakdown(format!(
-                    "no blocking row, but the basis is infeasible (a basic variable is \
-                     {worst:.3e} relative to {scale:.3e}): the pivot path was lost to round-off"
-                ));
-            }
-            break Ending::Ray(entering);
-        };
-        let leaving = t.basis[r];
-        let next = match leaving {
-            Var::Z0 => None,
-            Var::W(i) => Some(Var::Z(i)),
-            Var::Z(i) => Some(Var::W(i)),
-        };
-        t.pivot(r, entering, next);
-        pivots += 1;
-        just_refactored = false;
-        min_pivot = min_pivot.min(pivot_ratio);
-        if !t.b.iter().all(|v| v.is_finite()) {
-            break Ending::Breakdown("the basic values became non-finite".into());
-        }
-        let Some(e) = next else {
-            break Ending::Solved;
-        };
-        entering = e;
-        let scale = norm_inf(&t.b).max(1.0);
-        let worst = t.b.iter().fold(0.0_f64, |a, v| a.min(*v));
-        if worst < -DRIFT * scale {
-            if !t.refactor() {
-                break Ending::Breakdown(
-                    "the basis became singular while pivoting (refactorization failed)".into(),
-                );
-            }
-            refactors += 1;
-            let worst = t.b.iter().fold(0.0_f64, |a, v| a.min(*v));
-            let bscale = norm_inf(&t.b).max(1.0);
-            let noise = (ROUNDOFF_GAMMA * f64::EPSILON * t.condition()).max(DRIFT);
-            if worst >= -noise * bscale {
-                // numerically zero: below the forward-error bound of the fresh solve
-                t.b.iter_mut().for_each(|v| *v = v.max(0.0));
-            }
-            let worst = t.b.iter().fold(0.0_f64, |a, v| a.min(*v));
-            if worst < -DRIFT * bscale {
-                break Ending::Breakdown(format!(
-                    "the pivot path lost feasibility: after refactoring, a basic variable is \
+                if !t.refactor() {
+                    break Ending::Breakdown(
+                        "the basis became singular while pivoting (refactorization failed)".into(),
+                    );
+                }
+                refactors += 1;
+                let worst = t.b.iter().fold(0.0_f64, |a, v| a.min(*v));
+                let bscale = norm_inf(&t.b).max(1.0);
+                let noise = (ROUNDOFF_GAMMA * f64::EPSILON * t.condition()).max(DRIFT);
+                if worst >= -noise * bscale {
+                    // numerically zero: below the forward-error bound of the fresh solve
+                    t.b.iter_mut().for_each(|v| *v = v.max(0.0));
+                }
+                let worst = t.b.iter().fold(0.0_f64, |a, v| a.min(*v));
+                if worst < -DRIFT * bscale {
+                    break Ending::Breakdown(format!(
+                        "the pivot path lost feasibility: after refactoring, a basic variable is \
                      {worst:.3e} (relative to {scale:.3e}), beyond the round-off bound {noise:.1e} \
                      of the basis (condition {:.1e})",
-                    t.condition()
-                ));
+                        t.condition()
+                    ));
+                }
+                t.column(entering);
+            } else if let Some(Var::W(j)) = next {
+                t.gather_column(j);
             }
-            t.column(entering);
-        } else if let Some(Var::W(j)) = next {
-            t.gather_column(j);
         }
     };
 
+    if started && !matches!(ending, Ending::Solved) {
+        // the start block is a guess: a path from it that does not reach a solution (a
+        // near-singular basis on the way, as when the guessed contact set leaves a free plate's
+        // rigid modes unrestrained; the cap; a ray) is abandoned for the plain path from {w},
+        // whose ending — and its ray diagnosis — is the answer
+        let why = match &ending {
+            Ending::Breakdown(why) => why.clone(),
+            Ending::Ray(e) => format!("a ray with {e} entering"),
+            _ => format!("the pivot cap ({cap})"),
+        };
+        let mut sol = solve(lcp, &Settings { start: None, ..settings.clone() });
+        sol.pivots += pivots;
+        sol.info.diagnosis = format!(
+            "the path from the start block of {} z variable(s) ended after {pivots} pivots ({why}); \
+             from the basis {{w}}: {}",
+            t.start.len(),
+            sol.info.diagnosis
+        );
+        return sol;
+    }
     let info = Info {
         scaling: Some(scaling.clone()),
         min_pivot: min_pivot.is_finite().then_some(min_pivot),
         ..Info::default()
     };
-    let refac =
-        if refactors > 0 { format!(" ({refactors} refactorization(s) of the basis)") } else { String::new() };
+    let refac = match (refactors, started) {
+        (0, false) => String::new(),
+        (0, true) => format!(" from the start block of {} z variable(s)", t.start.len()),
+        (k, false) => format!(" ({k} refactorization(s) of the basis)"),
+        (k, true) => {
+            format!(
+                " from the start block of {} z variable(s) ({k} refactorization(s) of the basis)",
+                t.start.len()
+            )
+        }
+    };
     match ending {
         Ending::Solved => {
             let basis = t.complementary_basis();
@@ -334,6 +376,13 @@ struct Tableau<'a> {
     prow: Vec<f64>,
     /// scratch: a column of `M̃` (contiguous)
     mcol: Vec<f64>,
+    /// the start block F ([`Tableau::start_block`]; empty: the basis {w}); `in_start[j]`:
+    /// j ∈ F, so column j of the start basis B₀ is −M̃_{:,j} instead of e_j
+    start: Vec<usize>,
+    in_start: Vec<bool>,
+    /// the transformed tableau `B⁻¹ B₀`, row-major, kept only after a start block (for the
+    /// lexicographic rule; empty otherwise)
+    ut: Vec<f64>,
 }
 
 impl<'a> Tableau<'a> {
@@ -357,7 +406,99 @@ impl<'a> Tableau<'a> {
             c_next: vec![0.0; n],
             prow: vec![0.0; n],
             mcol: vec![0.0; n],
+            start: Vec::new(),
+            in_start: vec![false; n],
+            ut: Vec::new(),
         }
+    }
+
+    /// The mixed-LCP start: pivot the variables $z_F$ of `block` into the basis at once, each
+    /// in place of its complement $w_j$ — the principal pivot on $\tilde M_{FF}$. With
+    /// $N$ the other rows, $P = -\tilde M_{FF}$ and $Q = -\tilde M_{NF}$ the start basis and its
+    /// inverse are
+    ///
+    /// $$ B_0 = \begin{bmatrix} P & 0\\ Q & I\end{bmatrix},\qquad
+    ///    B_0^{-1} = \begin{bmatrix} P^{-1} & 0\\ -QP^{-1} & I\end{bmatrix}
+    ///    \quad\text{(rows and columns } F, N\text{)}, $$
+    ///
+    /// one dense LU of order |F| and one product, instead of |F| pivots of order n each.
+    /// Lemke's method then runs on the principal pivot transform
+    /// $(B_0^{-1}\tilde q, \ldots)$ of the LCP, whose class it keeps (a principal pivot
+    /// transform of a positive semidefinite matrix is positive semidefinite: Cottle, Pang &
+    /// Stone 1992, §4.1), from that transform's basis {w}: the covering vector is all ones *in
+    /// the transformed problem*, $\tilde d = B_0\mathbf 1$, and the lexicographic rule compares
+    /// the rows of $B^{-1}B_0$ (the transformed tableau, [`Self::lex_less`]), so the anti-cycling
+    /// argument is the one of the plain start (the transformed tableau $B^{-1}B_0$ is updated
+    /// by the same row operations as $B^{-1}$, one more pass per pivot). `false` (and the basis {w} kept) when
+    /// $\tilde M_{FF}$ is numerically singular (pivot ratio of its LU ≤ [`SINGULAR_PIVOT_REL`])
+    /// or the block has a repeated or out-of-range index.
+    fn start_block(&mut self, block: &[usize]) -> bool {
+        let n = self.n;
+        let f = block.len();
+        let mut in_start = vec![false; n];
+        for &j in block {
+            if j >= n || in_start[j] {
+                return false;
+            }
+            in_start[j] = true;
+        }
+        if f == 0 {
+            return false;
+        }
+        let rest: Vec<usize> = (0..n).filter(|&i| !in_start[i]).collect();
+        let p = Mat::from_fn(f, f, |a, b| -self.mt[(block[a], block[b])]);
+        let lu = p.partial_piv_lu();
+        let udiag = lu.U();
+        let dmax = (0..f).fold(0.0_f64, |a, i| a.max(udiag[(i, i)].abs()));
+        let dmin = (0..f).fold(f64::INFINITY, |a, i| a.min(udiag[(i, i)].abs()));
+        if dmin.is_nan() || dmin <= SINGULAR_PIVOT_REL * dmax {
+            return false;
+        }
+        let pinv = lu.inverse();
+        // −Q P⁻¹ = M̃_{NF} P⁻¹
+        let mnf = Mat::from_fn(rest.len(), f, |a, b| self.mt[(rest[a], block[b])]);
+        let qp = &mnf * &pinv;
+        if !(pinv.col_iter().all(|c| c.iter().all(|v| v.is_finite()))
+            && qp.col_iter().all(|c| c.iter().all(|v| v.is_finite())))
+        {
+            return false;
+        }
+        self.u.iter_mut().for_each(|v| *v = 0.0);
+        for (a, &i) in block.iter().enumerate() {
+            for (b, &k) in block.iter().enumerate() {
+                self.u[i * n + k] = pinv[(a, b)];
+            }
+        }
+        for (a, &i) in rest.iter().enumerate() {
+            for (b, &k) in block.iter().enumerate() {
+                self.u[i * n + k] = qp[(a, b)];
+            }
+            self.u[i * n + i] = 1.0;
+        }
+        for i in 0..n {
+            self.b[i] = dot(&self.u[i * n..(i + 1) * n], self.qt);
+        }
+        // d̃ = B₀ 1: −M̃_{:,F} 1 + 1_N
+        let mut d = vec![0.0; n];
+        for &k in block {
+            let col = self.mt.col(k);
+            for i in 0..n {
+                d[i] -= col[i];
+            }
+        }
+        for &i in &rest {
+            d[i] += 1.0;
+        }
+        self.d = d;
+        for &j in block {
+            self.basis[j] = Var::Z(j);
+            self.row_of_z[j] = j;
+        }
+        self.ut = vec![0.0; n * n];
+        (0..n).for_each(|i| self.ut[i * n + i] = 1.0);
+        self.start = block.to_vec();
+        self.in_start = in_start;
+        true
     }
 
     /// Sets `c = B⁻¹ a_e` for the entering variable from scratch (`O(n²)`).
@@ -446,10 +587,15 @@ impl<'a> Tableau<'a> {
     /// Is row `i` of `B⁻¹ / si` lexicographically smaller than row `k` of `B⁻¹ / sk`? Entries
     /// equal to a relative [`LEX_TIE_REL`] (with a floor of [`LEX_TIE_FLOOR`] times the rows' size) tie; a
     /// complete tie (impossible for nonsingular `B` in exact arithmetic) prefers the larger pivot.
+    ///
+    /// After a start block ([`Self::start_block`]) the rows compared are those of the
+    /// transformed tableau $B^{-1}B_0$ (`ut`), as Lemke's rule on the transformed problem
+    /// prescribes.
     fn lex_less(&self, i: usize, k: usize, si: f64, sk: f64) -> bool {
         let n = self.n;
-        let ri = &self.u[i * n..(i + 1) * n];
-        let rk = &self.u[k * n..(k + 1) * n];
+        let rows = if self.ut.is_empty() { &self.u } else { &self.ut };
+        let ri = &rows[i * n..(i + 1) * n];
+        let rk = &rows[k * n..(k + 1) * n];
         let floor = LEX_TIE_FLOOR * (norm_inf(ri) / si).max(norm_inf(rk) / sk);
         for j in 0..n {
             let a = ri[j] / si;
@@ -467,6 +613,19 @@ impl<'a> Tableau<'a> {
         let n = self.n;
         let piv = self.c[r];
         let inv = 1.0 / piv;
+        if !self.ut.is_empty() {
+            // the transformed tableau B⁻¹B₀: the same row operations
+            let prow: Vec<f64> = self.ut[r * n..(r + 1) * n].iter().map(|x| x * inv).collect();
+            for i in 0..n {
+                let f = self.c[i];
+                let row = &mut self.ut[i * n..(i + 1) * n];
+                if i == r {
+                    row.copy_from_slice(&prow);
+                } else if f != 0.0 {
+                    axpy(row, f, &prow);
+                }
+            }
+        }
         for (p, x) in self.prow.iter_mut().zip(&self.u[r * n..(r + 1) * n]) {
             *p = x * inv;
         }
@@ -543,6 +702,18 @@ impl<'a> Tableau<'a> {
         for i in 0..n {
             for k in 0..n {
                 self.u[i * n + k] = inv[(i, k)];
+            }
+        }
+        if !self.ut.is_empty() {
+            // B⁻¹B₀: column k of B₀ is e_k, or −M̃_{:,k} in the start block
+            for k in 0..n {
+                let col = self.in_start[k].then(|| self.mt.col(k));
+                for i in 0..n {
+                    self.ut[i * n + k] = match col {
+                        Some(c) => -(0..n).map(|l| inv[(i, l)] * c[l]).sum::<f64>(),
+                        None => inv[(i, k)],
+                    };
+                }
             }
         }
         let mut rhs = Mat::from_fn(n, 1, |i, _| self.qt[i]);
