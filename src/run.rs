@@ -220,14 +220,14 @@ pub fn analyse_on(scene: &Scene, options: &Options, path: HalfSpacePath) -> Resu
                             "; first set ({} of {} nodes) and pressures predicted on coarser meshes ({})",
                             p.set.iter().filter(|&&c| c).count(),
                             p.set.len(),
-                            coarse::describe(&p.levels)
+                            formulation::active_set::Level::describe(&p.levels)
                         );
                         (fields, info)
                     }
                     Err(e) => {
                         start_note = format!(
                             "; from the coarse prediction ({}) it failed ({}), so it started again from every node",
-                            coarse::describe(&p.levels),
+                            formulation::active_set::Level::describe(&p.levels),
                             short(&e)
                         );
                         matrix_free::solve(&model, &system, op, tensionless, None, &settings)?

@@ -150,8 +150,19 @@ pub enum Start<'a> {
 pub struct Level {
     /// the coarse mesh (full-plate element counts)
     pub mesh: (usize, usize),
-    /// the active-set iterations on it
+    /// the active-set iterations on it (a dense level's LCP pivots)
     pub iterations: usize,
+}
+
+impl Level {
+    /// Levels in words, coarsest first ("32 × 32: 12 iteration(s), …").
+    pub fn describe(levels: &[Level]) -> String {
+        levels
+            .iter()
+            .map(|l| format!("{} × {}: {} iteration(s)", l.mesh.0, l.mesh.1, l.iterations))
+            .collect::<Vec<_>>()
+            .join(", ")
+    }
 }
 
 /// Solve the tensionless problem from `start`. Returns the fields of the last point (the
@@ -183,11 +194,7 @@ pub fn solve(
             last.mesh.0,
             last.mesh.1,
             active.iter().filter(|&&a| a).count(),
-            levels
-                .iter()
-                .map(|l| format!("{} × {}: {} iteration(s)", l.mesh.0, l.mesh.1, l.iterations))
-                .collect::<Vec<_>>()
-                .join(", ")
+            Level::describe(&levels)
         ),
     };
     if active.len() != nc {

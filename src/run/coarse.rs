@@ -123,13 +123,3 @@ pub fn predict(scene: &Scene, options: &Options, model: &Model, sys: &System) ->
         .unzip();
     Some(Prediction { set, pressures, levels, seconds: t0.elapsed().as_secs_f64() })
 }
-
-/// The levels of a prediction in words, coarsest first ("32 × 32: 12 iteration(s), …"; the
-/// iterations are a level's active sets, or its LCP pivots on a dense level).
-pub fn describe(levels: &[Level]) -> String {
-    levels
-        .iter()
-        .map(|l| format!("{} × {}: {} iteration(s)", l.mesh.0, l.mesh.1, l.iterations))
-        .collect::<Vec<_>>()
-        .join(", ")
-}
