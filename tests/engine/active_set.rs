@@ -30,6 +30,29 @@ fn rel_diff(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).fold(0.0_f64, |m, (x, y)| m.max((x - y).abs())) / scale
 }
 
+/// The same answer, as the tests below define it: the same contact set (r above the certificate's
+/// sign tolerance relative to the largest r, as run::contact_restrains_rigid_modes; a degenerate
+/// node, r = 0 = g to round-off — seen: 2e-15 against −8e-13 with max r 3.5, constant pressure
+/// per element — is on either side), r to 1e-8 relative and u to 1e-8 where `b`'s displacement
+/// is unique. `Err` says what differs.
+fn same_answer(a: &tensionless::run::Analysis, b: &tensionless::run::Analysis) -> Result<(), String> {
+    let set = |r: &[f64]| {
+        let rmax = r.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+        r.iter().map(|&v| v > tensionless::certificate::CERT_SIGN * rmax).collect::<Vec<_>>()
+    };
+    if set(&a.fields.r) != set(&b.fields.r) {
+        return Err("contact sets differ".into());
+    }
+    let dr = rel_diff(&a.fields.r, &b.fields.r);
+    let unique = b.rigid_rank.is_none_or(|k| k == b.model.rigid_modes.len())
+        && tensionless::run::contact_restrains_rigid_modes(&b.model, &b.system, &b.fields.r);
+    let du = if unique { rel_diff(&a.fields.u, &b.fields.u) } else { 0.0 };
+    if dr > 1e-8 || du > 1e-8 {
+        return Err(format!("|Δr| {dr:.2e}, |Δu| {du:.2e}"));
+    }
+    Ok(())
+}
+
 #[test]
 fn active_set_equals_lemke_on_random_winkler_scenes() {
     const WANTED: usize = 240;
@@ -76,23 +99,8 @@ fn active_set_equals_lemke_on_random_winkler_scenes() {
             continue;
         }
         iterations_max = iterations_max.max(info.iterations);
-        // in contact: r above the certificate's sign tolerance relative to the largest r (as
-        // run::contact_restrains_rigid_modes); a degenerate node, r = 0 = g to round-off (seen:
-        // 2e-15 against −8e-13 with max r 3.5, constant pressure per element), is on either side
-        let set = |r: &[f64]| {
-            let rmax = r.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
-            r.iter().map(|&v| v > tensionless::certificate::CERT_SIGN * rmax).collect::<Vec<_>>()
-        };
-        if set(&a.fields.r) != set(&b.fields.r) {
-            failures.push(format!("{seed:#018x}: contact sets differ"));
-            continue;
-        }
-        let dr = rel_diff(&a.fields.r, &b.fields.r);
-        let unique = b.rigid_rank.is_none_or(|k| k == b.model.rigid_modes.len())
-            && tensionless::run::contact_restrains_rigid_modes(&b.model, &b.system, &b.fields.r);
-        let du = if unique { rel_diff(&a.fields.u, &b.fields.u) } else { 0.0 };
-        if dr > 1e-8 || du > 1e-8 {
-            failures.push(format!("{seed:#018x}: |Δr| {dr:.2e}, |Δu| {du:.2e}"));
+        if let Err(why) = same_answer(&a, &b) {
+            failures.push(format!("{seed:#018x}: {why}"));
             continue;
         }
         compared += 1;
@@ -171,20 +179,8 @@ fn coarse_start_equals_bilateral_start_on_random_winkler_scenes() {
             predicted += 1;
             fewer += usize::from(ia.iterations <= ib.iterations);
         }
-        let set = |r: &[f64]| {
-            let rmax = r.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
-            r.iter().map(|&v| v > tensionless::certificate::CERT_SIGN * rmax).collect::<Vec<_>>()
-        };
-        if set(&a.fields.r) != set(&b.fields.r) {
-            failures.push(format!("{seed:#018x}: contact sets differ"));
-            continue;
-        }
-        let dr = rel_diff(&a.fields.r, &b.fields.r);
-        let unique = b.rigid_rank.is_none_or(|k| k == b.model.rigid_modes.len())
-            && tensionless::run::contact_restrains_rigid_modes(&b.model, &b.system, &b.fields.r);
-        let du = if unique { rel_diff(&a.fields.u, &b.fields.u) } else { 0.0 };
-        if dr > 1e-8 || du > 1e-8 {
-            failures.push(format!("{seed:#018x}: |Δr| {dr:.2e}, |Δu| {du:.2e}"));
+        if let Err(why) = same_answer(&a, &b) {
+            failures.push(format!("{seed:#018x}: {why}"));
             continue;
         }
         compared += 1;
