@@ -57,9 +57,12 @@ pub fn summary(r: &RunResult) -> String {
         let _ = writeln!(s, "warning   {w}");
     }
     let t = &v.seconds;
+    // (the coarse levels of a grid-sequenced start, when there were any)
+    let coarse =
+        if t.warm_start > 0.0 { format!("coarse levels {:.3} s, ", t.warm_start) } else { String::new() };
     let _ = writeln!(
         s,
-        "time      assemble {:.3} s, factorize {:.3} s, condense {:.3} s, LCP {:.3} s, polish {:.3} s, \
+        "time      assemble {:.3} s, factorize {:.3} s, condense {:.3} s, {coarse}LCP {:.3} s, polish {:.3} s, \
          certificate {:.3} s, post {:.3} s, total {:.3} s",
         t.assemble, t.factorize, t.condense, t.lcp, t.polish, t.certificate, t.post, t.total
     );
