@@ -25,7 +25,7 @@
 //! |---|---|
 //! | assemble | model (mesh, DOFs, rigid modes) and assembly of K, R, A, T |
 //! | build | building the LCP: formulation 1 fills the dense M; 2 factorizes K and condenses, P = A K⁻¹ Aᵀ + T; 3 condenses with the factor of the bilateral system |
-//! | lcp | the LCP solver |
+//! | lcp | the LCP solver; for the sparse paths (active set, matrix-free) their iterations (`solve.seconds.lcp`) and the coarse levels that predicted their start (`solve.seconds.warm_start`) |
 //! | other | total − assemble − build − lcp: the bilateral factorization and solve, the recovery of the plate fields, the active-set polish and the physical certificate |
 //! | post | [`crate::run::report`]: probes, profiles, vertex grid, contact area and boundary |
 //!

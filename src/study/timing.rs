@@ -46,7 +46,8 @@ pub(super) fn measure(
         };
         let out = a.outcome.as_ref();
         let build = out.map_or(0.0, |o| o.build_seconds);
-        let lcp = out.map_or(0.0, |o| o.lcp_seconds);
+        // (no Outcome: a sparse path, whose LCP time is its iterations and its coarse levels)
+        let lcp = out.map_or(a.seconds.lcp + a.seconds.warm_start, |o| o.lcp_seconds);
         let t = StageTimes {
             assemble: a.seconds.assemble,
             build,
