@@ -212,10 +212,9 @@ pub fn analyse_on(scene: &Scene, options: &Options, path: HalfSpacePath) -> Resu
         let mut start_note = String::new();
         let (fields, info) = match &pred {
             Some(p) => {
-                let start = matrix_free::Start { set: &p.set, r: &p.pressures };
+                let start = matrix_free::Start { set: &p.set, r: &p.pressures, levels: &p.levels };
                 match matrix_free::solve(&model, &system, op, tensionless, Some(start), &settings) {
-                    Ok((fields, mut info)) => {
-                        info.levels = p.levels.clone();
+                    Ok((fields, info)) => {
                         start_note = format!(
                             "; first set ({} of {} nodes) and pressures predicted on coarser meshes ({})",
                             p.set.iter().filter(|&&c| c).count(),
@@ -276,7 +275,7 @@ pub fn analyse_on(scene: &Scene, options: &Options, path: HalfSpacePath) -> Resu
         if tensionless { formulation::active_set::choose(scene, system.weights.len())? } else { None };
     // first from the contact set of a coarser mesh (grid sequencing, [`coarse`]): no bilateral
     // factorization at all; the bilateral start below when there is no prediction or it failed
-    let mut warm_failed = None;
+    let mut warm_failed: Option<String> = None;
     let mut warm = None;
     if let (Some(why), true) = (&sparse, options.coarse_start) {
         progress.stage("predicting the contact set on a coarser mesh");
@@ -319,11 +318,8 @@ pub fn analyse_on(scene: &Scene, options: &Options, path: HalfSpacePath) -> Resu
             (bil, None, why.to_string(), None, None)
         } else if bil.r.iter().all(|&r| r >= -formulation::polish::SIGN_REL * r_scale) {
             let fields = Fields { r: bil.r.iter().map(|&r| r.max(0.0)).collect(), ..bil };
-            let mut why = "the bilateral solution is in compression everywhere, so it is the tensionless solution: LCP skipped".to_string();
-            if let Some(note) = &warm_failed {
-                why = format!("{note}; {why}");
-            }
-            (fields, None, why, None, None)
+            let why = "the bilateral solution is in compression everywhere, so it is the tensionless solution: LCP skipped";
+            (fields, None, why.to_string(), None, None)
         } else {
             // (the active-set solver is for Winkler foundations, whose factor is always the split one)
             let attempt = match (&sparse, &factor) {
@@ -338,10 +334,6 @@ pub fn analyse_on(scene: &Scene, options: &Options, path: HalfSpacePath) -> Resu
             match attempt {
                 Some((fields, rank, c, why)) => {
                     rigid_rank = (!model.rigid_modes.is_empty()).then_some(rank);
-                    let why = match &warm_failed {
-                        Some(note) => format!("{why}; {note}"),
-                        None => why,
-                    };
                     (fields, Some(Formulation::F2), why, None, Some(c))
                 }
                 None => {
@@ -372,9 +364,6 @@ pub fn analyse_on(scene: &Scene, options: &Options, path: HalfSpacePath) -> Resu
                             log.diagnosis
                         );
                     }
-                    if let Some(note) = &warm_failed {
-                        reason = format!("{note}; {reason}");
-                    }
                     (
                         solved.fields,
                         Some(solved.formulation),
@@ -385,6 +374,11 @@ pub fn analyse_on(scene: &Scene, options: &Options, path: HalfSpacePath) -> Resu
                 }
             }
         }
+    };
+    // a start from a coarse prediction that failed says so before whatever answered instead
+    let reason = match warm_failed {
+        Some(note) => format!("{note}; {reason}"),
+        None => reason,
     };
     let c = match accepted {
         Some(c) => c,

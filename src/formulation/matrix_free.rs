@@ -75,6 +75,8 @@ pub struct Start<'a> {
     /// the first CG iterate on it (nodal pressures; negative values and values off the set are
     /// taken as zero)
     pub r: &'a [f64],
+    /// the coarse levels that predicted them, coarsest first (recorded in [`Info::levels`])
+    pub levels: &'a [Level],
 }
 
 /// `solve.lcp` of a result solved by this module (`solve.pivots`: its CG iterations).
@@ -142,7 +144,7 @@ pub struct Info {
     /// seconds in the iterations
     pub solve_seconds: f64,
     /// the coarse levels that predicted the first set and pressures, coarsest first (empty:
-    /// started from every node; set by the caller, [`crate::run::coarse`])
+    /// started from every node; [`Start::levels`])
     pub levels: Vec<Level>,
 }
 
@@ -254,7 +256,8 @@ pub fn solve(
     let precond = |v: &[f64]| op.precondition(v);
     let setup_seconds = t0.elapsed().as_secs_f64();
     // (a predicted set with no node in it would leave nothing to carry the load: every node)
-    let (mut active, mut r) = match start.filter(|s| unilateral && s.set.contains(&true)) {
+    let start = start.filter(|s| unilateral && s.set.contains(&true));
+    let (mut active, mut r) = match start {
         Some(s) => {
             (s.set.to_vec(), s.set.iter().zip(s.r).map(|(&c, &r)| if c { r.max(0.0) } else { 0.0 }).collect())
         }
@@ -269,7 +272,7 @@ pub fn solve(
         residual: 0.0,
         setup_seconds,
         solve_seconds: 0.0,
-        levels: Vec::new(),
+        levels: start.map_or(Vec::new(), |s| s.levels.to_vec()),
     };
     // inexact solves until the set first repeats, then `tolerance` (bilateral: one exact solve)
     let mut tol =
