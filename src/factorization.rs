@@ -25,11 +25,10 @@
 //!
 //! **Reuse.** [`Pattern`] is the symbolic analysis (ordering, elimination tree, supernodes) of a
 //! sparsity pattern; [`Ldlt::with_pattern`] factorizes numerically any matrix with that exact
-//! pattern (explicit zeros included), and [`Ldlt::refactor`] does so into the storage of a
-//! factor no longer needed, from a matrix given in parts ([`Stacked`]: K is read in place, never
-//! copied). The sparse active-set solver ([`crate::formulation::active_set`]) keeps one pattern
-//! for all its iterations: an inactive contact row is masked by values, never by removing
-//! entries.
+//! pattern (explicit zeros included). A matrix can be given in parts ([`Stacked`]: the saddle
+//! matrix reads K in place, never copied). The sparse active-set solver
+//! ([`crate::formulation::active_set`]) does not refactorize per set: it borders one
+//! factorization with the nodes that changed ([`crate::formulation::rigid_split`]).
 //!
 //! A zero pivot is a typed error ([`crate::Error::Numerical`]) naming the matrix; a wrong-signed
 //! pivot cannot be detected cheaply here, which is why every solve is followed by iterative
@@ -82,6 +81,28 @@ impl Pattern {
     /// Entries of the factor L (its fill), a measure of the factorization's memory.
     pub fn factor_entries(&self) -> usize {
         self.symbolic.len_val()
+    }
+    /// Floating-point operations of one numeric factorization, $\sum_j c_j^2$ over the factor's
+    /// column counts $c_j$ (diagonal included; the supernodal structure's, relaxed zeros
+    /// counted), a machine-independent measure of its cost.
+    pub fn factor_flops(&self) -> f64 {
+        use faer::sparse::linalg::cholesky::SymbolicCholeskyRaw;
+        match self.symbolic.raw() {
+            SymbolicCholeskyRaw::Supernodal(s) => {
+                let (begin, end, rp) = (s.supernode_begin(), s.supernode_end(), s.col_ptr_for_row_idx());
+                (0..s.n_supernodes())
+                    .map(|k| {
+                        let width = end[k] - begin[k];
+                        let below = (rp[k + 1] - rp[k]) as f64;
+                        (0..width).map(|c| ((width - c) as f64 + below).powi(2)).sum::<f64>()
+                    })
+                    .sum()
+            }
+            SymbolicCholeskyRaw::Simplicial(s) => {
+                let cp = s.col_ptr();
+                (0..s.nrows()).map(|j| ((cp[j + 1] - cp[j]) as f64 + 1.0).powi(2)).sum()
+            }
+        }
     }
 }
 
@@ -254,7 +275,7 @@ impl Ldlt {
         let pattern =
             Pattern { symbolic: Arc::new(symbolic), lower: Arc::new(lower), slots: Arc::new(slots) };
         let m = SparseColMatRef::new(SymbolicSparseColMat::as_ref(&pattern.lower), &values);
-        Self::numeric(pattern.clone(), m, d, Vec::new(), what)
+        Self::numeric(pattern.clone(), m, d, what)
     }
 
     /// Numeric factorization reusing the symbolic analysis of a matrix with the same pattern.
@@ -264,14 +285,8 @@ impl Ldlt {
         if a.nrows != a.ncols {
             return Err(Error::Numerical(format!("{what}: the matrix is not square")));
         }
-        Self::refactor(pattern, stacked(a, &[&a.entries]), Vec::new(), what)
-    }
-
-    /// [`Ldlt::with_pattern`] writing the factor into `buffer`, the storage of a factorization
-    /// no longer needed ([`Ldlt::into_buffer`]): a refactorization then allocates nothing of
-    /// the factor's size (at 80 × 80 on ex33, 12 M entries, ~100 MB whose fresh pages cost
-    /// as much to fault in as a tenth of the factorization).
-    pub fn refactor(pattern: &Pattern, a: Stacked<'_>, buffer: Vec<f64>, what: &str) -> Result<Self, Error> {
+        let parts = [&a.entries[..]];
+        let a = stacked(a, &parts);
         let d = equilibration(a);
         let (cp, ri) = (pattern.lower.col_ptr(), pattern.lower.row_idx());
         let mut values = vec![0.0; ri.len()];
@@ -296,25 +311,17 @@ impl Ldlt {
             return Err(mismatch());
         }
         let m = SparseColMatRef::new(SymbolicSparseColMat::as_ref(&pattern.lower), &values);
-        Self::numeric(pattern.clone(), m, d, buffer, what)
-    }
-
-    /// The factor's storage, for [`Ldlt::refactor`].
-    pub fn into_buffer(self) -> Vec<f64> {
-        self.values
+        Self::numeric(pattern.clone(), m, d, what)
     }
 
     fn numeric(
         pattern: Pattern,
         m: SparseColMatRef<'_, usize, f64>,
         d: Vec<f64>,
-        buffer: Vec<f64>,
         what: &str,
     ) -> Result<Self, Error> {
         let sym = &pattern.symbolic;
-        let mut values = buffer;
-        values.clear();
-        values.resize(sym.len_val(), 0.0);
+        let mut values = vec![0.0; sym.len_val()];
         let par = Par::Seq;
         let req = sym.factorize_numeric_ldlt_scratch::<f64>(par, Default::default());
         let mut buf = MemBuffer::try_new(req)

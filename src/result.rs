@@ -164,6 +164,17 @@ pub struct ActiveSetOut {
     /// extension: the coarse levels that predicted the first contact set, coarsest first
     /// (empty: the bilateral start)
     pub coarse_levels: Vec<CoarseLevelOut>,
+    /// extension: seconds of `solve.seconds.lcp` in the fine numeric factorizations (the first
+    /// one with its symbolic analysis when the start was predicted)
+    pub factor_seconds: f64,
+    /// extension: sparse factorizations of the fine system (the sets in between were solved
+    /// by bordering the last one, `updates`)
+    pub factorizations: usize,
+    /// extension: fine contact sets solved by bordering the last factorization with the nodes
+    /// added and removed since (docs/method/active-set.md §2.2)
+    pub updates: usize,
+    /// extension: seconds of `solve.seconds.lcp` in the fine solves, refinement and sign checks
+    pub solve_seconds: f64,
 }
 
 /// One coarse level of `solve.active_set.coarse_levels` (extension).

@@ -122,24 +122,6 @@ impl Factor {
         })?;
         Ok(Factor::Llt { llt, d })
     }
-    /// Sparse LDLᵀ of a symmetric quasi-definite matrix (the saddle-point matrix), with its own
-    /// symbolic analysis, or reusing `pattern`'s ([`crate::factorization`]).
-    /// `anchors`: the ordering of [`crate::factorization::Ldlt::with_anchors`] (leading rows,
-    /// and each trailing row's group), else AMD on the whole matrix.
-    pub fn ldlt(
-        a: &Triplets,
-        pattern: Option<&crate::factorization::Pattern>,
-        anchors: Option<crate::factorization::Anchors<'_>>,
-        what: &str,
-    ) -> Result<Self, Error> {
-        use crate::factorization::Ldlt;
-        let f = match (pattern, anchors) {
-            (Some(p), _) => Ldlt::with_pattern(p, a, what)?,
-            (None, Some(anchors)) => Ldlt::with_anchors(a, anchors, what)?,
-            (None, None) => Ldlt::new(a, what)?,
-        };
-        Ok(Factor::Ldlt(Box::new(f)))
-    }
     /// Solve for several right-hand sides (columns of `b`), in place.
     pub fn solve_mat(&self, b: &mut Mat<f64>) {
         match self {

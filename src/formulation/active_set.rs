@@ -11,13 +11,13 @@
 //!    \qquad \mathbf g_{\bar C} = T_{\bar C C}\mathbf r_C - A_{\bar C}\mathbf u , $$
 //!
 //! because eliminating $\mathbf u$ gives $P_{CC}\mathbf r_C = H_C$ — so each iteration is one
-//! sparse $LDL^\top$ refactorization and a few solves, in the layout of
-//! [`super::rigid_split::SplitFactor::masked`] (one sparsity pattern for every $C$: the symbolic
-//! analysis of the bilateral factorization is reused), with the plate's rigid modes split off
-//! exactly (a free plate's balance rows $\Phi^\top$ are part of every solve, which is
-//! formulation 2's bordered LCP for free plates without its $\boldsymbol\alpha^\pm$ split).
-//! A refactorization reads K in place and writes into the previous factor's storage
-//! ([`super::rigid_split::Refactor`]); the point of an intermediate set is computed with one
+//! sparse solve, with the plate's rigid modes split off exactly (a free plate's balance rows
+//! $\Phi^\top$ are part of every solve, which is formulation 2's bordered LCP for free plates
+//! without its $\boldsymbol\alpha^\pm$ split). The system of a set is the last
+//! $LDL^\top$ factorization bordered by the nodes added and removed since
+//! ([`SplitFactor::update`], a dense Schur complement of their count), or, when they are more
+//! than [`SplitFactor::border_limit`], a new factorization of the set, the base of the next
+//! borders (docs/method/active-set.md §3). The point of an intermediate set is computed with one
 //! step of iterative refinement (its signs only choose the next exchange), a point that looks
 //! feasible with the two steps of every other solve before it is accepted.
 //!
@@ -40,7 +40,7 @@
 //! when that fits in memory. The answer is certified by [`crate::certificate`] like every other
 //! path.
 
-use super::rigid_split::{Refactor, SplitFactor};
+use super::rigid_split::{BorderCache, SplitFactor};
 use super::Fields;
 use crate::assembly::System;
 use crate::certificate::CERT_SIGN;
@@ -122,8 +122,12 @@ pub struct Info {
     pub infeasible: Vec<usize>,
     /// nodes in contact at the end
     pub contact: usize,
-    /// seconds in numeric refactorizations
+    /// seconds in factorizations and bordered updates
     pub factor_seconds: f64,
+    /// sparse factorizations made (0 when every set was bordered from the start's)
+    pub factorizations: usize,
+    /// sets solved by bordering the last factorization ([`SplitFactor::update`])
+    pub updates: usize,
     /// seconds in solves and sign checks
     pub solve_seconds: f64,
     /// a sentence on how it ended
@@ -178,15 +182,15 @@ pub fn solve(
     settings.validate()?;
     let nc = sys.T.nrows;
     let cap = if settings.max_iterations == 0 { default_cap(nc) } else { settings.max_iterations };
-    // the symbolic analysis, K's part of the matrix and the factor's storage, shared by every
-    // refactorization (None until a first masked factorization exists, or without an LDLᵀ
-    // pattern: each set then factorizes afresh)
-    let (mut work, mut active, levels) = match start {
+    // the factor the next sets are bordered from ([`SplitFactor::update`]) and the border
+    // columns met so far (None until a first factorization exists)
+    let (mut base, mut active, levels) = match start {
         Start::Bilateral(bilateral, bil) => {
-            (Refactor::new(bilateral), bil.r.iter().map(|&r| r > 0.0).collect::<Vec<bool>>(), Vec::new())
+            (Some(bilateral.clone()), bil.r.iter().map(|&r| r > 0.0).collect::<Vec<bool>>(), Vec::new())
         }
         Start::Set(set, levels) => (None, set, levels),
     };
+    let mut cache = BorderCache::default();
     let start = match levels.last() {
         None => "the bilateral solution's compressed nodes".to_string(),
         Some(last) => format!(
@@ -210,6 +214,8 @@ pub fn solve(
         infeasible: Vec::new(),
         contact: 0,
         factor_seconds: 0.0,
+        factorizations: 0,
+        updates: 0,
         solve_seconds: 0.0,
         diagnosis: String::new(),
         start,
@@ -224,20 +230,30 @@ pub fn solve(
             info.infeasible.last()
         ));
         let t0 = Instant::now();
-        let made = match work.as_mut() {
-            Some(w) => SplitFactor::refactor(model, sys, &active, w),
-            None => SplitFactor::masked(model, sys, &active, None),
-        };
-        let factor = match made {
-            Ok(f) => f,
-            Err(e) => {
-                info.diagnosis = format!("iteration {}: {e}", info.iterations);
-                return Ok((None, info));
+        // the set's system: bordered from the last factorization while the border is small
+        // enough, else factorized afresh (and then the base of the next borders)
+        let bordered = base.as_ref().and_then(|b| {
+            let size = b.border_size(&active);
+            (size <= b.border_limit()).then(|| b.update(model, sys, &active, &mut cache).ok()).flatten()
+        });
+        let factor = match bordered {
+            Some(f) => {
+                info.updates += 1;
+                f
             }
+            None => match SplitFactor::new(model, sys, &active) {
+                Ok(f) => {
+                    info.factorizations += 1;
+                    cache.clear();
+                    base = Some(f.clone());
+                    f
+                }
+                Err(e) => {
+                    info.diagnosis = format!("iteration {}: {e}", info.iterations);
+                    return Ok((None, info));
+                }
+            },
         };
-        if work.is_none() {
-            work = Refactor::new(&factor);
-        }
         let t1 = Instant::now();
         info.factor_seconds += (t1 - t0).as_secs_f64();
         // one step of iterative refinement decides the exchanges; a point that looks feasible
@@ -269,9 +285,7 @@ pub fn solve(
             return Ok((Some((f, factor.rigid_rank())), info));
         }
         info.iterations += 1;
-        if let Some(w) = work.as_mut() {
-            w.recycle(factor);
-        }
+        drop(factor);
         if h.len() < best {
             best = h.len();
             stall = settings.max_stall;

@@ -29,9 +29,7 @@ pub fn factorize(model: &Model, sys: &System) -> Result<SplitFactor, Error> {
             model.rigid_modes.len()
         )));
     }
-    // the masked layout (every node active): its symbolic analysis serves the active-set
-    // solver's refactorizations ([`super::active_set`])
-    SplitFactor::masked(model, sys, &vec![true; sys.T.nrows], None)
+    SplitFactor::new(model, sys, &vec![true; sys.T.nrows])
 }
 
 /// Solve the bilateral problem.

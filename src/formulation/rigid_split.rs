@@ -58,51 +58,95 @@ use std::sync::Arc;
 
 /// The factor of the plate–foundation system on a contact set, with the rigid modes split off.
 #[allow(non_snake_case)]
+#[derive(Clone)]
 pub struct SplitFactor {
     nf: usize,
-    /// contact node → active index
+    /// contact node → its row among the contact unknowns (None: off the set)
     idx: Vec<Option<usize>>,
+    /// contact rows of the layout: the base factor's, then the border's added nodes
     na: usize,
     pins: Vec<usize>,
     /// Φ over the free DOFs (orthonormal columns, the model's rigid modes)
     modes: Vec<Vec<f64>>,
     /// G = A_C Φ, per mode (length na)
     G: Vec<Vec<f64>>,
-    f0: Factor,
-    /// Y = S₀⁻¹ B, one column per mode
+    /// the factor of S₀ on the base set, shared by the factors bordered from it
+    f0: Arc<Factor>,
+    /// the contact rows of `f0`
+    base: Arc<BaseRows>,
+    /// the change of contact set since the base factorization ([`Self::update`]); None: the
+    /// base set itself
+    border: Option<Border>,
+    /// Y = S⁻¹ B (S₀ with the border), one column per mode
     Y: Mat<f64>,
-    /// pseudo-inverse of the Schur complement C = Bᵀ S₀⁻¹ B (m × m)
+    /// pseudo-inverse of the Schur complement C = Bᵀ S⁻¹ B (m × m)
     c_pinv: nalgebra::DMatrix<f64>,
     rank: usize,
-    /// A restricted to the active rows (rows renumbered), for the residuals
+    /// A restricted to the set's rows (layout numbering), for the residuals
     a: Triplets,
-    /// T restricted to the active rows and columns
+    /// T restricted to the set's rows and columns
     t: Triplets,
     /// the system's K, shared, for the residuals
     k: Arc<Triplets>,
 }
 
-/// What the refactorizations of the masked layout on successive contact sets share
-/// ([`SplitFactor::refactor`]): the symbolic analysis and the storage of the previous factor.
-/// The matrix is read from the system's K (without its pins) and the contact rows, the only
-/// part rebuilt per set — nothing of the size of K or of the factor is allocated.
-pub struct Refactor {
-    pattern: Pattern,
-    buffer: Vec<f64>,
+/// The contact rows of a base factorization: which node each belongs to and which nodes were
+/// in the set it was factorized on.
+#[derive(Debug)]
+struct BaseRows {
+    /// contact rows of the factor
+    rows: usize,
+    /// contact node → its row in the factor (the base set's nodes)
+    row_of: Vec<Option<usize>>,
+    /// the base set
+    active: Vec<bool>,
 }
 
-impl Refactor {
-    /// The workspace for refactorizing `bilateral` (a masked factorization, [`SplitFactor::masked`])
-    /// on other contact sets; None when it has no LDLᵀ pattern (no foundation).
-    pub fn new(bilateral: &SplitFactor) -> Option<Self> {
-        Some(Refactor { pattern: bilateral.pattern()?.clone(), buffer: Vec::new() })
-    }
+/// The bordered system of a contact set $C'$ obtained from the base set $C$ by adding the
+/// nodes $J$ and removing the nodes $D$ ([`SplitFactor::update`]): with $S_0$ the factorized
+/// matrix of $C$,
+///
+/// $$ \begin{bmatrix} S_0 & W_J & E_D\\ W_J^\top & -T_{JJ} & 0\\ E_D^\top & 0 & 0\end{bmatrix}
+///    \begin{bmatrix}\mathbf x\\ \mathbf r_J\\ \boldsymbol\lambda_D\end{bmatrix}
+///  = \begin{bmatrix}\mathbf b\\ \mathbf b_J\\ 0\end{bmatrix}, $$
+///
+/// $W_J$ the columns of the added nodes' rows $[A_J\;\; -T_{JC}]$, $E_D$ unit columns at the
+/// removed nodes' rows: $\mathbf r_D = 0$ is imposed and their gap equations are released by
+/// the multipliers $\boldsymbol\lambda_D$. This is the system of $C'$ (eqs. 23–24 on $C'$)
+/// with the inert rows of $D$; it is solved by the Schur complement
+/// $\Sigma = \operatorname{diag}(-T_{JJ}, 0) - Z^\top S_0^{-1} Z$, $Z = [W_J\; E_D]$: one
+/// solve with $S_0$ and a dense solve of order $|J| + |D|$ per right-hand side, after the
+/// $|J| + |D|$ columns $S_0^{-1}Z$ ([`BorderCache`]).
+#[derive(Clone)]
+struct Border {
+    /// rows of the base layout, n_u + the base factor's contact rows
+    n0: usize,
+    /// the added nodes' count; the columns are the added nodes, then the removed ones
+    added: usize,
+    /// the removed nodes' rows in the base layout
+    removed_rows: Vec<usize>,
+    /// the columns of Z (sparse, base layout)
+    z: Vec<Arc<Vec<(usize, f64)>>>,
+    /// S₀⁻¹ Z, by column
+    x: Vec<Arc<Vec<f64>>>,
+    /// symmetric scaling of Σ
+    d: Vec<f64>,
+    /// LU of the scaled Σ
+    lu: nalgebra::LU<f64, nalgebra::Dyn, nalgebra::Dyn>,
+}
 
-    /// Give back the storage of a factorization no longer needed.
-    pub fn recycle(&mut self, f: SplitFactor) {
-        if let Factor::Ldlt(l) = f.f0 {
-            self.buffer = l.into_buffer();
-        }
+/// The columns $S_0^{-1}\mathbf z$ of the border nodes already met, kept across the updates
+/// of one base factorization ([`SplitFactor::update`]): a node added (or removed) again costs
+/// no solve.
+#[derive(Default)]
+pub struct BorderCache {
+    columns: std::collections::HashMap<usize, (Arc<Vec<(usize, f64)>>, Arc<Vec<f64>>)>,
+}
+
+impl BorderCache {
+    /// Forget every column (a new base factorization).
+    pub fn clear(&mut self) {
+        self.columns.clear();
     }
 }
 
@@ -123,76 +167,20 @@ impl SplitFactor {
     /// Factorize the system restricted to the contact nodes with `active[i]` (all `true`: the
     /// bilateral system).
     pub fn new(model: &Model, sys: &System, active: &[bool]) -> Result<Self, Error> {
-        Self::build(model, sys, active, None, None)
-    }
-
-    /// The same system on the contact set `active`, but laid out on *every* contact node, so
-    /// that its sparsity pattern does not depend on the set: an inactive node $i$ keeps its row
-    /// and column with explicit zeros and the equation $-T_{ii}\,r_i = 0$ (so $r_i = 0$). One
-    /// symbolic analysis ([`Self::pattern`]) then serves every contact set; pass it back as
-    /// `pattern` to refactorize numerically only. With every node active this is the bilateral
-    /// system of [`Self::new`].
-    pub fn masked(
-        model: &Model,
-        sys: &System,
-        active: &[bool],
-        pattern: Option<&Pattern>,
-    ) -> Result<Self, Error> {
-        Self::build(model, sys, active, Some(pattern), None)
-    }
-
-    /// [`Self::masked`] on the contact set `active`, refactorizing numerically with the
-    /// workspace `work` (the symbolic analysis and the leading block of a previous masked
-    /// factorization, [`Refactor::new`]); give the factor back with [`Refactor::recycle`] when
-    /// it is no longer needed.
-    pub fn refactor(
-        model: &Model,
-        sys: &System,
-        active: &[bool],
-        work: &mut Refactor,
-    ) -> Result<Self, Error> {
-        let pattern = work.pattern.clone();
-        Self::build(model, sys, active, Some(Some(&pattern)), Some(work))
-    }
-
-    /// The symbolic analysis of the factorized matrix (None without a foundation, where K alone
-    /// is factorized by Cholesky).
-    pub fn pattern(&self) -> Option<&Pattern> {
-        match &self.f0 {
-            Factor::Ldlt(f) => Some(f.pattern()),
-            Factor::Llt { .. } => None,
-        }
-    }
-
-    /// `masked`: None for the compact layout (rows of the active nodes only), Some(pattern to
-    /// reuse, if any) for the layout on every contact node.
-    #[allow(non_snake_case)]
-    fn build(
-        model: &Model,
-        sys: &System,
-        active: &[bool],
-        masked: Option<Option<&Pattern>>,
-        work: Option<&mut Refactor>,
-    ) -> Result<Self, Error> {
         let nf = sys.K.nrows;
-        let mut na = 0;
-        let idx: Vec<Option<usize>> = active
+        let mut rows = 0;
+        let row_of: Vec<Option<usize>> = active
             .iter()
-            .enumerate()
-            .map(|(i, &a)| match masked {
-                Some(_) => a.then_some(i),
-                None => a.then(|| {
-                    na += 1;
-                    na - 1
-                }),
+            .map(|&a| {
+                a.then(|| {
+                    rows += 1;
+                    rows - 1
+                })
             })
             .collect();
+
         let n_active = active.iter().filter(|&&a| a).count();
-        if masked.is_some() {
-            na = active.len();
-        }
-        let modes = model.rigid_modes.clone();
-        let m = modes.len();
+        let m = model.rigid_modes.len();
         if n_active == 0 && m > 0 {
             return Err(Error::IllPosed(format!(
                 "no node of the plate is in contact with the foundation and its supports leave {m} \
@@ -200,61 +188,37 @@ impl SplitFactor {
                  supports or a foundation"
             )));
         }
-        let pins = if m > 0 { pick_pins(&modes, &contact_w_dofs(model)) } else { Vec::new() };
+        let pins = if m > 0 { pick_pins(&model.rigid_modes, &contact_w_dofs(model)) } else { Vec::new() };
         let mut is_pin = vec![false; nf];
         pins.iter().for_each(|&p| is_pin[p] = true);
-        let mut a = Triplets::new(na, nf);
-        let mut t = Triplets::new(na, na);
-        if masked.is_some() {
-            // every entry kept (the pattern), the inactive ones zeroed; −T_ii r_i = 0 off the set
-            a.entries =
-                sys.A.entries.iter().map(|&(i, j, v)| (i, j, if active[i] { v } else { 0.0 })).collect();
-            t.entries = sys
-                .T
-                .entries
-                .iter()
-                .map(|&(i, j, v)| (i, j, if active[i] && active[j] { v } else { 0.0 }))
-                .collect();
-            let diag = sys.T.diagonal();
-            t.entries.extend((0..na).map(|i| (i, i, if active[i] { 0.0 } else { diag[i] })));
-        } else {
-            a.entries = sys.A.entries.iter().filter_map(|&(i, j, v)| idx[i].map(|i| (i, j, v))).collect();
-            t.entries = sys.T.entries.iter().filter_map(|&(i, j, v)| Some((idx[i]?, idx[j]?, v))).collect();
+        // the contact rows: A and T on the set
+        let mut contact = Vec::with_capacity(2 * sys.A.entries.len() + sys.T.entries.len());
+        for &(i, j, v) in &sys.A.entries {
+            if let (Some(ri), false) = (row_of[i], is_pin[j]) {
+                contact.push((nf + ri, j, v));
+                contact.push((j, nf + ri, v));
+            }
+        }
+        for &(i, j, v) in &sys.T.entries {
+            if let (Some(ri), Some(rj)) = (row_of[i], row_of[j]) {
+                contact.push((nf + ri, nf + rj, -v));
+            }
         }
         // the matrix: K without the pins' rows and columns, a unit diagonal at each pin, then
         // the contact rows (one sequence of entries; K is not copied)
         let pin_diag: Vec<(usize, usize, f64)> = pins.iter().map(|&p| (p, p, 1.0)).collect();
-        let mut contact = Vec::with_capacity(2 * a.entries.len() + t.entries.len());
-        for &(i, j, v) in &a.entries {
-            if !is_pin[j] {
-                contact.push((nf + i, j, v));
-                contact.push((j, nf + i, v));
-            }
-        }
-        for &(i, j, v) in &t.entries {
-            contact.push((nf + i, nf + j, -v));
-        }
         let parts: [&[(usize, usize, f64)]; 3] = [&sys.K.entries, &pin_diag, &contact];
-        let s0 = Stacked { n: nf + na, parts: &parts, skip: &is_pin };
+        let s0 = Stacked { n: nf + rows, parts: &parts, skip: &is_pin };
         let what = "plate–foundation matrix [K Aᵀ; A −T] (rigid modes split off)";
-        let f0 = if na == 0 {
+        let f0 = if rows == 0 {
             let mut k0 = Triplets::new(nf, nf);
             k0.entries.extend(sys.K.entries.iter().copied().filter(|&(i, j, _)| !is_pin[i] && !is_pin[j]));
             k0.entries.extend_from_slice(&pin_diag);
             Factor::cholesky(&k0, "plate stiffness K")?
-        } else if let Some(w) = work {
-            let buffer = std::mem::take(&mut w.buffer);
-            Factor::Ldlt(Box::new(Ldlt::refactor(&w.pattern, s0, buffer, what)?))
-        } else if let Some(p) = masked.flatten() {
-            Factor::Ldlt(Box::new(Ldlt::refactor(p, s0, Vec::new(), what)?))
         } else {
             // each contact row ordered with the DOFs it couples (factorization::Ldlt::with_anchors):
             // its node's, or its element's for one constant pressure per element
             let dpn = model.dofs_per_node;
-            let unknown_of_row: Vec<usize> = match masked {
-                Some(_) => (0..na).collect(),
-                None => (0..active.len()).filter(|&i| active[i]).collect(),
-            };
             let free_dofs = |nodes: &[usize]| -> Vec<usize> {
                 nodes
                     .iter()
@@ -262,16 +226,16 @@ impl SplitFactor {
                     .collect()
             };
             let per_element = sys.pressure != crate::scene::Pressure::Bilinear;
-            let anchors: Vec<Vec<usize>> = unknown_of_row
-                .iter()
-                .map(|&c| {
-                    if per_element {
+            let mut anchors: Vec<Vec<usize>> = vec![Vec::new(); rows];
+            for (c, r) in row_of.iter().enumerate() {
+                if let Some(r) = *r {
+                    anchors[r] = if per_element {
                         free_dofs(&model.elements[c].nodes)
                     } else {
                         free_dofs(&[model.contact_nodes[c]])
-                    }
-                })
-                .collect();
+                    };
+                }
+            }
             // the plate block by nested dissection of the mesh (each DOF at its node)
             let coords = crate::factorization::nested_dissection::dof_positions(
                 &model.nodes,
@@ -282,21 +246,268 @@ impl SplitFactor {
             let anchors = Anchors { n_lead: nf, rows: &anchors, coords: Some(&coords) };
             Factor::Ldlt(Box::new(Ldlt::with_anchors_stacked(s0, anchors, what)?))
         };
+        let base = BaseRows { rows, row_of, active: active.to_vec() };
+        Self::on_set(model, sys, Arc::new(f0), Arc::new(base), None, pins)
+    }
+
+    /// The symbolic analysis of the factorized matrix (None without a foundation, where K alone
+    /// is factorized by Cholesky).
+    pub fn pattern(&self) -> Option<&Pattern> {
+        match &*self.f0 {
+            Factor::Ldlt(f) => Some(f.pattern()),
+            Factor::Llt { .. } => None,
+        }
+    }
+
+    /// The rest of a factor on its set, once S₀ (and its border) are known: the set's rows of
+    /// A and T for the residuals, G = A_C Φ, and the rigid modes' Schur complement.
+    #[allow(non_snake_case)]
+    fn on_set(
+        model: &Model,
+        sys: &System,
+        f0: Arc<Factor>,
+        base: Arc<BaseRows>,
+        border: Option<(Border, Vec<usize>, Vec<usize>)>,
+        pins: Vec<usize>,
+    ) -> Result<Self, Error> {
+        let nf = sys.K.nrows;
+        let mut idx: Vec<Option<usize>> =
+            base.active.iter().zip(&base.row_of).map(|(&a, &r)| if a { r } else { None }).collect();
+        let (border, added) = match border {
+            Some((b, added, removed)) => {
+                removed.iter().for_each(|&i| idx[i] = None);
+                added.iter().enumerate().for_each(|(p, &i)| idx[i] = Some(base.rows + p));
+                (Some(b), added.len())
+            }
+            None => (None, 0),
+        };
+        let na = base.rows + added;
+        let mut a = Triplets::new(na, nf);
+        a.entries = sys.A.entries.iter().filter_map(|&(i, j, v)| idx[i].map(|i| (i, j, v))).collect();
+        let mut t = Triplets::new(na, na);
+        t.entries = sys.T.entries.iter().filter_map(|&(i, j, v)| Some((idx[i]?, idx[j]?, v))).collect();
+        let modes = model.rigid_modes.clone();
+        let m = modes.len();
         let G: Vec<Vec<f64>> = modes.iter().map(|phi| a.mul_vec(phi)).collect();
+        let mut f = Self {
+            nf,
+            idx,
+            na,
+            pins,
+            modes,
+            G,
+            f0,
+            base,
+            border,
+            Y: Mat::zeros(0, 0),
+            c_pinv: nalgebra::DMatrix::zeros(0, 0),
+            rank: 0,
+            a,
+            t,
+            k: sys.K.clone(),
+        };
         let mut Y = Mat::<f64>::zeros(nf + na, m);
-        for (k, g) in G.iter().enumerate() {
+        for (k, g) in f.G.iter().enumerate() {
             for i in 0..na {
                 Y[(nf + i, k)] = g[i];
             }
         }
-        f0.solve_mat(&mut Y);
+        f.solve_contact(&mut Y);
         let C = nalgebra::DMatrix::<f64>::from_fn(m, m, |p, q| {
-            let c: f64 = (0..na).map(|i| G[p][i] * Y[(nf + i, q)]).sum();
-            let d: f64 = (0..na).map(|i| G[q][i] * Y[(nf + i, p)]).sum();
+            let c: f64 = (0..na).map(|i| f.G[p][i] * Y[(nf + i, q)]).sum();
+            let d: f64 = (0..na).map(|i| f.G[q][i] * Y[(nf + i, p)]).sum();
             0.5 * (c + d)
         });
         let (c_pinv, rank) = pseudo_inverse(&C);
-        Ok(Self { nf, idx, na, pins, modes, G, f0, Y, c_pinv, rank, a, t, k: sys.K.clone() })
+        (f.Y, f.c_pinv, f.rank) = (Y, c_pinv, rank);
+        Ok(f)
+    }
+
+    /// The largest border ([`Self::update`]: nodes added plus removed) worth solving against
+    /// this factor instead of factorizing the new set: its columns $S_0^{-1}Z$ cost about
+    /// $4\,{\rm nnz}(L)$ operations each against the factorization's $\sum_j c_j^2$
+    /// ([`Pattern::factor_flops`]), and take no more memory than the factor (at least 8).
+    /// 0 without a foundation.
+    pub fn border_limit(&self) -> usize {
+        self.pattern().map_or(0, |p| {
+            let (entries, n) = (p.factor_entries() as f64, p.n() as f64);
+            let by_cost = p.factor_flops() / (4.0 * entries);
+            let by_memory = entries / n;
+            (by_cost.min(by_memory) as usize).max(8)
+        })
+    }
+
+    /// How many nodes differ between this factor's base set and `active` (the size of the
+    /// border [`Self::update`] would solve with).
+    pub fn border_size(&self, active: &[bool]) -> usize {
+        self.base.active.iter().zip(active).filter(|(a, b)| a != b).count()
+    }
+
+    /// The system on the contact set `active` without a new factorization: the base factor of
+    /// `self` bordered by the nodes added to and removed from its set ([`Border`]), the columns
+    /// $S_0^{-1}Z$ taken from `cache` or solved for (one block solve of the new ones).
+    /// Exact up to round-off (the solves are refined and certified as every other); fails only
+    /// when the bordered system is singular to working precision, and then the set must be
+    /// factorized afresh.
+    pub fn update(
+        &self,
+        model: &Model,
+        sys: &System,
+        active: &[bool],
+        cache: &mut BorderCache,
+    ) -> Result<Self, Error> {
+        let (nf, base) = (self.nf, &self.base);
+        let n0 = nf + base.rows;
+        if active.len() != base.active.len() || base.rows == 0 {
+            return Err(Error::Numerical(
+                "bordered update: no contact rows to border, or a set of another length".into(),
+            ));
+        }
+        let added: Vec<usize> = (0..active.len()).filter(|&i| active[i] && !base.active[i]).collect();
+        let removed: Vec<usize> = (0..active.len()).filter(|&i| !active[i] && base.active[i]).collect();
+        let nodes: Vec<usize> = added.iter().chain(&removed).copied().collect();
+        let mut pos = vec![usize::MAX; active.len()];
+        added.iter().enumerate().for_each(|(p, &i)| pos[i] = p);
+        let mut is_pin = vec![false; nf];
+        self.pins.iter().for_each(|&p| is_pin[p] = true);
+        // the new columns of Z: an added node's row [A_j, −T_jC] (C the base set), a removed
+        // node's unit column at its row
+        let missing: Vec<usize> = nodes.iter().copied().filter(|i| !cache.columns.contains_key(i)).collect();
+        if !missing.is_empty() {
+            let mut slot = vec![usize::MAX; active.len()];
+            missing.iter().enumerate().for_each(|(p, &i)| slot[i] = p);
+            let mut cols: Vec<Vec<(usize, f64)>> = vec![Vec::new(); missing.len()];
+            for &(i, j, v) in &sys.A.entries {
+                if slot[i] != usize::MAX && !base.active[i] && !is_pin[j] {
+                    cols[slot[i]].push((j, v));
+                }
+            }
+            for &(c, j, v) in &sys.T.entries {
+                if slot[j] != usize::MAX && !base.active[j] && base.active[c] {
+                    if let Some(rc) = base.row_of[c] {
+                        cols[slot[j]].push((nf + rc, -v));
+                    }
+                }
+            }
+            for (p, &i) in missing.iter().enumerate() {
+                if base.active[i] {
+                    let row = base.row_of[i].ok_or_else(|| {
+                        Error::Numerical("bordered update: a base node without a row".into())
+                    })?;
+                    cols[p].push((nf + row, 1.0));
+                }
+            }
+            let mut x = Mat::<f64>::zeros(n0, missing.len());
+            for (p, col) in cols.iter().enumerate() {
+                for &(r, v) in col {
+                    x[(r, p)] += v;
+                }
+            }
+            self.f0.solve_mat(&mut x);
+            for (p, (&i, col)) in missing.iter().zip(cols).enumerate() {
+                let xp =
+                    x.col(p).try_as_col_major().expect("a column of a Mat is contiguous").as_slice().to_vec();
+                cache.columns.insert(i, (Arc::new(col), Arc::new(xp)));
+            }
+        }
+        let (z, x): (Vec<_>, Vec<_>) = nodes
+            .iter()
+            .map(|i| {
+                let (z, x) = &cache.columns[i];
+                (z.clone(), x.clone())
+            })
+            .unzip();
+        // Σ = diag(−T_JJ, 0) − Zᵀ S₀⁻¹ Z, symmetrized, scaled to unit diagonal magnitude
+        let k = nodes.len();
+        let mut sigma = nalgebra::DMatrix::<f64>::zeros(k, k);
+        for &(i, j, v) in &sys.T.entries {
+            if pos[i] != usize::MAX && pos[j] != usize::MAX {
+                sigma[(pos[i], pos[j])] -= v;
+            }
+        }
+        for p in 0..k {
+            for q in 0..k {
+                let zx: f64 = z[p].iter().map(|&(r, v)| v * x[q][r]).sum();
+                sigma[(p, q)] -= zx;
+            }
+        }
+        let sigma = (&sigma + sigma.transpose()) * 0.5;
+        let d: Vec<f64> = (0..k)
+            .map(|p| {
+                let v = sigma[(p, p)].abs();
+                if v > 0.0 && v.is_finite() {
+                    1.0 / v.sqrt()
+                } else {
+                    1.0
+                }
+            })
+            .collect();
+        let lu = nalgebra::DMatrix::<f64>::from_fn(k, k, |p, q| d[p] * sigma[(p, q)] * d[q]).lu();
+        let (max, min) = lu
+            .u()
+            .diagonal()
+            .iter()
+            .fold((0.0f64, f64::INFINITY), |(a, b), &v| (a.max(v.abs()), b.min(v.abs())));
+        if k > 0 && !(min > 1e-13 * max) {
+            return Err(Error::Numerical(format!(
+                "bordered update: the system of the new contact set is singular to working precision \
+                 ({} added, {} removed nodes)",
+                added.len(),
+                removed.len()
+            )));
+        }
+        let removed_rows = removed.iter().filter_map(|&i| base.row_of[i].map(|r| nf + r)).collect();
+        let border = Border { n0, added: added.len(), removed_rows, z, x, d, lu };
+        Self::on_set(
+            model,
+            sys,
+            self.f0.clone(),
+            self.base.clone(),
+            Some((border, added, removed)),
+            self.pins.clone(),
+        )
+    }
+
+    /// Solve with S₀ and the border (no rigid modes), in place on a block of columns of the
+    /// layout's length (the pins' rows of the right-hand side must be zero).
+    fn solve_contact(&self, b: &mut Mat<f64>) {
+        let Some(z) = &self.border else {
+            self.f0.solve_mat(b);
+            return;
+        };
+        let (n0, k, nc) = (z.n0, z.z.len(), b.ncols());
+        let mut top = Mat::<f64>::from_fn(n0, nc, |i, c| b[(i, c)]);
+        self.f0.solve_mat(&mut top);
+        let mut rhs = nalgebra::DMatrix::<f64>::zeros(k, nc);
+        for c in 0..nc {
+            let col = top.col(c).try_as_col_major().expect("a column of a Mat is contiguous").as_slice();
+            for p in 0..k {
+                let given = if p < z.added { b[(n0 + p, c)] } else { 0.0 };
+                let zx: f64 = z.z[p].iter().map(|&(r, v)| v * col[r]).sum();
+                rhs[(p, c)] = z.d[p] * (given - zx);
+            }
+        }
+        let y = z.lu.solve(&rhs).unwrap_or_else(|| nalgebra::DMatrix::zeros(k, nc));
+        for c in 0..nc {
+            let col = top
+                .col_mut(c)
+                .try_as_col_major_mut()
+                .expect("a column of a Mat is contiguous")
+                .as_slice_mut();
+            for q in 0..k {
+                let yq = z.d[q] * y[(q, c)];
+                col.iter_mut().zip(z.x[q].iter()).for_each(|(t, x)| *t -= x * yq);
+            }
+            for &row in &z.removed_rows {
+                col[row] = 0.0;
+            }
+            for i in 0..n0 {
+                b[(i, c)] = col[i];
+            }
+            for p in 0..z.added {
+                b[(n0 + p, c)] = z.d[p] * y[(p, c)];
+            }
+        }
     }
 
     /// How many rigid modes the contact set restrains (the rank of C); equal to the number of
@@ -315,7 +526,7 @@ impl SplitFactor {
                 x[(p, c)] = 0.0;
             }
         }
-        self.f0.solve_mat(x);
+        self.solve_contact(x);
         // α = C⁺ (Bᵀ x₀ − b_b), x = x₀ − Y α
         (0..x.ncols())
             .map(|c| {
@@ -423,7 +634,7 @@ impl SplitFactor {
         self.to_fields(sys, s)
     }
 
-    /// Contact rows of the split system (the active nodes; every contact node when masked).
+    /// Contact rows of the split system (the base set's nodes, then the nodes its border adds).
     pub fn contact_rows(&self) -> usize {
         self.na
     }

@@ -166,6 +166,10 @@ pub fn report_with(scene: &Scene, a: &Analysis, node_grid: bool) -> RunResult {
                         iterations: l.iterations,
                     })
                     .collect(),
+                factor_seconds: i.factor_seconds,
+                factorizations: i.factorizations,
+                updates: i.updates,
+                solve_seconds: i.solve_seconds,
             }),
             peak_memory_mb: None,
             memory_estimate_mb: None,

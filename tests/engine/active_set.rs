@@ -57,7 +57,7 @@ fn same_answer(a: &tensionless::run::Analysis, b: &tensionless::run::Analysis) -
 fn active_set_equals_lemke_on_random_winkler_scenes() {
     const WANTED: usize = 240;
     let (mut compared, mut free, mut supported, mut consistent, mut lumped) = (0, 0, 0, 0, 0);
-    let (mut refused_both, mut iterations_max) = (0, 0);
+    let (mut refused_both, mut iterations_max, mut bordered) = (0, 0, 0);
     let mut failures = Vec::new();
     for index in 0..20_000u64 {
         if compared >= WANTED {
@@ -104,6 +104,7 @@ fn active_set_equals_lemke_on_random_winkler_scenes() {
             continue;
         }
         compared += 1;
+        bordered += usize::from(info.updates > 0);
         if b.model.rigid_modes.is_empty() {
             supported += 1;
         } else {
@@ -116,7 +117,8 @@ fn active_set_equals_lemke_on_random_winkler_scenes() {
     }
     println!(
         "compared {compared} (free {free}, supported {supported}; consistent {consistent}, lumped {lumped}), \
-         refused by both {refused_both}, at most {iterations_max} active-set iterations"
+         refused by both {refused_both}, at most {iterations_max} active-set iterations, {bordered} \
+         with sets solved by bordering a factorization"
     );
     assert!(failures.is_empty(), "{} failure(s):\n{}", failures.len(), failures.join("\n"));
     assert_eq!(compared, WANTED);
@@ -125,6 +127,8 @@ fn active_set_equals_lemke_on_random_winkler_scenes() {
     {
         assert!(n >= 40, "only {n} {what} scenes among the {compared} compared");
     }
+    // the bordered updates (rigid_split::SplitFactor::update) must be part of what is compared
+    assert!(bordered >= 40, "only {bordered} scenes solved a set by a bordered update");
 }
 
 /// GOAL: the active set started from the contact set of a coarser mesh (grid sequencing,
@@ -191,4 +195,96 @@ fn coarse_start_equals_bilateral_start_on_random_winkler_scenes() {
     // the scenes are kept only where a coarse level exists, so most starts are predictions (a
     // coarse mesh on which nothing lifts off gives none)
     assert!(predicted * 2 >= WANTED, "only {predicted} of {compared} started from a prediction");
+}
+
+/// GOAL: a contact set solved by bordering a factorization of another set
+/// (`rigid_split::SplitFactor::update`: the nodes added and removed as a Schur complement,
+/// docs/method/active-set.md §2.2) has the solution of that set factorized afresh — the
+/// bordered system is the same linear system, so u and r agree to round-off.
+///
+/// SCENES: the differential fuzzer's generator (2 … 12 elements per side, Winkler, both
+/// interpolations, free and supported plates); base set: every contact node with an even index
+/// or a random half, and three random borders of 1 … `border_limit` flipped nodes each, which
+/// add and remove nodes (a set that leaves a free plate unrestrained is skipped: its
+/// displacement is not unique).
+///
+/// TOLERANCE: the bordered solution's backward error (equilibrium residual relative to the
+/// load, gap residual on the set relative to the largest A u) within 10× the fresh one's (or
+/// 1e-14): the same refined solve of the same system, as good as a fresh factorization's; and
+/// u, r within 1e-8 relative, the sibling tests' agreement of one system solved two ways
+/// (observed: ≤ 7.5e-10, on a supported plate where both solutions have the same backward
+/// error — the difference is that plate's conditioning, not the border).
+#[test]
+fn bordered_update_equals_fresh_factorization() {
+    use tensionless::assembly::System;
+    use tensionless::formulation::rigid_split::{BorderCache, SplitFactor};
+    use tensionless::model::Model;
+    const WANTED: usize = 60;
+    let (mut compared, mut worst, mut worst_residual) = (0, 0.0_f64, 0.0_f64);
+    for index in 0..5_000u64 {
+        if compared >= WANTED {
+            break;
+        }
+        let seed = scene_seed(0xb0de_4ed0_0000_0003, index);
+        let scene: Scene = generate(seed, &GenOptions::default());
+        if scene.foundation.model != FoundationModel::Winkler || scene.validate().is_err() {
+            continue;
+        }
+        let model = Model::new(&scene);
+        let sys = System::assemble(&model, &scene);
+        let nc = sys.T.nrows;
+        if nc < 4 {
+            continue;
+        }
+        let mut state = seed | 1;
+        let mut next = move || {
+            state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (state >> 33) as usize
+        };
+        let base_set: Vec<bool> =
+            (0..nc).map(|i| if index % 2 == 0 { i % 2 == 0 } else { next() % 2 == 0 }).collect();
+        let Ok(base) = SplitFactor::new(&model, &sys, &base_set) else { continue };
+        let mut cache = BorderCache::default();
+        for _ in 0..3 {
+            let flips = 1 + next() % base.border_limit().min(nc);
+            let mut set = base_set.clone();
+            for _ in 0..flips {
+                let i = next() % nc;
+                set[i] = !set[i];
+            }
+            let Ok(fresh) = SplitFactor::new(&model, &sys, &set) else { continue };
+            if fresh.rigid_rank() < model.rigid_modes.len() {
+                continue;
+            }
+            let bordered =
+                base.update(&model, &sys, &set, &mut cache).expect("a nonsingular bordered system");
+            assert_eq!(bordered.rigid_rank(), fresh.rigid_rank(), "{seed:#018x}");
+            let (a, b) = (bordered.fields(&sys), fresh.fields(&sys));
+            let d = rel_diff(&a.u, &b.u).max(rel_diff(&a.r, &b.r));
+            // backward errors: equilibrium with K v (v the elastic part, K Φ = 0 analytically)
+            // relative to the load, the gap equations of the set relative to the largest A u
+            let residual = |f: &tensionless::formulation::Fields| {
+                let (kv, atr, au) = (sys.K.mul_vec(&f.elastic), sys.A.tmul_vec(&f.r), sys.A.mul_vec(&f.u));
+                let max = |v: &mut dyn Iterator<Item = f64>| v.fold(0.0_f64, |m, x| m.max(x.abs()));
+                let eq = max(&mut (0..kv.len()).map(|i| kv[i] + atr[i] - sys.R[i]))
+                    / max(&mut sys.R.iter().copied());
+                let gap =
+                    max(&mut (0..nc).filter(|&i| set[i]).map(|i| f.g[i])) / max(&mut au.iter().copied());
+                eq.max(gap)
+            };
+            let (ra, rb) = (residual(&a), residual(&b));
+            assert!(
+                ra <= 10.0 * rb.max(1e-14),
+                "{seed:#018x}: the bordered solve's backward error {ra:.2e} against the fresh one's {rb:.2e}"
+            );
+            assert!(d < 1e-8, "{seed:#018x}: bordered and fresh solves differ by {d:.2e} ({flips} flips)");
+            worst_residual = worst_residual.max(ra);
+            worst = worst.max(d);
+            compared += 1;
+        }
+    }
+    println!(
+        "compared {compared} bordered sets, worst relative difference {worst:.2e}, worst backward error {worst_residual:.2e}"
+    );
+    assert!(compared >= WANTED);
 }
