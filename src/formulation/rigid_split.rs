@@ -140,8 +140,11 @@ struct Border {
 /// no solve.
 #[derive(Default)]
 pub struct BorderCache {
-    columns: std::collections::HashMap<usize, (Arc<Vec<(usize, f64)>>, Arc<Vec<f64>>)>,
+    columns: std::collections::HashMap<usize, BorderColumn>,
 }
+
+/// One node's column of the border: z (sparse, base layout) and S₀⁻¹ z.
+type BorderColumn = (Arc<Vec<(usize, f64)>>, Arc<Vec<f64>>);
 
 impl BorderCache {
     /// Forget every column (a new base factorization).
@@ -448,7 +451,7 @@ impl SplitFactor {
             .diagonal()
             .iter()
             .fold((0.0f64, f64::INFINITY), |(a, b), &v| (a.max(v.abs()), b.min(v.abs())));
-        if k > 0 && !(min > 1e-13 * max) {
+        if k > 0 && (min.is_nan() || min <= 1e-13 * max) {
             return Err(Error::Numerical(format!(
                 "bordered update: the system of the new contact set is singular to working precision \
                  ({} added, {} removed nodes)",
