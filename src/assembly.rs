@@ -72,6 +72,16 @@ pub fn total_load(scene: &Scene) -> f64 {
         .sum()
 }
 
+/// The number of contact unknowns (the rows of A and T): the contact nodes for the bilinear
+/// pressure, the elements for one constant pressure per element (none without a foundation).
+pub fn contact_unknowns(model: &Model, scene: &Scene) -> usize {
+    match scene.foundation.model {
+        FoundationModel::None => model.contact_nodes.len(),
+        _ if scene.foundation.pressure != Pressure::Bilinear => model.elements.len(),
+        _ => model.contact_nodes.len(),
+    }
+}
+
 impl System {
     /// The displacement scale of the contact nodes: max |(A u)ᵢ / ∫Hᵢ|, the largest nodal
     /// plate deflection seen by the foundation. Gaps are measured against it (never against
@@ -103,7 +113,7 @@ impl System {
         let pressure =
             if found == FoundationModel::None { Pressure::Bilinear } else { scene.foundation.pressure };
         let per_element = pressure != Pressure::Bilinear;
-        let nc = if per_element { model.elements.len() } else { model.contact_nodes.len() };
+        let nc = contact_unknowns(model, scene);
         let mut k = Triplets::new(nf, nf);
         let mut k_fixed = Triplets::new(model.n_fixed, nf);
         let mut a = Triplets::new(nc, nf);

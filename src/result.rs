@@ -186,6 +186,9 @@ pub struct CoarseLevelOut {
     pub ny: usize,
     /// the active-set iterations on that mesh
     pub iterations: usize,
+    /// wall time of that level's analysis, the coarser levels below it included, s (they run
+    /// on a second thread while the next finer system is assembled: see `solve.seconds.warm_start`)
+    pub seconds: f64,
 }
 
 /// `solve` section.

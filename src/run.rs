@@ -87,11 +87,18 @@ pub struct Options {
     /// sample every node of a Mindlin Q8 mesh into [`RunResult::node_grid`] (default; only the
     /// VTK file reads it, so the command line turns it off without `--out`)
     pub node_grid: bool,
+    /// no progress line on stderr (the coarse levels of [`coarse`] run quiet)
+    pub quiet: bool,
 }
 
 impl Default for Options {
     fn default() -> Self {
-        Options { memory_budget: crate::resources::default_budget(), coarse_start: true, node_grid: true }
+        Options {
+            memory_budget: crate::resources::default_budget(),
+            coarse_start: true,
+            node_grid: true,
+            quiet: false,
+        }
     }
 }
 
@@ -189,24 +196,44 @@ pub fn analyse_on(scene: &Scene, options: &Options, path: HalfSpacePath) -> Resu
         est.assembly + est.factorization,
         options.memory_budget,
     )?;
-    let progress =
-        crate::progress::Progress::for_prediction(crate::resources::predicted_seconds(&est, tensionless));
+    let progress = if options.quiet {
+        crate::progress::Progress::quiet()
+    } else {
+        crate::progress::Progress::for_prediction(crate::resources::predicted_seconds(&est, tensionless))
+    };
+    // the sparse active-set solver (Winkler springs, many contact nodes; refused here, before any
+    // solve, when the scene asks for it and cannot use it)
+    let sparse = if tensionless {
+        formulation::active_set::choose(scene, crate::assembly::contact_unknowns(&model, scene))?
+    } else {
+        None
+    };
+    // grid sequencing ([`coarse`]): the same scene on a coarser mesh predicts the first contact
+    // set of the sparse paths; it needs only the fine model, so it runs on a second thread while
+    // the fine system is assembled
+    let coarse_wanted = tensionless && options.coarse_start && (free_why.is_some() || sparse.is_some());
     progress.stage(&format!("assembling {} DOFs, {} contact nodes", model.n_free, model.contact_nodes.len()));
-    let system = System::assemble_with(&model, scene, free_why.is_some());
+    let (system, coarse, t_assembled) = std::thread::scope(|threads| {
+        let coarse = coarse_wanted.then(|| threads.spawn(|| coarse::solve(scene, options, &model)));
+        let system = System::assemble_with(&model, scene, free_why.is_some());
+        let t_assembled = Instant::now();
+        if coarse.is_some() {
+            progress.stage("predicting the contact set on a coarser mesh");
+        }
+        let coarse = coarse.and_then(|h| h.join().ok().flatten());
+        (system, coarse, t_assembled)
+    });
+    // the coarse levels' time beyond the assembly (so that the stages add up to the total)
+    seconds.warm_start = t_assembled.elapsed().as_secs_f64();
+    let prediction = coarse.map(|c| c.predict(&system));
     if tensionless && !model.rigid_modes.is_empty() {
         refuse_if_unsolvable(&model, &system)?;
     }
-    seconds.assemble = t0.elapsed().as_secs_f64();
+    seconds.assemble = (t_assembled - t0).as_secs_f64();
     if let (Some(why), Some(op)) = (&free_why, system.T_op.as_deref()) {
         // the first set and pressures from a coarser mesh (grid sequencing, [`coarse`]); from
         // every node when there is no prediction or the solve from it failed
-        let pred = if tensionless && options.coarse_start {
-            progress.stage("predicting the contact set and pressures on a coarser mesh");
-            coarse::predict(scene, options, &model, &system)
-        } else {
-            None
-        };
-        seconds.warm_start = pred.as_ref().map_or(0.0, |p| p.seconds);
+        let pred = prediction;
         progress.stage("matrix-free half-space: active set with projected conjugate gradients");
         let settings = matrix_free::Settings::default();
         let mut start_note = String::new();
@@ -269,18 +296,12 @@ pub fn analyse_on(scene: &Scene, options: &Options, path: HalfSpacePath) -> Resu
     }
     let mut rigid_rank = None;
     let mut active_set = None;
-    // the sparse active-set solver (Winkler springs, many contact nodes; refused here, before any
-    // solve, when the scene asks for it and cannot use it)
-    let sparse =
-        if tensionless { formulation::active_set::choose(scene, system.weights.len())? } else { None };
     // first from the contact set of a coarser mesh (grid sequencing, [`coarse`]): no bilateral
     // factorization at all; the bilateral start below when there is no prediction or it failed
     let mut warm_failed: Option<String> = None;
     let mut warm = None;
-    if let (Some(why), true) = (&sparse, options.coarse_start) {
-        progress.stage("predicting the contact set on a coarser mesh");
-        if let Some(pred) = coarse::predict(scene, options, &model, &system) {
-            seconds.warm_start = pred.seconds;
+    if let Some(why) = &sparse {
+        if let Some(pred) = prediction {
             let start = formulation::active_set::Start::Set(pred.set, pred.levels);
             let (out, log) = try_active_set(&model, &system, start, &mut seconds, &progress)?;
             match out {

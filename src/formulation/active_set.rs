@@ -150,12 +150,14 @@ pub enum Start<'a> {
 }
 
 /// One coarse level of a predicted start ([`Start::Set`]).
-#[derive(Debug, Clone, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Level {
     /// the coarse mesh (full-plate element counts)
     pub mesh: (usize, usize),
     /// the active-set iterations on it (a dense level's LCP pivots)
     pub iterations: usize,
+    /// wall time of its analysis, the coarser levels it started from included, s
+    pub seconds: f64,
 }
 
 impl Level {

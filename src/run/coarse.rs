@@ -79,14 +79,22 @@ pub fn coarse_mesh(scene: &Scene, model: &Model) -> Option<(usize, usize)> {
         .then_some((nx, ny))
 }
 
-/// Predict the first contact set of `model`'s solve from the same scene on [`coarse_mesh`]
-/// (None: no coarse level, the coarse analysis failed, nothing lifts off on it, or the
-/// active-set solver did not solve it).
+/// The coarse level's analysis, before it is read at the fine contact points ([`solve`]).
+pub struct Coarse {
+    analysis: super::Analysis,
+    levels: Vec<Level>,
+    seconds: f64,
+}
+
+/// Solve the same scene on [`coarse_mesh`] (None: no coarse level, the coarse analysis failed,
+/// nothing lifts off on it, or the active-set solver did not solve it). It needs only the fine
+/// model, not its system, so [`super::analyse_on`] runs it on a second thread while the fine
+/// system is assembled; [`Coarse::predict`] then reads it at the fine contact points.
 ///
 /// Winkler springs: the coarse scene is solved by the active-set solver. A half-space: by the
 /// path `auto` chooses for its size ([`HalfSpacePath::Auto`]), so a big coarse level is
 /// matrix-free (and predicts its own start in turn) and a small one dense.
-pub fn predict(scene: &Scene, options: &Options, model: &Model, sys: &System) -> Option<Prediction> {
+pub fn solve(scene: &Scene, options: &Options, model: &Model) -> Option<Coarse> {
     let t0 = Instant::now();
     let (nx, ny) = coarse_mesh(scene, model)?;
     let mut coarse = scene.clone();
@@ -95,13 +103,14 @@ pub fn predict(scene: &Scene, options: &Options, model: &Model, sys: &System) ->
     // the coarse level needs the analysis only: no probes, profiles or output; on Winkler
     // springs it is solved by the active-set solver too (below its own coarse level from the
     // bilateral start), which is cheaper than the dense reference path even on a few hundred
-    // contact nodes
+    // contact nodes; it reports no progress of its own
     coarse.probes.clear();
     coarse.profiles.clear();
     if scene.foundation.model != FoundationModel::HalfSpace {
         coarse.solver.lcp = crate::scene::LcpChoice::ActiveSet;
     }
-    let a = analyse_on(&coarse, options, HalfSpacePath::Auto).ok()?;
+    let quiet = Options { quiet: true, ..*options };
+    let a = analyse_on(&coarse, &quiet, HalfSpacePath::Auto).ok()?;
     // no LCP on the coarse mesh: nothing lifts off there
     a.formulation?;
     let (mut levels, iterations) = match (&a.active_set, &a.matrix_free, &a.outcome) {
@@ -111,15 +120,25 @@ pub fn predict(scene: &Scene, options: &Options, model: &Model, sys: &System) ->
         (None, None, Some(o)) => (Vec::new(), o.solution.as_ref().map_or(0, |s| s.pivots)),
         (None, None, None) => return None,
     };
-    levels.push(Level { mesh: (nx, ny), iterations });
-    let solved = crate::post::Solved::new(&a.model, &a.system, &a.fields, true);
-    let (set, pressures) = sys
-        .points
-        .iter()
-        .map(|&[x, y]| {
-            let p = solved.at(x, y);
-            (p.in_contact, p.reaction)
-        })
-        .unzip();
-    Some(Prediction { set, pressures, levels, seconds: t0.elapsed().as_secs_f64() })
+    levels.push(Level { mesh: (nx, ny), iterations, seconds: a.seconds.total });
+    Some(Coarse { analysis: a, levels, seconds: t0.elapsed().as_secs_f64() })
+}
+
+impl Coarse {
+    /// The first contact set and pressures of the fine system `sys`: the coarse answer's
+    /// contact indicator and pressure at its contact points ([`System::points`]).
+    pub fn predict(self, sys: &System) -> Prediction {
+        let t0 = Instant::now();
+        let a = &self.analysis;
+        let solved = crate::post::Solved::new(&a.model, &a.system, &a.fields, true);
+        let (set, pressures) = sys
+            .points
+            .iter()
+            .map(|&[x, y]| {
+                let p = solved.at(x, y);
+                (p.in_contact, p.reaction)
+            })
+            .unzip();
+        Prediction { set, pressures, levels: self.levels, seconds: self.seconds + t0.elapsed().as_secs_f64() }
+    }
 }

@@ -164,6 +164,7 @@ pub fn report_with(scene: &Scene, a: &Analysis, node_grid: bool) -> RunResult {
                         nx: l.mesh.0,
                         ny: l.mesh.1,
                         iterations: l.iterations,
+                        seconds: l.seconds,
                     })
                     .collect(),
                 factor_seconds: i.factor_seconds,
