@@ -23,12 +23,12 @@
 //! ([`nested_dissection`], George 1973), each contact row right after its node's DOFs
 //! ([`Ldlt::with_anchors`]); AMD remains for matrices without node positions.
 //!
-//! **Reuse.** [`Pattern`] is the symbolic analysis (ordering, elimination tree, supernodes) of a
-//! sparsity pattern; [`Ldlt::with_pattern`] factorizes numerically any matrix with that exact
-//! pattern (explicit zeros included). A matrix can be given in parts ([`Stacked`]: the saddle
-//! matrix reads K in place, never copied). The sparse active-set solver
-//! ([`crate::formulation::active_set`]) does not refactorize per set: it borders one
-//! factorization with the nodes that changed ([`crate::formulation::rigid_split`]).
+//! **Parts, not copies.** A matrix can be given in parts ([`Stacked`]: the saddle matrix reads K
+//! in place, never copied), compressed once into its lower triangle. [`Pattern`] is the
+//! symbolic analysis (ordering, elimination tree, supernodes), with the factor's size and
+//! operation count. The sparse active-set solver ([`crate::formulation::active_set`]) does not
+//! refactorize per contact set: it borders one factorization with the nodes that changed
+//! ([`crate::formulation::rigid_split`]).
 //!
 //! A zero pivot is a typed error ([`crate::Error::Numerical`]) naming the matrix; a wrong-signed
 //! pivot cannot be detected cheaply here, which is why every solve is followed by iterative
@@ -60,17 +60,11 @@ pub struct Anchors<'a> {
     pub coords: Option<&'a [[f64; 2]]>,
 }
 
-/// The symbolic analysis of one sparsity pattern (lower triangle), shareable between
-/// factorizations.
+/// The symbolic analysis of one sparsity pattern (lower triangle): ordering, elimination tree,
+/// supernodes.
 #[derive(Debug, Clone)]
 pub struct Pattern {
     symbolic: Arc<SymbolicCholesky<usize>>,
-    /// the compressed lower triangle's structure
-    lower: Arc<SymbolicSparseColMat<usize>>,
-    /// for each lower-triangle triplet of the matrix the pattern was made from, in order, its
-    /// position among the compressed values: a matrix with the same triplet structure is
-    /// scattered straight into place, without sorting ([`Ldlt::with_pattern`])
-    slots: Arc<Vec<usize>>,
 }
 
 impl Pattern {
@@ -142,12 +136,6 @@ impl<'a> Stacked<'a> {
     }
 }
 
-fn equilibration(a: Stacked<'_>) -> Vec<f64> {
-    let mut diag = vec![0.0; a.n];
-    a.entries().filter(|&(i, j, _)| i == j).for_each(|(i, _, v)| diag[i] += v);
-    equilibration_of(&diag)
-}
-
 /// $D_{ii} = |S_{ii}|^{-1/2}$ (1 for a zero or non-finite diagonal).
 fn equilibration_of(diag: &[f64]) -> Vec<f64> {
     diag.iter().map(|&v| if v.abs() > 0.0 && v.is_finite() { 1.0 / v.abs().sqrt() } else { 1.0 }).collect()
@@ -159,14 +147,12 @@ fn lower_entries(a: Stacked<'_>) -> impl Iterator<Item = (usize, usize, f64)> + 
 }
 
 /// The lower triangle of $DAD$ in compressed columns, straight from the triplet stream, with
-/// $D$ the equilibration: (structure, values, slots, D). Duplicates are summed and explicit
-/// zeros kept; `slots[k]` is the position among the values of the stream's k-th lower triplet
-/// (the [`Pattern`]'s scatter map). A counting sort by column, then a sort of each column's
-/// few entries by row: no sort of the whole stream and no copy of it as faer triplets. The
-/// per-column sort is faer's own (`try_new_from_triplets`: the stream indices of a column sorted
-/// unstably by row), and duplicates are summed in that order, so the values are bit for bit
-/// those faer's constructor gave.
-fn compress_lower(a: Stacked<'_>) -> (SymbolicSparseColMat<usize>, Vec<f64>, Vec<usize>, Vec<f64>) {
+/// $D$ the equilibration: (structure, values, D). Duplicates are summed and explicit zeros
+/// kept. A counting sort by column into (row, value) pairs, then a sort of each column's few
+/// entries by row and the sum of duplicates in that order (the per-column sort is faer's own,
+/// `try_new_from_triplets`: unstable by row, so the values are bit for bit those faer's
+/// constructor gave); the only transient is the pairs, 16 bytes per entry of the stream.
+fn compress_lower(a: Stacked<'_>) -> (SymbolicSparseColMat<usize>, Vec<f64>, Vec<f64>) {
     let n = a.n;
     let mut diag = vec![0.0; n];
     let mut start = vec![0usize; n + 1];
@@ -180,41 +166,34 @@ fn compress_lower(a: Stacked<'_>) -> (SymbolicSparseColMat<usize>, Vec<f64>, Vec
         start[j + 1] += start[j];
     }
     let d = equilibration_of(&diag);
-    let nt = start[n];
-    // the stream's rows and values by ordinal, and the ordinals bucketed by column
-    let (mut row, mut val) = (Vec::with_capacity(nt), Vec::with_capacity(nt));
-    let mut bucket = vec![0usize; nt];
+    drop(diag);
+    let mut pairs = vec![(0usize, 0.0f64); start[n]];
     let mut next = start.clone();
-    for (k, (i, j, v)) in lower_entries(a).enumerate() {
-        row.push(i);
-        val.push(v);
-        bucket[next[j]] = k;
+    for (i, j, v) in lower_entries(a) {
+        pairs[next[j]] = (i, v);
         next[j] += 1;
     }
     drop(next);
-    let mut slots = vec![0usize; nt];
     let mut col_ptr = Vec::with_capacity(n + 1);
     let mut row_idx = Vec::new();
     let mut values: Vec<f64> = Vec::new();
     col_ptr.push(0);
     for j in 0..n {
-        let col = &mut bucket[start[j]..start[j + 1]];
-        col.sort_unstable_by_key(|&k| row[k]);
+        let col = &mut pairs[start[j]..start[j + 1]];
+        col.sort_unstable_by_key(|&(i, _)| i);
         let mut last = usize::MAX;
-        for &k in col.iter() {
-            let i = row[k];
+        for &(i, v) in col.iter() {
             if i != last {
                 row_idx.push(i);
                 values.push(0.0);
                 last = i;
             }
-            slots[k] = row_idx.len() - 1;
-            *values.last_mut().expect("pushed above") += d[i] * val[k] * d[j];
+            *values.last_mut().expect("pushed above") += d[i] * v * d[j];
         }
         col_ptr.push(row_idx.len());
     }
     let lower = SymbolicSparseColMat::new_checked(n, n, col_ptr, None, row_idx);
-    (lower, values, slots, d)
+    (lower, values, d)
 }
 
 fn stacked<'a>(a: &'a Triplets, parts: &'a [&'a [(usize, usize, f64)]; 1]) -> Stacked<'a> {
@@ -253,7 +232,7 @@ impl Ldlt {
     }
 
     fn ordered(a: Stacked<'_>, anchors: Option<Anchors<'_>>, what: &str) -> Result<Self, Error> {
-        let (lower, values, slots, d) = compress_lower(a);
+        let (lower, values, d) = compress_lower(a);
         let fail = |e: faer::sparse::FaerError| {
             Error::Numerical(format!("{what}: symbolic factorization failed: {e:?}"))
         };
@@ -272,46 +251,9 @@ impl Ldlt {
             CholeskySymbolicParams::default(),
         )
         .map_err(fail)?;
-        let pattern =
-            Pattern { symbolic: Arc::new(symbolic), lower: Arc::new(lower), slots: Arc::new(slots) };
-        let m = SparseColMatRef::new(SymbolicSparseColMat::as_ref(&pattern.lower), &values);
-        Self::numeric(pattern.clone(), m, d, what)
-    }
-
-    /// Numeric factorization reusing the symbolic analysis of a matrix with the same pattern.
-    /// `a` must have the triplet structure — the same (row, column) sequence of its lower
-    /// triangle — of the matrix the pattern was made from (checked: another one is an error).
-    pub fn with_pattern(pattern: &Pattern, a: &Triplets, what: &str) -> Result<Self, Error> {
-        if a.nrows != a.ncols {
-            return Err(Error::Numerical(format!("{what}: the matrix is not square")));
-        }
-        let parts = [&a.entries[..]];
-        let a = stacked(a, &parts);
-        let d = equilibration(a);
-        let (cp, ri) = (pattern.lower.col_ptr(), pattern.lower.row_idx());
-        let mut values = vec![0.0; ri.len()];
-        let mut k = 0;
-        let mismatch = || {
-            Error::Numerical(format!(
-                "{what}: the matrix does not have the sparsity pattern of the symbolic factorization"
-            ))
-        };
-        if a.n != pattern.n() {
-            return Err(mismatch());
-        }
-        for (i, j, v) in lower_entries(a) {
-            let slot = *pattern.slots.get(k).ok_or_else(mismatch)?;
-            if !(cp[j]..cp[j + 1]).contains(&slot) || ri[slot] != i {
-                return Err(mismatch());
-            }
-            values[slot] += d[i] * v * d[j];
-            k += 1;
-        }
-        if k != pattern.slots.len() {
-            return Err(mismatch());
-        }
-        let m = SparseColMatRef::new(SymbolicSparseColMat::as_ref(&pattern.lower), &values);
-        Self::numeric(pattern.clone(), m, d, what)
+        let pattern = Pattern { symbolic: Arc::new(symbolic) };
+        let m = SparseColMatRef::new(lower.as_ref(), &values);
+        Self::numeric(pattern, m, d, what)
     }
 
     fn numeric(
@@ -466,7 +408,7 @@ mod tests {
     /// A 2 × 2 quasi-definite matrix [[4, 1], [1, −2]] and its inverse applied to e₁, e₂
     /// (exact values: det = −9); tolerance 1e-15, a few ε of entries of order 1.
     #[test]
-    fn quasi_definite_solve_and_pattern_reuse() {
+    fn quasi_definite_solve() {
         let mut a = Triplets::new(2, 2);
         a.entries = vec![(0, 0, 4.0), (1, 0, 1.0), (0, 1, 1.0), (1, 1, -2.0)];
         let f = Ldlt::new(&a, "test").unwrap();
@@ -478,15 +420,6 @@ mod tests {
                 assert!((b[(i, j)] - inv[i][j]).abs() < 1e-15, "{i} {j}: {}", b[(i, j)]);
             }
         }
-        // same pattern, new values (the off-diagonal zeroed but kept): [[4, 0], [0, −2]]
-        a.entries = vec![(0, 0, 4.0), (1, 0, 0.0), (0, 1, 0.0), (1, 1, -2.0)];
-        let g = Ldlt::with_pattern(f.pattern(), &a, "test").unwrap();
-        let mut x = Mat::from_fn(2, 1, |_, _| 1.0);
-        g.solve_mat(&mut x);
-        assert!((x[(0, 0)] - 0.25).abs() < 1e-15 && (x[(1, 0)] + 0.5).abs() < 1e-15);
-        // another pattern is refused
-        a.entries = vec![(0, 0, 4.0), (1, 1, -2.0)];
-        assert!(Ldlt::with_pattern(f.pattern(), &a, "test").is_err());
     }
 
     /// A singular matrix is a typed error, not a panic or a silent answer.
