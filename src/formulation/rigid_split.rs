@@ -250,7 +250,7 @@ impl SplitFactor {
             Factor::Ldlt(Box::new(Ldlt::with_anchors_stacked(s0, anchors, what)?))
         };
         let base = BaseRows { rows, row_of, active: active.to_vec() };
-        Self::on_set(model, sys, Arc::new(f0), Arc::new(base), None, pins)
+        Self::on_set(model, sys, Arc::new(f0), Arc::new(base), None, pins, None)
     }
 
     /// The symbolic analysis of the factorized matrix (None without a foundation, where K alone
@@ -265,6 +265,9 @@ impl SplitFactor {
     /// The rest of a factor on its set, once S₀ (and its border) are known: the set's rows of
     /// A and T for the residuals, G = A_C Φ, and the rigid modes' Schur complement.
     #[allow(non_snake_case)]
+    ///
+    /// `y_top`: $S_0^{-1}$ of the base rows of the rigid modes' border, when the caller has it
+    /// ([`Self::update`] does, without a solve); else it is solved for.
     fn on_set(
         model: &Model,
         sys: &System,
@@ -272,6 +275,7 @@ impl SplitFactor {
         base: Arc<BaseRows>,
         border: Option<(Border, Vec<usize>, Vec<usize>)>,
         pins: Vec<usize>,
+        y_top: Option<Mat<f64>>,
     ) -> Result<Self, Error> {
         let nf = sys.K.nrows;
         let mut idx: Vec<Option<usize>> =
@@ -315,7 +319,10 @@ impl SplitFactor {
                 Y[(nf + i, k)] = g[i];
             }
         }
-        f.solve_contact(&mut Y);
+        match (&f.border, y_top) {
+            (Some(z), Some(top)) => f.apply_border(z, top, &mut Y),
+            _ => f.solve_contact(&mut Y),
+        }
         let C = nalgebra::DMatrix::<f64>::from_fn(m, m, |p, q| {
             let c: f64 = (0..na).map(|i| f.G[p][i] * Y[(nf + i, q)]).sum();
             let d: f64 = (0..na).map(|i| f.G[q][i] * Y[(nf + i, p)]).sum();
@@ -459,7 +466,23 @@ impl SplitFactor {
                 removed.len()
             )));
         }
-        let removed_rows = removed.iter().filter_map(|&i| base.row_of[i].map(|r| nf + r)).collect();
+        let removed_rows: Vec<usize> =
+            removed.iter().filter_map(|&i| base.row_of[i].map(|r| nf + r)).collect();
+        // S₀⁻¹ of the rigid modes' border on the new set, without a solve: this factor's
+        // S₀⁻¹ B less the removed nodes' rows, S₀⁻¹ e_d G_d = x_d G_d (their border columns)
+        let y_top = (self.border.is_none() && self.Y.nrows() == n0).then(|| {
+            let mut top = self.Y.clone();
+            for (q, &d) in removed.iter().enumerate() {
+                let col = &x[added.len() + q];
+                for (k, g) in self.G.iter().enumerate() {
+                    let gd = g[base.row_of[d].expect("a removed node has a base row")];
+                    for r in 0..n0 {
+                        top[(r, k)] -= col[r] * gd;
+                    }
+                }
+            }
+            top
+        });
         let border = Border { n0, added: added.len(), removed_rows, z, x, d, lu };
         Self::on_set(
             model,
@@ -468,6 +491,7 @@ impl SplitFactor {
             self.base.clone(),
             Some((border, added, removed)),
             self.pins.clone(),
+            y_top,
         )
     }
 
@@ -478,9 +502,15 @@ impl SplitFactor {
             self.f0.solve_mat(b);
             return;
         };
-        let (n0, k, nc) = (z.n0, z.z.len(), b.ncols());
-        let mut top = Mat::<f64>::from_fn(n0, nc, |i, c| b[(i, c)]);
+        let mut top = Mat::<f64>::from_fn(z.n0, b.ncols(), |i, c| b[(i, c)]);
         self.f0.solve_mat(&mut top);
+        self.apply_border(z, top, b);
+    }
+
+    /// The border's part of [`Self::solve_contact`]: `top` holds $S_0^{-1}$ of the base rows
+    /// of `b`, whose added rows are read as given; `b` receives the solution.
+    fn apply_border(&self, z: &Border, mut top: Mat<f64>, b: &mut Mat<f64>) {
+        let (n0, k, nc) = (z.n0, z.z.len(), b.ncols());
         let mut rhs = nalgebra::DMatrix::<f64>::zeros(k, nc);
         for c in 0..nc {
             let col = top.col(c).try_as_col_major().expect("a column of a Mat is contiguous").as_slice();

@@ -233,6 +233,60 @@ impl<'a> Solved<'a> {
         self.model.vertex_contact[iy * (self.model.nx + 1) + ix]
     }
 
+    /// Whether a point is in contact and its contact pressure ([`Self::at`]'s `in_contact` and
+    /// `reaction`), without the plate's fields: what a coarse level's prediction reads at every
+    /// fine contact point ([`crate::run::coarse`]).
+    pub fn contact_at(&self, x: f64, y: f64) -> (bool, f64) {
+        let ([px, py], _, _) = self.model.fold(x, y);
+        let hits = self.model.locate_all(px, py);
+        let (reaction, _, _, in_contact) = self.contact_fields(x, y, &hits);
+        (in_contact, reaction)
+    }
+
+    /// (reaction, reaction_mean, gap, in_contact) at a point lying in the elements `hits`
+    /// (element, ξ, η of the folded point).
+    fn contact_fields(&self, x: f64, y: f64, hits: &[(usize, f64, f64)]) -> (f64, f64, f64, bool) {
+        let m = self.model;
+        let k = hits.len() as f64;
+        // pressure and gap are continuous (bilinear on the vertices): any one element will do;
+        // one constant per element: the mean over the elements sharing the point
+        let (e, xi, eta) = hits[0];
+        let h = bilinear(xi, eta);
+        let (mut reaction, mut gap) = (0.0, 0.0);
+        let reaction_mean = {
+            let el = &m.elements[e];
+            let v = |c: usize| {
+                let (dx, dy) = [(0, 0), (1, 0), (1, 1), (0, 1)][c];
+                (el.iy + dy) * (m.nx + 1) + el.ix + dx
+            };
+            (0..4).map(|c| h[c] * self.patch_mean.get(v(c)).copied().unwrap_or(0.0)).sum::<f64>()
+        };
+        if self.per_element {
+            for &(e, _, _) in hits {
+                reaction += self.r[e] / k;
+                gap += self.gap[e] / k;
+            }
+        }
+        for c in (0..4).filter(|_| !self.per_element) {
+            if let Some(ci) = self.corner_contact(e, c) {
+                reaction += h[c] * self.r[ci];
+                gap += h[c] * self.gap[ci];
+            }
+        }
+        // The sampled pressure and gap are complementary, like the nodal ones: eq. (19) inside
+        // the contact region of the one contact indicator ([`contact::in_contact_at`]), the
+        // interpolated nodal gap outside it (docs/method/foundations.md §4.1). Interpolating both
+        // across the contact boundary would smear pressure into the lifted zone (and gap into the
+        // contact zone) over one element.
+        let (grid, indicator) = &self.contact;
+        let in_contact = !self.r.is_empty() && contact::in_contact_at(grid, indicator, x, y);
+        if in_contact {
+            (reaction, reaction_mean, 0.0, true)
+        } else {
+            (0.0, 0.0, gap, false)
+        }
+    }
+
     /// Every field at a point of the full plate (element fields averaged over the elements that
     /// share the point when it lies on an element side or vertex).
     pub fn at(&self, x: f64, y: f64) -> ProbeOut {
@@ -265,40 +319,7 @@ impl<'a> Solved<'a> {
         if on_y {
             qy = qy.map(|_| 0.0);
         }
-        // pressure and gap are continuous (bilinear on the vertices): any one element will do;
-        // one constant per element: the mean over the elements sharing the point
-        let (e, xi, eta) = hits[0];
-        let h = bilinear(xi, eta);
-        let (mut reaction, mut gap) = (0.0, 0.0);
-        let reaction_mean = {
-            let el = &m.elements[e];
-            let v = |c: usize| {
-                let (dx, dy) = [(0, 0), (1, 0), (1, 1), (0, 1)][c];
-                (el.iy + dy) * (m.nx + 1) + el.ix + dx
-            };
-            (0..4).map(|c| h[c] * self.patch_mean.get(v(c)).copied().unwrap_or(0.0)).sum::<f64>()
-        };
-        if self.per_element {
-            for &(e, _, _) in &hits {
-                reaction += self.r[e] / k;
-                gap += self.gap[e] / k;
-            }
-        }
-        for c in (0..4).filter(|_| !self.per_element) {
-            if let Some(ci) = self.corner_contact(e, c) {
-                reaction += h[c] * self.r[ci];
-                gap += h[c] * self.gap[ci];
-            }
-        }
-        // The sampled pressure and gap are complementary, like the nodal ones: eq. (19) inside
-        // the contact region of the one contact indicator ([`contact::in_contact_at`]), the
-        // interpolated nodal gap outside it (docs/method/foundations.md §4.1). Interpolating both
-        // across the contact boundary would smear pressure into the lifted zone (and gap into the
-        // contact zone) over one element.
-        let (grid, indicator) = &self.contact;
-        let in_contact = !self.r.is_empty() && contact::in_contact_at(grid, indicator, x, y);
-        let (reaction, reaction_mean, gap) =
-            if in_contact { (reaction, reaction_mean, 0.0) } else { (0.0, 0.0, gap) };
+        let (reaction, reaction_mean, gap, in_contact) = self.contact_fields(x, y, &hits);
         ProbeOut {
             x,
             y,

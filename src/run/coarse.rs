@@ -131,14 +131,7 @@ impl Coarse {
         let t0 = Instant::now();
         let a = &self.analysis;
         let solved = crate::post::Solved::new(&a.model, &a.system, &a.fields, true);
-        let (set, pressures) = sys
-            .points
-            .iter()
-            .map(|&[x, y]| {
-                let p = solved.at(x, y);
-                (p.in_contact, p.reaction)
-            })
-            .unzip();
+        let (set, pressures) = sys.points.iter().map(|&[x, y]| solved.contact_at(x, y)).unzip();
         Prediction { set, pressures, levels: self.levels, seconds: self.seconds + t0.elapsed().as_secs_f64() }
     }
 }
