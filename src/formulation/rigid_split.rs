@@ -51,7 +51,7 @@ use super::{contact_w_dofs, pick_pins, Fields};
 use crate::assembly::System;
 use crate::factorization::{Anchors, Ldlt, Pattern, Stacked};
 use crate::model::Model;
-use crate::sparse::{dot, Factor, Triplets};
+use crate::sparse::{dot, matrix_norm_inf, norm_inf, Factor, Triplets};
 use crate::Error;
 use faer::Mat;
 use std::sync::Arc;
@@ -88,7 +88,26 @@ pub struct SplitFactor {
     t: Triplets,
     /// the system's K, shared, for the residuals
     k: Arc<Triplets>,
+    /// ∞-norms of the blocks, for the backward error of [`Self::refine`]
+    norms: Norms,
 }
+
+/// ∞-norms (largest absolute row sums) of the split system's blocks on a set.
+#[derive(Debug, Clone, Copy)]
+struct Norms {
+    k: f64,
+    a: f64,
+    at: f64,
+    t: f64,
+    /// largest |G_ki| summed over the modes
+    g: f64,
+}
+
+/// Iterative refinement stops once the normwise backward error is this small: the point is
+/// then the exact solution of a system within a few rounding errors of the given one, and
+/// further steps in working precision cannot improve its forward error, which is bounded by
+/// the conditioning alone (Higham 2002, *Accuracy and Stability of Numerical Algorithms*, §12.2).
+pub const REFINE_STOP: f64 = 4.0 * f64::EPSILON;
 
 /// The contact rows of a base factorization: which node each belongs to and which nodes were
 /// in the set it was factorized on.
@@ -100,6 +119,8 @@ struct BaseRows {
     row_of: Vec<Option<usize>>,
     /// the base set
     active: Vec<bool>,
+    /// ‖K‖∞ of the system
+    k_norm: f64,
 }
 
 /// The bordered system of a contact set $C'$ obtained from the base set $C$ by adding the
@@ -249,7 +270,7 @@ impl SplitFactor {
             let anchors = Anchors { n_lead: nf, rows: &anchors, coords: Some(&coords) };
             Factor::Ldlt(Box::new(Ldlt::with_anchors_stacked(s0, anchors, what)?))
         };
-        let base = BaseRows { rows, row_of, active: active.to_vec() };
+        let base = BaseRows { rows, row_of, active: active.to_vec(), k_norm: matrix_norm_inf(&sys.K) };
         Self::on_set(model, sys, Arc::new(f0), Arc::new(base), None, pins, None)
     }
 
@@ -296,6 +317,16 @@ impl SplitFactor {
         let modes = model.rigid_modes.clone();
         let m = modes.len();
         let G: Vec<Vec<f64>> = modes.iter().map(|phi| a.mul_vec(phi)).collect();
+        let mut col_sums = vec![0.0; nf];
+        a.entries.iter().for_each(|&(_, j, v)| col_sums[j] += v.abs());
+        let g = (0..na).map(|i| G.iter().map(|g| g[i].abs()).sum::<f64>()).fold(0.0, f64::max);
+        let norms = Norms {
+            k: base.k_norm,
+            a: matrix_norm_inf(&a),
+            at: norm_inf(&col_sums),
+            t: matrix_norm_inf(&t),
+            g,
+        };
         let mut f = Self {
             nf,
             idx,
@@ -312,6 +343,7 @@ impl SplitFactor {
             a,
             t,
             k: sys.K.clone(),
+            norms,
         };
         let mut Y = Mat::<f64>::zeros(nf + na, m);
         for (k, g) in f.G.iter().enumerate() {
@@ -598,21 +630,23 @@ impl SplitFactor {
     }
 
     /// Solve $S[\mathbf u; \mathbf r_C] = [\mathbf b_u; \mathbf b_r]$ (`b_r` in active numbering)
-    /// with two steps of iterative refinement on the split system, whose residuals are computed
-    /// with $K\mathbf v$ (never $K\Phi$).
+    /// with up to two steps of iterative refinement on the split system, whose residuals are
+    /// computed with $K\mathbf v$ (never $K\Phi$); a step is skipped once the backward error
+    /// of the point is below [`REFINE_STOP`] (the first solve usually is: ex33, ≈ 1e-16).
     pub fn solve(&self, b_u: &[f64], b_r: &[f64]) -> SplitSolution {
         self.solve_steps(b_u, b_r, 2)
     }
 
-    /// [`Self::solve`] with `steps` steps of iterative refinement.
+    /// [`Self::solve`] with at most `steps` steps of iterative refinement.
     pub fn solve_steps(&self, b_u: &[f64], b_r: &[f64], steps: usize) -> SplitSolution {
         let bb: Vec<f64> = self.modes.iter().map(|phi| dot(phi, b_u)).collect();
         let (v, r, alpha) = self.bordered(b_u, b_r, &bb);
         self.refine(SplitSolution { u: Vec::new(), v, alpha, r_active: r }, b_u, b_r, steps)
     }
 
-    /// `steps` more steps of iterative refinement of a solution of the same right-hand side:
-    /// `solve_steps(b, 1)` refined by one step is `solve_steps(b, 2)`, operation for operation.
+    /// At most `steps` more steps of iterative refinement of a solution of the same right-hand
+    /// side, none once its backward error is below [`REFINE_STOP`]: `solve_steps(b, 1)` refined
+    /// by one step is `solve_steps(b, 2)`, operation for operation.
     pub fn refine(&self, s: SplitSolution, b_u: &[f64], b_r: &[f64], steps: usize) -> SplitSolution {
         let bb: Vec<f64> = self.modes.iter().map(|phi| dot(phi, b_u)).collect();
         let SplitSolution { mut v, mut alpha, r_active: mut r, .. } = s;
@@ -630,6 +664,9 @@ impl SplitFactor {
                 })
                 .collect();
             let rb: Vec<f64> = self.G.iter().zip(&bb).map(|(g, b)| b - dot(g, &r)).collect();
+            if self.backward_error(&rp, &rr, &rb, (&v, &r, &alpha), (b_u, b_r, &bb)) <= REFINE_STOP {
+                break;
+            }
             let (dv, dr, da) = self.bordered(&rp, &rr, &rb);
             v.iter_mut().zip(&dv).for_each(|(a, d)| *a += d);
             r.iter_mut().zip(&dr).for_each(|(a, d)| *a += d);
@@ -639,6 +676,36 @@ impl SplitFactor {
             v[p] = 0.0;
         }
         SplitSolution { u: self.assemble_u(&v, &alpha), v, alpha, r_active: r }
+    }
+
+    /// The normwise backward error of a point of the split system from its residuals, the
+    /// largest over its three blocks of rows (each in its own units): equilibrium off the pins
+    /// $\lVert\mathbf r_u\rVert_\infty / (\lVert K\rVert_\infty\lVert\mathbf v\rVert_\infty +
+    /// \lVert A_C^\top\rVert_\infty\lVert\mathbf r\rVert_\infty + \lVert\mathbf b_u\rVert_\infty)$,
+    /// the gap rows likewise with $A_C$, $G_C$, $T_{CC}$, and each balance row against
+    /// $\sum_i |G_{ki} r_i| + |b_k|$.
+    #[allow(clippy::type_complexity)]
+    fn backward_error(
+        &self,
+        rp: &[f64],
+        rr: &[f64],
+        rb: &[f64],
+        (v, r, alpha): (&[f64], &[f64], &[f64]),
+        (b_u, b_r, bb): (&[f64], &[f64], &[f64]),
+    ) -> f64 {
+        let n = &self.norms;
+        let mut pin = vec![false; self.nf];
+        self.pins.iter().for_each(|&p| pin[p] = true);
+        let eq = (0..self.nf).filter(|&i| !pin[i]).fold(0.0_f64, |m, i| m.max(rp[i].abs()));
+        let (nv, nr, na) = (norm_inf(v), norm_inf(r), norm_inf(alpha));
+        let ratio = |res: f64, scale: f64| if res == 0.0 { 0.0 } else { res / scale };
+        let w_eq = ratio(eq, n.k * nv + n.at * nr + norm_inf(b_u));
+        let w_gap = ratio(norm_inf(rr), n.a * nv + n.g * na + n.t * nr + norm_inf(b_r));
+        let w_bal = self.G.iter().zip(rb).zip(bb).fold(0.0_f64, |m, ((g, &res), &b)| {
+            let scale: f64 = g.iter().zip(r).map(|(g, r)| (g * r).abs()).sum::<f64>() + b.abs();
+            m.max(ratio(res.abs(), scale))
+        });
+        w_eq.max(w_gap).max(w_bal)
     }
 
     /// Solve for several right-hand sides (columns of `b`, length n_u + n_active), in place;
