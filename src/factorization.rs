@@ -338,16 +338,7 @@ fn anchored_ordering(
 ) -> Result<(Vec<usize>, Vec<usize>), faer::sparse::FaerError> {
     let n = lower.nrows();
     let n_lead = anchors.n_lead;
-    let (fwd, inv) = match anchors.coords {
-        Some(coords) => {
-            let graph = nested_dissection::Graph::from_entries(n_lead, lead_edges(lower, n_lead));
-            let fwd = nested_dissection::order(&graph, &coords[..n_lead]);
-            let mut inv = vec![0usize; n_lead];
-            fwd.iter().enumerate().for_each(|(p, &v)| inv[v] = p);
-            (fwd, inv)
-        }
-        None => amd_lead(lower, n_lead)?,
-    };
+    let (fwd, inv) = lead_ordering(lower, n_lead, anchors.coords)?;
     // trailing row k goes right after the latest position of its anchors (first, if none)
     let mut after: Vec<Vec<usize>> = vec![Vec::new(); n_lead + 1];
     for (k, group) in anchors.rows.iter().enumerate() {
@@ -369,6 +360,143 @@ fn anchored_ordering(
         inverse[r] = p;
     }
     Ok((order, inverse))
+}
+
+/// The fill-reducing ordering of the leading $n_\ell\times n_\ell$ block (forward, inverse):
+/// nested dissection with the rows' positions, else AMD.
+fn lead_ordering(
+    lower: SymbolicSparseColMatRef<'_, usize>,
+    n_lead: usize,
+    coords: Option<&[[f64; 2]]>,
+) -> Result<(Vec<usize>, Vec<usize>), faer::sparse::FaerError> {
+    match coords {
+        Some(coords) => {
+            let graph = nested_dissection::Graph::from_entries(n_lead, lead_edges(lower, n_lead));
+            let fwd = nested_dissection::order(&graph, &coords[..n_lead]);
+            let mut inv = vec![0usize; n_lead];
+            fwd.iter().enumerate().for_each(|(p, &v)| inv[v] = p);
+            Ok((fwd, inv))
+        }
+        None => amd_lead(lower, n_lead),
+    }
+}
+
+/// The Schur complement of the leading block of a symmetric quasi-definite matrix,
+///
+/// $$ S = \begin{bmatrix} S_{\ell\ell} & S_{t\ell}^\top\\ S_{t\ell} & S_{tt}\end{bmatrix},
+///    \qquad \Sigma = S_{tt} - S_{t\ell}\,S_{\ell\ell}^{-1}S_{t\ell}^\top
+///    \quad (S_{\ell\ell}\succ 0,\ \Sigma\prec 0), $$
+///
+/// as a dense $n_t\times n_t$ matrix (both triangles), by one sparse $LDL^\top$ of the
+/// equilibrated $S$ with the leading rows ordered for fill (nested dissection with `coords`,
+/// else AMD) and the trailing rows last. Eliminating the leading rows leaves $\hat\Sigma =
+/// D_t\Sigma D_t$ in the trailing front, which the supernodal factorization forms with dense
+/// updates (each leading supernode contributes the outer product of its trailing rows) and
+/// then factors, $\hat\Sigma = L_{tt}D_{tt}L_{tt}^\top$; $\Sigma$ is read back as
+/// $-D_t^{-1}WW^\top D_t^{-1}$, $W = L_{tt}|D_{tt}|^{1/2}$ ($n_t^3/3$ multiply–adds, a lower
+/// triangular product). This is the condensation $A K^{-1}A^\top$ of formulation 2 without
+/// $n_t$ solves against dense right-hand sides: on ex32-point-g300 at 96 × 96 (quarter, 2401
+/// contact nodes) it replaced 2401 forward and back substitutions that took 1.4 s.
+///
+/// A trailing pivot that is not negative (the trailing block is not negative definite: the
+/// matrix is not quasi-definite) is a typed error naming `what`.
+pub fn schur_complement(
+    a: Stacked<'_>,
+    n_lead: usize,
+    coords: Option<&[[f64; 2]]>,
+    what: &str,
+) -> Result<Mat<f64>, Error> {
+    use faer::sparse::linalg::cholesky::SymbolicCholeskyRaw;
+    use faer::sparse::linalg::SupernodalThreshold;
+    let n = a.n;
+    let nt = n - n_lead;
+    let (lower, values, d) = compress_lower(a);
+    let fail = |e: faer::sparse::FaerError| {
+        Error::Numerical(format!("{what}: symbolic factorization failed: {e:?}"))
+    };
+    let (mut fwd, _) = lead_ordering(lower.as_ref(), n_lead, coords).map_err(fail)?;
+    fwd.extend(n_lead..n);
+    let mut inv = vec![0usize; n];
+    fwd.iter().enumerate().for_each(|(p, &r)| inv[r] = p);
+    let params = CholeskySymbolicParams {
+        supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SUPERNODAL,
+        ..Default::default()
+    };
+    let symbolic = factorize_symbolic_cholesky(
+        lower.as_ref(),
+        Side::Lower,
+        SymmetricOrdering::Custom(faer::perm::PermRef::new_checked(&fwd, &inv, n)),
+        params,
+    )
+    .map_err(fail)?;
+    let f = Ldlt::numeric(
+        Pattern { symbolic: Arc::new(symbolic) },
+        SparseColMatRef::new(lower.as_ref(), &values),
+        Vec::new(),
+        what,
+    )?;
+    drop(values);
+    // W = L_tt |D_tt|^{1/2}: the trailing columns of every supernode (the trailing rows are the
+    // last n_t positions of the ordering, in their own order)
+    let SymbolicCholeskyRaw::Supernodal(sym) = f.pattern.symbolic.raw() else {
+        return Err(Error::Numerical(format!("{what}: the factorization is not supernodal")));
+    };
+    let (begin, end) = (sym.supernode_begin(), sym.supernode_end());
+    let (rp, vp, ri) = (sym.col_ptr_for_row_idx(), sym.col_ptr_for_val(), sym.row_idx());
+    let mut w = Mat::<f64>::zeros(nt, nt);
+    for s in 0..sym.n_supernodes() {
+        let (b, e) = (begin[s], end[s]);
+        if e <= n_lead {
+            continue;
+        }
+        let pattern = &ri[rp[s]..rp[s + 1]];
+        let rows = e - b + pattern.len();
+        let ls = &f.values[vp[s]..vp[s + 1]];
+        for j in b.max(n_lead)..e {
+            let col = &ls[(j - b) * rows..(j - b + 1) * rows];
+            let dj = col[j - b];
+            if dj >= 0.0 || !dj.is_finite() {
+                return Err(Error::Numerical(format!(
+                    "{what}: the Schur complement of the leading block is not negative definite \
+                     (trailing pivot {} of {nt} is {dj:e}): the matrix is not quasi-definite",
+                    j - n_lead + 1
+                )));
+            }
+            let sd = (-dj).sqrt();
+            let c = j - n_lead;
+            w[(c, c)] = sd;
+            for i in j + 1..e {
+                w[(i - n_lead, c)] = col[i - b] * sd;
+            }
+            for (k, &i) in pattern.iter().enumerate() {
+                w[(i - n_lead, c)] = col[e - b + k] * sd;
+            }
+        }
+    }
+    drop(f);
+    let mut sigma = Mat::<f64>::zeros(nt, nt);
+    faer::linalg::matmul::triangular::matmul(
+        sigma.as_mut(),
+        faer::linalg::matmul::triangular::BlockStructure::TriangularLower,
+        faer::Accum::Replace,
+        w.as_ref(),
+        faer::linalg::matmul::triangular::BlockStructure::TriangularLower,
+        w.transpose(),
+        faer::linalg::matmul::triangular::BlockStructure::TriangularUpper,
+        -1.0,
+        Par::Seq,
+    );
+    drop(w);
+    // Σ = D_t⁻¹ Σ̂ D_t⁻¹, both triangles
+    let dt = &d[n_lead..];
+    for j in 0..nt {
+        for i in j..nt {
+            let v = sigma[(i, j)] / (dt[i] * dt[j]);
+            sigma[(i, j)] = v;
+            sigma[(j, i)] = v;
+        }
+    }
+    Ok(sigma)
 }
 
 /// AMD on the leading block's pattern (lower triangle with its diagonal; AMD orders A + Aᵀ):
@@ -428,5 +556,22 @@ mod tests {
         let mut a = Triplets::new(2, 2);
         a.entries = vec![(0, 0, 1.0), (1, 0, 1.0), (0, 1, 1.0), (1, 1, 1.0)];
         assert!(Ldlt::new(&a, "singular").is_err());
+    }
+
+    /// The Schur complement of [[4, 1, 2], [1, 2, 0], [2, 0, −1]] onto its last row: −1 − bᵀ
+    /// S_ℓℓ⁻¹ b with b = (2, 0), S_ℓℓ⁻¹ = [[2, −1], [−1, 4]] / 7, so −1 − 8/7 = −15/7 (exact);
+    /// tolerance 4ε of the entries. A trailing block that is not negative definite is an error.
+    #[test]
+    fn schur_complement_of_a_quasi_definite_matrix() {
+        let mut a = Triplets::new(3, 3);
+        for &(i, j, v) in &[(0, 0, 4.0), (1, 0, 1.0), (1, 1, 2.0), (2, 0, 2.0), (2, 2, -1.0)] {
+            a.push(i, j, v);
+        }
+        let parts = [&a.entries[..]];
+        let s = schur_complement(stacked(&a, &parts), 2, None, "test").unwrap();
+        assert!((s[(0, 0)] + 15.0 / 7.0).abs() < 4.0 * f64::EPSILON * 15.0 / 7.0, "{}", s[(0, 0)]);
+        a.entries[4].2 = 3.0;
+        let parts = [&a.entries[..]];
+        assert!(schur_complement(stacked(&a, &parts), 2, None, "test").is_err());
     }
 }

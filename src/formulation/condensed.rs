@@ -11,9 +11,10 @@
 //! $$ \mathbf g = \tilde P\mathbf r - \tilde H - G\boldsymbol\alpha,\qquad
 //!    \tilde P = A K^+ A^\top + T \ (\text{eq. 31}),\quad \tilde H = A K^+ R . $$
 //!
-//! $\tilde P$ is symmetric positive definite ($T$ is, and $AK^+A^\top \succeq 0$). It costs
-//! $n_c$ sparse triangular solve pairs with the factor of $K$ (in blocks of
-//! [`super::BLOCK`] columns) and one sparse–dense product.
+//! $\tilde P$ is symmetric positive definite ($T$ is, and $AK^+A^\top \succeq 0$). It is the
+//! Schur complement of one sparse $LDL^\top$ of $[K_{\rm pin}\ A^\top;\ A\ -\operatorname{diag}T]$
+//! with the contact rows last, plus a rank-$2m$ correction for the rigid modes
+//! ([`super::f2::contact_matrix`]) — not $n_c$ solves against dense right-hand sides.
 //!
 //! **Solve on a contact set $C$** (the bilateral problem: $C$ = every contact node; the
 //! active-set "polish" of an LCP: its contact set). With $\mathbf r = 0$ off $C$ and
@@ -88,7 +89,7 @@ impl Condensed {
     #[allow(non_snake_case)]
     pub fn new(model: &Model, sys: &System) -> Result<Self, Error> {
         let X = PinnedInverse::new(model, sys)?;
-        let P = super::f2::contact_matrix(sys, &X);
+        let P = super::f2::contact_matrix(model, sys, &X)?;
         let H = sys.A.mul_vec(&X.apply(&sys.R));
         let G: Vec<Vec<f64>> = model.rigid_modes.iter().map(|phi| sys.A.mul_vec(phi)).collect();
         let phi_r = model.rigid_modes.iter().map(|phi| dot(phi, &sys.R)).collect();

@@ -28,7 +28,7 @@
 //! with $\tilde P = A K^+ A^\top + T$, $\tilde H = A K^+ R$. $M + M^\top \succeq 0$, so Lemke either
 //! solves it or proves that no compressive reaction balances the load (net uplift).
 
-use super::{condense, contact_w_dofs, gap, pick_pins, solve_lcp, Fields, Outcome};
+use super::{contact_w_dofs, gap, pick_pins, solve_lcp, Fields, Outcome};
 use crate::assembly::System;
 use crate::lcp::{Lcp, Settings};
 use crate::model::Model;
@@ -101,6 +101,18 @@ impl PinnedInverse {
         }
         self.project_mat(b);
     }
+    /// The pinned inverse alone, $X_{\rm pin} b$ (pins zeroed, one step of refinement).
+    pub fn pinned(&self, b: &[f64]) -> Vec<f64> {
+        let mut rhs = b.to_vec();
+        for &p in &self.pins {
+            rhs[p] = 0.0;
+        }
+        let mut x = self.factor.solve_refined(&self.matrix, &rhs);
+        for &p in &self.pins {
+            x[p] = 0.0;
+        }
+        x
+    }
     /// X · b, with one step of iterative refinement.
     pub fn apply(&self, b: &[f64]) -> Vec<f64> {
         let mut rhs = b.to_vec();
@@ -117,45 +129,105 @@ impl PinnedInverse {
     }
 }
 
-/// The condensed contact matrix $\tilde P = A X A^\top + T$ (eq. 31 with $X = K^+$), dense
-/// $n_c \times n_c$, symmetrised: $X A^\top$ by blocks of [`super::BLOCK`] columns (bounds the
-/// dense right-hand-side memory), one sparse–dense product per block ([`super::condense`]).
+/// The condensed contact matrix $\tilde P = A K^+ A^\top + T$ (eq. 31 with $X = K^+$), dense
+/// $n_c \times n_c$, exactly symmetric, without a solve per contact node.
+///
+/// **The pinned part is a Schur complement.** With $B$ = $A$ without the pinned columns and
+/// $\Delta = \operatorname{diag} T$ (any positive diagonal would do; this one gives the
+/// contact rows the scale of $T$), the quasi-definite matrix
+///
+/// $$ S = \begin{bmatrix}K_{\rm pin} & B^\top\\ B & -\Delta\end{bmatrix},\qquad
+///    \Sigma = -\Delta - B K_{\rm pin}^{-1} B^\top, $$
+///
+/// gives $A X_{\rm pin} A^\top = B K_{\rm pin}^{-1}B^\top = -\Sigma - \Delta$ by one sparse
+/// $LDL^\top$ with the contact rows ordered last ([`crate::factorization::schur_complement`]).
+///
+/// **The projection is a rank-$2m$ correction.** $K^+ = \Pi X_{\rm pin}\Pi$ with $\Pi = I -
+/// \Phi\Phi^\top$, so with $G = A\Phi$, $V = A X_{\rm pin}\Phi$ and $C = \Phi^\top
+/// X_{\rm pin}\Phi$ ($m$ solves),
+///
+/// $$ A K^+ A^\top = A X_{\rm pin}A^\top - VG^\top - GV^\top + GCG^\top . $$
+///
+/// The diagonal of $T$ cancels exactly: $\tilde P_{ii} = -\Sigma_{ii} + (\text{correction})_{ii}$.
 #[allow(non_snake_case)]
-pub fn contact_matrix(sys: &System, X: &PinnedInverse) -> Mat<f64> {
+pub fn contact_matrix(model: &Model, sys: &System, X: &PinnedInverse) -> Result<Mat<f64>, Error> {
     let nf = sys.K.nrows;
     let nc = sys.T.nrows;
-    let a = sys.A.to_csc();
-    let mut P = condense(nc, |c0, c1| {
-        let mut Y = Mat::<f64>::zeros(nf, c1 - c0);
-        for &(i, j, v) in &sys.A.entries {
-            if (c0..c1).contains(&i) {
-                Y[(j, i - c0)] += v;
-            }
-        }
-        X.apply_mat(&mut Y);
-        // columns c0..c1 of A X Aᵀ
-        let mut AXAt = Mat::<f64>::zeros(nc, c1 - c0);
-        faer::sparse::linalg::matmul::sparse_dense_matmul(
-            AXAt.as_mut(),
-            faer::Accum::Replace,
-            a.as_ref(),
-            Y.as_ref(),
-            1.0,
-            faer::Par::Seq,
-        );
-        AXAt
-    });
+    let t_diag = sys.T.diagonal();
+    let positive: Vec<f64> = t_diag.iter().copied().filter(|v| *v > 0.0 && v.is_finite()).collect();
+    let fallback =
+        if positive.is_empty() { 1.0 } else { positive.iter().sum::<f64>() / positive.len() as f64 };
+    let delta: Vec<f64> =
+        t_diag.iter().map(|&v| if v > 0.0 && v.is_finite() { v } else { fallback }).collect();
+    let mut is_pin = vec![false; nf];
+    X.pins.iter().for_each(|&p| is_pin[p] = true);
+    let pin_diag: Vec<(usize, usize, f64)> = X.pins.iter().map(|&p| (p, p, 1.0)).collect();
+    let mut contact: Vec<(usize, usize, f64)> =
+        sys.A.entries.iter().filter(|e| !is_pin[e.1]).map(|&(i, j, v)| (nf + i, j, v)).collect();
+    contact.extend(delta.iter().enumerate().map(|(i, &d)| (nf + i, nf + i, -d)));
+    let parts: [&[(usize, usize, f64)]; 3] = [&sys.K.entries, &pin_diag, &contact];
+    let s = crate::factorization::Stacked { n: nf + nc, parts: &parts, skip: &is_pin };
+    let coords = crate::factorization::nested_dissection::dof_positions(
+        &model.nodes,
+        model.dofs_per_node,
+        &model.free_index,
+        nf,
+    );
+    let mut P = crate::factorization::schur_complement(
+        s,
+        nf,
+        Some(&coords),
+        "plate–contact matrix [K Aᵀ; A −diag T] (rigid modes pinned)",
+    )?;
+    drop(contact);
+    // P = −Σ − Δ + T
+    for v in P.col_iter_mut().flat_map(|c| c.iter_mut()) {
+        *v = -*v;
+    }
+    for (i, &d) in delta.iter().enumerate() {
+        P[(i, i)] -= d;
+    }
     for &(i, j, v) in &sys.T.entries {
         P[(i, j)] += v;
     }
-    P
+    // the rank-2m projection correction
+    let m = model.rigid_modes.len();
+    if m > 0 {
+        let G: Vec<Vec<f64>> = model.rigid_modes.iter().map(|phi| sys.A.mul_vec(phi)).collect();
+        let Y: Vec<Vec<f64>> = model.rigid_modes.iter().map(|phi| X.pinned(phi)).collect();
+        let V: Vec<Vec<f64>> = Y.iter().map(|y| sys.A.mul_vec(y)).collect();
+        let C: Vec<Vec<f64>> = (0..m)
+            .map(|k| (0..m).map(|l| crate::sparse::dot(&model.rigid_modes[k], &Y[l])).collect())
+            .collect();
+        // GC, nc × m
+        let GC: Vec<Vec<f64>> =
+            (0..m).map(|l| (0..nc).map(|i| (0..m).map(|k| G[k][i] * C[k][l]).sum()).collect()).collect();
+        for j in 0..nc {
+            for i in 0..nc {
+                let mut c = 0.0;
+                for k in 0..m {
+                    c += -V[k][i] * G[k][j] - G[k][i] * V[k][j] + GC[k][i] * G[k][j];
+                }
+                P[(i, j)] += c;
+            }
+        }
+        // (C symmetric up to round-off: symmetrize the correction's last term)
+        for j in 0..nc {
+            for i in j + 1..nc {
+                let v = 0.5 * (P[(i, j)] + P[(j, i)]);
+                P[(i, j)] = v;
+                P[(j, i)] = v;
+            }
+        }
+    }
+    Ok(P)
 }
 
 /// Build the LCP (and keep X for the recovery).
 #[allow(non_snake_case)]
 pub fn build(model: &Model, sys: &System) -> Result<(Lcp, PinnedInverse), Error> {
     let X = PinnedInverse::new(model, sys)?;
-    let P = contact_matrix(sys, &X);
+    let P = contact_matrix(model, sys, &X)?;
     let xr = X.apply(&sys.R);
     let H = sys.A.mul_vec(&xr);
     Ok((bordered_lcp(model, sys, P, &H)?, X))

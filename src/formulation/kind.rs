@@ -144,13 +144,15 @@ impl Formulation {
         }
     }
 
-    /// Values (f64) of the dense right-hand sides the build holds besides M: the condensations
-    /// of formulations 2 and 3 solve [`super::BLOCK`] columns of length n_u + n_c at a time.
-    /// `nc` as in [`Formulation::order`].
+    /// Values (f64) the build holds besides M: formulation 2's Schur complement
+    /// ([`super::f2::contact_matrix`]) the trailing front of its factor, its copy $W$ and the
+    /// complement, $\frac52 n_c^2$; formulation 3's condensation solves [`super::BLOCK`] columns
+    /// of length n_u + n_c at a time. `nc` as in [`Formulation::order`].
     pub fn build_workspace(self, model: &Model, nc: usize) -> usize {
         match self {
             Formulation::F1 => 0,
-            Formulation::F2 | Formulation::F3 => (model.n_free + nc) * nc.min(super::BLOCK),
+            Formulation::F2 => 5 * nc * nc / 2,
+            Formulation::F3 => (model.n_free + nc) * nc.min(super::BLOCK),
         }
     }
 

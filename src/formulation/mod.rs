@@ -101,8 +101,8 @@ impl Outcome {
 /// The dense symmetric n_c × n_c matrix of a condensation onto the contact nodes, built
 /// [`BLOCK`] columns at a time: `columns(c0, c1)` returns its columns `c0..c1` (n_c × (c1 − c0),
 /// one linear solve per column), and the result is symmetrized, ½(X + Xᵀ), which removes the
-/// O(ε‖X‖) asymmetry of the solves. Formulation 2 condenses A K⁻¹ Aᵀ this way, formulation 3
-/// −(S⁻¹)_rr.
+/// O(ε‖X‖) asymmetry of the solves. Formulation 3 condenses −(S⁻¹)_rr this way (formulation
+/// 2's A K⁺ Aᵀ is a Schur complement instead: [`f2::contact_matrix`]).
 pub fn condense(nc: usize, mut columns: impl FnMut(usize, usize) -> Mat<f64>) -> Mat<f64> {
     let mut x = Mat::<f64>::zeros(nc, nc);
     let mut c0 = 0;

@@ -280,3 +280,73 @@ fn auto_solver_uses_lemke_for_large_non_p_matrix_lcps() {
     assert!(sol.info.fallback.is_none(), "no BPP attempt before Lemke");
     assert!(a.reason.contains("not a P-matrix"), "{}", a.reason);
 }
+
+/// GOAL: formulation 2's contact matrix $\tilde P = A K^+ A^\top + T$ (eq. 31), formed as the
+/// Schur complement of one sparse $LDL^\top$ with the contact rows last plus a rank-2m
+/// correction for the rigid modes (`f2::contact_matrix`, docs/method/formulations.md), equals
+/// its definition column by column: $K^+$ (`f2::PinnedInverse::apply`, the pinned Cholesky
+/// factor with one step of refinement and the projection) applied to each column of $A^\top$.
+///
+/// SCENES: the differential fuzzer's generator (2 … 12 elements per side, Mindlin Q8 and
+/// Kirchhoff BFS, Winkler consistent and lumped and the elastic half-space, free and supported
+/// plates), the first 60 valid ones with contact nodes.
+///
+/// TOLERANCE: 100 κ(K) ε of max |P̃| (κ on the complement of the rigid modes, from K's dense
+/// eigenvalues): two computations of one matrix by backward-stable factorizations of K differ
+/// by a modest multiple of κ(K) ε (the round-off ladder's bound for one linear system solved
+/// two ways; the fuzzer's plates reach κ = 4.5e8). Observed: at most 22 κ ε, on a free plate
+/// where the rigid-mode correction removes terms of the pinned inverse's size.
+#[test]
+fn contact_matrix_schur_complement_equals_column_solves() {
+    use tensionless::fuzz::gen::{generate, scene_seed, GenOptions};
+    use tensionless::scene::FoundationModel;
+    const WANTED: usize = 60;
+    let (mut compared, mut free, mut half_space, mut worst) = (0, 0, 0, 0.0_f64);
+    for index in 0..2_000u64 {
+        if compared >= WANTED {
+            break;
+        }
+        let scene: Scene = generate(scene_seed(0x5c40_0c0f_0000_0001, index), &GenOptions::default());
+        if scene.validate().is_err() || scene.foundation.model == FoundationModel::None {
+            continue;
+        }
+        let model = Model::new(&scene);
+        let sys = System::assemble(&model, &scene);
+        let nc = sys.T.nrows;
+        if nc == 0 || sys.T_op.is_some() {
+            continue;
+        }
+        let x = f2::PinnedInverse::new(&model, &sys).expect("K factorizes");
+        let p = f2::contact_matrix(&model, &sys, &x).expect("the Schur complement");
+        let t = sys.T.to_dense();
+        let mut max_p = 0.0_f64;
+        let mut max_d = 0.0_f64;
+        for j in 0..nc {
+            let mut e = vec![0.0; nc];
+            e[j] = 1.0;
+            let col = sys.A.mul_vec(&x.apply(&sys.A.tmul_vec(&e)));
+            for i in 0..nc {
+                let reference = col[i] + t[(i, j)];
+                max_p = max_p.max(reference.abs());
+                max_d = max_d.max((p[(i, j)] - reference).abs());
+            }
+        }
+        let d = max_d / max_p;
+        // κ(K) on the complement of its null space (the rigid modes), by dense eigenvalues
+        let ev = sys.K.to_dense().self_adjoint_eigenvalues(faer::Side::Lower).expect("eigenvalues");
+        let pos: Vec<f64> = ev.iter().copied().filter(|&v| v > 1e-9 * ev[ev.len() - 1]).collect();
+        let kappa = pos[pos.len() - 1] / pos[0];
+        let ratio = d / (kappa * f64::EPSILON);
+        assert!(
+            ratio < 100.0,
+            "scene {index}: Schur complement and column solves differ by {d:.2e} of max |P| = {ratio:.1} κ(K) ε"
+        );
+        worst = worst.max(ratio);
+        compared += 1;
+        free += usize::from(!model.rigid_modes.is_empty());
+        half_space += usize::from(scene.foundation.model == FoundationModel::HalfSpace);
+    }
+    println!("compared {compared} scenes ({free} free plates, {half_space} on a half-space), worst {worst:.1} κ(K) ε");
+    assert_eq!(compared, WANTED);
+    assert!(free >= 10 && half_space >= 5, "{free} free plates, {half_space} half-space scenes");
+}
