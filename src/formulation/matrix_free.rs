@@ -18,7 +18,7 @@
 //! problem the semismooth Newton method on $\min(\mathbf r, \mathbf g) = 0$): start from the
 //! bilateral set $C$ = every node and $\mathbf r = 0$, or from a given set and pressures
 //! ([`Start`]: those of the same scene on a mesh twice as coarse, [`crate::run::coarse`];
-//! ex32-point-g300 at n_c = 16129: 5 sets and 77 CG iterations instead of 17 and 236); on $C$ solve the equality-constrained problem ($\mathbf r = 0$
+//! ex32-point-g300 at n_c = 16129: 5 sets and 82 CG iterations instead of 17 and 236); on $C$ solve the equality-constrained problem ($\mathbf r = 0$
 //! off $C$, $\mathbf g = 0$ on $C$); then $C \leftarrow \{i \in C: r_i > 0\} \cup \{i \notin C:
 //! g_i < 0\}$, until $C$ repeats. A set that repeats satisfies every condition of eq. (24) up to
 //! the inner tolerance — the certificate ([`crate::certificate`]) then checks them in the
@@ -49,7 +49,14 @@
 //! $\lVert\tilde P_{CC}\mathbf r - \tilde H_C - G_C\boldsymbol\alpha\rVert_\infty \le$
 //! [`Settings::tolerance`] times the settlement scale $\max(\lVert\tilde P\mathbf r\rVert_\infty,
 //! \lVert\tilde H\rVert_\infty)$ on the set, each outer step warm-started from the previous
-//! pressures.
+//! pressures. The gap it stops on is the *true* one, $\tilde P\mathbf r - \tilde H -
+//! G\boldsymbol\alpha$ recomputed from the iterate (residual replacement, van der Vorst & Ye
+//! 2000), never the recurrence's alone: a product of $\tilde P$ is exact only to the round-off
+//! of $K^+$'s sparse solve, so the recurrences drift from the truth under a tight tolerance
+//! (ex32-point-g300 at n_c = 16129 once ended a tight solve with the recursive gap at 1e-12 and
+//! pressures five times the answer: 18 sets and 745 iterations instead of 5 and 77). The true
+//! gap replaces the recursive one every [`REPLACE_EVERY`] iterations, restarting the
+//! directions.
 //!
 //! The fields are then recomputed from $\mathbf r$: $\mathbf u = K^+(R - A^\top\mathbf r) +
 //! \Phi\boldsymbol\alpha$ (refined sparse solve) and $\mathbf g = T\mathbf r - A\mathbf u$ with the
@@ -379,6 +386,14 @@ fn assemble_u(model: &Model, v: &[f64], alpha: &[f64]) -> Vec<f64> {
     u
 }
 
+/// CG iterations between two replacements of the recursive gradient by the true one, each a
+/// restart of the directions ([`pcg`]). A product of $\tilde P$ is exact only to the
+/// round-off of $K^+$'s sparse solve, so the recurrences lose conjugacy: on ex32-point-g300 at
+/// n_c = 16129 the last (tight) inner solve took 203 iterations without restarts, 113 / 86 /
+/// 53 / 53 / 49 restarted every 80 / 50 / 15 / 10 / 5 (each restart costs one product more),
+/// and once drifted, with the recursive gradient at 1e-12, to pressures five times the answer.
+const REPLACE_EVERY: usize = 15;
+
 /// Projected PCG on the set: $\tilde P_{CC}\mathbf r - G_C\boldsymbol\alpha = \mathbf h_C$,
 /// $G_C^\top\mathbf r = \mathbf b$, from `r` (made feasible first; zero off the set). Returns
 /// $\boldsymbol\alpha$, or `None` when [`Settings::max_inner`] iterations do not reach the
@@ -406,6 +421,7 @@ fn pcg(
     let mut alpha_acc = vec![0.0; lam.len()];
     let mut d: Vec<f64> = z.iter().map(|v| -v).collect();
     let mut yz = dot(&y, &z);
+    let first = info.inner;
     for _ in 0..=max_inner {
         // the gap on the set: y − G λ, relative to the settlement scale ‖P̃ r‖ (= ‖y + h‖), ‖h‖
         let res = (0..nc)
@@ -414,8 +430,40 @@ fn pcg(
             .fold(0.0, f64::max);
         let p_scale = (0..nc).filter(|&i| active[i]).map(|i| (y[i] + h[i]).abs()).fold(h_scale, f64::max);
         info.residual = res / p_scale;
-        if info.residual <= tolerance {
-            return Some(alpha_acc.iter().zip(&lam).map(|(a, l)| a + l).collect());
+        if info.residual <= tolerance || (info.inner - first) % REPLACE_EVERY == REPLACE_EVERY - 1 {
+            // the recurrence says converged (or it is time to look): replace the recursive
+            // gradient by the true one, P̃ r − h − G α on the set (residual replacement, van der
+            // Vorst & Ye 2000), and converge only on the true one ([`REPLACE_EVERY`])
+            let pr = p.apply(r);
+            y = (0..nc)
+                .map(|i| {
+                    if active[i] {
+                        pr[i] - h[i] - proj.g.iter().zip(&alpha_acc).map(|(g, a)| g[i] * a).sum::<f64>()
+                    } else {
+                        0.0
+                    }
+                })
+                .collect();
+            (z, lam) = proj.project(&y);
+            let res = (0..nc)
+                .filter(|&i| active[i])
+                .map(|i| (y[i] - proj.g.iter().zip(&lam).map(|(g, l)| g[i] * l).sum::<f64>()).abs())
+                .fold(0.0, f64::max);
+            let p_scale = (0..nc).filter(|&i| active[i]).map(|i| (pr[i]).abs()).fold(h_scale, f64::max);
+            info.residual = res / p_scale;
+            if info.residual <= tolerance {
+                return Some(alpha_acc.iter().zip(&lam).map(|(a, l)| a + l).collect());
+            }
+            // restart from the true gradient: the directions' conjugacy is spent
+            for i in 0..nc {
+                if active[i] {
+                    y[i] -= proj.g.iter().zip(&lam).map(|(g, l)| g[i] * l).sum::<f64>();
+                }
+            }
+            alpha_acc.iter_mut().zip(&lam).for_each(|(a, l)| *a += l);
+            lam.iter_mut().for_each(|l| *l = 0.0);
+            yz = dot(&y, &z);
+            d = z.iter().map(|v| -v).collect();
         }
         info.inner += 1;
         let pd_all = p.apply(&d);

@@ -27,7 +27,7 @@
 //! outside the coarse contact region) at the fine contact points as its first CG iterate; its
 //! coarse levels are solved by the path `auto` chooses for their size (matrix-free above
 //! [`super::MATRIX_FREE_MIN_CONTACT`] contact nodes, recursing, dense below): ex32-point-g300 on
-//! a 252² quarter predicts from 126², 64² and 32² (dense), and the fine loop takes 5 sets and 77
+//! a 252² quarter predicts from 126², 64² and 32² (dense), and the fine loop takes 5 sets and 82
 //! CG iterations instead of 17 and 236 (docs/method/half-space.md).
 //!
 //! The prediction only chooses where the iteration starts: the fine answer is the active-set
