@@ -343,7 +343,7 @@ pub fn choose(scene: &crate::scene::Scene, nc: usize) -> Result<Option<String>, 
         ))),
         LcpChoice::ActiveSet => Ok(Some(
             "lcp active-set requested: formulation 2's LCP solved on the sparse system by block principal \
-             pivoting (one sparse LDLᵀ refactorization per iteration)"
+             pivoting (one sparse LDLᵀ factorization, bordered by the nodes that change side)"
                 .into(),
         )),
         LcpChoice::Auto
@@ -354,7 +354,7 @@ pub fn choose(scene: &crate::scene::Scene, nc: usize) -> Result<Option<String>, 
             Ok(Some(format!(
                 "auto: {nc} contact nodes on a Winkler foundation (more than {AUTO_MIN_CONTACT_NODES}): \
                  formulation 2's LCP solved on the sparse system by the active-set solver (no dense \
-                 n_c × n_c matrix; one sparse LDLᵀ refactorization per iteration)"
+                 n_c × n_c matrix; one sparse LDLᵀ factorization, bordered by the nodes that change side)"
             )))
         }
         _ => Ok(None),
