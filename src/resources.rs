@@ -110,12 +110,16 @@ pub fn estimate_counts(c: &Counts, dense_t: bool, factors: u64) -> Estimate {
 
 /// Estimate the assembly and one factorization of a model ([`estimate_counts`]).
 pub fn estimate_model(model: &Model, dense_t: bool) -> Estimate {
-    estimate_run(model, dense_t, false)
+    estimate_run(model, dense_t, 1)
 }
 
-/// Estimate the assembly and factorizations of a run on a model: two factorizations alive at
-/// once when `tensionless` ([`estimate_counts`]).
-pub fn estimate_run(model: &Model, dense_t: bool, tensionless: bool) -> Estimate {
+/// Estimate the assembly and factorizations of a run on a model with `factors` sparse
+/// factorizations alive at once ([`estimate_counts`]): 2 for a tensionless run that starts from
+/// the bilateral factorization (it stays alive while the LCP path or the active set factorizes
+/// a contact set), 1 for a bilateral run and for the active set started from a coarse
+/// prediction (one factorization, bordered by the nodes that change side; [`crate::run`]
+/// checks the budget for a second one before it falls back to the bilateral start).
+pub fn estimate_run(model: &Model, dense_t: bool, factors: u64) -> Estimate {
     let c = Counts {
         elements: model.elements.len() as u64,
         element_dofs: (model.element.node_ref_coords().len() * model.dofs_per_node) as u64,
@@ -123,14 +127,13 @@ pub fn estimate_run(model: &Model, dense_t: bool, tensionless: bool) -> Estimate
         dofs: model.n_free as u64,
         contact_nodes: model.contact_nodes.len() as u64,
     };
-    estimate_counts(&c, dense_t, if tensionless { 2 } else { 1 })
+    estimate_counts(&c, dense_t, factors)
 }
 
 /// The sizes of a scene's model, a lower bound from the scene alone: the full plate's counts
-/// divided by the largest reduction its symmetry setting allows (4 for `auto` and `xy`); and
-/// whether it is tensionless.
-fn scene_sizes(scene: &crate::scene::Scene) -> (Counts, bool) {
-    use crate::scene::{Contact, FoundationModel, Symmetry, Theory};
+/// divided by the largest reduction its symmetry setting allows (4 for `auto` and `xy`).
+fn scene_sizes(scene: &crate::scene::Scene) -> Counts {
+    use crate::scene::{FoundationModel, Symmetry, Theory};
     let (nx, ny) = (scene.mesh.nx as u64, scene.mesh.ny as u64);
     let reduction = match scene.mesh.symmetry {
         Symmetry::None => 1,
@@ -143,14 +146,13 @@ fn scene_sizes(scene: &crate::scene::Scene) -> (Counts, bool) {
         Theory::Kirchhoff => (4, vertices, 4),
     };
     let foundation = scene.foundation.model != FoundationModel::None;
-    let c = Counts {
+    Counts {
         elements: nx * ny / reduction,
         element_dofs: element_nodes * dofs_per_node,
         dofs_per_node,
         dofs: nodes * dofs_per_node / reduction,
         contact_nodes: if foundation { vertices / reduction } else { 0 },
-    };
-    (c, foundation && scene.foundation.contact == Contact::Tensionless)
+    }
 }
 
 /// A lower bound of [`estimate_run`] from the scene alone ([`scene_sizes`]), for the refusal of
@@ -158,14 +160,16 @@ fn scene_sizes(scene: &crate::scene::Scene) -> (Counts, bool) {
 /// takes gigabytes). `dense_t`: a half-space scene solved by the dense path (false: the
 /// matrix-free one, [`crate::run`], or another foundation).
 pub fn estimate_scene(scene: &crate::scene::Scene, dense_t: bool) -> Estimate {
-    let (c, tensionless) = scene_sizes(scene);
+    let c = scene_sizes(scene);
     let dense_t = dense_t && scene.foundation.model == crate::scene::FoundationModel::HalfSpace;
-    estimate_counts(&c, dense_t, if tensionless { 2 } else { 1 })
+    // one factorization: the least any run of the scene holds (how many more is decided once
+    // the model is known, [`estimate_run`])
+    estimate_counts(&c, dense_t, 1)
 }
 
 /// The (lower-bound) DOFs and contact nodes [`estimate_scene`] assumed, for messages.
 pub fn scene_counts(scene: &crate::scene::Scene) -> (u64, u64) {
-    let (c, _) = scene_sizes(scene);
+    let c = scene_sizes(scene);
     (c.dofs, c.contact_nodes)
 }
 
@@ -201,8 +205,8 @@ pub fn peak_resident_bytes() -> Option<u64> {
 /// ([`crate::progress`]): one sparse factorization costs about 4e-8 s per factor entry on the
 /// 2-core machines of docs/accuracy-cost.md (ex33 at 80 × 80, 27 M entries: 1 to 4 s depending
 /// on the load), and the tensionless solve about six of them.
-pub fn predicted_seconds(e: &Estimate, tensionless: bool) -> f64 {
+pub fn predicted_seconds(e: &Estimate, factors: u64, tensionless: bool) -> f64 {
     // factorization bytes are 16 per factor entry and per factorization alive
-    let entries = e.factorization as f64 / 16.0 / if tensionless { 2.0 } else { 1.0 };
+    let entries = e.factorization as f64 / 16.0 / factors.max(1) as f64;
     entries * 4e-8 * if tensionless { 6.0 } else { 1.0 }
 }

@@ -182,11 +182,22 @@ pub fn analyse_on(scene: &Scene, options: &Options, path: HalfSpacePath) -> Resu
     )?;
     let model = Model::new(scene);
     let free_why = matrix_free_reason(scene, model.contact_nodes.len(), path);
-    let est = crate::resources::estimate_run(
-        &model,
-        scene.foundation.model == FoundationModel::HalfSpace && free_why.is_none(),
-        tensionless,
-    );
+    // the sparse active-set solver (Winkler springs, many contact nodes; refused here, before any
+    // solve, when the scene asks for it and cannot use it)
+    let sparse = if tensionless {
+        formulation::active_set::choose(scene, crate::assembly::contact_unknowns(&model, scene))?
+    } else {
+        None
+    };
+    // grid sequencing ([`coarse`]): the same scene on a coarser mesh predicts the first contact
+    // set of the sparse paths
+    let coarse_wanted = tensionless && options.coarse_start && (free_why.is_some() || sparse.is_some());
+    // sparse factorizations alive at once: the active set from a prediction holds one (bordered);
+    // a start from the bilateral factorization keeps it beside the next ([`resources::estimate_run`])
+    let dense_t = scene.foundation.model == FoundationModel::HalfSpace && free_why.is_none();
+    let predicted = sparse.is_some() && coarse_wanted && coarse::coarse_mesh(scene, &model).is_some();
+    let factors = if tensionless && !predicted { 2 } else { 1 };
+    let est = crate::resources::estimate_run(&model, dense_t, factors);
     crate::resources::check(
         &format!(
             "assembling and factorizing {} DOFs and {} contact nodes",
@@ -199,19 +210,14 @@ pub fn analyse_on(scene: &Scene, options: &Options, path: HalfSpacePath) -> Resu
     let progress = if options.quiet {
         crate::progress::Progress::quiet()
     } else {
-        crate::progress::Progress::for_prediction(crate::resources::predicted_seconds(&est, tensionless))
+        crate::progress::Progress::for_prediction(crate::resources::predicted_seconds(
+            &est,
+            factors,
+            tensionless,
+        ))
     };
-    // the sparse active-set solver (Winkler springs, many contact nodes; refused here, before any
-    // solve, when the scene asks for it and cannot use it)
-    let sparse = if tensionless {
-        formulation::active_set::choose(scene, crate::assembly::contact_unknowns(&model, scene))?
-    } else {
-        None
-    };
-    // grid sequencing ([`coarse`]): the same scene on a coarser mesh predicts the first contact
-    // set of the sparse paths; it needs only the fine model, so it runs on a second thread while
-    // the fine system is assembled
-    let coarse_wanted = tensionless && options.coarse_start && (free_why.is_some() || sparse.is_some());
+    // the coarse levels need only the fine model, so they run on a second thread while the fine
+    // system is assembled
     progress.stage(&format!("assembling {} DOFs, {} contact nodes", model.n_free, model.contact_nodes.len()));
     let (system, coarse, t_assembled) = std::thread::scope(|threads| {
         let coarse = coarse_wanted.then(|| threads.spawn(|| coarse::solve(scene, options, &model)));
@@ -323,6 +329,21 @@ pub fn analyse_on(scene: &Scene, options: &Options, path: HalfSpacePath) -> Resu
         rigid_rank = (!model.rigid_modes.is_empty()).then_some(rank);
         (fields, Some(Formulation::F2), why, None, Some(c))
     } else {
+        if tensionless && factors == 1 {
+            // admitted for one factorization (the predicted start): the bilateral start keeps its
+            // factorization beside the active set's
+            let two = crate::resources::estimate_run(&model, dense_t, 2);
+            crate::resources::check(
+                &format!(
+                    "the bilateral start (the coarse prediction gave none or failed): two factorizations \
+                     of {} DOFs and {} contact nodes",
+                    model.n_free,
+                    model.contact_nodes.len()
+                ),
+                two.assembly + two.factorization,
+                options.memory_budget,
+            )?;
+        }
         let tf = Instant::now();
         progress.stage("factorizing the bilateral system");
         // a dense T (half-space) is never put inside a sparse factorization: condense onto it
