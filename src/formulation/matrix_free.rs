@@ -422,14 +422,17 @@ fn pcg(
     let mut d: Vec<f64> = z.iter().map(|v| -v).collect();
     let mut yz = dot(&y, &z);
     let first = info.inner;
+    // ‖y − G λ‖∞ on the set: the gap of the iterate
+    let gap_on_set = |y: &[f64], lam: &[f64]| {
+        (0..nc)
+            .filter(|&i| active[i])
+            .map(|i| (y[i] - proj.g.iter().zip(lam).map(|(g, l)| g[i] * l).sum::<f64>()).abs())
+            .fold(0.0, f64::max)
+    };
     for _ in 0..=max_inner {
         // the gap on the set: y − G λ, relative to the settlement scale ‖P̃ r‖ (= ‖y + h‖), ‖h‖
-        let res = (0..nc)
-            .filter(|&i| active[i])
-            .map(|i| (y[i] - proj.g.iter().zip(&lam).map(|(g, l)| g[i] * l).sum::<f64>()).abs())
-            .fold(0.0, f64::max);
         let p_scale = (0..nc).filter(|&i| active[i]).map(|i| (y[i] + h[i]).abs()).fold(h_scale, f64::max);
-        info.residual = res / p_scale;
+        info.residual = gap_on_set(&y, &lam) / p_scale;
         if info.residual <= tolerance || (info.inner - first) % REPLACE_EVERY == REPLACE_EVERY - 1 {
             // the recurrence says converged (or it is time to look): replace the recursive
             // gradient by the true one, P̃ r − h − G α on the set (residual replacement, van der
@@ -445,12 +448,8 @@ fn pcg(
                 })
                 .collect();
             (z, lam) = proj.project(&y);
-            let res = (0..nc)
-                .filter(|&i| active[i])
-                .map(|i| (y[i] - proj.g.iter().zip(&lam).map(|(g, l)| g[i] * l).sum::<f64>()).abs())
-                .fold(0.0, f64::max);
-            let p_scale = (0..nc).filter(|&i| active[i]).map(|i| (pr[i]).abs()).fold(h_scale, f64::max);
-            info.residual = res / p_scale;
+            let p_scale = (0..nc).filter(|&i| active[i]).map(|i| pr[i].abs()).fold(h_scale, f64::max);
+            info.residual = gap_on_set(&y, &lam) / p_scale;
             if info.residual <= tolerance {
                 return Some(alpha_acc.iter().zip(&lam).map(|(a, l)| a + l).collect());
             }
