@@ -107,6 +107,10 @@ struct Norms {
 /// then the exact solution of a system within a few rounding errors of the given one, and
 /// further steps in working precision cannot improve its forward error, which is bounded by
 /// the conditioning alone (Higham 2002, *Accuracy and Stability of Numerical Algorithms*, §12.2).
+/// A step that did not at least halve the backward error ends the refinement too: the
+/// residual itself is computed with rounding errors of a few ε‖K‖‖v‖, so the backward error
+/// stagnates at that floor (bilateral ex33 at 100 × 100: 2.3e-15, then 1.9e-15), and the
+/// next step would only cost a solve (LAPACK's `xGERFS` rule; Higham 2002, §12.1).
 pub const REFINE_STOP: f64 = 4.0 * f64::EPSILON;
 
 /// The contact rows of a base factorization: which node each belongs to and which nodes were
@@ -185,6 +189,10 @@ pub struct SplitSolution {
     pub alpha: Vec<f64>,
     /// contact pressures at the active nodes (active numbering)
     pub r_active: Vec<f64>,
+    /// the backward error that the next refinement step must halve ([`SplitFactor::refine`]):
+    /// of the point before the last correction, or of this point when the refinement stopped
+    /// on it; infinite before any was measured
+    last_error: f64,
 }
 
 impl SplitFactor {
@@ -632,7 +640,8 @@ impl SplitFactor {
     /// Solve $S[\mathbf u; \mathbf r_C] = [\mathbf b_u; \mathbf b_r]$ (`b_r` in active numbering)
     /// with up to two steps of iterative refinement on the split system, whose residuals are
     /// computed with $K\mathbf v$ (never $K\Phi$); a step is skipped once the backward error
-    /// of the point is below [`REFINE_STOP`] (the first solve usually is: ex33, ≈ 1e-16).
+    /// of the point is below [`REFINE_STOP`] (the first solve usually is: ex33, ≈ 1e-16) or the
+    /// last step did not halve it.
     pub fn solve(&self, b_u: &[f64], b_r: &[f64]) -> SplitSolution {
         self.solve_steps(b_u, b_r, 2)
     }
@@ -641,15 +650,21 @@ impl SplitFactor {
     pub fn solve_steps(&self, b_u: &[f64], b_r: &[f64], steps: usize) -> SplitSolution {
         let bb: Vec<f64> = self.modes.iter().map(|phi| dot(phi, b_u)).collect();
         let (v, r, alpha) = self.bordered(b_u, b_r, &bb);
-        self.refine(SplitSolution { u: Vec::new(), v, alpha, r_active: r }, b_u, b_r, steps)
+        self.refine(
+            SplitSolution { u: Vec::new(), v, alpha, r_active: r, last_error: f64::INFINITY },
+            b_u,
+            b_r,
+            steps,
+        )
     }
 
     /// At most `steps` more steps of iterative refinement of a solution of the same right-hand
-    /// side, none once its backward error is below [`REFINE_STOP`]: `solve_steps(b, 1)` refined
-    /// by one step is `solve_steps(b, 2)`, operation for operation.
+    /// side, none once its backward error is below [`REFINE_STOP`] or the last step did not
+    /// halve it: `solve_steps(b, 1)` refined by one step is `solve_steps(b, 2)`, operation for
+    /// operation.
     pub fn refine(&self, s: SplitSolution, b_u: &[f64], b_r: &[f64], steps: usize) -> SplitSolution {
         let bb: Vec<f64> = self.modes.iter().map(|phi| dot(phi, b_u)).collect();
-        let SplitSolution { mut v, mut alpha, r_active: mut r, .. } = s;
+        let SplitSolution { mut v, mut alpha, r_active: mut r, last_error: mut last, .. } = s;
         for _ in 0..steps {
             // residuals of the split system
             let kv = self.k.mul_vec(&v);
@@ -664,9 +679,12 @@ impl SplitFactor {
                 })
                 .collect();
             let rb: Vec<f64> = self.G.iter().zip(&bb).map(|(g, b)| b - dot(g, &r)).collect();
-            if self.backward_error(&rp, &rr, &rb, (&v, &r, &alpha), (b_u, b_r, &bb)) <= REFINE_STOP {
+            let error = self.backward_error(&rp, &rr, &rb, (&v, &r, &alpha), (b_u, b_r, &bb));
+            if error <= REFINE_STOP || error > 0.5 * last {
+                last = error;
                 break;
             }
+            last = error;
             let (dv, dr, da) = self.bordered(&rp, &rr, &rb);
             v.iter_mut().zip(&dv).for_each(|(a, d)| *a += d);
             r.iter_mut().zip(&dr).for_each(|(a, d)| *a += d);
@@ -675,7 +693,7 @@ impl SplitFactor {
         for &p in &self.pins {
             v[p] = 0.0;
         }
-        SplitSolution { u: self.assemble_u(&v, &alpha), v, alpha, r_active: r }
+        SplitSolution { u: self.assemble_u(&v, &alpha), v, alpha, r_active: r, last_error: last }
     }
 
     /// The normwise backward error of a point of the split system from its residuals, the
