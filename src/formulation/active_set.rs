@@ -261,7 +261,7 @@ pub fn solve(
         // one step of iterative refinement decides the exchanges; a point that looks feasible
         // gets the second step of every other solve ([`SplitFactor::solve`]) before it is judged
         let zero = vec![0.0; factor.contact_rows()];
-        let s1 = factor.solve_steps(&sys.R, &zero, 1);
+        let s1 = factor.solve_load(sys, 1);
         let mut f = factor.to_fields(sys, s1.clone());
         let mut h = infeasible(sys, &f, &active, settings.sign_tol);
         if h.is_empty() {

@@ -90,6 +90,9 @@ pub struct SplitFactor {
     k: Arc<Triplets>,
     /// ∞-norms of the blocks, for the backward error of [`Self::refine`]
     norms: Norms,
+    /// S₀⁻¹ [R; 0] (the load, pins zeroed), solved in the same block as Y when S₀ is this
+    /// factor's own ([`Self::solve_load`]); None for a bordered factor
+    load0: Option<Vec<f64>>,
 }
 
 /// ∞-norms (largest absolute row sums) of the split system's blocks on a set.
@@ -352,6 +355,7 @@ impl SplitFactor {
             t,
             k: sys.K.clone(),
             norms,
+            load0: None,
         };
         let mut Y = Mat::<f64>::zeros(nf + na, m);
         for (k, g) in f.G.iter().enumerate() {
@@ -361,7 +365,24 @@ impl SplitFactor {
         }
         match (&f.border, y_top) {
             (Some(z), Some(top)) => f.apply_border(z, top, &mut Y),
-            _ => f.solve_contact(&mut Y),
+            (None, _) => {
+                // the load's column in the same block solve as the modes' (one pass over the
+                // factor instead of two)
+                let mut block = Mat::<f64>::zeros(nf + na, m + 1);
+                for k in 0..m {
+                    for i in 0..na {
+                        block[(nf + i, k)] = Y[(nf + i, k)];
+                    }
+                }
+                block.col_mut(m).iter_mut().zip(&sys.R).for_each(|(b, r)| *b = *r);
+                for &p in &f.pins {
+                    block[(p, m)] = 0.0;
+                }
+                f.solve_contact(&mut block);
+                Y = Mat::from_fn(nf + na, m, |i, k| block[(i, k)]);
+                f.load0 = Some((0..nf + na).map(|i| block[(i, m)]).collect());
+            }
+            (Some(_), None) => f.solve_contact(&mut Y),
         }
         let C = nalgebra::DMatrix::<f64>::from_fn(m, m, |p, q| {
             let c: f64 = (0..na).map(|i| f.G[p][i] * Y[(nf + i, q)]).sum();
@@ -593,13 +614,19 @@ impl SplitFactor {
     /// pins (pin rows ignored) and the contact rows, `bb[c]` the balance rows of column `c`; on
     /// exit `x` holds [v; r_active] and the return value α per column.
     fn bordered_block(&self, x: &mut Mat<f64>, bb: &[Vec<f64>]) -> Vec<Vec<f64>> {
-        let (nf, na, m) = (self.nf, self.na, self.modes.len());
         for c in 0..x.ncols() {
             for &p in &self.pins {
                 x[(p, c)] = 0.0;
             }
         }
         self.solve_contact(x);
+        self.rigid_part(x, bb)
+    }
+
+    /// The rigid modes' part of the bordered solve, on columns `x` = x₀ already solved by
+    /// S₀ (and the border): α = C⁺ (Bᵀ x₀ − b_b), x ← x₀ − Y α; returns α per column.
+    fn rigid_part(&self, x: &mut Mat<f64>, bb: &[Vec<f64>]) -> Vec<Vec<f64>> {
+        let (nf, na, m) = (self.nf, self.na, self.modes.len());
         // α = C⁺ (Bᵀ x₀ − b_b), x = x₀ − Y α
         (0..x.ncols())
             .map(|c| {
@@ -745,10 +772,32 @@ impl SplitFactor {
         }
     }
 
+    /// [`Self::solve_steps`] of the load, $S[\mathbf u; \mathbf r_C] = [R; 0]$, from the
+    /// column solved with the modes' border when the factor was made (`sys` must be the system
+    /// it was made from).
+    pub fn solve_load(&self, sys: &System, steps: usize) -> SplitSolution {
+        let zero = vec![0.0; self.na];
+        let Some(x0) = &self.load0 else {
+            return self.solve_steps(&sys.R, &zero, steps);
+        };
+        let (nf, na) = (self.nf, self.na);
+        let bb: Vec<f64> = self.modes.iter().map(|phi| dot(phi, &sys.R)).collect();
+        let mut x = Mat::from_fn(nf + na, 1, |i, _| x0[i]);
+        let alpha = self.rigid_part(&mut x, &[bb]).pop().unwrap_or_default();
+        let v: Vec<f64> = (0..nf).map(|i| x[(i, 0)]).collect();
+        let r: Vec<f64> = (0..na).map(|i| x[(nf + i, 0)]).collect();
+        self.refine(
+            SplitSolution { u: Vec::new(), v, alpha, r_active: r, last_error: f64::INFINITY },
+            &sys.R,
+            &zero,
+            steps,
+        )
+    }
+
     /// The fields of the solve with the load $R$ and zero gap on the contact set:
     /// $\mathbf r = 0$ off the set, $\mathbf g = T\mathbf r - A\mathbf u$.
     pub fn fields(&self, sys: &System) -> Fields {
-        let s = self.solve(&sys.R, &vec![0.0; self.na]);
+        let s = self.solve_load(sys, 2);
         self.to_fields(sys, s)
     }
 
