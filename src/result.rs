@@ -152,7 +152,7 @@ impl Seconds {
 pub struct ActiveSetOut {
     /// "solved" | "max_iterations" | "numerical_error"
     pub status: String,
-    /// iterations (refactorizations) after the warm start
+    /// iterations after the first contact set (each a bordered update or a fresh factorization)
     pub iterations: usize,
     /// how many were single (Murty) pivots
     pub murty_steps: usize,
