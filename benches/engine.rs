@@ -20,6 +20,10 @@ use tensionless::scene::{examples, Contact, Edge, FormulationChoice, LcpChoice, 
 mod common;
 use common::{env_list, ex33};
 
+/// The binary's allocator (src/huge_pages.rs), so that in-process times are the CLI's.
+#[global_allocator]
+static ALLOCATOR: tensionless::huge_pages::HugePages = tensionless::huge_pages::HugePages;
+
 fn table1(c: &mut Criterion) {
     faer::set_global_parallelism(faer::Par::Seq);
     let base = Scene::from_toml_str(examples::get("ex31").expect("built-in")).expect("valid");

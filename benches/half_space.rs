@@ -18,6 +18,10 @@ use tensionless::scene::{examples, Scene};
 mod common;
 use common::env_list;
 
+/// The binary's allocator (src/huge_pages.rs), so that in-process times are the CLI's.
+#[global_allocator]
+static ALLOCATOR: tensionless::huge_pages::HugePages = tensionless::huge_pages::HugePages;
+
 fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(f64::total_cmp);
     v[v.len() / 2]

@@ -28,6 +28,10 @@ use tensionless::sparse::Triplets;
 mod common;
 use common::{env_list, ex33};
 
+/// The binary's allocator (src/huge_pages.rs), so that in-process times are the CLI's.
+#[global_allocator]
+static ALLOCATOR: tensionless::huge_pages::HugePages = tensionless::huge_pages::HugePages;
+
 fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(f64::total_cmp);
     v[v.len() / 2]

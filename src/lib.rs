@@ -32,6 +32,7 @@ pub mod formulation;
 pub mod foundation;
 pub mod fuzz;
 pub mod golden;
+pub mod huge_pages;
 pub mod lcp;
 pub mod model;
 mod named;

@@ -1,0 +1,76 @@
+//! A global allocator for the binaries: the system allocator, with transparent huge pages
+//! requested (`madvise(MADV_HUGEPAGE)`) for every allocation of at least [`THRESHOLD`] bytes.
+//!
+//! **Why.** A large analysis spends a fifth of its wall time in page faults: each 4 KiB page of
+//! the assembled triplets, the compressed matrix and the sparse factor (440 MiB at ex33 100 × 100)
+//! is first touched, faulted in and zeroed one at a time, ≈ 110 000 faults. Linux distributions
+//! ship transparent huge pages in `madvise` mode (`/sys/kernel/mm/transparent_hugepage/enabled`),
+//! where only ranges a program marks get 2 MiB pages: one fault where there were 512. This is
+//! what glibc's `GLIBC_TUNABLES=glibc.malloc.hugetlb=1` does, made the binary's default instead of
+//! the user's chore.
+//!
+//! **What.** After the system allocator returns a block of `size ≥ THRESHOLD` bytes (fresh pages
+//! for a block that large: glibc maps it, or hands out untouched heap), the 2 MiB-aligned range
+//! inside it is marked. The marking is advice: where the kernel has no huge page at hand, or THP
+//! is `never`, nothing changes but one system call per large block. Numbers are bit for bit the
+//! same; only where the pages come from changes. The peak resident memory grows by at most
+//! 2 MiB per live marked block (benches/README.md measures it).
+//!
+//! The library never installs it (a library must not choose its users' allocator); the
+//! `tensionless` binary and the benchmarks do: `#[global_allocator] static A: HugePages = HugePages;`.
+//! On systems other than Linux it is the system allocator unchanged.
+
+use std::alloc::{GlobalAlloc, Layout, System};
+
+/// Blocks at least this large are marked for huge pages (two huge pages: a block smaller than
+/// that has at most one aligned huge page inside it).
+pub const THRESHOLD: usize = 4 << 20;
+
+/// The size of a transparent huge page on x86-64 and most aarch64 kernels.
+const HUGE_PAGE: usize = 2 << 20;
+
+/// The system allocator with huge pages advised for large blocks (module doc).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct HugePages;
+
+#[cfg(target_os = "linux")]
+fn advise(ptr: *mut u8, size: usize) {
+    if ptr.is_null() || size < THRESHOLD {
+        return;
+    }
+    let start = (ptr as usize).div_ceil(HUGE_PAGE) * HUGE_PAGE;
+    let end = (ptr as usize + size) / HUGE_PAGE * HUGE_PAGE;
+    if end > start {
+        // SAFETY: [start, end) lies inside the block just allocated; MADV_HUGEPAGE is advice
+        // that changes no contents. A failure (EINVAL where THP is not built in) is ignored.
+        unsafe {
+            libc::madvise(start as *mut libc::c_void, end - start, libc::MADV_HUGEPAGE);
+        }
+    }
+}
+
+#[cfg(not(target_os = "linux"))]
+fn advise(_ptr: *mut u8, _size: usize) {}
+
+// SAFETY: every call is forwarded to `System` with the same arguments; `advise` only adds
+// advice on memory inside the block returned.
+unsafe impl GlobalAlloc for HugePages {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        let p = unsafe { System.alloc(layout) };
+        advise(p, layout.size());
+        p
+    }
+    unsafe fn alloc_zeroed(&self, layout: Layout) -> *mut u8 {
+        let p = unsafe { System.alloc_zeroed(layout) };
+        advise(p, layout.size());
+        p
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        unsafe { System.dealloc(ptr, layout) }
+    }
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        let p = unsafe { System.realloc(ptr, layout, new_size) };
+        advise(p, new_size);
+        p
+    }
+}
