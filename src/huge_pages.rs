@@ -18,7 +18,9 @@
 //!
 //! The library never installs it (a library must not choose its users' allocator); the
 //! `tensionless` binary and the benchmarks do: `#[global_allocator] static A: HugePages = HugePages;`.
-//! On systems other than Linux it is the system allocator unchanged.
+//! On systems other than Linux it is the system allocator unchanged, and
+//! `TENSIONLESS_HUGE_PAGES=0` in the environment turns the advice off (for a same-run comparison,
+//! or a kernel whose compaction stalls make huge pages a loss).
 
 use std::alloc::{GlobalAlloc, Layout, System};
 
@@ -33,9 +35,34 @@ const HUGE_PAGE: usize = 2 << 20;
 #[derive(Debug, Clone, Copy, Default)]
 pub struct HugePages;
 
+/// 0: not read yet, 1: on, 2: off (`TENSIONLESS_HUGE_PAGES=0`).
+#[cfg(target_os = "linux")]
+static STATE: std::sync::atomic::AtomicU8 = std::sync::atomic::AtomicU8::new(0);
+
+/// Is the advice on? Off when the environment sets `TENSIONLESS_HUGE_PAGES=0` (read once, by
+/// `getenv`, which does not allocate).
+#[cfg(target_os = "linux")]
+fn enabled() -> bool {
+    use std::sync::atomic::Ordering;
+    match STATE.load(Ordering::Relaxed) {
+        1 => true,
+        2 => false,
+        _ => {
+            // SAFETY: a NUL-terminated name; the value is read before any other call can
+            // change the environment (the binary never sets variables).
+            let off = unsafe {
+                let v = libc::getenv(c"TENSIONLESS_HUGE_PAGES".as_ptr());
+                !v.is_null() && std::ffi::CStr::from_ptr(v).to_bytes() == b"0"
+            };
+            STATE.store(if off { 2 } else { 1 }, Ordering::Relaxed);
+            !off
+        }
+    }
+}
+
 #[cfg(target_os = "linux")]
 fn advise(ptr: *mut u8, size: usize) {
-    if ptr.is_null() || size < THRESHOLD {
+    if ptr.is_null() || size < THRESHOLD || !enabled() {
         return;
     }
     let start = (ptr as usize).div_ceil(HUGE_PAGE) * HUGE_PAGE;
