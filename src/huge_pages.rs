@@ -1,7 +1,7 @@
 //! A global allocator for the binaries: the system allocator, with transparent huge pages
 //! requested (`madvise(MADV_HUGEPAGE)`) for every allocation of at least [`THRESHOLD`] bytes.
 //!
-//! **Why.** A large analysis spends a fifth of its wall time in page faults: each 4 KiB page of
+//! **Why.** A large analysis spends up to a fifth of its wall time in page faults: each 4 KiB page of
 //! the assembled triplets, the compressed matrix and the sparse factor (440 MiB at ex33 100 × 100)
 //! is first touched, faulted in and zeroed one at a time, ≈ 110 000 faults. Linux distributions
 //! ship transparent huge pages in `madvise` mode (`/sys/kernel/mm/transparent_hugepage/enabled`),
@@ -14,7 +14,11 @@
 //! inside it is marked. The marking is advice: where the kernel has no huge page at hand, or THP
 //! is `never`, nothing changes but one system call per large block. Numbers are bit for bit the
 //! same; only where the pages come from changes. The peak resident memory grows by at most
-//! 2 MiB per live marked block (benches/README.md measures it).
+//! 2 MiB per live marked block. Measured on ex33 100 × 100 bilateral (benches/README.md, same-run
+//! pairs against `TENSIONLESS_HUGE_PAGES=0`): 0.78–0.94× the wall time, system time 0.14 s
+//! against 0.37 s on a quiet host; on a busy host the gain shrinks and can invert (one series of
+//! alternating runs had the factorization 1.1–1.5× slower with it): huge pages are advice whose
+//! price is the host's, which is why the switch exists.
 //!
 //! The library never installs it (a library must not choose its users' allocator); the
 //! `tensionless` binary and the benchmarks do: `#[global_allocator] static A: HugePages = HugePages;`.

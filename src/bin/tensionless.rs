@@ -7,8 +7,8 @@ use std::process::ExitCode;
 use tensionless::scene::{examples, Scene};
 use tensionless::Error;
 
-/// Transparent huge pages for the large blocks (src/huge_pages.rs): a fifth less wall time
-/// on the large plates, the same numbers.
+/// Transparent huge pages for the large blocks (src/huge_pages.rs): up to a fifth less wall
+/// time on the large plates, the same numbers.
 #[global_allocator]
 static ALLOCATOR: tensionless::huge_pages::HugePages = tensionless::huge_pages::HugePages;
 
