@@ -177,7 +177,35 @@ pub struct ActiveSetOut {
     pub solve_seconds: f64,
 }
 
-/// One coarse level of `solve.active_set.coarse_levels` (extension).
+/// `solve.matrix_free` (extension): what the matrix-free half-space solver did
+/// ([`crate::formulation::matrix_free`]).
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct MatrixFreeOut {
+    /// "solved" (a run that did not solve is an error, never a result)
+    pub status: String,
+    /// contact sets tried (outer iterations)
+    pub active_sets: usize,
+    /// conjugate-gradient iterations over all inner solves, the two refinement corrections'
+    /// included (`solve.pivots`)
+    pub cg_iterations: usize,
+    /// products with P̃ = A K⁺ Aᵀ + T (each a solve with K's factor and an FFT convolution of T):
+    /// the CG iterations plus the residual replacements, the inner solves' starts and one
+    /// gap per contact set
+    pub operator_products: usize,
+    /// nodes in contact at the end
+    pub contact_nodes: usize,
+    /// seconds of `solve.seconds.lcp` in the set-up: K's factorization, the FFT kernels, the
+    /// rigid modes' border
+    pub setup_seconds: f64,
+    /// seconds of `solve.seconds.lcp` in the iterations
+    pub solve_seconds: f64,
+    /// the coarse levels that predicted the first contact set, coarsest first (empty: started
+    /// from every node)
+    pub coarse_levels: Vec<CoarseLevelOut>,
+}
+
+/// One coarse level of `solve.active_set.coarse_levels` or `solve.matrix_free.coarse_levels`
+/// (extension).
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct CoarseLevelOut {
     /// full-plate elements along x
@@ -223,6 +251,9 @@ pub struct SolveInfo {
     /// extension: the sparse active-set solver's record (absent when it did not run)
     #[serde(skip_serializing_if = "Option::is_none")]
     pub active_set: Option<ActiveSetOut>,
+    /// extension: the matrix-free half-space solver's record (absent when it did not run)
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub matrix_free: Option<MatrixFreeOut>,
     /// extension: peak resident memory of the process (VmHWM of /proc/self/status), MiB; set by
     /// [`crate::run::run_with`] (absent where the OS does not report it, and from
     /// [`crate::run::report`] alone, which golden files use)

@@ -133,6 +133,17 @@ pub enum Status {
     OuterMaxIterations,
 }
 
+impl Status {
+    /// Name used in the result (`solve.matrix_free.status`).
+    pub fn as_str(&self) -> &'static str {
+        match self {
+            Status::Solved => "solved",
+            Status::InnerMaxIterations => "inner_max_iterations",
+            Status::OuterMaxIterations => "outer_max_iterations",
+        }
+    }
+}
+
 /// What the solve did.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Info {
@@ -142,6 +153,10 @@ pub struct Info {
     pub outer: usize,
     /// conjugate-gradient iterations, all inner solves
     pub inner: usize,
+    /// products with $\tilde P$ (each one solve with K's factor and one FFT convolution of T): one
+    /// per CG iteration, one at each inner solve's start and at each residual replacement
+    /// ([`REPLACE_EVERY`]), one per active set for the gap everywhere
+    pub products: usize,
     /// nodes in contact at the end
     pub contact: usize,
     /// final inner residual, relative (see [`Settings::tolerance`])
@@ -275,6 +290,7 @@ pub fn solve(
         status: Status::Solved,
         outer: 0,
         inner: 0,
+        products: 0,
         contact: nc,
         residual: 0.0,
         setup_seconds,
@@ -299,6 +315,7 @@ pub fn solve(
         }
         // the gap everywhere, and the next set
         let pr = p.apply(&r);
+        info.products += 1;
         let g: Vec<f64> = (0..nc)
             .map(|i| pr[i] - H[i] - G.iter().zip(&alpha).map(|(g, a)| g[i] * a).sum::<f64>())
             .collect();
@@ -415,6 +432,7 @@ fn pcg(
     proj.make_feasible(r, b);
     // gradient y = P̃ r − h (on the set)
     let pr = p.apply(r);
+    info.products += 1;
     let mut y: Vec<f64> = (0..nc).map(|i| if active[i] { pr[i] - h[i] } else { 0.0 }).collect();
     let (mut z, mut lam) = proj.project(&y);
     // the multiplier accumulated over the resets: y + G α_acc is the true gradient
@@ -438,6 +456,7 @@ fn pcg(
             // gradient by the true one, P̃ r − h − G α on the set (residual replacement, van der
             // Vorst & Ye 2000), and converge only on the true one ([`REPLACE_EVERY`])
             let pr = p.apply(r);
+            info.products += 1;
             y = (0..nc)
                 .map(|i| {
                     if active[i] {
@@ -466,6 +485,7 @@ fn pcg(
         }
         info.inner += 1;
         let pd_all = p.apply(&d);
+        info.products += 1;
         let pd: Vec<f64> = (0..nc).map(|i| if active[i] { pd_all[i] } else { 0.0 }).collect();
         let curv = dot(&d, &pd);
         if curv.is_nan() || curv <= 0.0 {

@@ -189,6 +189,7 @@ impl Bell {
                 balance: Default::default(),
                 warnings: Vec::new(),
                 active_set: None,
+                matrix_free: None,
                 peak_memory_mb: None,
                 memory_estimate_mb: None,
             },

@@ -157,20 +157,21 @@ pub fn report_with(scene: &Scene, a: &Analysis, node_grid: bool) -> RunResult {
                 murty_steps: i.murty_steps,
                 infeasible: i.infeasible.clone(),
                 start: i.start.clone(),
-                coarse_levels: i
-                    .levels
-                    .iter()
-                    .map(|l| crate::report::CoarseLevelOut {
-                        nx: l.mesh.0,
-                        ny: l.mesh.1,
-                        iterations: l.iterations,
-                        seconds: l.seconds,
-                    })
-                    .collect(),
+                coarse_levels: coarse_levels(&i.levels),
                 factor_seconds: i.factor_seconds,
                 factorizations: i.factorizations,
                 updates: i.updates,
                 solve_seconds: i.solve_seconds,
+            }),
+            matrix_free: a.matrix_free.as_ref().map(|i| crate::report::MatrixFreeOut {
+                status: i.status.as_str().into(),
+                active_sets: i.outer,
+                cg_iterations: i.inner,
+                operator_products: i.products,
+                contact_nodes: i.contact,
+                setup_seconds: i.setup_seconds,
+                solve_seconds: i.solve_seconds,
+                coarse_levels: coarse_levels(&i.levels),
             }),
             peak_memory_mb: None,
             memory_estimate_mb: None,
@@ -199,4 +200,18 @@ pub fn report_with(scene: &Scene, a: &Analysis, node_grid: bool) -> RunResult {
         units: scene.units.clone(),
         error_estimate: None,
     }
+}
+
+/// The coarse levels of a solver's record, coarsest first (`coarse_levels` of
+/// `solve.active_set` and `solve.matrix_free`).
+fn coarse_levels(levels: &[crate::formulation::active_set::Level]) -> Vec<crate::report::CoarseLevelOut> {
+    levels
+        .iter()
+        .map(|l| crate::report::CoarseLevelOut {
+            nx: l.mesh.0,
+            ny: l.mesh.1,
+            iterations: l.iterations,
+            seconds: l.seconds,
+        })
+        .collect()
 }

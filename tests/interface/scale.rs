@@ -49,6 +49,32 @@ fn stages_add_up_to_the_total() {
     }
 }
 
+/// GOAL: the matrix-free half-space path accounts for its seconds and its work like the others:
+/// the stages add up to the total within 5 %, and `solve.matrix_free` reports its active sets,
+/// CG iterations (= `solve.pivots`) and products with P̃ (at least one per CG iteration and one
+/// gap per active set), with set-up and iteration seconds that make up `solve.seconds.lcp`.
+/// Scene: ex32-point-g300 (Silva et al. 2001, §3.2: free Kirchhoff plate, γ = 300, central
+/// point load) meshed 64 × 64, its quarter modelled: 1089 contact nodes, above the 1000 where
+/// `auto` takes the matrix-free path (docs/method/half-space.md).
+#[test]
+fn matrix_free_path_accounts_for_its_work() {
+    let text =
+        examples::get("ex32-point-g300").unwrap().replace("nx = 12", "nx = 64").replace("ny = 12", "ny = 64");
+    let s = Scene::from_toml_str(&text).unwrap();
+    let r = run_with(&s, &Options::default()).unwrap();
+    let t = &r.solve.seconds;
+    assert_eq!(r.solve.lcp, "active-set-cg", "{}", r.solve.reason);
+    assert!((t.stages() - t.total).abs() <= 0.05 * t.total, "{t:?}");
+    let m = r.solve.matrix_free.as_ref().expect("the matrix-free solver's record");
+    println!("{m:?}");
+    assert!(r.solve.active_set.is_none());
+    assert_eq!(m.status, "solved");
+    assert_eq!(r.solve.pivots, m.cg_iterations);
+    assert!(m.active_sets >= 1 && m.operator_products >= m.cg_iterations + m.active_sets, "{m:?}");
+    assert!((m.setup_seconds + m.solve_seconds - t.lcp).abs() <= 1e-9 * t.lcp.max(1.0), "{m:?} {t:?}");
+    assert!(m.contact_nodes > 0 && m.contact_nodes <= r.solve.lcp_order, "{m:?}");
+}
+
 /// GOAL: a 2000 × 2000 mesh is refused by the memory guard from the scene's sizes alone,
 /// before the model (gigabytes by itself at that size) is built; the message names the counts.
 /// Budget: the default (half the machine) — the estimate is hundreds of GiB.
