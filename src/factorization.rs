@@ -123,27 +123,41 @@ pub struct Stacked<'a> {
     pub skip: &'a [bool],
 }
 
-impl<'a> Stacked<'a> {
-    fn entries(self) -> impl Iterator<Item = (usize, usize, f64)> + Clone + 'a {
+impl Stacked<'_> {
+    /// Calls `f(i, j, v)` for every entry of the lower triangle ($i \ge j$), in the order of
+    /// the lists (plain loops: the stream is read twice per factorization, 5.8 M entries of K
+    /// at ex33 100²).
+    #[inline(always)]
+    fn for_each_lower(self, mut f: impl FnMut(usize, usize, f64)) {
         let skip = self.skip;
-        let kept = move |i: usize| !skip.get(i).copied().unwrap_or(false);
+        let kept = |k: usize| k >= skip.len() || !skip[k];
         let (first, rest) = self.parts.split_first().map_or((&[][..], &[][..]), |(f, r)| (*f, r));
-        first
-            .iter()
-            .copied()
-            .filter(move |&(i, j, _)| kept(i) && kept(j))
-            .chain(rest.iter().flat_map(|p| p.iter().copied()))
+        if skip.is_empty() {
+            for &(i, j, v) in first {
+                if i >= j {
+                    f(i, j, v);
+                }
+            }
+        } else {
+            for &(i, j, v) in first {
+                if i >= j && kept(i) && kept(j) {
+                    f(i, j, v);
+                }
+            }
+        }
+        for part in rest {
+            for &(i, j, v) in *part {
+                if i >= j {
+                    f(i, j, v);
+                }
+            }
+        }
     }
 }
 
 /// $D_{ii} = |S_{ii}|^{-1/2}$ (1 for a zero or non-finite diagonal).
 fn equilibration_of(diag: &[f64]) -> Vec<f64> {
     diag.iter().map(|&v| if v.abs() > 0.0 && v.is_finite() { 1.0 / v.abs().sqrt() } else { 1.0 }).collect()
-}
-
-/// The lower-triangle triplets of `a`, in order.
-fn lower_entries(a: Stacked<'_>) -> impl Iterator<Item = (usize, usize, f64)> + Clone + '_ {
-    a.entries().filter(|&(i, j, _)| i >= j)
 }
 
 /// The lower triangle of $DAD$ in compressed columns, straight from the triplet stream, with
@@ -156,12 +170,12 @@ fn compress_lower(a: Stacked<'_>) -> (SymbolicSparseColMat<usize>, Vec<f64>, Vec
     let n = a.n;
     let mut diag = vec![0.0; n];
     let mut start = vec![0usize; n + 1];
-    for (i, j, v) in lower_entries(a) {
+    a.for_each_lower(|i, j, v| {
         if i == j {
             diag[i] += v;
         }
         start[j + 1] += 1;
-    }
+    });
     for j in 0..n {
         start[j + 1] += start[j];
     }
@@ -169,10 +183,10 @@ fn compress_lower(a: Stacked<'_>) -> (SymbolicSparseColMat<usize>, Vec<f64>, Vec
     drop(diag);
     let mut pairs = vec![(0usize, 0.0f64); start[n]];
     let mut next = start.clone();
-    for (i, j, v) in lower_entries(a) {
+    a.for_each_lower(|i, j, v| {
         pairs[next[j]] = (i, v);
         next[j] += 1;
-    }
+    });
     drop(next);
     let mut col_ptr = Vec::with_capacity(n + 1);
     let mut row_idx = Vec::new();
