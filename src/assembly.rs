@@ -28,6 +28,10 @@ pub struct System {
     /// stiffness, free × free (shared, not copied, by the factorizations that keep it for
     /// their residuals: [`crate::formulation::rigid_split`])
     pub K: Arc<Triplets>,
+    /// ‖K‖∞ as [`crate::sparse::matrix_norm_inf`] gives it (the row sums of |K|'s triplets),
+    /// the scale of equilibrium residuals; computed once here (a pass over K's triplets that
+    /// the certificate and every factorization's backward error would otherwise repeat)
+    pub K_norm: f64,
     /// stiffness rows of the constrained DOFs, fixed × free
     pub K_fixed: Triplets,
     /// loads on the free DOFs
@@ -274,6 +278,7 @@ impl System {
             }
         }
         System {
+            K_norm: crate::sparse::matrix_norm_inf(&k),
             K: Arc::new(k),
             K_fixed: k_fixed,
             R: r,

@@ -156,7 +156,7 @@ pub fn certify(model: &Model, sys: &System, f: &Fields, unilateral: bool) -> Res
     let atr = sys.A.tmul_vec(&f.r);
     let res: Vec<f64> = (0..kv.len()).map(|i| kv[i] + atr[i] - sys.R[i]).collect();
     let eq = norm_inf(&res);
-    let eq_scale = matrix_norm_inf(&sys.K) * norm_inf(&f.elastic)
+    let eq_scale = sys.K_norm * norm_inf(&f.elastic)
         + norm_inf(&sys.A.tmul_vec(&vec![1.0; sys.A.nrows])).max(matrix_norm_inf(&sys.A)) * r_max
         + norm_inf(&sys.R);
     let residual = eq / eq_scale.max(f64::MIN_POSITIVE);

@@ -281,7 +281,7 @@ impl SplitFactor {
             let anchors = Anchors { n_lead: nf, rows: &anchors, coords: Some(&coords) };
             Factor::Ldlt(Box::new(Ldlt::with_anchors_stacked(s0, anchors, what)?))
         };
-        let base = BaseRows { rows, row_of, active: active.to_vec(), k_norm: matrix_norm_inf(&sys.K) };
+        let base = BaseRows { rows, row_of, active: active.to_vec(), k_norm: sys.K_norm };
         Self::on_set(model, sys, Arc::new(f0), Arc::new(base), None, pins, None)
     }
 
