@@ -155,7 +155,7 @@ fn scene_sizes(scene: &crate::scene::Scene) -> Counts {
     }
 }
 
-/// A lower bound of [`estimate_run`] from the scene alone ([`scene_sizes`]), for the refusal of
+/// A lower bound of [`estimate_run`] from the scene alone (`scene_sizes`), for the refusal of
 /// a scene far over the budget before any large allocation (a 2000 × 2000 mesh's model alone
 /// takes gigabytes). `dense_t`: a half-space scene solved by the dense path (false: the
 /// matrix-free one, [`crate::run`], or another foundation).

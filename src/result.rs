@@ -408,7 +408,7 @@ pub struct VertexGrid {
     /// see `qx`
     pub qy: Vec<f64>,
     /// the foundation is tensionless Winkler springs: the contact indicator is the deflection
-    /// `w` itself (contact exactly where w > 0; [`contour`])
+    /// `w` itself (contact exactly where w > 0; [`crate::post::contour`])
     pub tensionless_winkler: bool,
     /// the foundation is Winkler springs (tensionless or bilateral): the continuum reaction is
     /// `k w`, so a bilateral foundation is in tension exactly where `w < 0` ([`crate::post::contact`])

@@ -74,7 +74,7 @@ use faer::sparse::SparseColMat;
 use faer::Mat;
 
 /// A first active set and first pressures for the outer loop (grid sequencing:
-/// [`crate::run::coarse::predict`]), one entry per contact node.
+/// [`crate::run::coarse::Coarse::predict`]), one entry per contact node.
 #[derive(Debug, Clone, Copy)]
 pub struct Start<'a> {
     /// the first set $C_0$
@@ -404,12 +404,12 @@ fn assemble_u(model: &Model, v: &[f64], alpha: &[f64]) -> Vec<f64> {
 }
 
 /// CG iterations between two replacements of the recursive gradient by the true one, each a
-/// restart of the directions ([`pcg`]). A product of $\tilde P$ is exact only to the
+/// restart of the directions (`pcg`). A product of $\tilde P$ is exact only to the
 /// round-off of $K^+$'s sparse solve, so the recurrences lose conjugacy: on ex32-point-g300 at
 /// n_c = 16129 the last (tight) inner solve took 203 iterations without restarts, 113 / 86 /
 /// 53 / 53 / 49 restarted every 80 / 50 / 15 / 10 / 5 (each restart costs one product more),
 /// and once drifted, with the recursive gradient at 1e-12, to pressures five times the answer.
-const REPLACE_EVERY: usize = 15;
+pub const REPLACE_EVERY: usize = 15;
 
 /// Projected PCG on the set: $\tilde P_{CC}\mathbf r - G_C\boldsymbol\alpha = \mathbf h_C$,
 /// $G_C^\top\mathbf r = \mathbf b$, from `r` (made feasible first; zero off the set). Returns

@@ -20,7 +20,7 @@
 //!   $\mathbf g$ and the reaction $\mathbf r$, order $n_c$.
 //!
 //! [`kind::Formulation`] is the choice among them as a type (order, matrix class, variable
-//! blocks, build and solve); [`polish`] recomputes an LCP's fields on its contact set.
+//! blocks, build and solve); [`polish`](mod@polish) recomputes an LCP's fields on its contact set.
 //! docs/method/formulations.md derives each one.
 
 pub mod active_set;

@@ -415,7 +415,7 @@ impl SplitFactor {
     }
 
     /// The system on the contact set `active` without a new factorization: the base factor of
-    /// `self` bordered by the nodes added to and removed from its set ([`Border`]), the columns
+    /// `self` bordered by the nodes added to and removed from its set (`Border`), the columns
     /// $S_0^{-1}Z$ taken from `cache` or solved for (one block solve of the new ones).
     /// Exact up to round-off (the solves are refined and certified as every other); fails only
     /// when the bordered system is singular to working precision, and then the set must be

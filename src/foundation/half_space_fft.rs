@@ -160,7 +160,7 @@ impl FftFlexibility {
 
     /// The preconditioner $B \approx T^{-1}$: $B = \frac1c D_m U^\top (E\,C^{-1}E^\top) U D_m$
     /// with $U$ the unfolding to the full plate, $E$ the zero padding, $C$ the circulant of
-    /// [`Self::circulant_inverse`], $D_m$ the mirror multiplicities and $c$ the copies —
+    /// `circulant_inverse`, $D_m$ the mirror multiplicities and $c$ the copies —
     /// symmetric positive definite (the Strang/Chan circulant preconditioner of a two-level
     /// Toeplitz matrix, Chan & Ng 1996, here for the Galerkin half-space operator).
     pub fn precondition(&self, v: &[f64]) -> Vec<f64> {

@@ -24,7 +24,7 @@
 //! product is fused into the update loop, so a pivot is one pass over $B^{-1}$ ($\approx 4n^2$
 //! flops) and allocates nothing. After a start block the lexicographic rule reads the rows of
 //! $B^{-1}B_0$ instead; each pivot records its row operation on them (2n numbers) and a row
-//! replays the operations it missed when read ([`LexRows`]: the same values bit for bit, at a
+//! replays the operations it missed when read (`LexRows`: the same values bit for bit, at a
 //! fraction of a second pass; Table 1 by formulation 1, 79 pivots of order 632: 0.84× the
 //! whole run).
 //!

@@ -160,7 +160,7 @@ pub(super) fn load_marker(s: &mut String, x: f64, y: f64) {
 
 /// The contact map of a run: plate to scale, contact region filled, boundary stroked, load
 /// points marked, legend and contact fraction. Drawn from `r.grid` when it is valid (region and
-/// fraction from [`super::contour`]), else from `r.summary.contact_boundary` and
+/// fraction from [`crate::post::contour`]), else from `r.summary.contact_boundary` and
 /// `r.summary.contact_fraction`. The plate is `r.plate`, or the grid's extent when `r.plate` is
 /// not set; it is assumed centred on the origin.
 pub fn contact_map_svg(r: &RunResult) -> String {
