@@ -21,7 +21,11 @@
 //!
 //! **Ordering.** The engine's saddle matrices are ordered by nested dissection of the plate mesh
 //! ([`nested_dissection`], George 1973), each contact row right after its node's DOFs
-//! ([`Ldlt::with_anchors`]); AMD remains for matrices without node positions.
+//! ([`Ldlt::with_anchors`]); AMD remains for matrices without node positions. The dissection
+//! needs only the plate block's graph, which it reads from the uncompressed entries on a second
+//! thread while the matrix is compressed (the duplicates do not change a separator, so the
+//! ordering is the one of the compressed graph: bilateral ex33 100², the same result JSON,
+//! 0.96× wall and 415 against 443 MiB peak, 8 pairs).
 //!
 //! **Parts, not copies.** A matrix can be given in parts ([`Stacked`]: the saddle matrix reads K
 //! in place, never copied), compressed once into its lower triangle. [`Pattern`] is the
@@ -246,13 +250,33 @@ impl Ldlt {
     }
 
     fn ordered(a: Stacked<'_>, anchors: Option<Anchors<'_>>, what: &str) -> Result<Self, Error> {
-        let (lower, values, d) = compress_lower(a);
         let fail = |e: faer::sparse::FaerError| {
             Error::Numerical(format!("{what}: symbolic factorization failed: {e:?}"))
         };
-        let perm = match anchors {
-            Some(anchors) => Some(anchored_ordering(lower.as_ref(), anchors).map_err(fail)?),
-            None => None,
+        let (lower, values, d, perm) = match anchors {
+            Some(anchors @ Anchors { coords: Some(coords), .. }) => {
+                // nested dissection reads only the plate block's graph, which the stream holds
+                // as it is: it runs on a second thread while the stream is compressed
+                let (compressed, lead) = std::thread::scope(|s| {
+                    let nd = s.spawn(|| lead_dissection(a, anchors.n_lead, coords));
+                    let compressed = compress_lower(a);
+                    (compressed, nd.join())
+                });
+                let (lower, values, d) = compressed;
+                let lead =
+                    lead.map_err(|_| Error::Numerical(format!("{what}: the ordering thread failed")))?;
+                let perm = place_trailing(lead, anchors, a.n);
+                (lower, values, d, Some(perm))
+            }
+            Some(anchors) => {
+                let (lower, values, d) = compress_lower(a);
+                let perm = anchored_ordering(lower.as_ref(), anchors).map_err(fail)?;
+                (lower, values, d, Some(perm))
+            }
+            None => {
+                let (lower, values, d) = compress_lower(a);
+                (lower, values, d, None)
+            }
         };
         let ordering = match &perm {
             Some((fwd, inv)) => SymmetricOrdering::Custom(faer::perm::PermRef::new_checked(fwd, inv, a.n)),
@@ -350,9 +374,36 @@ fn anchored_ordering(
     lower: SymbolicSparseColMatRef<'_, usize>,
     anchors: Anchors<'_>,
 ) -> Result<(Vec<usize>, Vec<usize>), faer::sparse::FaerError> {
-    let n = lower.nrows();
+    let lead = lead_ordering(lower, anchors.n_lead, anchors.coords)?;
+    Ok(place_trailing(lead, anchors, lower.nrows()))
+}
+
+/// Nested dissection of the leading block read from the stream itself (its entries with
+/// $i > j$, both below `n_lead`: the same graph as the compressed matrix's, with the
+/// duplicates that the dissection ignores), as (forward, inverse).
+fn lead_dissection(a: Stacked<'_>, n_lead: usize, coords: &[[f64; 2]]) -> (Vec<usize>, Vec<usize>) {
+    let graph = nested_dissection::Graph::from_visitor(n_lead, |f| {
+        a.for_each_lower(|i, j, _| {
+            if i < n_lead && i > j {
+                f(i, j)
+            }
+        })
+    });
+    let fwd = nested_dissection::order(&graph, &coords[..n_lead]);
+    let mut inv = vec![0usize; n_lead];
+    fwd.iter().enumerate().for_each(|(p, &v)| inv[v] = p);
+    (fwd, inv)
+}
+
+/// The whole permutation from the leading block's (forward, inverse): each trailing row right
+/// after the latest of its anchors ([`Ldlt::with_anchors`]).
+fn place_trailing(
+    lead: (Vec<usize>, Vec<usize>),
+    anchors: Anchors<'_>,
+    n: usize,
+) -> (Vec<usize>, Vec<usize>) {
     let n_lead = anchors.n_lead;
-    let (fwd, inv) = lead_ordering(lower, n_lead, anchors.coords)?;
+    let (fwd, inv) = lead;
     // trailing row k goes right after the latest position of its anchors (first, if none)
     let mut after: Vec<Vec<usize>> = vec![Vec::new(); n_lead + 1];
     for (k, group) in anchors.rows.iter().enumerate() {
@@ -373,7 +424,7 @@ fn anchored_ordering(
     for (p, &r) in order.iter().enumerate() {
         inverse[r] = p;
     }
-    Ok((order, inverse))
+    (order, inverse)
 }
 
 /// The fill-reducing ordering of the leading $n_\ell\times n_\ell$ block (forward, inverse):

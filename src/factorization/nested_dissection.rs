@@ -35,27 +35,33 @@ impl Graph {
     /// Graph of the structural nonzeros (i, j), i ≠ j, both < n, symmetrized; duplicates kept
     /// (they do not change the separators).
     pub fn from_entries(n: usize, entries: impl Iterator<Item = (usize, usize)> + Clone) -> Self {
+        Self::from_visitor(n, |f| entries.clone().for_each(|(i, j)| f(i, j)))
+    }
+
+    /// [`Graph::from_entries`] of the entries that `visit` hands to its argument (it is called
+    /// twice and must hand over the same entries both times).
+    pub fn from_visitor(n: usize, visit: impl Fn(&mut dyn FnMut(usize, usize))) -> Self {
         let mut deg = vec![0usize; n + 1];
-        for (i, j) in entries.clone() {
+        visit(&mut |i, j| {
             if i != j && i < n && j < n {
                 deg[i] += 1;
                 deg[j] += 1;
             }
-        }
+        });
         let mut ptr = vec![0usize; n + 1];
         for v in 0..n {
             ptr[v + 1] = ptr[v] + deg[v];
         }
         let mut fill = ptr.clone();
         let mut adj = vec![0usize; ptr[n]];
-        for (i, j) in entries {
+        visit(&mut |i, j| {
             if i != j && i < n && j < n {
                 adj[fill[i]] = j;
                 fill[i] += 1;
                 adj[fill[j]] = i;
                 fill[j] += 1;
             }
-        }
+        });
         Graph { ptr, adj }
     }
 
