@@ -257,10 +257,16 @@ impl Ldlt {
             Some(anchors @ Anchors { coords: Some(coords), .. }) => {
                 // nested dissection reads only the plate block's graph, which the stream holds
                 // as it is: it runs on a second thread while the stream is compressed
+                // (where no thread can be started, one after the other)
+                let dissect = || lead_dissection(a, anchors.n_lead, coords);
                 let (compressed, lead) = std::thread::scope(|s| {
-                    let nd = s.spawn(|| lead_dissection(a, anchors.n_lead, coords));
-                    let compressed = compress_lower(a);
-                    (compressed, nd.join())
+                    match std::thread::Builder::new().name("dissection".into()).spawn_scoped(s, dissect) {
+                        Ok(nd) => {
+                            let compressed = compress_lower(a);
+                            (compressed, nd.join())
+                        }
+                        Err(_) => (compress_lower(a), Ok(dissect())),
+                    }
                 });
                 let (lower, values, d) = compressed;
                 let lead =
