@@ -45,12 +45,20 @@ pub struct Estimate {
     pub factorization: u64,
     /// dense LCP of the chosen formulation (0 when no LCP is needed)
     pub lcp: u64,
+    /// the process itself before any of it ([`PROCESS_BYTES`])
+    pub process: u64,
 }
 
+/// The resident memory of the process before the analysis allocates anything (the binary, the
+/// standard library's and the allocator's buffers, the main thread's stack): Table 1 by
+/// formulation 3 peaks at 7.6 MiB in all, formulation 2 at 8.4 MiB, the embedded default scene
+/// at 12 MiB; so 8 MiB. Without it the estimate of the default scene was half its peak.
+pub const PROCESS_BYTES: u64 = 8 << 20;
+
 impl Estimate {
-    /// Sum of the three stages.
+    /// Sum of the stages and the process.
     pub fn total(&self) -> u64 {
-        self.assembly + self.factorization + self.lcp
+        self.assembly + self.factorization + self.lcp + self.process
     }
 }
 
@@ -105,7 +113,7 @@ pub fn estimate_counts(c: &Counts, dense_t: bool, factors: u64) -> Estimate {
         assembly += nc * nc * (8 + 24 + 16);
         factorization += factors * nc * nc * 16;
     }
-    Estimate { assembly, factorization, lcp: 0 }
+    Estimate { assembly, factorization, lcp: 0, process: PROCESS_BYTES }
 }
 
 /// Estimate the assembly and one factorization of a model ([`estimate_counts`]).
@@ -173,10 +181,19 @@ pub fn scene_counts(scene: &crate::scene::Scene) -> (u64, u64) {
     (c.dofs, c.contact_nodes)
 }
 
-/// Dense LCP of order `n` with `extra` further dense entries (condensation blocks).
+/// Dense LCP of order `n` with `extra` further dense entries (condensation blocks): M, its
+/// equilibrated copy and the solver's n × n array, 8 bytes each (block principal pivoting's
+/// factorization of a principal block; Lemke holds more: [`lemke_bytes`]).
 pub fn lcp_bytes(n: usize, extra: usize) -> u64 {
     let n = n as u64;
     3 * n * n * 8 + extra as u64 * 8
+}
+
+/// [`lcp_bytes`] for Lemke's method: six n × n arrays — M, its equilibrated copy, the tableau,
+/// the lexicographic rows after a start block with their record, a refactorization's or the
+/// final block's LU (Table 1 by formulation 1, order 632: 18 MiB above the process, 5.6 n² · 8).
+pub fn lemke_bytes(n: usize, extra: usize) -> u64 {
+    lcp_bytes(n, extra) + 3 * (n as u64).pow(2) * 8
 }
 
 /// Refuse when an estimate exceeds the budget.

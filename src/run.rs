@@ -433,6 +433,17 @@ pub fn analyse_on(scene: &Scene, options: &Options, path: HalfSpacePath) -> Resu
         }
     };
     seconds.total = t0.elapsed().as_secs_f64();
+    // the dense LCP that answered, in the estimate reported (the budget was checked for it
+    // before it was built: `solve_with_fallback`)
+    let mut est = est;
+    if let (Some(f), Some(o)) = (formulation, &outcome) {
+        let nc = system.weights.len();
+        let (order, extra) = (f.order(&model, nc), f.build_workspace(&model, nc));
+        est.lcp = match o.solution.as_ref().map(|s| s.solver) {
+            Some(SolverKind::Lemke) => crate::resources::lemke_bytes(order, extra),
+            _ => crate::resources::lcp_bytes(order, extra),
+        };
+    }
     Ok(Analysis {
         model,
         system,
