@@ -578,7 +578,8 @@ fn solve_with_fallback(
     let mut certificate_failed = false;
     for (k, &f) in formulations.iter().enumerate() {
         let order = f.order(model, nc);
-        let need = est.factorization + crate::resources::lcp_bytes(order, f.build_workspace(model, nc));
+        // Lemke's holding: every solver chain below can end in Lemke
+        let need = est.factorization + crate::resources::lemke_bytes(order, f.build_workspace(model, nc));
         if k == 0 {
             crate::resources::check(
                 &format!("the dense LCP of {f} (order {order})"),
