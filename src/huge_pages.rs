@@ -105,3 +105,40 @@ unsafe impl GlobalAlloc for HugePages {
         p
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::{HugePages, THRESHOLD};
+    use std::alloc::{GlobalAlloc, Layout};
+
+    /// GOAL: the allocator is the system's with advice only: a block above the threshold keeps
+    /// what is written to it through a growing `realloc`, a zeroed block is zero, and small
+    /// blocks pass through (the unsafe forwarding is exercised directly, not as the test
+    /// binary's global allocator).
+    #[test]
+    fn large_blocks_behave_as_the_system_allocators() {
+        let a = HugePages;
+        let n = 2 * THRESHOLD;
+        unsafe {
+            let layout = Layout::from_size_align(n, 8).unwrap();
+            let p = a.alloc(layout);
+            assert!(!p.is_null());
+            for k in (0..n).step_by(4096) {
+                *p.add(k) = (k / 4096 % 251) as u8;
+            }
+            let q = a.realloc(p, layout, 2 * n);
+            assert!(!q.is_null());
+            assert!((0..n).step_by(4096).all(|k| *q.add(k) == (k / 4096 % 251) as u8));
+            a.dealloc(q, Layout::from_size_align(2 * n, 8).unwrap());
+
+            let z = a.alloc_zeroed(layout);
+            assert!(!z.is_null() && (0..n).step_by(997).all(|k| *z.add(k) == 0));
+            a.dealloc(z, layout);
+
+            let small = Layout::from_size_align(64, 8).unwrap();
+            let s = a.alloc(small);
+            assert!(!s.is_null());
+            a.dealloc(s, small);
+        }
+    }
+}
