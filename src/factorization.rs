@@ -254,30 +254,10 @@ impl Ldlt {
             Error::Numerical(format!("{what}: symbolic factorization failed: {e:?}"))
         };
         let (lower, values, d, perm) = match anchors {
-            Some(anchors @ Anchors { coords: Some(coords), .. }) => {
-                // nested dissection reads only the plate block's graph, which the stream holds
-                // as it is: it runs on a second thread while the stream is compressed
-                // (where no thread can be started, one after the other)
-                let dissect = || lead_dissection(a, anchors.n_lead, coords);
-                let (compressed, lead) = std::thread::scope(|s| {
-                    match std::thread::Builder::new().name("dissection".into()).spawn_scoped(s, dissect) {
-                        Ok(nd) => {
-                            let compressed = compress_lower(a);
-                            (compressed, nd.join())
-                        }
-                        Err(_) => (compress_lower(a), Ok(dissect())),
-                    }
-                });
-                let (lower, values, d) = compressed;
-                let lead =
-                    lead.map_err(|_| Error::Numerical(format!("{what}: the ordering thread failed")))?;
-                let perm = place_trailing(lead, anchors, a.n);
-                (lower, values, d, Some(perm))
-            }
             Some(anchors) => {
-                let (lower, values, d) = compress_lower(a);
-                let perm = anchored_ordering(lower.as_ref(), anchors).map_err(fail)?;
-                (lower, values, d, Some(perm))
+                let (lower, values, d, lead) =
+                    compress_and_order_lead(a, anchors.n_lead, anchors.coords, what)?;
+                (lower, values, d, Some(place_trailing(lead, anchors, a.n)))
             }
             None => {
                 let (lower, values, d) = compress_lower(a);
@@ -361,29 +341,6 @@ impl Ldlt {
     }
 }
 
-/// The structural entries $(i, j)$, $i > j$, of the leading $n_\ell \times n_\ell$ block of a
-/// compressed lower triangle (rows sorted within each column).
-fn lead_edges(
-    lower: SymbolicSparseColMatRef<'_, usize>,
-    n_lead: usize,
-) -> impl Iterator<Item = (usize, usize)> + Clone + '_ {
-    let (cp, ri) = (lower.col_ptr(), lower.row_idx());
-    (0..n_lead).flat_map(move |j| {
-        let col = &ri[cp[j]..cp[j + 1]];
-        col[..col.partition_point(|&i| i < n_lead)].iter().filter(move |&&i| i > j).map(move |&i| (i, j))
-    })
-}
-
-/// The permutation of [`Ldlt::with_anchors`] (forward, inverse), from the compressed lower
-/// triangle of the matrix.
-fn anchored_ordering(
-    lower: SymbolicSparseColMatRef<'_, usize>,
-    anchors: Anchors<'_>,
-) -> Result<(Vec<usize>, Vec<usize>), faer::sparse::FaerError> {
-    let lead = lead_ordering(lower, anchors.n_lead, anchors.coords)?;
-    Ok(place_trailing(lead, anchors, lower.nrows()))
-}
-
 /// Nested dissection of the leading block read from the stream itself (its entries with
 /// $i > j$, both below `n_lead`: the same graph as the compressed matrix's, with the
 /// duplicates that the dissection ignores), as (forward, inverse).
@@ -396,9 +353,48 @@ fn lead_dissection(a: Stacked<'_>, n_lead: usize, coords: &[[f64; 2]]) -> (Vec<u
         })
     });
     let fwd = nested_dissection::order(&graph, &coords[..n_lead]);
-    let mut inv = vec![0usize; n_lead];
-    fwd.iter().enumerate().for_each(|(p, &v)| inv[v] = p);
+    let inv = inverse(&fwd);
     (fwd, inv)
+}
+
+/// The inverse of a permutation given as position → row.
+fn inverse(fwd: &[usize]) -> Vec<usize> {
+    let mut inv = vec![0usize; fwd.len()];
+    fwd.iter().enumerate().for_each(|(p, &r)| inv[r] = p);
+    inv
+}
+
+/// `a` compressed ([`compress_lower`]) and its leading $n_\ell\times n_\ell$ block ordered
+/// for fill, (forward, inverse): nested dissection with the rows' positions — on a second
+/// thread while the stream is compressed, from the stream's own entries (the duplicates
+/// change no separator, so the ordering is that of the compressed graph), the two one after the
+/// other where no thread can be started — else AMD on the compressed block.
+#[allow(clippy::type_complexity)]
+fn compress_and_order_lead(
+    a: Stacked<'_>,
+    n_lead: usize,
+    coords: Option<&[[f64; 2]]>,
+    what: &str,
+) -> Result<(SymbolicSparseColMat<usize>, Vec<f64>, Vec<f64>, (Vec<usize>, Vec<usize>)), Error> {
+    let Some(coords) = coords else {
+        let (lower, values, d) = compress_lower(a);
+        let lead = amd_lead(lower.as_ref(), n_lead)
+            .map_err(|e| Error::Numerical(format!("{what}: symbolic factorization failed: {e:?}")))?;
+        return Ok((lower, values, d, lead));
+    };
+    let dissect = || lead_dissection(a, n_lead, coords);
+    let (compressed, lead) = std::thread::scope(|s| {
+        match std::thread::Builder::new().name("dissection".into()).spawn_scoped(s, dissect) {
+            Ok(nd) => {
+                let compressed = compress_lower(a);
+                (compressed, nd.join())
+            }
+            Err(_) => (compress_lower(a), Ok(dissect())),
+        }
+    });
+    let (lower, values, d) = compressed;
+    let lead = lead.map_err(|_| Error::Numerical(format!("{what}: the ordering thread failed")))?;
+    Ok((lower, values, d, lead))
 }
 
 /// The whole permutation from the leading block's (forward, inverse): each trailing row right
@@ -426,30 +422,8 @@ fn place_trailing(
     let mut placed = vec![false; n];
     order.iter().for_each(|&r| placed[r] = true);
     order.extend((0..n).filter(|&r| !placed[r]));
-    let mut inverse = vec![0usize; n];
-    for (p, &r) in order.iter().enumerate() {
-        inverse[r] = p;
-    }
-    (order, inverse)
-}
-
-/// The fill-reducing ordering of the leading $n_\ell\times n_\ell$ block (forward, inverse):
-/// nested dissection with the rows' positions, else AMD.
-fn lead_ordering(
-    lower: SymbolicSparseColMatRef<'_, usize>,
-    n_lead: usize,
-    coords: Option<&[[f64; 2]]>,
-) -> Result<(Vec<usize>, Vec<usize>), faer::sparse::FaerError> {
-    match coords {
-        Some(coords) => {
-            let graph = nested_dissection::Graph::from_entries(n_lead, lead_edges(lower, n_lead));
-            let fwd = nested_dissection::order(&graph, &coords[..n_lead]);
-            let mut inv = vec![0usize; n_lead];
-            fwd.iter().enumerate().for_each(|(p, &v)| inv[v] = p);
-            Ok((fwd, inv))
-        }
-        None => amd_lead(lower, n_lead),
-    }
+    let inv = inverse(&order);
+    (order, inv)
 }
 
 /// The Schur complement of the leading block of a symmetric quasi-definite matrix,
@@ -481,14 +455,12 @@ pub fn schur_complement(
     use faer::sparse::linalg::SupernodalThreshold;
     let n = a.n;
     let nt = n - n_lead;
-    let (lower, values, d) = compress_lower(a);
+    let (lower, values, d, (mut fwd, _)) = compress_and_order_lead(a, n_lead, coords, what)?;
     let fail = |e: faer::sparse::FaerError| {
         Error::Numerical(format!("{what}: symbolic factorization failed: {e:?}"))
     };
-    let (mut fwd, _) = lead_ordering(lower.as_ref(), n_lead, coords).map_err(fail)?;
     fwd.extend(n_lead..n);
-    let mut inv = vec![0usize; n];
-    fwd.iter().enumerate().for_each(|(p, &r)| inv[r] = p);
+    let inv = inverse(&fwd);
     let params = CholeskySymbolicParams {
         supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SUPERNODAL,
         ..Default::default()

@@ -113,17 +113,11 @@ impl PinnedInverse {
         }
         x
     }
-    /// X · b, with one step of iterative refinement.
+    /// X · b = Π X_pin Π b, with one step of iterative refinement.
     pub fn apply(&self, b: &[f64]) -> Vec<f64> {
         let mut rhs = b.to_vec();
         self.project(&mut rhs);
-        for &p in &self.pins {
-            rhs[p] = 0.0;
-        }
-        let mut x = self.factor.solve_refined(&self.matrix, &rhs);
-        for &p in &self.pins {
-            x[p] = 0.0;
-        }
+        let mut x = self.pinned(&rhs);
         self.project(&mut x);
         x
     }
