@@ -45,8 +45,6 @@ pub struct Estimate {
     pub factorization: u64,
     /// dense LCP of the chosen formulation (0 when no LCP is needed)
     pub lcp: u64,
-    /// the process itself before any of it ([`PROCESS_BYTES`])
-    pub process: u64,
 }
 
 /// The resident memory of the process before the analysis allocates anything (the binary, the
@@ -56,9 +54,9 @@ pub struct Estimate {
 pub const PROCESS_BYTES: u64 = 8 << 20;
 
 impl Estimate {
-    /// Sum of the stages and the process.
+    /// Sum of the stages and the process itself ([`PROCESS_BYTES`]).
     pub fn total(&self) -> u64 {
-        self.assembly + self.factorization + self.lcp + self.process
+        self.assembly + self.factorization + self.lcp + PROCESS_BYTES
     }
 }
 
@@ -113,7 +111,7 @@ pub fn estimate_counts(c: &Counts, dense_t: bool, factors: u64) -> Estimate {
         assembly += nc * nc * (8 + 24 + 16);
         factorization += factors * nc * nc * 16;
     }
-    Estimate { assembly, factorization, lcp: 0, process: PROCESS_BYTES }
+    Estimate { assembly, factorization, lcp: 0 }
 }
 
 /// Estimate the assembly and one factorization of a model ([`estimate_counts`]).

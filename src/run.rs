@@ -57,7 +57,8 @@ pub struct Analysis {
     pub seconds: Seconds,
     /// the sparse active-set solver's record, when it ran (its answer, or the hand-over)
     pub active_set: Option<formulation::active_set::Info>,
-    /// the memory estimate the run was admitted with ([`crate::resources`])
+    /// the memory estimate the run was admitted with, and the dense LCP that answered
+    /// ([`crate::resources`])
     pub estimate: crate::resources::Estimate,
     /// what the matrix-free half-space solver did, when it solved the scene
     pub matrix_free: Option<matrix_free::Info>,

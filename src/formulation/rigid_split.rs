@@ -126,8 +126,6 @@ struct BaseRows {
     row_of: Vec<Option<usize>>,
     /// the base set
     active: Vec<bool>,
-    /// ‖K‖∞ of the system
-    k_norm: f64,
 }
 
 /// The bordered system of a contact set $C'$ obtained from the base set $C$ by adding the
@@ -281,7 +279,7 @@ impl SplitFactor {
             let anchors = Anchors { n_lead: nf, rows: &anchors, coords: Some(&coords) };
             Factor::Ldlt(Box::new(Ldlt::with_anchors_stacked(s0, anchors, what)?))
         };
-        let base = BaseRows { rows, row_of, active: active.to_vec(), k_norm: sys.K_norm };
+        let base = BaseRows { rows, row_of, active: active.to_vec() };
         Self::on_set(model, sys, Arc::new(f0), Arc::new(base), None, pins, None)
     }
 
@@ -332,7 +330,7 @@ impl SplitFactor {
         a.entries.iter().for_each(|&(_, j, v)| col_sums[j] += v.abs());
         let g = (0..na).map(|i| G.iter().map(|g| g[i].abs()).sum::<f64>()).fold(0.0, f64::max);
         let norms = Norms {
-            k: base.k_norm,
+            k: sys.K_norm,
             a: matrix_norm_inf(&a),
             at: norm_inf(&col_sums),
             t: matrix_norm_inf(&t),
