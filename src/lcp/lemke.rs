@@ -420,9 +420,7 @@ struct RowOp {
 
 impl LexRows {
     fn identity(n: usize) -> LexRows {
-        let mut rows = vec![0.0; n * n];
-        (0..n).for_each(|i| rows[i * n + i] = 1.0);
-        LexRows { n, rows, version: vec![0; n], ops: Vec::new(), base: 0 }
+        LexRows { n, rows: identity(n), version: vec![0; n], ops: Vec::new(), base: 0 }
     }
 
     fn now(&self) -> usize {
@@ -470,10 +468,7 @@ impl LexRows {
 impl<'a> Tableau<'a> {
     fn new(mt: &'a Mat<f64>, qt: &'a [f64], d: Vec<f64>) -> Tableau<'a> {
         let n = qt.len();
-        let mut u = vec![0.0; n * n];
-        for i in 0..n {
-            u[i * n + i] = 1.0;
-        }
+        let u = identity(n);
         Tableau {
             n,
             mt,
@@ -933,6 +928,13 @@ fn ray_diagnosis(ray: &Ray, pivots: usize, z0: f64) -> String {
     }
 }
 
+/// The n × n identity, row-major.
+fn identity(n: usize) -> Vec<f64> {
+    let mut a = vec![0.0; n * n];
+    (0..n).for_each(|i| a[i * n + i] = 1.0);
+    a
+}
+
 #[inline]
 fn dot(a: &[f64], b: &[f64]) -> f64 {
     let mut acc = [0.0_f64; 4];
@@ -998,8 +1000,7 @@ mod tests {
             ((seed >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
         };
         let mut lazy = LexRows::identity(n);
-        let mut eager = vec![0.0; n * n];
-        (0..n).for_each(|i| eager[i * n + i] = 1.0);
+        let mut eager = super::identity(n);
         for step in 0..40 {
             let r = ((next() + 1.0) * 0.5 * n as f64) as usize % n;
             let mut c: Vec<f64> = (0..n).map(|_| next()).collect();
