@@ -53,16 +53,13 @@ pub(crate) fn solve(lcp: &Lcp, settings: &Settings) -> Solution {
     let n = lcp.n();
     let scaling =
         if settings.equilibrate { Scaling::equilibrate(&lcp.m, &lcp.q) } else { Scaling::identity(n) };
-    let mt = scaling.scale_matrix(&lcp.m);
+    let mt = scaling.view(&lcp.m);
     let qt = scaling.scale_q(&lcp.q);
     let symmetric = lcp.is_symmetric();
     let cap = settings.bpp_cap(n);
     let feas_tol = 1e-2 * settings.tol_accept;
     let nq = norm_inf(&qt);
-    let nm = (0..n)
-        .map(|i| (0..n).map(|j| mt[(i, j)].abs()).sum::<f64>())
-        .fold(0.0, f64::max)
-        .max(f64::MIN_POSITIVE);
+    let nm = mt.norm_inf().max(f64::MIN_POSITIVE);
 
     let mut basis = vec![Basic::W; n];
     let mut best = usize::MAX;
@@ -90,7 +87,7 @@ pub(crate) fn solve(lcp: &Lcp, settings: &Settings) -> Solution {
         )
     };
     loop {
-        let p = principal::point(lcp, &mt, &qt, &scaling, &basis, symmetric);
+        let p = principal::point(lcp, mt, &qt, &scaling, &basis, symmetric);
         if p.singular() {
             let why = format!(
                 "singular principal block after {iterations} block exchanges (pivot ratio \

@@ -58,17 +58,17 @@ pub fn enumerate(lcp: &Lcp, tol: f64) -> Result<Enumeration, LcpError> {
         return Err(LcpError::Settings(format!("enumeration is limited to n ≤ {MAX_N} (n = {n})")));
     }
     let scaling = Scaling::equilibrate(&lcp.m, &lcp.q);
-    let mt = scaling.scale_matrix(&lcp.m);
+    let mt = scaling.view(&lcp.m);
     let qt = scaling.scale_q(&lcp.q);
     let symmetric = lcp.is_symmetric();
     let nq = norm_inf(&qt);
-    let nm = (0..n).map(|i| (0..n).map(|j| mt[(i, j)].abs()).sum::<f64>()).fold(0.0, f64::max);
+    let nm = mt.norm_inf();
     let mut solutions: Vec<Enumerated> = Vec::new();
     let mut singular = 0;
     for mask in 0u32..(1u32 << n) {
         let basis: Vec<Basic> =
             (0..n).map(|i| if mask >> i & 1 == 1 { Basic::Z } else { Basic::W }).collect();
-        let p = principal::point(lcp, &mt, &qt, &scaling, &basis, symmetric);
+        let p = principal::point(lcp, mt, &qt, &scaling, &basis, symmetric);
         if p.singular() {
             singular += 1;
             continue;

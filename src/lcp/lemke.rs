@@ -55,7 +55,7 @@
 //! are still infeasible beyond it, the path is lost: breakdown.
 
 use super::principal;
-use super::{Basic, Info, Lcp, Ray, Scaling, Settings, Solution, SolverKind, Status, Var};
+use super::{Basic, Info, Lcp, Ray, Scaled, Scaling, Settings, Solution, SolverKind, Status, Var};
 use crate::sparse::norm_inf;
 use faer::linalg::solvers::{DenseSolveCore, Solve};
 use faer::{Mat, Side};
@@ -114,7 +114,7 @@ pub(crate) fn solve(lcp: &Lcp, settings: &Settings) -> Solution {
     }
     let scaling =
         if settings.equilibrate { Scaling::equilibrate(&lcp.m, &lcp.q) } else { Scaling::identity(n) };
-    let mt = scaling.scale_matrix(&lcp.m);
+    let mt = scaling.view(&lcp.m);
     let qt = scaling.scale_q(&lcp.q);
     let mut d = match &settings.covering {
         None => vec![1.0; n],
@@ -123,7 +123,7 @@ pub(crate) fn solve(lcp: &Lcp, settings: &Settings) -> Solution {
     let dmax = norm_inf(&d);
     d.iter_mut().for_each(|v| *v /= dmax);
 
-    let mut t = Tableau::new(&mt, &qt, d);
+    let mut t = Tableau::new(mt, &qt, d);
     // the mixed-LCP start: the caller's block of z pivoted in at once (a principal pivot)
     let started = match &settings.start {
         Some(block) if settings.covering.is_none() => t.start_block(block),
@@ -216,8 +216,8 @@ pub(crate) fn solve(lcp: &Lcp, settings: &Settings) -> Solution {
                     ));
                 }
                 t.column(entering);
-            } else if let Some(Var::W(j)) = next {
-                t.gather_column(j);
+            } else if let Some(w @ Var::W(_)) = next {
+                t.column(w);
             }
         }
     };
@@ -261,7 +261,7 @@ pub(crate) fn solve(lcp: &Lcp, settings: &Settings) -> Solution {
     match ending {
         Ending::Solved => {
             let basis = t.complementary_basis();
-            let p = principal::point(lcp, &mt, &qt, &scaling, &basis, lcp.is_symmetric());
+            let p = principal::point(lcp, mt, &qt, &scaling, &basis, lcp.is_symmetric());
             let (claimed, diagnosis) = if p.singular() {
                 (
                     Status::NumericalBreakdown,
@@ -356,16 +356,28 @@ enum Ending {
     Breakdown(String),
 }
 
-/// The dense tableau: `B⁻¹` row-major, the basic values, the basis.
+/// The tableau: `B⁻¹` by its columns that are not unit columns, the basic values, the basis.
+///
+/// Column $k$ of $B^{-1}$ is $e_k$ until row $k$ is a pivot row (or a start block or a
+/// refactorization writes it): a pivot on row $r$ adds the multiple $-c/c_r$ of row $r$ to
+/// the others, and row $r$ is zero outside the columns already written and its own. So only
+/// the *active* columns are stored, each contiguous, and a pivot costs one pass over them
+/// ($n \times$ their count, not $n^2$): after Table 1's start block of 315 columns, 79 pivots
+/// reach 394 of 632. The entries kept are the eager tableau's, bit for bit (the same
+/// products and differences); only the entering column's sums run in another order.
 struct Tableau<'a> {
     n: usize,
     /// scaled M
-    mt: &'a Mat<f64>,
+    mt: Scaled<'a>,
     qt: &'a [f64],
     /// scaled covering vector
     d: Vec<f64>,
-    /// `B⁻¹`, row-major `n × n`
-    u: Vec<f64>,
+    /// the active columns of `B⁻¹`, `n` entries each, in the order of `active`
+    cols: Vec<f64>,
+    /// the column index of each stored column
+    active: Vec<usize>,
+    /// the storage slot of column k, or `NONE` (column k of `B⁻¹` is `e_k`)
+    slot: Vec<usize>,
     /// basic values `B⁻¹ q̃`
     b: Vec<f64>,
     /// basic variable of each row
@@ -376,10 +388,11 @@ struct Tableau<'a> {
     c: Vec<f64>,
     /// next entering column, computed during the pivot
     c_next: Vec<f64>,
-    /// scratch: the new pivot row
-    prow: Vec<f64>,
     /// scratch: a column of `M̃` (contiguous)
     mcol: Vec<f64>,
+    /// scratch: two rows of `B⁻¹` for the lexicographic rule of the plain start
+    lex_a: Vec<f64>,
+    lex_b: Vec<f64>,
     /// the start block F ([`Tableau::start_block`]; empty: the basis {w}); `in_start[j]`:
     /// j ∈ F, so column j of the start basis B₀ is −M̃_{:,j} instead of e_j
     start: Vec<usize>,
@@ -466,27 +479,65 @@ impl LexRows {
 }
 
 impl<'a> Tableau<'a> {
-    fn new(mt: &'a Mat<f64>, qt: &'a [f64], d: Vec<f64>) -> Tableau<'a> {
+    fn new(mt: Scaled<'a>, qt: &'a [f64], d: Vec<f64>) -> Tableau<'a> {
         let n = qt.len();
-        let u = identity(n);
         Tableau {
             n,
             mt,
             qt,
             d,
-            u,
+            // reserved, not touched: only the columns that become active are written
+            cols: Vec::with_capacity(n * n),
+            active: Vec::new(),
+            slot: vec![NONE; n],
             b: qt.to_vec(),
             basis: (0..n).map(Var::W).collect(),
             row_of_z: vec![NONE; n],
             row_z0: NONE,
             c: vec![0.0; n],
             c_next: vec![0.0; n],
-            prow: vec![0.0; n],
             mcol: vec![0.0; n],
+            lex_a: Vec::new(),
+            lex_b: Vec::new(),
             start: Vec::new(),
             in_start: vec![false; n],
             ut: None,
         }
+    }
+
+    /// Stores column k of `B⁻¹` (still `e_k`) as an active column.
+    fn activate(&mut self, k: usize) {
+        debug_assert_eq!(self.slot[k], NONE);
+        let n = self.n;
+        self.slot[k] = self.active.len();
+        self.active.push(k);
+        let at = self.cols.len();
+        self.cols.resize(at + n, 0.0);
+        self.cols[at + k] = 1.0;
+    }
+
+    /// `out = −B⁻¹ v`: `−v_i` from the unit columns, minus the active columns times their `v_k`.
+    fn minus_binv_times(&self, v: &[f64], out: &mut [f64]) {
+        let n = self.n;
+        for (i, o) in out.iter_mut().enumerate() {
+            *o = if self.slot[i] == NONE { -v[i] } else { 0.0 };
+        }
+        for (col, &k) in self.cols.chunks_exact(n).zip(&self.active) {
+            let f = v[k];
+            if f != 0.0 {
+                out.iter_mut().zip(col).for_each(|(o, x)| *o -= x * f);
+            }
+        }
+    }
+
+    /// Row i of `B⁻¹` into `out`.
+    fn row_into(&self, i: usize, out: &mut Vec<f64>) {
+        let n = self.n;
+        out.clear();
+        out.extend((0..n).map(|k| match self.slot[k] {
+            NONE => f64::from(u8::from(i == k)),
+            s => self.cols[s * n + i],
+        }));
     }
 
     /// The mixed-LCP start: pivot the variables $z_F$ of `block` into the basis at once, each
@@ -498,7 +549,8 @@ impl<'a> Tableau<'a> {
     ///    B_0^{-1} = \begin{bmatrix} P^{-1} & 0\\ -QP^{-1} & I\end{bmatrix}
     ///    \quad\text{(rows and columns } F, N\text{)}, $$
     ///
-    /// one dense LU of order |F| and one product, instead of |F| pivots of order n each.
+    /// one dense LU of order |F| and one product, instead of |F| pivots of order n each; the
+    /// columns F of $B_0^{-1}$ are the active ones, the columns N stay unit columns.
     /// Lemke's method then runs on the principal pivot transform
     /// $(B_0^{-1}\tilde q, \ldots)$ of the LCP, whose class it keeps (a principal pivot
     /// transform of a positive semidefinite matrix is positive semidefinite: Cottle, Pang &
@@ -523,7 +575,8 @@ impl<'a> Tableau<'a> {
             return false;
         }
         let rest: Vec<usize> = (0..n).filter(|&i| !in_start[i]).collect();
-        let p = Mat::from_fn(f, f, |a, b| -self.mt[(block[a], block[b])]);
+        let mt = self.mt;
+        let p = Mat::from_fn(f, f, |a, b| -mt.at(block[a], block[b]));
         let lu = p.partial_piv_lu();
         let udiag = lu.U();
         let dmax = (0..f).fold(0.0_f64, |a, i| a.max(udiag[(i, i)].abs()));
@@ -533,35 +586,38 @@ impl<'a> Tableau<'a> {
         }
         let pinv = lu.inverse();
         // −Q P⁻¹ = M̃_{NF} P⁻¹
-        let mnf = Mat::from_fn(rest.len(), f, |a, b| self.mt[(rest[a], block[b])]);
+        let mnf = Mat::from_fn(rest.len(), f, |a, b| mt.at(rest[a], block[b]));
         let qp = &mnf * &pinv;
         if !(pinv.col_iter().all(|c| c.iter().all(|v| v.is_finite()))
             && qp.col_iter().all(|c| c.iter().all(|v| v.is_finite())))
         {
             return false;
         }
-        self.u.iter_mut().for_each(|v| *v = 0.0);
-        for (a, &i) in block.iter().enumerate() {
-            for (b, &k) in block.iter().enumerate() {
-                self.u[i * n + k] = pinv[(a, b)];
+        // the columns F of B₀⁻¹: P⁻¹ on the rows F, M̃_{NF} P⁻¹ on the rows N
+        self.cols.clear();
+        self.active.clear();
+        self.slot.iter_mut().for_each(|s| *s = NONE);
+        for (b, &k) in block.iter().enumerate() {
+            self.slot[k] = b;
+            self.active.push(k);
+            let at = self.cols.len();
+            self.cols.resize(at + n, 0.0);
+            let col = &mut self.cols[at..];
+            for (a, &i) in block.iter().enumerate() {
+                col[i] = pinv[(a, b)];
+            }
+            for (a, &i) in rest.iter().enumerate() {
+                col[i] = qp[(a, b)];
             }
         }
-        for (a, &i) in rest.iter().enumerate() {
-            for (b, &k) in block.iter().enumerate() {
-                self.u[i * n + k] = qp[(a, b)];
-            }
-            self.u[i * n + i] = 1.0;
-        }
-        for i in 0..n {
-            self.b[i] = dot(&self.u[i * n..(i + 1) * n], self.qt);
-        }
+        let mut b = vec![0.0; n];
+        self.minus_binv_times(self.qt, &mut b);
+        self.b = b.into_iter().map(|v| -v).collect();
         // d̃ = B₀ 1: −M̃_{:,F} 1 + 1_N
         let mut d = vec![0.0; n];
         for &k in block {
-            let col = self.mt.col(k);
-            for i in 0..n {
-                d[i] -= col[i];
-            }
+            mt.col_into(k, &mut self.mcol);
+            d.iter_mut().zip(&self.mcol).for_each(|(d, m)| *d -= m);
         }
         for &i in &rest {
             d[i] += 1.0;
@@ -577,42 +633,25 @@ impl<'a> Tableau<'a> {
         true
     }
 
-    /// Sets `c = B⁻¹ a_e` for the entering variable from scratch (`O(n²)`).
+    /// Sets `c = B⁻¹ a_e` for the entering variable from scratch (`O(n ×` active columns`)`).
     fn column(&mut self, e: Var) {
         let n = self.n;
+        let mut c = std::mem::take(&mut self.c);
         match e {
-            Var::W(j) => {
-                for i in 0..n {
-                    self.c[i] = self.u[i * n + j];
+            Var::W(j) => match self.slot[j] {
+                NONE => {
+                    c.iter_mut().for_each(|v| *v = 0.0);
+                    c[j] = 1.0;
                 }
-            }
+                s => c.copy_from_slice(&self.cols[s * n..(s + 1) * n]),
+            },
             Var::Z(j) => {
-                self.load_mcol(j);
-                for i in 0..n {
-                    self.c[i] = -dot(&self.u[i * n..(i + 1) * n], &self.mcol);
-                }
+                self.mt.col_into(j, &mut self.mcol);
+                self.minus_binv_times(&self.mcol, &mut c);
             }
-            Var::Z0 => {
-                for i in 0..n {
-                    self.c[i] = -dot(&self.u[i * n..(i + 1) * n], &self.d);
-                }
-            }
+            Var::Z0 => self.minus_binv_times(&self.d, &mut c),
         }
-    }
-
-    fn load_mcol(&mut self, j: usize) {
-        let col = self.mt.col(j);
-        for i in 0..self.n {
-            self.mcol[i] = col[i];
-        }
-    }
-
-    /// `c = column j of B⁻¹` (entering `w_j`).
-    fn gather_column(&mut self, j: usize) {
-        let n = self.n;
-        for i in 0..n {
-            self.c[i] = self.u[i * n + j];
-        }
+        self.c = c;
     }
 
     /// The ratio test; `None` if no row is eligible (a ray). Returns the row and
@@ -667,13 +706,20 @@ impl<'a> Tableau<'a> {
     /// prescribes.
     fn lex_less(&mut self, i: usize, k: usize, si: f64, sk: f64) -> bool {
         let n = self.n;
-        let (ri, rk) = match &mut self.ut {
+        let (ri, rk): (&[f64], &[f64]) = match &mut self.ut {
             Some(w) => {
                 w.bring(i);
                 w.bring(k);
                 (&w.rows[i * n..(i + 1) * n], &w.rows[k * n..(k + 1) * n])
             }
-            None => (&self.u[i * n..(i + 1) * n], &self.u[k * n..(k + 1) * n]),
+            None => {
+                let (mut a, mut b) = (std::mem::take(&mut self.lex_a), std::mem::take(&mut self.lex_b));
+                self.row_into(i, &mut a);
+                self.row_into(k, &mut b);
+                self.lex_a = a;
+                self.lex_b = b;
+                (&self.lex_a, &self.lex_b)
+            }
         };
         let floor = LEX_TIE_FLOOR * (norm_inf(ri) / si).max(norm_inf(rk) / sk);
         for j in 0..n {
@@ -687,49 +733,54 @@ impl<'a> Tableau<'a> {
     }
 
     /// Pivot on row `r` with entering `e` (column in `self.c`); if `next` is a `z_j`, its column
-    /// `−B'⁻¹ M̃_{:,j}` is computed into `self.c` during the same pass.
+    /// `−B'⁻¹ M̃_{:,j}` is computed into `self.c` during the same pass over the active columns.
     fn pivot(&mut self, r: usize, e: Var, next: Option<Var>) {
         let n = self.n;
-        let piv = self.c[r];
-        let inv = 1.0 / piv;
+        let inv = 1.0 / self.c[r];
         if let Some(w) = &mut self.ut {
             // the transformed tableau B⁻¹B₀: the same row operation, recorded ([`LexRows`])
             w.pivot(r, &self.c, inv);
         }
-        for (p, x) in self.prow.iter_mut().zip(&self.u[r * n..(r + 1) * n]) {
-            *p = x * inv;
+        if self.slot[r] == NONE {
+            // row r's unit entry spreads into column r
+            self.activate(r);
         }
         let br = self.b[r] * inv;
+        for (i, (b, c)) in self.b.iter_mut().zip(&self.c).enumerate() {
+            if i != r && *c != 0.0 {
+                *b -= c * br;
+            }
+        }
+        self.b[r] = br;
         let fused = match next {
             Some(Var::Z(j)) => {
-                self.load_mcol(j);
+                self.mt.col_into(j, &mut self.mcol);
+                for (i, o) in self.c_next.iter_mut().enumerate() {
+                    *o = if self.slot[i] == NONE { -self.mcol[i] } else { 0.0 };
+                }
                 true
             }
             _ => false,
         };
-        for i in 0..n {
-            let row = &mut self.u[i * n..(i + 1) * n];
-            if i == r {
-                row.copy_from_slice(&self.prow);
-                self.b[i] = br;
-                if fused {
-                    self.c_next[i] = -dot(row, &self.mcol);
-                }
-                continue;
-            }
-            let f = self.c[i];
+        // row r of B⁻¹ is zero outside the active columns: new row r = row r / c_r, every
+        // other row i loses c_i times it, one active column at a time
+        let (c_lo, c_hi) = (&self.c[..r], &self.c[r + 1..]);
+        for (col, &k) in self.cols.chunks_exact_mut(n).zip(&self.active) {
+            let f = col[r] * inv;
+            let (lo, rest) = col.split_at_mut(r);
+            let (mid, hi) = rest.split_at_mut(1);
             if f != 0.0 {
-                self.b[i] -= f * br;
-                if fused {
-                    self.c_next[i] = -axpy_dot(row, f, &self.prow, &self.mcol);
-                } else {
-                    axpy(row, f, &self.prow);
+                lo.iter_mut().zip(c_lo).for_each(|(x, c)| *x -= c * f);
+                hi.iter_mut().zip(c_hi).for_each(|(x, c)| *x -= c * f);
+            }
+            mid[0] = f;
+            if fused {
+                let m = self.mcol[k];
+                if m != 0.0 {
+                    self.c_next.iter_mut().zip(col.iter()).for_each(|(o, x)| *o -= x * m);
                 }
-            } else if fused {
-                self.c_next[i] = -dot(row, &self.mcol);
             }
         }
-        self.b[r] = br;
         // basis bookkeeping
         match self.basis[r] {
             Var::Z(j) => self.row_of_z[j] = NONE,
@@ -747,9 +798,11 @@ impl<'a> Tableau<'a> {
         }
     }
 
-    /// Rebuilds `B⁻¹` and `b̄` from the basis by a fresh LU; `false` if `B` is singular.
+    /// Rebuilds `B⁻¹` (every column active) and `b̄` from the basis by a fresh LU; `false` if
+    /// `B` is singular.
     fn refactor(&mut self) -> bool {
         let n = self.n;
+        let mt = self.mt;
         let bmat = Mat::from_fn(n, n, |i, k| match self.basis[k] {
             Var::W(j) => {
                 if i == j {
@@ -758,7 +811,7 @@ impl<'a> Tableau<'a> {
                     0.0
                 }
             }
-            Var::Z(j) => -self.mt[(i, j)],
+            Var::Z(j) => -mt.at(i, j),
             Var::Z0 => -self.d[i],
         });
         let lu = bmat.partial_piv_lu();
@@ -769,20 +822,24 @@ impl<'a> Tableau<'a> {
             return false;
         }
         let inv = lu.inverse();
-        for i in 0..n {
-            for k in 0..n {
-                self.u[i * n + k] = inv[(i, k)];
-            }
+        self.cols.clear();
+        for k in 0..n {
+            self.cols.extend(inv.col(k).iter());
+            self.slot[k] = k;
         }
+        self.active = (0..n).collect();
         if let Some(w) = &mut self.ut {
             // B⁻¹B₀: column k of B₀ is e_k, or −M̃_{:,k} in the start block
             w.reset();
             for k in 0..n {
-                let col = self.in_start[k].then(|| self.mt.col(k));
+                if self.in_start[k] {
+                    mt.col_into(k, &mut self.mcol);
+                }
                 for i in 0..n {
-                    w.rows[i * n + k] = match col {
-                        Some(c) => -(0..n).map(|l| inv[(i, l)] * c[l]).sum::<f64>(),
-                        None => inv[(i, k)],
+                    w.rows[i * n + k] = if self.in_start[k] {
+                        -(0..n).map(|l| inv[(i, l)] * self.mcol[l]).sum::<f64>()
+                    } else {
+                        inv[(i, k)]
                     };
                 }
             }
@@ -795,7 +852,7 @@ impl<'a> Tableau<'a> {
         self.b.iter().all(|v| v.is_finite())
     }
 
-    /// ‖B‖∞ ‖B⁻¹‖∞ of the current basis (B⁻¹ is the tableau).
+    /// ‖B‖∞ ‖B⁻¹‖∞ of the current basis.
     fn condition(&self) -> f64 {
         let n = self.n;
         // row sums of |B|: ‖B‖∞
@@ -803,15 +860,17 @@ impl<'a> Tableau<'a> {
         for var in &self.basis {
             match *var {
                 Var::W(j) => bnorm[j] += 1.0,
-                Var::Z(j) => (0..n).for_each(|i| bnorm[i] += self.mt[(i, j)].abs()),
+                Var::Z(j) => (0..n).for_each(|i| bnorm[i] += self.mt.at(i, j).abs()),
                 Var::Z0 => (0..n).for_each(|i| bnorm[i] += self.d[i].abs()),
             }
         }
         let b = bnorm.iter().fold(0.0_f64, |a, v| a.max(*v));
-        let inv = (0..n)
-            .map(|i| self.u[i * n..(i + 1) * n].iter().map(|v| v.abs()).sum::<f64>())
-            .fold(0.0_f64, f64::max);
-        b * inv
+        // row sums of |B⁻¹|: the unit columns add 1 to their own row
+        let mut inorm: Vec<f64> = self.slot.iter().map(|&s| if s == NONE { 1.0 } else { 0.0 }).collect();
+        for col in self.cols.chunks_exact(n) {
+            inorm.iter_mut().zip(col).for_each(|(s, v)| *s += v.abs());
+        }
+        b * inorm.iter().fold(0.0_f64, |a, v| a.max(*v))
     }
 
     fn complementary_basis(&self) -> Vec<Basic> {
@@ -935,52 +994,12 @@ fn identity(n: usize) -> Vec<f64> {
     a
 }
 
-#[inline]
-fn dot(a: &[f64], b: &[f64]) -> f64 {
-    let mut acc = [0.0_f64; 4];
-    let ca = a.chunks_exact(4);
-    let cb = b.chunks_exact(4);
-    let (ra, rb) = (ca.remainder(), cb.remainder());
-    for (x, y) in ca.zip(cb) {
-        for k in 0..4 {
-            acc[k] += x[k] * y[k];
-        }
-    }
-    let mut s = (acc[0] + acc[1]) + (acc[2] + acc[3]);
-    for (x, y) in ra.iter().zip(rb) {
-        s += x * y;
-    }
-    s
-}
-
 /// `row -= f · src`.
 #[inline]
 fn axpy(row: &mut [f64], f: f64, src: &[f64]) {
     for (r, s) in row.iter_mut().zip(src) {
         *r -= f * s;
     }
-}
-
-/// `row -= f · src`, then returns `row · col`.
-#[inline]
-fn axpy_dot(row: &mut [f64], f: f64, src: &[f64], col: &[f64]) -> f64 {
-    let mut acc = [0.0_f64; 4];
-    let n4 = row.len() / 4 * 4;
-    {
-        let (rh, _) = row.split_at_mut(n4);
-        for ((r, s), c) in rh.chunks_exact_mut(4).zip(src.chunks_exact(4)).zip(col.chunks_exact(4)) {
-            for k in 0..4 {
-                r[k] -= f * s[k];
-                acc[k] += r[k] * c[k];
-            }
-        }
-    }
-    let mut sum = (acc[0] + acc[1]) + (acc[2] + acc[3]);
-    for k in n4..row.len() {
-        row[k] -= f * src[k];
-        sum += row[k] * col[k];
-    }
-    sum
 }
 
 #[cfg(test)]

@@ -57,7 +57,7 @@ pub mod scaling;
 pub use certificate::certify;
 use certificate::certify_with;
 pub use io::{read_file, read_str, solution_json, summary, write_json};
-pub use scaling::Scaling;
+pub use scaling::{Scaled, Scaling};
 
 /// Malformed LCP input or settings (this is the only `Err` of the module; an unsolved problem is
 /// a [`Status`]).

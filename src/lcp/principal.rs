@@ -10,7 +10,7 @@
 //! $w_\alpha = 0$, $z_{\bar\alpha} = 0$ exactly. Lemke, BPP and enumeration all end here, so the
 //! reported solution never carries the round-off accumulated along a pivot path.
 
-use super::{Basic, Lcp, Scaling};
+use super::{Basic, Lcp, Scaled, Scaling};
 use faer::linalg::solvers::Solve;
 use faer::{Mat, Side};
 
@@ -38,10 +38,10 @@ impl Point {
 }
 
 /// Solves the complementary system of `basis`. `mt` is the scaled matrix
-/// `scaling.row[i] · M[i][j] · scaling.col[j]`, `qt` the scaled `q`.
+/// `scaling.row[i] · M[i][j] · scaling.col[j]` ([`Scaling::view`]), `qt` the scaled `q`.
 pub(crate) fn point(
     lcp: &Lcp,
-    mt: &Mat<f64>,
+    mt: Scaled<'_>,
     qt: &[f64],
     scaling: &Scaling,
     basis: &[Basic],
@@ -52,7 +52,7 @@ pub(crate) fn point(
     let k = alpha.len();
     let mut z = vec![0.0; n];
     if k > 0 {
-        let a = Mat::from_fn(k, k, |r, c| mt[(alpha[r], alpha[c])]);
+        let a = Mat::from_fn(k, k, |r, c| mt.at(alpha[r], alpha[c]));
         let mut rhs = Mat::from_fn(k, 1, |r, _| -qt[alpha[r]]);
         let (solver, pivot_ratio) = Factor::new(&a, symmetric);
         solver.solve(&mut rhs);

@@ -104,6 +104,12 @@ impl Scaling {
         Mat::from_fn(m.nrows(), m.ncols(), |i, j| self.row[i] * m[(i, j)] * self.col[j])
     }
 
+    /// $\tilde M = D_r M D_c$ without a copy: each entry is formed when it is read, with the
+    /// same expression as [`Self::scale_matrix`] (exact anyway: the factors are powers of two).
+    pub fn view<'a>(&'a self, m: &'a Mat<f64>) -> Scaled<'a> {
+        Scaled { m, s: self }
+    }
+
     /// $\tilde q = \sigma D_r q$.
     pub fn scale_q(&self, q: &[f64]) -> Vec<f64> {
         q.iter().zip(&self.row).map(|(v, r)| self.q_scale * r * v).collect()
@@ -117,6 +123,48 @@ impl Scaling {
     /// $w = D_r^{-1} \tilde w / \sigma$.
     pub fn unscale_w(&self, wt: &[f64]) -> Vec<f64> {
         wt.iter().zip(&self.row).map(|(v, r)| v / (r * self.q_scale)).collect()
+    }
+}
+
+/// $\tilde M = D_r M D_c$ read through the unscaled $M$ ([`Scaling::view`]): the pivoting
+/// solvers read a column per step and a few principal blocks, never all of $\tilde M$, so an
+/// $n^2$ copy is not made.
+#[derive(Clone, Copy)]
+pub struct Scaled<'a> {
+    m: &'a Mat<f64>,
+    s: &'a Scaling,
+}
+
+impl Scaled<'_> {
+    /// $\tilde M_{ij}$.
+    #[inline]
+    pub fn at(&self, i: usize, j: usize) -> f64 {
+        self.s.row[i] * self.m[(i, j)] * self.s.col[j]
+    }
+
+    /// Column $j$ of $\tilde M$ into `out` (length n).
+    pub fn col_into(&self, j: usize, out: &mut [f64]) {
+        let cj = self.s.col[j];
+        for ((o, m), r) in out.iter_mut().zip(self.m.col(j).iter()).zip(&self.s.row) {
+            *o = r * m * cj;
+        }
+    }
+
+    /// The order n.
+    pub fn n(&self) -> usize {
+        self.m.nrows()
+    }
+
+    /// $\lVert \tilde M \rVert_\infty$ (largest absolute row sum).
+    pub fn norm_inf(&self) -> f64 {
+        let n = self.n();
+        let mut sums = vec![0.0_f64; n];
+        let mut col = vec![0.0; n];
+        for j in 0..n {
+            self.col_into(j, &mut col);
+            sums.iter_mut().zip(&col).for_each(|(s, v)| *s += v.abs());
+        }
+        sums.into_iter().fold(0.0, f64::max)
     }
 }
 
