@@ -413,11 +413,13 @@ struct Tableau<'a> {
 /// operation applied at once — the same operations on the same numbers in the same order —
 /// so the pivot path is unchanged, and a pivot costs one pass over $B^{-1}$ instead of two.
 /// The record is bounded by the size of $W$ itself (`n / 2` operations of `2n` numbers); when
-/// full, every row is brought up to date and the record emptied.
+/// full, every row is brought up to date and the record emptied. A row never read is not
+/// stored (it is still $e_i$): Table 1's 75 pivots read a few dozen of W's 632 rows.
 struct LexRows {
     n: usize,
-    /// W, row-major; row i holds the operations before `version[i]`
-    rows: Vec<f64>,
+    /// the rows of W; row i holds the operations before `version[i]`; an empty row is still
+    /// `e_i` with no operation applied (only while `base == 0`)
+    rows: Vec<Vec<f64>>,
     version: Vec<usize>,
     /// the operations `base..base + ops.len()`
     ops: Vec<RowOp>,
@@ -433,18 +435,28 @@ struct RowOp {
 
 impl LexRows {
     fn identity(n: usize) -> LexRows {
-        LexRows { n, rows: identity(n), version: vec![0; n], ops: Vec::new(), base: 0 }
+        LexRows { n, rows: vec![Vec::new(); n], version: vec![0; n], ops: Vec::new(), base: 0 }
     }
 
     fn now(&self) -> usize {
         self.base + self.ops.len()
     }
 
+    /// Row i (current after [`Self::bring`]).
+    fn row(&self, i: usize) -> &[f64] {
+        &self.rows[i]
+    }
+
     /// Replays on row `i` the operations it missed.
     fn bring(&mut self, i: usize) {
         let n = self.n;
         let now = self.now();
-        let row = &mut self.rows[i * n..(i + 1) * n];
+        if self.rows[i].is_empty() {
+            debug_assert_eq!(self.base, 0, "rows are stored before the record is first emptied");
+            self.rows[i] = vec![0.0; n];
+            self.rows[i][i] = 1.0;
+        }
+        let row = &mut self.rows[i];
         for op in &self.ops[self.version[i] - self.base..] {
             debug_assert_ne!(op.r, i, "a pivot row is current after its pivot");
             let f = op.c[i];
@@ -464,14 +476,17 @@ impl LexRows {
             self.ops.clear();
         }
         self.bring(r);
-        let prow: Vec<f64> = self.rows[r * n..(r + 1) * n].iter().map(|x| x * inv).collect();
-        self.rows[r * n..(r + 1) * n].copy_from_slice(&prow);
+        let prow: Vec<f64> = self.rows[r].iter().map(|x| x * inv).collect();
+        self.rows[r].copy_from_slice(&prow);
         self.ops.push(RowOp { r, c: c.to_vec(), prow });
         self.version[r] = self.now();
     }
 
-    /// W replaced (a refactorization): every row current, the record emptied.
+    /// W about to be replaced (a refactorization writes every row): every row stored, the
+    /// record emptied.
     fn reset(&mut self) {
+        let n = self.n;
+        self.rows.iter_mut().filter(|r| r.is_empty()).for_each(|r| *r = vec![0.0; n]);
         self.base = self.now();
         self.ops.clear();
         self.version.iter_mut().for_each(|v| *v = self.base);
@@ -603,11 +618,11 @@ impl<'a> Tableau<'a> {
             let at = self.cols.len();
             self.cols.resize(at + n, 0.0);
             let col = &mut self.cols[at..];
-            for (a, &i) in block.iter().enumerate() {
-                col[i] = pinv[(a, b)];
+            for (&i, v) in block.iter().zip(pinv.col(b).iter()) {
+                col[i] = *v;
             }
-            for (a, &i) in rest.iter().enumerate() {
-                col[i] = qp[(a, b)];
+            for (&i, v) in rest.iter().zip(qp.col(b).iter()) {
+                col[i] = *v;
             }
         }
         let mut b = vec![0.0; n];
@@ -710,7 +725,7 @@ impl<'a> Tableau<'a> {
             Some(w) => {
                 w.bring(i);
                 w.bring(k);
-                (&w.rows[i * n..(i + 1) * n], &w.rows[k * n..(k + 1) * n])
+                (w.row(i), w.row(k))
             }
             None => {
                 let (mut a, mut b) = (std::mem::take(&mut self.lex_a), std::mem::take(&mut self.lex_b));
@@ -836,7 +851,7 @@ impl<'a> Tableau<'a> {
                     mt.col_into(k, &mut self.mcol);
                 }
                 for i in 0..n {
-                    w.rows[i * n + k] = if self.in_start[k] {
+                    w.rows[i][k] = if self.in_start[k] {
                         -(0..n).map(|l| inv[(i, l)] * self.mcol[l]).sum::<f64>()
                     } else {
                         inv[(i, k)]
@@ -987,13 +1002,6 @@ fn ray_diagnosis(ray: &Ray, pivots: usize, z0: f64) -> String {
     }
 }
 
-/// The n × n identity, row-major.
-fn identity(n: usize) -> Vec<f64> {
-    let mut a = vec![0.0; n * n];
-    (0..n).for_each(|i| a[i * n + i] = 1.0);
-    a
-}
-
 /// `row -= f · src`.
 #[inline]
 fn axpy(row: &mut [f64], f: f64, src: &[f64]) {
@@ -1019,7 +1027,8 @@ mod tests {
             ((seed >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
         };
         let mut lazy = LexRows::identity(n);
-        let mut eager = super::identity(n);
+        let mut eager = vec![0.0; n * n];
+        (0..n).for_each(|i| eager[i * n + i] = 1.0);
         for step in 0..40 {
             let r = ((next() + 1.0) * 0.5 * n as f64) as usize % n;
             let mut c: Vec<f64> = (0..n).map(|_| next()).collect();
@@ -1039,7 +1048,7 @@ mod tests {
             if step == 25 {
                 // a refactorization: W rewritten, every row current
                 lazy.reset();
-                lazy.rows.copy_from_slice(&eager);
+                (0..n).for_each(|i| lazy.rows[i].copy_from_slice(&eager[i * n..(i + 1) * n]));
             }
             // read a few rows now and then, as the ratio test does
             if step % 5 == 4 {
@@ -1048,7 +1057,7 @@ mod tests {
         }
         for i in 0..n {
             lazy.bring(i);
-            let (a, b) = (&lazy.rows[i * n..(i + 1) * n], &eager[i * n..(i + 1) * n]);
+            let (a, b) = (lazy.row(i), &eager[i * n..(i + 1) * n]);
             assert!(a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits()), "row {i}: {a:?} vs {b:?}");
         }
     }

@@ -136,12 +136,10 @@ impl Lcp {
         if let Some(i) = self.q.iter().position(|v| !v.is_finite()) {
             return Err(LcpError::NotFinite(format!("q[{i}] = {}", self.q[i])));
         }
-        for j in 0..n {
-            for i in 0..n {
-                let v = self.m[(i, j)];
-                if !v.is_finite() {
-                    return Err(LcpError::NotFinite(format!("M[{i}][{j}] = {v}")));
-                }
+        for (j, col) in self.m.col_iter().enumerate() {
+            if !col.iter().all(|v| v.is_finite()) {
+                let i = col.iter().position(|v| !v.is_finite()).unwrap_or(0);
+                return Err(LcpError::NotFinite(format!("M[{i}][{j}] = {}", col[i])));
             }
         }
         Ok(())
@@ -165,9 +163,20 @@ impl Lcp {
 
     /// `true` when `M` equals its transpose exactly.
     pub fn is_symmetric(&self) -> bool {
-        let n = self.n();
-        (0..n).all(|j| (0..j).all(|i| self.m[(i, j)] == self.m[(j, i)]))
+        symmetric(&self.m)
     }
+}
+
+/// Is the square `m` exactly symmetric? Compared by 32 × 32 tiles, so the transposed reads
+/// stay in cache (a column-by-column scan of the transpose misses on every entry at n ≈ 600).
+pub(crate) fn symmetric(m: &Mat<f64>) -> bool {
+    const TILE: usize = 32;
+    let n = m.nrows();
+    (0..n).step_by(TILE).all(|j0| {
+        (0..=j0).step_by(TILE).all(|i0| {
+            (j0..(j0 + TILE).min(n)).all(|j| (i0..(i0 + TILE).min(j)).all(|i| m[(i, j)] == m[(j, i)]))
+        })
+    })
 }
 
 /// How a solve ended. Only `Solved` carries a solution; every other status is a normal outcome,

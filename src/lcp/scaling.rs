@@ -54,22 +54,16 @@ impl Scaling {
     /// for `q`.
     pub fn equilibrate(m: &Mat<f64>, q: &[f64]) -> Scaling {
         let n = q.len();
-        let symmetric = (0..n).all(|j| (0..j).all(|i| m[(i, j)] == m[(j, i)]));
+        let symmetric = super::symmetric(m);
         let mut dr = vec![1.0_f64; n];
         let mut dc = vec![1.0_f64; n];
         let mut rn = vec![0.0_f64; n];
         let mut cn = vec![0.0_f64; n];
         for _sweep in 0..30 {
             rn.iter_mut().for_each(|v| *v = 0.0);
-            for j in 0..n {
-                let col = m.col(j);
-                let mut cmax = 0.0_f64;
-                for i in 0..n {
-                    let a = col[i].abs() * dr[i] * dc[j];
-                    cmax = cmax.max(a);
-                    rn[i] = rn[i].max(a);
-                }
-                cn[j] = cmax;
+            for (j, col) in m.col_iter().enumerate() {
+                let col = col.try_as_col_major().expect("an owned Mat is column-major").as_slice();
+                cn[j] = sweep_column(col, &dr, dc[j], &mut rn);
             }
             if symmetric {
                 cn.copy_from_slice(&rn);
@@ -166,6 +160,30 @@ impl Scaled<'_> {
         }
         sums.into_iter().fold(0.0, f64::max)
     }
+}
+
+/// One column of a Ruiz sweep: `a_i = |m_i| · dr_i · dc`, `rn_i ← max(rn_i, a_i)`; returns
+/// `max_i a_i`. Four lanes and plain comparisons (the entries are finite: [`super::Lcp::check`]),
+/// so it vectorizes; the maxima are those of a scalar loop exactly.
+#[inline]
+fn sweep_column(col: &[f64], dr: &[f64], dc: f64, rn: &mut [f64]) -> f64 {
+    let mut lane = [0.0_f64; 4];
+    let mut chunks = col.chunks_exact(4).zip(dr.chunks_exact(4)).zip(rn.chunks_exact_mut(4));
+    for ((m, d), r) in &mut chunks {
+        for k in 0..4 {
+            let a = m[k].abs() * d[k] * dc;
+            lane[k] = if a > lane[k] { a } else { lane[k] };
+            r[k] = if a > r[k] { a } else { r[k] };
+        }
+    }
+    let tail = col.len() / 4 * 4;
+    let mut cmax = lane.iter().fold(0.0_f64, |a, &b| if b > a { b } else { a });
+    for i in tail..col.len() {
+        let a = col[i].abs() * dr[i] * dc;
+        cmax = if a > cmax { a } else { cmax };
+        rn[i] = if a > rn[i] { a } else { rn[i] };
+    }
+    cmax
 }
 
 /// The power of two nearest to `v > 0` (in the log sense).
