@@ -193,8 +193,9 @@ fn compress_lower(a: Stacked<'_>) -> (SymbolicSparseColMat<usize>, Vec<f64>, Vec
     });
     drop(next);
     let mut col_ptr = Vec::with_capacity(n + 1);
-    let mut row_idx = Vec::new();
-    let mut values: Vec<f64> = Vec::new();
+    // at most one entry per pair: reserved (address space only), never regrown and copied
+    let mut row_idx = Vec::with_capacity(start[n]);
+    let mut values: Vec<f64> = Vec::with_capacity(start[n]);
     col_ptr.push(0);
     for j in 0..n {
         let col = &mut pairs[start[j]..start[j + 1]];
