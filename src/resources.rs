@@ -187,9 +187,11 @@ pub fn lcp_bytes(n: usize, extra: usize) -> u64 {
     3 * n * n * 8 + extra as u64 * 8
 }
 
-/// [`lcp_bytes`] for Lemke's method: six n × n arrays — M, its equilibrated copy, the tableau,
-/// the lexicographic rows after a start block with their record, a refactorization's or the
-/// final block's LU (Table 1 by formulation 1, order 632: 18 MiB above the process, 5.6 n² · 8).
+/// [`lcp_bytes`] for Lemke's method: six n × n arrays at most — M, the tableau's active columns,
+/// the lexicographic rows after a start block and their record, and a refactorization's LU and
+/// inverse (or the final block's copy and LU); the equilibrated M is read through M, not copied
+/// (Table 1 by formulation 1, order 632: 7 MiB above the process, 2.2 n² · 8, as most rows of W
+/// are never stored and a third of the tableau's columns stay unit columns).
 pub fn lemke_bytes(n: usize, extra: usize) -> u64 {
     lcp_bytes(n, extra) + 3 * (n as u64).pow(2) * 8
 }

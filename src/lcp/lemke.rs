@@ -16,17 +16,22 @@
 //! the entering column has no positive entry (a secondary ray), or at the pivot cap.
 //!
 //! # Tableau
-//! $B^{-1}$ is kept dense, row-major, together with $\bar b = B^{-1}\tilde q$; a pivot on row $r$
+//! $B^{-1}$ is kept by its *active* columns, together with $\bar b = B^{-1}\tilde q$: column $k$
+//! of $B^{-1}$ is the unit column $e_k$ until row $k$ is a pivot row (or a start block or a
+//! refactorization writes it), so only the others are stored, each contiguous. A pivot on row $r$
 //! with entering column $c = B^{-1} a_e$ is the rank-1 update
-//! $\text{row}_r \leftarrow \text{row}_r / c_r$, $\text{row}_i \leftarrow \text{row}_i - c_i\,\text{row}_r$.
-//! The next entering column (the complement of the leaving variable) is
+//! $\text{row}_r \leftarrow \text{row}_r / c_r$, $\text{row}_i \leftarrow \text{row}_i - c_i\,\text{row}_r$,
+//! applied column by column to the active columns (row $r$ is zero elsewhere; column $r$ becomes
+//! active). The next entering column (the complement of the leaving variable) is
 //! $-B^{-1}\tilde M_{:,j}$ for a $z_j$, or column $j$ of $B^{-1}$ for a $w_j$; the matrix–vector
-//! product is fused into the update loop, so a pivot is one pass over $B^{-1}$ ($\approx 4n^2$
-//! flops) and allocates nothing. After a start block the lexicographic rule reads the rows of
-//! $B^{-1}B_0$ instead; each pivot records its row operation on them (2n numbers) and a row
-//! replays the operations it missed when read (`LexRows`: the same values bit for bit, at a
-//! fraction of a second pass; Table 1 by formulation 1, 79 pivots of order 632: 0.84× the
-//! whole run).
+//! product is fused into the update, so a pivot is one pass over the active columns
+//! ($\approx 4n\,a$ flops for $a$ of them) and allocates nothing. $\tilde M$ is never copied: its
+//! entries are formed from $M$ when read ([`super::Scaled`]), a column per pivot. After a start
+//! block the lexicographic rule reads the rows of $B^{-1}B_0$ instead; each pivot records its row
+//! operation on them (2n numbers) and a row replays the operations it missed when read
+//! (`LexRows`: the same values bit for bit, and a row never read is not stored). Table 1 by
+//! formulation 1 (order 632, start block of 315): 75 pivots over at most 390 active columns;
+//! whole run 48 → 36 ms against the dense row-major tableau.
 //!
 //! # Ratio test
 //! Rows with $c_i > \text{tol\_pivot}\cdot\lVert c\rVert_\infty$ are eligible. Candidates are
@@ -830,6 +835,7 @@ impl<'a> Tableau<'a> {
             Var::Z0 => -self.d[i],
         });
         let lu = bmat.partial_piv_lu();
+        drop(bmat);
         let udiag = lu.U();
         let dmax = (0..n).fold(0.0_f64, |a, i| a.max(udiag[(i, i)].abs()));
         let dmin = (0..n).fold(f64::INFINITY, |a, i| a.min(udiag[(i, i)].abs()));
