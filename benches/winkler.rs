@@ -45,7 +45,11 @@ fn cholesky_nd(model: &Model, sys: &System) -> Vec<f64> {
     let mut is_pin = vec![false; nf];
     pins.iter().for_each(|&p| is_pin[p] = true);
     let mut k = Triplets::new(nf, nf);
-    k.entries.extend(sys.K.entries.iter().copied().filter(|&(i, j, _)| !is_pin[i] && !is_pin[j]));
+    sys.K.for_each_lower(|i, j, v| {
+        if !is_pin[i] && !is_pin[j] {
+            k.entries.push((i, j, v))
+        }
+    });
     pins.iter().for_each(|&p| k.push(p, p, 1.0));
     let coords = dof_positions(&model.nodes, model.dofs_per_node, &model.free_index, nf);
     let f = Ldlt::with_anchors(&k, Anchors { n_lead: nf, rows: &[], coords: Some(&coords) }, "K pinned")

@@ -18,19 +18,22 @@ use crate::element::Side;
 use crate::foundation::{element_pressure, half_space, half_space_fft, winkler};
 use crate::model::Model;
 use crate::scene::{Edge, FoundationModel, Load, Pressure, Scene};
-use crate::sparse::Triplets;
+use crate::sparse::{SymLower, Triplets};
 use nalgebra::DVector;
 use std::sync::Arc;
+
+mod stiffness;
 
 /// The assembled system.
 #[allow(non_snake_case)]
 pub struct System {
-    /// stiffness, free × free (shared, not copied, by the factorizations that keep it for
-    /// their residuals: [`crate::formulation::rigid_split`])
-    pub K: Arc<Triplets>,
-    /// ‖K‖∞ as [`crate::sparse::matrix_norm_inf`] gives it (the row sums of |K|'s triplets),
-    /// the scale of equilibrium residuals; computed once here (a pass over K's triplets that
-    /// the certificate and every factorization's backward error would otherwise repeat)
+    /// stiffness, free × free, by its lower triangle ([`SymLower`], assembled in place:
+    /// `assembly/stiffness.rs`); shared, not copied, by the factorizations that keep it for
+    /// their residuals ([`crate::formulation::rigid_split`])
+    pub K: Arc<SymLower>,
+    /// ‖K‖∞ ([`SymLower::norm_inf`]), the scale of equilibrium residuals; computed once here
+    /// (a pass over K that the certificate and every factorization's backward error would
+    /// otherwise repeat)
     pub K_norm: f64,
     /// stiffness rows of the constrained DOFs, fixed × free
     pub K_fixed: Triplets,
@@ -118,14 +121,13 @@ impl System {
             if found == FoundationModel::None { Pressure::Bilinear } else { scene.foundation.pressure };
         let per_element = pressure != Pressure::Bilinear;
         let nc = contact_unknowns(model, scene);
-        let mut k = Triplets::new(nf, nf);
-        let mut k_fixed = Triplets::new(model.n_fixed, nf);
         let mut a = Triplets::new(nc, nf);
         let mut a_fixed = Triplets::new(nc, model.n_fixed);
         let mut t = Triplets::new(nc, nc);
         let mut weights = vec![0.0; nc];
         let mut f_all = vec![0.0; model.n_dofs()];
         let ke0 = el.stiffness(&model.elements[0].rect, &model.material);
+        let (k, k_fixed) = stiffness::assemble(model, &ke0);
         // The pressure interpolation, hence A, is the same for every foundation; T per element
         // only for Winkler (the half-space T is dense and global).
         let ae0 = (found != FoundationModel::None && !per_element)
@@ -141,30 +143,16 @@ impl System {
                 scene.foundation.interpolation,
             )
         });
-        // every element adds at most (its DOFs)² entries to K and 4 · its DOFs to A: reserved
-        // once, so that the largest lists are not regrown (each regrowth copies and faults in
-        // a fresh array; K alone is ~140 MB at 100 × 100 Q8 elements)
+        // every element adds at most 4 · its DOFs entries to A: reserved once, so that the list
+        // is not regrown (each regrowth copies and faults in a fresh array)
         let n_el = model.elements.len();
         let el_dofs = model.elements.first().map_or(0, |e| e.nodes.len() * model.dofs_per_node);
-        k.entries.reserve(n_el * el_dofs * el_dofs);
         if found != FoundationModel::None {
             a.entries.reserve(n_el * 4 * el_dofs);
         }
         // All elements are equal rectangles: one element matrix serves the whole mesh.
         for (ie, e) in model.elements.iter().enumerate() {
             let dofs = model.element_dofs(e);
-            for (li, &gi) in dofs.iter().enumerate() {
-                for (lj, &gj) in dofs.iter().enumerate() {
-                    let v = ke0[(li, lj)];
-                    if let Some(j) = model.free_index[gj] {
-                        if let Some(i) = model.free_index[gi] {
-                            k.push(i, j, v);
-                        } else if let Some(i) = model.fixed_index[gi] {
-                            k_fixed.push(i, j, v);
-                        }
-                    }
-                }
-            }
             if let Some(ae) = &ae_const {
                 let area = e.rect.hx * e.rect.hy;
                 weights[ie] = area;
@@ -278,7 +266,7 @@ impl System {
             }
         }
         System {
-            K_norm: crate::sparse::matrix_norm_inf(&k),
+            K_norm: k.norm_inf(),
             K: Arc::new(k),
             K_fixed: k_fixed,
             R: r,

@@ -38,7 +38,7 @@
 //! pivot cannot be detected cheaply here, which is why every solve is followed by iterative
 //! refinement and the certificate ([`crate::certificate`]) checks the result.
 
-use crate::sparse::Triplets;
+use crate::sparse::{SymLower, Triplets};
 use crate::Error;
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::cholesky::ldlt::factor::LdltRegularization;
@@ -112,44 +112,49 @@ pub struct Ldlt {
     d: Vec<f64>,
 }
 
-/// A square matrix given as the concatenation of triplet lists, read as one sequence of
-/// entries (duplicates summed), leaving out the entries of the *first* list in the rows and
-/// columns flagged in `skip`: the saddle matrix as the system's K without its pins, then the
-/// pins' unit diagonal and the contact rows, without a copy of K.
+/// A square matrix given in parts, read as one sequence of entries (duplicates summed): a
+/// leading symmetric block by its lower triangle (the system's K, [`SymLower`]) without the
+/// rows and columns flagged in `skip`, then triplet lists — the saddle matrix as K without its
+/// pins, the pins' unit diagonal and the contact rows, without a copy of K.
 #[derive(Debug, Clone, Copy)]
 pub struct Stacked<'a> {
     /// order
     pub n: usize,
-    /// the lists, in order
-    pub parts: &'a [&'a [(usize, usize, f64)]],
-    /// rows (and columns) whose entries in the first list are left out (indices beyond its
-    /// length are kept)
+    /// the leading block (its lower triangle), or none
+    pub lead: Option<&'a SymLower>,
+    /// rows (and columns) of `lead` left out (indices beyond its length are kept)
     pub skip: &'a [bool],
+    /// further entries, in order (both triangles or the lower one: only `i ≥ j` is read)
+    pub parts: &'a [&'a [(usize, usize, f64)]],
 }
 
 impl Stacked<'_> {
-    /// Calls `f(i, j, v)` for every entry of the lower triangle ($i \ge j$), in the order of
-    /// the lists (plain loops: the stream is read twice per factorization, 5.8 M entries of K
-    /// at ex33 100²).
+    fn kept(&self, k: usize) -> bool {
+        k >= self.skip.len() || !self.skip[k]
+    }
+
+    /// Calls `f(i, j, v)` for every entry of the lower triangle ($i \ge j$): the lead's kept
+    /// entries column by column, then the parts' in their order.
     #[inline(always)]
     fn for_each_lower(self, mut f: impl FnMut(usize, usize, f64)) {
-        let skip = self.skip;
-        let kept = |k: usize| k >= skip.len() || !skip[k];
-        let (first, rest) = self.parts.split_first().map_or((&[][..], &[][..]), |(f, r)| (*f, r));
-        if skip.is_empty() {
-            for &(i, j, v) in first {
-                if i >= j {
-                    f(i, j, v);
-                }
-            }
-        } else {
-            for &(i, j, v) in first {
-                if i >= j && kept(i) && kept(j) {
-                    f(i, j, v);
-                }
+        if let Some(k) = self.lead {
+            if self.skip.is_empty() {
+                k.for_each_lower(&mut f);
+            } else {
+                k.for_each_lower(|i, j, v| {
+                    if self.kept(i) && self.kept(j) {
+                        f(i, j, v)
+                    }
+                });
             }
         }
-        for part in rest {
+        self.for_each_part(f);
+    }
+
+    /// [`Self::for_each_lower`] of the parts only.
+    #[inline(always)]
+    fn for_each_part(self, mut f: impl FnMut(usize, usize, f64)) {
+        for part in self.parts {
             for &(i, j, v) in *part {
                 if i >= j {
                     f(i, j, v);
@@ -164,17 +169,28 @@ fn equilibration_of(diag: &[f64]) -> Vec<f64> {
     diag.iter().map(|&v| if v.abs() > 0.0 && v.is_finite() { 1.0 / v.abs().sqrt() } else { 1.0 }).collect()
 }
 
-/// The lower triangle of $DAD$ in compressed columns, straight from the triplet stream, with
-/// $D$ the equilibration: (structure, values, D). Duplicates are summed and explicit zeros
-/// kept. A counting sort by column into (row, value) pairs, then a sort of each column's few
-/// entries by row and the sum of duplicates in that order (the per-column sort is faer's own,
-/// `try_new_from_triplets`: unstable by row, so the values are bit for bit those faer's
-/// constructor gave); the only transient is the pairs, 16 bytes per entry of the stream.
+/// The lower triangle of $DAD$ in compressed columns, with $D$ the equilibration: (structure,
+/// values, D). The lead's columns are sorted and unique already and are read in place; the
+/// parts' entries are counting-sorted by column into (row, value) pairs, each column's few sorted
+/// by row (faer's own unstable sort, as `try_new_from_triplets` does) and merged into the lead's
+/// column, duplicates summed in that order and explicit zeros kept. The only transient is the
+/// parts' pairs, 16 bytes per entry (the contact rows: at ex33 100² 0.5 M against K's 2.3 M).
 fn compress_lower(a: Stacked<'_>) -> (SymbolicSparseColMat<usize>, Vec<f64>, Vec<f64>) {
     let n = a.n;
+    let lead = a.lead;
+    let n_lead = lead.map_or(0, |k| k.nrows);
     let mut diag = vec![0.0; n];
     let mut start = vec![0usize; n + 1];
-    a.for_each_lower(|i, j, v| {
+    if let Some(k) = lead {
+        for j in (0..n_lead).filter(|&j| a.kept(j)) {
+            // rows ascending from j: the diagonal, if stored, comes first
+            let p = k.col_ptr[j];
+            if p < k.col_ptr[j + 1] && k.row_idx[p] == j {
+                diag[j] += k.values[p];
+            }
+        }
+    }
+    a.for_each_part(|i, j, v| {
         if i == j {
             diag[i] += v;
         }
@@ -187,28 +203,54 @@ fn compress_lower(a: Stacked<'_>) -> (SymbolicSparseColMat<usize>, Vec<f64>, Vec
     drop(diag);
     let mut pairs = vec![(0usize, 0.0f64); start[n]];
     let mut next = start.clone();
-    a.for_each_lower(|i, j, v| {
+    a.for_each_part(|i, j, v| {
         pairs[next[j]] = (i, v);
         next[j] += 1;
     });
     drop(next);
+    let capacity = lead.map_or(0, |k| k.nnz()) + start[n];
     let mut col_ptr = Vec::with_capacity(n + 1);
-    // at most one entry per pair: reserved (address space only), never regrown and copied
-    let mut row_idx = Vec::with_capacity(start[n]);
-    let mut values: Vec<f64> = Vec::with_capacity(start[n]);
+    // at most one entry per lead entry and pair: reserved (address space only), never regrown
+    let mut row_idx = Vec::with_capacity(capacity);
+    let mut values: Vec<f64> = Vec::with_capacity(capacity);
     col_ptr.push(0);
+    let empty: (&[usize], &[f64]) = (&[], &[]);
     for j in 0..n {
+        let (lr, lv) = match lead {
+            Some(k) if j < n_lead && a.kept(j) => {
+                let (p, q) = (k.col_ptr[j], k.col_ptr[j + 1]);
+                (&k.row_idx[p..q], &k.values[p..q])
+            }
+            _ => empty,
+        };
         let col = &mut pairs[start[j]..start[j + 1]];
         col.sort_unstable_by_key(|&(i, _)| i);
+        let dj = d[j];
         let mut last = usize::MAX;
-        for &(i, v) in col.iter() {
+        let mut push = |i: usize, v: f64| {
             if i != last {
                 row_idx.push(i);
                 values.push(0.0);
                 last = i;
             }
-            *values.last_mut().expect("pushed above") += d[i] * v * d[j];
+            *values.last_mut().expect("pushed above") += d[i] * v * dj;
+        };
+        // merge the lead's sorted column (its left-out rows skipped) with the sorted pairs
+        let mut extra = col.iter().peekable();
+        for (&i, &v) in lr.iter().zip(lv) {
+            if !a.kept(i) {
+                continue;
+            }
+            while let Some(&&(r, w)) = extra.peek() {
+                if r >= i {
+                    break;
+                }
+                push(r, w);
+                extra.next();
+            }
+            push(i, v);
         }
+        extra.for_each(|&(r, w)| push(r, w));
         col_ptr.push(row_idx.len());
     }
     let lower = SymbolicSparseColMat::new_checked(n, n, col_ptr, None, row_idx);
@@ -217,7 +259,7 @@ fn compress_lower(a: Stacked<'_>) -> (SymbolicSparseColMat<usize>, Vec<f64>, Vec
 
 fn stacked<'a>(a: &'a Triplets, parts: &'a [&'a [(usize, usize, f64)]; 1]) -> Stacked<'a> {
     debug_assert_eq!(a.nrows, a.ncols);
-    Stacked { n: a.nrows, parts, skip: &[] }
+    Stacked { n: a.nrows, lead: None, skip: &[], parts }
 }
 
 impl Ldlt {

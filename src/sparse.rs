@@ -82,6 +82,93 @@ impl Triplets {
     }
 }
 
+/// A symmetric matrix by its lower triangle in compressed columns: the rows of each column
+/// sorted, each entry once (duplicates summed when it was assembled). The plate stiffness K is
+/// assembled straight into it ([`crate::assembly`]): at ex33 100 × 100 (Q8) 2.3 M entries, 37 MB,
+/// where its triplets were 5.8 M, 138 MB, and every factorization re-sorted them.
+#[derive(Debug, Clone, Default)]
+pub struct SymLower {
+    /// order
+    pub nrows: usize,
+    /// column starts (`nrows + 1`)
+    pub col_ptr: Vec<usize>,
+    /// row of each entry, ascending within a column, each ≥ the column
+    pub row_idx: Vec<usize>,
+    /// value of each entry
+    pub values: Vec<f64>,
+}
+
+impl SymLower {
+    /// Stored entries (the lower triangle's).
+    pub fn nnz(&self) -> usize {
+        self.values.len()
+    }
+
+    /// Calls `f(i, j, v)` for every stored entry ($i \ge j$), column by column.
+    #[inline(always)]
+    pub fn for_each_lower(&self, mut f: impl FnMut(usize, usize, f64)) {
+        for j in 0..self.nrows {
+            let (a, b) = (self.col_ptr[j], self.col_ptr[j + 1]);
+            for (&i, &v) in self.row_idx[a..b].iter().zip(&self.values[a..b]) {
+                f(i, j, v);
+            }
+        }
+    }
+
+    /// Calls `f(i, j, v)` for every entry of the full matrix (each off-diagonal entry twice).
+    pub fn for_each(&self, mut f: impl FnMut(usize, usize, f64)) {
+        self.for_each_lower(|i, j, v| {
+            f(i, j, v);
+            if i != j {
+                f(j, i, v);
+            }
+        });
+    }
+
+    /// The full matrix as triplets sorted by (row, column), one per entry.
+    pub fn to_triplets(&self) -> Triplets {
+        let mut t = Triplets::new(self.nrows, self.nrows);
+        t.entries.reserve(2 * self.nnz());
+        self.for_each(|i, j, v| t.entries.push((i, j, v)));
+        t.entries.sort_unstable_by_key(|&(i, j, _)| (i, j));
+        t
+    }
+
+    /// y = K x (both triangles).
+    pub fn mul_vec(&self, x: &[f64]) -> Vec<f64> {
+        let mut y = vec![0.0; self.nrows];
+        for j in 0..self.nrows {
+            let (a, b) = (self.col_ptr[j], self.col_ptr[j + 1]);
+            let xj = x[j];
+            let mut yj = 0.0;
+            for (&i, &v) in self.row_idx[a..b].iter().zip(&self.values[a..b]) {
+                if i == j {
+                    yj += v * xj;
+                } else {
+                    y[i] += v * xj;
+                    yj += v * x[i];
+                }
+            }
+            y[j] += yj;
+        }
+        y
+    }
+
+    /// ‖K‖∞, the largest absolute row sum of the full matrix.
+    pub fn norm_inf(&self) -> f64 {
+        let mut rows = vec![0.0; self.nrows];
+        self.for_each(|i, _, v| rows[i] += v.abs());
+        norm_inf(&rows)
+    }
+
+    /// Dense copy of the full matrix (small matrices: tests and formulation 1).
+    pub fn to_dense(&self) -> Mat<f64> {
+        let mut m = Mat::zeros(self.nrows, self.nrows);
+        self.for_each(|i, j, v| m[(i, j)] += v);
+        m
+    }
+}
+
 /// A factorized square matrix with its symmetric equilibration.
 pub enum Factor {
     /// Cholesky factor of D S D (symmetric positive definite S)

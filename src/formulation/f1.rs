@@ -54,12 +54,12 @@ pub fn build(sys: &System) -> Result<Lcp, Error> {
         )));
     }
     let mut M = Mat::<f64>::zeros(n, n);
-    for &(i, j, v) in &sys.K.entries {
+    sys.K.for_each(|i, j, v| {
         M[(i, j)] += v;
         M[(i, nf + j)] -= v;
         M[(nf + i, j)] -= v;
         M[(nf + i, nf + j)] += v;
-    }
+    });
     for &(i, j, v) in &sys.A.entries {
         // A is nc × nf: Aᵀ in rows 0..nf, columns 2nf..
         M[(j, 2 * nf + i)] += v;
@@ -86,7 +86,8 @@ pub fn build(sys: &System) -> Result<Lcp, Error> {
 fn start_block(sys: &System) -> Option<Vec<usize>> {
     let (nf, nc) = (sys.K.nrows, sys.T.nrows);
     let mut s = Triplets::new(nf + nc, nf + nc);
-    s.entries.extend_from_slice(&sys.K.entries);
+    s.entries.reserve(sys.K.nnz());
+    sys.K.for_each_lower(|i, j, v| s.entries.push((i, j, v)));
     for &(i, j, v) in &sys.A.entries {
         s.entries.push((nf + i, j, v));
         s.entries.push((j, nf + i, v));

@@ -59,9 +59,14 @@ impl PinnedInverse {
     /// Factorize K with the pinned DOFs replaced by identity rows/columns.
     pub fn new(model: &Model, sys: &System) -> Result<Self, Error> {
         let pins = pick_pins(&model.rigid_modes, &contact_w_dofs(model));
-        let mut kp = Triplets::new(sys.K.nrows, sys.K.ncols);
+        let mut kp = Triplets::new(sys.K.nrows, sys.K.nrows);
         let pinned = |i: usize| pins.contains(&i);
-        kp.entries = sys.K.entries.iter().copied().filter(|&(i, j, _)| !pinned(i) && !pinned(j)).collect();
+        // both triangles: the matrix is also the refinement's residual operator
+        sys.K.for_each(|i, j, v| {
+            if !pinned(i) && !pinned(j) {
+                kp.entries.push((i, j, v))
+            }
+        });
         for &p in &pins {
             kp.push(p, p, 1.0);
         }
@@ -159,8 +164,8 @@ pub fn contact_matrix(model: &Model, sys: &System, X: &PinnedInverse) -> Result<
     let mut contact: Vec<(usize, usize, f64)> =
         sys.A.entries.iter().filter(|e| !is_pin[e.1]).map(|&(i, j, v)| (nf + i, j, v)).collect();
     contact.extend(delta.iter().enumerate().map(|(i, &d)| (nf + i, nf + i, -d)));
-    let parts: [&[(usize, usize, f64)]; 3] = [&sys.K.entries, &pin_diag, &contact];
-    let s = crate::factorization::Stacked { n: nf + nc, parts: &parts, skip: &is_pin };
+    let parts: [&[(usize, usize, f64)]; 2] = [&pin_diag, &contact];
+    let s = crate::factorization::Stacked { n: nf + nc, lead: Some(&sys.K), skip: &is_pin, parts: &parts };
     let coords = crate::factorization::nested_dissection::dof_positions(
         &model.nodes,
         model.dofs_per_node,

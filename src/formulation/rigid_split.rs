@@ -51,7 +51,7 @@ use super::{contact_w_dofs, pick_pins, Fields};
 use crate::assembly::System;
 use crate::factorization::{Anchors, Ldlt, Pattern, Stacked};
 use crate::model::Model;
-use crate::sparse::{dot, matrix_norm_inf, norm_inf, Factor, Triplets};
+use crate::sparse::{dot, matrix_norm_inf, norm_inf, Factor, SymLower, Triplets};
 use crate::Error;
 use faer::Mat;
 use std::sync::Arc;
@@ -87,7 +87,7 @@ pub struct SplitFactor {
     /// T restricted to the set's rows and columns
     t: Triplets,
     /// the system's K, shared, for the residuals
-    k: Arc<Triplets>,
+    k: Arc<SymLower>,
     /// ∞-norms of the blocks, for the backward error of [`Self::refine`]
     norms: Norms,
     /// S₀⁻¹ [R; 0] (the load, pins zeroed), solved in the same block as Y when S₀ is this
@@ -240,12 +240,16 @@ impl SplitFactor {
         // the matrix: K without the pins' rows and columns, a unit diagonal at each pin, then
         // the contact rows (one sequence of entries; K is not copied)
         let pin_diag: Vec<(usize, usize, f64)> = pins.iter().map(|&p| (p, p, 1.0)).collect();
-        let parts: [&[(usize, usize, f64)]; 3] = [&sys.K.entries, &pin_diag, &contact];
-        let s0 = Stacked { n: nf + rows, parts: &parts, skip: &is_pin };
+        let parts: [&[(usize, usize, f64)]; 2] = [&pin_diag, &contact];
+        let s0 = Stacked { n: nf + rows, lead: Some(&sys.K), skip: &is_pin, parts: &parts };
         let what = "plate–foundation matrix [K Aᵀ; A −T] (rigid modes split off)";
         let f0 = if rows == 0 {
             let mut k0 = Triplets::new(nf, nf);
-            k0.entries.extend(sys.K.entries.iter().copied().filter(|&(i, j, _)| !is_pin[i] && !is_pin[j]));
+            sys.K.for_each_lower(|i, j, v| {
+                if !is_pin[i] && !is_pin[j] {
+                    k0.entries.push((i, j, v))
+                }
+            });
             k0.entries.extend_from_slice(&pin_diag);
             Factor::cholesky(&k0, "plate stiffness K")?
         } else {

@@ -111,7 +111,7 @@ pub fn matrices_document(case: &str, scene: &Scene, a: &Analysis, assembled: boo
                 "n_contact": s.weights.len(),
                 "dof_names": dof_names(m.element.name()),
                 "components": comps,
-                "K": triplets(&s.K),
+                "K": triplets(&s.K.to_triplets()),
                 "R": s.R,
                 "A": triplets(&s.A),
                 "T": triplets(&s.T),
