@@ -35,6 +35,9 @@ pub struct System {
     /// (a pass over K that the certificate and every factorization's backward error would
     /// otherwise repeat)
     pub K_norm: f64,
+    /// the plate block's fill-reducing ordering, computed in the background from K
+    /// ([`PlateOrder`]); the sparse factorizations of the plate–foundation matrix read it
+    pub plate_order: PlateOrder,
     /// stiffness rows of the constrained DOFs, fixed × free
     pub K_fixed: Triplets,
     /// loads on the free DOFs
@@ -62,6 +65,53 @@ pub struct System {
     pub total_load: f64,
     /// total vertical load on the modelled part
     pub model_load: f64,
+}
+
+/// The nested-dissection ordering of K's graph ([`crate::factorization::plate_order`]), started
+/// on a thread of its own as soon as K is assembled — it then runs while A, T and the loads are
+/// assembled — and read by every sparse factorization of the plate–foundation matrix on this
+/// system (the bilateral one, each fresh active-set factorization, formulation 2's Schur
+/// complement), which before dissected their own matrix each time. Only a scene with a
+/// foundation starts it (without one, K alone is factorized, by AMD).
+pub struct PlateOrder(std::sync::Mutex<OrderState>);
+
+enum OrderState {
+    Running(std::thread::JoinHandle<(Vec<usize>, Vec<usize>)>),
+    Done(Option<Arc<(Vec<usize>, Vec<usize>)>>),
+}
+
+impl PlateOrder {
+    /// Starts the ordering of `k` (DOFs at `coords`); none if no thread can be started.
+    fn start(k: &Arc<SymLower>, coords: Vec<[f64; 2]>) -> Self {
+        let k = Arc::clone(k);
+        let job = move || crate::factorization::plate_order(&k, &coords);
+        let state = match std::thread::Builder::new().name("plate order".into()).spawn(job) {
+            Ok(handle) => OrderState::Running(handle),
+            Err(_) => OrderState::Done(None),
+        };
+        Self(std::sync::Mutex::new(state))
+    }
+
+    /// No ordering (a scene without a foundation).
+    fn none() -> Self {
+        Self(std::sync::Mutex::new(OrderState::Done(None)))
+    }
+
+    /// The ordering (forward, inverse), waiting for its thread if it still runs; `None` when
+    /// there is none (the caller dissects its own matrix).
+    pub fn get(&self) -> Option<Arc<(Vec<usize>, Vec<usize>)>> {
+        let mut state = self.0.lock().unwrap_or_else(|e| e.into_inner());
+        if let OrderState::Running(_) = &*state {
+            let OrderState::Running(handle) = std::mem::replace(&mut *state, OrderState::Done(None)) else {
+                unreachable!("matched above")
+            };
+            *state = OrderState::Done(handle.join().ok().map(Arc::new));
+        }
+        match &*state {
+            OrderState::Done(order) => order.clone(),
+            OrderState::Running(_) => None,
+        }
+    }
 }
 
 /// Total vertical load of a scene on the full plate (the self-weight included).
@@ -128,6 +178,18 @@ impl System {
         let mut f_all = vec![0.0; model.n_dofs()];
         let ke0 = el.stiffness(&model.elements[0].rect, &model.material);
         let (k, k_fixed) = stiffness::assemble(model, &ke0);
+        let k = Arc::new(k);
+        let plate_order = if found != FoundationModel::None && nf > 0 {
+            let coords = crate::factorization::nested_dissection::dof_positions(
+                &model.nodes,
+                model.dofs_per_node,
+                &model.free_index,
+                nf,
+            );
+            PlateOrder::start(&k, coords)
+        } else {
+            PlateOrder::none()
+        };
         // The pressure interpolation, hence A, is the same for every foundation; T per element
         // only for Winkler (the half-space T is dense and global).
         let ae0 = (found != FoundationModel::None && !per_element)
@@ -267,7 +329,8 @@ impl System {
         }
         System {
             K_norm: k.norm_inf(),
-            K: Arc::new(k),
+            K: k,
+            plate_order,
             K_fixed: k_fixed,
             R: r,
             R_fixed: r_fixed,

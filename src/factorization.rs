@@ -59,9 +59,30 @@ pub struct Anchors<'a> {
     pub n_lead: usize,
     /// for each trailing row, the leading rows of its node
     pub rows: &'a [Vec<usize>],
-    /// position of each leading row's node: nested dissection of the plate
-    /// ([`nested_dissection`]); None: AMD
-    pub coords: Option<&'a [[f64; 2]]>,
+    /// the ordering of the leading rows
+    pub order: LeadOrder<'a>,
+}
+
+/// The fill-reducing ordering of a saddle matrix's leading (plate) block.
+#[derive(Debug, Clone, Copy)]
+pub enum LeadOrder<'a> {
+    /// nested dissection ([`nested_dissection`]) by each leading row's position, computed from
+    /// the matrix's own entries on a second thread while it is compressed
+    Dissect(&'a [[f64; 2]]),
+    /// an ordering computed before, (forward, inverse): [`plate_order`], which the assembly runs
+    /// on K in the background ([`crate::assembly::System::plate_order`])
+    Given(&'a (Vec<usize>, Vec<usize>)),
+    /// AMD on the compressed leading block
+    Amd,
+}
+
+/// The nested-dissection ordering of K's graph (each DOF at `coords`), (forward, inverse): what
+/// [`LeadOrder::Dissect`] computes for a saddle matrix whose leading block is K, computed once per
+/// system instead of once per factorization (the pins of a free plate, left out of the saddle
+/// matrix, keep their edges here: a permutation either way, and any symmetric permutation of a
+/// quasi-definite matrix factorizes).
+pub fn plate_order(k: &SymLower, coords: &[[f64; 2]]) -> (Vec<usize>, Vec<usize>) {
+    lead_dissection(Stacked { n: k.nrows, lead: Some(k), skip: &[], parts: &[] }, k.nrows, coords)
 }
 
 /// The symbolic analysis of one sparsity pattern (lower triangle): ordering, elimination tree,
@@ -279,7 +300,7 @@ impl Ldlt {
     /// matrix, misled by the denser contact rows, gave 3.3× the fill of K's factor on ex33
     /// (57 × 57: 14.5 M against 4.4 M entries).
     ///
-    /// With the rows' positions ([`Anchors::coords`]) the plate block is ordered by nested
+    /// With the rows' positions ([`Anchors::order`], [`LeadOrder::Dissect`]) the plate block is ordered by nested
     /// dissection instead of AMD ([`nested_dissection`]), as the engine does: on ex33's Q8
     /// saddle matrix the factor has 12.1 M entries against AMD's 12.8 M at 80 × 80, and 20.2 M
     /// against 77.2 M at 100 × 100 (numeric factorization 6× faster there; benches/README.md).
@@ -299,7 +320,7 @@ impl Ldlt {
         let (lower, values, d, perm) = match anchors {
             Some(anchors) => {
                 let (lower, values, d, lead) =
-                    compress_and_order_lead(a, anchors.n_lead, anchors.coords, what)?;
+                    compress_and_order_lead(a, anchors.n_lead, anchors.order, what)?;
                 (lower, values, d, Some(place_trailing(lead, anchors, a.n)))
             }
             None => {
@@ -408,22 +429,34 @@ fn inverse(fwd: &[usize]) -> Vec<usize> {
 }
 
 /// `a` compressed ([`compress_lower`]) and its leading $n_\ell\times n_\ell$ block ordered
-/// for fill, (forward, inverse): nested dissection with the rows' positions — on a second
-/// thread while the stream is compressed, from the stream's own entries (the duplicates
-/// change no separator, so the ordering is that of the compressed graph), the two one after the
-/// other where no thread can be started — else AMD on the compressed block.
+/// for fill, (forward, inverse), by `order`: nested dissection with the rows' positions — on a
+/// second thread while the stream is compressed, from the stream's own entries, the two one after
+/// the other where no thread can be started —, an ordering given, or AMD on the compressed block.
 #[allow(clippy::type_complexity)]
 fn compress_and_order_lead(
     a: Stacked<'_>,
     n_lead: usize,
-    coords: Option<&[[f64; 2]]>,
+    order: LeadOrder<'_>,
     what: &str,
 ) -> Result<(SymbolicSparseColMat<usize>, Vec<f64>, Vec<f64>, (Vec<usize>, Vec<usize>)), Error> {
-    let Some(coords) = coords else {
-        let (lower, values, d) = compress_lower(a);
-        let lead = amd_lead(lower.as_ref(), n_lead)
-            .map_err(|e| Error::Numerical(format!("{what}: symbolic factorization failed: {e:?}")))?;
-        return Ok((lower, values, d, lead));
+    let coords = match order {
+        LeadOrder::Dissect(coords) => coords,
+        LeadOrder::Given(lead) => {
+            if lead.0.len() != n_lead || lead.1.len() != n_lead {
+                return Err(Error::Numerical(format!(
+                    "{what}: the given ordering has {} rows, the leading block {n_lead}",
+                    lead.0.len()
+                )));
+            }
+            let (lower, values, d) = compress_lower(a);
+            return Ok((lower, values, d, lead.clone()));
+        }
+        LeadOrder::Amd => {
+            let (lower, values, d) = compress_lower(a);
+            let lead = amd_lead(lower.as_ref(), n_lead)
+                .map_err(|e| Error::Numerical(format!("{what}: symbolic factorization failed: {e:?}")))?;
+            return Ok((lower, values, d, lead));
+        }
     };
     let dissect = || lead_dissection(a, n_lead, coords);
     let (compressed, lead) = std::thread::scope(|s| {
@@ -491,14 +524,14 @@ fn place_trailing(
 pub fn schur_complement(
     a: Stacked<'_>,
     n_lead: usize,
-    coords: Option<&[[f64; 2]]>,
+    order: LeadOrder<'_>,
     what: &str,
 ) -> Result<Mat<f64>, Error> {
     use faer::sparse::linalg::cholesky::SymbolicCholeskyRaw;
     use faer::sparse::linalg::SupernodalThreshold;
     let n = a.n;
     let nt = n - n_lead;
-    let (lower, values, d, (mut fwd, _)) = compress_and_order_lead(a, n_lead, coords, what)?;
+    let (lower, values, d, (mut fwd, _)) = compress_and_order_lead(a, n_lead, order, what)?;
     let fail = |e: faer::sparse::FaerError| {
         Error::Numerical(format!("{what}: symbolic factorization failed: {e:?}"))
     };
@@ -654,10 +687,10 @@ mod tests {
             a.push(i, j, v);
         }
         let parts = [&a.entries[..]];
-        let s = schur_complement(stacked(&a, &parts), 2, None, "test").unwrap();
+        let s = schur_complement(stacked(&a, &parts), 2, LeadOrder::Amd, "test").unwrap();
         assert!((s[(0, 0)] + 15.0 / 7.0).abs() < 4.0 * f64::EPSILON * 15.0 / 7.0, "{}", s[(0, 0)]);
         a.entries[4].2 = 3.0;
         let parts = [&a.entries[..]];
-        assert!(schur_complement(stacked(&a, &parts), 2, None, "test").is_err());
+        assert!(schur_complement(stacked(&a, &parts), 2, LeadOrder::Amd, "test").is_err());
     }
 }
