@@ -2,9 +2,11 @@
 //! estimate when it would exceed the budget — never attempted until the machine runs out.
 //!
 //! Estimates (bytes, 8 per `f64`):
-//! * assembly: the triplets of $K$ ($n_e\, n_{de}^2$ entries of 24 bytes) and of $A$ and $T$;
-//!   for an elastic half-space $T$ is dense: the $n_c \times n_c$ matrix (8 bytes per entry)
-//!   plus its triplets (24) and compressed copy (16);
+//! * assembly: the lower triangle of $K$ (at most $n_e\, n_{de}^2/2$ entries of 17 bytes while
+//!   assembled), the graph of its nested-dissection ordering ($n_e\, n_{de}^2$ entries of 8),
+//!   the triplets of $A$ and $T$ (24 bytes per entry) and the pairs they are compressed
+//!   through (16); for an elastic half-space $T$ is dense: its $n_c^2$ triplets and pairs (the
+//!   dense matrix they are copied from, 8 bytes per entry, is freed before the pairs exist);
 //! * sparse factorization: the fill of the $LDL^\top$ factor of the saddle matrix under nested
 //!   dissection,
 //!   $n \cdot k(\log_2 n - 7.5)$ entries ([`factor_entries_per_row`], measured), 8 bytes each
@@ -99,16 +101,19 @@ pub fn factor_entries_per_row(n: u64, dofs_per_node: u64) -> f64 {
 pub fn estimate_counts(c: &Counts, dense_t: bool, factors: u64) -> Estimate {
     let (ne, nde, nc) = (c.elements, c.element_dofs, c.contact_nodes);
     let n = c.dofs + nc;
-    // K's triplets (and K_fixed's) and the saddle matrix's copy of them, 24 bytes per entry;
-    // A and T triplets
-    let mut assembly = ne * nde * nde * 24 * 2 + ne * 4 * nde * 24 + ne * 16 * 24;
+    // K's lower triangle (at most half the element entries: row 8 + value 8 + a mark 1 byte
+    // while assembled, src/assembly/stiffness.rs), the plate ordering's graph (both directions,
+    // 8 bytes each), A and T triplets (24) and the saddle compression's pairs of them (16)
+    let mut assembly = ne * nde * nde / 2 * 17 + ne * nde * nde * 8 + ne * 4 * nde * (24 + 16) + ne * 16 * 24;
     // per factor: L's values (8 bytes per entry), the compressed lower triangle, the rigid-mode
     // columns Y; once (the factors share their symbolic analysis): L's row indices and the
     // supernodal workspace, as much again as one factor's values
     let fill = (n as f64 * factor_entries_per_row(n, c.dofs_per_node)) as u64;
     let mut factorization = fill * 8 * (factors + 1) + factors * (ne * nde * nde * 8 + n * 8 * 8);
     if dense_t {
-        assembly += nc * nc * (8 + 24 + 16);
+        // its triplets (24 bytes per entry) and the pairs they are compressed through (16); the
+        // dense matrix they are copied from (8) is freed before the pairs exist
+        assembly += nc * nc * (24 + 16);
         factorization += factors * nc * nc * 16;
     }
     Estimate { assembly, factorization, lcp: 0 }
