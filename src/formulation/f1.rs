@@ -26,7 +26,12 @@
 //! of $M$, the mixed-LCP start). Lemke's method then runs from there with its covering vector,
 //! lexicographic rule and certificate as from {w}; only the pivots that correct the guessed
 //! signs and contact set remain. The bilateral solve is only a guess: a sign it gets wrong
-//! costs pivots, never accuracy.
+//! costs pivots, never accuracy. A displacement at the solve's round-off has no sign, and its
+//! DOF is left out of the block (both of its $w$ stay basic, at level 0, as they may in a
+//! solution where $u_i = 0$): Table 1 has 13 such DOFs, zero by the symmetry of the loading,
+//! and one of them, at 2e-16 of the largest u, took either sign with the summation order of K —
+//! with one sign the path met a numerically singular basis at pivot 83 and Lemke started again
+//! from {w} (675 pivots in all); without them, 69 pivots from a block of 302.
 
 use super::{gap, Fields, Outcome};
 use crate::assembly::System;
@@ -78,9 +83,15 @@ pub fn build(sys: &System) -> Result<Lcp, Error> {
     Ok(Lcp::new(M, q)?)
 }
 
+/// Displacements within `SIGN_NOISE · ε · ‖u‖∞` of zero in the bilateral solve are round-off:
+/// the solve's error is some ε‖u‖∞ times its growth, so below that the sign is noise (64: above
+/// the 32 ε of Table 1's zero rotation, far below any displacement that is not zero).
+const SIGN_NOISE: f64 = 64.0;
+
 /// Lemke's start block for the LCP of eq. (28) (module doc): the variables basic in the
 /// bilateral solution $[K\ A^\top;\ A\ -T][\mathbf u; \mathbf r] = [R; 0]$ (one sparse
-/// $LDL^\top$, [`Ldlt`]): $u^+_i$ (index i) where $u_i \ge 0$, else $u^-_i$ (index $n_u + i$),
+/// $LDL^\top$, [`Ldlt`]): $u^+_i$ (index i) where $u_i > 0$, $u^-_i$ (index $n_u + i$) where
+/// $u_i < 0$, neither where $|u_i|$ is round-off ([`SIGN_NOISE`]),
 /// and $r_j$ (index $2n_u + j$) where $r_j > 0$. None when that system cannot be factorized (the
 /// start is then Lemke's plain one).
 fn start_block(sys: &System) -> Option<Vec<usize>> {
@@ -99,7 +110,15 @@ fn start_block(sys: &System) -> Option<Vec<usize>> {
     if !x.col(0).iter().all(|v| v.is_finite()) {
         return None;
     }
-    let mut block: Vec<usize> = (0..nf).map(|i| if x[(i, 0)] >= 0.0 { i } else { nf + i }).collect();
+    // a displacement at the round-off of the solve has no sign: its DOF is left out (both of its
+    // w basic, at level 0; Table 1 has one, a rotation of 2e-16 relative to the largest u, whose
+    // sign the summation order of K decides)
+    let umax = (0..nf).fold(0.0_f64, |m, i| m.max(x[(i, 0)].abs()));
+    let noise = SIGN_NOISE * f64::EPSILON * umax;
+    let mut block: Vec<usize> = (0..nf)
+        .filter(|&i| x[(i, 0)].abs() > noise)
+        .map(|i| if x[(i, 0)] > 0.0 { i } else { nf + i })
+        .collect();
     block.extend((0..nc).filter(|&j| x[(nf + j, 0)] > 0.0).map(|j| 2 * nf + j));
     Some(block)
 }

@@ -49,3 +49,28 @@ fn silva2001_ex31_table1_orders_and_agreement() {
         println!("{r}");
     }
 }
+
+// GOAL: formulation 1's Lemke reaches the solution on the path from its start block (the
+//       bilateral solution's signs of u and its compressed reactions, src/formulation/f1.rs),
+//       without starting again from the basis {w}. The answer is certified either way; what
+//       this guards is the cost: the plain path takes 592 pivots, the start path 69. A
+//       displacement at the bilateral solve's round-off has no sign and is left out of the block
+//       (Table 1: 13 DOFs zero by symmetry); with one of them (2e-16 of the largest u) given the
+//       sign its rounding happened to have, the start path met a numerically singular basis at
+//       pivot 83 and the run took 675 pivots.
+// MESH, PARAMETERS: as above (built-in scene `ex31`), formulation 1, `lcp = "lemke"`.
+// TOLERANCE: none (a path property): the start path ends in a solution, in fewer pivots than
+//            the plain path's 592.
+#[test]
+fn silva2001_ex31_formulation1_lemke_stays_on_its_start_path() {
+    use tensionless::scene::LcpChoice;
+    let s = Scene::from_toml_str(examples::get("ex31").unwrap())
+        .unwrap()
+        .with_solver(FormulationChoice::F1, LcpChoice::Lemke);
+    let a = tensionless::run::analyse(&s).expect("ex31 runs");
+    let sol = a.outcome.as_ref().and_then(|o| o.solution.as_ref()).expect("formulation 1 solves an LCP");
+    let why = &sol.info.diagnosis;
+    assert!(why.starts_with("z0 left the basis") && why.contains("from the start block"), "{why}");
+    assert!(sol.pivots < 592, "{} pivots: {why}", sol.pivots);
+    println!("{} pivots: {why}", sol.pivots);
+}
