@@ -10,7 +10,8 @@
 //!
 //! Cholesky rows: [`f2::PinnedInverse`] — K with its rigid modes pinned (SPD), symbolic analysis
 //! (faer's AMD), numeric factorization and one refined solve; and the same pinned K factorized
-//! by [`Ldlt::with_anchors`] under the engine's nested-dissection ordering, with one solve
+//! by [`Ldlt::with_anchors`] under the engine's nested-dissection ordering (the system's,
+//! `System::plate_order`, as the bilateral factorization reads it), with one solve
 //! ("K, ND": the floor the saddle factorization is compared with). The bilateral and
 //! tensionless rows: the whole [`analyse`] (model, assembly, factorizations, solve,
 //! certificate).
@@ -51,13 +52,14 @@ fn cholesky_nd(model: &Model, sys: &System) -> Vec<f64> {
         }
     });
     pins.iter().for_each(|&p| k.push(p, p, 1.0));
+    // the system's ordering of K (System::plate_order), as the bilateral factorization reads it
+    let given = sys.plate_order.get();
     let coords = dof_positions(&model.nodes, model.dofs_per_node, &model.free_index, nf);
-    let f = Ldlt::with_anchors(
-        &k,
-        Anchors { n_lead: nf, rows: &[], order: LeadOrder::Dissect(&coords) },
-        "K pinned",
-    )
-    .expect("K pinned is SPD");
+    let order = match &given {
+        Some(order) => LeadOrder::Given(order),
+        None => LeadOrder::Dissect(&coords),
+    };
+    let f = Ldlt::with_anchors(&k, Anchors { n_lead: nf, rows: &[], order }, "K pinned").expect("K pinned is SPD");
     let mut b = faer::Mat::from_fn(nf, 1, |i, _| if is_pin[i] { 0.0 } else { sys.R[i] });
     f.solve_mat(&mut b);
     (0..nf).map(|i| b[(i, 0)]).collect()

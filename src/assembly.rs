@@ -3,8 +3,10 @@
 //! $$ \bar J_1 = \tfrac12 \mathbf u^\top K \mathbf u - \tfrac12 \mathbf r^\top T \mathbf r
 //!    + \mathbf r^\top A \mathbf u - \mathbf u^\top R \qquad (20) $$
 //!
-//! * $K$ — plate stiffness over the free DOFs (sparse), and its rows at the constrained DOFs
-//!   (for the support reactions);
+//! * $K$ — plate stiffness over the free DOFs, by its lower triangle in compressed columns,
+//!   assembled in place (`src/assembly/stiffness.rs`), and its rows at the constrained DOFs (triplets, for the
+//!   support reactions); its nested-dissection ordering starts on a thread of its own as soon
+//!   as K is assembled ([`PlateOrder`]);
 //! * $R$ — consistent nodal loads of the part of the scene's loads inside the modelled region
 //!   (a point load on a symmetry plane counts half per plane);
 //! * $A$ — coupling matrix (eq. 21), $n_c \times n_{free}$ (and its constrained columns);

@@ -22,13 +22,17 @@
 //! **Ordering.** The engine's saddle matrices are ordered by nested dissection of the plate mesh
 //! ([`nested_dissection`], George 1973), each contact row right after its node's DOFs
 //! ([`Ldlt::with_anchors`]); AMD remains for matrices without node positions. The dissection
-//! needs only the plate block's graph, which it reads from the uncompressed entries on a second
-//! thread while the matrix is compressed (the duplicates do not change a separator, so the
-//! ordering is the one of the compressed graph: bilateral ex33 100², the same result JSON,
-//! 0.96× wall and 415 against 443 MiB peak, 8 pairs).
+//! needs only the plate block's graph: the assembly computes it once per system from K, on a
+//! thread of its own while A, T and the loads are assembled ([`plate_order`],
+//! [`crate::assembly::System::plate_order`]), and every factorization of that system reads it
+//! ([`LeadOrder::Given`]); a matrix without it is dissected from its own entries on a second
+//! thread while it is compressed ([`LeadOrder::Dissect`]). At ex33 100² the dissection takes
+//! 75–100 ms and the compression, from K's sorted columns, 32 ms: bilateral 0.83× wall.
 //!
-//! **Parts, not copies.** A matrix can be given in parts ([`Stacked`]: the saddle matrix reads K
-//! in place, never copied), compressed once into its lower triangle. [`Pattern`] is the
+//! **Parts, not copies.** A matrix can be given in parts ([`Stacked`]: the saddle matrix reads K,
+//! stored by its lower triangle in compressed columns ([`SymLower`]), in place, never copied),
+//! compressed once into its lower triangle by merging K's sorted columns with the other parts'
+//! entries. [`Pattern`] is the
 //! symbolic analysis (ordering, elimination tree, supernodes), with the factor's size and
 //! operation count. The sparse active-set solver ([`crate::formulation::active_set`]) does not
 //! refactorize per contact set: it borders one factorization with the nodes that changed

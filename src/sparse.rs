@@ -1,6 +1,8 @@
 //! Sparse linear algebra used by assembly and the formulations, over faer.
 //!
-//! Matrices are assembled as triplet lists (duplicates summed) and factorized once:
+//! The plate stiffness is assembled in place into its lower triangle in compressed columns
+//! ([`SymLower`]); the other matrices as triplet lists (duplicates summed). They are factorized
+//! once:
 //! * SPD matrices (plate stiffness with enough supports, pinned free-plate stiffness) by a
 //!   sparse Cholesky $K = L L^\top$ ([`Factor::Llt`]);
 //! * the symmetric quasi-definite saddle-point matrix of the mixed plate–foundation system
