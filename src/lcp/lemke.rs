@@ -30,7 +30,7 @@
 //! block the lexicographic rule reads the rows of $B^{-1}B_0$ instead; each pivot records its row
 //! operation on them (2n numbers) and a row replays the operations it missed when read
 //! (`LexRows`: the same values bit for bit, and a row never read is not stored). Table 1 by
-//! formulation 1 (order 632, start block of 302): 69 pivots over at most 370 active columns;
+//! formulation 1 (order 632, start block of 302): 69 pivots over at most 371 active columns;
 //! whole run 48 → 29 ms against the dense row-major tableau (with K assembled in place).
 //!
 //! # Ratio test
