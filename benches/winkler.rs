@@ -59,7 +59,8 @@ fn cholesky_nd(model: &Model, sys: &System) -> Vec<f64> {
         Some(order) => LeadOrder::Given(order),
         None => LeadOrder::Dissect(&coords),
     };
-    let f = Ldlt::with_anchors(&k, Anchors { n_lead: nf, rows: &[], order }, "K pinned").expect("K pinned is SPD");
+    let f = Ldlt::with_anchors(&k, Anchors { n_lead: nf, rows: &[], order }, "K pinned")
+        .expect("K pinned is SPD");
     let mut b = faer::Mat::from_fn(nf, 1, |i, _| if is_pin[i] { 0.0 } else { sys.R[i] });
     f.solve_mat(&mut b);
     (0..nf).map(|i| b[(i, 0)]).collect()

@@ -267,3 +267,44 @@ pub fn dot(x: &[f64], y: &[f64]) -> f64 {
 pub fn norm_inf(x: &[f64]) -> f64 {
     x.iter().fold(0.0, |a: f64, &v| if a.is_nan() || v.is_nan() { f64::NAN } else { a.max(v.abs()) })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::SymLower;
+
+    /// GOAL: the lower-triangle storage acts as the full symmetric matrix it stands for — the
+    /// product, the ∞-norm, the dense copy and the full triplets agree with the dense matrix
+    /// written out by hand (exact: every sum here has at most three terms of small integers).
+    #[test]
+    fn lower_storage_is_the_full_symmetric_matrix() {
+        // [ 4 -1  0  2 ]
+        // [-1  5  3  0 ]
+        // [ 0  3  6 -2 ]
+        // [ 2  0 -2  7 ]
+        let k = SymLower {
+            nrows: 4,
+            col_ptr: vec![0, 3, 5, 7, 8],
+            row_idx: vec![0, 1, 3, 1, 2, 2, 3, 3],
+            values: vec![4.0, -1.0, 2.0, 5.0, 3.0, 6.0, -2.0, 7.0],
+        };
+        let full =
+            [[4.0, -1.0, 0.0, 2.0], [-1.0, 5.0, 3.0, 0.0], [0.0, 3.0, 6.0, -2.0], [2.0, 0.0, -2.0, 7.0]];
+        let x = [1.0, -2.0, 3.0, 0.5];
+        let y = k.mul_vec(&x);
+        for i in 0..4 {
+            let want: f64 = (0..4).map(|j| full[i][j] * x[j]).sum();
+            assert_eq!(y[i], want, "row {i}");
+        }
+        assert_eq!(k.norm_inf(), 11.0);
+        let d = k.to_dense();
+        assert!((0..4).all(|i| (0..4).all(|j| d[(i, j)] == full[i][j])));
+        let t = k.to_triplets();
+        let want: Vec<(usize, usize, f64)> = (0..4)
+            .flat_map(|i| (0..4).map(move |j| (i, j)))
+            .filter(|&(i, j)| full[i][j] != 0.0)
+            .map(|(i, j)| (i, j, full[i][j]))
+            .collect();
+        assert_eq!(t.entries, want);
+        assert_eq!(k.nnz(), 8);
+    }
+}
