@@ -116,6 +116,25 @@ impl PlateOrder {
     }
 }
 
+/// The ordering a factorization of the plate–foundation matrix uses for its plate block: the
+/// system's ([`PlateOrder`]), or, without one, the DOF positions to dissect the matrix by.
+pub enum PlateOrdering {
+    /// the system's nested-dissection ordering of K, (forward, inverse)
+    Given(Arc<(Vec<usize>, Vec<usize>)>),
+    /// the position of each free DOF (its node's), for [`crate::factorization::LeadOrder::Dissect`]
+    Dissect(Vec<[f64; 2]>),
+}
+
+impl PlateOrdering {
+    /// As the factorization layer takes it.
+    pub fn lead(&self) -> crate::factorization::LeadOrder<'_> {
+        match self {
+            PlateOrdering::Given(order) => crate::factorization::LeadOrder::Given(order),
+            PlateOrdering::Dissect(coords) => crate::factorization::LeadOrder::Dissect(coords),
+        }
+    }
+}
+
 /// Total vertical load of a scene on the full plate (the self-weight included).
 pub fn total_load(scene: &Scene) -> f64 {
     scene
@@ -142,6 +161,21 @@ pub fn contact_unknowns(model: &Model, scene: &Scene) -> usize {
 }
 
 impl System {
+    /// The plate block's ordering for a factorization of this system's plate–foundation matrix
+    /// (`model` is the system's): the background one, waited for if it still runs, else the
+    /// DOF positions to dissect by.
+    pub fn plate_ordering(&self, model: &Model) -> PlateOrdering {
+        match self.plate_order.get() {
+            Some(order) => PlateOrdering::Given(order),
+            None => PlateOrdering::Dissect(crate::factorization::nested_dissection::dof_positions(
+                &model.nodes,
+                model.dofs_per_node,
+                &model.free_index,
+                model.n_free,
+            )),
+        }
+    }
+
     /// The displacement scale of the contact nodes: max |(A u)ᵢ / ∫Hᵢ|, the largest nodal
     /// plate deflection seen by the foundation. Gaps are measured against it (never against
     /// the gaps alone: with the plate in contact everywhere they are round-off).

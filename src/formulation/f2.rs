@@ -166,24 +166,11 @@ pub fn contact_matrix(model: &Model, sys: &System, X: &PinnedInverse) -> Result<
     contact.extend(delta.iter().enumerate().map(|(i, &d)| (nf + i, nf + i, -d)));
     let parts: [&[(usize, usize, f64)]; 2] = [&pin_diag, &contact];
     let s = crate::factorization::Stacked { n: nf + nc, lead: Some(&sys.K), skip: &is_pin, parts: &parts };
-    let given = sys.plate_order.get();
-    let coords = match given {
-        Some(_) => Vec::new(),
-        None => crate::factorization::nested_dissection::dof_positions(
-            &model.nodes,
-            model.dofs_per_node,
-            &model.free_index,
-            nf,
-        ),
-    };
-    let order = match &given {
-        Some(order) => crate::factorization::LeadOrder::Given(order),
-        None => crate::factorization::LeadOrder::Dissect(&coords),
-    };
+    let ordering = sys.plate_ordering(model);
     let mut P = crate::factorization::schur_complement(
         s,
         nf,
-        order,
+        ordering.lead(),
         "plate–contact matrix [K Aᵀ; A −diag T] (rigid modes pinned)",
     )?;
     drop(contact);
