@@ -159,3 +159,68 @@ pub(super) fn assemble(model: &Model, ke: &DMatrix<f64>) -> (SymLower, Triplets)
     values.truncate(out);
     (SymLower { nrows: nf, col_ptr, row_idx, values }, k_fixed)
 }
+
+#[cfg(test)]
+mod tests {
+    use crate::model::Model;
+    use crate::scene::{examples, Scene};
+
+    /// GOAL: K assembled in place equals the sum of the element matrices written out entry by
+    /// entry (the triplet list it replaces, summed into a dense matrix in element order), bit for
+    /// bit, with the same pattern (an entry stored iff some element gives it a nonzero) — on
+    /// Mindlin Q8 and Kirchhoff BFS meshes with constrained DOFs: ex33's free plate 6 × 5
+    /// (symmetry auto: the modelled part carries the symmetry plane's constraints), ex33 6 × 6
+    /// with a simply supported and a clamped edge (full plate), ex32's Kirchhoff plate (a
+    /// quarter). TOLERANCE: exact (the same additions in the same order).
+    #[test]
+    fn in_place_assembly_equals_the_element_sum() {
+        let scenes = [
+            examples::get("ex33-center").unwrap().replace("nx = 20", "nx = 6").replace("ny = 20", "ny = 5"),
+            examples::get("ex33-center").unwrap().replace("nx = 20", "nx = 6").replace("ny = 20", "ny = 6")
+                + "\n[[support]]\nedge = \"x+\"\nkind = \"simple\"\n\n[[support]]\nedge = \"y-\"\nkind = \"clamped\"\n",
+            examples::get("ex32-point-g300").unwrap().to_string(),
+        ];
+        let mut kirchhoff = false;
+        for text in &scenes {
+            let scene = Scene::from_toml_str(text).unwrap();
+            let model = Model::new(&scene);
+            kirchhoff |= model.element.name() == "kirchhoff-bfs";
+            let ke = model.element.stiffness(&model.elements[0].rect, &model.material);
+            let (k, k_fixed) = super::assemble(&model, &ke);
+            let nf = model.n_free;
+            // the element sum, entry by entry, in element order
+            let mut dense = vec![0.0; nf * nf];
+            let mut given = vec![false; nf * nf];
+            let mut fixed = 0;
+            for e in &model.elements {
+                let dofs = model.element_dofs(e);
+                for (li, &gi) in dofs.iter().enumerate() {
+                    for (lj, &gj) in dofs.iter().enumerate() {
+                        let v = ke[(li, lj)];
+                        match (model.free_index[gi], model.free_index[gj]) {
+                            (Some(i), Some(j)) if v != 0.0 => {
+                                dense[i * nf + j] += v;
+                                given[i * nf + j] = true;
+                            }
+                            (None, Some(_)) if v != 0.0 => fixed += 1,
+                            _ => {}
+                        }
+                    }
+                }
+            }
+            let mut stored = vec![false; nf * nf];
+            k.for_each(|i, j, v| {
+                assert_eq!(v.to_bits(), dense[i * nf + j].to_bits(), "K[{i}][{j}]");
+                stored[i * nf + j] = true;
+            });
+            assert_eq!(stored, given, "the pattern");
+            assert!(k.col_ptr.windows(2).all(|w| w[0] <= w[1]));
+            for j in 0..nf {
+                let rows = &k.row_idx[k.col_ptr[j]..k.col_ptr[j + 1]];
+                assert!(rows.windows(2).all(|w| w[0] < w[1]) && rows.iter().all(|&i| i >= j), "column {j}");
+            }
+            assert_eq!(k_fixed.entries.len(), fixed);
+        }
+        assert!(kirchhoff, "a Kirchhoff scene is among them");
+    }
+}
