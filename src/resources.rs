@@ -184,9 +184,10 @@ pub fn scene_counts(scene: &crate::scene::Scene) -> (u64, u64) {
     (c.dofs, c.contact_nodes)
 }
 
-/// Dense LCP of order `n` with `extra` further dense entries (condensation blocks): M, its
-/// equilibrated copy and the solver's n × n array, 8 bytes each (block principal pivoting's
-/// factorization of a principal block; Lemke holds more: [`lemke_bytes`]).
+/// Dense LCP of order `n` with `extra` further dense entries (condensation blocks): M and two
+/// n × n arrays, 8 bytes each (block principal pivoting's copy of a principal block and its
+/// factorization; the equilibrated M is read through M, not copied; Lemke holds more:
+/// [`lemke_bytes`]).
 pub fn lcp_bytes(n: usize, extra: usize) -> u64 {
     let n = n as u64;
     3 * n * n * 8 + extra as u64 * 8
