@@ -77,43 +77,46 @@ pub struct System {
 /// foundation starts it (without one, K alone is factorized, by AMD).
 pub struct PlateOrder(std::sync::Mutex<OrderState>);
 
-enum OrderState {
-    Running(std::thread::JoinHandle<(Vec<usize>, Vec<usize>)>),
-    Done(Option<Arc<(Vec<usize>, Vec<usize>)>>),
+/// The thread while it runs, then its ordering (none: no thread, or it failed).
+#[derive(Default)]
+struct OrderState {
+    running: Option<std::thread::JoinHandle<(Vec<usize>, Vec<usize>)>>,
+    done: Option<Arc<(Vec<usize>, Vec<usize>)>>,
 }
 
 impl PlateOrder {
-    /// Starts the ordering of `k` (DOFs at `coords`); none if no thread can be started.
-    fn start(k: &Arc<SymLower>, coords: Vec<[f64; 2]>) -> Self {
-        let k = Arc::clone(k);
+    /// Starts the ordering of `k` (its DOFs at their nodes); none if no thread can be started.
+    fn start(k: &Arc<SymLower>, model: &Model) -> Self {
+        let (k, coords) = (Arc::clone(k), dof_coords(model));
         let job = move || crate::factorization::plate_order(&k, &coords);
-        let state = match std::thread::Builder::new().name("plate order".into()).spawn(job) {
-            Ok(handle) => OrderState::Running(handle),
-            Err(_) => OrderState::Done(None),
-        };
-        Self(std::sync::Mutex::new(state))
+        let running = std::thread::Builder::new().name("plate order".into()).spawn(job).ok();
+        Self(std::sync::Mutex::new(OrderState { running, done: None }))
     }
 
     /// No ordering (a scene without a foundation).
     fn none() -> Self {
-        Self(std::sync::Mutex::new(OrderState::Done(None)))
+        Self(std::sync::Mutex::new(OrderState::default()))
     }
 
     /// The ordering (forward, inverse), waiting for its thread if it still runs; `None` when
     /// there is none (the caller dissects its own matrix).
     pub fn get(&self) -> Option<Arc<(Vec<usize>, Vec<usize>)>> {
         let mut state = self.0.lock().unwrap_or_else(|e| e.into_inner());
-        if let OrderState::Running(_) = &*state {
-            let OrderState::Running(handle) = std::mem::replace(&mut *state, OrderState::Done(None)) else {
-                unreachable!("matched above")
-            };
-            *state = OrderState::Done(handle.join().ok().map(Arc::new));
+        if let Some(handle) = state.running.take() {
+            state.done = handle.join().ok().map(Arc::new);
         }
-        match &*state {
-            OrderState::Done(order) => order.clone(),
-            OrderState::Running(_) => None,
-        }
+        state.done.clone()
     }
+}
+
+/// The position of each free DOF of `model` (its node's), for the nested dissection.
+fn dof_coords(model: &Model) -> Vec<[f64; 2]> {
+    crate::factorization::nested_dissection::dof_positions(
+        &model.nodes,
+        model.dofs_per_node,
+        &model.free_index,
+        model.n_free,
+    )
 }
 
 /// The ordering a factorization of the plate–foundation matrix uses for its plate block: the
@@ -167,12 +170,7 @@ impl System {
     pub fn plate_ordering(&self, model: &Model) -> PlateOrdering {
         match self.plate_order.get() {
             Some(order) => PlateOrdering::Given(order),
-            None => PlateOrdering::Dissect(crate::factorization::nested_dissection::dof_positions(
-                &model.nodes,
-                model.dofs_per_node,
-                &model.free_index,
-                model.n_free,
-            )),
+            None => PlateOrdering::Dissect(dof_coords(model)),
         }
     }
 
@@ -216,13 +214,7 @@ impl System {
         let (k, k_fixed) = stiffness::assemble(model, &ke0);
         let k = Arc::new(k);
         let plate_order = if found != FoundationModel::None && nf > 0 {
-            let coords = crate::factorization::nested_dissection::dof_positions(
-                &model.nodes,
-                model.dofs_per_node,
-                &model.free_index,
-                nf,
-            );
-            PlateOrder::start(&k, coords)
+            PlateOrder::start(&k, model)
         } else {
             PlateOrder::none()
         };

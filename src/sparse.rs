@@ -163,7 +163,7 @@ impl SymLower {
         norm_inf(&rows)
     }
 
-    /// Dense copy of the full matrix (small matrices: tests and formulation 1).
+    /// Dense copy of the full matrix (small matrices: tests).
     pub fn to_dense(&self) -> Mat<f64> {
         let mut m = Mat::zeros(self.nrows, self.nrows);
         self.for_each(|i, j, v| m[(i, j)] += v);

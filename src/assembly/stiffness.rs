@@ -108,8 +108,7 @@ pub(super) fn assemble(model: &Model, ke: &DMatrix<f64>) -> (SymLower, Triplets)
                     let Some(j) = free(b, q) else { continue };
                     let own = nfree[b] - before[b * dpn + q];
                     for p in 0..dpn {
-                        let Some(_) = free(c, p) else { continue };
-                        if c == b && p < q {
+                        if free(c, p).is_none() || (c == b && p < q) {
                             continue;
                         }
                         let v = ke[(la * dpn + p, lb * dpn + q)];

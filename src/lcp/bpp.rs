@@ -51,11 +51,14 @@ pub fn default_cap(n: usize) -> usize {
 /// Runs block principal pivoting on `lcp` (already validated).
 pub(crate) fn solve(lcp: &Lcp, settings: &Settings) -> Solution {
     let n = lcp.n();
-    let scaling =
-        if settings.equilibrate { Scaling::equilibrate(&lcp.m, &lcp.q) } else { Scaling::identity(n) };
+    let symmetric = lcp.is_symmetric();
+    let scaling = if settings.equilibrate {
+        Scaling::equilibrate_known(&lcp.m, &lcp.q, symmetric)
+    } else {
+        Scaling::identity(n)
+    };
     let mt = scaling.view(&lcp.m);
     let qt = scaling.scale_q(&lcp.q);
-    let symmetric = lcp.is_symmetric();
     let cap = settings.bpp_cap(n);
     let feas_tol = 1e-2 * settings.tol_accept;
     let nq = norm_inf(&qt);

@@ -117,8 +117,12 @@ pub(crate) fn solve(lcp: &Lcp, settings: &Settings) -> Solution {
             info,
         );
     }
-    let scaling =
-        if settings.equilibrate { Scaling::equilibrate(&lcp.m, &lcp.q) } else { Scaling::identity(n) };
+    let symmetric = lcp.is_symmetric();
+    let scaling = if settings.equilibrate {
+        Scaling::equilibrate_known(&lcp.m, &lcp.q, symmetric)
+    } else {
+        Scaling::identity(n)
+    };
     let mt = scaling.view(&lcp.m);
     let qt = scaling.scale_q(&lcp.q);
     let mut d = match &settings.covering {
@@ -266,7 +270,7 @@ pub(crate) fn solve(lcp: &Lcp, settings: &Settings) -> Solution {
     match ending {
         Ending::Solved => {
             let basis = t.complementary_basis();
-            let p = principal::point(lcp, mt, &qt, &scaling, &basis, lcp.is_symmetric());
+            let p = principal::point(lcp, mt, &qt, &scaling, &basis, symmetric);
             let (claimed, diagnosis) = if p.singular() {
                 (
                     Status::NumericalBreakdown,

@@ -137,8 +137,7 @@ impl Lcp {
             return Err(LcpError::NotFinite(format!("q[{i}] = {}", self.q[i])));
         }
         for (j, col) in self.m.col_iter().enumerate() {
-            if !col.iter().all(|v| v.is_finite()) {
-                let i = col.iter().position(|v| !v.is_finite()).unwrap_or(0);
+            if let Some(i) = col.iter().position(|v| !v.is_finite()) {
                 return Err(LcpError::NotFinite(format!("M[{i}][{j}] = {}", col[i])));
             }
         }

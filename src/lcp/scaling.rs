@@ -53,8 +53,13 @@ impl Scaling {
     /// Ruiz equilibration of `m` (symmetric when `m` is; power-of-two factors) and the scalar
     /// for `q`.
     pub fn equilibrate(m: &Mat<f64>, q: &[f64]) -> Scaling {
+        Self::equilibrate_known(m, q, super::symmetric(m))
+    }
+
+    /// [`Self::equilibrate`] for a caller that has tested `m`'s symmetry already (`symmetric`:
+    /// `m` equals its transpose exactly).
+    pub fn equilibrate_known(m: &Mat<f64>, q: &[f64], symmetric: bool) -> Scaling {
         let n = q.len();
-        let symmetric = super::symmetric(m);
         let mut dr = vec![1.0_f64; n];
         let mut dc = vec![1.0_f64; n];
         let mut rn = vec![0.0_f64; n];
