@@ -51,12 +51,7 @@ pub fn default_cap(n: usize) -> usize {
 /// Runs block principal pivoting on `lcp` (already validated).
 pub(crate) fn solve(lcp: &Lcp, settings: &Settings) -> Solution {
     let n = lcp.n();
-    let symmetric = lcp.is_symmetric();
-    let scaling = if settings.equilibrate {
-        Scaling::equilibrate_known(&lcp.m, &lcp.q, symmetric)
-    } else {
-        Scaling::identity(n)
-    };
+    let (scaling, symmetric) = Scaling::for_solver(lcp, settings.equilibrate);
     let mt = scaling.view(&lcp.m);
     let qt = scaling.scale_q(&lcp.q);
     let cap = settings.bpp_cap(n);

@@ -117,12 +117,7 @@ pub(crate) fn solve(lcp: &Lcp, settings: &Settings) -> Solution {
             info,
         );
     }
-    let symmetric = lcp.is_symmetric();
-    let scaling = if settings.equilibrate {
-        Scaling::equilibrate_known(&lcp.m, &lcp.q, symmetric)
-    } else {
-        Scaling::identity(n)
-    };
+    let (scaling, symmetric) = Scaling::for_solver(lcp, settings.equilibrate);
     let mt = scaling.view(&lcp.m);
     let qt = scaling.scale_q(&lcp.q);
     let mut d = match &settings.covering {

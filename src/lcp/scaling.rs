@@ -56,6 +56,18 @@ impl Scaling {
         Self::equilibrate_known(m, q, super::symmetric(m))
     }
 
+    /// The scaling a pivoting solver works in — Ruiz's ([`Self::equilibrate`]) when `equilibrate`,
+    /// else none — and whether `lcp`'s M is symmetric, tested once for both.
+    pub(crate) fn for_solver(lcp: &super::Lcp, equilibrate: bool) -> (Scaling, bool) {
+        let symmetric = lcp.is_symmetric();
+        let scaling = if equilibrate {
+            Self::equilibrate_known(&lcp.m, &lcp.q, symmetric)
+        } else {
+            Self::identity(lcp.n())
+        };
+        (scaling, symmetric)
+    }
+
     /// [`Self::equilibrate`] for a caller that has tested `m`'s symmetry already (`symmetric`:
     /// `m` equals its transpose exactly).
     pub fn equilibrate_known(m: &Mat<f64>, q: &[f64], symmetric: bool) -> Scaling {
