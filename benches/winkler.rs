@@ -17,7 +17,7 @@
 //! certificate).
 use std::time::Instant;
 use tensionless::assembly::System;
-use tensionless::factorization::{Anchors, Ldlt};
+use tensionless::factorization::{Anchors, Ldlt, LeadOrder};
 use tensionless::formulation::f2;
 use tensionless::formulation::{contact_w_dofs, pick_pins};
 use tensionless::model::Model;
@@ -53,8 +53,12 @@ fn cholesky_nd(model: &Model, sys: &System) -> Vec<f64> {
     pins.iter().for_each(|&p| k.push(p, p, 1.0));
     // the system's ordering of K (System::plate_ordering), as the bilateral factorization reads it
     let ordering = sys.plate_ordering(model);
-    let f = Ldlt::with_anchors(&k, Anchors { n_lead: nf, rows: &[], order: ordering.lead() }, "K pinned")
-        .expect("K pinned is SPD");
+    let f = Ldlt::with_anchors(
+        &k,
+        Anchors { n_lead: nf, rows: &[], order: LeadOrder::Given(&ordering) },
+        "K pinned",
+    )
+    .expect("K pinned is SPD");
     let mut b = faer::Mat::from_fn(nf, 1, |i, _| if is_pin[i] { 0.0 } else { sys.R[i] });
     f.solve_mat(&mut b);
     (0..nf).map(|i| b[(i, 0)]).collect()

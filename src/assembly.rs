@@ -69,15 +69,15 @@ pub struct System {
     pub model_load: f64,
 }
 
-/// The nested-dissection ordering of K's graph ([`crate::factorization::plate_order`]), started
-/// on a thread of its own as soon as K is assembled — it then runs while A, T and the loads are
-/// assembled — and read by every sparse factorization of the plate–foundation matrix on this
-/// system (the bilateral one, each fresh active-set factorization, formulation 2's Schur
-/// complement), which before dissected their own matrix each time. Only a scene with a
-/// foundation starts it (without one, K alone is factorized, by AMD).
+/// The nested-dissection ordering of the plate's DOFs ([`crate::factorization::plate_order`]),
+/// computed from the mesh alone — its node graph, not K's entries — on a thread of its own that
+/// starts before K is assembled and so runs while K, A, T and the loads are; read by every sparse
+/// factorization of the plate–foundation matrix on this system (the bilateral one, each fresh
+/// active-set factorization, formulation 2's Schur complement). Only a scene with a foundation
+/// starts it; without one (or without a thread) it is computed when first asked for.
 pub struct PlateOrder(std::sync::Mutex<OrderState>);
 
-/// The thread while it runs, then its ordering (none: no thread, or it failed).
+/// The thread while it runs, then its ordering.
 #[derive(Default)]
 struct OrderState {
     running: Option<std::thread::JoinHandle<(Vec<usize>, Vec<usize>)>>,
@@ -85,56 +85,44 @@ struct OrderState {
 }
 
 impl PlateOrder {
-    /// Starts the ordering of `k` (its DOFs at their nodes); none if no thread can be started.
-    fn start(k: &Arc<SymLower>, model: &Model) -> Self {
-        let (k, coords) = (Arc::clone(k), dof_coords(model));
-        let job = move || crate::factorization::plate_order(&k, &coords);
+    /// Starts the ordering of `model`'s mesh on a thread of its own (none if no thread can be
+    /// started: [`Self::get`] then computes it).
+    fn start(model: &Model) -> Self {
+        let mesh = dissection_mesh(model);
+        let job = move || crate::factorization::plate_order(&mesh);
         let running = std::thread::Builder::new().name("plate order".into()).spawn(job).ok();
         Self(std::sync::Mutex::new(OrderState { running, done: None }))
     }
 
-    /// No ordering (a scene without a foundation).
+    /// Not started (a scene without a foundation).
     fn none() -> Self {
         Self(std::sync::Mutex::new(OrderState::default()))
     }
 
-    /// The ordering (forward, inverse), waiting for its thread if it still runs; `None` when
-    /// there is none (the caller dissects its own matrix).
-    pub fn get(&self) -> Option<Arc<(Vec<usize>, Vec<usize>)>> {
+    /// The ordering (forward, inverse) of `model`'s mesh (the system's), waiting for its thread
+    /// if it still runs, computed here if none ran or it failed.
+    pub fn get(&self, model: &Model) -> Arc<(Vec<usize>, Vec<usize>)> {
         let mut state = self.0.lock().unwrap_or_else(|e| e.into_inner());
         if let Some(handle) = state.running.take() {
             state.done = handle.join().ok().map(Arc::new);
         }
-        state.done.clone()
+        state
+            .done
+            .get_or_insert_with(|| Arc::new(crate::factorization::plate_order(&dissection_mesh(model))))
+            .clone()
     }
 }
 
-/// The position of each free DOF of `model` (its node's), for the nested dissection.
-fn dof_coords(model: &Model) -> Vec<[f64; 2]> {
-    crate::factorization::nested_dissection::dof_positions(
-        &model.nodes,
-        model.dofs_per_node,
-        &model.free_index,
-        model.n_free,
-    )
-}
-
-/// The ordering a factorization of the plate–foundation matrix uses for its plate block: the
-/// system's ([`PlateOrder`]), or, without one, the DOF positions to dissect the matrix by.
-pub enum PlateOrdering {
-    /// the system's nested-dissection ordering of K, (forward, inverse)
-    Given(Arc<(Vec<usize>, Vec<usize>)>),
-    /// the position of each free DOF (its node's), for [`crate::factorization::LeadOrder::Dissect`]
-    Dissect(Vec<[f64; 2]>),
-}
-
-impl PlateOrdering {
-    /// As the factorization layer takes it.
-    pub fn lead(&self) -> crate::factorization::LeadOrder<'_> {
-        match self {
-            PlateOrdering::Given(order) => crate::factorization::LeadOrder::Given(order),
-            PlateOrdering::Dissect(coords) => crate::factorization::LeadOrder::Dissect(coords),
-        }
+/// `model`'s mesh as the nested dissection reads it (a copy of its node lists, positions and
+/// free DOF numbers, for the ordering's thread).
+fn dissection_mesh(model: &Model) -> crate::factorization::nested_dissection::Mesh {
+    crate::factorization::nested_dissection::Mesh {
+        element_nodes: model.elements.iter().flat_map(|e| e.nodes.iter().copied()).collect(),
+        nodes_per_element: model.elements.first().map_or(0, |e| e.nodes.len()),
+        coords: model.nodes.clone(),
+        dofs_per_node: model.dofs_per_node,
+        free_index: model.free_index.clone(),
+        n_free: model.n_free,
     }
 }
 
@@ -164,14 +152,10 @@ pub fn contact_unknowns(model: &Model, scene: &Scene) -> usize {
 }
 
 impl System {
-    /// The plate block's ordering for a factorization of this system's plate–foundation matrix
-    /// (`model` is the system's): the background one, waited for if it still runs, else the
-    /// DOF positions to dissect by.
-    pub fn plate_ordering(&self, model: &Model) -> PlateOrdering {
-        match self.plate_order.get() {
-            Some(order) => PlateOrdering::Given(order),
-            None => PlateOrdering::Dissect(dof_coords(model)),
-        }
+    /// The plate block's ordering for a factorization of this system's plate–foundation matrix,
+    /// (forward, inverse) (`model` is the system's): [`PlateOrder::get`].
+    pub fn plate_ordering(&self, model: &Model) -> Arc<(Vec<usize>, Vec<usize>)> {
+        self.plate_order.get(model)
     }
 
     /// The displacement scale of the contact nodes: max |(A u)ᵢ / ∫Hᵢ|, the largest nodal
@@ -210,14 +194,15 @@ impl System {
         let mut t = Triplets::new(nc, nc);
         let mut weights = vec![0.0; nc];
         let mut f_all = vec![0.0; model.n_dofs()];
-        let ke0 = el.stiffness(&model.elements[0].rect, &model.material);
-        let (k, k_fixed) = stiffness::assemble(model, &ke0);
-        let k = Arc::new(k);
+        // the ordering needs only the mesh: it runs while K is assembled
         let plate_order = if found != FoundationModel::None && nf > 0 {
-            PlateOrder::start(&k, model)
+            PlateOrder::start(model)
         } else {
             PlateOrder::none()
         };
+        let ke0 = el.stiffness(&model.elements[0].rect, &model.material);
+        let (k, k_fixed) = stiffness::assemble(model, &ke0);
+        let k = Arc::new(k);
         // The pressure interpolation, hence A, is the same for every foundation; T per element
         // only for Winkler (the half-space T is dense and global).
         let ae0 = (found != FoundationModel::None && !per_element)

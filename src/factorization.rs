@@ -21,13 +21,13 @@
 //!
 //! **Ordering.** The engine's saddle matrices are ordered by nested dissection of the plate mesh
 //! ([`nested_dissection`], George 1973), each contact row right after its node's DOFs
-//! ([`Ldlt::with_anchors`]); AMD remains for matrices without node positions. The dissection
-//! needs only the plate block's graph: the assembly computes it once per system from K, on a
-//! thread of its own while A, T and the loads are assembled ([`plate_order`],
+//! ([`Ldlt::with_anchors`]); AMD remains for matrices without a mesh. The dissection needs only
+//! the mesh — its node graph, the quotient of K's graph by the nodes —, so the assembly computes
+//! it once per system on a thread of its own that starts before K is assembled ([`plate_order`],
 //! [`crate::assembly::System::plate_order`]), and every factorization of that system reads it
-//! ([`LeadOrder::Given`]); a matrix without it is dissected from its own entries on a second
-//! thread while it is compressed ([`LeadOrder::Dissect`]). At ex33 100² the dissection takes
-//! 75–100 ms and the compression, from K's sorted columns, 32 ms: bilateral 0.83× wall.
+//! ([`LeadOrder::Given`]). At ex33 100² it takes 25–35 ms on the node graph (75–100 ms on K's
+//! DOF graph, which the factorization waited for) and gives the same factor: 20.2 M entries,
+//! 6.44 Gflop.
 //!
 //! **Parts, not copies.** A matrix can be given in parts ([`Stacked`]: the saddle matrix reads K,
 //! stored by its lower triangle in compressed columns ([`SymLower`]), in place, never copied),
@@ -70,23 +70,22 @@ pub struct Anchors<'a> {
 /// The fill-reducing ordering of a saddle matrix's leading (plate) block.
 #[derive(Debug, Clone, Copy)]
 pub enum LeadOrder<'a> {
-    /// nested dissection ([`nested_dissection`]) by each leading row's position, computed from
-    /// the matrix's own entries on a second thread while it is compressed
-    Dissect(&'a [[f64; 2]]),
     /// an ordering computed before, (forward, inverse): [`plate_order`], which the assembly runs
-    /// on K in the background ([`crate::assembly::System::plate_order`])
+    /// on the mesh in the background ([`crate::assembly::System::plate_order`])
     Given(&'a (Vec<usize>, Vec<usize>)),
     /// AMD on the compressed leading block
     Amd,
 }
 
-/// The nested-dissection ordering of K's graph (each DOF at `coords`), (forward, inverse): what
-/// [`LeadOrder::Dissect`] computes for a saddle matrix whose leading block is K, computed once per
-/// system instead of once per factorization (the pins of a free plate, left out of the saddle
-/// matrix, keep their edges here: a permutation either way, and any symmetric permutation of a
-/// quasi-definite matrix factorizes).
-pub fn plate_order(k: &SymLower, coords: &[[f64; 2]]) -> (Vec<usize>, Vec<usize>) {
-    lead_dissection(Stacked { n: k.nrows, lead: Some(k), skip: &[], parts: &[] }, k.nrows, coords)
+/// The nested-dissection ordering of a plate mesh's free DOFs ([`nested_dissection::mesh_order`]),
+/// (forward, inverse): the ordering of every saddle matrix whose leading block is the mesh's K,
+/// computed once per system from the mesh alone ([`crate::assembly::System::plate_order`]; the
+/// pins of a free plate, left out of the saddle matrix, keep their place here: a permutation
+/// either way, and any symmetric permutation of a quasi-definite matrix factorizes).
+pub fn plate_order(mesh: &nested_dissection::Mesh) -> (Vec<usize>, Vec<usize>) {
+    let fwd = nested_dissection::mesh_order(mesh);
+    let inv = inverse(&fwd);
+    (fwd, inv)
 }
 
 /// The symbolic analysis of one sparsity pattern (lower triangle): ordering, elimination tree,
@@ -158,25 +157,7 @@ impl Stacked<'_> {
         k >= self.skip.len() || !self.skip[k]
     }
 
-    /// Calls `f(i, j, v)` for every entry of the lower triangle ($i \ge j$): the lead's kept
-    /// entries column by column, then the parts' in their order.
-    #[inline(always)]
-    fn for_each_lower(self, mut f: impl FnMut(usize, usize, f64)) {
-        if let Some(k) = self.lead {
-            if self.skip.is_empty() {
-                k.for_each_lower(&mut f);
-            } else {
-                k.for_each_lower(|i, j, v| {
-                    if self.kept(i) && self.kept(j) {
-                        f(i, j, v)
-                    }
-                });
-            }
-        }
-        self.for_each_part(f);
-    }
-
-    /// [`Self::for_each_lower`] of the parts only.
+    /// Calls `f(i, j, v)` for every entry of the parts with $i \ge j$, in their order.
     #[inline(always)]
     fn for_each_part(self, mut f: impl FnMut(usize, usize, f64)) {
         for part in self.parts {
@@ -304,8 +285,8 @@ impl Ldlt {
     /// matrix, misled by the denser contact rows, gave 3.3× the fill of K's factor on ex33
     /// (57 × 57: 14.5 M against 4.4 M entries).
     ///
-    /// With the rows' positions ([`Anchors::order`], [`LeadOrder::Dissect`]) the plate block is ordered by nested
-    /// dissection instead of AMD ([`nested_dissection`]), as the engine does: on ex33's Q8
+    /// With the mesh's ordering ([`Anchors::order`], [`LeadOrder::Given`]: [`plate_order`]) the
+    /// plate block is ordered by nested dissection instead of AMD, as the engine does: on ex33's Q8
     /// saddle matrix the factor has 12.1 M entries against AMD's 12.8 M at 80 × 80, and 20.2 M
     /// against 77.2 M at 100 × 100 (numeric factorization 6× faster there; benches/README.md).
     pub fn with_anchors(a: &Triplets, anchors: Anchors<'_>, what: &str) -> Result<Self, Error> {
@@ -360,17 +341,21 @@ impl Ldlt {
         let req = sym.factorize_numeric_ldlt_scratch::<f64>(par, Default::default());
         let mut buf = MemBuffer::try_new(req)
             .map_err(|_| Error::Resource(format!("{what}: out of memory for the factorization workspace")))?;
-        sym.factorize_numeric_ldlt(
-            &mut values,
-            m,
-            Side::Lower,
-            LdltRegularization::default(),
-            par,
-            MemStack::new(&mut buf),
-            Default::default(),
-        )
+        // the factor's pages faulted in on the second core meanwhile (crate::prefault)
+        crate::prefault::with_prefault(&mut values, |values| {
+            sym.factorize_numeric_ldlt(
+                values,
+                m,
+                Side::Lower,
+                LdltRegularization::default(),
+                par,
+                MemStack::new(&mut buf),
+                Default::default(),
+            )
+            .map(|_| ())
+        })
         .map_err(|e| Error::Numerical(format!("{what} is singular (LDLᵀ met a zero pivot: {e:?})")))?;
-        if values.iter().any(|v| !v.is_finite()) {
+        if !pivots_finite(sym, &values) {
             return Err(Error::Numerical(format!(
                 "{what}: LDLᵀ produced non-finite values (singular matrix)"
             )));
@@ -409,20 +394,26 @@ impl Ldlt {
     }
 }
 
-/// Nested dissection of the leading block read from the stream itself (its entries with
-/// $i > j$, both below `n_lead`: the same graph as the compressed matrix's, with the
-/// duplicates that the dissection ignores), as (forward, inverse).
-fn lead_dissection(a: Stacked<'_>, n_lead: usize, coords: &[[f64; 2]]) -> (Vec<usize>, Vec<usize>) {
-    let graph = nested_dissection::Graph::from_visitor(n_lead, |f| {
-        a.for_each_lower(|i, j, _| {
-            if i < n_lead && i > j {
-                f(i, j)
-            }
-        })
-    });
-    let fwd = nested_dissection::order(&graph, &coords[..n_lead]);
-    let inv = inverse(&fwd);
-    (fwd, inv)
+/// Are the pivots $D_{ii}$ of an $LDL^\top$ factor all finite? Then so is every entry of $L$:
+/// each $L_{ij}$ ($i > j$) enters $D_i = S_{ii} - \sum_j L_{ij}^2 D_j - \dots$, and no IEEE
+/// operation turns an infinite or NaN term of that sum finite (an infinite $D_j$ makes the
+/// entries below it zero, but is itself a pivot). So only the diagonal is read — n entries
+/// instead of the factor's (154 MiB at ex33 100², a pass over memory per factorization). A
+/// simplicial factor (small matrices) is scanned whole.
+fn pivots_finite(sym: &SymbolicCholesky<usize>, values: &[f64]) -> bool {
+    use faer::sparse::linalg::cholesky::SymbolicCholeskyRaw;
+    match sym.raw() {
+        SymbolicCholeskyRaw::Supernodal(s) => {
+            let (begin, end) = (s.supernode_begin(), s.supernode_end());
+            let (rp, vp) = (s.col_ptr_for_row_idx(), s.col_ptr_for_val());
+            (0..s.n_supernodes()).all(|k| {
+                let width = end[k] - begin[k];
+                let rows = width + (rp[k + 1] - rp[k]);
+                (0..width).all(|c| values[vp[k] + c * rows + c].is_finite())
+            })
+        }
+        SymbolicCholeskyRaw::Simplicial(_) => values.iter().all(|v| v.is_finite()),
+    }
 }
 
 /// The inverse of a permutation given as position → row.
@@ -432,10 +423,8 @@ fn inverse(fwd: &[usize]) -> Vec<usize> {
     inv
 }
 
-/// `a` compressed ([`compress_lower`]) and its leading $n_\ell\times n_\ell$ block ordered
-/// for fill, (forward, inverse), by `order`: nested dissection with the rows' positions — on a
-/// second thread while the stream is compressed, from the stream's own entries, the two one after
-/// the other where no thread can be started —, an ordering given, or AMD on the compressed block.
+/// `a` compressed ([`compress_lower`]) and its leading $n_\ell\times n_\ell$ block's ordering
+/// for fill, (forward, inverse): the one given, or AMD on the compressed block.
 #[allow(clippy::type_complexity)]
 fn compress_and_order_lead(
     a: Stacked<'_>,
@@ -443,8 +432,7 @@ fn compress_and_order_lead(
     order: LeadOrder<'_>,
     what: &str,
 ) -> Result<(SymbolicSparseColMat<usize>, Vec<f64>, Vec<f64>, (Vec<usize>, Vec<usize>)), Error> {
-    let coords = match order {
-        LeadOrder::Dissect(coords) => coords,
+    match order {
         LeadOrder::Given(lead) => {
             if lead.0.len() != n_lead || lead.1.len() != n_lead {
                 return Err(Error::Numerical(format!(
@@ -453,28 +441,15 @@ fn compress_and_order_lead(
                 )));
             }
             let (lower, values, d) = compress_lower(a);
-            return Ok((lower, values, d, lead.clone()));
+            Ok((lower, values, d, lead.clone()))
         }
         LeadOrder::Amd => {
             let (lower, values, d) = compress_lower(a);
             let lead = amd_lead(lower.as_ref(), n_lead)
                 .map_err(|e| Error::Numerical(format!("{what}: symbolic factorization failed: {e:?}")))?;
-            return Ok((lower, values, d, lead));
+            Ok((lower, values, d, lead))
         }
-    };
-    let dissect = || lead_dissection(a, n_lead, coords);
-    let (compressed, lead) = std::thread::scope(|s| {
-        match std::thread::Builder::new().name("dissection".into()).spawn_scoped(s, dissect) {
-            Ok(nd) => {
-                let compressed = compress_lower(a);
-                (compressed, nd.join())
-            }
-            Err(_) => (compress_lower(a), Ok(dissect())),
-        }
-    });
-    let (lower, values, d) = compressed;
-    let lead = lead.map_err(|_| Error::Numerical(format!("{what}: the ordering thread failed")))?;
-    Ok((lower, values, d, lead))
+    }
 }
 
 /// The whole permutation from the leading block's (forward, inverse): each trailing row right
@@ -513,8 +488,8 @@ fn place_trailing(
 ///    \quad (S_{\ell\ell}\succ 0,\ \Sigma\prec 0), $$
 ///
 /// as a dense $n_t\times n_t$ matrix (both triangles), by one sparse $LDL^\top$ of the
-/// equilibrated $S$ with the leading rows ordered for fill (nested dissection with `coords`,
-/// else AMD) and the trailing rows last. Eliminating the leading rows leaves $\hat\Sigma =
+/// equilibrated $S$ with the leading rows ordered for fill (the mesh's nested dissection, else
+/// AMD) and the trailing rows last. Eliminating the leading rows leaves $\hat\Sigma =
 /// D_t\Sigma D_t$ in the trailing front, which the supernodal factorization forms with dense
 /// updates (each leading supernode contributes the outer product of its trailing rows) and
 /// then factors, $\hat\Sigma = L_{tt}D_{tt}L_{tt}^\top$; $\Sigma$ is read back as

@@ -37,6 +37,7 @@ pub mod lcp;
 pub mod model;
 mod named;
 pub mod post;
+pub mod prefault;
 pub mod progress;
 pub mod report;
 pub mod resources;

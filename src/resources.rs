@@ -3,7 +3,8 @@
 //!
 //! Estimates (bytes, 8 per `f64`):
 //! * assembly: the lower triangle of $K$ (at most $n_e\, n_{de}^2/2$ entries of 17 bytes while
-//!   assembled), the graph of its nested-dissection ordering ($n_e\, n_{de}^2$ entries of 8),
+//!   assembled), the node graph of its nested-dissection ordering (at most $n_e\, n_{ne}^2$
+//!   entries of 8, $n_{ne}$ nodes per element),
 //!   the triplets of $A$ and $T$ (24 bytes per entry) and the pairs they are compressed
 //!   through (16); for an elastic half-space $T$ is dense: its $n_c^2$ triplets and pairs (the
 //!   dense matrix they are copied from, 8 bytes per entry, is freed before the pairs exist);
@@ -102,9 +103,12 @@ pub fn estimate_counts(c: &Counts, dense_t: bool, factors: u64) -> Estimate {
     let (ne, nde, nc) = (c.elements, c.element_dofs, c.contact_nodes);
     let n = c.dofs + nc;
     // K's lower triangle (at most half the element entries: row 8 + value 8 + a mark 1 byte
-    // while assembled, src/assembly/stiffness.rs), the plate ordering's graph (both directions,
-    // 8 bytes each), A and T triplets (24) and the saddle compression's pairs of them (16)
-    let mut assembly = ne * nde * nde / 2 * 17 + ne * nde * nde * 8 + ne * 4 * nde * (24 + 16) + ne * 16 * 24;
+    // while assembled, src/assembly/stiffness.rs), the plate ordering's node graph (each
+    // element's node pairs, both directions, 8 bytes each) and its copy of the element node
+    // lists, A and T triplets (24) and the saddle compression's pairs of them (16)
+    let npe = nde / c.dofs_per_node.max(1);
+    let graph = ne * npe * npe * 8 + ne * npe * 8;
+    let mut assembly = ne * nde * nde / 2 * 17 + graph + ne * 4 * nde * (24 + 16) + ne * 16 * 24;
     // per factor: L's values (8 bytes per entry), the compressed lower triangle, the rigid-mode
     // columns Y; once (the factors share their symbolic analysis): L's row indices and the
     // supernodal workspace, as much again as one factor's values

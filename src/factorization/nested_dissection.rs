@@ -16,8 +16,15 @@
 //! chosen among the distinct positions next to the median as the one with the smallest
 //! separator.
 //!
-//! Pieces of at most [`LEAF`] vertices are left in their given order (their fill is small).
-//! The ordering is only a permutation: any symmetric permutation of a quasi-definite matrix has
+//! **On the mesh.** Every element couples all the DOFs of its nodes, so the DOFs of one node
+//! have the same neighbours in $G$: $G$ is the node graph (an edge between two nodes of one
+//! element) with each node expanded into its DOFs, and a separator of the node graph is one of
+//! $G$. The engine dissects the node graph ([`mesh_order`]) and numbers each node's DOFs
+//! together: the same cuts from a graph $d$ times smaller with $d^2$ times fewer edges
+//! ($d$ DOFs per node), and from the mesh alone, before K exists.
+//!
+//! Pieces of at most [`LEAF`] vertices (DOFs) are left in their given order (their fill is
+//! small). The ordering is only a permutation: any symmetric permutation of a quasi-definite matrix has
 //! an $LDL^\top$ factorization ([`super`]), so correctness does not depend on it, only fill.
 
 /// Subgraphs of at most this many vertices are not dissected further.
@@ -70,28 +77,71 @@ impl Graph {
     }
 }
 
-/// The position of each free DOF: that of its node (`free_index[node · dofs_per_node + d]`
-/// numbers the free DOFs, `n_free` of them).
-pub fn dof_positions(
-    nodes: &[[f64; 2]],
-    dofs_per_node: usize,
-    free_index: &[Option<usize>],
-    n_free: usize,
-) -> Vec<[f64; 2]> {
-    let mut coords = vec![[0.0; 2]; n_free];
-    for (node, p) in nodes.iter().enumerate() {
-        for d in 0..dofs_per_node {
-            if let Some(&Some(f)) = free_index.get(node * dofs_per_node + d) {
-                coords[f] = *p;
-            }
+/// A plate mesh as the dissection reads it: each element's nodes, each node's position and its
+/// free DOFs. Owned, so that it can be ordered on a thread of its own while K is assembled.
+pub struct Mesh {
+    /// the nodes of element e: `element_nodes[e · nodes_per_element ..][.. nodes_per_element]`
+    pub element_nodes: Vec<usize>,
+    /// nodes per element (one element type per mesh)
+    pub nodes_per_element: usize,
+    /// position of each node
+    pub coords: Vec<[f64; 2]>,
+    /// DOFs per node
+    pub dofs_per_node: usize,
+    /// `free_index[node · dofs_per_node + d]`: the free DOF's number, if free
+    pub free_index: Vec<Option<usize>>,
+    /// the number of free DOFs
+    pub n_free: usize,
+}
+
+/// The nested-dissection order of a mesh's free DOFs (position → DOF), by dissecting its node
+/// graph: a vertex per node with a free DOF, an edge between two nodes of one element (the
+/// element couples all their DOFs, so this is the quotient of K's graph by its nodes), each
+/// node's free DOFs then consecutive in the order. It needs no entry of K: it runs while K is
+/// assembled ([`crate::assembly::System::plate_order`]), and on a graph `dofs_per_node` times
+/// smaller than K's, with about `dofs_per_node`² times fewer edges. The leaves hold at most
+/// [`LEAF`] DOFs, as they would on K's graph.
+pub fn mesh_order(mesh: &Mesh) -> Vec<usize> {
+    let (dpn, npe) = (mesh.dofs_per_node, mesh.nodes_per_element.max(1));
+    let free =
+        |node: usize| (0..dpn).filter_map(move |d| mesh.free_index.get(node * dpn + d).copied().flatten());
+    // vertex of each node with a free DOF
+    let mut vertex = vec![usize::MAX; mesh.coords.len()];
+    let mut nodes = Vec::new();
+    for node in 0..mesh.coords.len() {
+        if free(node).next().is_some() {
+            vertex[node] = nodes.len();
+            nodes.push(node);
         }
     }
-    coords
+    let graph = Graph::from_visitor(nodes.len(), |f| {
+        for el in mesh.element_nodes.chunks_exact(npe) {
+            for (a, &na) in el.iter().enumerate() {
+                for &nb in &el[a + 1..] {
+                    if vertex[na] != usize::MAX && vertex[nb] != usize::MAX {
+                        f(vertex[na], vertex[nb]);
+                    }
+                }
+            }
+        }
+    });
+    let coords: Vec<[f64; 2]> = nodes.iter().map(|&n| mesh.coords[n]).collect();
+    let node_order = order_leaves(&graph, &coords, (LEAF / dpn.max(1)).max(1));
+    let mut out = Vec::with_capacity(mesh.n_free);
+    for v in node_order {
+        out.extend(free(nodes[v]));
+    }
+    out
 }
 
 /// The nested-dissection order of the graph's vertices (position → vertex), every vertex at
 /// `coords[v]`.
 pub fn order(graph: &Graph, coords: &[[f64; 2]]) -> Vec<usize> {
+    order_leaves(graph, coords, LEAF)
+}
+
+/// [`order`] with pieces of at most `leaf` vertices left undissected.
+fn order_leaves(graph: &Graph, coords: &[[f64; 2]], leaf: usize) -> Vec<usize> {
     let n = coords.len();
     // how far each vertex reaches along x and y: only vertices within that distance of a cut
     // can have a neighbour across it
@@ -102,7 +152,8 @@ pub fn order(graph: &Graph, coords: &[[f64; 2]]) -> Vec<usize> {
             })
         })
         .collect();
-    let mut d = Dissection { graph, coords, reach, stamp: vec![0; n], call: 0, out: Vec::with_capacity(n) };
+    let mut d =
+        Dissection { graph, coords, reach, leaf, stamp: vec![0; n], call: 0, out: Vec::with_capacity(n) };
     d.dissect((0..n).collect());
     d.out
 }
@@ -111,6 +162,8 @@ struct Dissection<'a> {
     graph: &'a Graph,
     coords: &'a [[f64; 2]],
     reach: Vec<[f64; 2]>,
+    /// pieces of at most this many vertices are not dissected
+    leaf: usize,
     /// `stamp[v] == call`: v is on the low side of the cut being evaluated
     stamp: Vec<u32>,
     call: u32,
@@ -119,7 +172,7 @@ struct Dissection<'a> {
 
 impl Dissection<'_> {
     fn dissect(&mut self, verts: Vec<usize>) {
-        if verts.len() <= LEAF {
+        if verts.len() <= self.leaf {
             self.out.extend(verts);
             return;
         }
@@ -217,5 +270,57 @@ mod tests {
         assert_eq!(seen, (0..m * m).collect::<Vec<_>>());
         let last: Vec<usize> = o[m * m - m..].to_vec();
         assert!(last.iter().all(|&v| coords[v][0] == 4.0), "{last:?}");
+    }
+
+    /// The same grid as bilinear elements with 3 DOFs per node, the nodes of the edge y = 0
+    /// fixed and one DOF of node 13 fixed: the mesh order numbers every free DOF once, each
+    /// node's free DOFs together, and its last DOFs are the middle line's nodes (the first cut,
+    /// ordered last, as on the DOF graph).
+    #[test]
+    fn mesh_order_keeps_each_nodes_dofs_together() {
+        let (m, dpn) = (9, 3);
+        let id = |i: usize, j: usize| j * m + i;
+        let mut element_nodes = Vec::new();
+        for j in 0..m - 1 {
+            for i in 0..m - 1 {
+                element_nodes.extend([id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)]);
+            }
+        }
+        let mut free_index = vec![None; m * m * dpn];
+        let mut n_free = 0;
+        for node in 0..m * m {
+            for d in 0..dpn {
+                if node >= m && !(node == 13 && d == 1) {
+                    free_index[node * dpn + d] = Some(n_free);
+                    n_free += 1;
+                }
+            }
+        }
+        let coords: Vec<[f64; 2]> = (0..m * m).map(|v| [(v % m) as f64, (v / m) as f64]).collect();
+        let mesh = Mesh {
+            element_nodes,
+            nodes_per_element: 4,
+            coords: coords.clone(),
+            dofs_per_node: dpn,
+            free_index: free_index.clone(),
+            n_free,
+        };
+        let o = mesh_order(&mesh);
+        let mut seen = o.clone();
+        seen.sort_unstable();
+        assert_eq!(seen, (0..n_free).collect::<Vec<_>>());
+        let node_of =
+            |f: usize| (0..m * m * dpn).find(|&k| free_index[k] == Some(f)).map(|k| k / dpn).unwrap();
+        let nodes: Vec<usize> = o.iter().map(|&f| node_of(f)).collect();
+        // each node's DOFs form one run
+        let mut runs = nodes.clone();
+        runs.dedup();
+        let mut distinct = runs.clone();
+        distinct.sort_unstable();
+        distinct.dedup();
+        assert_eq!(runs.len(), distinct.len(), "{nodes:?}");
+        // the middle line x = 4 (its 8 free nodes, 3 DOFs each but node 13's 2) is ordered last
+        let last = &nodes[nodes.len() - (8 * dpn - 1)..];
+        assert!(last.iter().all(|&n| coords[n][0] == 4.0), "{last:?}");
     }
 }

@@ -170,7 +170,7 @@ pub fn contact_matrix(model: &Model, sys: &System, X: &PinnedInverse) -> Result<
     let mut P = crate::factorization::schur_complement(
         s,
         nf,
-        ordering.lead(),
+        crate::factorization::LeadOrder::Given(&ordering),
         "plate–contact matrix [K Aᵀ; A −diag T] (rigid modes pinned)",
     )?;
     drop(contact);

@@ -49,7 +49,7 @@
 
 use super::{contact_w_dofs, pick_pins, Fields};
 use crate::assembly::System;
-use crate::factorization::{Anchors, Ldlt, Pattern, Stacked};
+use crate::factorization::{Anchors, Ldlt, LeadOrder, Pattern, Stacked};
 use crate::model::Model;
 use crate::sparse::{dot, matrix_norm_inf, norm_inf, Factor, SymLower, Triplets};
 use crate::Error;
@@ -276,7 +276,7 @@ impl SplitFactor {
             // the plate block by nested dissection of the mesh (each DOF at its node): the
             // system's ordering of K, else dissected here
             let ordering = sys.plate_ordering(model);
-            let anchors = Anchors { n_lead: nf, rows: &anchors, order: ordering.lead() };
+            let anchors = Anchors { n_lead: nf, rows: &anchors, order: LeadOrder::Given(&ordering) };
             Factor::Ldlt(Box::new(Ldlt::with_anchors_stacked(s0, anchors, what)?))
         };
         let base = BaseRows { rows, row_of, active: active.to_vec() };
