@@ -80,8 +80,8 @@ pub struct PlateOrder(std::sync::Mutex<OrderState>);
 /// The thread while it runs, then its ordering.
 #[derive(Default)]
 struct OrderState {
-    running: Option<std::thread::JoinHandle<(Vec<usize>, Vec<usize>)>>,
-    done: Option<Arc<(Vec<usize>, Vec<usize>)>>,
+    running: Option<std::thread::JoinHandle<crate::factorization::LeadOrdering>>,
+    done: Option<Arc<crate::factorization::LeadOrdering>>,
 }
 
 impl PlateOrder {
@@ -101,7 +101,7 @@ impl PlateOrder {
 
     /// The ordering (forward, inverse) of `model`'s mesh (the system's), waiting for its thread
     /// if it still runs, computed here if none ran or it failed.
-    pub fn get(&self, model: &Model) -> Arc<(Vec<usize>, Vec<usize>)> {
+    pub fn get(&self, model: &Model) -> Arc<crate::factorization::LeadOrdering> {
         let mut state = self.0.lock().unwrap_or_else(|e| e.into_inner());
         if let Some(handle) = state.running.take() {
             state.done = handle.join().ok().map(Arc::new);
@@ -154,7 +154,7 @@ pub fn contact_unknowns(model: &Model, scene: &Scene) -> usize {
 impl System {
     /// The plate block's ordering for a factorization of this system's plate–foundation matrix,
     /// (forward, inverse) (`model` is the system's): [`PlateOrder::get`].
-    pub fn plate_ordering(&self, model: &Model) -> Arc<(Vec<usize>, Vec<usize>)> {
+    pub fn plate_ordering(&self, model: &Model) -> Arc<crate::factorization::LeadOrdering> {
         self.plate_order.get(model)
     }
 

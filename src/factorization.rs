@@ -29,6 +29,11 @@
 //! DOF graph, which the factorization waited for) and gives the same factor: 20.2 M entries,
 //! 6.44 Gflop.
 //!
+//! **Two cores.** A matrix of at least [`halves::MIN_ROWS`] rows whose ordering carries its
+//! first cut ([`LeadOrdering::halves`]) is factorized as the cut's two halves, one per core,
+//! and the dense Schur complement of the separator ([`halves`]): at ex33 100² the bilateral
+//! numeric factorization 0.34 → 0.17–0.20 s wall, the same answer to round-off.
+//!
 //! **Parts, not copies.** A matrix can be given in parts ([`Stacked`]: the saddle matrix reads K,
 //! stored by its lower triangle in compressed columns ([`SymLower`]), in place, never copied),
 //! compressed once into its lower triangle by merging K's sorted columns with the other parts'
@@ -53,6 +58,7 @@ use faer::sparse::{SparseColMatRef, SymbolicSparseColMat, SymbolicSparseColMatRe
 use faer::{Conj, Mat, Par, Side};
 use std::sync::Arc;
 
+pub mod halves;
 pub mod nested_dissection;
 
 /// How the leading (plate) rows of a saddle matrix are ordered and where its trailing
@@ -70,9 +76,9 @@ pub struct Anchors<'a> {
 /// The fill-reducing ordering of a saddle matrix's leading (plate) block.
 #[derive(Debug, Clone, Copy)]
 pub enum LeadOrder<'a> {
-    /// an ordering computed before, (forward, inverse): [`plate_order`], which the assembly runs
-    /// on the mesh in the background ([`crate::assembly::System::plate_order`])
-    Given(&'a (Vec<usize>, Vec<usize>)),
+    /// an ordering computed before: [`plate_order`], which the assembly runs on the mesh in
+    /// the background ([`crate::assembly::System::plate_order`])
+    Given(&'a LeadOrdering),
     /// AMD on the compressed leading block
     Amd,
 }
@@ -82,10 +88,22 @@ pub enum LeadOrder<'a> {
 /// computed once per system from the mesh alone ([`crate::assembly::System::plate_order`]; the
 /// pins of a free plate, left out of the saddle matrix, keep their place here: a permutation
 /// either way, and any symmetric permutation of a quasi-definite matrix factorizes).
-pub fn plate_order(mesh: &nested_dissection::Mesh) -> (Vec<usize>, Vec<usize>) {
-    let fwd = nested_dissection::mesh_order(mesh);
+pub fn plate_order(mesh: &nested_dissection::Mesh) -> LeadOrdering {
+    let (fwd, halves) = nested_dissection::mesh_order(mesh);
     let inv = inverse(&fwd);
-    (fwd, inv)
+    LeadOrdering { fwd, inv, halves }
+}
+
+/// A fill-reducing ordering of a saddle matrix's leading (plate) block.
+#[derive(Debug, Clone)]
+pub struct LeadOrdering {
+    /// position → row
+    pub fwd: Vec<usize>,
+    /// row → position
+    pub inv: Vec<usize>,
+    /// the rows of the two halves of the dissection's first cut, in this order: positions
+    /// `[0, h₀)`, `[h₀, h₀ + h₁)`, then the separator's ([`halves`])
+    pub halves: Option<[usize; 2]>,
 }
 
 /// The symbolic analysis of one sparsity pattern (lower triangle): ordering, elimination tree,
@@ -108,8 +126,15 @@ impl Pattern {
     /// column counts $c_j$ (diagonal included; the supernodal structure's, relaxed zeros
     /// counted), a machine-independent measure of its cost.
     pub fn factor_flops(&self) -> f64 {
-        use faer::sparse::linalg::cholesky::SymbolicCholeskyRaw;
-        match self.symbolic.raw() {
+        flops_of(&self.symbolic)
+    }
+}
+
+/// [`Pattern::factor_flops`] of a symbolic analysis.
+fn flops_of(symbolic: &SymbolicCholesky<usize>) -> f64 {
+    use faer::sparse::linalg::cholesky::SymbolicCholeskyRaw;
+    {
+        match symbolic.raw() {
             SymbolicCholeskyRaw::Supernodal(s) => {
                 let (begin, end, rp) = (s.supernode_begin(), s.supernode_end(), s.col_ptr_for_row_idx());
                 (0..s.n_supernodes())
@@ -130,10 +155,15 @@ impl Pattern {
 
 /// A numeric $LDL^\top$ factorization of an equilibrated symmetric quasi-definite matrix.
 pub struct Ldlt {
-    pattern: Pattern,
-    values: Vec<f64>,
+    body: Body,
     /// the equilibration D
     d: Vec<f64>,
+}
+
+/// One factor of the whole matrix, or its two halves on two cores ([`halves`]).
+enum Body {
+    Whole { pattern: Pattern, values: Vec<f64> },
+    Halves(Box<halves::Halves>),
 }
 
 /// A square matrix given in parts, read as one sequence of entries (duplicates summed): a
@@ -302,17 +332,27 @@ impl Ldlt {
         let fail = |e: faer::sparse::FaerError| {
             Error::Numerical(format!("{what}: symbolic factorization failed: {e:?}"))
         };
-        let (lower, values, d, perm) = match anchors {
+        let (lower, values, d, perm, halves) = match anchors {
             Some(anchors) => {
                 let (lower, values, d, lead) =
                     compress_and_order_lead(a, anchors.n_lead, anchors.order, what)?;
-                (lower, values, d, Some(place_trailing(lead, anchors, a.n)))
+                let perm = place_trailing(&lead, anchors, a.n);
+                (lower, values, d, Some(perm), lead.halves)
             }
             None => {
                 let (lower, values, d) = compress_lower(a);
-                (lower, values, d, None)
+                (lower, values, d, None, None)
             }
         };
+        // a large matrix cut in two by its ordering: the halves on two cores ([`halves`])
+        if let (Some((fwd, inv)), Some(h), true) =
+            (&perm, halves, a.n >= halves::MIN_ROWS && halves::enabled())
+        {
+            let n_lead = anchors.map_or(0, |an| an.n_lead);
+            if let Some(split) = halves::Halves::new(lower.as_ref(), &values, fwd, inv, n_lead, h, what)? {
+                return Ok(Self { body: Body::Halves(Box::new(split)), d });
+            }
+        }
         let ordering = match &perm {
             Some((fwd, inv)) => SymmetricOrdering::Custom(faer::perm::PermRef::new_checked(fwd, inv, a.n)),
             None => SymmetricOrdering::Amd,
@@ -335,38 +375,30 @@ impl Ldlt {
         d: Vec<f64>,
         what: &str,
     ) -> Result<Self, Error> {
-        let sym = &pattern.symbolic;
-        let mut values = vec![0.0; sym.len_val()];
-        let par = Par::Seq;
-        let req = sym.factorize_numeric_ldlt_scratch::<f64>(par, Default::default());
-        let mut buf = MemBuffer::try_new(req)
-            .map_err(|_| Error::Resource(format!("{what}: out of memory for the factorization workspace")))?;
-        // the factor's pages faulted in on the second core meanwhile (crate::prefault)
-        crate::prefault::with_prefault(&mut values, |values| {
-            sym.factorize_numeric_ldlt(
-                values,
-                m,
-                Side::Lower,
-                LdltRegularization::default(),
-                par,
-                MemStack::new(&mut buf),
-                Default::default(),
-            )
-            .map(|_| ())
-        })
-        .map_err(|e| Error::Numerical(format!("{what} is singular (LDLᵀ met a zero pivot: {e:?})")))?;
-        if !pivots_finite(sym, &values) {
-            return Err(Error::Numerical(format!(
-                "{what}: LDLᵀ produced non-finite values (singular matrix)"
-            )));
-        }
-        Ok(Self { pattern, values, d })
+        let values = numeric_values(&pattern.symbolic, m, true, what)?;
+        Ok(Self { body: Body::Whole { pattern, values }, d })
     }
 
-    /// The symbolic analysis, for reuse.
-    #[inline]
-    pub fn pattern(&self) -> &Pattern {
-        &self.pattern
+    /// Order of the matrix.
+    pub fn n(&self) -> usize {
+        self.d.len()
+    }
+
+    /// Entries of the factor (its fill; for the halves, theirs and the separator's dense
+    /// factor), a measure of its memory.
+    pub fn factor_entries(&self) -> usize {
+        match &self.body {
+            Body::Whole { pattern, .. } => pattern.factor_entries(),
+            Body::Halves(h) => h.factor_entries(),
+        }
+    }
+
+    /// Floating-point operations of the numeric factorization ([`Pattern::factor_flops`]).
+    pub fn factor_flops(&self) -> f64 {
+        match &self.body {
+            Body::Whole { pattern, .. } => pattern.factor_flops(),
+            Body::Halves(h) => h.factor_flops(),
+        }
     }
 
     /// Solve for several right-hand sides (columns of `b`), in place.
@@ -376,22 +408,62 @@ impl Ldlt {
                 b[(i, j)] *= self.d[i];
             }
         }
-        let sym = &self.pattern.symbolic;
-        let par = Par::Seq;
-        let req = sym.solve_in_place_scratch::<f64>(b.ncols(), par);
-        let mut buf = MemBuffer::new(req);
-        faer::sparse::linalg::cholesky::LdltRef::new(sym, &self.values).solve_in_place_with_conj(
-            Conj::No,
-            b.as_mut(),
-            par,
-            MemStack::new(&mut buf),
-        );
+        match &self.body {
+            Body::Whole { pattern, values } => {
+                let sym = &pattern.symbolic;
+                let par = Par::Seq;
+                let req = sym.solve_in_place_scratch::<f64>(b.ncols(), par);
+                let mut buf = MemBuffer::new(req);
+                faer::sparse::linalg::cholesky::LdltRef::new(sym, values).solve_in_place_with_conj(
+                    Conj::No,
+                    b.as_mut(),
+                    par,
+                    MemStack::new(&mut buf),
+                );
+            }
+            Body::Halves(h) => h.solve_in_place(b),
+        }
         for j in 0..b.ncols() {
             for i in 0..b.nrows() {
                 b[(i, j)] *= self.d[i];
             }
         }
     }
+}
+
+/// The numeric $LDL^\top$ factor's values of `m` under its symbolic analysis (the pages faulted
+/// in on a second thread meanwhile with `prefault`, [`crate::prefault`]); a zero or non-finite
+/// pivot is a typed error naming `what`.
+fn numeric_values(
+    sym: &SymbolicCholesky<usize>,
+    m: SparseColMatRef<'_, usize, f64>,
+    prefault: bool,
+    what: &str,
+) -> Result<Vec<f64>, Error> {
+    let mut values = vec![0.0; sym.len_val()];
+    let par = Par::Seq;
+    let req = sym.factorize_numeric_ldlt_scratch::<f64>(par, Default::default());
+    let mut buf = MemBuffer::try_new(req)
+        .map_err(|_| Error::Resource(format!("{what}: out of memory for the factorization workspace")))?;
+    let mut factor = |values: &mut [f64]| {
+        sym.factorize_numeric_ldlt(
+            values,
+            m,
+            Side::Lower,
+            LdltRegularization::default(),
+            par,
+            MemStack::new(&mut buf),
+            Default::default(),
+        )
+        .map(|_| ())
+    };
+    let done =
+        if prefault { crate::prefault::with_prefault(&mut values, factor) } else { factor(&mut values) };
+    done.map_err(|e| Error::Numerical(format!("{what} is singular (LDLᵀ met a zero pivot: {e:?})")))?;
+    if !pivots_finite(sym, &values) {
+        return Err(Error::Numerical(format!("{what}: LDLᵀ produced non-finite values (singular matrix)")));
+    }
+    Ok(values)
 }
 
 /// Are the pivots $D_{ii}$ of an $LDL^\top$ factor all finite? Then so is every entry of $L$:
@@ -431,13 +503,13 @@ fn compress_and_order_lead(
     n_lead: usize,
     order: LeadOrder<'_>,
     what: &str,
-) -> Result<(SymbolicSparseColMat<usize>, Vec<f64>, Vec<f64>, (Vec<usize>, Vec<usize>)), Error> {
+) -> Result<(SymbolicSparseColMat<usize>, Vec<f64>, Vec<f64>, LeadOrdering), Error> {
     match order {
         LeadOrder::Given(lead) => {
-            if lead.0.len() != n_lead || lead.1.len() != n_lead {
+            if lead.fwd.len() != n_lead || lead.inv.len() != n_lead {
                 return Err(Error::Numerical(format!(
                     "{what}: the given ordering has {} rows, the leading block {n_lead}",
-                    lead.0.len()
+                    lead.fwd.len()
                 )));
             }
             let (lower, values, d) = compress_lower(a);
@@ -445,22 +517,18 @@ fn compress_and_order_lead(
         }
         LeadOrder::Amd => {
             let (lower, values, d) = compress_lower(a);
-            let lead = amd_lead(lower.as_ref(), n_lead)
+            let (fwd, inv) = amd_lead(lower.as_ref(), n_lead)
                 .map_err(|e| Error::Numerical(format!("{what}: symbolic factorization failed: {e:?}")))?;
-            Ok((lower, values, d, lead))
+            Ok((lower, values, d, LeadOrdering { fwd, inv, halves: None }))
         }
     }
 }
 
 /// The whole permutation from the leading block's (forward, inverse): each trailing row right
 /// after the latest of its anchors ([`Ldlt::with_anchors`]).
-fn place_trailing(
-    lead: (Vec<usize>, Vec<usize>),
-    anchors: Anchors<'_>,
-    n: usize,
-) -> (Vec<usize>, Vec<usize>) {
+fn place_trailing(lead: &LeadOrdering, anchors: Anchors<'_>, n: usize) -> (Vec<usize>, Vec<usize>) {
     let n_lead = anchors.n_lead;
-    let (fwd, inv) = lead;
+    let (fwd, inv) = (&lead.fwd, &lead.inv);
     // trailing row k goes right after the latest position of its anchors (first, if none)
     let mut after: Vec<Vec<usize>> = vec![Vec::new(); n_lead + 1];
     for (k, group) in anchors.rows.iter().enumerate() {
@@ -510,7 +578,7 @@ pub fn schur_complement(
     use faer::sparse::linalg::SupernodalThreshold;
     let n = a.n;
     let nt = n - n_lead;
-    let (lower, values, d, (mut fwd, _)) = compress_and_order_lead(a, n_lead, order, what)?;
+    let (lower, values, d, LeadOrdering { mut fwd, .. }) = compress_and_order_lead(a, n_lead, order, what)?;
     let fail = |e: faer::sparse::FaerError| {
         Error::Numerical(format!("{what}: symbolic factorization failed: {e:?}"))
     };
@@ -527,16 +595,11 @@ pub fn schur_complement(
         params,
     )
     .map_err(fail)?;
-    let f = Ldlt::numeric(
-        Pattern { symbolic: Arc::new(symbolic) },
-        SparseColMatRef::new(lower.as_ref(), &values),
-        Vec::new(),
-        what,
-    )?;
+    let f_values = numeric_values(&symbolic, SparseColMatRef::new(lower.as_ref(), &values), true, what)?;
     drop(values);
     // W = L_tt |D_tt|^{1/2}: the trailing columns of every supernode (the trailing rows are the
     // last n_t positions of the ordering, in their own order)
-    let SymbolicCholeskyRaw::Supernodal(sym) = f.pattern.symbolic.raw() else {
+    let SymbolicCholeskyRaw::Supernodal(sym) = symbolic.raw() else {
         return Err(Error::Numerical(format!("{what}: the factorization is not supernodal")));
     };
     let (begin, end) = (sym.supernode_begin(), sym.supernode_end());
@@ -549,7 +612,7 @@ pub fn schur_complement(
         }
         let pattern = &ri[rp[s]..rp[s + 1]];
         let rows = e - b + pattern.len();
-        let ls = &f.values[vp[s]..vp[s + 1]];
+        let ls = &f_values[vp[s]..vp[s + 1]];
         for j in b.max(n_lead)..e {
             let col = &ls[(j - b) * rows..(j - b + 1) * rows];
             let dj = col[j - b];
@@ -571,7 +634,7 @@ pub fn schur_complement(
             }
         }
     }
-    drop(f);
+    drop(f_values);
     let mut sigma = Mat::<f64>::zeros(nt, nt);
     faer::linalg::matmul::triangular::matmul(
         sigma.as_mut(),

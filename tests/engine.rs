@@ -21,6 +21,8 @@ mod half_space;
 mod half_space_fft;
 #[path = "engine/half_space_matrix_free.rs"]
 mod half_space_matrix_free;
+#[path = "engine/halves.rs"]
+mod halves;
 #[path = "engine/invariants.rs"]
 mod invariants;
 #[path = "engine/sampling.rs"]

@@ -101,7 +101,7 @@ pub struct Mesh {
 /// assembled ([`crate::assembly::System::plate_order`]), and on a graph `dofs_per_node` times
 /// smaller than K's, with about `dofs_per_node`² times fewer edges. The leaves hold at most
 /// [`LEAF`] DOFs, as they would on K's graph.
-pub fn mesh_order(mesh: &Mesh) -> Vec<usize> {
+pub fn mesh_order(mesh: &Mesh) -> (Vec<usize>, Option<[usize; 2]>) {
     let (dpn, npe) = (mesh.dofs_per_node, mesh.nodes_per_element.max(1));
     let free =
         |node: usize| (0..dpn).filter_map(move |d| mesh.free_index.get(node * dpn + d).copied().flatten());
@@ -126,12 +126,21 @@ pub fn mesh_order(mesh: &Mesh) -> Vec<usize> {
         }
     });
     let coords: Vec<[f64; 2]> = nodes.iter().map(|&n| mesh.coords[n]).collect();
-    let node_order = order_leaves(&graph, &coords, (LEAF / dpn.max(1)).max(1));
+    let (node_order, top) = dissect(&graph, &coords, (LEAF / dpn.max(1)).max(1));
     let mut out = Vec::with_capacity(mesh.n_free);
-    for v in node_order {
+    let mut halves = [0usize; 2];
+    for (pos, &v) in node_order.iter().enumerate() {
+        let before = out.len();
         out.extend(free(nodes[v]));
+        if let Some((low, high)) = top {
+            if pos < low {
+                halves[0] += out.len() - before;
+            } else if pos < low + high {
+                halves[1] += out.len() - before;
+            }
+        }
     }
-    out
+    (out, top.map(|_| halves))
 }
 
 /// The nested-dissection order of the graph's vertices (position → vertex), every vertex at
@@ -142,6 +151,12 @@ pub fn order(graph: &Graph, coords: &[[f64; 2]]) -> Vec<usize> {
 
 /// [`order`] with pieces of at most `leaf` vertices left undissected.
 fn order_leaves(graph: &Graph, coords: &[[f64; 2]], leaf: usize) -> Vec<usize> {
+    dissect(graph, coords, leaf).0
+}
+
+/// [`order_leaves`], and the sizes of the two halves of the first cut (the order is the low
+/// half's vertices, the high half's, then the separator's), if the graph was cut at all.
+fn dissect(graph: &Graph, coords: &[[f64; 2]], leaf: usize) -> (Vec<usize>, Option<(usize, usize)>) {
     let n = coords.len();
     // how far each vertex reaches along x and y: only vertices within that distance of a cut
     // can have a neighbour across it
@@ -152,10 +167,18 @@ fn order_leaves(graph: &Graph, coords: &[[f64; 2]], leaf: usize) -> Vec<usize> {
             })
         })
         .collect();
-    let mut d =
-        Dissection { graph, coords, reach, leaf, stamp: vec![0; n], call: 0, out: Vec::with_capacity(n) };
+    let mut d = Dissection {
+        graph,
+        coords,
+        reach,
+        leaf,
+        stamp: vec![0; n],
+        call: 0,
+        out: Vec::with_capacity(n),
+        top: None,
+    };
     d.dissect((0..n).collect());
-    d.out
+    (d.out, d.top)
 }
 
 struct Dissection<'a> {
@@ -168,6 +191,8 @@ struct Dissection<'a> {
     stamp: Vec<u32>,
     call: u32,
     out: Vec<usize>,
+    /// the sizes of the first cut's two halves
+    top: Option<(usize, usize)>,
 }
 
 impl Dissection<'_> {
@@ -214,6 +239,7 @@ impl Dissection<'_> {
         }
         let (low, high): (Vec<usize>, Vec<usize>) =
             verts.into_iter().filter(|&v| self.stamp[v] != call).partition(|&v| self.coords[v][axis] < c);
+        self.top.get_or_insert((low.len(), high.len()));
         self.dissect(low);
         self.dissect(high);
         self.out.extend(sep);
@@ -305,7 +331,9 @@ mod tests {
             free_index: free_index.clone(),
             n_free,
         };
-        let o = mesh_order(&mesh);
+        let (o, halves) = mesh_order(&mesh);
+        let [low, high] = halves.expect("a 9 × 9 grid is cut");
+        assert_eq!(low + high + 8 * dpn - 1, n_free);
         let mut seen = o.clone();
         seen.sort_unstable();
         assert_eq!(seen, (0..n_free).collect::<Vec<_>>());

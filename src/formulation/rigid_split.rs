@@ -49,7 +49,7 @@
 
 use super::{contact_w_dofs, pick_pins, Fields};
 use crate::assembly::System;
-use crate::factorization::{Anchors, Ldlt, LeadOrder, Pattern, Stacked};
+use crate::factorization::{Anchors, Ldlt, LeadOrder, Stacked};
 use crate::model::Model;
 use crate::sparse::{dot, matrix_norm_inf, norm_inf, Factor, SymLower, Triplets};
 use crate::Error;
@@ -283,11 +283,11 @@ impl SplitFactor {
         Self::on_set(model, sys, Arc::new(f0), Arc::new(base), None, pins, None)
     }
 
-    /// The symbolic analysis of the factorized matrix (None without a foundation, where K alone
-    /// is factorized by Cholesky).
-    pub fn pattern(&self) -> Option<&Pattern> {
+    /// The sparse LDLᵀ of the factorized matrix (None without a foundation, where K alone is
+    /// factorized by Cholesky).
+    pub fn ldlt(&self) -> Option<&Ldlt> {
         match &*self.f0 {
-            Factor::Ldlt(f) => Some(f.pattern()),
+            Factor::Ldlt(f) => Some(f),
             Factor::Llt { .. } => None,
         }
     }
@@ -395,10 +395,10 @@ impl SplitFactor {
     /// The largest border ([`Self::update`]: nodes added plus removed) worth solving against
     /// this factor instead of factorizing the new set: its columns $S_0^{-1}Z$ cost about
     /// $4\,{\rm nnz}(L)$ operations each against the factorization's $\sum_j c_j^2$
-    /// ([`Pattern::factor_flops`]), and take no more memory than the factor (at least 8).
+    /// ([`Ldlt::factor_flops`]), and take no more memory than the factor (at least 8).
     /// 0 without a foundation.
     pub fn border_limit(&self) -> usize {
-        self.pattern().map_or(0, |p| {
+        self.ldlt().map_or(0, |p| {
             let (entries, n) = (p.factor_entries() as f64, p.n() as f64);
             let by_cost = p.factor_flops() / (4.0 * entries);
             let by_memory = entries / n;
