@@ -314,9 +314,12 @@ fn both(a: impl FnOnce(), b: impl FnOnce() + Send) {
         });
         a();
         if let Ok(t) = spawned {
-            let _ = t.join();
+            // a panic there is a bug: carried on here, never a half-solved answer
+            if let Err(e) = t.join() {
+                std::panic::resume_unwind(e);
+            }
         }
-        // not started (or it died before taking it): here
+        // not started: here
         if let Some(b) = take() {
             b()
         }
