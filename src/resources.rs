@@ -118,7 +118,9 @@ pub fn estimate_counts(c: &Counts, dense_t: bool, factors: u64) -> Estimate {
         // its triplets (24 bytes per entry) and the pairs they are compressed through (16); the
         // dense matrix they are copied from (8) is freed before the pairs exist
         assembly += nc * nc * (24 + 16);
-        factorization += factors * nc * nc * 16;
+        // the condensation's dense Schur complement becomes the LCP's M (counted there,
+        // [`lcp_bytes`]); beyond it only its workspace (W = L_tt |D_tt|^½, 8 bytes per entry)
+        factorization += factors * nc * nc * 8;
     }
     Estimate { assembly, factorization, lcp: 0 }
 }
