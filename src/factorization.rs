@@ -349,7 +349,10 @@ impl Ldlt {
             (&perm, halves, a.n >= halves::MIN_ROWS && halves::enabled())
         {
             let n_lead = anchors.map_or(0, |an| an.n_lead);
-            if let Some(split) = halves::Halves::new(lower.as_ref(), &values, fwd, inv, n_lead, h, what)? {
+            // a half that fails (a pivot of its separator block, which the whole elimination
+            // meets later and differently) leaves the matrix to the whole factorization, which
+            // reports its own error if it fails too
+            if let Ok(Some(split)) = halves::Halves::new(lower.as_ref(), &values, fwd, inv, n_lead, h, what) {
                 return Ok(Self { body: Body::Halves(Box::new(split)), d });
             }
         }

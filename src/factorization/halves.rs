@@ -68,9 +68,10 @@ pub fn enabled() -> bool {
     })
 }
 
-/// A first cut with more separator rows than this is not used (its dense Schur complement would
-/// cost more than the halves save).
-pub const MAX_SEPARATOR: usize = 4_000;
+/// A first cut with more separator rows than this is not used: its dense Schur complements
+/// (about five n_s × n_s arrays at once, 160 MB at this size) would cost more than the halves
+/// save (1167 rows at ex33 166², 250k DOFs).
+pub const MAX_SEPARATOR: usize = 2_000;
 
 /// The two halves' factors and the separator's dense one (module doc).
 pub struct Halves {
@@ -196,12 +197,18 @@ impl Halves {
                 supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SUPERNODAL,
                 ..Default::default()
             };
-            // an identity permutation given as a custom one: faer then composes it with the
-            // elimination tree's postorder, as a supernodal factorization needs (Identity does not)
+            // the identity given as a custom permutation: with `Identity` faer 0.24 reads the
+            // pattern as given (a lower triangle as an upper one: the side is ignored without a
+            // permutation); a custom one is permuted (here onto itself) into the side it needs.
+            // The solves below index the factor in the half's own numbering, so the permutation
+            // it keeps must be the identity: checked, not assumed
             let id: Vec<usize> = (0..m).collect();
             let ordering = SymmetricOrdering::Custom(faer::perm::PermRef::new_checked(&id, &id, m));
             let symbolic = factorize_symbolic_cholesky(pattern.as_ref(), Side::Lower, ordering, params)
                 .map_err(|e| Error::Numerical(format!("{what}: symbolic factorization failed: {e:?}")))?;
+            if symbolic.perm().is_some_and(|p| p.arrays().0.iter().enumerate().any(|(i, &f)| f != i)) {
+                return Err(Error::Numerical(format!("{what}: a half's factor is not in its own order")));
+            }
             let values =
                 numeric_values(&symbolic, SparseColMatRef::new(pattern.as_ref(), &vals), false, what)?;
             let d = pivots(&symbolic, &values, 0, nl);
