@@ -489,7 +489,9 @@ fn memory_guard_refuses_a_dense_t_beyond_the_budget() {
     let wk = estimate_model(&Model::new(&s), false);
     // (the sparse factorization's band estimate is the same for both: compare the assembly)
     assert!(wk.assembly < nc * nc, "Winkler assembly estimate {} B has no dense n_c² term", wk.assembly);
-    assert_eq!(hs.factorization - wk.factorization, 2 * nc * nc * 8, "dense T block in the LU");
+    // the condensation's dense workspace (its Schur complement becomes the LCP's M, which the
+    // LCP's estimate counts: src/resources.rs)
+    assert_eq!(hs.factorization - wk.factorization, nc * nc * 8, "dense T block of the condensation");
 }
 
 /// Goal (issue 4): uniform pressure on the half-space under a plate of negligible stiffness — the
