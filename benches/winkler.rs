@@ -3,9 +3,10 @@
 //! point load, symmetry none) meshed N × N — the Winkler rows of benches/README.md.
 //!
 //! One run of each a few seconds long does not fit criterion's ten samples, so this harness runs
-//! them in turn (the Cholesky floors, bilateral, tensionless, the floors, …) `TENSIONLESS_BENCH_REPEAT`
-//! times (default 3) and prints the medians and the same-run ratios of the medians, with the
-//! active-set iterations and each analysis's stages. Meshes: `TENSIONLESS_BENCH_MESHES`
+//! them in turn (the nested-dissection floors, bilateral, tensionless, the floors, …)
+//! `TENSIONLESS_BENCH_REPEAT` times (default 3), then the AMD floor as often on its own (its
+//! large factor slowed whatever ran after it), and prints the medians and the same-run ratios
+//! of the medians, with the active-set iterations and each analysis's stages. Meshes: `TENSIONLESS_BENCH_MESHES`
 //! (default "57,115,166": ≈ 30k, 120k, 250k DOFs).
 //!
 //! Cholesky rows: [`f2::PinnedInverse`] — K with its rigid modes pinned (SPD), symbolic analysis
@@ -85,10 +86,6 @@ fn main() {
         let mut iterations = 0;
         for _ in 0..repeat {
             let t = Instant::now();
-            let x = f2::PinnedInverse::new(&model, &sys).expect("K pinned is SPD").apply(&sys.R);
-            tc.push(t.elapsed().as_secs_f64());
-            std::hint::black_box(x);
-            let t = Instant::now();
             std::hint::black_box(cholesky_nd(&model, &sys, false));
             tn.push(t.elapsed().as_secs_f64());
             let t = Instant::now();
@@ -104,6 +101,15 @@ fn main() {
             tt.push(t.elapsed().as_secs_f64());
             iterations = a.active_set.as_ref().map_or(0, |i| i.iterations);
             eprintln!("n = {n} tensionless stages: {:?}; {}", a.seconds, a.reason);
+        }
+        // the AMD factorization last, in a loop of its own: its factor (77 M entries at 100²)
+        // left the allocator and the huge pages in a state that slowed every analysis after it
+        // by 0.1 s at 100² when it ran in the same loop (bilateral 0.558 against 0.426 s)
+        for _ in 0..repeat {
+            let t = Instant::now();
+            let x = f2::PinnedInverse::new(&model, &sys).expect("K pinned is SPD").apply(&sys.R);
+            tc.push(t.elapsed().as_secs_f64());
+            std::hint::black_box(x);
         }
         let (c, nd, h, b, t) = (median(tc), median(tn), median(th), median(tb), median(tt));
         println!(
