@@ -332,7 +332,7 @@ impl Ldlt {
         let fail = |e: faer::sparse::FaerError| {
             Error::Numerical(format!("{what}: symbolic factorization failed: {e:?}"))
         };
-        let (lower, values, d, perm, halves) = match anchors {
+        let (mut lower, mut values, d, perm, halves) = match anchors {
             Some(anchors) => {
                 let (lower, values, d, lead) =
                     compress_and_order_lead(a, anchors.n_lead, anchors.order, what)?;
@@ -349,11 +349,13 @@ impl Ldlt {
             (&perm, halves, a.n >= halves::MIN_ROWS && halves::enabled())
         {
             let n_lead = anchors.map_or(0, |an| an.n_lead);
-            // a half that fails (a pivot of its separator block, which the whole elimination
-            // meets later and differently) leaves the matrix to the whole factorization, which
-            // reports its own error if it fails too
-            if let Ok(Some(split)) = halves::Halves::new(lower.as_ref(), &values, fwd, inv, n_lead, h, what) {
-                return Ok(Self { body: Body::Halves(Box::new(split)), d });
+            match halves::Halves::split(lower, values, fwd, inv, n_lead, h, what) {
+                halves::Outcome::Split(split) => return Ok(Self { body: Body::Halves(split), d }),
+                halves::Outcome::Whole(l, v) => (lower, values) = (l, v),
+                // a half that failed (a pivot of its separator block, which the whole
+                // elimination meets later and differently) leaves the matrix to the whole
+                // factorization, which reports its own error if it fails too
+                halves::Outcome::Failed => (lower, values, _) = compress_lower(a),
             }
         }
         let ordering = match &perm {

@@ -52,7 +52,7 @@ use faer::sparse::linalg::cholesky::{
     SymmetricOrdering,
 };
 use faer::sparse::linalg::SupernodalThreshold;
-use faer::sparse::{SparseColMatRef, SymbolicSparseColMat, SymbolicSparseColMatRef};
+use faer::sparse::{SparseColMatRef, SymbolicSparseColMat};
 use faer::{Accum, Conj, Mat, MatMut, MatRef, Par, Side};
 
 /// Matrices smaller than this are factorized whole (a second thread does not pay).
@@ -98,17 +98,19 @@ struct Half {
 impl Halves {
     /// The halves of the compressed lower triangle `lower`/`values` (equilibrated), ordered by
     /// `fwd`/`inv` (position → row, row → position) whose first `n_lead` rows are the plate's and
-    /// whose plate ordering was cut into halves of `halves` plate rows; `None` when the matrix is
-    /// not block arrowhead under that cut or the separator is too large.
-    pub fn new(
-        lower: SymbolicSparseColMatRef<'_, usize>,
-        values: &[f64],
+    /// whose plate ordering was cut into halves of `halves` plate rows. The matrix is consumed:
+    /// it is freed once both halves are extracted, before they are factorized (its memory is
+    /// the factor's then); it comes back when the matrix is not block arrowhead under the cut or
+    /// the separator is too large ([`Outcome::Whole`]).
+    pub fn split(
+        lower: SymbolicSparseColMat<usize>,
+        values: Vec<f64>,
         fwd: &[usize],
         inv: &[usize],
         n_lead: usize,
         halves: [usize; 2],
         what: &str,
-    ) -> Result<Option<Self>, Error> {
+    ) -> Outcome {
         let n = fwd.len();
         // the cut in full positions: where the plate rows of half 1, then of the separator, begin
         let mut cut = [None, None];
@@ -124,10 +126,10 @@ impl Halves {
                 seen += 1;
             }
         }
-        let (Some(c0), Some(c1)) = (cut[0], cut[1]) else { return Ok(None) };
+        let (Some(c0), Some(c1)) = (cut[0], cut[1]) else { return Outcome::Whole(lower, values) };
         let ns = n - c1;
         if c0 == 0 || c1 == c0 || ns == 0 || ns > MAX_SEPARATOR {
-            return Ok(None);
+            return Outcome::Whole(lower, values);
         }
         let block = |p: usize| -> usize {
             if p < c0 {
@@ -146,7 +148,7 @@ impl Halves {
             for &r in &ri[cp[c]..cp[c + 1]] {
                 let br = block(inv[r]);
                 if bc + br == 1 {
-                    return Ok(None);
+                    return Outcome::Whole(lower, values);
                 }
                 for (k, count) in count.iter_mut().enumerate() {
                     if (bc == k || bc == 2) && (br == k || br == 2) {
@@ -156,9 +158,10 @@ impl Halves {
             }
         }
         let ranges = [(0, c0), (c0, c1)];
-        let build = |k: usize| -> Result<(Half, Mat<f64>), Error> {
-            let (lo, hi) = ranges[k];
-            let nl = hi - lo;
+        let nl_of = |k: usize| ranges[k].1 - ranges[k].0;
+        let extract = |k: usize| -> (SymbolicSparseColMat<usize>, Vec<f64>) {
+            let (lo, _) = ranges[k];
+            let nl = nl_of(k);
             let local = |p: usize| if p >= c1 { nl + (p - c1) } else { p - lo };
             let m = nl + ns;
             // the half's lower triangle in its local numbering (its positions in the full order),
@@ -192,7 +195,14 @@ impl Halves {
                 vals[next[j]] = v;
                 next[j] += 1;
             });
-            let pattern = SymbolicSparseColMat::new_unsorted_checked(m, m, col_ptr, None, row_idx);
+            (SymbolicSparseColMat::new_unsorted_checked(m, m, col_ptr, None, row_idx), vals)
+        };
+        let [e0, e1] = both_values(|| extract(0), || extract(1));
+        drop((lower, values));
+        let factor = |k: usize,
+                      (pattern, vals): (SymbolicSparseColMat<usize>, Vec<f64>)|
+         -> Result<(Half, Mat<f64>), Error> {
+            let (nl, m) = (nl_of(k), nl_of(k) + ns);
             let params = CholeskySymbolicParams {
                 supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SUPERNODAL,
                 ..Default::default()
@@ -227,17 +237,21 @@ impl Halves {
             }
             Ok((half, sigma))
         };
-        let (h0, h1) = std::thread::scope(|s| {
-            let other = std::thread::Builder::new().name("half".into()).spawn_scoped(s, || build(1));
-            let h0 = build(0);
-            let h1 = match other {
-                Ok(t) => t
-                    .join()
-                    .unwrap_or_else(|_| Err(Error::Numerical(format!("{what}: a half's thread failed")))),
-                Err(_) => build(1),
-            };
-            (h0, h1)
-        });
+        match Self::finish(both_values(|| factor(0, e0), || factor(1, e1)), fwd, [c0, c1], ns, what) {
+            Ok(h) => Outcome::Split(Box::new(h)),
+            Err(_) => Outcome::Failed,
+        }
+    }
+
+    /// Σ from the two factored halves, its dense factorization, and the whole.
+    fn finish(
+        parts: [Result<(Half, Mat<f64>), Error>; 2],
+        fwd: &[usize],
+        cut: [usize; 2],
+        ns: usize,
+        what: &str,
+    ) -> Result<Self, Error> {
+        let [h0, h1] = parts;
         let ((h0, s0), (h1, s1)) = (h0?, h1?);
         let halves = [h0, h1];
         let mut sigma = s0 + s1;
@@ -252,7 +266,7 @@ impl Halves {
         let nsf = ns as f64;
         let entries = halves.iter().map(|h| h.symbolic.len_val()).sum::<usize>() + ns * ns;
         let flops = halves.iter().map(|h| super::flops_of(&h.symbolic)).sum::<f64>() + nsf.powi(3);
-        Ok(Some(Self { fwd: fwd.to_vec(), cut: [c0, c1], halves, sigma, entries, flops }))
+        Ok(Self { fwd: fwd.to_vec(), cut, halves, sigma, entries, flops })
     }
 
     /// Entries of the halves' factors and of Σ.
@@ -306,6 +320,27 @@ impl Halves {
                 b[(self.fwd[c1 + i], j)] = xs[(i, j)];
             }
         }
+    }
+}
+
+/// What [`Halves::split`] made of a matrix.
+pub enum Outcome {
+    /// the two halves
+    Split(Box<Halves>),
+    /// not split (no usable cut, or not block arrowhead under it): the matrix, unconsumed
+    Whole(SymbolicSparseColMat<usize>, Vec<f64>),
+    /// a half or Σ failed after the matrix was freed: the caller compresses it again and
+    /// factorizes it whole, which reports its own error if it fails too
+    Failed,
+}
+
+/// `[a(), b()]`, `b` on a second thread ([`both`]).
+fn both_values<T: Send>(a: impl FnOnce() -> T, b: impl FnOnce() -> T + Send) -> [T; 2] {
+    let (mut out_a, mut out_b) = (None, None);
+    both(|| out_a = Some(a()), || out_b = Some(b()));
+    match (out_a, out_b) {
+        (Some(a), Some(b)) => [a, b],
+        _ => unreachable!("both() runs each closure once or carries its panic on"),
     }
 }
 
@@ -556,15 +591,15 @@ mod tests {
         assert!(matches!(whole.body, Body::Whole { .. }));
         let (lower, values, d) = compress_lower(a);
         let (fwd, inv) = place_trailing(&lead, anch, n);
-        let split = Halves::new(lower.as_ref(), &values, &fwd, &inv, nf, halves, "test")
-            .unwrap()
-            .expect("block arrowhead");
+        let Outcome::Split(split) = Halves::split(lower, values, &fwd, &inv, nf, halves, "test") else {
+            panic!("a block arrowhead matrix is split")
+        };
         assert_eq!(
             split.fwd.len() - split.cut[1],
             3 * m,
             "the separator: the middle line's 2 DOFs and contact row per node"
         );
-        let split = Ldlt { body: Body::Halves(Box::new(split)), d };
+        let split = Ldlt { body: Body::Halves(split), d };
         let b = Mat::from_fn(n, 3, |i, c| ((i * 7 + c * 13) % 17) as f64 - 8.0);
         let (mut xw, mut xh) = (b.clone(), b.clone());
         whole.solve_mat(&mut xw);
@@ -602,6 +637,11 @@ mod tests {
         let anch = Anchors { n_lead: nf, rows: &anchors, order: LeadOrder::Given(&lead) };
         let (lower, values, _) = compress_lower(a);
         let (fwd, inv) = place_trailing(&lead, anch, n);
-        assert!(Halves::new(lower.as_ref(), &values, &fwd, &inv, nf, halves, "test").unwrap().is_none());
+        let nnz = values.len();
+        match Halves::split(lower, values, &fwd, &inv, nf, halves, "test") {
+            // handed back whole, unconsumed
+            Outcome::Whole(l, v) => assert_eq!((l.row_idx().len(), v.len()), (nnz, nnz)),
+            _ => panic!("coupled halves are not split"),
+        }
     }
 }
