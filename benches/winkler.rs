@@ -6,8 +6,8 @@
 //! them in turn (the nested-dissection floors, bilateral, tensionless, the floors, …)
 //! `TENSIONLESS_BENCH_REPEAT` times (default 3), then the AMD floor as often on its own (its
 //! large factor slowed whatever ran after it), and prints the medians and the same-run ratios
-//! of the medians, with the active-set iterations and each analysis's stages. Meshes: `TENSIONLESS_BENCH_MESHES`
-//! (default "57,115,166": ≈ 30k, 120k, 250k DOFs).
+//! of the medians, with the active-set iterations and each analysis's stages. Meshes:
+//! `TENSIONLESS_BENCH_MESHES` (default "57,115,166": ≈ 30k, 120k, 250k DOFs).
 //!
 //! Cholesky rows: [`f2::PinnedInverse`] — K with its rigid modes pinned (SPD), symbolic analysis
 //! (faer's AMD), numeric factorization and one refined solve; and the same pinned K factorized
@@ -15,9 +15,8 @@
 //! system's, `System::plate_order`, as the bilateral factorization reads it; K read in place),
 //! with one solve ("K, ND": the floor the saddle factorization is compared with), whole on one
 //! core and, as the engine factorizes matrices this large, by the halves of the ordering's first
-//! cut on two cores (src/factorization/halves.rs). The bilateral and
-//! tensionless rows: the whole [`analyse`] (model, assembly, factorizations, solve,
-//! certificate).
+//! cut on two cores (src/factorization/halves.rs). The bilateral and tensionless rows: the whole
+//! [`analyse`] (model, assembly, factorizations, solve, certificate).
 use std::time::Instant;
 use tensionless::assembly::System;
 use tensionless::factorization::{Anchors, Ldlt, LeadOrder, LeadOrdering, Stacked};

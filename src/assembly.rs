@@ -99,8 +99,8 @@ impl PlateOrder {
         Self(std::sync::Mutex::new(OrderState::default()))
     }
 
-    /// The ordering (forward, inverse) of `model`'s mesh (the system's), waiting for its thread
-    /// if it still runs, computed here if none ran or it failed.
+    /// The ordering of `model`'s mesh (the system's), waiting for its thread if it still runs,
+    /// computed here if none ran or it failed.
     pub fn get(&self, model: &Model) -> Arc<crate::factorization::LeadOrdering> {
         let mut state = self.0.lock().unwrap_or_else(|e| e.into_inner());
         if let Some(handle) = state.running.take() {
@@ -152,8 +152,8 @@ pub fn contact_unknowns(model: &Model, scene: &Scene) -> usize {
 }
 
 impl System {
-    /// The plate block's ordering for a factorization of this system's plate–foundation matrix,
-    /// (forward, inverse) (`model` is the system's): [`PlateOrder::get`].
+    /// The plate block's ordering for a factorization of this system's plate–foundation matrix
+    /// (`model` is the system's): [`PlateOrder::get`].
     pub fn plate_ordering(&self, model: &Model) -> Arc<crate::factorization::LeadOrdering> {
         self.plate_order.get(model)
     }

@@ -133,22 +133,20 @@ impl Pattern {
 /// [`Pattern::factor_flops`] of a symbolic analysis.
 fn flops_of(symbolic: &SymbolicCholesky<usize>) -> f64 {
     use faer::sparse::linalg::cholesky::SymbolicCholeskyRaw;
-    {
-        match symbolic.raw() {
-            SymbolicCholeskyRaw::Supernodal(s) => {
-                let (begin, end, rp) = (s.supernode_begin(), s.supernode_end(), s.col_ptr_for_row_idx());
-                (0..s.n_supernodes())
-                    .map(|k| {
-                        let width = end[k] - begin[k];
-                        let below = (rp[k + 1] - rp[k]) as f64;
-                        (0..width).map(|c| ((width - c) as f64 + below).powi(2)).sum::<f64>()
-                    })
-                    .sum()
-            }
-            SymbolicCholeskyRaw::Simplicial(s) => {
-                let cp = s.col_ptr();
-                (0..s.nrows()).map(|j| ((cp[j + 1] - cp[j]) as f64 + 1.0).powi(2)).sum()
-            }
+    match symbolic.raw() {
+        SymbolicCholeskyRaw::Supernodal(s) => {
+            let (begin, end, rp) = (s.supernode_begin(), s.supernode_end(), s.col_ptr_for_row_idx());
+            (0..s.n_supernodes())
+                .map(|k| {
+                    let width = end[k] - begin[k];
+                    let below = (rp[k + 1] - rp[k]) as f64;
+                    (0..width).map(|c| ((width - c) as f64 + below).powi(2)).sum::<f64>()
+                })
+                .sum()
+        }
+        SymbolicCholeskyRaw::Simplicial(s) => {
+            let cp = s.col_ptr();
+            (0..s.nrows()).map(|j| ((cp[j + 1] - cp[j]) as f64 + 1.0).powi(2)).sum()
         }
     }
 }

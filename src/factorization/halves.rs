@@ -91,8 +91,6 @@ struct Half {
     symbolic: SymbolicCholesky<usize>,
     values: Vec<f64>,
     nl: usize,
-    /// the pivots of its own columns
-    d: Vec<f64>,
 }
 
 impl Halves {
@@ -221,8 +219,7 @@ impl Halves {
             }
             let values =
                 numeric_values(&symbolic, SparseColMatRef::new(pattern.as_ref(), &vals), false, what)?;
-            let d = pivots(&symbolic, &values, 0, nl);
-            let half = Half { symbolic, values, nl, d };
+            let half = Half { symbolic, values, nl };
             // Σ_k, and for half 0 less S_ss (the entries of its matrix in the separator's rows
             // and columns): their sum is Σ
             let mut sigma = Mat::<f64>::zeros(ns, ns);
@@ -254,13 +251,8 @@ impl Halves {
         let [h0, h1] = parts;
         let ((h0, s0), (h1, s1)) = (h0?, h1?);
         let halves = [h0, h1];
-        let mut sigma = s0 + s1;
-        for j in 0..ns {
-            for i in j + 1..ns {
-                sigma[(j, i)] = sigma[(i, j)];
-            }
-        }
-        let sigma = sigma.ldlt(Side::Lower).map_err(|e| {
+        // the lower triangles (all add_trailing_schur writes): the dense LDLᵀ reads no other
+        let sigma = (s0 + s1).ldlt(Side::Lower).map_err(|e| {
             Error::Numerical(format!("{what}: the Schur complement of its halves is singular ({e:?})"))
         })?;
         let nsf = ns as f64;
@@ -298,9 +290,6 @@ impl Halves {
         self.sigma.solve_in_place_with_conj(Conj::No, xs.as_mut());
         for (h, xh) in self.halves.iter().zip(x.iter_mut()) {
             for j in 0..k {
-                for i in 0..h.nl {
-                    xh[(i, j)] /= h.d[i];
-                }
                 for i in 0..ns {
                     xh[(h.nl + i, j)] = xs[(i, j)];
                 }
@@ -387,17 +376,6 @@ fn supernodes<'a>(
     })
 }
 
-/// The pivots $D_{jj}$ of the columns `[from, to)`.
-fn pivots(symbolic: &SymbolicCholesky<usize>, values: &[f64], from: usize, to: usize) -> Vec<f64> {
-    let mut d = vec![0.0; to - from];
-    for (start, width, _, block) in supernodes(symbolic, values) {
-        for c in start.max(from)..(start + width).min(to) {
-            d[c - from] = block[(c - start, c - start)];
-        }
-    }
-    d
-}
-
 /// The rows a supernode's leading columns `[start, start + w)` update, below their diagonal
 /// block: the supernode's own later columns, then its pattern.
 fn below(start: usize, width: usize, w: usize, pattern: &[usize]) -> impl Iterator<Item = usize> + '_ {
@@ -432,7 +410,9 @@ fn forward(h: &Half, mut x: MatMut<'_, f64>) {
     }
 }
 
-/// Back substitution through the half's own columns, its separator rows given (step 3).
+/// $D_k^{-1}$ and back substitution through the half's own columns, its separator rows given
+/// (step 3). Each supernode's rows are scaled by their pivots (the diagonal of its block) just
+/// before its own step: nothing else touches them earlier in this pass.
 fn backward(h: &Half, mut x: MatMut<'_, f64>) {
     let k = x.ncols();
     for (start, width, pattern, block) in supernodes(&h.symbolic, &h.values).rev() {
@@ -440,6 +420,11 @@ fn backward(h: &Half, mut x: MatMut<'_, f64>) {
             continue;
         }
         let w = width.min(h.nl - start);
+        for j in 0..k {
+            for c in 0..w {
+                x[(start + c, j)] /= block[(c, c)];
+            }
+        }
         let rest = block.submatrix(w, 0, block.nrows() - w, w);
         let mut tmp = Mat::<f64>::zeros(rest.nrows(), k);
         for j in 0..k {

@@ -144,18 +144,9 @@ pub fn mesh_order(mesh: &Mesh) -> (Vec<usize>, Option<[usize; 2]>) {
 }
 
 /// The nested-dissection order of the graph's vertices (position → vertex), every vertex at
-/// `coords[v]`.
-pub fn order(graph: &Graph, coords: &[[f64; 2]]) -> Vec<usize> {
-    order_leaves(graph, coords, LEAF)
-}
-
-/// [`order`] with pieces of at most `leaf` vertices left undissected.
-fn order_leaves(graph: &Graph, coords: &[[f64; 2]], leaf: usize) -> Vec<usize> {
-    dissect(graph, coords, leaf).0
-}
-
-/// [`order_leaves`], and the sizes of the two halves of the first cut (the order is the low
-/// half's vertices, the high half's, then the separator's), if the graph was cut at all.
+/// `coords[v]`, pieces of at most `leaf` vertices left undissected; and the sizes of the two
+/// halves of the first cut (the order is the low half's vertices, the high half's, then the
+/// separator's), if the graph was cut at all.
 fn dissect(graph: &Graph, coords: &[[f64; 2]], leaf: usize) -> (Vec<usize>, Option<(usize, usize)>) {
     let n = coords.len();
     // how far each vertex reaches along x and y: only vertices within that distance of a cut
@@ -290,7 +281,7 @@ mod tests {
         }
         let coords: Vec<[f64; 2]> = (0..m * m).map(|v| [(v % m) as f64, (v / m) as f64]).collect();
         let g = Graph::from_entries(m * m, e.iter().copied());
-        let o = order(&g, &coords);
+        let o = dissect(&g, &coords, LEAF).0;
         let mut seen = o.clone();
         seen.sort_unstable();
         assert_eq!(seen, (0..m * m).collect::<Vec<_>>());
