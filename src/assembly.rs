@@ -126,19 +126,45 @@ fn dissection_mesh(model: &Model) -> crate::factorization::nested_dissection::Me
     }
 }
 
-/// Total vertical load of a scene on the full plate (the self-weight included).
+/// Total vertical load of a scene on the full plate (the self-weight included), from the scene's
+/// geometry: a uniform pressure times the plate's area (outline minus openings), a patch's
+/// pressure times the area of the patch that is plate (polygon clipping); the self-weight of
+/// zoned plates cell by cell on the full grid ([`crate::model::layout`]). Independent of the
+/// symmetry used, so that the certificate's balance compares the modelled part's loads with it.
 pub fn total_load(scene: &Scene) -> f64 {
-    scene
-        .loads
-        .iter()
-        .chain(scene.self_weight().as_ref())
-        .map(|l| match l {
-            Load::Point { force, .. } => *force,
-            Load::Uniform { pressure } => pressure * scene.plate.lx * scene.plate.ly,
-            Load::Patch { x, y, pressure } => pressure * (x[1] - x[0]) * (y[1] - y[0]),
-            Load::EdgeMoment { .. } => 0.0,
+    let (outer, holes) = scene.region();
+    let on_plate = |rect: [f64; 4]| outer.clipped_area(rect) - holes.iter().map(|h| h.clipped_area(rect)).sum::<f64>();
+    let weight = if scene.zones.iter().any(|z| z.density.is_some() || z.thickness.is_some()) && scene.gravity > 0.0 {
+        let layout = crate::model::Layout::new(scene).expect("a validated scene has a layout");
+        let (nx, ny) = layout.size();
+        let mut w = 0.0;
+        for iy in 0..ny {
+            for ix in 0..nx {
+                let c = layout.cell(ix, iy);
+                if c.active {
+                    let m = &layout.materials[c.material];
+                    w += m.density * scene.gravity * m.thickness * layout.x.width(ix) * layout.y.width(iy);
+                }
+            }
+        }
+        w
+    } else {
+        scene.self_weight().map_or(0.0, |l| match l {
+            Load::Uniform { pressure } => pressure * scene.plate_area(),
+            _ => 0.0,
         })
-        .sum()
+    };
+    weight
+        + scene
+            .loads
+            .iter()
+            .map(|l| match l {
+                Load::Point { force, .. } => *force,
+                Load::Uniform { pressure } => pressure * scene.plate_area(),
+                Load::Patch { x, y, pressure } => pressure * on_plate([x[0], x[1], y[0], y[1]]),
+                Load::EdgeMoment { .. } => 0.0,
+            })
+            .sum::<f64>()
 }
 
 /// The number of contact unknowns (the rows of A and T): the contact nodes for the bilinear
@@ -200,22 +226,26 @@ impl System {
         } else {
             PlateOrder::none()
         };
-        let ke0 = el.stiffness(&model.elements[0].rect, &model.material);
-        let (k, k_fixed) = stiffness::assemble(model, &ke0);
+        // Element matrices: one per distinct (rectangle size, material) — a uniform mesh of one
+        // material has a single one, a graded mesh one per spacing pair.
+        let stiff = ElementCache::new(model, |e| el.stiffness(&e.rect, model.material_of(e)), true);
+        let (k, k_fixed) = stiffness::assemble(model, &|e| stiff.get(e));
+        drop(stiff);
         let k = Arc::new(k);
         // The pressure interpolation, hence A, is the same for every foundation; T per element
         // only for Winkler (the half-space T is dense and global).
-        let ae0 = (found != FoundationModel::None && !per_element)
-            .then(|| crate::foundation::coupling(el, &model.elements[0].rect));
+        let ae_bil = (found != FoundationModel::None && !per_element)
+            .then(|| ElementCache::new(model, |e| crate::foundation::coupling(el, &e.rect), false));
         // one constant pressure per element (src/foundation/element_pressure.rs)
+        let collocation = pressure == Pressure::ConstantCollocation;
         let ae_const = (found != FoundationModel::None && per_element).then(|| {
-            element_pressure::coupling(el, &model.elements[0].rect, pressure == Pressure::ConstantCollocation)
-        });
-        let te0 = (found == FoundationModel::Winkler && !per_element).then(|| {
-            winkler::flexibility(
-                &model.elements[0].rect,
-                scene.foundation.modulus,
-                scene.foundation.interpolation,
+            ElementCache::new(
+                model,
+                |e| {
+                    let v = element_pressure::coupling(el, &e.rect, collocation);
+                    nalgebra::DMatrix::from_column_slice(v.len(), 1, v.as_slice())
+                },
+                false,
             )
         });
         // every element adds at most 4 · its DOFs entries to A: reserved once, so that the list
@@ -225,10 +255,10 @@ impl System {
         if found != FoundationModel::None {
             a.entries.reserve(n_el * 4 * el_dofs);
         }
-        // All elements are equal rectangles: one element matrix serves the whole mesh.
         for (ie, e) in model.elements.iter().enumerate() {
             let dofs = model.element_dofs(e);
-            if let Some(ae) = &ae_const {
+            if let Some(cache) = &ae_const {
+                let ae = cache.get(ie);
                 let area = e.rect.hx * e.rect.hy;
                 weights[ie] = area;
                 for (lj, &gj) in dofs.iter().enumerate() {
@@ -239,10 +269,13 @@ impl System {
                     }
                 }
                 if found == FoundationModel::Winkler {
-                    t.push(ie, ie, area / scene.foundation.modulus);
+                    t.push(ie, ie, area / e.modulus);
                 }
             }
-            if let Some(ae) = &ae0 {
+            if let Some(cache) = &ae_bil {
+                let ae = cache.get(ie);
+                let te = (found == FoundationModel::Winkler)
+                    .then(|| winkler::flexibility(&e.rect, e.modulus, scene.foundation.interpolation));
                 // vertex contact indices of the element's corners (local nodes 0..3)
                 let corners: Vec<Option<usize>> = (0..4)
                     .map(|c| {
@@ -267,7 +300,7 @@ impl System {
                             a_fixed.push(ci, j, v);
                         }
                     }
-                    if let Some(te) = &te0 {
+                    if let Some(te) = &te {
                         for (d, cj) in corners.iter().enumerate() {
                             if let Some(cj) = *cj {
                                 t.push(ci, cj, te[(c, d)]);
@@ -278,14 +311,19 @@ impl System {
             }
         }
         let mut t_op = None;
+        if found == FoundationModel::HalfSpace && nc > 0 && !(model.is_uniform() && model.is_full_grid()) {
+            // GEOMETRY-WIP: general cells (half_space::flexibility_cells)
+            panic!("half-space on a graded or masked grid: not wired yet");
+        }
         if found == FoundationModel::HalfSpace && nc > 0 {
             // Dense Galerkin T of the Boussinesq kernel, with the mirror images of the modelled
             // part (src/foundation/half_space.rs).
+            let (hx, hy) = (model.xs.width(0), model.ys.width(0));
             let grid = half_space::VertexGridSpec {
                 x0: model.region[0],
                 y0: model.region[2],
-                hx: model.hx,
-                hy: model.hy,
+                hx,
+                hy,
                 nx: model.nx,
                 ny: model.ny,
             };
@@ -324,13 +362,18 @@ impl System {
         }
         // Loads.
         let mut model_load = 0.0;
-        for load in scene.loads.iter().chain(scene.self_weight().as_ref()) {
+        for load in scene.loads.iter() {
             model_load += add_load(model, load, &mut |e, fe| {
                 for (l, g) in model.element_dofs(&model.elements[e]).into_iter().enumerate() {
                     f_all[g] += fe[l];
                 }
             });
         }
+        model_load += add_self_weight(model, scene, &mut |e, fe| {
+            for (l, g) in model.element_dofs(&model.elements[e]).into_iter().enumerate() {
+                f_all[g] += fe[l];
+            }
+        });
         let mut r = vec![0.0; nf];
         let mut r_fixed = vec![0.0; model.n_fixed];
         for (g, &v) in f_all.iter().enumerate() {
@@ -370,32 +413,85 @@ impl System {
 pub fn element_load(model: &Model, scene: &Scene, e: usize) -> DVector<f64> {
     let n = model.element.node_ref_coords().len() * model.dofs_per_node;
     let mut out = DVector::zeros(n);
-    for load in scene.loads.iter().chain(scene.self_weight().as_ref()) {
-        add_load(model, load, &mut |k, fe| {
-            if k == e {
-                out += fe;
-            }
-        });
+    let mut sink = |k: usize, fe: &DVector<f64>| {
+        if k == e {
+            out += fe;
+        }
+    };
+    for load in scene.loads.iter() {
+        add_load(model, load, &mut sink);
     }
+    add_self_weight(model, scene, &mut sink);
     out
+}
+
+/// Element matrices computed once per distinct key — the element's side lengths (bit for bit)
+/// and, for the stiffness, its material — and shared by every element with that key.
+struct ElementCache {
+    matrices: Vec<nalgebra::DMatrix<f64>>,
+    of: Vec<usize>,
+}
+
+impl ElementCache {
+    fn new(
+        model: &Model,
+        make: impl Fn(&crate::model::Element) -> nalgebra::DMatrix<f64>,
+        by_material: bool,
+    ) -> Self {
+        let mut keys: std::collections::HashMap<(u64, u64, usize), usize> = std::collections::HashMap::new();
+        let mut matrices = Vec::new();
+        let of = model
+            .elements
+            .iter()
+            .map(|e| {
+                let key = (e.rect.hx.to_bits(), e.rect.hy.to_bits(), if by_material { e.material } else { 0 });
+                *keys.entry(key).or_insert_with(|| {
+                    matrices.push(make(e));
+                    matrices.len() - 1
+                })
+            })
+            .collect();
+        ElementCache { matrices, of }
+    }
+
+    fn get(&self, e: usize) -> &nalgebra::DMatrix<f64> {
+        &self.matrices[self.of[e]]
+    }
+}
+
+/// The self-weight ρ g t of each element's material as a uniform pressure on it; returns its
+/// resultant on the modelled part.
+fn add_self_weight(model: &Model, scene: &Scene, sink: &mut dyn FnMut(usize, &DVector<f64>)) -> f64 {
+    if scene.gravity <= 0.0 {
+        return 0.0;
+    }
+    let mut total = 0.0;
+    for (e, elem) in model.elements.iter().enumerate() {
+        let p = model.densities[elem.material] * scene.gravity * model.material_of(elem).thickness;
+        if p != 0.0 {
+            sink(e, &model.element.pressure_load(&elem.rect, p, (-1.0, 1.0), (-1.0, 1.0)));
+            total += p * elem.rect.hx * elem.rect.hy;
+        }
+    }
+    total
 }
 
 /// Hand one load's consistent nodal forces, element by element (element index, element load
 /// vector), to `sink`; returns its vertical resultant on the modelled part.
 fn add_load(model: &Model, load: &Load, sink: &mut dyn FnMut(usize, &DVector<f64>)) -> f64 {
     let el = model.element;
-    let [x0, x1, y0, y1] = model.region;
-    let tol = 1e-9 * model.hx.min(model.hy);
+    let [x0, _, y0, _] = model.region;
+    let tol = 1e-9 * model.h_min();
     match load {
         Load::Point { x, y, force } => {
             if *x < x0 - tol || *y < y0 - tol {
                 return 0.0; // mirror image of a load that is applied in the modelled part
             }
             let mut factor = 1.0;
-            if model.mirror.x && x.abs() <= tol {
+            if model.mirror.x && (x - model.mirror.cx).abs() <= tol {
                 factor *= 0.5;
             }
-            if model.mirror.y && y.abs() <= tol {
+            if model.mirror.y && (y - model.mirror.cy).abs() <= tol {
                 factor *= 0.5;
             }
             let (e, xi, eta) = model.locate(*x, *y);
@@ -404,10 +500,12 @@ fn add_load(model: &Model, load: &Load, sink: &mut dyn FnMut(usize, &DVector<f64
             force * factor
         }
         Load::Uniform { pressure } => {
+            let mut area = 0.0;
             for (e, elem) in model.elements.iter().enumerate() {
                 sink(e, &el.pressure_load(&elem.rect, *pressure, (-1.0, 1.0), (-1.0, 1.0)));
+                area += elem.rect.hx * elem.rect.hy;
             }
-            pressure * (x1 - x0) * (y1 - y0)
+            pressure * area
         }
         Load::Patch { x, y, pressure } => {
             let mut total = 0.0;

@@ -29,6 +29,7 @@ pub mod error;
 pub mod estimate;
 pub mod factorization;
 pub mod formulation;
+pub mod geometry;
 pub mod foundation;
 pub mod fuzz;
 pub mod golden;

@@ -385,10 +385,14 @@ impl ProfileOut {
 /// Grid is `xs.len() × ys.len()`, values row-major with x fastest: index = j * xs.len() + i.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct VertexGrid {
-    /// vertex x coordinates, strictly increasing, from `-lx/2` to `lx/2`
+    /// vertex x coordinates, strictly increasing, over the plate's bounding box
     pub xs: Vec<f64>,
-    /// vertex y coordinates, strictly increasing, from `-ly/2` to `ly/2`
+    /// vertex y coordinates, strictly increasing, over the plate's bounding box
     pub ys: Vec<f64>,
+    /// which cells (row-major, x fastest, `(nx − 1)(ny − 1)` of them) are plate; empty when
+    /// every cell is (a rectangle without openings). Values at vertices of no plate cell are 0
+    /// and mean nothing: areas, contours and maps skip the cells that are not plate.
+    pub cells: Vec<bool>,
     /// deflection, positive toward the foundation
     pub w: Vec<f64>,
     /// contact pressure, positive in compression
@@ -434,6 +438,22 @@ impl VertexGrid {
         self.mx.push(p.mx);
         self.my.push(p.my);
         self.mxy.push(p.mxy);
+    }
+
+    /// Whether cell (i, j) (between vertices i, i + 1 and j, j + 1) is plate.
+    pub fn cell_on_plate(&self, i: usize, j: usize) -> bool {
+        self.cells.is_empty() || self.cells.get(j * (self.xs.len() - 1) + i).copied().unwrap_or(false)
+    }
+
+    /// Whether vertex (i, j) belongs to some plate cell.
+    pub fn vertex_on_plate(&self, i: usize, j: usize) -> bool {
+        if self.cells.is_empty() {
+            return true;
+        }
+        let (nx, ny) = (self.xs.len() - 1, self.ys.len() - 1);
+        [(i.wrapping_sub(1), j.wrapping_sub(1)), (i, j.wrapping_sub(1)), (i.wrapping_sub(1), j), (i, j)]
+            .iter()
+            .any(|&(a, b)| a < nx && b < ny && self.cell_on_plate(a, b))
     }
 
     /// Number of vertices along x.
@@ -599,7 +619,17 @@ impl Applied {
                 Load::EdgeMoment { edge, moment } => a.edge_moments.push((edge.to_string(), *moment)),
             }
         }
-        a.supports = scene.supports.iter().map(|s| (s.edge.to_string(), s.kind.to_string())).collect();
+        a.supports = scene
+            .supports
+            .iter()
+            .map(|s| {
+                let at = match s.at {
+                    crate::scene::SupportAt::Edge(e) => e.to_string(),
+                    crate::scene::SupportAt::Stretch { from, to } => format!("{from:?}-{to:?}"),
+                };
+                (at, s.kind.to_string())
+            })
+            .collect();
         a
     }
 }

@@ -71,7 +71,10 @@ pub use keywords::{
     Contact, Edge, FormulationChoice, FoundationModel, Interpolation, LcpChoice, Pressure, SupportKind,
     Symmetry, Theory,
 };
-pub use parts::{flexural_rigidity, Foundation, Load, Mesh, Plate, Probe, Profile, Solver, Support};
+pub use parts::{
+    flexural_rigidity, Foundation, FoundationZone, Load, Mesh, Opening, Plate, Probe, Profile, Refine, Solver,
+    Support, SupportAt, Zone,
+};
 
 #[cfg(test)]
 mod tests;
@@ -111,7 +114,13 @@ pub struct Scene {
     pub mesh: Mesh,
     /// The foundation.
     pub foundation: Foundation,
-    /// Supported edges (`[[support]]`), each edge at most once; unlisted edges are free.
+    /// Openings (`[[opening]]`): no plate, no foundation inside.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub openings: Vec<Opening>,
+    /// Plate zones (`[[zone]]`), later ones winning where they overlap.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub zones: Vec<Zone>,
+    /// Supported edges or stretches (`[[support]]`), each edge at most once; the rest is free.
     pub supports: Vec<Support>,
     /// Loads (`[[load]]`), at least one.
     pub loads: Vec<Load>,
@@ -142,6 +151,8 @@ impl Scene {
             plate,
             mesh,
             foundation,
+            openings: Vec::new(),
+            zones: Vec::new(),
             supports: Vec::new(),
             loads: Vec::new(),
             probes: Vec::new(),
@@ -162,8 +173,55 @@ impl Scene {
 
     /// Adds a supported edge.
     pub fn with_support(mut self, edge: Edge, kind: SupportKind) -> Scene {
-        self.supports.push(Support { edge, kind });
+        self.supports.push(Support::edge(edge, kind));
         self
+    }
+
+    /// Adds a supported stretch of the outline from `from` to `to`.
+    pub fn with_support_stretch(mut self, from: [f64; 2], to: [f64; 2], kind: SupportKind) -> Scene {
+        self.supports.push(Support::stretch(from, to, kind));
+        self
+    }
+
+    /// Adds an opening.
+    pub fn with_opening(mut self, outline: &[[f64; 2]]) -> Scene {
+        self.openings.push(Opening { outline: outline.to_vec() });
+        self
+    }
+
+    /// Adds a plate zone.
+    pub fn with_zone(mut self, zone: Zone) -> Scene {
+        self.zones.push(zone);
+        self
+    }
+
+    /// Adds a foundation zone with the Winkler modulus `modulus`.
+    pub fn with_foundation_zone(mut self, outline: &[[f64; 2]], modulus: f64) -> Scene {
+        self.foundation.zones.push(FoundationZone { outline: outline.to_vec(), modulus: Some(modulus) });
+        self
+    }
+
+    /// Whether the plate is given by an outline (coordinates as written) rather than `lx`/`ly`
+    /// (centred).
+    pub fn has_outline(&self) -> bool {
+        !self.plate.outline.is_empty()
+    }
+
+    /// The plate's region: its polygon and the openings' polygons (for a validated scene).
+    pub fn region(&self) -> (crate::geometry::Polygon, Vec<crate::geometry::Polygon>) {
+        let outer = self.plate.polygon().expect("a validated scene has a valid outline");
+        let holes = self
+            .openings
+            .iter()
+            .map(|o| crate::geometry::Polygon::new(&o.outline).expect("a validated scene has valid openings"))
+            .collect();
+        (outer, holes)
+    }
+
+    /// The plate's area: the outline's minus the openings'.
+    pub fn plate_area(&self) -> f64 {
+        let (outer, holes) = self.region();
+        outer.area() - holes.iter().map(|h| h.area()).sum::<f64>()
     }
 
     /// Adds a load.

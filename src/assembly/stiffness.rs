@@ -24,8 +24,8 @@ use crate::sparse::{SymLower, Triplets};
 use nalgebra::DMatrix;
 
 /// K (free × free, lower triangle) and its rows at the constrained DOFs (fixed × free), from
-/// the element matrix `ke` that every (equal, rectangular) element shares.
-pub(super) fn assemble(model: &Model, ke: &DMatrix<f64>) -> (SymLower, Triplets) {
+/// the element matrices `ke(e)` (shared by the elements of equal size and material).
+pub(super) fn assemble<'k>(model: &Model, ke_of: &dyn Fn(usize) -> &'k DMatrix<f64>) -> (SymLower, Triplets) {
     let dpn = model.dofs_per_node;
     let nn = model.nodes.len();
     let nf = model.n_free;
@@ -91,7 +91,8 @@ pub(super) fn assemble(model: &Model, ke: &DMatrix<f64>) -> (SymLower, Triplets)
     let mut values = vec![0.0; len];
     let mut touched = vec![false; len];
     let mut k_fixed = Triplets::new(model.n_fixed, nf);
-    for e in &model.elements {
+    for (ie, e) in model.elements.iter().enumerate() {
+        let ke = ke_of(ie);
         for (lb, &b) in e.nodes.iter().enumerate() {
             for (la, &c) in e.nodes.iter().enumerate() {
                 if c < b {
@@ -185,7 +186,7 @@ mod tests {
             let model = Model::new(&scene);
             kirchhoff |= model.element.name() == "kirchhoff-bfs";
             let ke = model.element.stiffness(&model.elements[0].rect, &model.material);
-            let (k, k_fixed) = super::assemble(&model, &ke);
+            let (k, k_fixed) = super::assemble(&model, &|_| &ke);
             let nf = model.n_free;
             // the element sum, entry by entry, in element order
             let mut dense = vec![0.0; nf * nf];

@@ -101,17 +101,16 @@ fn reaction_work(a: &Analysis, c: [f64; 3]) -> f64 {
             .iter()
             .zip(r)
             .map(|(e, re)| {
-                let x = m.region[0] + (e.ix as f64 + 0.5) * m.hx;
-                let y = m.region[2] + (e.iy as f64 + 0.5) * m.hy;
-                re * m.hx * m.hy * (c[0] + c[1] * x + c[2] * y)
+                let (x, y) = (m.xs.centre(e.ix), m.ys.centre(e.iy));
+                re * m.xs.width(e.ix) * m.ys.width(e.iy) * (c[0] + c[1] * x + c[2] * y)
             })
             .sum();
     }
     let g = 1.0 / 3f64.sqrt();
     let mut total = 0.0;
     for e in &m.elements {
-        let x0 = m.region[0] + e.ix as f64 * m.hx;
-        let y0 = m.region[2] + e.iy as f64 * m.hy;
+        let (x0, y0) = (m.xs.lattice(e.ix, 1), m.ys.lattice(e.iy, 1));
+        let (hx, hy) = (m.xs.width(e.ix), m.ys.width(e.iy));
         let corner = |dx: usize, dy: usize| -> f64 {
             m.vertex_contact[(e.iy + dy) * (m.nx + 1) + e.ix + dx].map_or(0.0, |i| r[i])
         };
@@ -121,9 +120,9 @@ fn reaction_work(a: &Analysis, c: [f64; 3]) -> f64 {
             let (a0, a1) = (0.5 * (1.0 - s), 0.5 * (1.0 + s));
             let (b0, b1) = (0.5 * (1.0 - t), 0.5 * (1.0 + t));
             let p = rc[0] * a0 * b0 + rc[1] * a1 * b0 + rc[2] * a1 * b1 + rc[3] * a0 * b1;
-            let (x, y) = (x0 + a1 * m.hx, y0 + b1 * m.hy);
+            let (x, y) = (x0 + a1 * hx, y0 + b1 * hy);
             // Gauss weight 1 per point on [−1, 1]², Jacobian hx hy / 4
-            total += p * (c[0] + c[1] * x + c[2] * y) * 0.25 * m.hx * m.hy;
+            total += p * (c[0] + c[1] * x + c[2] * y) * 0.25 * hx * hy;
         }
     }
     total

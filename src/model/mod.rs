@@ -1,17 +1,23 @@
-//! The discrete model of a scene: structured mesh over the modelled (symmetric) part of the
-//! plate, node and DOF numbering, constraints (supports, symmetry planes), the contact nodes
-//! and the rigid-body modes that the constraints leave.
+//! The discrete model of a scene: the mesh over the modelled (symmetric) part of the plate,
+//! node and DOF numbering, constraints (supports, symmetry planes), the contact nodes and the
+//! rigid-body modes that the constraints leave.
 //!
-//! **Mesh.** The modelled region $\lbrack x_0,x_1\rbrack\times\lbrack y_0,y_1\rbrack$ is cut into $n_x \times n_y$ equal
-//! rectangles. Nodes live on a lattice of $(r n_x + 1)\times(r n_y + 1)$ points with $r = 2$ for
-//! the 8-node serendipity element (lattice points at both odd indices, element centres, are not
-//! nodes) and $r = 1$ for the 4-node Bogner–Fox–Schmit element.
+//! **Mesh.** The plate's grid ([`layout`]: $n_x \times n_y$ equal cells over its bounding box, or
+//! the graded lines of `mesh.size`) restricted to the modelled part — for a mirror plane
+//! $x = c_x$ the cells with $x \ge c_x$. The elements are the grid cells that are plate (inside
+//! the outline, outside the openings), each with its zone's material and soil modulus. Nodes
+//! live on a lattice of $(r n_x + 1)\times(r n_y + 1)$ points with $r = 2$ for the 8-node
+//! serendipity element (lattice points at both odd indices, element centres, are not nodes) and
+//! $r = 1$ for the 4-node Bogner–Fox–Schmit element; only the points some element uses are nodes.
+//! A tensor grid keeps every element a rectangle and the mesh conforming (no hanging nodes), for
+//! BFS as for Q8; an opening's edge or a re-entrant corner is an ordinary free boundary.
 //!
 //! **Constraints.** Every DOF of a node is a derivative $\partial_x^a \partial_y^b w$ (or the
-//! slope standing for it, [`crate::element::PlateElement::dof_derivatives`]). On an edge
-//! $x = \text{const}$: a simple (hard) support fixes the DOFs with $a = 0$ (w and its
-//! tangential derivatives), a clamped edge fixes all of them; a symmetry plane $x = 0$ fixes the
-//! DOFs with $a$ odd. Edges $y = \text{const}$ likewise with $b$.
+//! slope standing for it, [`crate::element::PlateElement::dof_derivatives`]). On a supported
+//! stretch along $x = \text{const}$: a simple (hard) support fixes the DOFs with $a = 0$ (w and
+//! its tangential derivatives), a clamped one all of them; a symmetry plane $x = c_x$ fixes the
+//! DOFs with $a$ odd. Stretches along $y = \text{const}$ likewise with $b$. An `edge = "x-"`
+//! support of an `lx`/`ly` plate is the stretch along that side.
 //!
 //! **Contact nodes** are the element vertices whose deflection is free: the contact pressure is
 //! interpolated bilinearly on the vertices (the paper, §3.1: "the elastic foundation reaction is
@@ -22,10 +28,12 @@
 //! $w = y$; those compatible with the constraints form $\Phi$ (columns orthonormal over the
 //! free DOFs). A free plate has 3, a plate with one symmetry plane 2, a quarter plate 1.
 
+pub mod layout;
 pub mod symmetry;
 
 use crate::element::{for_theory, Material, PlateElement, Rect};
-use crate::scene::{Edge, FoundationModel, Scene, SupportKind};
+use crate::scene::{Edge, FoundationModel, Scene, SupportAt, SupportKind};
+pub use layout::{Axis, Layout};
 pub use symmetry::Mirror;
 
 /// One element of the mesh.
@@ -35,33 +43,43 @@ pub struct Element {
     pub rect: Rect,
     /// global node ids in the element's local node order
     pub nodes: Vec<usize>,
-    /// element indices (ix, iy) in the modelled region
+    /// element indices (ix, iy) in the modelled region's grid
     pub ix: usize,
     /// element index along y (see `ix`)
     pub iy: usize,
+    /// index into [`Model::materials`]
+    pub material: usize,
+    /// Winkler modulus under the element (0 without a Winkler foundation)
+    pub modulus: f64,
 }
 
 /// The discrete model.
 pub struct Model {
     /// the plate element of the scene's theory
     pub element: &'static dyn PlateElement,
-    /// plate material (E, ν, t, shear factor)
+    /// the plate's own material (E, ν, t, shear factor), `materials[0]`
     pub material: Material,
+    /// the distinct materials of the zones; 0 is the plate's own
+    pub materials: Vec<Material>,
+    /// the density of each material
+    pub densities: Vec<f64>,
     /// the mirror planes of the modelled part
     pub mirror: Mirror,
-    /// modelled region [x0, x1] × [y0, y1]
+    /// bounding box of the modelled region [x0, x1, y0, y1]
     pub region: [f64; 4],
-    /// elements along x and y in the modelled region
+    /// grid cells along x and y in the modelled region
     pub nx: usize,
-    /// elements along y in the modelled region (see `nx`)
+    /// grid cells along y in the modelled region (see `nx`)
     pub ny: usize,
-    /// element size along x
-    pub hx: f64,
-    /// element size along y
-    pub hy: f64,
+    /// the modelled region's grid lines along x
+    pub xs: Axis,
+    /// the modelled region's grid lines along y
+    pub ys: Axis,
+    /// grid cell (iy·nx + ix) → element index, `None` outside the plate or in an opening
+    pub cell_element: Vec<Option<usize>>,
     /// node coordinates
     pub nodes: Vec<[f64; 2]>,
-    /// the elements, row-major (x fastest)
+    /// the elements, row-major (x fastest), plate cells only
     pub elements: Vec<Element>,
     /// lattice index → node id
     lattice: Vec<Option<usize>>,
@@ -86,23 +104,66 @@ pub struct Model {
     pub tensionless_winkler: bool,
 }
 
+/// The supported stretches of a scene as segments (an `edge` support of an lx/ly plate is its
+/// side) with their kind.
+pub fn support_segments(scene: &Scene) -> Vec<([f64; 2], [f64; 2], SupportKind)> {
+    let (hx, hy) = (scene.plate.lx / 2.0, scene.plate.ly / 2.0);
+    scene
+        .supports
+        .iter()
+        .map(|s| {
+            let (a, b) = match s.at {
+                SupportAt::Stretch { from, to } => (from, to),
+                SupportAt::Edge(Edge::XMinus) => ([-hx, -hy], [-hx, hy]),
+                SupportAt::Edge(Edge::XPlus) => ([hx, -hy], [hx, hy]),
+                SupportAt::Edge(Edge::YMinus) => ([-hx, -hy], [hx, -hy]),
+                SupportAt::Edge(Edge::YPlus) => ([-hx, hy], [hx, hy]),
+            };
+            (a, b, s.kind)
+        })
+        .collect()
+}
+
 impl Model {
     /// Build the model of a (validated) scene.
     pub fn new(scene: &Scene) -> Self {
+        let layout = Layout::new(scene).expect("a validated scene has a layout");
+        Self::with_layout(scene, &layout)
+    }
+
+    /// Build the model of a (validated) scene from its layout ([`Layout::new`]).
+    pub fn with_layout(scene: &Scene, layout: &Layout) -> Self {
         let element = for_theory(scene.plate.theory);
-        let material = Material {
-            young: scene.plate.young,
-            poisson: scene.plate.poisson,
-            thickness: scene.plate.thickness,
-            shear_factor: scene.plate.shear_factor,
+        let shear_factor = scene.plate.shear_factor;
+        let materials: Vec<Material> = layout
+            .materials
+            .iter()
+            .map(|m| Material { young: m.young, poisson: m.poisson, thickness: m.thickness, shear_factor })
+            .collect();
+        let densities: Vec<f64> = layout.materials.iter().map(|m| m.density).collect();
+        let material = materials[0];
+        let mirror = symmetry::resolve(scene, layout);
+        // the modelled part of each axis: from the mirror plane on, or whole
+        let part = |axis: &Axis, mirrored: bool, c: f64| -> (Axis, usize) {
+            let n = axis.cells();
+            if !mirrored {
+                return (axis.clone(), 0);
+            }
+            let first = n / 2;
+            let hi = axis.lines[n];
+            match axis.uniform {
+                Some(_) => (Axis::uniform(c, hi, n - first), first),
+                None => {
+                    let mut lines = axis.lines[first..].to_vec();
+                    lines[0] = c;
+                    (Axis::graded(lines), first)
+                }
+            }
         };
-        let mirror = symmetry::resolve(scene);
-        let (lx, ly) = (scene.plate.lx, scene.plate.ly);
-        let (x0, nx) = if mirror.x { (0.0, scene.mesh.nx / 2) } else { (-lx / 2.0, scene.mesh.nx) };
-        let (y0, ny) = if mirror.y { (0.0, scene.mesh.ny / 2) } else { (-ly / 2.0, scene.mesh.ny) };
-        let region = [x0, lx / 2.0, y0, ly / 2.0];
-        let hx = (region[1] - region[0]) / nx as f64;
-        let hy = (region[3] - region[2]) / ny as f64;
+        let (xs, ix0) = part(&layout.x, mirror.x, mirror.cx);
+        let (ys, iy0) = part(&layout.y, mirror.y, mirror.cy);
+        let (nx, ny) = (xs.cells(), ys.cells());
+        let region = [xs.lines[0], xs.lines[nx], ys.lines[0], ys.lines[ny]];
         let refs = element.node_ref_coords();
         let r = if refs.len() > 4 { 2 } else { 1 };
         let (mx, my) = (r * nx + 1, r * ny + 1);
@@ -112,13 +173,16 @@ impl Model {
             let j = ey * r + ((eta + 1.0) * r as f64 / 2.0).round() as usize;
             (i, j)
         };
+        let cell = |ex: usize, ey: usize| layout.cell(ex + ix0, ey + iy0);
         let mut lattice = vec![None; mx * my];
         let mut nodes = Vec::new();
-        let coord = |i: usize, j: usize| [x0 + i as f64 * hx / r as f64, y0 + j as f64 * hy / r as f64];
         // Number nodes row by row (y outer, x inner) for a banded, predictable ordering.
         let mut is_node = vec![false; mx * my];
         for ey in 0..ny {
             for ex in 0..nx {
+                if !cell(ex, ey).active {
+                    continue;
+                }
                 for &(xi, eta) in refs {
                     let (i, j) = lat(ex, ey, xi, eta);
                     is_node[j * mx + i] = true;
@@ -129,13 +193,18 @@ impl Model {
             for i in 0..mx {
                 if is_node[j * mx + i] {
                     lattice[j * mx + i] = Some(nodes.len());
-                    nodes.push(coord(i, j));
+                    nodes.push([xs.lattice(i, r), ys.lattice(j, r)]);
                 }
             }
         }
         let mut elements = Vec::with_capacity(nx * ny);
+        let mut cell_element = vec![None; nx * ny];
         for ey in 0..ny {
             for ex in 0..nx {
+                let c = cell(ex, ey);
+                if !c.active {
+                    continue;
+                }
                 let ids = refs
                     .iter()
                     .map(|&(xi, eta)| {
@@ -143,44 +212,36 @@ impl Model {
                         lattice[j * mx + i].expect("element node is on the lattice")
                     })
                     .collect();
-                let rect = Rect { xc: x0 + (ex as f64 + 0.5) * hx, yc: y0 + (ey as f64 + 0.5) * hy, hx, hy };
-                elements.push(Element { rect, nodes: ids, ix: ex, iy: ey });
+                let rect = Rect { xc: xs.centre(ex), yc: ys.centre(ey), hx: xs.width(ex), hy: ys.width(ey) };
+                cell_element[ey * nx + ex] = Some(elements.len());
+                elements.push(Element { rect, nodes: ids, ix: ex, iy: ey, material: c.material, modulus: c.modulus });
             }
         }
         // Constraints.
         let dpn = element.dofs_per_node();
         let ders = element.dof_derivatives();
-        let tol = 1e-9 * hx.min(hy);
-        let support = |e: Edge| scene.supports.iter().find(|s| s.edge == e).map(|s| s.kind);
+        let tol = 1e-9 * xs.min_width().min(ys.min_width());
+        let segments = support_segments(scene);
         let mut fixed = vec![false; nodes.len() * dpn];
         for (n, p) in nodes.iter().enumerate() {
             for (k, &(a, b)) in ders.iter().enumerate() {
                 let mut fix = false;
-                // x = const lines: supports on x∓ edges, symmetry plane x = 0
-                let on_xm = (p[0] - (-lx / 2.0)).abs() < tol && !mirror.x;
-                let on_xp = (p[0] - lx / 2.0).abs() < tol;
-                let on_ym = (p[1] - (-ly / 2.0)).abs() < tol && !mirror.y;
-                let on_yp = (p[1] - ly / 2.0).abs() < tol;
-                // simple: the DOFs with no derivative across the edge (a = 0 on x = const, b = 0 on
-                // y = const); clamped: every DOF
-                for (on, edge, simple) in [
-                    (on_xm, Edge::XMinus, a == 0),
-                    (on_xp, Edge::XPlus, a == 0),
-                    (on_ym, Edge::YMinus, b == 0),
-                    (on_yp, Edge::YPlus, b == 0),
-                ] {
-                    if on {
-                        match support(edge) {
-                            Some(SupportKind::Simple) => fix |= simple,
-                            Some(SupportKind::Clamped) => fix = true,
-                            None => {}
-                        }
+                // simple: the DOFs with no derivative across the stretch (a = 0 on x = const,
+                // b = 0 on y = const); clamped: every DOF
+                for &(s0, s1, kind) in &segments {
+                    if crate::geometry::polygon::distance_to_segment(*p, s0, s1) > tol {
+                        continue;
+                    }
+                    let along_y = (s0[0] - s1[0]).abs() <= (s0[1] - s1[1]).abs();
+                    match kind {
+                        SupportKind::Simple => fix |= if along_y { a == 0 } else { b == 0 },
+                        SupportKind::Clamped => fix = true,
                     }
                 }
-                if mirror.x && p[0].abs() < tol && a % 2 == 1 {
+                if mirror.x && (p[0] - mirror.cx).abs() < tol && a % 2 == 1 {
                     fix = true;
                 }
-                if mirror.y && p[1].abs() < tol && b % 2 == 1 {
+                if mirror.y && (p[1] - mirror.cy).abs() < tol && b % 2 == 1 {
                     fix = true;
                 }
                 fixed[n * dpn + k] = fix;
@@ -205,7 +266,7 @@ impl Model {
         if scene.foundation.model != FoundationModel::None {
             for iy in 0..=ny {
                 for ix in 0..=nx {
-                    let n = lattice[(iy * r) * mx + ix * r].expect("vertex is a node");
+                    let Some(n) = lattice[(iy * r) * mx + ix * r] else { continue };
                     if free_index[n * dpn + wd].is_some() {
                         vertex_contact[iy * (nx + 1) + ix] = Some(contact_nodes.len());
                         contact_nodes.push(n);
@@ -216,12 +277,15 @@ impl Model {
         let mut model = Model {
             element,
             material,
+            materials,
+            densities,
             mirror,
             region,
             nx,
             ny,
-            hx,
-            hy,
+            xs,
+            ys,
+            cell_element,
             nodes,
             elements,
             lattice,
@@ -241,11 +305,60 @@ impl Model {
         model
     }
 
-    /// Node id of vertex (ix, iy), 0 ≤ ix ≤ nx, 0 ≤ iy ≤ ny.
-    pub fn vertex_node(&self, ix: usize, iy: usize) -> usize {
+    /// The material of an element.
+    pub fn material_of(&self, e: &Element) -> &Material {
+        &self.materials[e.material]
+    }
+
+    /// The smallest element side: the length scale of geometric tolerances.
+    pub fn h_min(&self) -> f64 {
+        self.xs.min_width().min(self.ys.min_width())
+    }
+
+    /// Whether every element is the same rectangle of the same material and soil (the grid
+    /// equally spaced, no zones): one element matrix serves the whole mesh, and the half-space
+    /// convolution structure holds.
+    pub fn is_uniform(&self) -> bool {
+        self.xs.uniform.is_some() && self.ys.uniform.is_some()
+    }
+
+    /// Whether every grid cell of the modelled part is an element (no opening, a rectangle).
+    pub fn is_full_grid(&self) -> bool {
+        self.elements.len() == self.nx * self.ny
+    }
+
+    /// The full plate's grid lines along x and y (the modelled part's mirrored about the
+    /// symmetry planes), and which of its cells are plate (row-major, x fastest).
+    pub fn full_grid(&self) -> (Vec<f64>, Vec<f64>, Vec<bool>) {
+        let xs = self.xs.full_lines(self.mirror.x);
+        let ys = self.ys.full_lines(self.mirror.y);
+        let mut cells = Vec::with_capacity((xs.len() - 1) * (ys.len() - 1));
+        for j in 0..ys.len() - 1 {
+            for i in 0..xs.len() - 1 {
+                let ([px, py], _, _) = self.fold(0.5 * (xs[i] + xs[i + 1]), 0.5 * (ys[j] + ys[j + 1]));
+                let (ix, _) = self.xs.locate(px);
+                let (iy, _) = self.ys.locate(py);
+                cells.push(self.element_at(ix, iy).is_some());
+            }
+        }
+        (xs, ys, cells)
+    }
+
+    /// The element of grid cell (ix, iy), if that cell is plate.
+    pub fn element_at(&self, ix: usize, iy: usize) -> Option<usize> {
+        if ix < self.nx && iy < self.ny {
+            self.cell_element[iy * self.nx + ix]
+        } else {
+            None
+        }
+    }
+
+    /// Node id of vertex (ix, iy), 0 ≤ ix ≤ nx, 0 ≤ iy ≤ ny; `None` where no element has that
+    /// vertex (outside the plate, inside an opening).
+    pub fn vertex_node(&self, ix: usize, iy: usize) -> Option<usize> {
         let r = self.lattice_r;
         let mx = r * self.nx + 1;
-        self.lattice[(iy * r) * mx + ix * r].expect("vertex is a node")
+        self.lattice[(iy * r) * mx + ix * r]
     }
 
     /// Global DOF numbers of an element, node-major.
@@ -342,41 +455,63 @@ impl Model {
 
     /// The element containing a point of the modelled region, and the reference coordinates
     /// (snapped onto the element's sides, [`snap_reference`]). A point on an inter-element side
-    /// takes the element with the larger index along x (and y); since the plate elements are
-    /// conforming in w, the nodal load of a point load on a side is the same from either element.
+    /// takes the element with the larger index along x (and y) among the plate's elements there;
+    /// since the plate elements are conforming in w, the nodal load of a point load on a side is
+    /// the same from either element.
     pub fn locate(&self, x: f64, y: f64) -> (usize, f64, f64) {
-        let fx = ((x - self.region[0]) / self.hx).floor();
-        let fy = ((y - self.region[2]) / self.hy).floor();
-        let ix = (fx.max(0.0) as usize).min(self.nx - 1);
-        let iy = (fy.max(0.0) as usize).min(self.ny - 1);
-        let e = iy * self.nx + ix;
-        let (xi, eta) = self.elements[e].rect.to_reference(x, y);
-        (e, snap_reference(xi), snap_reference(eta))
+        // the floor cell of the uniform mesh first (what a point on a side has always taken)
+        let (ix, _) = self.xs.locate(x);
+        let (iy, _) = self.ys.locate(y);
+        if let Some(e) = self.element_at(ix, iy) {
+            let (xi, eta) = self.elements[e].rect.to_reference(x, y);
+            return (e, snap_reference(xi), snap_reference(eta));
+        }
+        let hits = self.locate_all(x, y);
+        match hits.last() {
+            Some(&h) => h,
+            None => {
+                // not on the plate (a point the validation let through only by its tolerance):
+                // the nearest element
+                let e = (0..self.elements.len())
+                    .min_by(|&a, &b| {
+                        let d = |e: usize| {
+                            let r = &self.elements[e].rect;
+                            ((x - r.xc).abs() - r.hx / 2.0).max(0.0).hypot(((y - r.yc).abs() - r.hy / 2.0).max(0.0))
+                        };
+                        d(a).total_cmp(&d(b))
+                    })
+                    .expect("a model has elements");
+                let (xi, eta) = self.elements[e].rect.to_reference(x, y);
+                (e, snap_reference(xi), snap_reference(eta))
+            }
+        }
     }
 
     /// Every element whose closed rectangle contains the point (1 inside an element, 2 on an
-    /// inter-element side, up to 4 at a vertex), with the point's reference coordinates in each.
-    /// Fields that are discontinuous between elements (moments, shears) are averaged over these,
-    /// which keeps the reported values independent of the element numbering — and hence of the
-    /// symmetry used. "On a side" is [`ON_SIDE`] in units of the element size.
+    /// inter-element side, up to 4 at a vertex; fewer on the outline or an opening's edge), with
+    /// the point's reference coordinates in each, in increasing cell order. Fields that are
+    /// discontinuous between elements (moments, shears) are averaged over these, which keeps the
+    /// reported values independent of the element numbering — and hence of the symmetry used.
+    /// "On a side" is [`ON_SIDE`] in units of the element size.
     pub fn locate_all(&self, x: f64, y: f64) -> Vec<(usize, f64, f64)> {
-        let fx = (x - self.region[0]) / self.hx;
-        let fy = (y - self.region[2]) / self.hy;
-        let cand = |f: f64, n: usize| -> Vec<usize> {
+        let cand = |axis: &Axis, v: f64| -> Vec<usize> {
+            let n = axis.cells();
+            let (i, f) = axis.locate(v);
             let r = f.round();
             if (f - r).abs() <= ON_SIDE {
                 let k = r as i64;
                 [k - 1, k].into_iter().filter(|&i| i >= 0 && (i as usize) < n).map(|i| i as usize).collect()
             } else {
-                vec![(f.floor().max(0.0) as usize).min(n - 1)]
+                vec![i]
             }
         };
         let mut out = Vec::with_capacity(4);
-        for iy in cand(fy, self.ny) {
-            for ix in cand(fx, self.nx) {
-                let e = iy * self.nx + ix;
-                let (xi, eta) = self.elements[e].rect.to_reference(x, y);
-                out.push((e, snap_reference(xi), snap_reference(eta)));
+        for iy in cand(&self.ys, y) {
+            for ix in cand(&self.xs, x) {
+                if let Some(e) = self.element_at(ix, iy) {
+                    let (xi, eta) = self.elements[e].rect.to_reference(x, y);
+                    out.push((e, snap_reference(xi), snap_reference(eta)));
+                }
             }
         }
         out
@@ -387,12 +522,12 @@ impl Model {
     pub fn fold(&self, x: f64, y: f64) -> ([f64; 2], f64, f64) {
         let (mut px, mut sx) = (x, 1.0);
         let (mut py, mut sy) = (y, 1.0);
-        if self.mirror.x && x < 0.0 {
-            px = -x;
+        if self.mirror.x && x < self.mirror.cx {
+            px = 2.0 * self.mirror.cx - x;
             sx = -1.0;
         }
-        if self.mirror.y && y < 0.0 {
-            py = -y;
+        if self.mirror.y && y < self.mirror.cy {
+            py = 2.0 * self.mirror.cy - y;
             sy = -1.0;
         }
         ([px, py], sx, sy)

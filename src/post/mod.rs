@@ -71,7 +71,7 @@ pub fn settlement_scale(model: &Model, sys: &System, r: &[f64]) -> f64 {
     let per_pressure = row.iter().zip(&sys.weights).map(|(t, a)| t / a).fold(0.0f64, f64::max);
     let reaction: f64 = r.iter().zip(&sys.weights).map(|(r, a)| (r * a).abs()).sum::<f64>() * copies;
     let force = sys.total_load.abs().max(reaction);
-    let area = (model.region[1] - model.region[0]) * (model.region[3] - model.region[2]) * copies;
+    let area: f64 = model.elements.iter().map(|e| e.rect.hx * e.rect.hy).sum::<f64>() * copies;
     let s = force / area * per_pressure;
     if s.is_finite() {
         s
@@ -116,14 +116,8 @@ impl<'a> Solved<'a> {
         if !s.r.is_empty() {
             s.patch_mean = s.patch_means();
         }
-        // the full plate: the modelled part mirrored (its region always ends at lx/2, ly/2)
-        let full = |n: usize, mirrored: bool| if mirrored { 2 * n } else { n };
-        let grid = s.contact_grid(
-            2.0 * model.region[1],
-            2.0 * model.region[3],
-            full(model.nx, model.mirror.x),
-            full(model.ny, model.mirror.y),
-        );
+        // the full plate: the modelled part mirrored
+        let grid = s.contact_grid();
         let indicator = contact::contact_indicator(&grid);
         s.contact = (grid, indicator);
         s
@@ -132,14 +126,14 @@ impl<'a> Solved<'a> {
     /// The full-plate vertex grid with w, reaction and gap only (moments zero, contact flags
     /// unset). With one pressure per element the vertex values are the means over the adjacent
     /// elements of the modelled part (a post-processed field, for maps, VTK and the indicator).
-    fn contact_grid(&self, lx: f64, ly: f64, full_nx: usize, full_ny: usize) -> VertexGrid {
+    fn contact_grid(&self) -> VertexGrid {
         let m = self.model;
-        let xs: Vec<f64> = (0..=full_nx).map(|i| -lx / 2.0 + lx * i as f64 / full_nx as f64).collect();
-        let ys: Vec<f64> = (0..=full_ny).map(|j| -ly / 2.0 + ly * j as f64 / full_ny as f64).collect();
+        let (xs, ys, cells) = m.full_grid();
         let n = xs.len() * ys.len();
         let mut g = VertexGrid {
             xs: xs.clone(),
             ys: ys.clone(),
+            cells: if cells.iter().all(|&c| c) { Vec::new() } else { cells },
             tensionless_winkler: m.tensionless_winkler,
             winkler: self.winkler,
             bilateral: self.bilateral,
@@ -154,7 +148,13 @@ impl<'a> Solved<'a> {
         for &y in &ys {
             for &x in &xs {
                 let (ix, iy) = self.vertex_of(x, y);
-                let node = m.vertex_node(ix, iy);
+                let Some(node) = m.vertex_node(ix, iy) else {
+                    // not a vertex of the plate (outside its outline, inside an opening)
+                    g.w.push(0.0);
+                    g.reaction.push(0.0);
+                    g.gap.push(0.0);
+                    continue;
+                };
                 g.w.push(self.u[node * m.dofs_per_node + wd]);
                 if self.per_element {
                     let adj = self.adjacent_elements(ix, iy);
@@ -192,7 +192,11 @@ impl<'a> Solved<'a> {
         for iy in 0..=m.ny {
             for ix in 0..=m.nx {
                 let adj = self.adjacent_elements(ix, iy);
-                out.push(adj.iter().map(|&e| self.element_mean(e)).sum::<f64>() / adj.len() as f64);
+                out.push(if adj.is_empty() {
+                    0.0
+                } else {
+                    adj.iter().map(|&e| self.element_mean(e)).sum::<f64>() / adj.len() as f64
+                });
             }
         }
         out
@@ -204,8 +208,8 @@ impl<'a> Solved<'a> {
         let mut out = Vec::with_capacity(4);
         for ex in [ix.wrapping_sub(1), ix] {
             for ey in [iy.wrapping_sub(1), iy] {
-                if ex < m.nx && ey < m.ny {
-                    out.push(ey * m.nx + ex);
+                if let Some(e) = m.element_at(ex, ey) {
+                    out.push(e);
                 }
             }
         }
@@ -216,9 +220,7 @@ impl<'a> Solved<'a> {
     fn vertex_of(&self, x: f64, y: f64) -> (usize, usize) {
         let m = self.model;
         let ([px, py], _, _) = m.fold(x, y);
-        let ix = (((px - m.region[0]) / m.hx).round().max(0.0) as usize).min(m.nx);
-        let iy = (((py - m.region[2]) / m.hy).round().max(0.0) as usize).min(m.ny);
-        (ix, iy)
+        (m.xs.nearest_line(px), m.ys.nearest_line(py))
     }
 
     /// Contact index of an element corner.
@@ -308,8 +310,8 @@ impl<'a> Solved<'a> {
         }
         let k = hits.len() as f64;
         // on a symmetry plane the odd fields vanish (the average with the mirror element)
-        let tol = 1e-9 * m.hx.min(m.hy);
-        let (on_x, on_y) = (m.mirror.x && px.abs() <= tol, m.mirror.y && py.abs() <= tol);
+        let tol = 1e-9 * m.h_min();
+        let (on_x, on_y) = (m.mirror.x && (px - m.mirror.cx).abs() <= tol, m.mirror.y && (py - m.mirror.cy).abs() <= tol);
         if on_x || on_y {
             f.mxy = 0.0;
         }
@@ -371,9 +373,9 @@ impl<'a> Solved<'a> {
     /// elements of the modelled part; contact values at supported vertices are zero; the
     /// contact flag is `s > 0` of the contact indicator, [`contact::in_contact`], false at
     /// supported vertices).
-    pub fn vertex_grid(&self, lx: f64, ly: f64, full_nx: usize, full_ny: usize) -> VertexGrid {
+    pub fn vertex_grid(&self) -> VertexGrid {
         let m = self.model;
-        let mut g = self.contact_grid(lx, ly, full_nx, full_ny);
+        let mut g = self.contact_grid();
         g.mx.clear();
         g.my.clear();
         g.mxy.clear();
@@ -384,14 +386,14 @@ impl<'a> Solved<'a> {
                 let ([px, py], sx, sy) = m.fold(x, y);
                 let (ix, iy) = self.vertex_of(x, y);
                 // moments: average over the elements sharing the vertex
-                let (mut mx, mut my, mut mxy, mut cnt) = (0.0, 0.0, 0.0, 0.0);
+                let (mut mx, mut my, mut mxy, mut cnt) = (0.0, 0.0, 0.0, 0.0f64);
                 let (mut qx, mut qy) = (Some(0.0), Some(0.0));
                 for (ex, xi) in [(ix.wrapping_sub(1), 1.0), (ix, -1.0)] {
                     for (ey, eta) in [(iy.wrapping_sub(1), 1.0), (iy, -1.0)] {
-                        if ex < m.nx && ey < m.ny {
-                            let el = &m.elements[ey * m.nx + ex];
+                        if let Some(e) = m.element_at(ex, ey) {
+                            let el = &m.elements[e];
                             let ue: Vec<f64> = m.element_dofs(el).iter().map(|&d| self.u[d]).collect();
-                            let f = m.element.fields(&el.rect, &m.material, &ue, xi, eta);
+                            let f = m.element.fields(&el.rect, m.material_of(el), &ue, xi, eta);
                             mx += f.mx;
                             my += f.my;
                             mxy += f.mxy;
@@ -401,13 +403,14 @@ impl<'a> Solved<'a> {
                         }
                     }
                 }
+                let cnt = cnt.max(1.0); // 0 off the plate: the moments stay 0
                 g.mx.push(mx / cnt);
                 g.my.push(my / cnt);
-                let on_plane = (m.mirror.x && px.abs() < 0.5 * m.hx) || (m.mirror.y && py.abs() < 0.5 * m.hy);
-                g.mxy.push(if on_plane { 0.0 } else { mxy / cnt * sx * sy });
+                let half = 0.5 * m.h_min();
+                let on_x = m.mirror.x && (px - m.mirror.cx).abs() < half;
+                let on_y = m.mirror.y && (py - m.mirror.cy).abs() < half;
+                g.mxy.push(if on_x || on_y { 0.0 } else { mxy / cnt * sx * sy });
                 // shear forces (Mindlin): odd under the mirror of their own axis, zero on it
-                let on_x = m.mirror.x && px.abs() < 0.5 * m.hx;
-                let on_y = m.mirror.y && py.abs() < 0.5 * m.hy;
                 if let (Some(qx), Some(qy)) = (qx, qy) {
                     g.qx.push(if on_x { 0.0 } else { qx / cnt * sx });
                     g.qy.push(if on_y { 0.0 } else { qy / cnt * sy });
@@ -424,22 +427,42 @@ impl<'a> Solved<'a> {
     /// mid-side nodes, where `w` is the nodal value — plus the element centres, where the fields
     /// are interpolated (Q8 has no centre node). The contact flag is the one indicator's, as on
     /// the vertex grid. For the VTK file ([`crate::report::vtk`]).
-    pub fn node_grid(&self, lx: f64, ly: f64, full_nx: usize, full_ny: usize, refine: usize) -> VertexGrid {
-        let (nx, ny) = (full_nx * refine, full_ny * refine);
-        let xs: Vec<f64> = (0..=nx).map(|i| -lx / 2.0 + lx * i as f64 / nx as f64).collect();
-        let ys: Vec<f64> = (0..=ny).map(|j| -ly / 2.0 + ly * j as f64 / ny as f64).collect();
+    pub fn node_grid(&self, refine: usize) -> VertexGrid {
+        let (fx, fy, cells) = self.model.full_grid();
+        let sub = |l: &[f64]| -> Vec<f64> {
+            let mut out = vec![l[0]];
+            for w in l.windows(2) {
+                for k in 1..=refine {
+                    out.push(if k == refine { w[1] } else { w[0] + (w[1] - w[0]) * k as f64 / refine as f64 });
+                }
+            }
+            out
+        };
+        let (xs, ys) = (sub(&fx), sub(&fy));
+        let fine_cells = if cells.iter().all(|&c| c) {
+            Vec::new()
+        } else {
+            let nfx = fx.len() - 1;
+            let (nx, ny) = (xs.len() - 1, ys.len() - 1);
+            (0..nx * ny).map(|k| cells[(k / nx / refine) * nfx + (k % nx) / refine]).collect()
+        };
         let mut g = VertexGrid {
             xs: xs.clone(),
             ys: ys.clone(),
+            cells: fine_cells,
             tensionless_winkler: self.model.tensionless_winkler,
             winkler: self.winkler,
             bilateral: self.bilateral,
             settlement_scale: self.settlement_scale,
             ..Default::default()
         };
-        for &y in &ys {
-            for &x in &xs {
-                let p = self.at(x, y);
+        // points off the plate (a vertex of no plate cell) carry zeros
+        let r0 = &self.model.elements[0].rect;
+        let shear = self.at(r0.xc, r0.yc).qx.is_some().then_some(0.0);
+        let off_plate = ProbeOut { qx: shear, qy: shear, ..ProbeOut::default() };
+        for (j, &y) in ys.iter().enumerate() {
+            for (i, &x) in xs.iter().enumerate() {
+                let p = if g.vertex_on_plate(i, j) { self.at(x, y) } else { off_plate.clone() };
                 g.push_sample(&p);
                 if let (Some(qx), Some(qy)) = (p.qx, p.qy) {
                     g.qx.push(qx);

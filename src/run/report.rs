@@ -38,10 +38,10 @@ pub fn report(scene: &Scene, a: &Analysis) -> RunResult {
 /// [`report`], with the node grid of a Mindlin mesh (for the VTK file) only when `node_grid`.
 pub fn report_with(scene: &Scene, a: &Analysis, node_grid: bool) -> RunResult {
     let s = Solved::for_scene(scene, &a.model, &a.system, &a.fields);
-    let grid = s.vertex_grid(scene.plate.lx, scene.plate.ly, scene.mesh.nx, scene.mesh.ny);
+    let grid = s.vertex_grid();
     // Mindlin Q8: the mid-side nodes too, for the VTK file
     let node_grid = if node_grid && scene.plate.theory == Theory::Mindlin && !grid.is_empty() {
-        s.node_grid(scene.plate.lx, scene.plate.ly, scene.mesh.nx, scene.mesh.ny, 2)
+        s.node_grid(2)
     } else {
         crate::result::VertexGrid::default()
     };

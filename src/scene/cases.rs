@@ -108,6 +108,10 @@ impl Scene {
     /// the combination's name.
     pub fn combination_scene(&self, c: &Combination) -> Scene {
         let mut s = self.clone();
+        if s.mesh.size.is_some() {
+            // one mesh for every combination: each case's load points stay grid lines
+            s.mesh.pinned.extend(crate::model::layout::load_points(self));
+        }
         s.cases.clear();
         s.combinations.clear();
         s.loads = self

@@ -6,9 +6,9 @@
 use toml::de::{DeTable, DeValue};
 
 use super::{
-    Case, Combination, Edge, FormulationChoice, Foundation, FoundationModel, LcpChoice, Load, Mesh, Plate,
-    Probe, Profile, Scene, SceneError, Solver, Support, SupportKind, Symmetry, Theory, DEFAULT_SHEAR_FACTOR,
-    SCHEMA,
+    Case, Combination, Edge, FormulationChoice, Foundation, FoundationModel, FoundationZone, LcpChoice, Load,
+    Mesh, Opening, Plate, Probe, Profile, Refine, Scene, SceneError, Solver, Support, SupportKind, Symmetry,
+    Theory, Zone, DEFAULT_SHEAR_FACTOR, SCHEMA,
 };
 
 type Res<T> = Result<T, SceneError>;
@@ -23,6 +23,8 @@ const ROOT_KEYS: &[&str] = &[
     "plate",
     "mesh",
     "foundation",
+    "opening",
+    "zone",
     "support",
     "load",
     "case",
@@ -33,13 +35,17 @@ const ROOT_KEYS: &[&str] = &[
     "units",
 ];
 const PLATE_KEYS: &[&str] =
-    &["theory", "lx", "ly", "thickness", "young", "poisson", "shear_factor", "density"];
+    &["theory", "lx", "ly", "outline", "thickness", "young", "poisson", "shear_factor", "density"];
 const CASE_KEYS: &[&str] = &["name", "load"];
 const COMBINATION_KEYS: &[&str] = &["name", "factors"];
-const MESH_KEYS: &[&str] = &["nx", "ny", "symmetry"];
+const MESH_KEYS: &[&str] = &["nx", "ny", "size", "refine", "symmetry"];
+const REFINE_KEYS: &[&str] = &["outline", "size"];
 const FOUNDATION_KEYS: &[&str] =
-    &["model", "modulus", "interpolation", "young", "poisson", "contact", "pressure"];
-const SUPPORT_KEYS: &[&str] = &["edge", "kind"];
+    &["model", "modulus", "interpolation", "young", "poisson", "contact", "pressure", "zone"];
+const FOUNDATION_ZONE_KEYS: &[&str] = &["outline", "modulus"];
+const OPENING_KEYS: &[&str] = &["outline"];
+const ZONE_KEYS: &[&str] = &["outline", "thickness", "young", "poisson", "density"];
+const SUPPORT_KEYS: &[&str] = &["edge", "from", "to", "kind"];
 const LOAD_KEYS: &[&str] = &["kind", "x", "y", "force", "pressure", "edge", "moment"];
 const PROBE_KEYS: &[&str] = &["name", "x", "y"];
 const PROFILE_KEYS: &[&str] = &["name", "from", "to", "points"];
@@ -88,6 +94,8 @@ pub(crate) fn parse(text: &str) -> Res<(Scene, Locations)> {
     let mesh = parse_mesh(&mut cx, &t)?;
     let t = req_table(&mut cx, &root, "foundation")?;
     let foundation = parse_foundation(&mut cx, &t)?;
+    let openings = each_table(&mut cx, &root, "opening", parse_opening)?;
+    let zones = each_table(&mut cx, &root, "zone", parse_zone)?;
     let supports = each_table(&mut cx, &root, "support", parse_support)?;
     let loads = each_table(&mut cx, &root, "load", parse_load)?;
     let probes = each_table(&mut cx, &root, "probe", parse_probe)?;
@@ -97,13 +105,13 @@ pub(crate) fn parse(text: &str) -> Res<(Scene, Locations)> {
         None => Solver::default(),
     };
     let gravity = match root.get(&mut cx, "gravity") {
-        Some(l) if !plate_has_density(&t_plate) => {
+        Some(l) if !plate_has_density(&t_plate) && zones.iter().all(|z| z.density.is_none()) => {
             return Err(
                 l.err("gravity applies only to a plate with a density: set plate.density or remove gravity")
             )
         }
         Some(l) => l.num()?,
-        None if plate.density != 0.0 => {
+        None if plate.density != 0.0 || zones.iter().any(|z| z.density.is_some_and(|d| d != 0.0)) => {
             return Err(SceneError {
                 key: "gravity".into(),
                 value: String::new(),
@@ -124,6 +132,8 @@ pub(crate) fn parse(text: &str) -> Res<(Scene, Locations)> {
         plate,
         mesh,
         foundation,
+        openings,
+        zones,
         supports,
         loads,
         probes,
@@ -147,8 +157,26 @@ fn parse_plate(cx: &mut Cx<'_>, t: &Tab<'_, '_>) -> Res<Plate> {
                 .to_string()
         })?;
     }
-    let lx = t.num(cx, "lx", "full size along x, > 0")?;
-    let ly = t.num(cx, "ly", "full size along y, > 0")?;
+    let outline = match t.get(cx, "outline") {
+        Some(l) => {
+            t.refuse_present(cx, &["lx", "ly"], |k| {
+                format!(
+                    "`{k}` and `outline` both describe the plate's shape: give the outline alone \
+                     (an lx × ly rectangle is outline = [[-lx/2, -ly/2], [lx/2, -ly/2], [lx/2, ly/2], \
+                     [-lx/2, ly/2]])"
+                )
+            })?;
+            Some(l.points(cx)?)
+        }
+        None => None,
+    };
+    let (lx, ly) = match outline {
+        Some(_) => (0.0, 0.0),
+        None => (
+            t.num(cx, "lx", "full size along x, > 0 (or give plate.outline)")?,
+            t.num(cx, "ly", "full size along y, > 0 (or give plate.outline)")?,
+        ),
+    };
     let thickness = t.num(cx, "thickness", "plate thickness, > 0")?;
     let young = t.num(cx, "young", "Young's modulus of the plate, > 0")?;
     let poisson = t.num(cx, "poisson", "Poisson's ratio of the plate, 0 ≤ ν < 0.5")?;
@@ -160,7 +188,47 @@ fn parse_plate(cx: &mut Cx<'_>, t: &Tab<'_, '_>) -> Res<Plate> {
         Some(l) => l.num()?,
         None => 0.0,
     };
-    Ok(Plate { theory, lx, ly, thickness, young, poisson, shear_factor, density })
+    let plate = Plate { theory, lx, ly, outline: Vec::new(), thickness, young, poisson, shear_factor, density };
+    Ok(match outline {
+        Some(points) => plate.with_outline(&points),
+        None => plate,
+    })
+}
+
+fn parse_opening(cx: &mut Cx<'_>, t: &Tab<'_, '_>) -> Res<Opening> {
+    t.check_unknown(cx, OPENING_KEYS)?;
+    Ok(Opening { outline: t.require(cx, "outline", "the opening's polygon [[x, y], ...]")?.points(cx)? })
+}
+
+fn opt_num(cx: &mut Cx<'_>, t: &Tab<'_, '_>, k: &str) -> Res<Option<f64>> {
+    t.get(cx, k).map(|l| l.num()).transpose()
+}
+
+fn parse_zone(cx: &mut Cx<'_>, t: &Tab<'_, '_>) -> Res<Zone> {
+    t.check_unknown(cx, ZONE_KEYS)?;
+    Ok(Zone {
+        outline: t.require(cx, "outline", "the zone's polygon [[x, y], ...]")?.points(cx)?,
+        thickness: opt_num(cx, t, "thickness")?,
+        young: opt_num(cx, t, "young")?,
+        poisson: opt_num(cx, t, "poisson")?,
+        density: opt_num(cx, t, "density")?,
+    })
+}
+
+fn parse_foundation_zone(cx: &mut Cx<'_>, t: &Tab<'_, '_>) -> Res<FoundationZone> {
+    t.check_unknown(cx, FOUNDATION_ZONE_KEYS)?;
+    Ok(FoundationZone {
+        outline: t.require(cx, "outline", "the zone's polygon [[x, y], ...]")?.points(cx)?,
+        modulus: opt_num(cx, t, "modulus")?,
+    })
+}
+
+fn parse_refine(cx: &mut Cx<'_>, t: &Tab<'_, '_>) -> Res<Refine> {
+    t.check_unknown(cx, REFINE_KEYS)?;
+    Ok(Refine {
+        outline: t.require(cx, "outline", "the refined region's polygon [[x, y], ...]")?.points(cx)?,
+        size: t.num(cx, "size", "the target element size there, > 0")?,
+    })
 }
 
 /// Whether `[plate]` has a `density` key (then `gravity` is required).
@@ -195,10 +263,21 @@ fn parse_combination(cx: &mut Cx<'_>, t: &Tab<'_, '_>) -> Res<Combination> {
 fn parse_mesh(cx: &mut Cx<'_>, t: &Tab<'_, '_>) -> Res<Mesh> {
     t.check_unknown(cx, MESH_KEYS)?;
     let range = format!("an integer between 1 and {}", super::MAX_ELEMENTS_PER_AXIS);
-    let nx = t.require(cx, "nx", "elements along x over the full plate")?.count(&range)?;
-    let ny = t.require(cx, "ny", "elements along y over the full plate")?.count(&range)?;
     let symmetry: Symmetry = t.opt_named(cx, "symmetry")?.unwrap_or_default();
-    Ok(Mesh { nx, ny, symmetry })
+    if let Some(l) = t.get(cx, "size") {
+        t.refuse_present(cx, &["nx", "ny"], |k| {
+            format!("`{k}` and `size` both set the mesh: give `size` (a graded grid) or nx and ny (equal elements), not both")
+        })?;
+        let size = l.num()?;
+        let refine = each_table(cx, t, "refine", parse_refine)?;
+        return Ok(Mesh { nx: 0, ny: 0, size: Some(size), refine, pinned: Vec::new(), symmetry });
+    }
+    if let Some(l) = t.get(cx, "refine") {
+        return Err(l.err("[[mesh.refine]] grades a mesh given by `size`: add mesh.size (the target element size elsewhere) and remove nx, ny"));
+    }
+    let nx = t.require(cx, "nx", "elements along x over the full plate (or mesh.size)")?.count(&range)?;
+    let ny = t.require(cx, "ny", "elements along y over the full plate (or mesh.size)")?.count(&range)?;
+    Ok(Mesh { nx, ny, size: None, refine: Vec::new(), pinned: Vec::new(), symmetry })
 }
 
 fn parse_foundation(cx: &mut Cx<'_>, t: &Tab<'_, '_>) -> Res<Foundation> {
@@ -218,12 +297,13 @@ fn parse_foundation(cx: &mut Cx<'_>, t: &Tab<'_, '_>) -> Res<Foundation> {
             f.interpolation = t.opt_named(cx, "interpolation")?.unwrap_or_default();
             f.contact = t.opt_named(cx, "contact")?.unwrap_or_default();
             f.pressure = t.opt_named(cx, "pressure")?.unwrap_or_default();
+            f.zones = each_table(cx, t, "zone", parse_foundation_zone)?;
         }
         FoundationModel::HalfSpace => {
-            t.refuse_present(cx, &["modulus", "interpolation"], |k| {
+            t.refuse_present(cx, &["modulus", "interpolation", "zone"], |k| {
                 format!(
                     "`{k}` applies to model = \"winkler\" only; an elastic half-space is \
-                     described by `young` and `poisson`"
+                     described by `young` and `poisson` (one homogeneous half-space: no soil zones)"
                 )
             })?;
             f.young = t.num(cx, "young", "Young's modulus of the half-space, > 0")?;
@@ -234,7 +314,7 @@ fn parse_foundation(cx: &mut Cx<'_>, t: &Tab<'_, '_>) -> Res<Foundation> {
         FoundationModel::None => {
             t.refuse_present(
                 cx,
-                &["modulus", "interpolation", "young", "poisson", "contact", "pressure"],
+                &["modulus", "interpolation", "young", "poisson", "contact", "pressure", "zone"],
                 |k| {
                     format!(
                         "`{k}` describes a foundation, but model = \"none\" has none (only \
@@ -249,9 +329,17 @@ fn parse_foundation(cx: &mut Cx<'_>, t: &Tab<'_, '_>) -> Res<Foundation> {
 
 fn parse_support(cx: &mut Cx<'_>, t: &Tab<'_, '_>) -> Res<Support> {
     t.check_unknown(cx, SUPPORT_KEYS)?;
-    let edge: Edge = t.req_named(cx, "edge")?;
     let kind: SupportKind = t.req_named(cx, "kind")?;
-    Ok(Support { edge, kind })
+    if t.get(cx, "edge").is_some() {
+        t.refuse_present(cx, &["from", "to"], |k| {
+            format!("`{k}` and `edge` both place the support: give edge (a side of an lx × ly plate) or from and to (a stretch of the outline)")
+        })?;
+        let edge: Edge = t.req_named(cx, "edge")?;
+        return Ok(Support::edge(edge, kind));
+    }
+    let from = t.require(cx, "from", "the support's start point [x, y] on the outline (or `edge`)")?.pair(cx, "[x, y]")?;
+    let to = t.require(cx, "to", "the support's end point [x, y] on the outline")?.pair(cx, "[x, y]")?;
+    Ok(Support::stretch(from, to, kind))
 }
 
 fn parse_load(cx: &mut Cx<'_>, t: &Tab<'_, '_>) -> Res<Load> {

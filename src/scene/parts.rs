@@ -11,15 +11,21 @@ use super::keywords::{
 };
 use super::DEFAULT_SHEAR_FACTOR;
 
-/// The plate (`[plate]`). It occupies `[-lx/2, lx/2] × [-ly/2, ly/2]`.
+/// The plate (`[plate]`). Without an `outline` it occupies `[-lx/2, lx/2] × [-ly/2, ly/2]`;
+/// with one, the outline's polygon in the scene's own coordinates (and `lx`, `ly` are the
+/// extents of its bounding box, set by [`Plate::with_outline`], never written to a file).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Plate {
     /// Plate theory.
     pub theory: Theory,
-    /// Full size along x (also when symmetry is used), > 0.
+    /// Full size along x (also when symmetry is used), > 0; the bounding box's with an outline.
     pub lx: f64,
-    /// Full size along y, > 0.
+    /// Full size along y, > 0; the bounding box's with an outline.
     pub ly: f64,
+    /// `plate.outline`: the vertices of a rectilinear polygon (either orientation, closing edge
+    /// implied); empty for the centred `lx` × `ly` rectangle.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub outline: Vec<[f64; 2]>,
     /// Thickness, > 0.
     pub thickness: f64,
     /// Young's modulus of the plate, > 0.
@@ -41,6 +47,7 @@ impl Plate {
             theory: Theory::Mindlin,
             lx,
             ly,
+            outline: Vec::new(),
             thickness,
             young,
             poisson,
@@ -52,6 +59,33 @@ impl Plate {
     /// A Kirchhoff plate.
     pub fn kirchhoff(lx: f64, ly: f64, thickness: f64, young: f64, poisson: f64) -> Plate {
         Plate { theory: Theory::Kirchhoff, ..Plate::mindlin(lx, ly, thickness, young, poisson) }
+    }
+
+    /// The same plate with the outline `points` (a rectilinear polygon in the scene's own
+    /// coordinates) instead of the centred rectangle; `lx`, `ly` become its bounding box's
+    /// extents.
+    pub fn with_outline(mut self, points: &[[f64; 2]]) -> Plate {
+        self.outline = points.to_vec();
+        let (mut x0, mut x1, mut y0, mut y1) = (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY);
+        for p in points {
+            x0 = x0.min(p[0]);
+            x1 = x1.max(p[0]);
+            y0 = y0.min(p[1]);
+            y1 = y1.max(p[1]);
+        }
+        self.lx = x1 - x0;
+        self.ly = y1 - y0;
+        self
+    }
+
+    /// The plate's polygon: the outline, or the centred `lx` × `ly` rectangle. `None` when the
+    /// outline is not a valid rectilinear polygon (validation refuses it).
+    pub fn polygon(&self) -> Option<crate::geometry::Polygon> {
+        if self.outline.is_empty() {
+            Some(crate::geometry::Polygon::rectangle(-self.lx / 2.0, self.lx / 2.0, -self.ly / 2.0, self.ly / 2.0))
+        } else {
+            crate::geometry::Polygon::new(&self.outline).ok()
+        }
     }
 
     /// The same plate with another shear correction factor (Mindlin only).
@@ -72,21 +106,55 @@ pub fn flexural_rigidity(young: f64, thickness: f64, poisson: f64) -> f64 {
     young * thickness.powi(3) / (12.0 * (1.0 - poisson * poisson))
 }
 
-/// The finite-element mesh (`[mesh]`).
+/// The finite-element mesh (`[mesh]`): `nx` × `ny` equal elements over the plate's bounding
+/// box, or (`size`) a graded rectilinear grid through every corner of the scene
+/// ([`crate::geometry::grid`]).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Mesh {
-    /// Elements along x over the FULL plate.
+    /// Elements along x over the FULL plate (its bounding box); 0 with `size`.
     pub nx: usize,
-    /// Elements along y over the FULL plate.
+    /// Elements along y over the FULL plate; 0 with `size`.
     pub ny: usize,
+    /// `mesh.size`: the target element size of a graded grid (the alternative to `nx`/`ny`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub size: Option<f64>,
+    /// `[[mesh.refine]]`: finer target sizes over given outlines (with `size` only).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub refine: Vec<Refine>,
+    /// Points whose coordinates must be grid lines besides the scene's own (with `size`): a
+    /// combination's scene pins every load point of every case, so that all combinations of a
+    /// scene share one mesh ([`Scene::combination_scene`](super::Scene::combination_scene)).
+    /// Never written to a scene file.
+    #[serde(skip)]
+    pub pinned: Vec<[f64; 2]>,
     /// Which part of the plate is modelled; default [`Symmetry::Auto`].
     pub symmetry: Symmetry,
+}
+
+/// A `[[mesh.refine]]`: the target size `size` over the x- and y-extent of `outline`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Refine {
+    /// rectilinear polygon
+    pub outline: Vec<[f64; 2]>,
+    /// target element size there, > 0
+    pub size: f64,
 }
 
 impl Mesh {
     /// `nx × ny` elements over the full plate, symmetry `auto`.
     pub fn new(nx: usize, ny: usize) -> Mesh {
-        Mesh { nx, ny, symmetry: Symmetry::Auto }
+        Mesh { nx, ny, size: None, refine: Vec::new(), pinned: Vec::new(), symmetry: Symmetry::Auto }
+    }
+
+    /// A graded grid of target size `size` ([`crate::geometry::grid`]), symmetry `auto`.
+    pub fn sized(size: f64) -> Mesh {
+        Mesh { nx: 0, ny: 0, size: Some(size), refine: Vec::new(), pinned: Vec::new(), symmetry: Symmetry::Auto }
+    }
+
+    /// The same mesh refined to `size` over the extents of `outline`.
+    pub fn with_refine(mut self, outline: &[[f64; 2]], size: f64) -> Mesh {
+        self.refine.push(Refine { outline: outline.to_vec(), size });
+        self
     }
 
     /// The same mesh with an explicit symmetry choice.
@@ -116,6 +184,9 @@ pub struct Foundation {
     /// winkler and half-space: discretization of the contact pressure; default bilinear.
     #[serde(default)]
     pub pressure: Pressure,
+    /// `[[foundation.zone]]`: soil properties by region (Winkler only).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub zones: Vec<FoundationZone>,
 }
 
 impl Foundation {
@@ -139,6 +210,7 @@ impl Foundation {
             poisson: 0.0,
             contact: Contact::Tensionless,
             pressure: Pressure::Bilinear,
+            zones: Vec::new(),
         }
     }
 
@@ -173,13 +245,80 @@ impl Foundation {
     }
 }
 
-/// A supported edge (`[[support]]`); edges not listed are free.
+/// A supported part of the boundary (`[[support]]`); the rest is free.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Support {
-    /// Which edge.
-    pub edge: Edge,
+    /// Which edge or stretch.
+    pub at: SupportAt,
     /// Simple or clamped.
     pub kind: SupportKind,
+}
+
+/// Where a support acts.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub enum SupportAt {
+    /// `edge = "x-"`…: a whole side of an `lx`/`ly` rectangle.
+    Edge(Edge),
+    /// `from`/`to`: one straight, axis-parallel stretch of the outline.
+    Stretch {
+        /// start point
+        from: [f64; 2],
+        /// end point
+        to: [f64; 2],
+    },
+}
+
+impl Support {
+    /// A supported side of an `lx`/`ly` rectangle.
+    pub fn edge(edge: Edge, kind: SupportKind) -> Support {
+        Support { at: SupportAt::Edge(edge), kind }
+    }
+
+    /// A supported stretch of the outline from `from` to `to`.
+    pub fn stretch(from: [f64; 2], to: [f64; 2], kind: SupportKind) -> Support {
+        Support { at: SupportAt::Stretch { from, to }, kind }
+    }
+
+    /// The side, for an edge support.
+    pub fn edge_of(&self) -> Option<Edge> {
+        match self.at {
+            SupportAt::Edge(e) => Some(e),
+            SupportAt::Stretch { .. } => None,
+        }
+    }
+}
+
+/// An `[[opening]]`: no plate and no foundation inside `outline` (its edges are free edges).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Opening {
+    /// rectilinear polygon strictly inside the plate's outline
+    pub outline: Vec<[f64; 2]>,
+}
+
+/// A `[[zone]]`: plate properties overriding the plate's inside `outline` (a later zone wins
+/// where zones overlap).
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct Zone {
+    /// rectilinear polygon inside the plate's outline
+    pub outline: Vec<[f64; 2]>,
+    /// thickness there, > 0
+    pub thickness: Option<f64>,
+    /// Young's modulus there, > 0
+    pub young: Option<f64>,
+    /// Poisson's ratio there, 0 ≤ ν < 0.5
+    pub poisson: Option<f64>,
+    /// density there, ≥ 0
+    pub density: Option<f64>,
+}
+
+/// A `[[foundation.zone]]`: soil properties overriding the foundation's inside `outline`
+/// (Winkler only; a later zone wins where zones overlap).
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct FoundationZone {
+    /// rectilinear polygon inside the plate's outline
+    pub outline: Vec<[f64; 2]>,
+    /// Winkler modulus there, > 0
+    pub modulus: Option<f64>,
 }
 
 /// A load (`[[load]]`). Positive loads push the plate onto the foundation.

@@ -336,9 +336,8 @@ fn arb_scene() -> impl Strategy<Value = Scene> {
                     edges
                         .iter()
                         .zip(clamped)
-                        .map(|(e, c)| Support {
-                            edge: *e,
-                            kind: if c { SupportKind::Clamped } else { SupportKind::Simple },
+                        .map(|(e, c)| {
+                            Support::edge(*e, if c { SupportKind::Clamped } else { SupportKind::Simple })
                         })
                         .collect::<Vec<_>>()
                 })

@@ -6,9 +6,10 @@ use std::collections::HashMap;
 
 use super::write::{fmt_num, fmt_pair, fmt_str};
 use super::{
-    Edge, FoundationModel, Load, Scene, SceneError, SupportKind, Symmetry, Theory, DERIVED_LIMIT,
-    MAX_ELEMENTS_PER_AXIS, MAX_ITEMS, MAX_NAME_BYTES, MAX_PROFILE_POINTS, SCHEMA,
+    Edge, FoundationModel, Load, Scene, SceneError, Support, SupportAt, SupportKind, Symmetry, Theory,
+    DERIVED_LIMIT, MAX_ELEMENTS_PER_AXIS, MAX_ITEMS, MAX_NAME_BYTES, MAX_PROFILE_POINTS, SCHEMA,
 };
+use crate::geometry::Polygon;
 
 type Res = Result<(), SceneError>;
 
@@ -135,11 +136,17 @@ fn derived(value: f64, what: &str, formula: &str, inputs: &[(&str, f64, f64)]) -
 }
 
 /// The derived quantities of [`derived`], for a scene whose individual values passed.
-fn check_derived(s: &Scene) -> Res {
+fn check_derived(s: &Scene, hx: f64, hy: f64, layout: &crate::model::Layout) -> Res {
     let p = &s.plate;
-    let (lx, ly, t, e, nu) = (p.lx, p.ly, p.thickness, p.young, p.poisson);
-    let (nx, ny) = (s.mesh.nx as f64, s.mesh.ny as f64);
-    let (hx, hy) = (lx / nx, ly / ny);
+    let (lx, ly) = (p.lx, p.ly);
+    // every zone's rigidity representable too
+    for m in layout.materials.iter().skip(1) {
+        let d = super::flexural_rigidity(m.young, m.thickness, m.poisson);
+        let et = [("zone.young", m.young, 1.0), ("zone.thickness", m.thickness, 3.0)];
+        derived(d, "the flexural rigidity of a zone", "D = E t³/(12(1 − ν²))", &et)?;
+        derived(d / hx.min(hy).powi(2), "the element bending stiffness of a zone", "D/h²", &et)?;
+    }
+    let (t, e, nu) = (p.thickness, p.young, p.poisson);
     let geo = [("plate.lx", lx, 1.0), ("plate.ly", ly, 1.0)];
     derived(lx * ly, "the plate area", "lx·ly", &geo)?;
     derived(hx * hy, "the element area", "(lx/nx)·(ly/ny)", &geo)?;
@@ -216,47 +223,89 @@ fn check_derived(s: &Scene) -> Res {
     Ok(())
 }
 
-/// Geometry of the plate for the inside tests.
-struct Bounds {
-    hx: f64,
-    hy: f64,
+/// The plate's region for the inside tests: its polygon minus the openings (closed: the
+/// outline and the openings' edges belong to the plate).
+struct PlateArea {
+    outer: Polygon,
+    holes: Vec<Polygon>,
     tol: f64,
+    /// an lx/ly plate (messages give the coordinate ranges)
+    centred: bool,
+    bbox: [f64; 4],
 }
 
-impl Bounds {
+impl PlateArea {
     fn x_ok(&self, x: f64) -> bool {
-        x.is_finite() && x.abs() <= self.hx + self.tol
+        x.is_finite() && x >= self.bbox[0] - self.tol && x <= self.bbox[1] + self.tol
     }
     fn y_ok(&self, y: f64) -> bool {
-        y.is_finite() && y.abs() <= self.hy + self.tol
+        y.is_finite() && y >= self.bbox[2] - self.tol && y <= self.bbox[3] + self.tol
     }
     fn x_range(&self) -> String {
-        format!("[{}, {}]", fmt_num(-self.hx), fmt_num(self.hx))
+        format!("[{}, {}]", fmt_num(self.bbox[0]), fmt_num(self.bbox[1]))
     }
     fn y_range(&self) -> String {
-        format!("[{}, {}]", fmt_num(-self.hy), fmt_num(self.hy))
+        format!("[{}, {}]", fmt_num(self.bbox[2]), fmt_num(self.bbox[3]))
+    }
+    /// On the plate: inside or on the outline, not strictly inside an opening.
+    fn covers(&self, p: [f64; 2]) -> bool {
+        p[0].is_finite()
+            && p[1].is_finite()
+            && self.outer.covers(p, self.tol)
+            && self.holes.iter().all(|h| h.classify(p, self.tol) != crate::geometry::Location::Inside)
+    }
+    /// Where a point must be, for the messages.
+    fn where_(&self) -> String {
+        if self.centred && self.holes.is_empty() {
+            format!("x in {}, y in {}", self.x_range(), self.y_range())
+        } else if self.holes.is_empty() {
+            "inside plate.outline (or on it)".to_string()
+        } else {
+            "on the plate: inside its outline (or on it) and not inside an opening (its edge is fine)".to_string()
+        }
     }
     fn point(&self, key: &str, p: [f64; 2], what: &str) -> Res {
-        if self.x_ok(p[0]) && self.y_ok(p[1]) {
+        if self.covers(p) {
             Ok(())
         } else {
-            fail(
-                key,
-                fmt_pair(p),
-                format!("{what} must lie inside the plate: x in {}, y in {}", self.x_range(), self.y_range()),
-            )
+            fail(key, fmt_pair(p), format!("{what} must lie on the plate: {}", self.where_()))
         }
+    }
+    /// A point given by two keys `{base}.x`, `{base}.y`: the key that is out of the bounding box,
+    /// else the table itself (inside the box but off the plate).
+    fn xy(&self, base: &str, x: f64, y: f64, what: &str) -> Res {
+        if !self.x_ok(x) {
+            return fail(format!("{base}.x"), fmt_num(x), format!("{what} must lie inside the plate: x in {}", self.x_range()));
+        }
+        if !self.y_ok(y) {
+            return fail(format!("{base}.y"), fmt_num(y), format!("{what} must lie inside the plate: y in {}", self.y_range()));
+        }
+        if !self.covers([x, y]) {
+            return fail(base, fmt_pair([x, y]), format!("{what} at (x, y) = {} must lie {}", fmt_pair([x, y]), self.where_()));
+        }
+        Ok(())
     }
 }
 
-/// The mirror of a load about x = 0 (`along_x`) or y = 0.
-fn mirror(load: &Load, along_x: bool) -> Load {
+/// A polygon key's vertices, checked.
+fn polygon(key: &str, points: &[[f64; 2]]) -> Result<Polygon, SceneError> {
+    Polygon::new(points).map_err(|e| SceneError::new(key, fmt_points(points), e.to_string()))
+}
+
+/// Vertices as a scene file writes them (shortened for a message).
+fn fmt_points(points: &[[f64; 2]]) -> String {
+    crate::truncate::truncate(&super::write::fmt_points(points), 200)
+}
+
+/// The mirror of a load about x = c (`along_x`) or y = c.
+fn mirror(load: &Load, along_x: bool, c: f64) -> Load {
+    let m = |v: f64| 2.0 * c - v;
     match *load {
-        Load::Point { x, y, force } if along_x => Load::Point { x: -x, y, force },
-        Load::Point { x, y, force } => Load::Point { x, y: -y, force },
+        Load::Point { x, y, force } if along_x => Load::Point { x: m(x), y, force },
+        Load::Point { x, y, force } => Load::Point { x, y: m(y), force },
         Load::Uniform { pressure } => Load::Uniform { pressure },
-        Load::Patch { x, y, pressure } if along_x => Load::Patch { x: [-x[1], -x[0]], y, pressure },
-        Load::Patch { x, y, pressure } => Load::Patch { x, y: [-y[1], -y[0]], pressure },
+        Load::Patch { x, y, pressure } if along_x => Load::Patch { x: [m(x[1]), m(x[0])], y, pressure },
+        Load::Patch { x, y, pressure } => Load::Patch { x, y: [m(y[1]), m(y[0])], pressure },
         Load::EdgeMoment { edge, moment } => {
             Load::EdgeMoment { edge: if along_x { edge.mirror_x() } else { edge.mirror_y() }, moment }
         }
@@ -306,21 +355,50 @@ fn describe(load: &Load) -> String {
     }
 }
 
-/// The first support or load that has no mirror image about x = 0 (`along_x`) or y = 0.
-fn mirror_violation(s: &Scene, along_x: bool, tol: f64) -> Option<String> {
+/// The mirror of a support about x = c (`along_x`) or y = c.
+fn mirror_support(sup: &Support, along_x: bool, c: f64) -> SupportAt {
+    let m = |p: [f64; 2]| if along_x { [2.0 * c - p[0], p[1]] } else { [p[0], 2.0 * c - p[1]] };
+    match sup.at {
+        SupportAt::Edge(e) => SupportAt::Edge(if along_x { e.mirror_x() } else { e.mirror_y() }),
+        SupportAt::Stretch { from, to } => SupportAt::Stretch { from: m(from), to: m(to) },
+    }
+}
+
+fn same_place(a: &SupportAt, b: &SupportAt, tol: f64) -> bool {
+    let eq = |p: [f64; 2], q: [f64; 2]| close(p[0], q[0], tol) && close(p[1], q[1], tol);
+    match (a, b) {
+        (SupportAt::Edge(e), SupportAt::Edge(f)) => e == f,
+        (SupportAt::Stretch { from: a0, to: a1 }, SupportAt::Stretch { from: b0, to: b1 }) => {
+            (eq(*a0, *b0) && eq(*a1, *b1)) || (eq(*a0, *b1) && eq(*a1, *b0))
+        }
+        _ => false,
+    }
+}
+
+fn describe_support(sup: &Support) -> String {
+    match sup.at {
+        SupportAt::Edge(e) => format!("{e} {}", sup.kind),
+        SupportAt::Stretch { from, to } => format!("{} from {} to {}", sup.kind, fmt_pair(from), fmt_pair(to)),
+    }
+}
+
+/// The first support or load that has no mirror image about x = c (`along_x`) or y = c.
+fn mirror_violation(s: &Scene, along_x: bool, c: f64, tol: f64) -> Option<String> {
     for (i, sup) in s.supports.iter().enumerate() {
-        let m = if along_x { sup.edge.mirror_x() } else { sup.edge.mirror_y() };
-        if !s.supports.iter().any(|o| o.edge == m && o.kind == sup.kind) {
+        let m = mirror_support(sup, along_x, c);
+        if !s.supports.iter().any(|o| same_place(&o.at, &m, tol) && o.kind == sup.kind) {
+            let image = Support { at: m, kind: sup.kind };
             return Some(format!(
-                "support[{i}] ({} {}) has no mirror image ({m} {})",
-                sup.edge, sup.kind, sup.kind
+                "support[{i}] ({}) has no mirror image ({})",
+                describe_support(sup),
+                describe_support(&image)
             ));
         }
     }
     // The loads, as a multiset, must equal their mirror images.
     let mut used = vec![false; s.loads.len()];
     for (i, load) in s.loads.iter().enumerate() {
-        let m = mirror(load, along_x);
+        let m = mirror(load, along_x, c);
         match (0..s.loads.len()).find(|&j| !used[j] && same_load(&s.loads[j], &m, tol)) {
             Some(j) => used[j] = true,
             None => {
@@ -335,14 +413,25 @@ fn mirror_tolerance(s: &Scene) -> f64 {
     1e-12 * s.plate.lx.abs().max(s.plate.ly.abs())
 }
 
-/// Refuses an explicit mirror (about x = 0 when `along_x`, else y = 0) that the supports or the
-/// loads do not have.
-fn check_mirror(s: &Scene, along_x: bool, tol: f64) -> Res {
-    match mirror_violation(s, along_x, tol) {
+/// Refuses an explicit mirror (about x = c when `along_x`, else y = c) that the geometry, the
+/// supports or the loads do not have.
+fn check_mirror(s: &Scene, layout: &crate::model::Layout, along_x: bool, tol: f64) -> Res {
+    let c = if along_x { layout.centre[0] } else { layout.centre[1] };
+    let geometric = if along_x { layout.symmetric.0 } else { layout.symmetric.1 };
+    let why = if geometric {
+        mirror_violation(s, along_x, c, tol)
+    } else {
+        Some(if s.has_outline() || !s.openings.is_empty() || !s.zones.is_empty() || !s.foundation.zones.is_empty() || s.mesh.size.is_some() {
+            "the geometry (outline, openings, zones and the grid through their corners) is not".to_string()
+        } else {
+            "the mesh is not".to_string()
+        })
+    };
+    match why {
         None => Ok(()),
         Some(why) => {
             let sym = s.mesh.symmetry;
-            let plane = if along_x { "x = 0" } else { "y = 0" };
+            let plane = format!("{} = {}", if along_x { "x" } else { "y" }, fmt_num(c));
             fail(
                 "mesh.symmetry",
                 fmt_str(sym.as_str()),
@@ -361,13 +450,20 @@ impl Scene {
     /// explicit `symmetry = "x"` requires, and what `"auto"` may exploit when `nx` is even).
     /// Coordinates are compared to 10⁻¹² of the plate size, magnitudes to 10⁻¹² relative.
     pub fn symmetric_about_x0(&self) -> bool {
-        mirror_violation(self, true, mirror_tolerance(self)).is_none()
+        self.mirror_violation(true, 0.0).is_none()
     }
 
     /// Whether the supports and loads are mirror-symmetric about the plane y = 0 (see
     /// [`Scene::symmetric_about_x0`]).
     pub fn symmetric_about_y0(&self) -> bool {
-        mirror_violation(self, false, mirror_tolerance(self)).is_none()
+        self.mirror_violation(false, 0.0).is_none()
+    }
+
+    /// The first support or load without a mirror image about x = c (`along_x`) or y = c, as a
+    /// sentence; `None` when they are all symmetric (the geometry is the layout's business,
+    /// [`crate::model::layout`]).
+    pub fn mirror_violation(&self, along_x: bool, c: f64) -> Option<String> {
+        mirror_violation(self, along_x, c, mirror_tolerance(self))
     }
 }
 
@@ -400,8 +496,10 @@ impl Scene {
 
         // [plate]
         let p = &s.plate;
-        positive("plate.lx", p.lx, "the plate size along x")?;
-        positive("plate.ly", p.ly, "the plate size along y")?;
+        if p.outline.is_empty() {
+            positive("plate.lx", p.lx, "the plate size along x")?;
+            positive("plate.ly", p.ly, "the plate size along y")?;
+        }
         positive("plate.thickness", p.thickness, "the plate thickness")?;
         positive("plate.young", p.young, "the plate's Young's modulus")?;
         poisson("plate.poisson", p.poisson, "the plate's Poisson's ratio")?;
@@ -433,26 +531,142 @@ impl Scene {
         if !s.cases.is_empty() || !s.combinations.is_empty() {
             return s.validate_cases();
         }
-        let bounds = Bounds { hx: p.lx / 2.0, hy: p.ly / 2.0, tol: mirror_tolerance(s) };
+        // the shape: outline, openings, zones, refine outlines
+        let outer = if p.outline.is_empty() {
+            Polygon::rectangle(-p.lx / 2.0, p.lx / 2.0, -p.ly / 2.0, p.ly / 2.0)
+        } else {
+            polygon("plate.outline", &p.outline)?
+        };
+        let bbox = outer.bbox();
+        let extent = (bbox[1] - bbox[0]).max(bbox[3] - bbox[2]);
+        let gtol = 1e-9 * extent;
+        let mut holes: Vec<Polygon> = Vec::with_capacity(s.openings.len());
+        for (i, o) in s.openings.iter().enumerate() {
+            let key = format!("opening[{i}].outline");
+            let h = polygon(&key, &o.outline)?;
+            let touches_outline = h.edges().any(|e| outer.edges().any(|f| {
+                let d = |q: [f64; 2], a: [f64; 2], b: [f64; 2]| crate::geometry::polygon::distance_to_segment(q, a, b);
+                d(e.0, f.0, f.1) <= gtol || d(e.1, f.0, f.1) <= gtol || d(f.0, e.0, e.1) <= gtol || d(f.1, e.0, e.1) <= gtol
+            }));
+            if !h.inside(&outer, gtol) || touches_outline {
+                return fail(
+                    key,
+                    fmt_points(&o.outline),
+                    "an opening must lie strictly inside the plate's outline, touching it nowhere \
+                     (a notch that reaches the edge is part of the outline: draw it there)",
+                );
+            }
+            if let Some(j) = holes.iter().position(|g| g.meets(&h, gtol)) {
+                return fail(
+                    key,
+                    fmt_points(&o.outline),
+                    format!("the opening crosses or touches opening[{j}]: openings must be apart (merge them into one outline if they meet)"),
+                );
+            }
+            holes.push(h);
+        }
+        for (i, z) in s.zones.iter().enumerate() {
+            let k = |f: &str| format!("zone[{i}].{f}");
+            let zp = polygon(&k("outline"), &z.outline)?;
+            if !zp.inside(&outer, gtol) {
+                return fail(k("outline"), fmt_points(&z.outline), "a zone must lie inside the plate's outline (it may cross an opening)");
+            }
+            if z.thickness.is_none() && z.young.is_none() && z.poisson.is_none() && z.density.is_none() {
+                return fail(k("outline"), fmt_points(&z.outline), "the zone sets nothing: give at least one of thickness, young, poisson, density");
+            }
+            if let Some(t) = z.thickness {
+                positive(&k("thickness"), t, "the zone's thickness")?;
+            }
+            if let Some(e) = z.young {
+                positive(&k("young"), e, "the zone's Young's modulus")?;
+            }
+            if let Some(nu) = z.poisson {
+                poisson(&k("poisson"), nu, "the zone's Poisson's ratio")?;
+            }
+            if let Some(d) = z.density {
+                if !(d.is_finite() && d >= 0.0) {
+                    return fail(k("density"), fmt_num(d), "the zone's density must be a finite number ≥ 0");
+                }
+                if d > 0.0 && !(s.gravity.is_finite() && s.gravity > 0.0) {
+                    return fail(k("density"), fmt_num(d), "a density needs the top-level `gravity` (e.g. gravity = 9.81 for kg/m³, m and N)");
+                }
+            }
+        }
+        for (i, z) in s.foundation.zones.iter().enumerate() {
+            let k = |f: &str| format!("foundation.zone[{i}].{f}");
+            if s.foundation.model != FoundationModel::Winkler {
+                return fail(k("outline"), fmt_points(&z.outline), "[[foundation.zone]] sets a Winkler modulus: it applies to model = \"winkler\" only");
+            }
+            let zp = polygon(&k("outline"), &z.outline)?;
+            if !zp.inside(&outer, gtol) {
+                return fail(k("outline"), fmt_points(&z.outline), "a foundation zone must lie inside the plate's outline (it may cross an opening)");
+            }
+            match z.modulus {
+                None => return fail(k("outline"), fmt_points(&z.outline), "the foundation zone sets nothing: give its modulus"),
+                Some(m) => positive(&k("modulus"), m, "the zone's Winkler modulus")?,
+            }
+        }
+        let area = PlateArea { outer, holes, tol: mirror_tolerance(s).max(1e-12 * extent), centred: p.outline.is_empty(), bbox };
+        let bounds = &area;
 
         // [mesh]
         let m = &s.mesh;
-        count("mesh.nx", m.nx, 1, MAX_ELEMENTS_PER_AXIS, "the number of elements along x")?;
-        count("mesh.ny", m.ny, 1, MAX_ELEMENTS_PER_AXIS, "the number of elements along y")?;
-        for (key, n, mirrors, half) in [
-            ("mesh.nx", m.nx, m.symmetry.mirrors_x(), "x ≥ 0"),
-            ("mesh.ny", m.ny, m.symmetry.mirrors_y(), "y ≥ 0"),
-        ] {
-            if mirrors && n % 2 != 0 {
-                return fail(
-                    key,
-                    n.to_string(),
-                    format!(
-                        "must be even with symmetry = \"{}\", which models the half {half} \
-                         (or use symmetry = \"auto\", which halves only even counts)",
-                        m.symmetry
-                    ),
-                );
+        match m.size {
+            Some(h) => {
+                if m.nx != 0 || m.ny != 0 {
+                    return fail("mesh.size", fmt_num(h), "`size` and nx, ny both set the mesh: give one of them");
+                }
+                if !(h.is_finite() && h > 0.0) {
+                    return fail("mesh.size", fmt_num(h), "the target element size must be a finite number > 0");
+                }
+                for (i, r) in m.refine.iter().enumerate() {
+                    let k = |f: &str| format!("mesh.refine[{i}].{f}");
+                    let rp = polygon(&k("outline"), &r.outline)?;
+                    if !(r.size.is_finite() && r.size > 0.0) {
+                        return fail(k("size"), fmt_num(r.size), "the target element size must be a finite number > 0");
+                    }
+                    let b = rp.bbox();
+                    if b[1] < bbox[0] || b[0] > bbox[1] || b[3] < bbox[2] || b[2] > bbox[3] {
+                        return fail(k("outline"), fmt_points(&r.outline), "the refined region lies outside the plate");
+                    }
+                }
+                // the grid's size before any work: one line count per axis (cheap, 1-D)
+                let cells = crate::model::layout::Layout::count_cells(s);
+                for (key_axis, n) in [("x", cells.0), ("y", cells.1)] {
+                    if n > MAX_ELEMENTS_PER_AXIS {
+                        return fail(
+                            "mesh.size",
+                            fmt_num(h),
+                            format!(
+                                "gives {n} elements along {key_axis}; at most {MAX_ELEMENTS_PER_AXIS} are allowed \
+                                 (choose a larger size, or refine only where needed with [[mesh.refine]])"
+                            ),
+                        );
+                    }
+                }
+            }
+            None => {
+                if !m.refine.is_empty() {
+                    return fail("mesh.refine", "", "[[mesh.refine]] grades a mesh given by `size`: set mesh.size instead of nx, ny");
+                }
+                count("mesh.nx", m.nx, 1, MAX_ELEMENTS_PER_AXIS, "the number of elements along x")?;
+                count("mesh.ny", m.ny, 1, MAX_ELEMENTS_PER_AXIS, "the number of elements along y")?;
+                for (key, n, mirrors, half) in [
+                    ("mesh.nx", m.nx, m.symmetry.mirrors_x(), "x ≥ 0"),
+                    ("mesh.ny", m.ny, m.symmetry.mirrors_y(), "y ≥ 0"),
+                ] {
+                    if mirrors && n % 2 != 0 {
+                        return fail(
+                            key,
+                            n.to_string(),
+                            format!(
+                                "must be even with symmetry = \"{}\", which models the half {half} \
+                                 (or use symmetry = \"auto\", which halves only even counts)",
+                                m.symmetry
+                            ),
+                        );
+                    }
+                }
             }
         }
 
@@ -480,15 +694,53 @@ impl Scene {
         // [[support]]
         let mut seen: HashMap<Edge, usize> = HashMap::new();
         for (i, sup) in s.supports.iter().enumerate() {
-            if let Some(j) = seen.insert(sup.edge, i) {
-                return fail(
-                    format!("support[{i}].edge"),
-                    fmt_str(sup.edge.as_str()),
-                    format!(
-                        "edge \"{}\" is already supported by support[{j}]; each edge at most once",
-                        sup.edge
-                    ),
-                );
+            match sup.at {
+                SupportAt::Edge(edge) => {
+                    if s.has_outline() {
+                        return fail(
+                            format!("support[{i}].edge"),
+                            fmt_str(edge.as_str()),
+                            "`edge` names a side of an lx × ly plate; on a plate.outline give the \
+                             supported stretch by `from` and `to` (points on the outline)",
+                        );
+                    }
+                    if let Some(j) = seen.insert(edge, i) {
+                        return fail(
+                            format!("support[{i}].edge"),
+                            fmt_str(edge.as_str()),
+                            format!("edge \"{edge}\" is already supported by support[{j}]; each edge at most once"),
+                        );
+                    }
+                }
+                SupportAt::Stretch { from, to } => {
+                    let k = format!("support[{i}].to");
+                    let straight = (from[0] == to[0]) != (from[1] == to[1]);
+                    if !straight {
+                        return fail(
+                            k,
+                            fmt_pair(to),
+                            format!(
+                                "a supported stretch runs along one straight, axis-parallel part of the outline: \
+                                 from {} to {} is {} (use one [[support]] per straight stretch)",
+                                fmt_pair(from),
+                                fmt_pair(to),
+                                if from == to { "a single point" } else { "not parallel to x or y" }
+                            ),
+                        );
+                    }
+                    if !area.outer.segment_on_boundary(from, to, gtol) {
+                        return fail(
+                            k,
+                            fmt_pair(to),
+                            format!(
+                                "the stretch from {} to {} is not on the plate's outline (supports hold the \
+                                 outer boundary; an opening's edges are free)",
+                                fmt_pair(from),
+                                fmt_pair(to)
+                            ),
+                        );
+                    }
+                }
             }
         }
         if f.model == FoundationModel::None {
@@ -503,8 +755,8 @@ impl Scene {
             let clamped = s.supports.iter().any(|x| x.kind == SupportKind::Clamped);
             if !clamped && s.supports.len() == 1 {
                 return fail(
-                    "support[0].edge",
-                    fmt_str(s.supports[0].edge.as_str()),
+                    "support[0].kind",
+                    fmt_str(s.supports[0].kind.as_str()),
                     "a plate without foundation on a single simply supported edge is a \
                      mechanism (it rotates about that edge): add a support or a foundation",
                 );
@@ -522,20 +774,7 @@ impl Scene {
             let k = |f: &str| format!("load[{i}].{f}");
             match *load {
                 Load::Point { x, y, force } => {
-                    if !bounds.x_ok(x) {
-                        return fail(
-                            k("x"),
-                            fmt_num(x),
-                            format!("the point load must lie inside the plate: x in {}", bounds.x_range()),
-                        );
-                    }
-                    if !bounds.y_ok(y) {
-                        return fail(
-                            k("y"),
-                            fmt_num(y),
-                            format!("the point load must lie inside the plate: y in {}", bounds.y_range()),
-                        );
-                    }
+                    bounds.xy(&format!("load[{i}]"), x, y, "the point load")?;
                     nonzero(&k("force"), force, "the force")?;
                 }
                 Load::Uniform { pressure } => nonzero(&k("pressure"), pressure, "the pressure")?,
@@ -566,7 +805,15 @@ impl Scene {
                 }
                 Load::EdgeMoment { edge, moment } => {
                     nonzero(&k("moment"), moment, "the edge moment")?;
-                    if s.supports.iter().any(|x| x.edge == edge && x.kind == SupportKind::Clamped) {
+                    if s.has_outline() {
+                        return fail(
+                            k("edge"),
+                            fmt_str(edge.as_str()),
+                            "an edge moment acts along a side of an lx × ly plate; a plate.outline has no \
+                             named sides (not supported on outlines yet)",
+                        );
+                    }
+                    if s.supports.iter().any(|x| x.edge_of() == Some(edge) && x.kind == SupportKind::Clamped) {
                         return fail(
                             k("edge"),
                             fmt_str(edge.as_str()),
@@ -592,20 +839,7 @@ impl Scene {
                     format!("duplicate probe name, already used by probe[{j}]; names must be unique"),
                 );
             }
-            if !bounds.x_ok(pr.x) {
-                return fail(
-                    format!("probe[{i}].x"),
-                    fmt_num(pr.x),
-                    format!("the probe must lie inside the plate: x in {}", bounds.x_range()),
-                );
-            }
-            if !bounds.y_ok(pr.y) {
-                return fail(
-                    format!("probe[{i}].y"),
-                    fmt_num(pr.y),
-                    format!("the probe must lie inside the plate: y in {}", bounds.y_range()),
-                );
-            }
+            bounds.xy(&format!("probe[{i}]"), pr.x, pr.y, "the probe")?;
         }
 
         // [[profile]]
@@ -633,18 +867,40 @@ impl Scene {
                 );
             }
             count(&k("points"), pr.points, 2, MAX_PROFILE_POINTS, "the number of profile points")?;
+            // every sample point on the plate (a profile may not cross an opening or a notch)
+            for j in 0..pr.points {
+                let t = j as f64 / (pr.points - 1) as f64;
+                let q = [pr.from[0] + t * (pr.to[0] - pr.from[0]), pr.from[1] + t * (pr.to[1] - pr.from[1])];
+                if !bounds.covers(q) {
+                    return fail(
+                        k("to"),
+                        fmt_pair(pr.to),
+                        format!(
+                            "the profile's point {j} at {} is off the plate (outside the outline or inside an \
+                             opening); a profile must run on the plate: split it, or move its ends",
+                            fmt_pair(q)
+                        ),
+                    );
+                }
+            }
+        }
+
+        // The layout: corners on the nx/ny grid, the grid's cell sizes for the derived checks.
+        let layout = crate::model::layout::Layout::new(s).map_err(|e| SceneError::new(e.key, e.value, e.message))?;
+        if layout.active_cells() == 0 {
+            return fail("mesh", "", "the mesh has no element on the plate");
         }
 
         // Derived quantities (rigidities, element stiffnesses, load resultants) representable.
-        check_derived(s)?;
+        check_derived(s, layout.x.min_width(), layout.y.min_width(), &layout)?;
 
-        // An explicit symmetry must be a symmetry of the supports and loads.
+        // An explicit symmetry must be a symmetry of the geometry, the supports and the loads.
         if s.mesh.symmetry != Symmetry::Auto {
             if s.mesh.symmetry.mirrors_x() {
-                check_mirror(s, true, bounds.tol)?;
+                check_mirror(s, &layout, true, bounds.tol)?;
             }
             if s.mesh.symmetry.mirrors_y() {
-                check_mirror(s, false, bounds.tol)?;
+                check_mirror(s, &layout, false, bounds.tol)?;
             }
         }
         Ok(())

@@ -24,6 +24,12 @@ pub(crate) fn fmt_pair(p: [f64; 2]) -> String {
 }
 
 /// A TOML basic string, quoted and escaped.
+/// A polygon's vertices as `[[x, y], ...]`.
+pub(crate) fn fmt_points(points: &[[f64; 2]]) -> String {
+    let v: Vec<String> = points.iter().map(|p| fmt_pair(*p)).collect();
+    format!("[{}]", v.join(", "))
+}
+
 pub(crate) fn fmt_str(s: &str) -> String {
     let mut out = String::with_capacity(s.len() + 2);
     out.push('"');
@@ -59,8 +65,12 @@ pub(crate) fn to_toml(s: &Scene) -> String {
     let p = &s.plate;
     w!("\n[plate]");
     w!("theory = \"{}\"", p.theory);
-    w!("lx = {}", fmt_num(p.lx));
-    w!("ly = {}", fmt_num(p.ly));
+    if p.outline.is_empty() {
+        w!("lx = {}", fmt_num(p.lx));
+        w!("ly = {}", fmt_num(p.ly));
+    } else {
+        w!("outline = {}", fmt_points(&p.outline));
+    }
     w!("thickness = {}", fmt_num(p.thickness));
     w!("young = {}", fmt_num(p.young));
     w!("poisson = {}", fmt_num(p.poisson));
@@ -72,9 +82,19 @@ pub(crate) fn to_toml(s: &Scene) -> String {
     }
 
     w!("\n[mesh]");
-    w!("nx = {}", s.mesh.nx);
-    w!("ny = {}", s.mesh.ny);
+    match s.mesh.size {
+        Some(h) => w!("size = {}", fmt_num(h)),
+        None => {
+            w!("nx = {}", s.mesh.nx);
+            w!("ny = {}", s.mesh.ny);
+        }
+    }
     w!("symmetry = \"{}\"", s.mesh.symmetry);
+    for r in &s.mesh.refine {
+        w!("\n[[mesh.refine]]");
+        w!("outline = {}", fmt_points(&r.outline));
+        w!("size = {}", fmt_num(r.size));
+    }
 
     let f = &s.foundation;
     w!("\n[foundation]");
@@ -98,10 +118,37 @@ pub(crate) fn to_toml(s: &Scene) -> String {
         }
         FoundationModel::None => {}
     }
+    for z in &f.zones {
+        w!("\n[[foundation.zone]]");
+        w!("outline = {}", fmt_points(&z.outline));
+        if let Some(m) = z.modulus {
+            w!("modulus = {}", fmt_num(m));
+        }
+    }
+
+    for o in &s.openings {
+        w!("\n[[opening]]");
+        w!("outline = {}", fmt_points(&o.outline));
+    }
+    for z in &s.zones {
+        w!("\n[[zone]]");
+        w!("outline = {}", fmt_points(&z.outline));
+        for (k, v) in [("thickness", z.thickness), ("young", z.young), ("poisson", z.poisson), ("density", z.density)] {
+            if let Some(v) = v {
+                w!("{k} = {}", fmt_num(v));
+            }
+        }
+    }
 
     for sup in &s.supports {
         w!("\n[[support]]");
-        w!("edge = \"{}\"", sup.edge);
+        match sup.at {
+            crate::scene::SupportAt::Edge(e) => w!("edge = \"{}\"", e),
+            crate::scene::SupportAt::Stretch { from, to } => {
+                w!("from = {}", fmt_pair(from));
+                w!("to = {}", fmt_pair(to));
+            }
+        }
         w!("kind = \"{}\"", sup.kind);
     }
 

@@ -25,7 +25,7 @@ pub(super) fn describe(scene: &Scene) -> String {
     let supports = if scene.supports.is_empty() {
         "free edges".to_string()
     } else {
-        scene.supports.iter().map(|s| format!("{} {}", s.edge, s.kind)).collect::<Vec<_>>().join(", ")
+        scene.supports.iter().map(|s| format!("{:?} {}", s.at, s.kind)).collect::<Vec<_>>().join(", ")
     };
     let loads: Vec<String> = scene
         .loads

@@ -68,7 +68,7 @@ pub fn beam_reference(scene: &Scene) -> Option<BeamSolution> {
     if p.poisson != 0.0 {
         return None;
     }
-    let has = |e: Edge| scene.supports.iter().any(|s| s.edge == e && s.kind == SupportKind::Simple);
+    let has = |e: Edge| scene.supports.iter().any(|s| s.edge_of() == Some(e) && s.kind == SupportKind::Simple);
     if scene.supports.len() != 2 || !has(Edge::XMinus) || !has(Edge::XPlus) {
         return None;
     }
@@ -145,7 +145,7 @@ pub(super) fn beam_values(scene: &Scene, sol: &BeamSolution, lift_off: bool) -> 
 pub(super) fn navier_reference(scene: &Scene) -> Option<Vec<f64>> {
     let all_simple = [Edge::XMinus, Edge::XPlus, Edge::YMinus, Edge::YPlus]
         .iter()
-        .all(|e| scene.supports.iter().any(|s| s.edge == *e && s.kind == SupportKind::Simple));
+        .all(|e| scene.supports.iter().any(|s| s.edge_of() == Some(*e) && s.kind == SupportKind::Simple));
     if !all_simple || scene.supports.len() != 4 {
         return None;
     }

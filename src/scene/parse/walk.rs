@@ -189,6 +189,30 @@ impl<'a, 'i> Leaf<'a, 'i> {
     }
 }
 
+impl<'a, 'i> Leaf<'a, 'i> {
+    /// An array of points `[[x, y], ...]` (a polygon's vertices), at most [`MAX_ITEMS`].
+    pub(super) fn points(&self, cx: &Cx<'_>) -> Res<Vec<[f64; 2]>> {
+        let DeValue::Array(a) = self.v.get_ref() else {
+            return Err(self.type_err("an array of points [[x, y], ...]"));
+        };
+        if a.len() > MAX_ITEMS {
+            return Err(self.err(format!("at most {MAX_ITEMS} vertices are allowed")));
+        }
+        a.iter()
+            .enumerate()
+            .map(|(i, e)| {
+                Leaf {
+                    key: format!("{}[{i}]", self.key),
+                    line: cx.line(e.span().start),
+                    written: cx.written(e.span()),
+                    v: e,
+                }
+                .pair(cx, "[x, y]")
+            })
+            .collect()
+    }
+}
+
 pub(super) fn allowed<T: Named>() -> String {
     T::ALL.iter().map(|t| format!("\"{}\"", t.name())).collect::<Vec<_>>().join(", ")
 }
