@@ -216,20 +216,33 @@ pub fn estimate_error(
     }
     let nx = scene.mesh.nx;
     let need = 1usize << (levels - 1);
-    if nx < need || nx % need != 0 {
+    if scene.mesh.size.is_none() && (nx < need || nx % need != 0) {
         return Err(bad(format!(
             "{levels} levels halve mesh.nx = {nx} {} time(s): it must be a multiple of {need}",
             levels - 1
         )));
     }
     let mut results = vec![fine.clone()];
-    let mut meshes = vec![[scene.mesh.nx, scene.mesh.ny]];
+    let (fx, fy) = crate::model::Layout::count_cells(scene);
+    let mut meshes = vec![[fx, fy]];
     let mut failed = String::new();
     for k in 1..levels {
-        let (cx, cy) = crate::study::mesh_for(scene, nx >> k);
         let mut s = scene.clone();
-        s.mesh.nx = cx;
-        s.mesh.ny = cy;
+        let (cx, cy) = match scene.mesh.size {
+            // a graded grid: every target size doubled per level (the same corners)
+            Some(h) => {
+                let f = (1usize << k) as f64;
+                s.mesh.size = Some(h * f);
+                s.mesh.refine.iter_mut().for_each(|r| r.size *= f);
+                crate::model::Layout::count_cells(&s)
+            }
+            None => {
+                let (cx, cy) = crate::study::mesh_for(scene, nx >> k);
+                s.mesh.nx = cx;
+                s.mesh.ny = cy;
+                (cx, cy)
+            }
+        };
         match crate::run::run_with(&s, options) {
             Ok(r) => {
                 results.push(r);

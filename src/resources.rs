@@ -151,12 +151,21 @@ pub fn estimate_run(model: &Model, dense_t: bool, factors: u64) -> Estimate {
 /// divided by the largest reduction its symmetry setting allows (4 for `auto` and `xy`).
 fn scene_sizes(scene: &crate::scene::Scene) -> Counts {
     use crate::scene::{FoundationModel, Symmetry, Theory};
-    let (nx, ny) = (scene.mesh.nx as u64, scene.mesh.ny as u64);
+    // the grid's cells (the layout: outline, openings, `mesh.size`), the plate's share of them
+    let (nx, ny, plate) = match crate::model::Layout::new(scene) {
+        Ok(l) => {
+            let (nx, ny) = l.size();
+            (nx as u64, ny as u64, l.active_cells() as u64)
+        }
+        Err(_) => (scene.mesh.nx as u64, scene.mesh.ny as u64, (scene.mesh.nx * scene.mesh.ny) as u64),
+    };
     let reduction = match scene.mesh.symmetry {
         Symmetry::None => 1,
         Symmetry::X | Symmetry::Y => 2,
         Symmetry::Xy | Symmetry::Auto => 4,
     };
+    // a lower bound on an outline with openings: the grid's counts scaled by the plate's cells
+    let share = |v: u64| if nx * ny == 0 { v } else { v * plate / (nx * ny) };
     let vertices = (nx + 1) * (ny + 1);
     let (dofs_per_node, nodes, element_nodes) = match scene.plate.theory {
         Theory::Mindlin => (3, (2 * nx + 1) * (ny + 1) + (nx + 1) * ny, 8),
@@ -164,11 +173,11 @@ fn scene_sizes(scene: &crate::scene::Scene) -> Counts {
     };
     let foundation = scene.foundation.model != FoundationModel::None;
     Counts {
-        elements: nx * ny / reduction,
+        elements: plate / reduction,
         element_dofs: element_nodes * dofs_per_node,
         dofs_per_node,
-        dofs: nodes * dofs_per_node / reduction,
-        contact_nodes: if foundation { vertices / reduction } else { 0 },
+        dofs: share(nodes) * dofs_per_node / reduction,
+        contact_nodes: if foundation { share(vertices) / reduction } else { 0 },
     }
 }
 

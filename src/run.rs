@@ -135,6 +135,15 @@ fn matrix_free_reason(scene: &Scene, nc: usize, path: HalfSpacePath) -> Option<S
     }
     let auto_solver = matches!(scene.solver.formulation, FormulationChoice::Auto | FormulationChoice::F2)
         && scene.solver.lcp == LcpChoice::Auto;
+    // the FFT convolution needs equally spaced grid lines (a graded grid takes the dense T;
+    // an explicit request is refused by `analyse_on`)
+    let (ax, ay) = match crate::model::Layout::axes(scene) {
+        Ok(a) => a,
+        Err(_) => return None,
+    };
+    if (ax.uniform.is_none() || ay.uniform.is_none()) && path != HalfSpacePath::MatrixFree {
+        return None;
+    }
     match path {
         HalfSpacePath::Dense => None,
         HalfSpacePath::MatrixFree => Some("matrix-free half-space path requested".into()),
@@ -164,6 +173,17 @@ pub fn analyse_on(scene: &Scene, options: &Options, path: HalfSpacePath) -> Resu
             "a scene with [[case]]s is solved per combination (crate::combinations::run_all)".into(),
         ));
     }
+    if path == HalfSpacePath::MatrixFree && scene.foundation.model == FoundationModel::HalfSpace {
+        let (ax, ay) = crate::model::Layout::axes(scene).map_err(|e| Error::Unsupported(e.message))?;
+        if ax.uniform.is_none() || ay.uniform.is_none() {
+            return Err(Error::Unsupported(
+                "the matrix-free half-space path convolves by FFT, which needs equally spaced grid lines; \
+                 this mesh.size grid is graded (the dense half-space path takes it): give nx, ny, or a \
+                 size that divides every distance between corners"
+                    .into(),
+            ));
+        }
+    }
     let t0 = Instant::now();
     let mut seconds = Seconds::default();
     let tensionless =
@@ -176,7 +196,8 @@ pub fn analyse_on(scene: &Scene, options: &Options, path: HalfSpacePath) -> Resu
     crate::resources::check(
         &format!(
             "a {} × {} mesh (assembling and factorizing at least {dofs} DOFs and {nc} contact nodes)",
-            scene.mesh.nx, scene.mesh.ny
+            crate::model::Layout::count_cells(scene).0,
+            crate::model::Layout::count_cells(scene).1
         ),
         pre.assembly + pre.factorization,
         options.memory_budget,

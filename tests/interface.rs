@@ -13,6 +13,8 @@ mod cli_workflow;
 mod combinations;
 #[path = "interface/fields_csv.rs"]
 mod fields_csv;
+#[path = "interface/geometry_errors.rs"]
+mod geometry_errors;
 #[path = "interface/golden.rs"]
 mod golden;
 #[path = "interface/reader_fuzz.rs"]

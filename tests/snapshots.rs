@@ -209,6 +209,10 @@ snapshots! {
     ex32_point_g30 => "ex32-point-g30",
     ex32_point_g300 => "ex32-point-g300",
     ex32_point_g3016 => "ex32-point-g3016",
+    raft_l => "raft-l",
+    raft_opening => "raft-opening",
+    kirchhoff_l_graded => "kirchhoff-l-graded",
+    mindlin_opening => "mindlin-opening",
 }
 
 /// Every built-in scene and every golden case has a snapshot test (or is pending), so a new

@@ -4,6 +4,8 @@
 
 mod common;
 
+#[path = "verification/geometry_rafts.rs"]
+mod geometry_rafts;
 #[path = "verification/navier_ss_winkler.rs"]
 mod navier_ss_winkler;
 #[path = "verification/silva2001_ex31_beam.rs"]

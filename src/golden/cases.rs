@@ -15,6 +15,12 @@ pub(super) const NAVIER_BILATERAL_8X8: &str = include_str!("ports/navier-bilater
 /// Mindlin Q8 free plate with the lumped foundation.
 pub(super) const MINDLIN_LUMPED_4X4: &str = include_str!("ports/mindlin-lumped-4x4.toml");
 
+/// Kirchhoff L-shaped plate on a graded mesh with a soil zone (issue 23).
+pub(super) const KIRCHHOFF_L_GRADED: &str = include_str!("ports/kirchhoff-l-graded.toml");
+
+/// Mindlin plate with an opening and a thickened zone, quarter model about (0.5, 0.5).
+pub(super) const MINDLIN_OPENING: &str = include_str!("ports/mindlin-opening.toml");
+
 pub(super) const CASES: &[Case] = &[
     Case {
         name: "ex31",
@@ -75,6 +81,18 @@ pub(super) const CASES: &[Case] = &[
         benchmark: false,
         purpose: "port: simply supported Kirchhoff plate on bilateral Winkler, uniform load, no LCP",
         source: Source::Toml(NAVIER_BILATERAL_8X8),
+    },
+    Case {
+        name: "kirchhoff-l-graded",
+        benchmark: false,
+        purpose: "port: Kirchhoff BFS L-shaped plate, graded mesh.size grid with a refined corner, soil zone, tensionless Winkler, whole plate",
+        source: Source::Toml(KIRCHHOFF_L_GRADED),
+    },
+    Case {
+        name: "mindlin-opening",
+        benchmark: false,
+        purpose: "port: Mindlin Q8 plate with an opening and a thickened zone, 8 × 8, quarter model about x = y = 0.5",
+        source: Source::Toml(MINDLIN_OPENING),
     },
 ];
 

@@ -14,8 +14,11 @@
 use super::*;
 
 /// The ordering block (`model`) of an analysis: `theory`, `element`, `symmetry`, `copies`,
-/// `region` `[x0, x1, y0, y1]`, `nx`, `ny` (elements of the modelled part), `dofs_per_node`,
-/// `dof_names`, `nodes` (`[x, y]` per node id), `free_dofs` (`[node, component]` per free DOF
+/// `region` `[x0, x1, y0, y1]`, `nx`, `ny` (grid cells of the modelled part), `dofs_per_node`,
+/// `dof_names`, `nodes` (`[x, y]` per node id), `grid_x`, `grid_y` (the modelled part's grid
+/// lines), `elements` (`[ix, iy]` grid cell per element, in element order: the plate's cells),
+/// `element_material` (index into `materials`: young, poisson, thickness per zone material),
+/// `element_modulus` (the Winkler modulus under each element, 0 without Winkler soil), `free_dofs` (`[node, component]` per free DOF
 /// index), `contact_nodes` (node ids), `contact_vertices` (`[ix, iy]` vertex lattice indices),
 /// `contact_weights` (∫Hᵢ dS over the modelled part: gapᵢ = gᵢ / weightᵢ), `rigid_modes`
 /// (their number). golden/README.md, "Ordering".
@@ -48,6 +51,12 @@ pub fn ordering(a: &Analysis) -> Value {
         "dofs_per_node": dpn,
         "dof_names": dof_names(m.element.name()),
         "nodes": m.nodes,
+        "grid_x": m.xs.lines,
+        "grid_y": m.ys.lines,
+        "elements": m.elements.iter().map(|e| [e.ix, e.iy]).collect::<Vec<_>>(),
+        "element_material": m.elements.iter().map(|e| e.material).collect::<Vec<_>>(),
+        "materials": m.materials.iter().map(|t| json!({"young": t.young, "poisson": t.poisson, "thickness": t.thickness})).collect::<Vec<_>>(),
+        "element_modulus": m.elements.iter().map(|e| e.modulus).collect::<Vec<_>>(),
         "free_dofs": free_dofs,
         "contact_nodes": m.contact_nodes,
         "contact_vertices": vertices,

@@ -62,21 +62,38 @@ pub struct Prediction {
 
 /// The full-plate mesh of the coarse level: half the elements, even along a mirrored axis (so
 /// that the coarse model keeps the fine one's symmetry); None when the modelled part would
-/// have fewer than [`MIN_ELEMENTS`] per side.
+/// have fewer than [`MIN_ELEMENTS`] per side. As (cells along x, along y) of the full grid.
 pub fn coarse_mesh(scene: &Scene, model: &Model) -> Option<(usize, usize)> {
-    let half = |n: usize, mirrored: bool| {
-        let c = n.div_ceil(2);
-        if mirrored && c % 2 == 1 {
-            c + 1
-        } else {
-            c
-        }
-    };
-    let (nx, ny) = (half(scene.mesh.nx, model.mirror.x), half(scene.mesh.ny, model.mirror.y));
+    coarse_scene(scene, model).map(|s| crate::model::Layout::count_cells(&s))
+}
+
+/// The scene of the coarse level: `nx`/`ny` halved as [`coarse_mesh`] says, or a `mesh.size`
+/// grid with every target size doubled (the same corners, so the same geometry and symmetry);
+/// None when it would not be coarser, too coarse, or not a valid scene (an outline whose
+/// corners leave the halved `nx`/`ny` grid).
+pub fn coarse_scene(scene: &Scene, model: &Model) -> Option<Scene> {
+    let mut coarse = scene.clone();
+    let (fx, fy) = crate::model::Layout::count_cells(scene);
+    if let Some(h) = scene.mesh.size {
+        coarse.mesh.size = Some(2.0 * h);
+        coarse.mesh.refine.iter_mut().for_each(|r| r.size *= 2.0);
+    } else {
+        let half = |n: usize, mirrored: bool| {
+            let c = n.div_ceil(2);
+            if mirrored && c % 2 == 1 {
+                c + 1
+            } else {
+                c
+            }
+        };
+        coarse.mesh.nx = half(scene.mesh.nx, model.mirror.x);
+        coarse.mesh.ny = half(scene.mesh.ny, model.mirror.y);
+    }
+    coarse.validate().ok()?;
+    let (nx, ny) = crate::model::Layout::count_cells(&coarse);
     let modelled = |n: usize, mirrored: bool| if mirrored { n / 2 } else { n };
-    let coarser = nx < scene.mesh.nx && ny < scene.mesh.ny;
-    (coarser && modelled(nx, model.mirror.x).min(modelled(ny, model.mirror.y)) >= MIN_ELEMENTS)
-        .then_some((nx, ny))
+    let coarser = nx * ny < fx * fy && (nx < fx || ny < fy);
+    (coarser && modelled(nx, model.mirror.x).min(modelled(ny, model.mirror.y)) >= MIN_ELEMENTS).then_some(coarse)
 }
 
 /// The coarse level's analysis, before it is read at the fine contact points ([`solve`]).
@@ -96,10 +113,8 @@ pub struct Coarse {
 /// matrix-free (and predicts its own start in turn) and a small one dense.
 pub fn solve(scene: &Scene, options: &Options, model: &Model) -> Option<Coarse> {
     let t0 = Instant::now();
-    let (nx, ny) = coarse_mesh(scene, model)?;
-    let mut coarse = scene.clone();
-    coarse.mesh.nx = nx;
-    coarse.mesh.ny = ny;
+    let mut coarse = coarse_scene(scene, model)?;
+    let (nx, ny) = crate::model::Layout::count_cells(&coarse);
     // the coarse level needs the analysis only: no probes, profiles or output; on Winkler
     // springs it is solved by the active-set solver too (below its own coarse level from the
     // bilateral start), which is cheaper than the dense reference path even on a few hundred

@@ -98,6 +98,18 @@ const SCENES: &[(&str, &str, &str)] = &[
         "§3.2: Kirchhoff square plate on a tensionless half-space, gamma = 3016, central point load",
         include_str!("../../examples/scenes/ex32-point-g3016.toml"),
     ),
+    (
+        "raft-l",
+        "real geometry: L-shaped raft (12 m, 6 m arms), four columns and a floor load, free edges, \
+         tensionless Winkler, graded mesh.size = 0.25 m",
+        include_str!("../../examples/scenes/raft-l.toml"),
+    ),
+    (
+        "raft-opening",
+        "real geometry: 20 × 12 m raft with a lift-pit opening in a thickened core zone, two soils, \
+         tensionless Winkler, graded mesh refined at the core",
+        include_str!("../../examples/scenes/raft-opening.toml"),
+    ),
 ];
 
 const LIST: &[(&str, &str)] = &{

@@ -257,9 +257,9 @@ impl PlateArea {
     /// Where a point must be, for the messages.
     fn where_(&self) -> String {
         if self.centred && self.holes.is_empty() {
-            format!("x in {}, y in {}", self.x_range(), self.y_range())
+            format!("inside the plate: x in {}, y in {}", self.x_range(), self.y_range())
         } else if self.holes.is_empty() {
-            "inside plate.outline (or on it)".to_string()
+            "on the plate: inside plate.outline (or on it)".to_string()
         } else {
             "on the plate: inside its outline (or on it) and not inside an opening (its edge is fine)".to_string()
         }
@@ -268,7 +268,7 @@ impl PlateArea {
         if self.covers(p) {
             Ok(())
         } else {
-            fail(key, fmt_pair(p), format!("{what} must lie on the plate: {}", self.where_()))
+            fail(key, fmt_pair(p), format!("{what} must lie {}", self.where_()))
         }
     }
     /// A point given by two keys `{base}.x`, `{base}.y`: the key that is out of the bounding box,
@@ -281,7 +281,8 @@ impl PlateArea {
             return fail(format!("{base}.y"), fmt_num(y), format!("{what} must lie inside the plate: y in {}", self.y_range()));
         }
         if !self.covers([x, y]) {
-            return fail(base, fmt_pair([x, y]), format!("{what} at (x, y) = {} must lie {}", fmt_pair([x, y]), self.where_()));
+            // the table is at fault, not one of its keys: no single value to quote
+            return fail(base, "", format!("{what} at (x, y) = {} must lie {}", fmt_pair([x, y]), self.where_()));
         }
         Ok(())
     }
@@ -754,9 +755,13 @@ impl Scene {
             }
             let clamped = s.supports.iter().any(|x| x.kind == SupportKind::Clamped);
             if !clamped && s.supports.len() == 1 {
+                let (key, value) = match s.supports[0].at {
+                    SupportAt::Edge(e) => ("support[0].edge", fmt_str(e.as_str())),
+                    SupportAt::Stretch { to, .. } => ("support[0].to", fmt_pair(to)),
+                };
                 return fail(
-                    "support[0].kind",
-                    fmt_str(s.supports[0].kind.as_str()),
+                    key,
+                    value,
                     "a plate without foundation on a single simply supported edge is a \
                      mechanism (it rotates about that edge): add a support or a foundation",
                 );
@@ -889,6 +894,18 @@ impl Scene {
         let layout = crate::model::layout::Layout::new(s).map_err(|e| SceneError::new(e.key, e.value, e.message))?;
         if layout.active_cells() == 0 {
             return fail("mesh", "", "the mesh has no element on the plate");
+        }
+        if f.model == FoundationModel::HalfSpace
+            && f.pressure == crate::scene::Pressure::ConstantCollocation
+            && (layout.x.uniform.is_none() || layout.y.uniform.is_none())
+        {
+            return fail(
+                "foundation.pressure",
+                fmt_str(f.pressure.as_str()),
+                "centre collocation of the half-space is symmetric only on equal elements, and this \
+                 mesh.size grid is graded: use pressure = \"constant\" (Galerkin) or \"bilinear\", or an \
+                 equally spaced grid (nx, ny)",
+            );
         }
 
         // Derived quantities (rigidities, element stiffnesses, load resultants) representable.

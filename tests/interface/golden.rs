@@ -191,7 +191,8 @@ fn golden_lcp_files_solve_back() {
 }
 
 /// golden/README.md: contact nodes are the vertices with free w, in lattice order (iy outer, ix
-/// inner) over the modelled part; `model.nodes` gives their coordinates.
+/// inner) over the modelled part; `model.nodes` gives their coordinates, which are the grid
+/// lines `model.grid_x[ix]`, `model.grid_y[iy]` (equally spaced from `region` for nx/ny grids).
 #[test]
 fn contact_node_ordering_is_as_documented() {
     for c in &generation().cases {
@@ -200,6 +201,10 @@ fn contact_node_ordering_is_as_documented() {
         let region: Vec<f64> = m["region"].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
         let (nx, ny) = (m["nx"].as_u64().unwrap() as f64, m["ny"].as_u64().unwrap() as f64);
         let (hx, hy) = ((region[1] - region[0]) / nx, (region[3] - region[2]) / ny);
+        let lines = |k: &str| -> Vec<f64> { m[k].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect() };
+        let (gx, gy) = (lines("grid_x"), lines("grid_y"));
+        let uniform = |g: &[f64], h: f64, x0: f64| g.iter().enumerate().all(|(i, &v)| (v - (x0 + i as f64 * h)).abs() < 1e-12);
+        let (ux, uy) = (uniform(&gx, hx, region[0]), uniform(&gy, hy, region[2]));
         let verts = m["contact_vertices"].as_array().unwrap();
         let nodes = m["contact_nodes"].as_array().unwrap();
         let mut prev = None;
@@ -209,10 +214,13 @@ fn contact_node_ordering_is_as_documented() {
             prev = Some((iy, ix));
             let xy = &m["nodes"][n.as_u64().unwrap() as usize];
             let (x, y) = (xy[0].as_f64().unwrap(), xy[1].as_f64().unwrap());
-            assert!(
-                (x - (region[0] + ix as f64 * hx)).abs() < 1e-12
-                    && (y - (region[2] + iy as f64 * hy)).abs() < 1e-12
-            );
+            assert!(x == gx[ix as usize] && y == gy[iy as usize], "{}: node off its grid lines", c.case.name);
+            if ux && uy {
+                assert!(
+                    (x - (region[0] + ix as f64 * hx)).abs() < 1e-12
+                        && (y - (region[2] + iy as f64 * hy)).abs() < 1e-12
+                );
+            }
         }
         // node ids increase row by row: y outer, x inner
         let xy: Vec<(f64, f64)> = m["nodes"]
