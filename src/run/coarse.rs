@@ -93,7 +93,8 @@ pub fn coarse_scene(scene: &Scene, model: &Model) -> Option<Scene> {
     let (nx, ny) = crate::model::Layout::count_cells(&coarse);
     let modelled = |n: usize, mirrored: bool| if mirrored { n / 2 } else { n };
     let coarser = nx * ny < fx * fy && (nx < fx || ny < fy);
-    (coarser && modelled(nx, model.mirror.x).min(modelled(ny, model.mirror.y)) >= MIN_ELEMENTS).then_some(coarse)
+    (coarser && modelled(nx, model.mirror.x).min(modelled(ny, model.mirror.y)) >= MIN_ELEMENTS)
+        .then_some(coarse)
 }
 
 /// The coarse level's analysis, before it is read at the fine contact points ([`solve`]).

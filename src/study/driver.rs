@@ -44,10 +44,26 @@ pub fn run(scene: &Scene, options: &StudyOptions) -> Result<StudyReport, Error> 
     // per combination: its last solved run
     let mut last: Vec<Option<LastRun>> = vec![None; combos.len()];
     for &n in &meshes {
-        let (nx, ny) = mesh_for(scene, n);
         let mut s = scene.clone();
-        s.mesh.nx = nx;
-        s.mesh.ny = ny;
+        let (nx, ny) = match scene.mesh.size {
+            // a graded grid: n is the number of target sizes along the longer side, every
+            // refine size scaled alike (the same corners, the same grading)
+            Some(h0) => {
+                let h = scene.plate.lx.max(scene.plate.ly) / n as f64;
+                s.mesh.size = Some(h);
+                s.mesh.refine.iter_mut().for_each(|r| r.size *= h / h0);
+                if let Err(e) = s.validate() {
+                    return Err(e.into());
+                }
+                crate::model::Layout::count_cells(&s)
+            }
+            None => {
+                let (nx, ny) = mesh_for(scene, n);
+                s.mesh.nx = nx;
+                s.mesh.ny = ny;
+                (nx, ny)
+            }
+        };
         let mut no_lcp = false;
         let model = Model::new(&s);
         for (ci, &(f, solver)) in combos.iter().enumerate() {

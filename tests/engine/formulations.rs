@@ -350,3 +350,92 @@ fn contact_matrix_schur_complement_equals_column_solves() {
     assert_eq!(compared, WANTED);
     assert!(free >= 10 && half_space >= 5, "{free} free plates, {half_space} half-space scenes");
 }
+
+/// Real geometry (issue 23): the three formulations agree on an L-shaped plate with an
+/// opening, a thickened zone, a soil zone and a graded mesh — Mindlin and Kirchhoff, consistent,
+/// lumped and constant pressures, free and with a supported stretch of the outline — and the
+/// sparse active-set solver and BPP reach the same contact set. The §3.3 plate's material
+/// (E = 10, t = 0.018, ν = 0.25) on an L of side 1 with arms 0.5, k = 0.082944, an eccentric
+/// point load (lift-off). Tolerance: round-off of the condensations, 1e-8 as above.
+#[test]
+fn formulations_agree_on_an_l_with_an_opening_and_zones() {
+    use tensionless::run::{analyse_with, Options};
+    use tensionless::scene::{FormulationChoice, LcpChoice};
+    let base = |theory: &str, foundation: &str, extra: &str| {
+        format!(
+            r#"schema = 1
+[plate]
+theory = "{theory}"
+outline = [[0.0, 0.0], [1.0, 0.0], [1.0, 0.5], [0.5, 0.5], [0.5, 1.0], [0.0, 1.0]]
+thickness = 0.018
+young = 10.0
+poisson = 0.25
+[[opening]]
+outline = [[0.125, 0.625], [0.25, 0.625], [0.25, 0.75], [0.125, 0.75]]
+[[zone]]
+outline = [[0.0, 0.0], [0.5, 0.0], [0.5, 0.5], [0.0, 0.5]]
+thickness = 0.024
+[mesh]
+size = 0.125
+[[mesh.refine]]
+outline = [[0.0, 0.0], [0.25, 0.0], [0.25, 0.25], [0.0, 0.25]]
+size = 0.0625
+[foundation]
+model = "winkler"
+modulus = 0.082944
+{foundation}
+[[foundation.zone]]
+outline = [[0.5, 0.0], [1.0, 0.0], [1.0, 0.5], [0.5, 0.5]]
+modulus = 0.3
+{extra}
+[[load]]
+kind = "point"
+x = 0.125
+y = 0.125
+force = 1.0
+"#
+        )
+    };
+    let support = "[[support]]\nfrom = [0.0, 1.0]\nto = [0.5, 1.0]\nkind = \"simple\"\n";
+    for theory in ["mindlin", "kirchhoff"] {
+        for foundation in
+            ["interpolation = \"consistent\"", "interpolation = \"lumped\"", "pressure = \"constant\""]
+        {
+            for extra in ["", support] {
+                let what = format!(
+                    "{theory}, {foundation}, {}",
+                    if extra.is_empty() { "free" } else { "supported stretch" }
+                );
+                let s = scene(&base(theory, foundation, extra));
+                let (model, _, f) = all_three(&s);
+                assert!(
+                    model.elements.len() < model.nx * model.ny,
+                    "{what}: the L and the opening remove cells"
+                );
+                assert!(f[1].r.contains(&0.0), "{what}: the plate lifts off");
+                assert_agree(&f, 1e-8, &what);
+                // the sparse active set and BPP: the same contact set as formulation 2 (Lemke's)
+                if !foundation.contains("consistent") {
+                    continue;
+                }
+                let rmax = f[1].r.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+                for lcp in [LcpChoice::ActiveSet, LcpChoice::Bpp] {
+                    let formulation = if lcp == LcpChoice::ActiveSet {
+                        FormulationChoice::Auto
+                    } else {
+                        FormulationChoice::F2
+                    };
+                    let t = s.clone().with_solver(formulation, lcp);
+                    let a = analyse_with(&t, &Options::default())
+                        .unwrap_or_else(|e| panic!("{what}, {lcp}: {e}"));
+                    assert_eq!(
+                        contact_set(&a.fields, rmax),
+                        contact_set(&f[1], rmax),
+                        "{what}, {lcp}: contact set"
+                    );
+                    assert!(rel_vec(&a.fields.u, &f[1].u, 0.0) < 1e-8, "{what}, {lcp}: u");
+                }
+            }
+        }
+    }
+}

@@ -65,7 +65,8 @@ struct Case {
     says: &'static str,
 }
 
-const OUTLINE: &str = "outline = [[0.0, 0.0], [12.0, 0.0], [12.0, 6.0], [6.0, 6.0], [6.0, 12.0], [0.0, 12.0]]";
+const OUTLINE: &str =
+    "outline = [[0.0, 0.0], [12.0, 0.0], [12.0, 6.0], [6.0, 6.0], [6.0, 12.0], [0.0, 12.0]]";
 const OPENING: &str = "outline = [[2.0, 2.0], [4.0, 2.0], [4.0, 4.0], [2.0, 4.0]]";
 
 #[rustfmt::skip]

@@ -201,9 +201,12 @@ fn contact_node_ordering_is_as_documented() {
         let region: Vec<f64> = m["region"].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
         let (nx, ny) = (m["nx"].as_u64().unwrap() as f64, m["ny"].as_u64().unwrap() as f64);
         let (hx, hy) = ((region[1] - region[0]) / nx, (region[3] - region[2]) / ny);
-        let lines = |k: &str| -> Vec<f64> { m[k].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect() };
+        let lines =
+            |k: &str| -> Vec<f64> { m[k].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect() };
         let (gx, gy) = (lines("grid_x"), lines("grid_y"));
-        let uniform = |g: &[f64], h: f64, x0: f64| g.iter().enumerate().all(|(i, &v)| (v - (x0 + i as f64 * h)).abs() < 1e-12);
+        let uniform = |g: &[f64], h: f64, x0: f64| {
+            g.iter().enumerate().all(|(i, &v)| (v - (x0 + i as f64 * h)).abs() < 1e-12)
+        };
         let (ux, uy) = (uniform(&gx, hx, region[0]), uniform(&gy, hy, region[2]));
         let verts = m["contact_vertices"].as_array().unwrap();
         let nodes = m["contact_nodes"].as_array().unwrap();

@@ -135,7 +135,8 @@ fn rigid_plane(outer: &[[f64; 2]], holes: &[Vec<[f64; 2]>], k: f64, loads: &[([f
         let j = nalgebra::Matrix3::new(m[0], m[1], m[2], m[1], m[3], m[4], m[2], m[4], m[5]) * k;
         let d = j.lu().solve(&nalgebra::Vector3::new(r[0], r[1], r[2])).expect("regular");
         let mut step = 1.0;
-        let norm = |r: &[f64; 3]| (r[0] / total).abs() + (r[1] / total).abs() / 12.0 + (r[2] / total).abs() / 12.0;
+        let norm =
+            |r: &[f64; 3]| (r[0] / total).abs() + (r[1] / total).abs() / 12.0 + (r[2] / total).abs() / 12.0;
         let r0 = norm(&r);
         loop {
             let q = [p[0] - step * d[0], p[1] - step * d[1], p[2] - step * d[2]];
@@ -172,10 +173,10 @@ fn rigid_case(extra: &str, outer: &[[f64; 2]], holes: &[Vec<[f64; 2]>], probes: 
     let scale = probes.iter().map(|&q| w_ref(q).abs()).fold(0.0, f64::max);
     let mut errors = Vec::new();
     for size in [0.5, 0.25] {
-        let s: Scene = scene(&l_raft("mindlin", 3e18, size, "tensionless", &load_text, extra).replace(
-            &format!("outline = {L_OUTLINE}"),
-            &format!("outline = {}", fmt(outer)),
-        ));
+        let s: Scene = scene(
+            &l_raft("mindlin", 3e18, size, "tensionless", &load_text, extra)
+                .replace(&format!("outline = {L_OUTLINE}"), &format!("outline = {}", fmt(outer))),
+        );
         let r = run(&s).unwrap();
         let err = probes
             .iter()
@@ -188,7 +189,10 @@ fn rigid_case(extra: &str, outer: &[[f64; 2]], holes: &[Vec<[f64; 2]>], probes: 
             "rigid raft, h = {size}: max |w − w_rigid| / max|w| = {err:.2e}; contact area {:.4} vs {area_ref:.4} m²",
             r.summary.contact_area
         );
-        assert!(r.summary.contact_area < contact_moments(outer, holes, [1.0, 0.0, 0.0])[0], "the raft lifts off");
+        assert!(
+            r.summary.contact_area < contact_moments(outer, holes, [1.0, 0.0, 0.0])[0],
+            "the raft lifts off"
+        );
         errors.push(err);
     }
     assert!(errors[0] < 6e-3, "h = 0.5: {:.2e}", errors[0]);
@@ -367,7 +371,8 @@ y = 0.0
 #[test]
 fn zone_over_the_whole_plate_equals_the_plate_values() {
     let loads = "[[load]]\nkind = \"point\"\nx = 2.0\ny = 2.0\nforce = 3e6\n[[probe]]\nname = \"c\"\nx = 2.0\ny = 2.0\n";
-    let plain = l_raft("mindlin", 30e9, 0.5, "tensionless", loads, "").replace("thickness = 0.6", "thickness = 0.9");
+    let plain =
+        l_raft("mindlin", 30e9, 0.5, "tensionless", loads, "").replace("thickness = 0.6", "thickness = 0.9");
     let zoned = l_raft(
         "mindlin",
         30e9,
@@ -380,7 +385,8 @@ fn zone_over_the_whole_plate_equals_the_plate_values() {
     assert_eq!(a.probes["c"].w.to_bits(), b.probes["c"].w.to_bits());
     assert_eq!(a.summary.contact_area.to_bits(), b.summary.contact_area.to_bits());
     // and a soil zone over the whole plate = the foundation's modulus
-    let soil = l_raft("mindlin", 30e9, 0.5, "tensionless", loads, "").replace("modulus = 20e6", "modulus = 35e6");
+    let soil =
+        l_raft("mindlin", 30e9, 0.5, "tensionless", loads, "").replace("modulus = 20e6", "modulus = 35e6");
     let soil_zoned = l_raft("mindlin", 30e9, 0.5, "tensionless", loads, "")
         + &format!("\n[[foundation.zone]]\noutline = {L_OUTLINE}\nmodulus = 35e6\n");
     let (c, d) = (run(&scene(&soil)).unwrap(), run(&scene(&soil_zoned)).unwrap());
@@ -454,7 +460,8 @@ fn l_raft_converges_under_mesh_size_halving() {
         let w: Vec<f64> = [1.0, 0.5, 0.25, 0.125]
             .iter()
             .map(|&h| {
-                let text = l_raft(theory, 30e9, h, "bilateral", loads, "").replace("thickness = 0.6", "thickness = 0.25");
+                let text = l_raft(theory, 30e9, h, "bilateral", loads, "")
+                    .replace("thickness = 0.6", "thickness = 0.25");
                 run(&scene(&text)).unwrap().probes["tip"].w
             })
             .collect();
