@@ -160,7 +160,10 @@ pub fn in_contact_at(grid: &VertexGrid, s: &[f64], x: f64, y: f64) -> bool {
 /// The indicator at the point (x, y) of the plate: the bilinear interpolant of the vertex
 /// indicator `s` ([`contact_indicator`] of `grid`) over the cell that holds the point. Points
 /// outside the grid are clamped onto it; 0 (the boundary: not in contact) for an empty or
-/// malformed `s`.
+/// malformed `s`. On a grid with a cell mask ([`VertexGrid::cells`]) the cell is a plate cell:
+/// a point on the edge between a plate cell and an opening (or the outside of the outline)
+/// reads the plate cell, and a point off the plate the nearest plate cell around it, clamped
+/// onto it, so the meaningless values of vertices of no plate cell never bleed in.
 pub fn indicator_at(grid: &VertexGrid, s: &[f64], x: f64, y: f64) -> f64 {
     let (nx, ny) = (grid.nx(), grid.ny());
     if nx < 2 || ny < 2 || s.len() != nx * ny {
@@ -171,10 +174,36 @@ pub fn indicator_at(grid: &VertexGrid, s: &[f64], x: f64, y: f64) -> f64 {
         let t = ((v - c[i]) / (c[i + 1] - c[i])).clamp(0.0, 1.0);
         (i, t)
     };
-    let ((i, tx), (j, ty)) = (cell(&grid.xs, x), cell(&grid.ys, y));
+    let ((mut i, mut tx), (mut j, mut ty)) = (cell(&grid.xs, x), cell(&grid.ys, y));
+    if !grid.cell_on_plate(i, j) {
+        if let Some((a, b)) = nearest_plate_cell(grid, i, j, x, y) {
+            let local = |c: &[f64], k: usize, v: f64| ((v - c[k]) / (c[k + 1] - c[k])).clamp(0.0, 1.0);
+            (i, j, tx, ty) = (a, b, local(&grid.xs, a, x), local(&grid.ys, b, y));
+        }
+    }
     let v = |a: usize, b: usize| s[grid.index(a, b)];
     (1.0 - tx) * (1.0 - ty) * v(i, j)
         + tx * (1.0 - ty) * v(i + 1, j)
         + tx * ty * v(i + 1, j + 1)
         + (1.0 - tx) * ty * v(i, j + 1)
+}
+
+/// The plate cell among the 3 × 3 cells around cell (i, j) nearest to (x, y) (distance to its
+/// closed rectangle; the first in row order on a tie), if any.
+fn nearest_plate_cell(grid: &VertexGrid, i: usize, j: usize, x: f64, y: f64) -> Option<(usize, usize)> {
+    let (cx, cy) = (grid.nx() - 1, grid.ny() - 1);
+    let gap = |lo: f64, hi: f64, v: f64| (lo - v).max(v - hi).max(0.0);
+    let mut best: Option<(f64, (usize, usize))> = None;
+    for b in j.saturating_sub(1)..(j + 2).min(cy) {
+        for a in i.saturating_sub(1)..(i + 2).min(cx) {
+            if !grid.cell_on_plate(a, b) {
+                continue;
+            }
+            let d = gap(grid.xs[a], grid.xs[a + 1], x).hypot(gap(grid.ys[b], grid.ys[b + 1], y));
+            if best.is_none_or(|(bd, _)| d < bd) {
+                best = Some((d, (a, b)));
+            }
+        }
+    }
+    best.map(|(_, c)| c)
 }

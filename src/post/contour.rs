@@ -19,13 +19,24 @@
 //! remaining edges are chained into closed polylines; where two contact regions touch at a
 //! single vertex, the walk takes the leftmost turn, so touching regions give separate curves.
 //!
+//! # Plates that are not rectangles
+//!
+//! A grid with a cell mask ([`VertexGrid::cells`]: an L-shaped outline, openings) is treated
+//! as the union of its plate cells: only they contribute polygons, so the area is clipped to
+//! the plate, the fraction is relative to the plate cells' area (not the bounding box), and a
+//! contact region reaching the outline or an opening's edge is closed along that edge (the
+//! boundary of the plate cells generalises the grid border). Vertices of no plate cell are
+//! never read. [`plate_boundary`] is that boundary itself: the outline counter-clockwise, each
+//! opening clockwise. Without a mask every cell is plate and nothing changes.
+//!
 //! # What is returned
 //!
 //! Every polyline is closed (first point == last point) and oriented with the contact region on
 //! its left: **counter-clockwise around contact**, hence clockwise around a lifted hole inside a
-//! contact region. Points collinear along a grid line are dropped. When no vertex is lifted
-//! (the whole plate in contact) [`contact_boundary`] returns an **empty list**: there is no curve
-//! separating contact from lift-off ([`positive_region_boundary`] returns the outline instead).
+//! contact region. Points collinear along a grid line are dropped. When no vertex of a plate
+//! cell is lifted (the whole plate in contact) [`contact_boundary`] returns an **empty list**: there is no curve
+//! separating contact from lift-off ([`positive_region_boundary`] returns the outline instead,
+//! [`positive_region_boundary_on`] the outline and the openings).
 //! When nothing is in contact the list is empty as well. A grid that fails
 //! [`VertexGrid::check`] gives an empty list and zero area.
 
@@ -45,24 +56,41 @@ enum Key {
     E(usize, usize),
 }
 
-/// A scalar field on a rectilinear grid, values row-major with x fastest.
+/// A scalar field on a rectilinear grid, values row-major with x fastest, over the grid cells
+/// that are plate.
 struct Field<'a> {
     xs: &'a [f64],
     ys: &'a [f64],
+    /// which cells are plate (row-major, x fastest); empty: every cell
+    cells: &'a [bool],
     s: Vec<f64>,
 }
 
 impl<'a> Field<'a> {
-    /// `None` when the sizes disagree, a direction has fewer than two coordinates, or the
-    /// coordinates are not finite and strictly increasing.
-    fn new(xs: &'a [f64], ys: &'a [f64], s: &[f64]) -> Option<Self> {
+    /// `None` when the sizes disagree, a direction has fewer than two coordinates, the
+    /// coordinates are not finite and strictly increasing, or a non-empty cell mask does not
+    /// have `(nx − 1)(ny − 1)` entries.
+    fn new(xs: &'a [f64], ys: &'a [f64], cells: &'a [bool], s: &[f64]) -> Option<Self> {
         let ok_axis =
             |v: &[f64]| v.len() >= 2 && v.iter().all(|c| c.is_finite()) && v.windows(2).all(|p| p[0] < p[1]);
         if !ok_axis(xs) || !ok_axis(ys) || s.len() != xs.len() * ys.len() {
             return None;
         }
+        if !cells.is_empty() && cells.len() != (xs.len() - 1) * (ys.len() - 1) {
+            return None;
+        }
         let s = s.iter().map(|&v| if v.is_finite() { v } else { 0.0 }).collect();
-        Some(Field { xs, ys, s })
+        Some(Field { xs, ys, cells, s })
+    }
+
+    /// Whether cell (i, j) is plate.
+    fn on_plate(&self, i: usize, j: usize) -> bool {
+        self.cells.is_empty() || self.cells[j * (self.nx() - 1) + i]
+    }
+
+    /// The plate cells (i, j), row by row, x fastest.
+    fn plate_cells(&self) -> impl Iterator<Item = (usize, usize)> + '_ {
+        (0..self.ny() - 1).flat_map(move |j| (0..self.nx() - 1).map(move |i| (i, j))).filter(|&(i, j)| self.on_plate(i, j))
     }
 
     fn nx(&self) -> usize {
@@ -159,39 +187,51 @@ impl<'a> Field<'a> {
         poly
     }
 
+    /// Every vertex of a plate cell is positive (with no plate cell: false).
     fn all_positive(&self) -> bool {
-        self.s.iter().all(|&v| v > 0.0)
+        if self.cells.is_empty() {
+            return self.s.iter().all(|&v| v > 0.0);
+        }
+        let mut any = false;
+        for (i, j) in self.plate_cells() {
+            any = true;
+            if [(i, j), (i + 1, j), (i, j + 1), (i + 1, j + 1)].iter().any(|&c| !self.inside(c)) {
+                return false;
+            }
+        }
+        any
     }
 
     fn area(&self) -> f64 {
         let mut area = 0.0;
-        for j in 0..self.ny() - 1 {
-            for i in 0..self.nx() - 1 {
-                for p in self.cell_polygons(i, j) {
-                    let pts: Vec<[f64; 2]> = p.iter().map(|&k| self.point(k)).collect();
-                    area += shoelace(&pts);
-                }
+        for (i, j) in self.plate_cells() {
+            for p in self.cell_polygons(i, j) {
+                let pts: Vec<[f64; 2]> = p.iter().map(|&k| self.point(k)).collect();
+                area += shoelace(&pts);
             }
         }
         area
     }
 
+    /// The plate's area: the bounding rectangle without a cell mask, else the sum of the
+    /// plate cells' areas.
     fn plate_area(&self) -> f64 {
-        (self.xs[self.nx() - 1] - self.xs[0]) * (self.ys[self.ny() - 1] - self.ys[0])
+        if self.cells.is_empty() {
+            return (self.xs[self.nx() - 1] - self.xs[0]) * (self.ys[self.ny() - 1] - self.ys[0]);
+        }
+        self.plate_cells().map(|(i, j)| (self.xs[i + 1] - self.xs[i]) * (self.ys[j + 1] - self.ys[j])).sum()
     }
 
     fn loops(&self) -> Vec<Vec<[f64; 2]>> {
-        // Directed edges of all cell polygons; opposite pairs cancel.
+        // Directed edges of all plate cells' polygons; opposite pairs cancel.
         let mut edges: BTreeMap<(Key, Key), usize> = BTreeMap::new();
-        for j in 0..self.ny() - 1 {
-            for i in 0..self.nx() - 1 {
-                for p in self.cell_polygons(i, j) {
-                    for k in 0..p.len() {
-                        let (a, b) = (p[k], p[(k + 1) % p.len()]);
-                        match edges.get_mut(&(b, a)) {
-                            Some(n) if *n > 0 => *n -= 1,
-                            _ => *edges.entry((a, b)).or_insert(0) += 1,
-                        }
+        for (i, j) in self.plate_cells() {
+            for p in self.cell_polygons(i, j) {
+                for k in 0..p.len() {
+                    let (a, b) = (p[k], p[(k + 1) % p.len()]);
+                    match edges.get_mut(&(b, a)) {
+                        Some(n) if *n > 0 => *n -= 1,
+                        _ => *edges.entry((a, b)).or_insert(0) += 1,
                     }
                 }
             }
@@ -304,12 +344,12 @@ pub fn signed_area(poly: &[[f64; 2]]) -> f64 {
     shoelace(poly)
 }
 
-/// Tension area (region `t > 0` of [`tension_indicator`], marching-squares cell polygons) and
-/// tension fraction (area / plate area). `(0, 0)` for a tensionless foundation and for a
-/// malformed grid.
+/// Tension area (region `t > 0` of [`tension_indicator`], marching-squares polygons of the
+/// plate cells) and tension fraction (area / plate area). `(0, 0)` for a tensionless
+/// foundation and for a malformed grid.
 pub fn tension_area(grid: &VertexGrid) -> (f64, f64) {
     let t = tension_indicator(grid);
-    positive_region_area(&grid.xs, &grid.ys, &t)
+    positive_region_area_on(&grid.xs, &grid.ys, &grid.cells, &t)
 }
 
 /// Closed boundary curves of the region `s > 0` of a field on a rectilinear grid
@@ -317,43 +357,90 @@ pub fn tension_area(grid: &VertexGrid) -> (f64, f64) {
 /// positive region, closed along the grid outline where the region reaches it; a field
 /// positive everywhere gives the outline itself. Empty for malformed input. On the
 /// [`contact_indicator`] or [`tension_indicator`] of a grid: the polygons that fill the contact
-/// or tension region of a map (non-zero or even-odd rule).
+/// or tension region of a map (non-zero or even-odd rule). Every cell counts as plate: for a
+/// grid with a cell mask see [`positive_region_boundary_on`].
 pub fn positive_region_boundary(xs: &[f64], ys: &[f64], s: &[f64]) -> Vec<Vec<[f64; 2]>> {
-    match Field::new(xs, ys, s) {
+    positive_region_boundary_on(xs, ys, &[], s)
+}
+
+/// [`positive_region_boundary`] over the plate cells only (`cells` row-major, x fastest,
+/// `(nx − 1)(ny − 1)` entries; empty: every cell, as [`VertexGrid::cells`]): the region is
+/// clipped to the plate, and where it reaches the plate's edge — its outline or an opening's
+/// edge — the curve closes along that edge. A field positive on every plate cell gives the
+/// boundary of the plate cells ([`plate_boundary`]). Vertices of no plate cell are never read.
+/// Empty for malformed input (a mask of another length included).
+pub fn positive_region_boundary_on(xs: &[f64], ys: &[f64], cells: &[bool], s: &[f64]) -> Vec<Vec<[f64; 2]>> {
+    match Field::new(xs, ys, cells, s) {
         Some(f) => f.loops(),
         None => Vec::new(),
     }
 }
 
 /// Area of the region `s > 0` (marching-squares cell polygons) and its fraction of the grid's
-/// bounding rectangle. `(0, 0)` for malformed input.
+/// bounding rectangle. `(0, 0)` for malformed input. For a grid with a cell mask see
+/// [`positive_region_area_on`].
 pub fn positive_region_area(xs: &[f64], ys: &[f64], s: &[f64]) -> (f64, f64) {
-    match Field::new(xs, ys, s) {
+    positive_region_area_on(xs, ys, &[], s)
+}
+
+/// [`positive_region_area`] over the plate cells only (`cells` as in
+/// [`positive_region_boundary_on`]), and its fraction of the plate cells' area (the bounding
+/// rectangle's when `cells` is empty). `(0, 0)` for malformed input and for a mask without a
+/// plate cell.
+pub fn positive_region_area_on(xs: &[f64], ys: &[f64], cells: &[bool], s: &[f64]) -> (f64, f64) {
+    match Field::new(xs, ys, cells, s) {
         Some(f) => {
-            let a = f.area();
-            (a, a / f.plate_area())
+            let (a, plate) = (f.area(), f.plate_area());
+            if plate > 0.0 {
+                (a, a / plate)
+            } else {
+                (0.0, 0.0)
+            }
         }
         None => (0.0, 0.0),
     }
 }
 
+/// The area of the plate of a vertex grid: the sum of its plate cells' areas (the bounding
+/// rectangle's without a cell mask). 0 for a malformed grid.
+pub fn plate_area(grid: &VertexGrid) -> f64 {
+    match Field::new(&grid.xs, &grid.ys, &grid.cells, &vec![0.0; grid.len()]) {
+        Some(f) => f.plate_area(),
+        None => 0.0,
+    }
+}
+
+/// The boundary of the plate cells of a vertex grid, closed polylines (first point == last
+/// point): the outline counter-clockwise, each opening clockwise (the plate on the left, as
+/// every curve of this module), collinear points dropped. Without a cell mask: the grid's
+/// bounding rectangle. Empty for a malformed grid. What the maps draw as the plate's edge.
+pub fn plate_boundary(grid: &VertexGrid) -> Vec<Vec<[f64; 2]>> {
+    if grid.xs.len() < 2 || grid.ys.len() < 2 {
+        return Vec::new();
+    }
+    positive_region_boundary_on(&grid.xs, &grid.ys, &grid.cells, &vec![1.0; grid.len()])
+}
+
 /// Closed polylines separating contact from lift-off on the full plate, counter-clockwise around
-/// contact (clockwise around lifted holes), first point == last point. Empty when the whole
-/// plate is in contact, when nothing is, and for a malformed grid. See the module docs.
+/// contact (clockwise around lifted holes), first point == last point; where contact reaches
+/// the plate's edge (its outline or an opening's edge) they close along it. Empty when the
+/// whole plate is in contact, when nothing is, and for a malformed grid. Only the plate cells
+/// ([`VertexGrid::cells`]) are read. See the module docs.
 pub fn contact_boundary(grid: &VertexGrid) -> Vec<Vec<[f64; 2]>> {
     let s = contact_indicator(grid);
-    match Field::new(&grid.xs, &grid.ys, &s) {
+    match Field::new(&grid.xs, &grid.ys, &grid.cells, &s) {
         Some(f) if !f.all_positive() => f.loops(),
         _ => Vec::new(),
     }
 }
 
-/// Contact area (region `s > 0`, marching-squares cell polygons) and contact fraction
-/// (area / plate area), consistent with [`contact_boundary`]: the signed areas of the curves
-/// add up to the area (the all-contact case gives the full plate area and fraction 1).
+/// Contact area (region `s > 0`, marching-squares polygons of the plate cells) and contact
+/// fraction (area / plate area, the plate cells' area), consistent with [`contact_boundary`]:
+/// the signed areas of the curves add up to the area (the all-contact case gives the full
+/// plate area and fraction 1).
 pub fn contact_area(grid: &VertexGrid) -> (f64, f64) {
     let s = contact_indicator(grid);
-    positive_region_area(&grid.xs, &grid.ys, &s)
+    positive_region_area_on(&grid.xs, &grid.ys, &grid.cells, &s)
 }
 
 #[cfg(test)]
@@ -631,6 +718,189 @@ mod tests {
                     assert!(p[1] >= ys[0] && p[1] <= ys[ny - 1]);
                 }
             }
+        }
+    }
+
+    /// The L of 12 × 12 without the quadrant x > 6, y > 6, on the unit grid.
+    fn l_mask(xs: &[f64], ys: &[f64]) -> Vec<bool> {
+        let mut cells = Vec::new();
+        for j in 0..ys.len() - 1 {
+            for i in 0..xs.len() - 1 {
+                cells.push(!(xs[i] >= 6.0 && ys[j] >= 6.0));
+            }
+        }
+        cells
+    }
+
+    /// Points of a closed loop (without the closing repeat) as a set, rotated to start at the
+    /// smallest point, for comparing polygons.
+    fn canonical(l: &[[f64; 2]]) -> Vec<[f64; 2]> {
+        let mut p = l[..l.len() - 1].to_vec();
+        let k = (0..p.len()).min_by(|&a, &b| p[a].partial_cmp(&p[b]).unwrap()).unwrap();
+        p.rotate_left(k);
+        p
+    }
+
+    // Goal: on an L-shaped mask a half-plane contact field gives the exact clipped area, the
+    // fraction of the plate cells' area (not the bounding box), one counter-clockwise curve
+    // closed along the L's outline, and the values of vertices of no plate cell are never read.
+    #[test]
+    fn l_shaped_mask_half_plane_is_exact() {
+        let xs = linspace(0.0, 12.0, 13);
+        let cells = l_mask(&xs, &xs);
+        let mut g = winkler_grid(&xs, &xs, 1.0, |x, _| 7.5 - x);
+        g.cells = cells.clone();
+        // garbage at the vertices of no plate cell: in contact if anyone read them
+        for j in 7..13 {
+            for i in 7..13 {
+                assert!(!g.vertex_on_plate(i, j));
+                let k = g.index(i, j);
+                (g.w[k], g.reaction[k], g.gap[k]) = (100.0, 100.0, 0.0);
+            }
+        }
+        assert!(g.vertex_on_plate(6, 12) && g.vertex_on_plate(12, 6));
+        assert_eq!(plate_area(&g), 108.0);
+        let (area, frac) = contact_area(&g);
+        // x < 7.5: 7.5 × 6 below y = 6, 6 × 6 above it
+        assert!((area - 81.0).abs() < 1e-12, "{area}");
+        assert!((frac - 0.75).abs() < 1e-12, "{frac}");
+        let loops = contact_boundary(&g);
+        assert_eq!(loops.len(), 1);
+        assert_closed(&loops);
+        assert!((signed_area(&loops[0]) - 81.0).abs() < 1e-12);
+        let expect = [[0.0, 0.0], [7.5, 0.0], [7.5, 6.0], [6.0, 6.0], [6.0, 12.0], [0.0, 12.0]];
+        let got = canonical(&loops[0]);
+        assert_eq!(got.len(), expect.len(), "{got:?}");
+        for (a, b) in got.iter().zip(&expect) {
+            assert!((a[0] - b[0]).abs() < 1e-12 && (a[1] - b[1]).abs() < 1e-12, "{got:?}");
+        }
+        // the same field without the mask: the bounding box's half plane, garbage included
+        let s = contact_indicator(&g);
+        let (a_full, _) = positive_region_area(&xs, &xs, &s);
+        assert!(a_full > 90.0);
+        // the plate's own boundary: the L, counter-clockwise
+        let b = plate_boundary(&g);
+        assert_eq!(b.len(), 1);
+        assert_eq!(b[0].len(), 7);
+        assert!((signed_area(&b[0]) - 108.0).abs() < 1e-12);
+    }
+
+    // Goal: a square with an opening, all in contact: area = plate area (square minus opening),
+    // fraction 1, no contact boundary (the module's convention), and the fill region is the
+    // outline counter-clockwise plus the opening clockwise; on a non-uniform grid, with a
+    // vertex inside the opening that would be lifted if it were read.
+    #[test]
+    fn square_with_opening_all_in_contact() {
+        let xs = [0.0, 1.0, 1.5, 2.5, 3.0, 4.0];
+        let ys = [0.0, 0.7, 1.5, 2.5, 3.2, 4.0];
+        // the opening [1, 2.5] × [0.7, 2.5]: cells i ∈ {1, 2}, j ∈ {1, 2}
+        let mut cells = vec![true; 25];
+        for (i, j) in [(1, 1), (2, 1), (1, 2), (2, 2)] {
+            cells[j * 5 + i] = false;
+        }
+        let mut g = winkler_grid(&xs, &ys, 2.0, |x, y| 1.0 + 0.01 * x + 0.02 * y);
+        g.cells = cells.clone();
+        assert!(!g.vertex_on_plate(2, 2));
+        let k = g.index(2, 2);
+        (g.w[k], g.reaction[k], g.gap[k]) = (-5.0, 0.0, 5.0);
+        let hole = 1.5 * 1.8;
+        assert!((plate_area(&g) - (16.0 - hole)).abs() < 1e-12);
+        let (area, frac) = contact_area(&g);
+        assert!((area - (16.0 - hole)).abs() < 1e-12, "{area}");
+        assert!((frac - 1.0).abs() < 1e-12);
+        assert!(contact_boundary(&g).is_empty(), "all in contact: no curve separates contact from lift-off");
+        let fill = positive_region_boundary_on(&xs, &ys, &cells, &contact_indicator(&g));
+        assert_eq!(fill.len(), 2);
+        assert_closed(&fill);
+        let mut areas: Vec<f64> = fill.iter().map(|l| signed_area(l)).collect();
+        areas.sort_by(f64::total_cmp);
+        assert!((areas[0] + hole).abs() < 1e-12, "opening clockwise: {areas:?}");
+        assert!((areas[1] - 16.0).abs() < 1e-12, "outline counter-clockwise: {areas:?}");
+        assert!(fill.iter().all(|l| l.len() == 5), "two rectangles: {fill:?}");
+        assert_eq!(plate_boundary(&g), fill);
+        assert!((total_signed(&fill) - area).abs() < 1e-12);
+    }
+
+    // Goal: a contact region reaching an opening closes along the opening's edge.
+    #[test]
+    fn contact_closes_along_an_opening() {
+        let xs = [0.0, 1.0, 1.5, 2.5, 3.0, 4.0];
+        let ys = [0.0, 0.7, 1.5, 2.5, 3.2, 4.0];
+        let mut cells = vec![true; 25];
+        for (i, j) in [(1, 1), (2, 1), (1, 2), (2, 2)] {
+            cells[j * 5 + i] = false;
+        }
+        let mut g = winkler_grid(&xs, &ys, 2.0, |x, _| x - 2.0);
+        g.cells = cells;
+        let k = g.index(2, 2);
+        (g.w[k], g.reaction[k], g.gap[k]) = (7.0, 14.0, 0.0);
+        let (area, frac) = contact_area(&g);
+        // x > 2 minus the opening's part (2, 2.5] × [0.7, 2.5]
+        let exact = 8.0 - 0.5 * 1.8;
+        assert!((area - exact).abs() < 1e-12, "{area}");
+        assert!((frac - exact / (16.0 - 2.7)).abs() < 1e-12);
+        let loops = contact_boundary(&g);
+        assert_eq!(loops.len(), 1);
+        assert_closed(&loops);
+        assert!((signed_area(&loops[0]) - exact).abs() < 1e-12);
+        let expect = [[2.0, 0.0], [4.0, 0.0], [4.0, 4.0], [2.0, 4.0], [2.0, 2.5], [2.5, 2.5], [2.5, 0.7], [2.0, 0.7]];
+        let got = canonical(&loops[0]);
+        assert_eq!(got.len(), expect.len(), "{got:?}");
+        for (a, b) in got.iter().zip(&expect) {
+            assert!((a[0] - b[0]).abs() < 1e-12 && (a[1] - b[1]).abs() < 1e-12, "{got:?}");
+        }
+        // a point on the opening's edge, and one just inside the opening, read the plate side
+        let s = contact_indicator(&g);
+        let at = |x, y| crate::post::contact::indicator_at(&g, &s, x, y);
+        assert!((at(2.5, 2.0) - 0.5).abs() < 1e-12);
+        assert!((at(2.4, 2.0) - 0.5).abs() < 1e-12, "clamped onto the nearest plate cell");
+        assert!((at(1.0, 2.0) + 1.0).abs() < 1e-12);
+    }
+
+    // Goal: the tension area of a bilateral grid is clipped to the plate cells too.
+    #[test]
+    fn tension_area_on_a_mask() {
+        let xs = linspace(0.0, 12.0, 13);
+        let mut g = winkler_grid(&xs, &xs, 1.0, |x, _| 7.5 - x);
+        g.cells = l_mask(&xs, &xs);
+        g.bilateral = true;
+        g.winkler = true;
+        let (area, frac) = tension_area(&g);
+        // x > 7.5, only below y = 6
+        assert!((area - 4.5 * 6.0).abs() < 1e-12, "{area}");
+        assert!((frac - 27.0 / 108.0).abs() < 1e-12);
+    }
+
+    // Goal: ragged masks give closed curves whose signed areas add up to the area, inside the
+    // plate; an all-plate mask gives what no mask gives; a mask of the wrong length nothing.
+    #[test]
+    fn ragged_masks_give_closed_curves_matching_the_area() {
+        let mut rng = Lcg(7);
+        for case in 0..200 {
+            let nx = 2 + (rng.next() * 9.0) as usize;
+            let ny = 2 + (rng.next() * 9.0) as usize;
+            let mut xs = vec![0.0];
+            for _ in 1..nx {
+                xs.push(xs.last().unwrap() + 0.1 + rng.next());
+            }
+            let mut ys = vec![-1.0];
+            for _ in 1..ny {
+                ys.push(ys.last().unwrap() + 0.1 + rng.next());
+            }
+            let s: Vec<f64> = (0..nx * ny).map(|_| rng.next() - 0.3).collect();
+            let cells: Vec<bool> = (0..(nx - 1) * (ny - 1)).map(|_| rng.next() < 0.7).collect();
+            let loops = positive_region_boundary_on(&xs, &ys, &cells, &s);
+            assert_closed(&loops);
+            let (area, frac) = positive_region_area_on(&xs, &ys, &cells, &s);
+            assert!((0.0..=1.0 + 1e-12).contains(&frac), "case {case}: {frac}");
+            let sum = total_signed(&loops);
+            assert!((sum - area).abs() < 1e-9 * (1.0 + area), "case {case}: loops {sum} vs area {area}");
+            let all = vec![true; cells.len()];
+            assert_eq!(positive_region_boundary_on(&xs, &ys, &all, &s), positive_region_boundary(&xs, &ys, &s));
+            assert_eq!(positive_region_area_on(&xs, &ys, &all, &s).0, positive_region_area(&xs, &ys, &s).0);
+            let longer = [cells.clone(), vec![true]].concat();
+            assert!(positive_region_boundary_on(&xs, &ys, &longer, &s).is_empty());
+            assert_eq!(positive_region_area_on(&xs, &ys, &longer, &s), (0.0, 0.0));
         }
     }
 
