@@ -295,6 +295,10 @@ pub struct Summary {
     pub tension_area: f64,
     /// extension: tension area / plate area
     pub tension_fraction: f64,
+    /// the plate's area: the outline's minus the openings' (the sum of the model's element
+    /// areas, times the mirror copies of a symmetric model); the denominator of
+    /// `contact_fraction` and `tension_fraction`
+    pub plate_area: f64,
 }
 
 /// Every field at one point.
@@ -492,6 +496,10 @@ impl VertexGrid {
                 return Err(format!("vertex grid: {name} must be finite and strictly increasing"));
             }
         }
+        let cells = (self.nx() - 1) * (self.ny() - 1);
+        if !self.cells.is_empty() && self.cells.len() != cells {
+            return Err(format!("vertex grid: cells has {} entries, expected {cells}", self.cells.len()));
+        }
         let n = self.len();
         let lens = [
             ("w", self.w.len()),
@@ -541,9 +549,13 @@ pub struct RunResult {
     /// the vertex grid holds every node (Kirchhoff) (not part of the JSON)
     #[serde(skip)]
     pub node_grid: VertexGrid,
-    /// plate size `(lx, ly)`, for plots (not part of the JSON)
+    /// plate size `(lx, ly)`, for plots (not part of the JSON): the bounding box of an outline
     #[serde(skip)]
     pub plate: (f64, f64),
+    /// the lower-left corner `(x0, y0)` of the plate's bounding box, for plots: `(−lx/2, −ly/2)`
+    /// for an lx × ly scene, the outline's smallest x and y otherwise (not part of the JSON)
+    #[serde(skip)]
+    pub plate_origin: [f64; 2],
     /// positions of the point loads, for plots (not part of the JSON)
     #[serde(skip)]
     pub load_points: Vec<[f64; 2]>,

@@ -97,7 +97,7 @@ pub(super) fn result_rule(p: &[Seg], u: &(usize, Vec<String>)) -> Rule {
             "max_deflection" | "min_deflection" => rel("deflection"),
             "max_reaction" | "min_reaction" => rel("reaction"),
             "total_load" | "total_reaction" | "support_reaction" => rel("force"),
-            "contact_area" | "tension_area" => rel("area"),
+            "contact_area" | "tension_area" | "plate_area" => rel("area"),
             "contact_fraction" | "tension_fraction" => rel("fraction"),
             "contact_boundary" => rel("coordinate"),
             _ => Rule::Exact,

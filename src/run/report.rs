@@ -51,8 +51,12 @@ pub fn report_with(scene: &Scene, a: &Analysis, node_grid: bool) -> RunResult {
     let copies = a.model.mirror.copies();
     let total_reaction: f64 =
         a.fields.r.iter().zip(&a.system.weights).map(|(r, w)| r * w).sum::<f64>() * copies;
-    let max_w = grid.w.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-    let min_w = grid.w.iter().copied().fold(f64::INFINITY, f64::min);
+    // the extremes over the plate's vertices (those of no plate cell carry a meaningless 0)
+    let on_plate = |k: &usize| grid.vertex_on_plate(k % grid.nx(), k / grid.nx());
+    let plate_w = || (0..grid.len()).filter(on_plate).map(|k| grid.w[k]);
+    let max_w = plate_w().fold(f64::NEG_INFINITY, f64::max);
+    let min_w = plate_w().fold(f64::INFINITY, f64::min);
+    let plate_area: f64 = a.model.elements.iter().map(|e| e.rect.hx * e.rect.hy).sum::<f64>() * copies;
     let (contact_area, contact_fraction, contact_boundary) = if a.model.contact_nodes.is_empty() {
         (0.0, 0.0, Vec::new())
     } else {
@@ -189,12 +193,17 @@ pub fn report_with(scene: &Scene, a: &Analysis, node_grid: bool) -> RunResult {
             min_reaction,
             tension_area,
             tension_fraction,
+            plate_area,
         },
         probes,
         profiles,
         grid,
         node_grid,
         plate: (scene.plate.lx, scene.plate.ly),
+        plate_origin: {
+            let b = scene.plate.polygon().map_or([0.0; 4], |p| p.bbox());
+            [b[0], b[2]]
+        },
         load_points,
         applied: crate::result::Applied::from_scene(scene),
         units: scene.units.clone(),
