@@ -19,6 +19,13 @@
 //! (a ready-warped copy; `w` is along +z, toward the foundation, so flip the camera or use a
 //! negative factor to see "down" as down, or set [`VtkOptions::z_up`]).
 //!
+//! **A plate that is not its bounding box** (an L-shaped outline, openings: the grid has a cell
+//! mask, [`VertexGrid::cells`]) is written as an `UNSTRUCTURED_GRID` instead: the points are the
+//! vertices of plate cells only (x fastest, the vertices of no plate cell skipped), and one
+//! `VTK_QUAD` (type 9) per plate cell, corners counter-clockwise — no cell inside an opening or
+//! outside the outline. `POINT_DATA` is the same, on those points. A grid without a mask (every
+//! rectangle) is written exactly as before.
+//!
 //! The grid written by `run --out` holds every node of the mesh: for Kirchhoff elements the
 //! element vertices, for Mindlin Q8 elements the grid twice as fine (`RunResult::node_grid`,
 //! `post::Solved::node_grid`) — vertices, mid-side nodes (where `w` is the nodal value) and the
@@ -60,20 +67,54 @@ pub fn to_vtk(grid: &VertexGrid, title: &str, opts: VtkOptions) -> Result<String
     let _ = writeln!(s, "# vtk DataFile Version 3.0");
     let _ = writeln!(s, "{title}");
     let _ = writeln!(s, "ASCII");
-    let _ = writeln!(s, "DATASET STRUCTURED_GRID");
-    let _ = writeln!(s, "DIMENSIONS {} {} 1", grid.nx(), grid.ny());
-    let _ = writeln!(s, "POINTS {n} double");
+    // the points written: every vertex, or those of plate cells (then an unstructured grid)
+    let shaped = !grid.cells.is_empty();
+    let kept: Vec<usize> = if shaped {
+        (0..n).filter(|&k| grid.vertex_on_plate(k % grid.nx(), k / grid.nx())).collect()
+    } else {
+        (0..n).collect()
+    };
+    let np = kept.len();
+    if shaped {
+        let _ = writeln!(s, "DATASET UNSTRUCTURED_GRID");
+    } else {
+        let _ = writeln!(s, "DATASET STRUCTURED_GRID");
+        let _ = writeln!(s, "DIMENSIONS {} {} 1", grid.nx(), grid.ny());
+    }
+    let _ = writeln!(s, "POINTS {np} double");
     let up = if opts.z_up { -1.0 } else { 1.0 };
-    for j in 0..grid.ny() {
-        for i in 0..grid.nx() {
-            let z = match opts.warp {
-                Some(f) => f * grid.w[grid.index(i, j)] * up,
-                None => 0.0,
-            };
-            let _ = writeln!(s, "{} {} {}", num(grid.xs[i]), num(grid.ys[j]), num(z));
+    for &k in &kept {
+        let (i, j) = (k % grid.nx(), k / grid.nx());
+        let z = match opts.warp {
+            Some(f) => f * grid.w[k] * up,
+            None => 0.0,
+        };
+        let _ = writeln!(s, "{} {} {}", num(grid.xs[i]), num(grid.ys[j]), num(z));
+    }
+    if shaped {
+        // the point number of each grid vertex written
+        let mut id = vec![usize::MAX; n];
+        for (p, &k) in kept.iter().enumerate() {
+            id[k] = p;
+        }
+        let quads: Vec<[usize; 4]> = (0..grid.ny() - 1)
+            .flat_map(|j| (0..grid.nx() - 1).map(move |i| (i, j)))
+            .filter(|&(i, j)| grid.cell_on_plate(i, j))
+            .map(|(i, j)| {
+                [grid.index(i, j), grid.index(i + 1, j), grid.index(i + 1, j + 1), grid.index(i, j + 1)].map(|k| id[k])
+            })
+            .collect();
+        let _ = writeln!(s, "CELLS {} {}", quads.len(), 5 * quads.len());
+        for q in &quads {
+            let _ = writeln!(s, "4 {} {} {} {}", q[0], q[1], q[2], q[3]);
+        }
+        let _ = writeln!(s, "CELL_TYPES {}", quads.len());
+        for _ in &quads {
+            let _ = writeln!(s, "{VTK_QUAD}");
         }
     }
-    let _ = writeln!(s, "POINT_DATA {n}");
+    let _ = writeln!(s, "POINT_DATA {np}");
+    let pick = |v: &[f64]| -> Vec<f64> { kept.iter().map(|&k| v[k]).collect() };
     let contact: Vec<f64> = grid.in_contact.iter().map(|&c| if c { 1.0 } else { 0.0 }).collect();
     let indicator = contact_indicator(grid);
     let t_indicator = tension_indicator(grid);
@@ -93,14 +134,17 @@ pub fn to_vtk(grid: &VertexGrid, title: &str, opts: VtkOptions) -> Result<String
     for (name, values) in scalars {
         let _ = writeln!(s, "SCALARS {name} double 1");
         let _ = writeln!(s, "LOOKUP_TABLE default");
-        write_rows(&mut s, values);
+        write_rows(&mut s, &pick(values));
     }
     let _ = writeln!(s, "VECTORS displacement double");
-    for &w in &grid.w {
-        let _ = writeln!(s, "0 0 {}", num(w * up));
+    for &k in &kept {
+        let _ = writeln!(s, "0 0 {}", num(grid.w[k] * up));
     }
     Ok(s)
 }
+
+/// The VTK cell type of a (linear) quadrilateral.
+const VTK_QUAD: u8 = 9;
 
 /// Values, nine to a line.
 pub(crate) fn write_rows(s: &mut String, values: &[f64]) {
@@ -134,10 +178,13 @@ mod tests {
     use super::*;
     use crate::report::sample::synthetic_result;
 
-    /// A minimal reader for what [`to_vtk`] writes: header, dimensions, points and arrays.
+    /// A minimal reader for what [`to_vtk`] writes: header, dimensions (structured) or cells
+    /// (unstructured), points and arrays.
     struct Parsed {
         dims: [usize; 3],
         points: Vec<[f64; 3]>,
+        cells: Vec<Vec<usize>>,
+        cell_types: Vec<u8>,
         scalars: Vec<(String, Vec<f64>)>,
         vectors: Vec<(String, Vec<[f64; 3]>)>,
     }
@@ -147,12 +194,20 @@ mod tests {
         assert_eq!(lines.next(), Some("# vtk DataFile Version 3.0"));
         let _title = lines.next().unwrap();
         assert_eq!(lines.next(), Some("ASCII"));
-        assert_eq!(lines.next(), Some("DATASET STRUCTURED_GRID"));
+        let dataset = lines.next().unwrap();
+        let structured = match dataset {
+            "DATASET STRUCTURED_GRID" => true,
+            "DATASET UNSTRUCTURED_GRID" => false,
+            other => panic!("dataset {other}"),
+        };
         let toks: Vec<&str> = lines.flat_map(|l| l.split_whitespace()).collect();
         let mut t = toks.into_iter();
         let mut next = || t.next().expect("unexpected end of file");
-        assert_eq!(next(), "DIMENSIONS");
-        let dims = [(); 3].map(|_| next().parse::<usize>().unwrap());
+        let mut dims = [0; 3];
+        if structured {
+            assert_eq!(next(), "DIMENSIONS");
+            dims = [(); 3].map(|_| next().parse::<usize>().unwrap());
+        }
         assert_eq!(next(), "POINTS");
         let np: usize = next().parse().unwrap();
         assert_eq!(next(), "double");
@@ -160,6 +215,24 @@ mod tests {
         let mut points = Vec::new();
         for _ in 0..np {
             points.push([f(next()), f(next()), f(next())]);
+        }
+        let (mut cells, mut cell_types) = (Vec::new(), Vec::new());
+        if !structured {
+            assert_eq!(next(), "CELLS");
+            let nc: usize = next().parse().unwrap();
+            let size: usize = next().parse().unwrap();
+            let mut read = 0;
+            for _ in 0..nc {
+                let k: usize = next().parse().unwrap();
+                let c: Vec<usize> = (0..k).map(|_| next().parse().unwrap()).collect();
+                assert!(c.iter().all(|&p| p < np), "a cell's point out of range");
+                read += k + 1;
+                cells.push(c);
+            }
+            assert_eq!(read, size, "CELLS size");
+            assert_eq!(next(), "CELL_TYPES");
+            assert_eq!(next().parse::<usize>().unwrap(), nc);
+            cell_types = (0..nc).map(|_| next().parse().unwrap()).collect();
         }
         assert_eq!(next(), "POINT_DATA");
         let nd: usize = next().parse().unwrap();
@@ -183,7 +256,59 @@ mod tests {
                 break;
             }
         }
-        Parsed { dims, points, scalars, vectors }
+        if !vectors.is_empty() {
+            assert_eq!(next(), "END", "nothing after the last array");
+        }
+        Parsed { dims, points, cells, cell_types, scalars, vectors }
+    }
+
+    // Goal: a grid with a cell mask (an opening) is an unstructured grid of one quad per plate
+    // cell, on the vertices of plate cells only, every array one value per point; the same grid
+    // without the mask stays the structured grid.
+    #[test]
+    fn shaped_grid_writes_plate_cells_only() {
+        let r = synthetic_result();
+        let mut g = r.grid.clone();
+        let (cx, cy) = (g.nx() - 1, g.ny() - 1);
+        // an opening of 3 × 2 cells (one vertex inside it) and a notch at the corner cell
+        let mut cells = vec![true; cx * cy];
+        for (i, j) in [(5, 5), (6, 5), (7, 5), (5, 6), (6, 6), (7, 6), (0, 0)] {
+            cells[j * cx + i] = false;
+        }
+        g.cells = cells;
+        let text = to_vtk(&g, "opening", VtkOptions::default()).unwrap();
+        let p = parse(&format!("{text} END"));
+        assert_eq!(p.cells.len(), cx * cy - 7);
+        assert!(p.cell_types.iter().all(|&t| t == 9));
+        // points: all but the corner vertex (0, 0) and the two inside the opening
+        assert_eq!(p.points.len(), g.len() - 3);
+        assert!(!p.points.iter().any(|q| q[0] == g.xs[6] && q[1] == g.ys[6]));
+        assert!(!p.points.iter().any(|q| q[0] == g.xs[0] && q[1] == g.ys[0]));
+        for (_, v) in &p.scalars {
+            assert_eq!(v.len(), p.points.len());
+        }
+        // every quad is a plate cell, counter-clockwise, of its own point coordinates
+        for c in &p.cells {
+            let q: Vec<[f64; 3]> = c.iter().map(|&k| p.points[k]).collect();
+            assert!(q[0][1] == q[1][1] && q[1][0] == q[2][0] && q[2][1] == q[3][1] && q[3][0] == q[0][0]);
+            assert!(q[1][0] > q[0][0] && q[2][1] > q[1][1]);
+            let i = g.xs.iter().position(|&x| x == q[0][0]).unwrap();
+            let j = g.ys.iter().position(|&y| y == q[0][1]).unwrap();
+            assert!(g.cell_on_plate(i, j));
+        }
+        // the values travel with their points
+        let w = &p.scalars[0].1;
+        let k = g.index(3, 4);
+        let at = p.points.iter().position(|q| q[0] == g.xs[3] && q[1] == g.ys[4]).unwrap();
+        assert_eq!(w[at], g.w[k]);
+        assert_eq!(p.vectors[0].1[at], [0.0, 0.0, g.w[k]]);
+        // no mask: the structured grid, unchanged
+        assert_eq!(to_vtk(&r.grid, "t", VtkOptions::default()), {
+            let mut h = g.clone();
+            h.cells.clear();
+            to_vtk(&h, "t", VtkOptions::default())
+        });
+        assert!(to_vtk(&r.grid, "t", VtkOptions::default()).unwrap().contains("STRUCTURED_GRID\nDIMENSIONS"));
     }
 
     #[test]

@@ -10,21 +10,24 @@ pub(super) const TENSION_FILL: &str = "#fdae61";
 pub(super) const TENSION_EDGE: &str = "#d95f02";
 pub(super) const LOAD: &str = "#d62728";
 
-/// Plan-view frame of a plate drawing: maps plate coordinates into a pixel rectangle.
+/// Plan-view frame of a plate drawing: maps plate coordinates into a pixel rectangle (the
+/// plate's bounding box).
 pub(super) struct Plan {
     pub(super) r: Rect,
-    pub(super) hx: f64,
-    pub(super) hy: f64,
+    /// the bounding box's smallest x
+    pub(super) x0: f64,
+    /// the bounding box's largest y
+    pub(super) y1: f64,
     pub(super) k: f64,
 }
 
 impl Plan {
     pub(super) fn x(&self, x: f64) -> f64 {
-        self.r.x + (x + self.hx) * self.k
+        self.r.x + (x - self.x0) * self.k
     }
 
     pub(super) fn y(&self, y: f64) -> f64 {
-        self.r.y + (self.hy - y) * self.k
+        self.r.y + (self.y1 - y) * self.k
     }
 
     pub(super) fn path(&self, loops: &[Vec<[f64; 2]>]) -> String {
@@ -43,6 +46,57 @@ impl Plan {
     }
 }
 
+/// The plate in plan: its bounding box and, when the plate is not that box (an outline that is
+/// not a rectangle, openings), its edge — the boundary of the grid's plate cells
+/// ([`crate::post::contour::plate_boundary`]: the outline counter-clockwise, the openings
+/// clockwise). Every plan map takes its plate from here.
+pub(super) struct Shape {
+    /// the bounding box's lower-left corner
+    pub(super) origin: [f64; 2],
+    /// the bounding box's size
+    pub(super) size: (f64, f64),
+    /// the plate's edge; empty: the plate is its bounding box
+    pub(super) edge: Vec<Vec<[f64; 2]>>,
+}
+
+impl Shape {
+    /// A rectangular plate `lx × ly` centred on the origin (`(1, 1)` for sizes that are not
+    /// positive and finite).
+    pub(super) fn centred(plate: (f64, f64)) -> Shape {
+        let valid = |v: f64| v.is_finite() && v > 0.0;
+        let lx = if valid(plate.0) { plate.0 } else { 1.0 };
+        let ly = if valid(plate.1) { plate.1 } else { 1.0 };
+        Shape { origin: [-lx / 2.0, -ly / 2.0], size: (lx, ly), edge: Vec::new() }
+    }
+
+    /// The plate of a run: `r.plate` at `r.plate_origin`, or the grid's extent when `r.plate` is
+    /// not set; the edge from the grid's cell mask ([`VertexGrid::cells`]).
+    pub(super) fn of(r: &RunResult) -> Shape {
+        let valid = |v: f64| v.is_finite() && v > 0.0;
+        let g = &r.grid;
+        let grid_ok = g.check().is_ok();
+        let mut shape = if valid(r.plate.0) && valid(r.plate.1) {
+            let o = r.plate_origin;
+            let origin = if o[0].is_finite() && o[1].is_finite() { o } else { [-r.plate.0 / 2.0, -r.plate.1 / 2.0] };
+            Shape { origin, size: r.plate, edge: Vec::new() }
+        } else if grid_ok {
+            let size = (g.xs[g.nx() - 1] - g.xs[0], g.ys[g.ny() - 1] - g.ys[0]);
+            Shape { origin: [g.xs[0], g.ys[0]], size, edge: Vec::new() }
+        } else {
+            Shape::centred((1.0, 1.0))
+        };
+        if grid_ok && !g.cells.is_empty() {
+            shape.edge = plate_boundary(g);
+        }
+        shape
+    }
+
+    /// The plate is its bounding box.
+    pub(super) fn is_box(&self) -> bool {
+        self.edge.is_empty()
+    }
+}
+
 /// The common part of the plan-view figures: heading, plate to scale with ticks and axis labels,
 /// and room for a side block of size `side` (legend, notes) to the right of the plate, or below
 /// it for plates more than twice as long as wide. Returns the document so far, the plan mapping
@@ -50,13 +104,12 @@ impl Plan {
 pub(super) fn plan_frame(
     title: &str,
     subtitle: &str,
-    plate: (f64, f64),
+    shape: &Shape,
     side: (f64, f64),
     units: &crate::scene::Units,
 ) -> (String, Plan, (f64, f64)) {
-    let valid = |v: f64| v.is_finite() && v > 0.0;
-    let lx = if valid(plate.0) { plate.0 } else { 1.0 };
-    let ly = if valid(plate.1) { plate.1 } else { 1.0 };
+    let (lx, ly) = shape.size;
+    let [x0, y0] = shape.origin;
     // elongated plates get the width, with the legend below them
     let below = lx / ly > 2.0;
     let (maxw, maxh) = if below { (700.0, 440.0) } else { (520.0, 440.0) };
@@ -67,12 +120,12 @@ pub(super) fn plan_frame(
     let target = ((long / 55.0) as usize).clamp(2, 12);
     let step_axis = resolve_linear(&Axis::linear("").range(-lx.max(ly) / 2.0, lx.max(ly) / 2.0), &[], target);
     let step = step_axis.ticks.windows(2).map(|w| w[1].0 - w[0].0).next().unwrap_or(1.0);
-    let ticks_for = |h: f64, label: &str| {
-        let n = ((2.0 * h) / step).round().max(1.0) as usize;
-        resolve_linear(&Axis::linear(label).range(-h, h), &[], n.max(1))
+    let ticks_for = |lo: f64, len: f64, label: &str| {
+        let n = (len / step).round().max(1.0) as usize;
+        resolve_linear(&Axis::linear(label).range(lo, lo + len), &[], n.max(1))
     };
-    let mut xr = ticks_for(lx / 2.0, &units.label("x", "length"));
-    let mut yr = ticks_for(ly / 2.0, &units.label("y", "length"));
+    let mut xr = ticks_for(x0, lx, &units.label("x", "length"));
+    let mut yr = ticks_for(y0, ly, &units.label("y", "length"));
     for r in [&mut xr, &mut yr] {
         if r.ticks.len() < 2 {
             *r = resolve_linear(&Axis::linear(&r.label).range(r.lo, r.hi), &[], 2);
@@ -91,7 +144,7 @@ pub(super) fn plan_frame(
     svg_open(&mut s, width, height);
     let _ = writeln!(s, "<title>{}</title>", esc(title));
     heading.draw(&mut s, width / 2.0);
-    let plan = Plan { r: Rect { x: left, y: top, w: pw, h: ph }, hx: lx / 2.0, hy: ly / 2.0, k };
+    let plan = Plan { r: Rect { x: left, y: top, w: pw, h: ph }, x0, y1: y0 + ly, k };
     // ticks (outside the plate), labels
     for (v, label) in &xr.ticks {
         let x = plan.x(*v);
@@ -109,40 +162,68 @@ pub(super) fn plan_frame(
     (s, plan, (side_x, side_y))
 }
 
-/// Writes the clip path of the plate (1 px beyond its outline) and returns its id.
-pub(super) fn plate_clip(s: &mut String, plan: &Plan, title: &str) -> String {
+/// Writes the clip path of the plate and returns its id: 1 px beyond its bounding box for a
+/// plate that is that box, the plate's edge itself (even-odd: the openings cut out) otherwise.
+pub(super) fn plate_clip(s: &mut String, plan: &Plan, shape: &Shape, title: &str) -> String {
     let clip = format!("{}-plate", id_prefix(title));
-    let _ = writeln!(
-        s,
-        r#"<clipPath id="{clip}"><rect x="{}" y="{}" width="{}" height="{}"/></clipPath>"#,
-        px(plan.r.x - 1.0),
-        px(plan.r.y - 1.0),
-        px(plan.r.w + 2.0),
-        px(plan.r.h + 2.0)
-    );
+    if shape.is_box() {
+        let _ = writeln!(
+            s,
+            r#"<clipPath id="{clip}"><rect x="{}" y="{}" width="{}" height="{}"/></clipPath>"#,
+            px(plan.r.x - 1.0),
+            px(plan.r.y - 1.0),
+            px(plan.r.w + 2.0),
+            px(plan.r.h + 2.0)
+        );
+    } else {
+        let _ = writeln!(
+            s,
+            r#"<clipPath id="{clip}"><path d="{}" clip-rule="evenodd"/></clipPath>"#,
+            plan.path(&shape.edge)
+        );
+    }
     clip
 }
 
-pub(super) fn plate_outline(s: &mut String, plan: &Plan, fill: &str) {
-    let _ = writeln!(
-        s,
-        r#"<rect x="{}" y="{}" width="{}" height="{}" fill="{fill}" stroke="none"/>"#,
-        px(plan.r.x),
-        px(plan.r.y),
-        px(plan.r.w),
-        px(plan.r.h)
-    );
+/// Fills the plate (only the plate: nothing outside its outline or inside an opening).
+pub(super) fn plate_outline(s: &mut String, plan: &Plan, shape: &Shape, fill: &str) {
+    if shape.is_box() {
+        let _ = writeln!(
+            s,
+            r#"<rect x="{}" y="{}" width="{}" height="{}" fill="{fill}" stroke="none"/>"#,
+            px(plan.r.x),
+            px(plan.r.y),
+            px(plan.r.w),
+            px(plan.r.h)
+        );
+    } else {
+        let _ = writeln!(s, r#"<path d="{}" fill="{fill}" fill-rule="evenodd" stroke="none"/>"#, plan.path(&shape.edge));
+    }
 }
 
-pub(super) fn plate_border(s: &mut String, plan: &Plan) {
-    let _ = writeln!(
-        s,
-        r#"<rect x="{}" y="{}" width="{}" height="{}" fill="none" stroke="{INK}" stroke-width="1.5"/>"#,
-        px(plan.r.x),
-        px(plan.r.y),
-        px(plan.r.w),
-        px(plan.r.h)
-    );
+/// Strokes the plate's edge: its outline and every opening's (for a shaped plate, over a faint
+/// frame of the bounding box).
+pub(super) fn plate_border(s: &mut String, plan: &Plan, shape: &Shape) {
+    let rect = |s: &mut String, stroke: &str, width: &str| {
+        let _ = writeln!(
+            s,
+            r#"<rect x="{}" y="{}" width="{}" height="{}" fill="none" stroke="{stroke}" stroke-width="{width}"/>"#,
+            px(plan.r.x),
+            px(plan.r.y),
+            px(plan.r.w),
+            px(plan.r.h)
+        );
+    };
+    if shape.is_box() {
+        rect(s, INK, "1.5");
+    } else {
+        rect(s, "#cccccc", "0.8");
+        let _ = writeln!(
+            s,
+            r#"<path class="plate-outline" d="{}" fill="none" stroke="{INK}" stroke-width="1.5" stroke-linejoin="miter"/>"#,
+            plan.path(&shape.edge)
+        );
+    }
 }
 
 pub(super) fn load_marker(s: &mut String, x: f64, y: f64) {
@@ -161,13 +242,16 @@ pub(super) fn load_marker(s: &mut String, x: f64, y: f64) {
 /// The contact map of a run: plate to scale, contact region filled, boundary stroked, load
 /// points marked, legend and contact fraction. Drawn from `r.grid` when it is valid (region and
 /// fraction from [`crate::post::contour`]), else from `r.summary.contact_boundary` and
-/// `r.summary.contact_fraction`. The plate is `r.plate`, or the grid's extent when `r.plate` is
-/// not set; it is assumed centred on the origin.
+/// `r.summary.contact_fraction`. The plate is `r.plate` at `r.plate_origin`, or the grid's
+/// extent when `r.plate` is not set; a plate that is not its bounding box (the grid's cell
+/// mask) is drawn and filled only inside its outline and outside its openings, whose edges are
+/// stroked.
 pub fn contact_map_svg(r: &RunResult) -> String {
     let grid_ok = r.grid.check().is_ok();
+    let cells = &r.grid.cells;
     let (fill_loops, stroke_loops, area, fraction) = if grid_ok {
         let (a, f) = contact_area(&r.grid);
-        let fill = positive_region_boundary(&r.grid.xs, &r.grid.ys, &contact_indicator(&r.grid));
+        let fill = positive_region_boundary_on(&r.grid.xs, &r.grid.ys, cells, &contact_indicator(&r.grid));
         (fill, contact_boundary(&r.grid), a, f)
     } else {
         (
@@ -182,21 +266,14 @@ pub fn contact_map_svg(r: &RunResult) -> String {
     let (tension_loops, tension_fraction) = if !bilateral {
         (Vec::new(), 0.0)
     } else if grid_ok {
-        let fill = positive_region_boundary(&r.grid.xs, &r.grid.ys, &tension_indicator(&r.grid));
+        let fill = positive_region_boundary_on(&r.grid.xs, &r.grid.ys, cells, &tension_indicator(&r.grid));
         (fill, tension_area(&r.grid).1)
     } else {
         (Vec::new(), r.summary.tension_fraction)
     };
-    // the plate size, or the grid's extent when the result has none
-    let valid = |v: f64| v.is_finite() && v > 0.0;
-    let plate = if valid(r.plate.0) && valid(r.plate.1) {
-        r.plate
-    } else if grid_ok {
-        let g = &r.grid;
-        (g.xs[g.nx() - 1] - g.xs[0], g.ys[g.ny() - 1] - g.ys[0])
-    } else {
-        (1.0, 1.0)
-    };
+    // the plate: its size and place, or the grid's extent when the result has none
+    let shape = Shape::of(r);
+    let plate = shape.size;
     let subtitle = format!(
         "Contact map · {} plate {} × {}, {} foundation, {} contact",
         r.model.theory,
@@ -247,9 +324,9 @@ pub fn contact_map_svg(r: &RunResult) -> String {
     }
     let stats_w = stats.iter().map(|t| text_width(t, 12.0)).fold(0.0, f64::max);
     let side = (lw.max(stats_w), lh + 18.0 * stats.len() as f64 + 16.0);
-    let (mut s, plan, (lx, top)) = plan_frame(&r.title, &subtitle, plate, side, &r.units);
-    let clip = plate_clip(&mut s, &plan, &r.title);
-    plate_outline(&mut s, &plan, LIFTED_FILL);
+    let (mut s, plan, (lx, top)) = plan_frame(&r.title, &subtitle, &shape, side, &r.units);
+    let clip = plate_clip(&mut s, &plan, &shape, &r.title);
+    plate_outline(&mut s, &plan, &shape, LIFTED_FILL);
     let _ = writeln!(s, r#"<g clip-path="url(#{clip})">"#);
     if !fill_loops.is_empty() {
         let _ = writeln!(
@@ -287,7 +364,7 @@ pub fn contact_map_svg(r: &RunResult) -> String {
         );
     }
     s.push_str("</g>\n");
-    plate_border(&mut s, &plan);
+    plate_border(&mut s, &plan, &shape);
     draw_applied(&mut s, &plan, &r.applied, &r.units);
     if r.applied.points.is_empty() {
         // a result built in code with load points only
@@ -331,9 +408,10 @@ pub fn contact_curves_svg(
     if !load_points.is_empty() {
         entries.push(Entry::Swatch { name: "load point".into(), fill: "none".into(), stroke: "none".into() });
     }
-    let (mut s, plan, (lx, top)) = plan_frame(title, "", plate, legend_size(&entries), &Default::default());
-    let clip = plate_clip(&mut s, &plan, title);
-    plate_outline(&mut s, &plan, "white");
+    let shape = Shape::centred(plate);
+    let (mut s, plan, (lx, top)) = plan_frame(title, "", &shape, legend_size(&entries), &Default::default());
+    let clip = plate_clip(&mut s, &plan, &shape, title);
+    plate_outline(&mut s, &plan, &shape, "white");
     let _ = writeln!(s, r#"<g clip-path="url(#{clip})">"#);
     for (k, (_, loops)) in sets.iter().enumerate() {
         let da = if k >= PALETTE.len() { r#" stroke-dasharray="6 3""# } else { "" };
@@ -345,7 +423,7 @@ pub fn contact_curves_svg(
         );
     }
     s.push_str("</g>\n");
-    plate_border(&mut s, &plan);
+    plate_border(&mut s, &plan, &shape);
     for p in load_points {
         if p[0].is_finite() && p[1].is_finite() {
             load_marker(&mut s, plan.x(p[0]), plan.y(p[1]));

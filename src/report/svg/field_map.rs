@@ -103,7 +103,8 @@ type At = (f64, [f64; 2]);
 
 fn extremes(g: &VertexGrid, v: &[f64]) -> Option<(At, At)> {
     let mut best: Option<(At, At)> = None;
-    for (k, &x) in v.iter().enumerate().filter(|(_, x)| x.is_finite()) {
+    let on_plate = |k: usize| g.nx() < 2 || g.ny() < 2 || g.vertex_on_plate(k % g.nx(), k / g.nx());
+    for (k, &x) in v.iter().enumerate().filter(|&(k, x)| x.is_finite() && on_plate(k)) {
         let at = [g.xs[k % g.nx()], g.ys[k / g.nx()]];
         best = Some(match best {
             None => ((x, at), (x, at)),
@@ -113,7 +114,36 @@ fn extremes(g: &VertexGrid, v: &[f64]) -> Option<(At, At)> {
     best
 }
 
-/// The colour cells: blocks of `stride` cells, each the mean of its four corner values.
+/// The values at the vertices of plate cells (all of them without a cell mask): what the
+/// colour scale spans (a vertex of no plate cell carries a meaningless 0).
+fn plate_values(g: &VertexGrid, v: &[f64]) -> Vec<f64> {
+    if g.cells.is_empty() || g.nx() < 2 || g.ny() < 2 {
+        return v.to_vec();
+    }
+    v.iter().enumerate().filter(|&(k, _)| g.vertex_on_plate(k % g.nx(), k / g.nx())).map(|(_, &x)| x).collect()
+}
+
+/// One colour rectangle from vertex (i, j) to vertex (i2, j2), the mean of its corner values.
+fn cell_rect(s: &mut String, plan: &Plan, g: &VertexGrid, v: &[f64], scale: &ColourScale, ij: [usize; 4]) {
+    let [i, j, i2, j2] = ij;
+    let corners = [v[g.index(i, j)], v[g.index(i2, j)], v[g.index(i, j2)], v[g.index(i2, j2)]];
+    let mean = corners.iter().sum::<f64>() / 4.0;
+    let (x0, x1) = (plan.x(g.xs[i]), plan.x(g.xs[i2]));
+    let (y0, y1) = (plan.y(g.ys[j2]), plan.y(g.ys[j]));
+    let _ = writeln!(
+        s,
+        r#"<rect x="{}" y="{}" width="{}" height="{}" fill="{}"/>"#,
+        px(x0),
+        px(y0),
+        px(x1 - x0 + 0.3),
+        px(y1 - y0 + 0.3),
+        scale.colour(mean)
+    );
+}
+
+/// The colour cells: blocks of `stride` cells, each the mean of its four corner values, each
+/// cell its own size (graded grids). Only plate cells are painted ([`VertexGrid::cells`]): a
+/// block that is partly plate is drawn cell by cell, its plate cells only.
 fn draw_cells(s: &mut String, plan: &Plan, g: &VertexGrid, v: &[f64], scale: &ColourScale) {
     let (nx, ny) = (g.nx(), g.ny());
     let stride = (nx.max(ny) - 1).div_ceil(MAX_CELLS).max(1);
@@ -124,19 +154,15 @@ fn draw_cells(s: &mut String, plan: &Plan, g: &VertexGrid, v: &[f64], scale: &Co
         let mut i = 0;
         while i + 1 < nx {
             let i2 = (i + stride).min(nx - 1);
-            let corners = [v[g.index(i, j)], v[g.index(i2, j)], v[g.index(i, j2)], v[g.index(i2, j2)]];
-            let mean = corners.iter().sum::<f64>() / 4.0;
-            let (x0, x1) = (plan.x(g.xs[i]), plan.x(g.xs[i2]));
-            let (y0, y1) = (plan.y(g.ys[j2]), plan.y(g.ys[j]));
-            let _ = writeln!(
-                s,
-                r#"<rect x="{}" y="{}" width="{}" height="{}" fill="{}"/>"#,
-                px(x0),
-                px(y0),
-                px(x1 - x0 + 0.3),
-                px(y1 - y0 + 0.3),
-                scale.colour(mean)
-            );
+            let plate = (j..j2).flat_map(|b| (i..i2).map(move |a| (a, b))).filter(|&(a, b)| g.cell_on_plate(a, b));
+            let n_plate = plate.clone().count();
+            if n_plate == (i2 - i) * (j2 - j) {
+                cell_rect(s, plan, g, v, scale, [i, j, i2, j2]);
+            } else {
+                for (a, b) in plate {
+                    cell_rect(s, plan, g, v, scale, [a, b, a + 1, b + 1]);
+                }
+            }
             i = i2;
         }
         j = j2;
@@ -150,17 +176,11 @@ pub fn field_map_svg(r: &RunResult, field: MapField) -> String {
     let g = &r.grid;
     let grid_ok = g.check().is_ok();
     let values = if grid_ok { field.values(g) } else { Vec::new() };
-    let scale = ColourScale::for_values(&values);
+    let scale = ColourScale::for_values(&if grid_ok { plate_values(g, &values) } else { Vec::new() });
     let (symbol, quantity) = field.symbol();
     let bar_label = r.units.label(symbol, quantity);
-    let valid = |v: f64| v.is_finite() && v > 0.0;
-    let plate = if valid(r.plate.0) && valid(r.plate.1) {
-        r.plate
-    } else if grid_ok {
-        (g.xs[g.nx() - 1] - g.xs[0], g.ys[g.ny() - 1] - g.ys[0])
-    } else {
-        (1.0, 1.0)
-    };
+    let shape = Shape::of(r);
+    let plate = shape.size;
     let with_contact = grid_ok && r.model.foundation != "none";
     let mut entries = Vec::new();
     if with_contact {
@@ -205,9 +225,9 @@ pub fn field_map_svg(r: &RunResult, field: MapField) -> String {
         r.units.suffix("length"),
     );
     let id_title = format!("{} {}", r.title, field.file_name());
-    let (mut s, plan, (sx, sy)) = plan_frame(&r.title, &subtitle, plate, (side_w, side_h), &r.units);
-    let clip = plate_clip(&mut s, &plan, &id_title);
-    plate_outline(&mut s, &plan, LIFTED_FILL);
+    let (mut s, plan, (sx, sy)) = plan_frame(&r.title, &subtitle, &shape, (side_w, side_h), &r.units);
+    let clip = plate_clip(&mut s, &plan, &shape, &id_title);
+    plate_outline(&mut s, &plan, &shape, LIFTED_FILL);
     let _ = writeln!(s, r#"<g clip-path="url(#{clip})">"#);
     if grid_ok {
         draw_cells(&mut s, &plan, g, &values, &scale);
@@ -223,7 +243,7 @@ pub fn field_map_svg(r: &RunResult, field: MapField) -> String {
         }
     }
     s.push_str("</g>\n");
-    plate_border(&mut s, &plan);
+    plate_border(&mut s, &plan, &shape);
     draw_applied(&mut s, &plan, &r.applied, &r.units);
     colour_bar(&mut s, sx, sy, &scale, &bar_label);
     if !entries.is_empty() {

@@ -50,7 +50,9 @@
 
 use super::{ProfileOut, RunResult, VertexGrid};
 use crate::post::contact::{contact_indicator, tension_indicator};
-use crate::post::contour::{contact_area, contact_boundary, positive_region_boundary, tension_area};
+use crate::post::contour::{
+    contact_area, contact_boundary, plate_boundary, positive_region_boundary_on, tension_area,
+};
 use std::fmt::Write;
 
 mod figure;
