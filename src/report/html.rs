@@ -205,6 +205,7 @@ pub fn run_sections_titled(p: &mut Page, r: &RunResult, prefix: &str) {
         (u.label("support reaction", "force"), num(s.support_reaction)),
         (u.label("contact area", "area"), num(s.contact_area)),
         ("contact fraction".into(), format!("{:.1} %", 100.0 * s.contact_fraction)),
+        (u.label("plate area", "area"), num(s.plate_area)),
     ];
     p.pairs(&rows);
 
