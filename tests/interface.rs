@@ -27,6 +27,8 @@ mod report_samples;
 mod scale;
 #[path = "interface/scene_errors.rs"]
 mod scene_errors;
+#[path = "interface/shaped_outputs.rs"]
+mod shaped_outputs;
 #[path = "interface/study.rs"]
 mod study;
 #[path = "interface/sweep.rs"]

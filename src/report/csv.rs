@@ -1,7 +1,9 @@
 //! Fields as tables: `nodes.csv` (every vertex of the full plate's grid) and one
 //! `profile-NAME.csv` per profile, written by `run --out` next to the JSON.
 //!
-//! `nodes.csv` columns: `x, y, w, reaction, gap, contact, mx, my, mxy` and, when the element
+//! `nodes.csv` columns: `x, y, w, reaction, gap, contact, mx, my, mxy` (on a plate that is not
+//! its bounding box — a cell mask, [`VertexGrid::cells`] — only the vertices of plate cells:
+//! none outside the outline or inside an opening) and, when the element
 //! gives shear forces (Mindlin; the Kirchhoff BFS element's third derivatives too, as the
 //! probes' `qx`, `qy`), `qx, qy` — the values of the VTK file ([`super::vtk`]), vertex by vertex with x fastest;
 //! `contact` is the engine's contact flag (1/0). A profile's columns: `s` (the arc length from
@@ -57,6 +59,13 @@ pub fn nodes_csv(g: &VertexGrid) -> String {
     if g.qx.len() == n && g.qy.len() == n {
         names.extend(["qx", "qy"]);
         cols.extend([g.qx.clone(), g.qy.clone()]);
+    }
+    if !g.cells.is_empty() && g.nx() >= 2 && g.ny() >= 2 {
+        // a plate that is not its bounding box: the vertices of plate cells only
+        let keep: Vec<usize> = (0..n).filter(|&k| g.vertex_on_plate(k % g.nx(), k / g.nx())).collect();
+        for c in &mut cols {
+            *c = keep.iter().map(|&k| c[k]).collect();
+        }
     }
     table(&names, &cols)
 }
