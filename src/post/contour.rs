@@ -90,7 +90,9 @@ impl<'a> Field<'a> {
 
     /// The plate cells (i, j), row by row, x fastest.
     fn plate_cells(&self) -> impl Iterator<Item = (usize, usize)> + '_ {
-        (0..self.ny() - 1).flat_map(move |j| (0..self.nx() - 1).map(move |i| (i, j))).filter(|&(i, j)| self.on_plate(i, j))
+        (0..self.ny() - 1)
+            .flat_map(move |j| (0..self.nx() - 1).map(move |i| (i, j)))
+            .filter(|&(i, j)| self.on_plate(i, j))
     }
 
     fn nx(&self) -> usize {
@@ -843,7 +845,8 @@ mod tests {
         assert_eq!(loops.len(), 1);
         assert_closed(&loops);
         assert!((signed_area(&loops[0]) - exact).abs() < 1e-12);
-        let expect = [[2.0, 0.0], [4.0, 0.0], [4.0, 4.0], [2.0, 4.0], [2.0, 2.5], [2.5, 2.5], [2.5, 0.7], [2.0, 0.7]];
+        let expect =
+            [[2.0, 0.0], [4.0, 0.0], [4.0, 4.0], [2.0, 4.0], [2.0, 2.5], [2.5, 2.5], [2.5, 0.7], [2.0, 0.7]];
         let got = canonical(&loops[0]);
         assert_eq!(got.len(), expect.len(), "{got:?}");
         for (a, b) in got.iter().zip(&expect) {
@@ -896,7 +899,10 @@ mod tests {
             let sum = total_signed(&loops);
             assert!((sum - area).abs() < 1e-9 * (1.0 + area), "case {case}: loops {sum} vs area {area}");
             let all = vec![true; cells.len()];
-            assert_eq!(positive_region_boundary_on(&xs, &ys, &all, &s), positive_region_boundary(&xs, &ys, &s));
+            assert_eq!(
+                positive_region_boundary_on(&xs, &ys, &all, &s),
+                positive_region_boundary(&xs, &ys, &s)
+            );
             assert_eq!(positive_region_area_on(&xs, &ys, &all, &s).0, positive_region_area(&xs, &ys, &s).0);
             let longer = [cells.clone(), vec![true]].concat();
             assert!(positive_region_boundary_on(&xs, &ys, &longer, &s).is_empty());

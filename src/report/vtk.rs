@@ -101,7 +101,8 @@ pub fn to_vtk(grid: &VertexGrid, title: &str, opts: VtkOptions) -> Result<String
             .flat_map(|j| (0..grid.nx() - 1).map(move |i| (i, j)))
             .filter(|&(i, j)| grid.cell_on_plate(i, j))
             .map(|(i, j)| {
-                [grid.index(i, j), grid.index(i + 1, j), grid.index(i + 1, j + 1), grid.index(i, j + 1)].map(|k| id[k])
+                [grid.index(i, j), grid.index(i + 1, j), grid.index(i + 1, j + 1), grid.index(i, j + 1)]
+                    .map(|k| id[k])
             })
             .collect();
         let _ = writeln!(s, "CELLS {} {}", quads.len(), 5 * quads.len());

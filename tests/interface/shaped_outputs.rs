@@ -28,7 +28,9 @@ fn scene(theory: &str, outline: &str, openings: &[&str], size: f64, loads: &str)
     for o in openings {
         text.push_str(&format!("[[opening]]\noutline = {o}\n"));
     }
-    text.push_str(&format!("[mesh]\nsize = {size}\n[foundation]\nmodel = \"winkler\"\nmodulus = 4e7\n{loads}"));
+    text.push_str(&format!(
+        "[mesh]\nsize = {size}\n[foundation]\nmodel = \"winkler\"\nmodulus = 4e7\n{loads}"
+    ));
     Scene::from_toml_str(&text).unwrap_or_else(|e| panic!("{e}\n{text}"))
 }
 
@@ -64,7 +66,8 @@ fn run(s: &Scene) -> Run {
     nulls.retain(|p| p != ".solve.formulation");
     assert!(nulls.is_empty(), "non-finite numbers at {nulls:?}");
     let g = &r.grid;
-    let plate_cells = if g.cells.is_empty() { (g.nx() - 1) * (g.ny() - 1) } else { g.cells.iter().filter(|&&c| c).count() };
+    let plate_cells =
+        if g.cells.is_empty() { (g.nx() - 1) * (g.ny() - 1) } else { g.cells.iter().filter(|&&c| c).count() };
     Run { json, files, result: r, plate_cells }
 }
 
@@ -126,7 +129,8 @@ fn l_shape_all_in_contact() {
     // the L's edge, from the plate cells, in plan pixels: one closed path of six corners
     for name in ["contact.svg", "map-w.svg", "map-mx.svg"] {
         let svg = file(&r, name);
-        let path = svg.lines().find(|l| l.contains("class=\"plate-outline\"")).unwrap_or_else(|| panic!("{name}"));
+        let path =
+            svg.lines().find(|l| l.contains("class=\"plate-outline\"")).unwrap_or_else(|| panic!("{name}"));
         let d = path.split("d=\"").nth(1).unwrap().split('"').next().unwrap();
         assert_eq!(d.matches('L').count(), 6, "{name}: {d}");
         assert_eq!(d.matches('Z').count(), 1, "{name}: {d}");

@@ -77,7 +77,8 @@ impl Shape {
         let grid_ok = g.check().is_ok();
         let mut shape = if valid(r.plate.0) && valid(r.plate.1) {
             let o = r.plate_origin;
-            let origin = if o[0].is_finite() && o[1].is_finite() { o } else { [-r.plate.0 / 2.0, -r.plate.1 / 2.0] };
+            let origin =
+                if o[0].is_finite() && o[1].is_finite() { o } else { [-r.plate.0 / 2.0, -r.plate.1 / 2.0] };
             Shape { origin, size: r.plate, edge: Vec::new() }
         } else if grid_ok {
             let size = (g.xs[g.nx() - 1] - g.xs[0], g.ys[g.ny() - 1] - g.ys[0]);
@@ -197,7 +198,11 @@ pub(super) fn plate_outline(s: &mut String, plan: &Plan, shape: &Shape, fill: &s
             px(plan.r.h)
         );
     } else {
-        let _ = writeln!(s, r#"<path d="{}" fill="{fill}" fill-rule="evenodd" stroke="none"/>"#, plan.path(&shape.edge));
+        let _ = writeln!(
+            s,
+            r#"<path d="{}" fill="{fill}" fill-rule="evenodd" stroke="none"/>"#,
+            plan.path(&shape.edge)
+        );
     }
 }
 

@@ -120,7 +120,11 @@ fn plate_values(g: &VertexGrid, v: &[f64]) -> Vec<f64> {
     if g.cells.is_empty() || g.nx() < 2 || g.ny() < 2 {
         return v.to_vec();
     }
-    v.iter().enumerate().filter(|&(k, _)| g.vertex_on_plate(k % g.nx(), k / g.nx())).map(|(_, &x)| x).collect()
+    v.iter()
+        .enumerate()
+        .filter(|&(k, _)| g.vertex_on_plate(k % g.nx(), k / g.nx()))
+        .map(|(_, &x)| x)
+        .collect()
 }
 
 /// One colour rectangle from vertex (i, j) to vertex (i2, j2), the mean of its corner values.
@@ -154,7 +158,8 @@ fn draw_cells(s: &mut String, plan: &Plan, g: &VertexGrid, v: &[f64], scale: &Co
         let mut i = 0;
         while i + 1 < nx {
             let i2 = (i + stride).min(nx - 1);
-            let plate = (j..j2).flat_map(|b| (i..i2).map(move |a| (a, b))).filter(|&(a, b)| g.cell_on_plate(a, b));
+            let plate =
+                (j..j2).flat_map(|b| (i..i2).map(move |a| (a, b))).filter(|&(a, b)| g.cell_on_plate(a, b));
             let n_plate = plate.clone().count();
             if n_plate == (i2 - i) * (j2 - j) {
                 cell_rect(s, plan, g, v, scale, [i, j, i2, j2]);
