@@ -133,8 +133,11 @@ fn dissection_mesh(model: &Model) -> crate::factorization::nested_dissection::Me
 /// symmetry used, so that the certificate's balance compares the modelled part's loads with it.
 pub fn total_load(scene: &Scene) -> f64 {
     let (outer, holes) = scene.region();
-    let on_plate = |rect: [f64; 4]| outer.clipped_area(rect) - holes.iter().map(|h| h.clipped_area(rect)).sum::<f64>();
-    let weight = if scene.zones.iter().any(|z| z.density.is_some() || z.thickness.is_some()) && scene.gravity > 0.0 {
+    let on_plate =
+        |rect: [f64; 4]| outer.clipped_area(rect) - holes.iter().map(|h| h.clipped_area(rect)).sum::<f64>();
+    let weight = if scene.zones.iter().any(|z| z.density.is_some() || z.thickness.is_some())
+        && scene.gravity > 0.0
+    {
         let layout = crate::model::Layout::new(scene).expect("a validated scene has a layout");
         let (nx, ny) = layout.size();
         let mut w = 0.0;
@@ -444,7 +447,8 @@ impl ElementCache {
             .elements
             .iter()
             .map(|e| {
-                let key = (e.rect.hx.to_bits(), e.rect.hy.to_bits(), if by_material { e.material } else { 0 });
+                let key =
+                    (e.rect.hx.to_bits(), e.rect.hy.to_bits(), if by_material { e.material } else { 0 });
                 *keys.entry(key).or_insert_with(|| {
                     matrices.push(make(e));
                     matrices.len() - 1

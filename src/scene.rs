@@ -72,8 +72,8 @@ pub use keywords::{
     Symmetry, Theory,
 };
 pub use parts::{
-    flexural_rigidity, Foundation, FoundationZone, Load, Mesh, Opening, Plate, Probe, Profile, Refine, Solver,
-    Support, SupportAt, Zone,
+    flexural_rigidity, Foundation, FoundationZone, Load, Mesh, Opening, Plate, Probe, Profile, Refine,
+    Solver, Support, SupportAt, Zone,
 };
 
 #[cfg(test)]

@@ -48,11 +48,7 @@ pub fn graded_lines(breaks: &[f64], size: f64, refine: &[(f64, f64, f64)], mirro
     for w in merged.windows(2) {
         let (a, z) = (w[0], w[1]);
         let mid = 0.5 * (a + z);
-        let target = refine
-            .iter()
-            .filter(|r| mid >= r.0 && mid <= r.1)
-            .map(|r| r.2)
-            .fold(size, f64::min);
+        let target = refine.iter().filter(|r| mid >= r.0 && mid <= r.1).map(|r| r.2).fold(size, f64::min);
         let n = ((z - a) / target * (1.0 - 1e-12)).ceil().max(1.0) as usize;
         for k in 1..=n {
             let x = if k == n { z } else { a + (z - a) * k as f64 / n as f64 };
@@ -147,10 +143,12 @@ mod tests {
     #[test]
     fn refine_ranges_and_mirror() {
         let l = graded_lines(&[0.0, 4.0, 6.0, 10.0], 1.0, &[(4.0, 6.0, 0.1)], None);
-        let inside: Vec<f64> = l.windows(2).filter(|w| w[0] >= 4.0 && w[1] <= 6.0).map(|w| w[1] - w[0]).collect();
+        let inside: Vec<f64> =
+            l.windows(2).filter(|w| w[0] >= 4.0 && w[1] <= 6.0).map(|w| w[1] - w[0]).collect();
         assert!(inside.iter().all(|&h| h <= 0.1 + 1e-12));
         assert!(ratios_ok(&l));
-        let m = graded_lines(&[0.0, 1.0, 9.0, 10.0, 5.0], 0.7, &[(0.0, 1.0, 0.1), (9.0, 10.0, 0.1)], Some(5.0));
+        let m =
+            graded_lines(&[0.0, 1.0, 9.0, 10.0, 5.0], 0.7, &[(0.0, 1.0, 0.1), (9.0, 10.0, 0.1)], Some(5.0));
         let n = m.len();
         for i in 0..n {
             assert_eq!(m[i] - 5.0, 5.0 - m[n - 1 - i], "line {i}");

@@ -54,7 +54,9 @@ impl fmt::Display for PolygonError {
             PolygonError::TooFew(n) => {
                 write!(f, "a polygon needs at least 4 vertices [x, y] (a rectangle); {n} given")
             }
-            PolygonError::NotFinite(i) => write!(f, "vertex {i} has a coordinate that is not a finite number"),
+            PolygonError::NotFinite(i) => {
+                write!(f, "vertex {i} has a coordinate that is not a finite number")
+            }
             PolygonError::Repeated(i, j) => write!(f, "vertex {j} repeats vertex {i}"),
             PolygonError::NotRectilinear(i, j) => write!(
                 f,
@@ -224,7 +226,8 @@ impl Polygon {
         }
         // sample the segment at its ends and at every vertex projected onto it, and midpoints
         let horizontal = (a[1] - b[1]).abs() <= tol;
-        let (lo, hi) = if horizontal { (a[0].min(b[0]), a[0].max(b[0])) } else { (a[1].min(b[1]), a[1].max(b[1])) };
+        let (lo, hi) =
+            if horizontal { (a[0].min(b[0]), a[0].max(b[0])) } else { (a[1].min(b[1]), a[1].max(b[1])) };
         let mut ts: Vec<f64> = vec![lo, hi];
         for v in &self.vertices {
             let t = if horizontal { v[0] } else { v[1] };
@@ -302,7 +305,9 @@ impl Polygon {
     pub fn clipped_area(&self, rect: [f64; 4]) -> f64 {
         let mut ring: Vec<Point> = self.vertices.clone();
         // (axis, bound, keep >= bound)
-        for (axis, bound, upper) in [(0, rect[0], false), (0, rect[1], true), (1, rect[2], false), (1, rect[3], true)] {
+        for (axis, bound, upper) in
+            [(0, rect[0], false), (0, rect[1], true), (1, rect[2], false), (1, rect[3], true)]
+        {
             let inside = |p: &Point| if upper { p[axis] <= bound } else { p[axis] >= bound };
             let mut out = Vec::with_capacity(ring.len() + 4);
             for i in 0..ring.len() {
@@ -357,7 +362,8 @@ fn segments_touch(e: (Point, Point), f: (Point, Point)) -> bool {
 
 /// Whether two axis-parallel segments come within `tol` of each other.
 fn segments_within(e: (Point, Point), f: (Point, Point), tol: f64) -> bool {
-    let bx = |s: (Point, Point)| (s.0[0].min(s.1[0]), s.0[0].max(s.1[0]), s.0[1].min(s.1[1]), s.0[1].max(s.1[1]));
+    let bx =
+        |s: (Point, Point)| (s.0[0].min(s.1[0]), s.0[0].max(s.1[0]), s.0[1].min(s.1[1]), s.0[1].max(s.1[1]));
     let (a0, a1, b0, b1) = bx(e);
     let (c0, c1, d0, d1) = bx(f);
     a0 <= c1 + tol && c0 <= a1 + tol && b0 <= d1 + tol && d0 <= b1 + tol

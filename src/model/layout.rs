@@ -253,7 +253,8 @@ impl Layout {
         let centre = [0.5 * (bbox[0] + bbox[1]), 0.5 * (bbox[2] + bbox[3])];
         let zones: Vec<Polygon> = scene.zones.iter().map(|z| poly(&z.outline)).collect();
         let fzones: Vec<Polygon> = scene.foundation.zones.iter().map(|z| poly(&z.outline)).collect();
-        let refine: Vec<(Polygon, f64)> = scene.mesh.refine.iter().map(|r| (poly(&r.outline), r.size)).collect();
+        let refine: Vec<(Polygon, f64)> =
+            scene.mesh.refine.iter().map(|r| (poly(&r.outline), r.size)).collect();
         // breakpoints per axis, with the key that brought each (for the nx/ny check)
         let mut breaks: [Vec<(f64, String)>; 2] = [Vec::new(), Vec::new()];
         let mut add_poly = |p: &Polygon, key: String| {
@@ -362,7 +363,8 @@ impl Layout {
         let fzones: Vec<Polygon> = scene.foundation.zones.iter().map(|z| poly(&z.outline)).collect();
         // cells
         let p = &scene.plate;
-        let base = CellPlate { young: p.young, poisson: p.poisson, thickness: p.thickness, density: p.density };
+        let base =
+            CellPlate { young: p.young, poisson: p.poisson, thickness: p.thickness, density: p.density };
         let mut materials = vec![base];
         let winkler = scene.foundation.model == crate::scene::FoundationModel::Winkler;
         let (nx, ny) = (x.cells(), y.cells());
@@ -439,7 +441,8 @@ impl Layout {
             for ix in 0..nx {
                 let (jx, jy) = if about_x { (nx - 1 - ix, iy) } else { (ix, ny - 1 - iy) };
                 let (a, b) = (self.cell(ix, iy), self.cell(jx, jy));
-                if a.active != b.active || (a.active && (a.material != b.material || a.modulus != b.modulus)) {
+                if a.active != b.active || (a.active && (a.material != b.material || a.modulus != b.modulus))
+                {
                     return false;
                 }
             }

@@ -214,7 +214,14 @@ impl Model {
                     .collect();
                 let rect = Rect { xc: xs.centre(ex), yc: ys.centre(ey), hx: xs.width(ex), hy: ys.width(ey) };
                 cell_element[ey * nx + ex] = Some(elements.len());
-                elements.push(Element { rect, nodes: ids, ix: ex, iy: ey, material: c.material, modulus: c.modulus });
+                elements.push(Element {
+                    rect,
+                    nodes: ids,
+                    ix: ex,
+                    iy: ey,
+                    material: c.material,
+                    modulus: c.modulus,
+                });
             }
         }
         // Constraints.
@@ -476,7 +483,9 @@ impl Model {
                     .min_by(|&a, &b| {
                         let d = |e: usize| {
                             let r = &self.elements[e].rect;
-                            ((x - r.xc).abs() - r.hx / 2.0).max(0.0).hypot(((y - r.yc).abs() - r.hy / 2.0).max(0.0))
+                            ((x - r.xc).abs() - r.hx / 2.0)
+                                .max(0.0)
+                                .hypot(((y - r.yc).abs() - r.hy / 2.0).max(0.0))
                         };
                         d(a).total_cmp(&d(b))
                     })

@@ -311,7 +311,8 @@ impl<'a> Solved<'a> {
         let k = hits.len() as f64;
         // on a symmetry plane the odd fields vanish (the average with the mirror element)
         let tol = 1e-9 * m.h_min();
-        let (on_x, on_y) = (m.mirror.x && (px - m.mirror.cx).abs() <= tol, m.mirror.y && (py - m.mirror.cy).abs() <= tol);
+        let (on_x, on_y) =
+            (m.mirror.x && (px - m.mirror.cx).abs() <= tol, m.mirror.y && (py - m.mirror.cy).abs() <= tol);
         if on_x || on_y {
             f.mxy = 0.0;
         }
@@ -433,7 +434,11 @@ impl<'a> Solved<'a> {
             let mut out = vec![l[0]];
             for w in l.windows(2) {
                 for k in 1..=refine {
-                    out.push(if k == refine { w[1] } else { w[0] + (w[1] - w[0]) * k as f64 / refine as f64 });
+                    out.push(if k == refine {
+                        w[1]
+                    } else {
+                        w[0] + (w[1] - w[0]) * k as f64 / refine as f64
+                    });
                 }
             }
             out

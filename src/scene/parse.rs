@@ -188,7 +188,8 @@ fn parse_plate(cx: &mut Cx<'_>, t: &Tab<'_, '_>) -> Res<Plate> {
         Some(l) => l.num()?,
         None => 0.0,
     };
-    let plate = Plate { theory, lx, ly, outline: Vec::new(), thickness, young, poisson, shear_factor, density };
+    let plate =
+        Plate { theory, lx, ly, outline: Vec::new(), thickness, young, poisson, shear_factor, density };
     Ok(match outline {
         Some(points) => plate.with_outline(&points),
         None => plate,
@@ -337,7 +338,9 @@ fn parse_support(cx: &mut Cx<'_>, t: &Tab<'_, '_>) -> Res<Support> {
         let edge: Edge = t.req_named(cx, "edge")?;
         return Ok(Support::edge(edge, kind));
     }
-    let from = t.require(cx, "from", "the support's start point [x, y] on the outline (or `edge`)")?.pair(cx, "[x, y]")?;
+    let from = t
+        .require(cx, "from", "the support's start point [x, y] on the outline (or `edge`)")?
+        .pair(cx, "[x, y]")?;
     let to = t.require(cx, "to", "the support's end point [x, y] on the outline")?.pair(cx, "[x, y]")?;
     Ok(Support::stretch(from, to, kind))
 }

@@ -66,7 +66,8 @@ impl Plate {
     /// extents.
     pub fn with_outline(mut self, points: &[[f64; 2]]) -> Plate {
         self.outline = points.to_vec();
-        let (mut x0, mut x1, mut y0, mut y1) = (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY);
+        let (mut x0, mut x1, mut y0, mut y1) =
+            (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY);
         for p in points {
             x0 = x0.min(p[0]);
             x1 = x1.max(p[0]);
@@ -82,7 +83,12 @@ impl Plate {
     /// outline is not a valid rectilinear polygon (validation refuses it).
     pub fn polygon(&self) -> Option<crate::geometry::Polygon> {
         if self.outline.is_empty() {
-            Some(crate::geometry::Polygon::rectangle(-self.lx / 2.0, self.lx / 2.0, -self.ly / 2.0, self.ly / 2.0))
+            Some(crate::geometry::Polygon::rectangle(
+                -self.lx / 2.0,
+                self.lx / 2.0,
+                -self.ly / 2.0,
+                self.ly / 2.0,
+            ))
         } else {
             crate::geometry::Polygon::new(&self.outline).ok()
         }
@@ -148,7 +154,14 @@ impl Mesh {
 
     /// A graded grid of target size `size` ([`crate::geometry::grid`]), symmetry `auto`.
     pub fn sized(size: f64) -> Mesh {
-        Mesh { nx: 0, ny: 0, size: Some(size), refine: Vec::new(), pinned: Vec::new(), symmetry: Symmetry::Auto }
+        Mesh {
+            nx: 0,
+            ny: 0,
+            size: Some(size),
+            refine: Vec::new(),
+            pinned: Vec::new(),
+            symmetry: Symmetry::Auto,
+        }
     }
 
     /// The same mesh refined to `size` over the extents of `outline`.

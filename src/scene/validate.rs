@@ -261,7 +261,8 @@ impl PlateArea {
         } else if self.holes.is_empty() {
             "inside plate.outline (or on it)".to_string()
         } else {
-            "on the plate: inside its outline (or on it) and not inside an opening (its edge is fine)".to_string()
+            "on the plate: inside its outline (or on it) and not inside an opening (its edge is fine)"
+                .to_string()
         }
     }
     fn point(&self, key: &str, p: [f64; 2], what: &str) -> Res {
@@ -275,13 +276,25 @@ impl PlateArea {
     /// else the table itself (inside the box but off the plate).
     fn xy(&self, base: &str, x: f64, y: f64, what: &str) -> Res {
         if !self.x_ok(x) {
-            return fail(format!("{base}.x"), fmt_num(x), format!("{what} must lie inside the plate: x in {}", self.x_range()));
+            return fail(
+                format!("{base}.x"),
+                fmt_num(x),
+                format!("{what} must lie inside the plate: x in {}", self.x_range()),
+            );
         }
         if !self.y_ok(y) {
-            return fail(format!("{base}.y"), fmt_num(y), format!("{what} must lie inside the plate: y in {}", self.y_range()));
+            return fail(
+                format!("{base}.y"),
+                fmt_num(y),
+                format!("{what} must lie inside the plate: y in {}", self.y_range()),
+            );
         }
         if !self.covers([x, y]) {
-            return fail(base, fmt_pair([x, y]), format!("{what} at (x, y) = {} must lie {}", fmt_pair([x, y]), self.where_()));
+            return fail(
+                base,
+                fmt_pair([x, y]),
+                format!("{what} at (x, y) = {} must lie {}", fmt_pair([x, y]), self.where_()),
+            );
         }
         Ok(())
     }
@@ -378,7 +391,9 @@ fn same_place(a: &SupportAt, b: &SupportAt, tol: f64) -> bool {
 fn describe_support(sup: &Support) -> String {
     match sup.at {
         SupportAt::Edge(e) => format!("{e} {}", sup.kind),
-        SupportAt::Stretch { from, to } => format!("{} from {} to {}", sup.kind, fmt_pair(from), fmt_pair(to)),
+        SupportAt::Stretch { from, to } => {
+            format!("{} from {} to {}", sup.kind, fmt_pair(from), fmt_pair(to))
+        }
     }
 }
 
@@ -421,11 +436,19 @@ fn check_mirror(s: &Scene, layout: &crate::model::Layout, along_x: bool, tol: f6
     let why = if geometric {
         mirror_violation(s, along_x, c, tol)
     } else {
-        Some(if s.has_outline() || !s.openings.is_empty() || !s.zones.is_empty() || !s.foundation.zones.is_empty() || s.mesh.size.is_some() {
-            "the geometry (outline, openings, zones and the grid through their corners) is not".to_string()
-        } else {
-            "the mesh is not".to_string()
-        })
+        Some(
+            if s.has_outline()
+                || !s.openings.is_empty()
+                || !s.zones.is_empty()
+                || !s.foundation.zones.is_empty()
+                || s.mesh.size.is_some()
+            {
+                "the geometry (outline, openings, zones and the grid through their corners) is not"
+                    .to_string()
+            } else {
+                "the mesh is not".to_string()
+            },
+        )
     };
     match why {
         None => Ok(()),
@@ -544,10 +567,17 @@ impl Scene {
         for (i, o) in s.openings.iter().enumerate() {
             let key = format!("opening[{i}].outline");
             let h = polygon(&key, &o.outline)?;
-            let touches_outline = h.edges().any(|e| outer.edges().any(|f| {
-                let d = |q: [f64; 2], a: [f64; 2], b: [f64; 2]| crate::geometry::polygon::distance_to_segment(q, a, b);
-                d(e.0, f.0, f.1) <= gtol || d(e.1, f.0, f.1) <= gtol || d(f.0, e.0, e.1) <= gtol || d(f.1, e.0, e.1) <= gtol
-            }));
+            let touches_outline = h.edges().any(|e| {
+                outer.edges().any(|f| {
+                    let d = |q: [f64; 2], a: [f64; 2], b: [f64; 2]| {
+                        crate::geometry::polygon::distance_to_segment(q, a, b)
+                    };
+                    d(e.0, f.0, f.1) <= gtol
+                        || d(e.1, f.0, f.1) <= gtol
+                        || d(f.0, e.0, e.1) <= gtol
+                        || d(f.1, e.0, e.1) <= gtol
+                })
+            });
             if !h.inside(&outer, gtol) || touches_outline {
                 return fail(
                     key,
@@ -569,10 +599,18 @@ impl Scene {
             let k = |f: &str| format!("zone[{i}].{f}");
             let zp = polygon(&k("outline"), &z.outline)?;
             if !zp.inside(&outer, gtol) {
-                return fail(k("outline"), fmt_points(&z.outline), "a zone must lie inside the plate's outline (it may cross an opening)");
+                return fail(
+                    k("outline"),
+                    fmt_points(&z.outline),
+                    "a zone must lie inside the plate's outline (it may cross an opening)",
+                );
             }
             if z.thickness.is_none() && z.young.is_none() && z.poisson.is_none() && z.density.is_none() {
-                return fail(k("outline"), fmt_points(&z.outline), "the zone sets nothing: give at least one of thickness, young, poisson, density");
+                return fail(
+                    k("outline"),
+                    fmt_points(&z.outline),
+                    "the zone sets nothing: give at least one of thickness, young, poisson, density",
+                );
             }
             if let Some(t) = z.thickness {
                 positive(&k("thickness"), t, "the zone's thickness")?;
@@ -588,25 +626,49 @@ impl Scene {
                     return fail(k("density"), fmt_num(d), "the zone's density must be a finite number ≥ 0");
                 }
                 if d > 0.0 && !(s.gravity.is_finite() && s.gravity > 0.0) {
-                    return fail(k("density"), fmt_num(d), "a density needs the top-level `gravity` (e.g. gravity = 9.81 for kg/m³, m and N)");
+                    return fail(
+                        k("density"),
+                        fmt_num(d),
+                        "a density needs the top-level `gravity` (e.g. gravity = 9.81 for kg/m³, m and N)",
+                    );
                 }
             }
         }
         for (i, z) in s.foundation.zones.iter().enumerate() {
             let k = |f: &str| format!("foundation.zone[{i}].{f}");
             if s.foundation.model != FoundationModel::Winkler {
-                return fail(k("outline"), fmt_points(&z.outline), "[[foundation.zone]] sets a Winkler modulus: it applies to model = \"winkler\" only");
+                return fail(
+                    k("outline"),
+                    fmt_points(&z.outline),
+                    "[[foundation.zone]] sets a Winkler modulus: it applies to model = \"winkler\" only",
+                );
             }
             let zp = polygon(&k("outline"), &z.outline)?;
             if !zp.inside(&outer, gtol) {
-                return fail(k("outline"), fmt_points(&z.outline), "a foundation zone must lie inside the plate's outline (it may cross an opening)");
+                return fail(
+                    k("outline"),
+                    fmt_points(&z.outline),
+                    "a foundation zone must lie inside the plate's outline (it may cross an opening)",
+                );
             }
             match z.modulus {
-                None => return fail(k("outline"), fmt_points(&z.outline), "the foundation zone sets nothing: give its modulus"),
+                None => {
+                    return fail(
+                        k("outline"),
+                        fmt_points(&z.outline),
+                        "the foundation zone sets nothing: give its modulus",
+                    )
+                }
                 Some(m) => positive(&k("modulus"), m, "the zone's Winkler modulus")?,
             }
         }
-        let area = PlateArea { outer, holes, tol: mirror_tolerance(s).max(1e-12 * extent), centred: p.outline.is_empty(), bbox };
+        let area = PlateArea {
+            outer,
+            holes,
+            tol: mirror_tolerance(s).max(1e-12 * extent),
+            centred: p.outline.is_empty(),
+            bbox,
+        };
         let bounds = &area;
 
         // [mesh]
@@ -614,20 +676,36 @@ impl Scene {
         match m.size {
             Some(h) => {
                 if m.nx != 0 || m.ny != 0 {
-                    return fail("mesh.size", fmt_num(h), "`size` and nx, ny both set the mesh: give one of them");
+                    return fail(
+                        "mesh.size",
+                        fmt_num(h),
+                        "`size` and nx, ny both set the mesh: give one of them",
+                    );
                 }
                 if !(h.is_finite() && h > 0.0) {
-                    return fail("mesh.size", fmt_num(h), "the target element size must be a finite number > 0");
+                    return fail(
+                        "mesh.size",
+                        fmt_num(h),
+                        "the target element size must be a finite number > 0",
+                    );
                 }
                 for (i, r) in m.refine.iter().enumerate() {
                     let k = |f: &str| format!("mesh.refine[{i}].{f}");
                     let rp = polygon(&k("outline"), &r.outline)?;
                     if !(r.size.is_finite() && r.size > 0.0) {
-                        return fail(k("size"), fmt_num(r.size), "the target element size must be a finite number > 0");
+                        return fail(
+                            k("size"),
+                            fmt_num(r.size),
+                            "the target element size must be a finite number > 0",
+                        );
                     }
                     let b = rp.bbox();
                     if b[1] < bbox[0] || b[0] > bbox[1] || b[3] < bbox[2] || b[2] > bbox[3] {
-                        return fail(k("outline"), fmt_points(&r.outline), "the refined region lies outside the plate");
+                        return fail(
+                            k("outline"),
+                            fmt_points(&r.outline),
+                            "the refined region lies outside the plate",
+                        );
                     }
                 }
                 // the grid's size before any work: one line count per axis (cheap, 1-D)
@@ -647,7 +725,11 @@ impl Scene {
             }
             None => {
                 if !m.refine.is_empty() {
-                    return fail("mesh.refine", "", "[[mesh.refine]] grades a mesh given by `size`: set mesh.size instead of nx, ny");
+                    return fail(
+                        "mesh.refine",
+                        "",
+                        "[[mesh.refine]] grades a mesh given by `size`: set mesh.size instead of nx, ny",
+                    );
                 }
                 count("mesh.nx", m.nx, 1, MAX_ELEMENTS_PER_AXIS, "the number of elements along x")?;
                 count("mesh.ny", m.ny, 1, MAX_ELEMENTS_PER_AXIS, "the number of elements along y")?;
@@ -813,7 +895,8 @@ impl Scene {
                              named sides (not supported on outlines yet)",
                         );
                     }
-                    if s.supports.iter().any(|x| x.edge_of() == Some(edge) && x.kind == SupportKind::Clamped) {
+                    if s.supports.iter().any(|x| x.edge_of() == Some(edge) && x.kind == SupportKind::Clamped)
+                    {
                         return fail(
                             k("edge"),
                             fmt_str(edge.as_str()),
@@ -886,7 +969,8 @@ impl Scene {
         }
 
         // The layout: corners on the nx/ny grid, the grid's cell sizes for the derived checks.
-        let layout = crate::model::layout::Layout::new(s).map_err(|e| SceneError::new(e.key, e.value, e.message))?;
+        let layout =
+            crate::model::layout::Layout::new(s).map_err(|e| SceneError::new(e.key, e.value, e.message))?;
         if layout.active_cells() == 0 {
             return fail("mesh", "", "the mesh has no element on the plate");
         }

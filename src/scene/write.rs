@@ -133,7 +133,9 @@ pub(crate) fn to_toml(s: &Scene) -> String {
     for z in &s.zones {
         w!("\n[[zone]]");
         w!("outline = {}", fmt_points(&z.outline));
-        for (k, v) in [("thickness", z.thickness), ("young", z.young), ("poisson", z.poisson), ("density", z.density)] {
+        for (k, v) in
+            [("thickness", z.thickness), ("young", z.young), ("poisson", z.poisson), ("density", z.density)]
+        {
             if let Some(v) = v {
                 w!("{k} = {}", fmt_num(v));
             }

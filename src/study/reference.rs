@@ -68,7 +68,8 @@ pub fn beam_reference(scene: &Scene) -> Option<BeamSolution> {
     if p.poisson != 0.0 {
         return None;
     }
-    let has = |e: Edge| scene.supports.iter().any(|s| s.edge_of() == Some(e) && s.kind == SupportKind::Simple);
+    let has =
+        |e: Edge| scene.supports.iter().any(|s| s.edge_of() == Some(e) && s.kind == SupportKind::Simple);
     if scene.supports.len() != 2 || !has(Edge::XMinus) || !has(Edge::XPlus) {
         return None;
     }
