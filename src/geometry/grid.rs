@@ -131,7 +131,7 @@ mod tests {
         let breaks = [0.0, 0.01, 3.3, 7.0, 12.0];
         let l = graded_lines(&breaks, 0.5, &[], None);
         for b in breaks {
-            assert!(l.iter().any(|&x| x == b), "{b} missing");
+            assert!(l.contains(&b), "{b} missing");
         }
         assert!(l.windows(2).all(|w| w[1] - w[0] <= 0.5 + 1e-12));
         assert!(ratios_ok(&l));
