@@ -362,7 +362,7 @@ fn result_factor(p: &[String]) -> Option<f64> {
             "max_deflection" | "min_deflection" | "contact_boundary" => Some(L),
             "max_reaction" | "min_reaction" => Some(F / (L * L)),
             "total_load" | "total_reaction" | "support_reaction" => Some(F),
-            "contact_area" | "tension_area" => Some(L * L),
+            "contact_area" | "tension_area" | "plate_area" => Some(L * L),
             _ => None,
         },
         "probes" | "profiles" => by_name(key(2)),
