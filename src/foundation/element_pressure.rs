@@ -69,10 +69,12 @@ fn kernel(hx: f64, hy: f64, dx: usize, dy: usize, collocation: bool, quad: &Quad
 
 /// The half-space flexibility of one constant pressure per element over all $n_x n_y$ elements
 /// of the grid (dense, element order $j n_x + i$), with the mirror images of a modelled half or
-/// quarter (as [`super::half_space::flexibility`]).
+/// quarter (as [`super::half_space::flexibility`]): a mirror plane is the grid's first line
+/// $x = x_0$ (resp. $y = y_0$), at any value — the caller guarantees it (the lattice offsets
+/// do not depend on $x_0$).
 ///
 /// # Panics
-/// If a mirror plane is not the grid's first line or a parameter is not positive (as
+/// If the grid is empty or a parameter is not positive (as
 /// [`super::half_space::flexibility_with`]).
 pub fn half_space_flexibility(
     grid: &VertexGridSpec,
@@ -85,8 +87,6 @@ pub fn half_space_flexibility(
     let (nx, ny) = (grid.nx, grid.ny);
     assert!(nx > 0 && ny > 0 && grid.hx > 0.0 && grid.hy > 0.0, "empty grid");
     assert!(young > 0.0 && poisson > -1.0 && poisson <= 0.5, "invalid half-space material");
-    assert!(!mirror_x || grid.x0.abs() <= 1e-12 * grid.hx, "mirror plane x = 0 must be x0");
-    assert!(!mirror_y || grid.y0.abs() <= 1e-12 * grid.hy, "mirror plane y = 0 must be y0");
     let quad = Quadrature::default();
     // offsets up to 2n − 1 with images, n − 1 without
     let (mx, my) = (if mirror_x { 2 * nx } else { nx }, if mirror_y { 2 * ny } else { ny });
@@ -120,6 +120,106 @@ pub fn half_space_flexibility(
         }
     }
     t
+}
+
+/// The half-space flexibility of one constant pressure per cell on arbitrary rectangles
+/// `rects` (`[x0, x1, y0, y1]`, cells of a tensor grid, e.g. the active cells of a graded or
+/// masked grid; unknown $e$ = `rects[e]`), with the mirror images about $x = c_x$
+/// (`mirror_x = Some(c_x)`, the modelled part's first grid line) and/or $y = c_y$.
+///
+/// * Galerkin (`collocation = false`): $T_{ef} = \kappa\sum_S\int_e\int_{Sf} 1/\rho$ by the
+///   element-pair rules of [`super::half_space_cells`] (unequal rectangles, the offset table on a
+///   uniform lattice): symmetric positive definite.
+/// * Collocation (`collocation = true`): $T_{ef} = |e|\,\kappa\sum_S\int_{Sf}
+///   1/|\mathbf c_e-\boldsymbol\xi|$, closed form. **Symmetric only when all cells are equal**
+///   (then the centre potential of $f$ at $\mathbf c_e$ depends on $|\mathbf c_e - \mathbf c_f|$
+///   componentwise only, and $|e| = |f|$); on a graded grid $T_{ef} \ne T_{fe}$ (already the
+///   factor $|e|$ differs), so the caller must refuse collocation there:
+///   [`collocation_is_symmetric`] says whether it may be used.
+///
+/// # Panics
+/// If a cell is empty or on the far side of a mirror plane, or the material is invalid.
+pub fn half_space_flexibility_cells(
+    rects: &[[f64; 4]],
+    young: f64,
+    poisson: f64,
+    mirror_x: Option<f64>,
+    mirror_y: Option<f64>,
+    collocation: bool,
+) -> Mat<f64> {
+    assert!(young > 0.0 && poisson > -1.0 && poisson <= 0.5, "invalid half-space material");
+    let kappa = compliance(young, poisson);
+    let n = rects.len();
+    let mirror = (mirror_x, mirror_y);
+    if !collocation {
+        let g = super::half_space_cells::constant_pair_sums(rects, mirror, &Quadrature::default());
+        return Mat::from_fn(n, n, |e, f| kappa * g[e * n + f]);
+    }
+    for r in rects {
+        assert!(r[1] > r[0] && r[3] > r[2], "empty cell {r:?}");
+    }
+    // images of each source cell, then the centre potentials (cached by centre-to-source offset
+    // and source size, exact keys: on a lattice most pairs repeat)
+    let reflect = |r: [f64; 4], sx: bool, sy: bool| {
+        let mut o = r;
+        if sx {
+            let c = mirror_x.expect("mirror");
+            (o[0], o[1]) = (2.0 * c - r[1], 2.0 * c - r[0]);
+        }
+        if sy {
+            let c = mirror_y.expect("mirror");
+            (o[2], o[3]) = (2.0 * c - r[3], 2.0 * c - r[2]);
+        }
+        o
+    };
+    let mut sources: Vec<Vec<[f64; 4]>> = Vec::with_capacity(n);
+    for &r in rects {
+        let mut v = vec![r];
+        if mirror_x.is_some() {
+            v.push(reflect(r, true, false));
+        }
+        if mirror_y.is_some() {
+            v.push(reflect(r, false, true));
+        }
+        if mirror_x.is_some() && mirror_y.is_some() {
+            v.push(reflect(r, true, true));
+        }
+        sources.push(v);
+    }
+    // equal cells: the potentials depend on the centre-to-cell offset only, cached by it
+    // (quantised to 1e-12 of the smallest side: float differences of equal offsets coincide)
+    let equal = collocation_is_symmetric(rects);
+    let hmin = rects.iter().fold(f64::INFINITY, |m, r| m.min(r[1] - r[0]).min(r[3] - r[2]));
+    let quantum = 1e-12 * hmin;
+    let mut cache: std::collections::HashMap<[i64; 2], f64> = std::collections::HashMap::new();
+    Mat::from_fn(n, n, |e, f| {
+        let r = rects[e];
+        let (cx, cy) = (0.5 * (r[0] + r[1]), 0.5 * (r[2] + r[3]));
+        let area = (r[1] - r[0]) * (r[3] - r[2]);
+        let mut v = 0.0;
+        for s in &sources[f] {
+            let rel = [s[0] - cx, s[1] - cx, s[2] - cy, s[3] - cy];
+            let potential = || bilinear_potentials(0.0, 0.0, rel).iter().sum::<f64>();
+            v += if equal {
+                let key = [(rel[0] / quantum).round() as i64, (rel[2] / quantum).round() as i64];
+                *cache.entry(key).or_insert_with(potential)
+            } else {
+                potential()
+            };
+        }
+        kappa * area * v
+    })
+}
+
+/// Whether the collocation $T$ of [`half_space_flexibility_cells`] is symmetric for these
+/// cells: all cells equal (to $10^{-12}$ relative). The caller refuses
+/// `"constant-collocation"` otherwise (graded grids).
+pub fn collocation_is_symmetric(rects: &[[f64; 4]]) -> bool {
+    let Some(first) = rects.first() else { return true };
+    let (w, h) = (first[1] - first[0], first[3] - first[2]);
+    rects
+        .iter()
+        .all(|r| ((r[1] - r[0]) - w).abs() <= 1e-12 * w && ((r[3] - r[2]) - h).abs() <= 1e-12 * h)
 }
 
 #[cfg(test)]

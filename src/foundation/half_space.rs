@@ -282,8 +282,14 @@ pub fn tributary_weights(grid: &VertexGridSpec, vertices: &[usize]) -> Vec<f64> 
 /// [`VertexGridSpec`] numbering; the others, e.g. supported vertices, carry no pressure). The
 /// dense [`flexibility`] and the matrix-free [`super::half_space_fft::FftFlexibility`] take it.
 ///
-/// `mirror_x`: the region is the half $x \ge 0$ of a plate symmetric about $x = 0$ and the
-/// pressure's mirror image is included; likewise `mirror_y`.
+/// `mirror_x`: the region is the half $x \ge x_0$ of a plate symmetric about the grid's first
+/// vertex line $x = x_0$ (0 for today's callers; any value is allowed, the caller guarantees
+/// that the plane is that line) and the pressure's mirror image is included; likewise `mirror_y`.
+///
+/// `active`: the element mask of the grid ($n_xn_y$ flags, element $j\,n_x + i$, x fastest;
+/// `None` = every element). A pressure hat lives on the active elements around its vertex only
+/// (an L-shaped outline, an opening); [`flexibility`] then assembles the element-pair sum over
+/// active elements ([`super::half_space_cells`]) and the FFT operator masks its fields.
 #[derive(Debug, Clone, Copy)]
 pub struct Surface<'a> {
     /// the structured vertex grid of the modelled part
@@ -298,6 +304,8 @@ pub struct Surface<'a> {
     pub mirror_y: bool,
     /// the vertices carrying a pressure unknown, in the unknowns' order
     pub vertices: &'a [usize],
+    /// active-element mask ($n_xn_y$, x fastest); `None` = all elements active
+    pub active: Option<&'a [bool]>,
 }
 
 impl<'a> Surface<'a> {
@@ -310,7 +318,51 @@ impl<'a> Surface<'a> {
         mirror: (bool, bool),
         vertices: &'a [usize],
     ) -> Self {
-        Surface { grid: *grid, young, poisson, mirror_x: mirror.0, mirror_y: mirror.1, vertices }
+        Surface { grid: *grid, young, poisson, mirror_x: mirror.0, mirror_y: mirror.1, vertices, active: None }
+    }
+
+    /// The same surface with the active-element mask `active` ($n_xn_y$ flags, element
+    /// $j\,n_x + i$): inactive elements carry no pressure and receive no settlement weight.
+    ///
+    /// # Panics
+    /// If the mask does not have $n_xn_y$ entries.
+    pub fn with_active(self, active: &'a [bool]) -> Self {
+        assert_eq!(active.len(), self.grid.nx * self.grid.ny, "one flag per element");
+        Surface { active: Some(active), ..self }
+    }
+
+    /// Whether element $(i, j)$ of the grid is active.
+    pub fn is_active(&self, i: usize, j: usize) -> bool {
+        self.active.is_none_or(|m| m[j * self.grid.nx + i])
+    }
+
+    /// The active elements as [`super::half_space_cells::PressureCell`]s (element order
+    /// $j\,n_x + i$, inactive ones skipped) with the unknowns of `vertices`, and the mirror
+    /// planes as coordinates ($x_0$, $y_0$) — the input of
+    /// [`super::half_space_cells::flexibility_cells`] for this surface.
+    pub fn cells(&self) -> (Vec<super::half_space_cells::PressureCell>, Option<f64>, Option<f64>) {
+        let g = &self.grid;
+        let mut unknown = vec![None; g.n_vertices()];
+        for (k, &v) in self.vertices.iter().enumerate() {
+            unknown[v] = Some(k);
+        }
+        let mut cells = Vec::new();
+        for j in 0..g.ny {
+            for i in 0..g.nx {
+                if !self.is_active(i, j) {
+                    continue;
+                }
+                let x = g.x0 + i as f64 * g.hx;
+                let y = g.y0 + j as f64 * g.hy;
+                cells.push(super::half_space_cells::PressureCell {
+                    rect: [x, g.x0 + (i + 1) as f64 * g.hx, y, g.y0 + (j + 1) as f64 * g.hy],
+                    corners: std::array::from_fn(|a| {
+                        unknown[g.index(i + CORNER[a].0 as usize, j + CORNER[a].1 as usize)]
+                    }),
+                });
+            }
+        }
+        (cells, self.mirror_x.then_some(g.x0), self.mirror_y.then_some(g.y0))
     }
 }
 
@@ -323,25 +375,39 @@ pub fn flexibility(surface: &Surface) -> Mat<f64> {
 /// Corner positions of the corner functions relative to the element's lower-left vertex.
 pub(crate) const CORNER: [(i64, i64); 4] = [(0, 0), (1, 0), (1, 1), (0, 1)];
 /// Corner permutations of the reflections x → −x, y → −y and both.
-const SIGMA: [[usize; 4]; 4] = [[0, 1, 2, 3], [1, 0, 3, 2], [3, 2, 1, 0], [2, 3, 0, 1]];
+pub(crate) const SIGMA: [[usize; 4]; 4] = [[0, 1, 2, 3], [1, 0, 3, 2], [3, 2, 1, 0], [2, 3, 0, 1]];
 
 /// The half-space flexibility matrix $T_{kl} = \kappa\int_\Omega\int_\Omega H_{v_k} H_{v_l}/\rho$
 /// (plus the mirror images), dense $n_c\times n_c$ with $n_c$ = `surface.vertices.len()`, row/column
 /// $k$ belonging to vertex `surface.vertices[k]` ([`Surface`]).
 ///
+/// A mirror plane is the grid's first vertex line $x = x_0$ (resp. $y = y_0$), at any value
+/// (the lattice offsets do not depend on $x_0$). With an active-element mask
+/// ([`Surface::with_active`]) the matrix is
+/// [`super::half_space_cells::flexibility_cells_with`] of [`Surface::cells`] (the same pair
+/// table, looked up per active element pair).
+///
 /// # Panics
-/// If a mirror plane is not the grid's first vertex line ($x_0 = 0$ resp. $y_0 = 0$), if a
-/// vertex index is out of range, or if the grid is empty or a parameter is not positive.
+/// If a vertex index is out of range, or if the grid is empty or a parameter is not positive.
 pub fn flexibility_with(surface: &Surface, quad: &Quadrature) -> Mat<f64> {
-    let Surface { ref grid, young, poisson, mirror_x, mirror_y, vertices } = *surface;
+    let Surface { ref grid, young, poisson, mirror_x, mirror_y, vertices, active } = *surface;
     let (nx, ny) = (grid.nx, grid.ny);
     assert!(nx > 0 && ny > 0 && grid.hx > 0.0 && grid.hy > 0.0, "empty grid");
     assert!(young > 0.0 && poisson > -1.0 && poisson <= 0.5, "invalid half-space material");
     assert!(quad.near_points > 0 && quad.far_points > 0 && quad.far_separation >= 0.0);
-    assert!(!mirror_x || grid.x0.abs() <= 1e-12 * grid.hx, "mirror plane x = 0 must be x0");
-    assert!(!mirror_y || grid.y0.abs() <= 1e-12 * grid.hy, "mirror plane y = 0 must be y0");
     let nv = grid.n_vertices();
     assert!(vertices.iter().all(|&v| v < nv), "vertex index out of range");
+    if active.is_some() {
+        let (cells, cx, cy) = surface.cells();
+        return super::half_space_cells::flexibility_cells_with(
+            &cells,
+            vertices.len(),
+            young,
+            poisson,
+            (cx, cy),
+            quad,
+        );
+    }
 
     // Vertex offsets d = S(j) − i that occur: direct [−n, n], images [−2n, 0].
     let (dx_lo, dx_hi) = (if mirror_x { -2 * nx as i64 } else { -(nx as i64) }, nx as i64);
@@ -474,7 +540,7 @@ impl PairTable {
 }
 
 /// Bilinear corner functions at the local point (s, t) ∈ [0,1]².
-fn corners(s: f64, t: f64) -> [f64; 4] {
+pub(crate) fn corners(s: f64, t: f64) -> [f64; 4] {
     [(1.0 - s) * (1.0 - t), s * (1.0 - t), s * t, (1.0 - s) * t]
 }
 
@@ -561,7 +627,7 @@ impl GradedRule {
 
 /// n-point Gauss rule on [0,1] mapped by the sigmoidal transform x = t³/(t³ + (1−t)³)
 /// (points and weights including the Jacobian).
-fn graded_unit_rule(n: usize) -> Vec<(f64, f64)> {
+pub(crate) fn graded_unit_rule(n: usize) -> Vec<(f64, f64)> {
     gauss_legendre(n)
         .into_iter()
         .map(|(z, w)| {
@@ -584,7 +650,7 @@ fn primitives(u: f64, v: f64) -> [f64; 4] {
 }
 
 /// Moments $J_{ab} = \int_{u_1}^{u_2}\int_{v_1}^{v_2} u^a v^b/\rho\,dv\,du$, $a, b \in \{0,1\}$.
-fn box_moments(u1: f64, u2: f64, v1: f64, v2: f64) -> [f64; 4] {
+pub(crate) fn box_moments(u1: f64, u2: f64, v1: f64, v2: f64) -> [f64; 4] {
     let p22 = primitives(u2, v2);
     let p12 = primitives(u1, v2);
     let p21 = primitives(u2, v1);

@@ -29,6 +29,21 @@
 //! is symmetric). The convolution runs over the full plate: $f_x = 2n_x$ with a mirror about
 //! $x = 0$.
 //!
+//! The mirror plane is the grid's first vertex line $x = x_0$ at any $x_0$ (nothing here
+//! depends on $x_0$; the caller guarantees it).
+//!
+//! **Active-cell mask** ([`Surface::active`]). On a grid with inactive elements (an L-shaped
+//! outline, an opening) the hat of a vertex lives on its active elements only, so a pressure
+//! piece $\rho_b(E)$ exists only on active $E$ and the output sums only active receiving
+//! pieces: $\rho_b(E) = [E\ \text{active}]\,r_{E+c_b}$ and
+//! $(T\mathbf r)_i = \kappa\sum_a [i-c_a\ \text{active}]\,\phi_a(i-c_a)$ — the element-pair
+//! sum over active cells of [`super::half_space_cells::flexibility_cells`], with the same
+//! kernels. The mask is unfolded with the pressure (the full plate's mask is the mirrored one),
+//! so the division by the mirror multiplicity stays exact. The diagonal is summed over the
+//! active elements only; the preconditioner stays the circulant of the *unmasked* plane
+//! (still symmetric positive definite, so CG remains valid; it is merely a poorer
+//! approximation of $T^{-1}$ near the mask's edges).
+//!
 //! **Cost.** $O(N_xN_y\log(N_xN_y))$ per product and $16N_xN_y$ complex numbers for the
 //! kernels (65 MB for a 252 × 252 full-plate grid); the pair table itself is the dense
 //! assembly's ($O(f_xf_y)$ element pairs).
@@ -45,6 +60,8 @@ pub struct FftFlexibility {
     /// unknown k → its vertex; vertex → unknown
     vertices: Vec<usize>,
     unknown: Vec<Option<usize>>,
+    /// active flags of the full plate's elements (fx × fy, x fastest); None = all active
+    active: Option<Vec<bool>>,
     kappa: f64,
     /// full-plate elements along x, y
     fx: usize,
@@ -71,7 +88,7 @@ impl FftFlexibility {
     /// The operator of a [`Surface`] (the unknowns of [`super::half_space::flexibility`]), with the default [`Quadrature`] of the element-pair
     /// kernels (the one the engine's dense T uses; no other is ever asked for on this path).
     pub fn new(surface: &Surface) -> Self {
-        let Surface { ref grid, young, poisson, mirror_x, mirror_y, vertices } = *surface;
+        let Surface { ref grid, young, poisson, mirror_x, mirror_y, vertices, active } = *surface;
         let quad = &Quadrature::default();
         let fx = grid.nx * if mirror_x { 2 } else { 1 };
         let fy = grid.ny * if mirror_y { 2 } else { 1 };
@@ -89,11 +106,34 @@ impl FftFlexibility {
         for (k, &v) in vertices.iter().enumerate() {
             unknown[v] = Some(k);
         }
+        // the mask unfolded to the full plate: full element (I, J) is the image of model element
+        // (|I − n_x| or I − n_x, …) — the element to the right of the plane for I ≥ n_x
+        let active = active.map(|m| {
+            assert_eq!(m.len(), grid.nx * grid.ny, "one flag per element");
+            let model = |f: usize, n: usize, mirrored: bool| {
+                if !mirrored {
+                    f
+                } else if f >= n {
+                    f - n
+                } else {
+                    n - 1 - f
+                }
+            };
+            let mut full = vec![false; fx * fy];
+            for fj in 0..fy {
+                for fi in 0..fx {
+                    let (i, j) = (model(fi, grid.nx, mirror_x), model(fj, grid.ny, mirror_y));
+                    full[fj * fx + fi] = m[j * grid.nx + i];
+                }
+            }
+            full
+        });
         let mut op = FftFlexibility {
             grid: *grid,
             mirror: (mirror_x, mirror_y),
             vertices: vertices.to_vec(),
             unknown,
+            active,
             kappa: compliance(young, poisson),
             fx,
             fy,
@@ -263,6 +303,9 @@ impl FftFlexibility {
         let mut z = [vec![Complex::new(0.0, 0.0); nx * ny], vec![Complex::new(0.0, 0.0); nx * ny]];
         for ey in 0..fy {
             for ex in 0..fx {
+                if !self.is_active(ex as i64, ey as i64) {
+                    continue;
+                }
                 let at = |b: usize| full[(ey + CORNER[b].1 as usize) * stride + ex + CORNER[b].0 as usize];
                 z[0][ey * nx + ex] = Complex::new(at(0), at(1));
                 z[1][ey * nx + ex] = Complex::new(at(2), at(3));
@@ -306,7 +349,7 @@ impl FftFlexibility {
         self.inverse(&mut w[1], fy);
         let scale = self.kappa / (nx * ny) as f64;
         let phi_at = |a: usize, ex: i64, ey: i64| -> f64 {
-            if ex < 0 || ey < 0 || ex >= fx as i64 || ey >= fy as i64 {
+            if !self.is_active(ex, ey) {
                 return 0.0;
             }
             let c = w[a / 2][ey as usize * nx + ex as usize];
@@ -328,6 +371,14 @@ impl FftFlexibility {
             .collect()
     }
 
+    /// Whether full-plate element (ex, ey) exists and is active.
+    fn is_active(&self, ex: i64, ey: i64) -> bool {
+        if ex < 0 || ey < 0 || ex >= self.fx as i64 || ey >= self.fy as i64 {
+            return false;
+        }
+        self.active.as_ref().is_none_or(|m| m[ey as usize * self.fx + ex as usize])
+    }
+
     /// 2 per mirror plane the modelled vertex (i, j) lies on.
     fn multiplicity(&self, i: usize, j: usize) -> f64 {
         let mx = if self.mirror.0 && i == 0 { 2.0 } else { 1.0 };
@@ -337,7 +388,6 @@ impl FftFlexibility {
 
     /// $T_{kk}$ from the pair table: the full-plate row of vertex k against its own images.
     fn diagonal_from(&self, pairs: &PairTable) -> Vec<f64> {
-        let (fx, fy) = (self.fx as i64, self.fy as i64);
         self.vertices
             .iter()
             .map(|&v| {
@@ -359,12 +409,12 @@ impl FftFlexibility {
                 for &(gi, gj) in &images {
                     for a in 0..4 {
                         let (ex, ey) = (fi - CORNER[a].0, fj - CORNER[a].1);
-                        if ex < 0 || ey < 0 || ex >= fx || ey >= fy {
+                        if !self.is_active(ex, ey) {
                             continue;
                         }
                         for b in 0..4 {
                             let (sx, sy) = (gi - CORNER[b].0, gj - CORNER[b].1);
-                            if sx < 0 || sy < 0 || sx >= fx || sy >= fy {
+                            if !self.is_active(sx, sy) {
                                 continue;
                             }
                             s += pairs.get(sx - ex, sy - ey)[a][b];

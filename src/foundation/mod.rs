@@ -15,13 +15,15 @@
 //! differs:
 //!
 //! * [`winkler`]: $D_b = 1/k$ pointwise; consistent $T$ (eq. 22) or its row-sum lumping.
-//! * [`half_space`]: the Boussinesq kernel, Galerkin $T$.
+//! * [`half_space`]: the Boussinesq kernel, Galerkin $T$ on a uniform grid;
+//!   [`half_space_cells`] on arbitrary (graded, masked) cells; [`half_space_fft`] matrix-free.
 //!
 //! [`element_pressure`] replaces (19) by one constant pressure per element (Galerkin or
 //! collocated at the element centres), for both foundations (`foundation.pressure`).
 
 pub mod element_pressure;
 pub mod half_space;
+pub mod half_space_cells;
 pub mod half_space_fft;
 pub mod winkler;
 

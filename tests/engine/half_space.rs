@@ -557,3 +557,428 @@ fn negligible_stiffness_plate_on_uniform_pressure() {
     println!("pointwise settlement: centre {pc:.12} corner {pk:.12}");
     assert!((pc / f.centre - 1.0).abs() < 1e-12 && (pk / f.corner - 1.0).abs() < 1e-12);
 }
+
+// ---------------------------------------------------------------------------------------------
+// Unequal rectangles and masked grids (src/foundation/half_space_cells.rs).
+
+use tensionless::foundation::element_pressure;
+use tensionless::foundation::half_space_cells::{flexibility_cells, PressureCell};
+use tensionless::foundation::half_space_fft::FftFlexibility;
+
+/// The active cells of the tensor grid `xs` × `ys` (cell (i, j) active if `active(i, j)`),
+/// with one unknown per vertex that touches an active cell and is not `supported(x, y)`,
+/// numbered in vertex order (row by row, x fastest). Returns the cells and vertex → unknown.
+fn tensor_cells(
+    xs: &[f64],
+    ys: &[f64],
+    active: &dyn Fn(usize, usize) -> bool,
+    supported: &dyn Fn(f64, f64) -> bool,
+) -> (Vec<PressureCell>, Vec<Option<usize>>) {
+    let (nx, ny) = (xs.len() - 1, ys.len() - 1);
+    let vid = |i: usize, j: usize| j * (nx + 1) + i;
+    let mut touched = vec![false; (nx + 1) * (ny + 1)];
+    for j in 0..ny {
+        for i in 0..nx {
+            if active(i, j) {
+                for (di, dj) in [(0, 0), (1, 0), (1, 1), (0, 1)] {
+                    touched[vid(i + di, j + dj)] = true;
+                }
+            }
+        }
+    }
+    let mut unknown = vec![None; touched.len()];
+    let mut n = 0;
+    for j in 0..=ny {
+        for i in 0..=nx {
+            if touched[vid(i, j)] && !supported(xs[i], ys[j]) {
+                unknown[vid(i, j)] = Some(n);
+                n += 1;
+            }
+        }
+    }
+    let mut cells = Vec::new();
+    for j in 0..ny {
+        for i in 0..nx {
+            if active(i, j) {
+                cells.push(PressureCell {
+                    rect: [xs[i], xs[i + 1], ys[j], ys[j + 1]],
+                    corners: [unknown[vid(i, j)], unknown[vid(i + 1, j)], unknown[vid(i + 1, j + 1)], unknown[vid(i, j + 1)]],
+                });
+            }
+        }
+    }
+    (cells, unknown)
+}
+
+fn n_unknowns(cells: &[PressureCell]) -> usize {
+    cells.iter().flat_map(|c| c.corners.iter().flatten()).max().map_or(0, |k| k + 1)
+}
+
+/// max |a − b| / max |b|
+fn mat_rel(a: &Mat<f64>, b: &Mat<f64>) -> f64 {
+    assert_eq!((a.nrows(), a.ncols()), (b.nrows(), b.ncols()));
+    let mut d: f64 = 0.0;
+    let mut s: f64 = 0.0;
+    for j in 0..b.ncols() {
+        for i in 0..b.nrows() {
+            d = d.max((a[(i, j)] - b[(i, j)]).abs());
+            s = s.max(b[(i, j)].abs());
+        }
+    }
+    d / s
+}
+
+/// Source/idea: on a uniform grid `flexibility_cells` looks its pairs up in the same
+/// element-offset table as `flexibility`, so both are the same sums in another order.
+/// Goal: the cell assembly reproduces today's T (bilinear and constant pressures, Galerkin and
+/// collocation) on full uniform grids, with and without mirrors, a supported edge left out.
+/// Mesh: 2 × 1 plate 8 × 6 elements (full), its halves and quarter (aspect-2 elements).
+/// Parameters: E_b = 30e6, ν_b = 0.15. Tolerance 1e-13 of max |T|: round-off of the
+/// reordered sums (measured printed).
+#[test]
+fn cells_on_uniform_grid_equal_flexibility() {
+    let mut worst: f64 = 0.0;
+    for (mx, my) in [(false, false), (true, false), (false, true), (true, true)] {
+        let g = plate_part(2.0, 1.0, 8, 12, mx, my);
+        // drop the edge x = x_max (supported)
+        let v: Vec<usize> = g.all_vertices().into_iter().filter(|&v| g.lattice(v).0 != g.nx).collect();
+        let surface = Surface::new(&g, 30e6, 0.15, (mx, my), &v);
+        let t = flexibility(&surface);
+        let (cells, cx, cy) = surface.cells();
+        let tc = flexibility_cells(&cells, v.len(), 30e6, 0.15, cx, cy);
+        for i in 0..tc.nrows() {
+            for j in 0..i {
+                assert_eq!(tc[(i, j)], tc[(j, i)]);
+            }
+        }
+        let e = mat_rel(&tc, &t);
+        assert!(e <= 1e-13, "bilinear mirror ({mx},{my}): {e:e}");
+        worst = worst.max(e);
+        let rects: Vec<[f64; 4]> = cells.iter().map(|c| c.rect).collect();
+        for colloc in [false, true] {
+            let t0 = element_pressure::half_space_flexibility(&g, 30e6, 0.15, mx, my, colloc);
+            let t1 = element_pressure::half_space_flexibility_cells(&rects, 30e6, 0.15, cx, cy, colloc);
+            let e = mat_rel(&t1, &t0);
+            assert!(e <= 1e-13, "constant (collocation {colloc}) mirror ({mx},{my}): {e:e}");
+            worst = worst.max(e);
+        }
+        assert!(element_pressure::collocation_is_symmetric(&rects));
+    }
+    println!("cells vs uniform-grid T: {worst:.1e} of max |T|");
+}
+
+/// Prolongation P (fine unknowns × coarse unknowns): the coarse hats at the fine vertices,
+/// evaluated in an active coarse cell that contains the vertex.
+fn prolongation(
+    coarse: &[PressureCell],
+    nc: usize,
+    xs: &[f64],
+    ys: &[f64],
+    fine_unknown: &[Option<usize>],
+    nf: usize,
+) -> Mat<f64> {
+    let mut p = Mat::<f64>::zeros(nf, nc);
+    let nxf = xs.len() - 1;
+    for (v, k) in fine_unknown.iter().enumerate() {
+        let Some(k) = *k else { continue };
+        let (x, y) = (xs[v % (nxf + 1)], ys[v / (nxf + 1)]);
+        let cell = coarse
+            .iter()
+            .find(|c| c.rect[0] <= x && x <= c.rect[1] && c.rect[2] <= y && y <= c.rect[3])
+            .expect("fine unknown inside an active coarse cell");
+        let s = (x - cell.rect[0]) / (cell.rect[1] - cell.rect[0]);
+        let t = (y - cell.rect[2]) / (cell.rect[3] - cell.rect[2]);
+        let n = [(1.0 - s) * (1.0 - t), s * (1.0 - t), s * t, (1.0 - s) * t];
+        for a in 0..4 {
+            if let Some(j) = cell.corners[a] {
+                p[(k, j)] = n[a];
+            }
+        }
+    }
+    p
+}
+
+/// Source/idea: the hat space of a graded grid is a subspace of the hat space of a finer
+/// uniform grid containing all its lines; with P the prolongation (coarse hats interpolated at
+/// the fine vertices), the Galerkin T of the graded grid is exactly Pᵀ T_fine P. Likewise a
+/// constant pressure on a coarse cell is the sum of the fine cells' indicators: T = Qᵀ T_fine Q.
+/// Goal: the unequal-rectangle pair rules (graded near field with unequal touching cells,
+/// adapted far field) against the uniform-grid table, with an L-shaped mask, a supported edge
+/// and mirror planes at non-zero c.
+/// Mesh: coarse lines x = c + {0, 1, 3, 4, 5}, y = d + {0, 0.5, 1.5, 2, 3} (ratios ≤ 2), the
+/// coarse cell (3, 3) inactive (L shape), the edge x = c + 5 supported; fine = uniform 1 × 0.5
+/// grid on the same rectangle. Mirrors: none, x at c = 0.7, both at (0.7, −0.3).
+/// Tolerance 1e-10 of max |T|: the quadrature (≈ 1e-11 per pair), not round-off.
+#[test]
+fn graded_grid_is_prolongation_of_fine_grid() {
+    let mut worst: (f64, f64) = (0.0, 0.0);
+    for (mx, my) in [(false, false), (true, false), (true, true)] {
+        let (c, d) = (0.7, -0.3);
+        let shift = |v: &[f64], o: f64| v.iter().map(|x| x + o).collect::<Vec<_>>();
+        let xc = shift(&[0.0, 1.0, 3.0, 4.0, 5.0], c);
+        let yc = shift(&[0.0, 0.5, 1.5, 2.0, 3.0], d);
+        let xf = shift(&[0.0, 1.0, 2.0, 3.0, 4.0, 5.0], c);
+        let yf = shift(&[0.0, 0.5, 1.0, 1.5, 2.0, 2.5, 3.0], d);
+        let supported = |x: f64, _y: f64| (x - (c + 5.0)).abs() < 1e-12;
+        let coarse_active = |i: usize, j: usize| !(i == 3 && j == 3);
+        let (cc, _) = tensor_cells(&xc, &yc, &coarse_active, &supported);
+        // a fine cell is active when its centre lies in an active coarse cell
+        let fine_active = |i: usize, j: usize| {
+            let (x, y) = (0.5 * (xf[i] + xf[i + 1]), 0.5 * (yf[j] + yf[j + 1]));
+            cc.iter().any(|e| e.rect[0] < x && x < e.rect[1] && e.rect[2] < y && y < e.rect[3])
+        };
+        let (cf, fu) = tensor_cells(&xf, &yf, &fine_active, &supported);
+        let (nc, nf) = (n_unknowns(&cc), n_unknowns(&cf));
+        let mirror = (mx.then_some(c), my.then_some(d));
+        let tc = flexibility_cells(&cc, nc, 1.0, 0.3, mirror.0, mirror.1);
+        let tf = flexibility_cells(&cf, nf, 1.0, 0.3, mirror.0, mirror.1);
+        let p = prolongation(&cc, nc, &xf, &yf, &fu, nf);
+        let ptp = p.transpose() * &tf * &p;
+        let e = mat_rel(&tc, &ptp);
+        assert!(e < 1e-10, "bilinear, mirror ({mx},{my}): {e:e}");
+        assert!(tc.llt(Side::Lower).is_ok());
+        worst.0 = worst.0.max(e);
+        // constant pressures: Q[f, e] = 1 if fine cell f lies in coarse cell e
+        let rc: Vec<[f64; 4]> = cc.iter().map(|c| c.rect).collect();
+        let rf: Vec<[f64; 4]> = cf.iter().map(|c| c.rect).collect();
+        let q = Mat::<f64>::from_fn(rf.len(), rc.len(), |f, e| {
+            let (x, y) = (0.5 * (rf[f][0] + rf[f][1]), 0.5 * (rf[f][2] + rf[f][3]));
+            let r = rc[e];
+            if r[0] < x && x < r[1] && r[2] < y && y < r[3] {
+                1.0
+            } else {
+                0.0
+            }
+        });
+        let kc = element_pressure::half_space_flexibility_cells(&rc, 1.0, 0.3, mirror.0, mirror.1, false);
+        let kf = element_pressure::half_space_flexibility_cells(&rf, 1.0, 0.3, mirror.0, mirror.1, false);
+        let e = mat_rel(&kc, &(q.transpose() * &kf * &q));
+        assert!(e < 1e-10, "constant, mirror ({mx},{my}): {e:e}");
+        worst.1 = worst.1.max(e);
+        assert!(!element_pressure::collocation_is_symmetric(&rc));
+        let kcol = element_pressure::half_space_flexibility_cells(&rc, 1.0, 0.3, mirror.0, mirror.1, true);
+        assert!((kcol[(0, 1)] - kcol[(1, 0)]).abs() > 1e-3 * kcol[(0, 1)].abs(), "collocation on unequal cells");
+    }
+    println!("graded vs PᵀT_fine P: bilinear {:.1e}, constant {:.1e} of max |T|", worst.0, worst.1);
+}
+
+/// Corner permutations of the reflections (independent copy of the module's SIGMA).
+const SIGMA_T: [[usize; 4]; 4] = [[0, 1, 2, 3], [1, 0, 3, 2], [3, 2, 1, 0], [2, 3, 0, 1]];
+
+/// Brute-force masked T: every ordered pair of active elements and every image, the pair
+/// matrix by `element_pair` with the module's near/far rule, scattered to the unknowns.
+fn brute_force_masked(g: &VertexGridSpec, active: &[bool], unknown: &[Option<usize>], n: usize, mirror: (bool, bool)) -> Mat<f64> {
+    let q = Quadrature::default();
+    let mut t = Mat::<f64>::zeros(n, n);
+    let el: Vec<(i64, i64)> =
+        (0..g.nx * g.ny).filter(|&e| active[e]).map(|e| ((e % g.nx) as i64, (e / g.nx) as i64)).collect();
+    let corner = [(0, 0), (1, 0), (1, 1), (0, 1)];
+    let unk = |i: i64, j: i64, a: usize| unknown[g.index((i + corner[a].0) as usize, (j + corner[a].1) as usize)];
+    for &(ri, rj) in &el {
+        for &(si, sj) in &el {
+            for s in 0..4usize {
+                if (s & 1 == 1 && !mirror.0) || (s & 2 == 2 && !mirror.1) {
+                    continue;
+                }
+                let ii = if s & 1 == 1 { -si - 1 } else { si };
+                let jj = if s & 2 == 2 { -sj - 1 } else { sj };
+                let (di, dj) = (ii - ri, jj - rj);
+                let sx = (di.abs() as f64 - 1.0).max(0.0) * g.hx;
+                let sy = (dj.abs() as f64 - 1.0).max(0.0) * g.hy;
+                let far = sx.hypot(sy) >= q.far_separation * g.hx.max(g.hy);
+                let m = element_pair(g.hx, g.hy, di, dj, &q, far);
+                for a in 0..4 {
+                    let Some(i) = unk(ri, rj, a) else { continue };
+                    for b in 0..4 {
+                        let Some(j) = unk(si, sj, b) else { continue };
+                        t[(i, j)] += compliance(2.0, 0.25) * m[a][SIGMA_T[s][b]];
+                    }
+                }
+            }
+        }
+    }
+    t
+}
+
+fn rand_vec(n: usize, seed: u64) -> Vec<f64> {
+    let mut s = seed;
+    (0..n)
+        .map(|_| {
+            s = s.wrapping_add(0x9E37_79B9_7F4A_7C15);
+            let mut z = s;
+            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+            z ^= z >> 31;
+            (z >> 11) as f64 / (1u64 << 53) as f64 * 1.5 - 0.5
+        })
+        .collect()
+}
+
+/// Source/idea: eq. (22) with hats restricted to the active cells is the element-pair sum over
+/// active cells. Goal: the dense masked T (Surface::with_active → flexibility_cells on the
+/// lattice) equals an independent brute-force pair sum, is symmetric positive definite, and the
+/// FFT operator with the same mask applies the same matrix (random vectors) with the same
+/// diagonal. Mesh: 7 × 6 uniform grid (h = 0.5 × 0.4), an L-shaped outline (the 3 × 2 corner
+/// x, y high removed) and a one-cell opening, the edge x = x_max supported; the grid starts at
+/// (0.5, −0.2), mirrors at those first lines in every combination. Parameters E_b = 2,
+/// ν_b = 0.25. Tolerance 1e-12 relative: same pair integrals in another order (brute force:
+/// the coincident blocks' quadrature asymmetry, ≤ 1e-13; FFT: ε log N per transform).
+#[test]
+fn masked_grid_dense_brute_force_and_fft() {
+    let g = VertexGridSpec { x0: 0.5, y0: -0.2, hx: 0.5, hy: 0.4, nx: 7, ny: 6 };
+    let active: Vec<bool> = (0..g.nx * g.ny)
+        .map(|e| {
+            let (i, j) = (e % g.nx, e / g.nx);
+            !(i >= 4 && j >= 4) && !(i == 2 && j == 2)
+        })
+        .collect();
+    let mut touched = vec![false; g.n_vertices()];
+    for e in (0..g.nx * g.ny).filter(|&e| active[e]) {
+        let (i, j) = (e % g.nx, e / g.nx);
+        for (di, dj) in [(0, 0), (1, 0), (1, 1), (0, 1)] {
+            touched[g.index(i + di, j + dj)] = true;
+        }
+    }
+    let vertices: Vec<usize> = (0..g.n_vertices()).filter(|&v| touched[v] && g.lattice(v).0 != g.nx).collect();
+    let mut unknown = vec![None; g.n_vertices()];
+    for (k, &v) in vertices.iter().enumerate() {
+        unknown[v] = Some(k);
+    }
+    let n = vertices.len();
+    let (mut wd, mut wf, mut wg): (f64, f64, f64) = (0.0, 0.0, 0.0);
+    for mirror in [(false, false), (true, false), (false, true), (true, true)] {
+        let surface = Surface::new(&g, 2.0, 0.25, mirror, &vertices).with_active(&active);
+        let t = flexibility(&surface);
+        let bf = brute_force_masked(&g, &active, &unknown, n, mirror);
+        let e = mat_rel(&t, &bf);
+        assert!(e < 1e-12, "dense vs brute force, mirror {mirror:?}: {e:e}");
+        wd = wd.max(e);
+        for i in 0..n {
+            for j in 0..i {
+                assert_eq!(t[(i, j)], t[(j, i)]);
+            }
+        }
+        assert!(t.llt(Side::Lower).is_ok(), "masked T not positive definite");
+        let op = FftFlexibility::new(&surface);
+        for seed in 1..4 {
+            let r = rand_vec(n, seed);
+            let tr: Vec<f64> = (0..n).map(|i| (0..n).map(|j| t[(i, j)] * r[j]).sum()).collect();
+            let fr = op.apply(&r);
+            let scale = tr.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+            let e = tr.iter().zip(&fr).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max) / scale;
+            assert!(e < 1e-12, "FFT vs dense, mirror {mirror:?}: {e:e}");
+            wf = wf.max(e);
+        }
+        for (k, d) in op.diagonal().iter().enumerate() {
+            let e = (d - t[(k, k)]).abs() / t[(k, k)];
+            assert!(e < 1e-12, "diagonal {k}, mirror {mirror:?}: {e:e}");
+            wg = wg.max(e);
+        }
+        // the preconditioner (unmasked circulant) stays symmetric positive: zᵀBz > 0
+        let z = rand_vec(n, 9);
+        let bz = op.precondition(&z);
+        assert!(z.iter().zip(&bz).map(|(a, b)| a * b).sum::<f64>() > 0.0);
+    }
+    // no mask: with_active(all true) is the unmasked matrix
+    let all = vec![true; g.nx * g.ny];
+    let v = g.all_vertices();
+    let t0 = flexibility(&Surface::new(&g, 2.0, 0.25, (true, true), &v));
+    let t1 = flexibility(&Surface::new(&g, 2.0, 0.25, (true, true), &v).with_active(&all));
+    assert!(mat_rel(&t1, &t0) < 1e-13);
+    println!("masked: dense vs brute force {wd:.1e}, FFT vs dense {wf:.1e}, diagonal {wg:.1e}");
+}
+
+/// Source/idea: the images about x = c are a translation of the images about x = 0.
+/// Goal: mirror planes at c ≠ 0 give the same T as at c = 0 for the shifted grid — for the
+/// uniform-grid paths (dense, constant, FFT: nothing depends on x0, bit for bit) and for
+/// graded cells (general pair rules: the same to round-off of the shifted coordinates).
+/// Mesh: uniform 6 × 4 quarter (h = 0.25 × 0.5) at (0, 0) and at (1.3, −0.45); graded lines
+/// {0, 0.5, 1, 2, 3, 3.5} × {0, 1, 1.5, 2} and the same shifted by (1.3, −0.45).
+/// Tolerance: bit for bit (uniform), 1e-12 of max |T| (graded).
+#[test]
+fn mirror_plane_position_is_a_translation() {
+    let (c, d) = (1.3, -0.45);
+    let g0 = VertexGridSpec { x0: 0.0, y0: 0.0, hx: 0.25, hy: 0.5, nx: 6, ny: 4 };
+    let g1 = VertexGridSpec { x0: c, y0: d, ..g0 };
+    let v = g0.all_vertices();
+    let a = flexibility(&Surface::new(&g0, 1.0, 0.3, (true, true), &v));
+    let b = flexibility(&Surface::new(&g1, 1.0, 0.3, (true, true), &v));
+    assert!(mat_rel(&a, &b) == 0.0);
+    for colloc in [false, true] {
+        let a = element_pressure::half_space_flexibility(&g0, 1.0, 0.3, true, true, colloc);
+        let b = element_pressure::half_space_flexibility(&g1, 1.0, 0.3, true, true, colloc);
+        assert!(mat_rel(&a, &b) == 0.0);
+    }
+    let r = rand_vec(v.len(), 5);
+    let fa = FftFlexibility::new(&Surface::new(&g0, 1.0, 0.3, (true, true), &v)).apply(&r);
+    let fb = FftFlexibility::new(&Surface::new(&g1, 1.0, 0.3, (true, true), &v)).apply(&r);
+    assert_eq!(fa, fb);
+    let mut worst: f64 = 0.0;
+    for (mx, my) in [(true, false), (false, true), (true, true)] {
+        let lines = |o: f64, v: &[f64]| v.iter().map(|x| x + o).collect::<Vec<_>>();
+        let t = |o: (f64, f64)| {
+            let xs = lines(o.0, &[0.0, 0.5, 1.0, 2.0, 3.0, 3.5]);
+            let ys = lines(o.1, &[0.0, 1.0, 1.5, 2.0]);
+            let (cells, _) = tensor_cells(&xs, &ys, &|_, _| true, &|_, _| false);
+            flexibility_cells(&cells, n_unknowns(&cells), 1.0, 0.3, mx.then_some(o.0), my.then_some(o.1))
+        };
+        let e = mat_rel(&t((c, d)), &t((0.0, 0.0)));
+        assert!(e < 1e-12, "graded, mirror ({mx},{my}): {e:e}");
+        worst = worst.max(e);
+    }
+    println!("graded cells, mirrors at (c, d) vs (0, 0): {worst:.1e}");
+}
+
+/// Timing of the cell assembly (ignored: `cargo test --release --test engine
+/// half_space::cells_timing -- --ignored --nocapture`): ≈ 2000 cells, graded (lines refined
+/// geometrically towards the free edges, neighbour ratio 1.25, quarter with both mirrors and
+/// full) and uniform with an L-shaped mask (lattice table).
+#[test]
+#[ignore]
+fn cells_timing() {
+    // graded: 45 intervals per side, refined towards x = 1 (the free edge of the quarter)
+    let graded = |n: usize| {
+        let mut h: Vec<f64> = (0..n).map(|i| 1.25f64.powf(-(i as f64).min(12.0))).collect();
+        h.reverse();
+        let s: f64 = h.iter().sum();
+        let mut xs = vec![0.0];
+        for hi in h {
+            xs.push(xs.last().unwrap() + hi / s);
+        }
+        xs
+    };
+    let xs = graded(45);
+    for (mx, my) in [(false, false), (true, true)] {
+        let (cells, _) = tensor_cells(&xs, &xs, &|_, _| true, &|_, _| false);
+        let n = n_unknowns(&cells);
+        let t0 = std::time::Instant::now();
+        let t = flexibility_cells(&cells, n, 1.0, 0.3, mx.then_some(0.0), my.then_some(0.0));
+        println!("graded 45², {} cells, n = {n}, mirrors ({mx},{my}): {:.2} s", cells.len(), t0.elapsed().as_secs_f64());
+        assert!(t[(0, 0)] > 0.0);
+        let rects: Vec<[f64; 4]> = cells.iter().map(|c| c.rect).collect();
+        let t0 = std::time::Instant::now();
+        let _ = element_pressure::half_space_flexibility_cells(&rects, 1.0, 0.3, mx.then_some(0.0), my.then_some(0.0), false);
+        println!("  constant Galerkin: {:.2} s", t0.elapsed().as_secs_f64());
+    }
+    let g = VertexGridSpec { x0: 0.0, y0: 0.0, hx: 1.0 / 52.0, hy: 1.0 / 52.0, nx: 52, ny: 52 };
+    let active: Vec<bool> = (0..52 * 52).map(|e| !(e % 52 >= 26 && e / 52 >= 26)).collect();
+    let mut touched = vec![false; g.n_vertices()];
+    for e in (0..52 * 52).filter(|&e| active[e]) {
+        let (i, j) = (e % 52, e / 52);
+        for (di, dj) in [(0, 0), (1, 0), (1, 1), (0, 1)] {
+            touched[g.index(i + di, j + dj)] = true;
+        }
+    }
+    let v: Vec<usize> = (0..g.n_vertices()).filter(|&v| touched[v]).collect();
+    for mirror in [(false, false), (true, true)] {
+        let s = Surface::new(&g, 1.0, 0.3, mirror, &v).with_active(&active);
+        let t0 = std::time::Instant::now();
+        let t = flexibility(&s);
+        println!("uniform 52² L-mask, 2028 cells, n = {}, mirrors {mirror:?}: {:.2} s", v.len(), t0.elapsed().as_secs_f64());
+        assert!(t[(0, 0)] > 0.0);
+        let full = g.all_vertices();
+        let t0 = std::time::Instant::now();
+        let _ = flexibility(&Surface::new(&g, 1.0, 0.3, mirror, &full));
+        println!("  (unmasked 52² flexibility, n = {}: {:.2} s)", full.len(), t0.elapsed().as_secs_f64());
+    }
+}
