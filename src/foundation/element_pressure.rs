@@ -217,9 +217,7 @@ pub fn half_space_flexibility_cells(
 pub fn collocation_is_symmetric(rects: &[[f64; 4]]) -> bool {
     let Some(first) = rects.first() else { return true };
     let (w, h) = (first[1] - first[0], first[3] - first[2]);
-    rects
-        .iter()
-        .all(|r| ((r[1] - r[0]) - w).abs() <= 1e-12 * w && ((r[3] - r[2]) - h).abs() <= 1e-12 * h)
+    rects.iter().all(|r| ((r[1] - r[0]) - w).abs() <= 1e-12 * w && ((r[3] - r[2]) - h).abs() <= 1e-12 * h)
 }
 
 #[cfg(test)]

@@ -318,7 +318,15 @@ impl<'a> Surface<'a> {
         mirror: (bool, bool),
         vertices: &'a [usize],
     ) -> Self {
-        Surface { grid: *grid, young, poisson, mirror_x: mirror.0, mirror_y: mirror.1, vertices, active: None }
+        Surface {
+            grid: *grid,
+            young,
+            poisson,
+            mirror_x: mirror.0,
+            mirror_y: mirror.1,
+            vertices,
+            active: None,
+        }
     }
 
     /// The same surface with the active-element mask `active` ($n_xn_y$ flags, element

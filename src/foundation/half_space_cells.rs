@@ -56,10 +56,13 @@
 //! near pairs repeat), and far-field pairs are computed directly (the adapted order keeps most
 //! of them at 81–256 kernel evaluations).
 
-use super::half_space::{bilinear_potentials, compliance, corners, graded_unit_rule, PairTable, Quadrature, SIGMA};
+use super::half_space::{
+    bilinear_potentials, compliance, corners, graded_unit_rule, PairTable, Quadrature, SIGMA,
+};
 use crate::element::quadrature::gauss_legendre;
 use faer::Mat;
 use std::collections::HashMap;
+use std::hash::{BuildHasherDefault, Hasher};
 
 /// One active cell: its rectangle `[x0, x1, y0, y1]` and the unknown index of each corner
 /// (corner order 0..3 = (−,−), (+,−), (+,+), (−,+)), `None` where the vertex carries no
@@ -200,14 +203,17 @@ fn image(rect: [f64; 4], img: usize, mirror: (Option<f64>, Option<f64>)) -> [f64
     r
 }
 
-/// Relative far-field order $m(\sigma)$ (module docs) for the separation $\sigma = d/h$.
+/// Far-field Gauss order $m(\sigma)$ at the relative separation $\sigma = d/h$ (module docs):
+/// the smallest $m \ge 2$ with $\varrho(\sigma)^{-(2m-1)} \le \varepsilon$,
+/// $\varepsilon = \min(10^{-12}, \varrho(\eta)^{-(2m_0-1)})$, and at most $m_0$ = `far_points`.
 pub(crate) fn far_order(sigma: f64, quad: &Quadrature) -> usize {
     let m0 = quad.far_points;
     if quad.far_separation < 1.0 || sigma <= quad.far_separation {
         return m0;
     }
     let rho = |s: f64| 2.0 * s + (4.0 * s * s + 1.0).sqrt();
-    let m = (m0 as f64 * rho(quad.far_separation).ln() / rho(sigma).ln()).ceil() as usize;
+    let log_eps = (12.0 * std::f64::consts::LN_10).max((2 * m0 - 1) as f64 * rho(quad.far_separation).ln());
+    let m = ((log_eps / rho(sigma).ln() + 1.0) / 2.0).ceil() as usize;
     m.clamp(2.min(m0), m0)
 }
 
@@ -221,7 +227,11 @@ struct CellPairs<'c> {
 
 enum Source {
     /// lattice indices of the cells, the mirror planes' lattice lines, the table
-    Lattice { idx: Vec<(i64, i64)>, k: (i64, i64), table: PairTable },
+    Lattice {
+        idx: Vec<(i64, i64)>,
+        k: (i64, i64),
+        table: PairTable,
+    },
     General(Box<PairRules>),
 }
 
@@ -238,8 +248,10 @@ impl<'c> CellPairs<'c> {
                     }
                     (b - a) as usize
                 };
-                let (ilo, ihi) = l.idx.iter().fold((i64::MAX, i64::MIN), |(a, b), p| (a.min(p.0), b.max(p.0)));
-                let (jlo, jhi) = l.idx.iter().fold((i64::MAX, i64::MIN), |(a, b), p| (a.min(p.1), b.max(p.1)));
+                let (ilo, ihi) =
+                    l.idx.iter().fold((i64::MAX, i64::MIN), |(a, b), p| (a.min(p.0), b.max(p.0)));
+                let (jlo, jhi) =
+                    l.idx.iter().fold((i64::MAX, i64::MIN), |(a, b), p| (a.min(p.1), b.max(p.1)));
                 let dx = span(ilo, ihi, mirror.0.map(|_| l.k.0));
                 let dy = span(jlo, jhi, mirror.1.map(|_| l.k.1));
                 Source::Lattice { table: PairTable::new(l.hx, l.hy, dx, dy, quad), idx: l.idx, k: l.k }
@@ -307,24 +319,42 @@ impl Lattice {
     }
 }
 
-/// The pair rules for rectangles of any sizes (module docs), with the near-field cache.
+/// The pair rules for rectangles of any sizes (module docs), with the pair cache.
 struct PairRules {
     quad: Quadrature,
-    /// graded rule on [0, 1] (near field, receiver)
+    /// graded rule on [0, 1] (near field, touching pairs)
     graded: Vec<(f64, f64)>,
-    /// Gauss rules on [0, 1], index m = points
+    /// Gauss rules on [0, 1], index m = points (far field up to `far_points`, separated near
+    /// pairs up to `near_points`)
     gauss: Vec<Vec<(f64, f64)>>,
     /// key quantum: 1e-12 of the smallest side (coarser if the extent needs it)
     quantum: f64,
-    near: HashMap<[i64; 6], [[f64; 4]; 4]>,
+    cache: HashMap<[i64; 6], [[f64; 4]; 4], BuildHasherDefault<KeyHasher>>,
+}
+
+/// Far-field pairs stop being cached beyond this many entries (≈ 50 MB); near-field pairs are
+/// always cached.
+const FAR_CACHE_CAP: usize = 1 << 18;
+
+/// Plain Gauss order on the receiver of a separated near pair: the smallest $m$ with
+/// $\varrho(\tau)^{-2m} \le 10^{-14}$, plus 2 ($\tau$ = gap / the receiver's longest side,
+/// $\varrho(\tau) = 2\tau + \sqrt{4\tau^2+1}$, module docs); 0 when touching.
+pub(crate) fn near_plain_order(tau: f64) -> usize {
+    if tau <= 0.0 {
+        return 0;
+    }
+    let rho = 2.0 * tau + (4.0 * tau * tau + 1.0).sqrt();
+    (14.0 * std::f64::consts::LN_10 / (2.0 * rho.ln())).ceil() as usize + 2
 }
 
 impl PairRules {
     fn new(rects: &[[f64; 4]], quad: &Quadrature) -> Self {
         let hmin = rects.iter().fold(f64::INFINITY, |m, r| m.min(r[1] - r[0]).min(r[3] - r[2]));
-        let extent = rects.iter().fold(0.0_f64, |m, r| m.max(r[0].abs()).max(r[1].abs()).max(r[2].abs()).max(r[3].abs()));
+        let extent = rects
+            .iter()
+            .fold(0.0_f64, |m, r| m.max(r[0].abs()).max(r[1].abs()).max(r[2].abs()).max(r[3].abs()));
         let quantum = (1e-12 * hmin).max(4.0 * extent * 1e-17);
-        let gauss = (0..=quad.far_points)
+        let gauss = (0..quad.far_points.max(quad.near_points))
             .map(|m| {
                 if m == 0 {
                     Vec::new()
@@ -333,24 +363,96 @@ impl PairRules {
                 }
             })
             .collect();
-        PairRules { quad: *quad, graded: graded_unit_rule(quad.near_points), gauss, quantum, near: HashMap::new() }
+        PairRules {
+            quad: *quad,
+            graded: graded_unit_rule(quad.near_points),
+            gauss,
+            quantum,
+            cache: HashMap::default(),
+        }
     }
 
-    /// $M^{r,s}_{ab} = \int_r\int_s N^r_a N^s_b/\rho$.
+    /// $M^{r,s}_{ab} = \int_r\int_s N^r_a N^s_b/\rho$, from the cache when a pair of the same
+    /// sizes and offset (or the same with the roles exchanged, transposed) was integrated.
     fn pair(&mut self, r: [f64; 4], s: [f64; 4]) -> [[f64; 4]; 4] {
         let (wr, hr, ws, hs) = (r[1] - r[0], r[3] - r[2], s[1] - s[0], s[3] - s[2]);
-        let h = wr.max(hr).max(ws).max(hs);
-        let gx = (s[0] - r[1]).max(r[0] - s[1]).max(0.0);
-        let gy = (s[2] - r[3]).max(r[2] - s[3]).max(0.0);
-        let sigma = gx.hypot(gy) / h;
         let (ox, oy) = (s[0] - r[0], s[2] - r[2]);
-        if sigma >= self.quad.far_separation {
-            return far_pair(&self.gauss[far_order(sigma, &self.quad)], (wr, hr), (ws, hs), (ox, oy));
-        }
         let q = |v: f64| (v / self.quantum).round() as i64;
         let key = [q(wr), q(hr), q(ws), q(hs), q(ox), q(oy)];
-        let graded = &self.graded;
-        *self.near.entry(key).or_insert_with(|| near_pair(graded, (wr, hr), [ox, ox + ws, oy, oy + hs]))
+        let tkey = [key[2], key[3], key[0], key[1], -key[4], -key[5]];
+        // the receiver (points) is the smaller cell, the source (closed form) the larger: the
+        // closed-form potential of a small source loses digits to cancellation at distances of
+        // many of its sizes (6e-12 for a 0.25 source over a 4 × 4 receiver)
+        let order = |k: &[i64; 6]| (k[0].max(k[1]), k[0].saturating_mul(k[1]), *k);
+        let transposed = order(&tkey) < order(&key);
+        let k = if transposed { tkey } else { key };
+        let m = match self.cache.get(&k) {
+            Some(m) => *m,
+            None => {
+                let (recv, src, off) = if transposed {
+                    ((ws, hs), (wr, hr), (-ox, -oy))
+                } else {
+                    ((wr, hr), (ws, hs), (ox, oy))
+                };
+                let (m, far) = self.integrate(recv, src, off);
+                if !far || self.cache.len() < FAR_CACHE_CAP {
+                    self.cache.insert(k, m);
+                }
+                m
+            }
+        };
+        if transposed {
+            std::array::from_fn(|a| std::array::from_fn(|b| m[b][a]))
+        } else {
+            m
+        }
+    }
+
+    /// The pair of the receiver [0, w_r] × [0, h_r] and the source of size `src` at `off`, and
+    /// whether it is a far-field pair.
+    fn integrate(
+        &self,
+        (wr, hr): (f64, f64),
+        (ws, hs): (f64, f64),
+        (ox, oy): (f64, f64),
+    ) -> ([[f64; 4]; 4], bool) {
+        let h = wr.max(hr).max(ws).max(hs);
+        let gx = (ox - wr).max(-ox - ws).max(0.0);
+        let gy = (oy - hr).max(-oy - hs).max(0.0);
+        let gap = gx.hypot(gy);
+        let sigma = gap / h;
+        if sigma >= self.quad.far_separation {
+            return (far_pair(&self.gauss[far_order(sigma, &self.quad)], (wr, hr), (ws, hs), (ox, oy)), true);
+        }
+        let source = [ox, ox + ws, oy, oy + hs];
+        let m = near_plain_order(gap / wr.max(hr));
+        let rule = if m > 0 && m < self.quad.near_points { &self.gauss[m] } else { &self.graded };
+        (near_pair(rule, (wr, hr), source), false)
+    }
+}
+
+/// FxHash-style hasher for the integer pair keys (the default SipHash costs more than a
+/// far-field pair of order 2).
+#[derive(Default)]
+struct KeyHasher(u64);
+
+impl Hasher for KeyHasher {
+    fn finish(&self) -> u64 {
+        self.0
+    }
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.write_u64(b as u64);
+        }
+    }
+    fn write_u64(&mut self, v: u64) {
+        self.0 = (self.0.rotate_left(5) ^ v).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95);
+    }
+    fn write_i64(&mut self, v: i64) {
+        self.write_u64(v as u64);
+    }
+    fn write_usize(&mut self, v: usize) {
+        self.write_u64(v as u64);
     }
 }
 
@@ -375,35 +477,62 @@ fn near_pair(g: &[(f64, f64)], (w, h): (f64, f64), s: [f64; 4]) -> [[f64; 4]; 4]
 }
 
 /// Far-field pair: the tensor Gauss rule `g` on both rectangles, receiver [0, wr] × [0, hr],
-/// source offset by (ox, oy).
-fn far_pair(g: &[(f64, f64)], (wr, hr): (f64, f64), (ws, hs): (f64, f64), (ox, oy): (f64, f64)) -> [[f64; 4]; 4] {
-    let pts = |w: f64, h: f64, ox: f64, oy: f64| -> Vec<(f64, f64, [f64; 4])> {
-        let mut v = Vec::with_capacity(g.len() * g.len());
+/// source offset by (ox, oy). (Loop order: the source points outside, the receiver points
+/// inside with one accumulator per receiver point and corner — independent lanes, which the
+/// compiler vectorises.)
+fn far_pair(
+    g: &[(f64, f64)],
+    (wr, hr): (f64, f64),
+    (ws, hs): (f64, f64),
+    (ox, oy): (f64, f64),
+) -> [[f64; 4]; 4] {
+    const MAX: usize = 20 * 20;
+    let np = g.len() * g.len();
+    assert!(np <= MAX, "far-field order above 20");
+    let pts = |w: f64,
+               h: f64,
+               ox: f64,
+               oy: f64,
+               x: &mut [f64; MAX],
+               y: &mut [f64; MAX],
+               wn: &mut [[f64; MAX]; 4]| {
+        let mut k = 0;
         for &(t, wt) in g {
             for &(u, wu) in g {
                 let n = corners(u, t);
                 let wq = wu * wt * w * h;
-                v.push((ox + u * w, oy + t * h, [wq * n[0], wq * n[1], wq * n[2], wq * n[3]]));
+                x[k] = ox + u * w;
+                y[k] = oy + t * h;
+                for b in 0..4 {
+                    wn[b][k] = wq * n[b];
+                }
+                k += 1;
             }
         }
-        v
     };
-    let rp = pts(wr, hr, 0.0, 0.0);
-    let sp = pts(ws, hs, ox, oy);
-    let mut m = [[0.0; 4]; 4];
-    for p in &rp {
-        let mut gb = [0.0; 4];
-        for q in &sp {
-            let (dx, dy) = (q.0 - p.0, q.1 - p.1);
+    let (mut rx, mut ry, mut rw) = ([0.0; MAX], [0.0; MAX], [[0.0; MAX]; 4]);
+    let (mut sx, mut sy, mut sw) = ([0.0; MAX], [0.0; MAX], [[0.0; MAX]; 4]);
+    pts(wr, hr, 0.0, 0.0, &mut rx, &mut ry, &mut rw);
+    pts(ws, hs, ox, oy, &mut sx, &mut sy, &mut sw);
+    let mut acc = [[0.0; MAX]; 4];
+    let (rx, ry) = (&rx[..np], &ry[..np]);
+    for q in 0..np {
+        let (qx, qy) = (sx[q], sy[q]);
+        let w = [sw[0][q], sw[1][q], sw[2][q], sw[3][q]];
+        let [a0, a1, a2, a3] = &mut acc;
+        for p in 0..np {
+            let (dx, dy) = (qx - rx[p], qy - ry[p]);
             let k = 1.0 / (dx * dx + dy * dy).sqrt();
-            for b in 0..4 {
-                gb[b] += q.2[b] * k;
-            }
+            a0[p] += w[0] * k;
+            a1[p] += w[1] * k;
+            a2[p] += w[2] * k;
+            a3[p] += w[3] * k;
         }
-        for a in 0..4 {
-            for b in 0..4 {
-                m[a][b] += p.2[a] * gb[b];
-            }
+    }
+    let mut m = [[0.0; 4]; 4];
+    for a in 0..4 {
+        for b in 0..4 {
+            m[a][b] = (0..np).map(|p| rw[a][p] * acc[b][p]).sum();
         }
     }
     m
@@ -428,9 +557,9 @@ mod tests {
 
     /// Source/idea: the Bernstein-ellipse bound of the module docs. Goal: the adapted far rule
     /// $m(\sigma)$ keeps ≈ 1e-11 relative per pair for unequal rectangles (size ratios 1 … 8,
-    /// elongated) from the threshold σ = 2 to σ = 300. Reference: 20-point Gauss on both
-    /// (error ϱ(2)^{-40} ≈ 1e-36). Tolerance 1e-10 entrywise relative (the module's own for the
-    /// equal-cell rule at the threshold; measured value printed).
+    /// elongated) from the threshold σ = 2 to σ = 3000, in four directions. Reference: 20-point
+    /// Gauss on both (error ≈ ϱ(2)^{-39} ≈ 1e-35). Tolerance 2e-11 entrywise relative (the
+    /// module's equal-cell rule measures 7e-12 at the threshold; measured value printed).
     #[test]
     fn far_rule_unequal_cells() {
         let quad = Quadrature::default();
@@ -438,9 +567,15 @@ mod tests {
             gauss_legendre(20).into_iter().map(|(x, w)| (0.5 * (x + 1.0), 0.5 * w)).collect();
         let mut rules = PairRules::new(&[[0.0, 1.0, 0.0, 1.0]], &quad);
         let mut worst: f64 = 0.0;
-        for (wr, hr, ws, hs) in [(1.0, 1.0, 1.0, 1.0), (1.0, 1.0, 2.0, 1.0), (1.0, 0.5, 4.0, 2.0), (8.0, 1.0, 1.0, 1.0), (1.0, 2.0, 0.25, 8.0)] {
+        for (wr, hr, ws, hs) in [
+            (1.0, 1.0, 1.0, 1.0),
+            (1.0, 1.0, 2.0, 1.0),
+            (1.0, 0.5, 4.0, 2.0),
+            (8.0, 1.0, 1.0, 1.0),
+            (1.0, 2.0, 0.25, 8.0),
+        ] {
             let h = f64::max(f64::max(wr, hr), f64::max(ws, hs));
-            for sigma in [2.0, 2.5, 3.0, 3.2, 5.0, 6.0, 10.0, 17.0, 40.0, 140.0, 300.0] {
+            for sigma in [2.0, 2.5, 3.0, 5.3, 5.5, 12.8, 13.0, 62.0, 63.0, 2400.0, 2600.0] {
                 for dir in [(1.0, 0.0), (0.0, 1.0), (0.6, 0.8), (-1.0, 0.3)] {
                     let len = f64::hypot(dir.0, dir.1);
                     let d = sigma * h * 1.000_001;
@@ -460,47 +595,75 @@ mod tests {
             }
         }
         println!("adapted far rule, worst relative error: {worst:.1e}");
-        assert!(worst < 1e-10, "{worst:e}");
+        assert!(worst < 2e-11, "{worst:e}");
     }
 
-    /// Goal: the near rule for unequal touching/close cells of a tensor grid is converged (48
-    /// vs 96 graded points: < 1e-12 relative per entry), so T on graded grids keeps the
-    /// module's accuracy.
+    /// Source/idea: the near-field rules (graded 48-point receiver rule for touching pairs,
+    /// plain Gauss of order `near_plain_order` for separated ones) against the graded rule with
+    /// 96 points. Goal: unequal touching and separated cells of tensor grids keep the module's
+    /// near-field accuracy. Pairs: receivers [0,1]², [0,2]², [0,4]²; sources on tensor lines
+    /// around them, size ratios 1/4 … 4, gaps 0 … 1.5 h. Tolerance 1e-12 relative per entry
+    /// (measured printed), both orientations (the cache integrates each pair once, with the
+    /// smaller cell as receiver, and transposes).
     #[test]
     fn near_rule_unequal_cells_converged() {
         let q = Quadrature::default();
-        let fine = Quadrature { near_points: 96, ..q };
-        let mut a = PairRules::new(&[[0.0, 1.0, 0.0, 1.0]], &q);
-        let mut b = PairRules::new(&[[0.0, 1.0, 0.0, 1.0]], &fine);
-        let r = [0.0, 1.0, 0.0, 1.0];
+        let mut a = PairRules::new(&[[0.0, 0.25, 0.0, 0.25]], &q);
+        let g96 = graded_unit_rule(96);
+        // reference: 96 graded points on the smaller cell, the larger in closed form
+        let b = |r: [f64; 4], s: [f64; 4]| {
+            let direct = |r: [f64; 4], s: [f64; 4]| {
+                near_pair(
+                    &g96,
+                    (r[1] - r[0], r[3] - r[2]),
+                    [s[0] - r[0], s[1] - r[0], s[2] - r[2], s[3] - r[2]],
+                )
+            };
+            if (s[1] - s[0]).max(s[3] - s[2]) < (r[1] - r[0]).max(r[3] - r[2]) {
+                let m = direct(s, r);
+                std::array::from_fn(|i| std::array::from_fn(|j| m[j][i]))
+            } else {
+                direct(r, s)
+            }
+        };
         let mut worst: f64 = 0.0;
-        // sources from tensor lines x ∈ {−2, 0, 1, 3, 4}, y ∈ {−0.5, 0, 1, 2, 6}
-        for s in [
-            [1.0, 3.0, 0.0, 1.0],
-            [1.0, 3.0, 1.0, 2.0],
-            [-2.0, 0.0, 1.0, 2.0],
-            [0.0, 1.0, 2.0, 6.0],
-            [3.0, 4.0, -0.5, 0.0],
-            [1.0, 3.0, 2.0, 6.0],
-        ] {
-            let (ma, mb) = (a.pair(r, s), b.pair(r, s));
-            let (mc, md) = (a.pair(s, r), b.pair(s, r));
+        let cases: [([f64; 4], [f64; 4]); 14] = [
+            ([0.0, 1.0, 0.0, 1.0], [1.0, 3.0, 0.0, 1.0]),
+            ([0.0, 1.0, 0.0, 1.0], [1.0, 3.0, 1.0, 2.0]),
+            ([0.0, 1.0, 0.0, 1.0], [-2.0, 0.0, 1.0, 2.0]),
+            ([0.0, 1.0, 0.0, 1.0], [0.0, 1.0, 2.0, 6.0]),
+            ([0.0, 1.0, 0.0, 1.0], [2.5, 3.5, -0.5, 0.0]),
+            ([0.0, 1.0, 0.0, 1.0], [1.0, 3.0, 2.0, 6.0]),
+            ([0.0, 1.0, 0.0, 1.0], [1.5, 2.0, 0.0, 1.0]),
+            ([0.0, 1.0, 0.0, 1.0], [2.0, 3.0, 0.0, 1.0]),
+            ([0.0, 2.0, 0.0, 2.0], [3.0, 3.5, 0.0, 2.0]),
+            ([0.0, 2.0, 0.0, 2.0], [2.5, 3.0, 2.5, 3.0]),
+            ([0.0, 4.0, 0.0, 4.0], [5.0, 6.0, 1.0, 2.0]),
+            ([0.0, 4.0, 0.0, 4.0], [-1.25, -1.0, 4.0, 4.25]),
+            ([0.0, 1.0, 0.0, 0.5], [0.0, 1.0, 0.75, 1.0]),
+            ([0.0, 1.0, 0.0, 0.25], [2.0, 4.0, 0.0, 0.25]),
+        ];
+        for (r, s) in cases {
+            let (ma, mb) = (a.pair(r, s), b(r, s));
+            let (mc, md) = (a.pair(s, r), b(s, r));
             for i in 0..4 {
                 for j in 0..4 {
-                    worst = worst.max((ma[i][j] / mb[i][j] - 1.0).abs()).max((mc[i][j] / md[i][j] - 1.0).abs());
-                    // roles exchanged: M^{rs}_{ij} = M^{sr}_{ji}
-                    assert!((ma[i][j] / mc[j][i] - 1.0).abs() < 1e-12, "{s:?} {i}{j}");
+                    worst =
+                        worst.max((ma[i][j] / mb[i][j] - 1.0).abs()).max((mc[i][j] / md[i][j] - 1.0).abs());
                 }
             }
         }
-        println!("near rule unequal cells, 48 vs 96 points: {worst:.1e}");
+        println!("near rules, unequal cells, vs 96-point graded: {worst:.1e}");
         assert!(worst < 1e-12, "{worst:e}");
     }
 
     #[test]
     fn far_order_schedule() {
         let q = Quadrature::default();
-        let m: Vec<usize> = [2.0, 3.0, 3.2, 5.0, 6.0, 16.0, 17.0, 130.0, 140.0].iter().map(|&s| far_order(s, &q)).collect();
-        assert_eq!(m, vec![6, 6, 5, 5, 4, 4, 3, 3, 2]);
+        let m: Vec<usize> = [2.0, 3.0, 3.1, 5.3, 5.5, 12.8, 13.0, 62.0, 63.0, 2400.0, 2600.0]
+            .iter()
+            .map(|&s| far_order(s, &q))
+            .collect();
+        assert_eq!(m, vec![6, 6, 6, 6, 5, 5, 4, 4, 3, 3, 2]);
     }
 }

@@ -602,7 +602,12 @@ fn tensor_cells(
             if active(i, j) {
                 cells.push(PressureCell {
                     rect: [xs[i], xs[i + 1], ys[j], ys[j + 1]],
-                    corners: [unknown[vid(i, j)], unknown[vid(i + 1, j)], unknown[vid(i + 1, j + 1)], unknown[vid(i, j + 1)]],
+                    corners: [
+                        unknown[vid(i, j)],
+                        unknown[vid(i + 1, j)],
+                        unknown[vid(i + 1, j + 1)],
+                        unknown[vid(i, j + 1)],
+                    ],
                 });
             }
         }
@@ -757,7 +762,10 @@ fn graded_grid_is_prolongation_of_fine_grid() {
         worst.1 = worst.1.max(e);
         assert!(!element_pressure::collocation_is_symmetric(&rc));
         let kcol = element_pressure::half_space_flexibility_cells(&rc, 1.0, 0.3, mirror.0, mirror.1, true);
-        assert!((kcol[(0, 1)] - kcol[(1, 0)]).abs() > 1e-3 * kcol[(0, 1)].abs(), "collocation on unequal cells");
+        assert!(
+            (kcol[(0, 1)] - kcol[(1, 0)]).abs() > 1e-3 * kcol[(0, 1)].abs(),
+            "collocation on unequal cells"
+        );
     }
     println!("graded vs PᵀT_fine P: bilinear {:.1e}, constant {:.1e} of max |T|", worst.0, worst.1);
 }
@@ -767,13 +775,20 @@ const SIGMA_T: [[usize; 4]; 4] = [[0, 1, 2, 3], [1, 0, 3, 2], [3, 2, 1, 0], [2, 
 
 /// Brute-force masked T: every ordered pair of active elements and every image, the pair
 /// matrix by `element_pair` with the module's near/far rule, scattered to the unknowns.
-fn brute_force_masked(g: &VertexGridSpec, active: &[bool], unknown: &[Option<usize>], n: usize, mirror: (bool, bool)) -> Mat<f64> {
+fn brute_force_masked(
+    g: &VertexGridSpec,
+    active: &[bool],
+    unknown: &[Option<usize>],
+    n: usize,
+    mirror: (bool, bool),
+) -> Mat<f64> {
     let q = Quadrature::default();
     let mut t = Mat::<f64>::zeros(n, n);
     let el: Vec<(i64, i64)> =
         (0..g.nx * g.ny).filter(|&e| active[e]).map(|e| ((e % g.nx) as i64, (e / g.nx) as i64)).collect();
     let corner = [(0, 0), (1, 0), (1, 1), (0, 1)];
-    let unk = |i: i64, j: i64, a: usize| unknown[g.index((i + corner[a].0) as usize, (j + corner[a].1) as usize)];
+    let unk =
+        |i: i64, j: i64, a: usize| unknown[g.index((i + corner[a].0) as usize, (j + corner[a].1) as usize)];
     for &(ri, rj) in &el {
         for &(si, sj) in &el {
             for s in 0..4usize {
@@ -839,7 +854,8 @@ fn masked_grid_dense_brute_force_and_fft() {
             touched[g.index(i + di, j + dj)] = true;
         }
     }
-    let vertices: Vec<usize> = (0..g.n_vertices()).filter(|&v| touched[v] && g.lattice(v).0 != g.nx).collect();
+    let vertices: Vec<usize> =
+        (0..g.n_vertices()).filter(|&v| touched[v] && g.lattice(v).0 != g.nx).collect();
     let mut unknown = vec![None; g.n_vertices()];
     for (k, &v) in vertices.iter().enumerate() {
         unknown[v] = Some(k);
@@ -938,8 +954,7 @@ fn mirror_plane_position_is_a_translation() {
 fn cells_timing() {
     // graded: 45 intervals per side, refined towards x = 1 (the free edge of the quarter)
     let graded = |n: usize| {
-        let mut h: Vec<f64> = (0..n).map(|i| 1.25f64.powf(-(i as f64).min(12.0))).collect();
-        h.reverse();
+        let h: Vec<f64> = (0..n).map(|i| 1.25f64.powf(-((i + 12).saturating_sub(n) as f64))).collect();
         let s: f64 = h.iter().sum();
         let mut xs = vec![0.0];
         for hi in h {
@@ -953,11 +968,22 @@ fn cells_timing() {
         let n = n_unknowns(&cells);
         let t0 = std::time::Instant::now();
         let t = flexibility_cells(&cells, n, 1.0, 0.3, mx.then_some(0.0), my.then_some(0.0));
-        println!("graded 45², {} cells, n = {n}, mirrors ({mx},{my}): {:.2} s", cells.len(), t0.elapsed().as_secs_f64());
+        println!(
+            "graded 45², {} cells, n = {n}, mirrors ({mx},{my}): {:.2} s",
+            cells.len(),
+            t0.elapsed().as_secs_f64()
+        );
         assert!(t[(0, 0)] > 0.0);
         let rects: Vec<[f64; 4]> = cells.iter().map(|c| c.rect).collect();
         let t0 = std::time::Instant::now();
-        let _ = element_pressure::half_space_flexibility_cells(&rects, 1.0, 0.3, mx.then_some(0.0), my.then_some(0.0), false);
+        let _ = element_pressure::half_space_flexibility_cells(
+            &rects,
+            1.0,
+            0.3,
+            mx.then_some(0.0),
+            my.then_some(0.0),
+            false,
+        );
         println!("  constant Galerkin: {:.2} s", t0.elapsed().as_secs_f64());
     }
     let g = VertexGridSpec { x0: 0.0, y0: 0.0, hx: 1.0 / 52.0, hy: 1.0 / 52.0, nx: 52, ny: 52 };
@@ -974,7 +1000,11 @@ fn cells_timing() {
         let s = Surface::new(&g, 1.0, 0.3, mirror, &v).with_active(&active);
         let t0 = std::time::Instant::now();
         let t = flexibility(&s);
-        println!("uniform 52² L-mask, 2028 cells, n = {}, mirrors {mirror:?}: {:.2} s", v.len(), t0.elapsed().as_secs_f64());
+        println!(
+            "uniform 52² L-mask, 2028 cells, n = {}, mirrors {mirror:?}: {:.2} s",
+            v.len(),
+            t0.elapsed().as_secs_f64()
+        );
         assert!(t[(0, 0)] > 0.0);
         let full = g.all_vertices();
         let t0 = std::time::Instant::now();
