@@ -330,6 +330,8 @@ struct PairRules {
     /// key quantum: 1e-12 of the smallest side (coarser if the extent needs it)
     quantum: f64,
     cache: HashMap<[i64; 6], [[f64; 4]; 4], BuildHasherDefault<KeyHasher>>,
+    /// far-field work space
+    scratch: Vec<f64>,
 }
 
 /// Far-field pairs stop being cached beyond this many entries (≈ 50 MB); near-field pairs are
@@ -369,6 +371,7 @@ impl PairRules {
             gauss,
             quantum,
             cache: HashMap::default(),
+            scratch: Vec::new(),
         }
     }
 
@@ -411,7 +414,7 @@ impl PairRules {
     /// The pair of the receiver [0, w_r] × [0, h_r] and the source of size `src` at `off`, and
     /// whether it is a far-field pair.
     fn integrate(
-        &self,
+        &mut self,
         (wr, hr): (f64, f64),
         (ws, hs): (f64, f64),
         (ox, oy): (f64, f64),
@@ -422,7 +425,8 @@ impl PairRules {
         let gap = gx.hypot(gy);
         let sigma = gap / h;
         if sigma >= self.quad.far_separation {
-            return (far_pair(&self.gauss[far_order(sigma, &self.quad)], (wr, hr), (ws, hs), (ox, oy)), true);
+            let m = far_order(sigma, &self.quad);
+            return (far_pair(&self.gauss[m], (wr, hr), (ws, hs), (ox, oy), &mut self.scratch), true);
         }
         let source = [ox, ox + ws, oy, oy + hs];
         let m = near_plain_order(gap / wr.max(hr));
@@ -441,7 +445,11 @@ impl Hasher for KeyHasher {
         self.0
     }
     fn write(&mut self, bytes: &[u8]) {
-        for &b in bytes {
+        let mut chunks = bytes.chunks_exact(8);
+        for c in &mut chunks {
+            self.write_u64(u64::from_le_bytes(c.try_into().expect("8 bytes")));
+        }
+        for &b in chunks.remainder() {
             self.write_u64(b as u64);
         }
     }
@@ -477,49 +485,46 @@ fn near_pair(g: &[(f64, f64)], (w, h): (f64, f64), s: [f64; 4]) -> [[f64; 4]; 4]
 }
 
 /// Far-field pair: the tensor Gauss rule `g` on both rectangles, receiver [0, wr] × [0, hr],
-/// source offset by (ox, oy). (Loop order: the source points outside, the receiver points
-/// inside with one accumulator per receiver point and corner — independent lanes, which the
-/// compiler vectorises.)
+/// source offset by (ox, oy); `scratch` is reused between calls. (Loop order: the source points
+/// outside, the receiver points inside with one accumulator per receiver point and corner —
+/// independent lanes, which the compiler vectorises.)
 fn far_pair(
     g: &[(f64, f64)],
     (wr, hr): (f64, f64),
     (ws, hs): (f64, f64),
     (ox, oy): (f64, f64),
+    scratch: &mut Vec<f64>,
 ) -> [[f64; 4]; 4] {
-    const MAX: usize = 20 * 20;
     let np = g.len() * g.len();
-    assert!(np <= MAX, "far-field order above 20");
-    let pts = |w: f64,
-               h: f64,
-               ox: f64,
-               oy: f64,
-               x: &mut [f64; MAX],
-               y: &mut [f64; MAX],
-               wn: &mut [[f64; MAX]; 4]| {
+    scratch.clear();
+    scratch.resize(16 * np, 0.0);
+    let (r, rest) = scratch.split_at_mut(6 * np);
+    let (s, acc) = rest.split_at_mut(6 * np);
+    // point sets: x, y, then weight × corner function b, each np long
+    let fill = |v: &mut [f64], w: f64, h: f64, ox: f64, oy: f64| {
         let mut k = 0;
         for &(t, wt) in g {
             for &(u, wu) in g {
                 let n = corners(u, t);
                 let wq = wu * wt * w * h;
-                x[k] = ox + u * w;
-                y[k] = oy + t * h;
+                v[k] = ox + u * w;
+                v[np + k] = oy + t * h;
                 for b in 0..4 {
-                    wn[b][k] = wq * n[b];
+                    v[(2 + b) * np + k] = wq * n[b];
                 }
                 k += 1;
             }
         }
     };
-    let (mut rx, mut ry, mut rw) = ([0.0; MAX], [0.0; MAX], [[0.0; MAX]; 4]);
-    let (mut sx, mut sy, mut sw) = ([0.0; MAX], [0.0; MAX], [[0.0; MAX]; 4]);
-    pts(wr, hr, 0.0, 0.0, &mut rx, &mut ry, &mut rw);
-    pts(ws, hs, ox, oy, &mut sx, &mut sy, &mut sw);
-    let mut acc = [[0.0; MAX]; 4];
-    let (rx, ry) = (&rx[..np], &ry[..np]);
+    fill(r, wr, hr, 0.0, 0.0);
+    fill(s, ws, hs, ox, oy);
+    let (rx, ry) = (&r[..np], &r[np..2 * np]);
+    let (a0, rest) = acc.split_at_mut(np);
+    let (a1, rest) = rest.split_at_mut(np);
+    let (a2, a3) = rest.split_at_mut(np);
     for q in 0..np {
-        let (qx, qy) = (sx[q], sy[q]);
-        let w = [sw[0][q], sw[1][q], sw[2][q], sw[3][q]];
-        let [a0, a1, a2, a3] = &mut acc;
+        let (qx, qy) = (s[q], s[np + q]);
+        let w = [s[2 * np + q], s[3 * np + q], s[4 * np + q], s[5 * np + q]];
         for p in 0..np {
             let (dx, dy) = (qx - rx[p], qy - ry[p]);
             let k = 1.0 / (dx * dx + dy * dy).sqrt();
@@ -529,10 +534,12 @@ fn far_pair(
             a3[p] += w[3] * k;
         }
     }
+    let accs = [&*a0, &*a1, &*a2, &*a3];
     let mut m = [[0.0; 4]; 4];
     for a in 0..4 {
+        let ra = &r[(2 + a) * np..(3 + a) * np];
         for b in 0..4 {
-            m[a][b] = (0..np).map(|p| rw[a][p] * acc[b][p]).sum();
+            m[a][b] = ra.iter().zip(accs[b]).map(|(x, y)| x * y).sum();
         }
     }
     m
@@ -585,7 +592,7 @@ mod tests {
                     let oy = if gy >= 0.0 { hr + gy } else { gy - hs };
                     let s = [ox, ox + ws, oy, oy + hs];
                     let m = rules.pair([0.0, wr, 0.0, hr], s);
-                    let reference = far_pair(&g20, (wr, hr), (ws, hs), (ox, oy));
+                    let reference = far_pair(&g20, (wr, hr), (ws, hs), (ox, oy), &mut Vec::new());
                     for a in 0..4 {
                         for b in 0..4 {
                             worst = worst.max((m[a][b] / reference[a][b] - 1.0).abs());
