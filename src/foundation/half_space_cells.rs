@@ -25,36 +25,46 @@
 //! **Element-pair integrals for rectangles of any two sizes.** Let $h$ be the longest side of
 //! the two rectangles and $d$ their separation (the distance between the closed rectangles).
 //!
-//! * **Near field**, $d < \eta h$ ($\eta$ = `far_separation`): the source potential
-//!   $g_b(\mathbf x) = \int_{s'} N_b/\rho$ in closed form ([`super::half_space::bilinear_potentials`],
-//!   any rectangle), the receiver by the graded $n\times n$ Gauss rule of the module (sigmoidal
-//!   map $t^3/(t^3+(1-t)^3)$). The rule is appropriate because on a tensor grid the source's
-//!   edge lines never cross the receiver's interior: $g_b$'s $d\ln d$ behaviour sits on the
-//!   receiver's boundary, where the rule clusters its points. (Cells that do not come from one
-//!   tensor grid are integrated by the same rule, less accurately where an edge line of one
-//!   crosses the other.)
+//! * **Near field**, $d < \eta h$ ($\eta$ = `far_separation`): the larger cell is the source,
+//!   its potential $g_b(\mathbf x) = \int_{s'} N_b/\rho$ in closed form
+//!   ([`super::half_space::bilinear_potentials`], any rectangle); the smaller is the receiver
+//!   (the closed form of a small source evaluated many of its sizes away loses digits to
+//!   cancellation: 6e-12 for a 0.25 source over a 4 × 4 receiver). Touching pairs use the
+//!   module's graded $n\times n$ receiver rule (sigmoidal map $t^3/(t^3+(1-t)^3)$): on a tensor
+//!   grid the source's edge lines never cross the receiver's interior, so $g_b$'s $d\ln d$
+//!   behaviour sits on the receiver's boundary, where the rule clusters its points. (Cells that
+//!   do not come from one tensor grid are integrated by the same rule, less accurately where an
+//!   edge line of one crosses the other.) Separated pairs (gap $g > 0$) have $g_b$ analytic in
+//!   the Bernstein ellipse $\varrho(\tau) = 2\tau + \sqrt{4\tau^2+1}$, $\tau = g/L_r$ ($L_r$
+//!   the receiver's longest side), and use plain Gauss of the order
+//!   $\lceil 14\ln 10 / (2\ln\varrho(\tau))\rceil + 2$ when that is below $n$
+//!   (test `near_rule_unequal_cells_converged`: ≤ 1.3e-14 against 96 graded points).
 //! * **Far field**, $d \ge \eta h$: tensor Gauss, $m\times m$ points on each rectangle, with the
 //!   order adapted to the relative separation $\sigma = d/h$. Along any side of either cell
 //!   (length $\le h$, mapped to $[-1,1]$) the kernel's nearest complex singularity lies at
-//!   distance $\ge 2\sigma$ across the side, so it is analytic inside the Bernstein ellipse of
+//!   distance $\ge 2\sigma$ from the side, so it is analytic inside the Bernstein ellipse of
 //!   parameter $\varrho(\sigma) = 2\sigma + \sqrt{4\sigma^2+1}$ (the module's "≈ 8" at
-//!   $\sigma = 2$), and the Gauss error is $O(\varrho^{-2m})$ relative. The default
-//!   ($m_0 = 6$ at $\eta = 2$, measured $\le 7\cdot10^{-12}$) fixes the error level
-//!   $\varrho(\eta)^{-2m_0}$; the order at $\sigma$ is the smallest that keeps it,
-//!   $$ m(\sigma) = \min\Big(m_0,\ \max\Big(2,\ \Big\lceil m_0\,\frac{\ln\varrho(\eta)}{\ln\varrho(\sigma)}\Big\rceil\Big)\Big) $$
-//!   (6 below $\sigma \approx 3.1$, 5 to 5.8, 4 to 16.5, 3 to 134, then 2), so the bound
-//!   $C\varrho(\sigma)^{-2m(\sigma)} \le C\varrho(\eta)^{-2m_0}$ holds at every separation
-//!   (test `far_rule_unequal_cells`: $\le 10^{-10}$ against 20-point Gauss for size ratios up
-//!   to 8). With $\eta < 1$ the order is not adapted.
+//!   $\sigma = 2$). The linear corner factor $N_a$ costs one power against the analytic-kernel
+//!   bound (it grows like $\varrho$ on the ellipse): the error is $\approx\varrho^{-(2m-1)}$
+//!   relative (measured: $m = 2$, $\sigma = 140$ gives $4\cdot10^{-9} \approx \varrho^{-3}$). The
+//!   rule is
+//!   $$ m(\sigma) = \min\big(m_0,\ \min\{m \ge 2:\ \varrho(\sigma)^{-(2m-1)} \le \varepsilon\}\big),
+//!   \qquad \varepsilon = \min\big(10^{-12}, \varrho(\eta)^{-(2m_0-1)}\big), $$
+//!   with the default $m_0 = 6$, $\eta = 2$: 6 points to $\sigma = 5.4$, 5 to 12.9, 4 to 63, 3 to
+//!   2500, then 2 — never fewer than the module's fixed $m_0$ needs at the threshold (measured
+//!   ≤ 7.6e-12 there), and an error $\lesssim 10^{-12}$ beyond (test `far_rule_unequal_cells`:
+//!   ≤ 7.6e-12 against 20-point Gauss for size ratios up to 8, σ up to 2600). With $\eta < 1$
+//!   the order is not adapted.
 //!
 //! **Speed.** On a uniform lattice (every cell $h_x\times h_y$, corners on $x_0 + i h_x$, the
 //! mirror planes lattice lines — masked or not) the pairs are looked up in the element-offset
 //! table of [`super::half_space`] ($O(1)$ per pair, the same numbers as
-//! [`super::half_space::flexibility`]). Otherwise near-field pairs — the expensive ones, a few
-//! dozen per cell — are cached by (receiver size, source size, offset), quantised to
-//! $10^{-12}$ of the smallest cell side (a tensor grid has few distinct spacings, so most
-//! near pairs repeat), and far-field pairs are computed directly (the adapted order keeps most
-//! of them at 81–256 kernel evaluations).
+//! [`super::half_space::flexibility`]). Otherwise pair matrices are cached by (receiver size,
+//! source size, offset), quantised to $10^{-12}$ of the smallest cell side, each pair in one
+//! orientation (smaller cell as receiver; the other is the transpose): every near pair (a few
+//! dozen per cell, the expensive ones; a tensor grid has few distinct spacings, so most repeat)
+//! and far pairs up to $2^{18}$ entries. 2025 graded cells: ≈ 2 s, ≈ 6 s with two mirrors
+//! (docs/method/half-space.md).
 
 use super::half_space::{
     bilinear_potentials, compliance, corners, graded_unit_rule, PairTable, Quadrature, SIGMA,

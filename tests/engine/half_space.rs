@@ -694,9 +694,9 @@ fn prolongation(
         let s = (x - cell.rect[0]) / (cell.rect[1] - cell.rect[0]);
         let t = (y - cell.rect[2]) / (cell.rect[3] - cell.rect[2]);
         let n = [(1.0 - s) * (1.0 - t), s * (1.0 - t), s * t, (1.0 - s) * t];
-        for a in 0..4 {
-            if let Some(j) = cell.corners[a] {
-                p[(k, j)] = n[a];
+        for (corner, value) in cell.corners.iter().zip(n) {
+            if let Some(j) = *corner {
+                p[(k, j)] = value;
             }
         }
     }
@@ -802,11 +802,11 @@ fn brute_force_masked(
                 let sy = (dj.abs() as f64 - 1.0).max(0.0) * g.hy;
                 let far = sx.hypot(sy) >= q.far_separation * g.hx.max(g.hy);
                 let m = element_pair(g.hx, g.hy, di, dj, &q, far);
-                for a in 0..4 {
+                for (a, ma) in m.iter().enumerate() {
                     let Some(i) = unk(ri, rj, a) else { continue };
                     for b in 0..4 {
                         let Some(j) = unk(si, sj, b) else { continue };
-                        t[(i, j)] += compliance(2.0, 0.25) * m[a][SIGMA_T[s][b]];
+                        t[(i, j)] += compliance(2.0, 0.25) * ma[SIGMA_T[s][b]];
                     }
                 }
             }
@@ -844,7 +844,7 @@ fn masked_grid_dense_brute_force_and_fft() {
     let active: Vec<bool> = (0..g.nx * g.ny)
         .map(|e| {
             let (i, j) = (e % g.nx, e / g.nx);
-            !(i >= 4 && j >= 4) && !(i == 2 && j == 2)
+            !((i >= 4 && j >= 4) || (i == 2 && j == 2))
         })
         .collect();
     let mut touched = vec![false; g.n_vertices()];
