@@ -17,7 +17,7 @@
 //! Nothing is assembled that the scene does not call for: no $A$, $T$ without a foundation.
 
 use crate::element::Side;
-use crate::foundation::{element_pressure, half_space, half_space_fft, winkler};
+use crate::foundation::{element_pressure, half_space, half_space_cells, half_space_fft, winkler};
 use crate::model::Model;
 use crate::scene::{Edge, FoundationModel, Load, Pressure, Scene};
 use crate::sparse::{SymLower, Triplets};
@@ -314,47 +314,82 @@ impl System {
             }
         }
         let mut t_op = None;
-        if found == FoundationModel::HalfSpace && nc > 0 && !(model.is_uniform() && model.is_full_grid()) {
-            // GEOMETRY-WIP: general cells (half_space::flexibility_cells)
-            panic!("half-space on a graded or masked grid: not wired yet");
-        }
         if found == FoundationModel::HalfSpace && nc > 0 {
-            // Dense Galerkin T of the Boussinesq kernel, with the mirror images of the modelled
-            // part (src/foundation/half_space.rs).
-            let (hx, hy) = (model.xs.width(0), model.ys.width(0));
-            let grid = half_space::VertexGridSpec {
-                x0: model.region[0],
-                y0: model.region[2],
-                hx,
-                hy,
-                nx: model.nx,
-                ny: model.ny,
-            };
+            // Galerkin T of the Boussinesq kernel (eq. 22), with the mirror images of the modelled
+            // part: on a full equally spaced grid by its element-offset table
+            // (src/foundation/half_space.rs), on an equally spaced grid with cells that are not
+            // plate (an outline, openings) by the FFT over the cell mask (matrix-free) or the
+            // cells' pair sum, on a graded grid by the pair sum over the plate cells of any two
+            // sizes (src/foundation/half_space_cells.rs; docs/method/half-space.md).
             let (young, poisson) = (scene.foundation.young, scene.foundation.poisson);
-            let mirror = (model.mirror.x, model.mirror.y);
-            if matrix_free {
-                // the vertex-bilinear pressure only (run::matrix_free_reason)
+            let full_uniform = model.is_uniform() && model.is_full_grid();
+            let mirror_at =
+                (model.mirror.x.then_some(model.mirror.cx), model.mirror.y.then_some(model.mirror.cy));
+            let tm = if model.is_uniform() && (matrix_free || full_uniform) {
+                let (hx, hy) = (model.xs.width(0), model.ys.width(0));
+                let grid = half_space::VertexGridSpec {
+                    x0: model.region[0],
+                    y0: model.region[2],
+                    hx,
+                    hy,
+                    nx: model.nx,
+                    ny: model.ny,
+                };
+                let mirror = (model.mirror.x, model.mirror.y);
+                let active: Vec<bool> = model.cell_element.iter().map(|c| c.is_some()).collect();
                 let vertices = half_space::contact_vertices(&model.vertex_contact);
                 let surface = half_space::Surface::new(&grid, young, poisson, mirror, &vertices);
-                t_op = Some(Box::new(half_space_fft::FftFlexibility::new(&surface)));
-            } else {
-                let tm = if per_element {
+                let surface = if full_uniform { surface } else { surface.with_active(&active) };
+                if matrix_free {
+                    // the vertex-bilinear pressure only (run::matrix_free_reason)
+                    t_op = Some(Box::new(half_space_fft::FftFlexibility::new(&surface)));
+                    None
+                } else if per_element {
                     // one constant pressure per element (src/foundation/element_pressure.rs)
-                    let collocation = pressure == Pressure::ConstantCollocation;
-                    element_pressure::half_space_flexibility(
+                    Some(element_pressure::half_space_flexibility(
                         &grid,
                         young,
                         poisson,
                         model.mirror.x,
                         model.mirror.y,
-                        collocation,
-                    )
-                } else {
-                    let vertices = half_space::contact_vertices(&model.vertex_contact);
-                    half_space::flexibility(&half_space::Surface::new(
-                        &grid, young, poisson, mirror, &vertices,
+                        pressure == Pressure::ConstantCollocation,
                     ))
-                };
+                } else {
+                    Some(half_space::flexibility(&surface))
+                }
+            } else if per_element {
+                // the validation refused collocation on a graded grid (it is not symmetric there)
+                let rects: Vec<[f64; 4]> = model.elements.iter().map(|e| element_box(model, e)).collect();
+                Some(element_pressure::half_space_flexibility_cells(
+                    &rects,
+                    young,
+                    poisson,
+                    mirror_at.0,
+                    mirror_at.1,
+                    pressure == Pressure::ConstantCollocation,
+                ))
+            } else {
+                let cells: Vec<half_space_cells::PressureCell> = model
+                    .elements
+                    .iter()
+                    .map(|e| half_space_cells::PressureCell {
+                        rect: element_box(model, e),
+                        corners: std::array::from_fn(|c| {
+                            let (dx, dy) = [(0, 0), (1, 0), (1, 1), (0, 1)][c];
+                            model.vertex_contact[(e.iy + dy) * (model.nx + 1) + e.ix + dx]
+                        }),
+                    })
+                    .collect();
+                Some(half_space_cells::flexibility_cells(
+                    &cells,
+                    nc,
+                    young,
+                    poisson,
+                    mirror_at.0,
+                    mirror_at.1,
+                ))
+            };
+            if let Some(tm) = tm {
                 t.entries.reserve(nc * nc);
                 for j in 0..nc {
                     for i in 0..nc {
@@ -426,6 +461,17 @@ pub fn element_load(model: &Model, scene: &Scene, e: usize) -> DVector<f64> {
     }
     add_self_weight(model, scene, &mut sink);
     out
+}
+
+/// An element's rectangle `[x0, x1, y0, y1]` from its grid lines (exactly the lines, so that
+/// neighbouring cells share their sides bit for bit).
+fn element_box(model: &Model, e: &crate::model::Element) -> [f64; 4] {
+    [
+        model.xs.lattice(e.ix, 1),
+        model.xs.lattice(e.ix + 1, 1),
+        model.ys.lattice(e.iy, 1),
+        model.ys.lattice(e.iy + 1, 1),
+    ]
 }
 
 /// Element matrices computed once per distinct key — the element's side lengths (bit for bit)

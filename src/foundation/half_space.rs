@@ -210,24 +210,27 @@ pub fn info(
         young,
         poisson,
         plate,
+        true,
         flexural_rigidity,
         total_load,
         rigid_punch_stiffness(t, weights, copies),
     )
 }
 
-/// [`info`] with the rigid-punch stiffness already computed (by the matrix-free operator,
+/// [`info`] with the rigid-punch stiffness already computed (and `rectangle` false for a plate
+/// that is not a rectangle: `plate` is then the square of its area, and W_r is the punch's) (by the matrix-free operator,
 /// [`super::half_space_fft::FftFlexibility::rigid_punch_stiffness`]).
 pub fn info_with_punch(
     young: f64,
     poisson: f64,
     plate: (f64, f64),
+    rectangle: bool,
     flexural_rigidity: f64,
     total_load: f64,
     punch_stiffness: f64,
 ) -> crate::report::HalfSpaceInfo {
     let (lx, ly) = plate;
-    let square = (lx - ly).abs() <= 1e-12 * lx.max(ly);
+    let square = rectangle && (lx - ly).abs() <= 1e-12 * lx.max(ly);
     let half = if square { 0.5 * lx } else { 0.5 * (lx * ly).sqrt() };
     let punch = total_load / punch_stiffness;
     crate::report::HalfSpaceInfo {

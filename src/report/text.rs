@@ -22,7 +22,7 @@ pub fn summary(r: &RunResult) -> String {
             h.gamma,
             h.half_side,
             h.rigid_settlement,
-            if h.rigid_settlement_definition == "eq37" { "eq. 37" } else { "rigid punch of the rectangle" },
+            if h.rigid_settlement_definition == "eq37" { "eq. 37" } else { "rigid punch of the plate" },
             h.rigid_punch_settlement
         );
     }

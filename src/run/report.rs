@@ -134,10 +134,22 @@ pub fn report_with(scene: &Scene, a: &Analysis, node_grid: bool) -> RunResult {
                         copies,
                     ),
                 };
+                // a rectangle's sides; any other plate (an outline that is not a rectangle,
+                // openings): the side of the square of its area, and never eq. (37), which is a
+                // square's (W_r is then the engine's rigid punch of the plate)
+                let (outer, _) = scene.region();
+                let shaped = !(outer.is_rectangle() && scene.openings.is_empty());
+                let sides = if shaped {
+                    let side = scene.plate_area().sqrt();
+                    (side, side)
+                } else {
+                    (scene.plate.lx, scene.plate.ly)
+                };
                 crate::foundation::half_space::info_with_punch(
                     scene.foundation.young,
                     scene.foundation.poisson,
-                    (scene.plate.lx, scene.plate.ly),
+                    sides,
+                    !shaped,
                     a.model.material.flexural_rigidity(),
                     a.system.total_load,
                     punch,

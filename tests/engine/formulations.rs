@@ -439,3 +439,43 @@ force = 1.0
         }
     }
 }
+
+/// Real geometry on the half-space (issue 23): the three formulations agree on a graded L with
+/// an opening (the pair sum over plate cells of unequal sizes, eq. 22), Galerkin bilinear and
+/// constant pressures. Tolerance: round-off of the condensations, 1e-8 as above.
+#[test]
+fn formulations_agree_on_a_graded_l_on_the_half_space() {
+    for pressure in ["bilinear", "constant"] {
+        let s = scene(&format!(
+            r#"schema = 1
+[plate]
+theory = "kirchhoff"
+outline = [[0.0, 0.0], [2.0, 0.0], [2.0, 1.0], [1.0, 1.0], [1.0, 2.0], [0.0, 2.0]]
+thickness = 0.02
+young = 1466250.0
+poisson = 0.15
+[[opening]]
+outline = [[0.25, 0.25], [0.5, 0.25], [0.5, 0.5], [0.25, 0.5]]
+[mesh]
+size = 0.25
+[[mesh.refine]]
+outline = [[1.25, 0.25], [1.75, 0.25], [1.75, 0.75], [1.25, 0.75]]
+size = 0.125
+[foundation]
+model = "half-space"
+young = 93.84
+poisson = 0.15
+pressure = "{pressure}"
+[[load]]
+kind = "point"
+x = 1.5
+y = 0.5
+force = 1.0
+"#
+        ));
+        let (model, _, f) = all_three(&s);
+        assert!(model.xs.uniform.is_none(), "a graded grid");
+        assert!(f[1].r.contains(&0.0), "{pressure}: the plate lifts off");
+        assert_agree(&f, 1e-8, &format!("graded L on the half-space, {pressure}"));
+    }
+}

@@ -138,3 +138,51 @@ fn coarse_start_equals_every_node_start_matrix_free() {
         assert_eq!(set(&c.fields.r), set(&e.fields.r), "{name}: the contact sets differ (every node)");
     }
 }
+
+/// Real geometry (issue 23): the matrix-free path on an equally spaced grid whose cells are not
+/// all plate — an L-shaped outline with an opening, nx = ny = 16 over its bounding box, the FFT
+/// convolving over the cell mask — against the dense pair sum over the plate cells; and the
+/// same L symmetric about x = c = 1 (a U) with its mirror image about a plane off the origin.
+/// Tolerance as above.
+#[test]
+fn matrix_free_equals_dense_on_an_l_with_an_opening_and_a_u_about_x_1() {
+    let scene = |outline: &str, extra: &str| {
+        Scene::from_toml_str(&format!(
+            r#"schema = 1
+[plate]
+theory = "kirchhoff"
+outline = {outline}
+thickness = 0.02
+young = 1466250.0
+poisson = 0.15
+{extra}
+[mesh]
+nx = 16
+ny = 16
+[foundation]
+model = "half-space"
+young = 93.84
+poisson = 0.15
+[[load]]
+kind = "point"
+x = 1.5
+y = 0.5
+force = 1.0
+"#
+        ))
+        .expect("valid scene")
+    };
+    let l = "[[0.0, 0.0], [2.0, 0.0], [2.0, 1.0], [1.0, 1.0], [1.0, 2.0], [0.0, 2.0]]";
+    compare(
+        "L with an opening, 16 × 16 grid",
+        &scene(l, "[[opening]]\noutline = [[0.25, 0.25], [0.5, 0.25], [0.5, 0.5], [0.25, 0.5]]"),
+    );
+    let u =
+        "[[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [1.5, 2.0], [1.5, 0.5], [0.5, 0.5], [0.5, 2.0], [0.0, 2.0]]";
+    let mut s = scene(u, "[[load]]\nkind = \"point\"\nx = 0.5\ny = 0.5\nforce = 1.0");
+    s.loads.retain(|l| !matches!(l, tensionless::scene::Load::Point { x, .. } if *x == 1.5));
+    s.loads.push(tensionless::scene::Load::point(1.5, 0.5, 1.0));
+    let d = analyse_on(&s, &Options::default(), HalfSpacePath::Dense).unwrap();
+    assert_eq!(d.model.mirror.name(), "x", "the U is modelled by its half x ≥ 1");
+    compare("U about x = 1, 16 × 16 grid", &s);
+}

@@ -300,14 +300,18 @@ y = -0.4
         // and a supported side: `edge = "x-"` on the rectangle is the stretch from (4, −3) to
         // (4, −2) of the outline
         let held = centred.clone() + "[[support]]\nedge = \"x-\"\nkind = \"simple\"\n";
-        let held_shifted = shifted.clone() + "[[support]]\nfrom = [4.0, -3.0]\nto = [4.0, -2.0]\nkind = \"simple\"\n";
+        let held_shifted =
+            shifted.clone() + "[[support]]\nfrom = [4.0, -3.0]\nto = [4.0, -2.0]\nkind = \"simple\"\n";
         let (c, d) = (run(&scene(&held)).unwrap(), run(&scene(&held_shifted)).unwrap());
         let sc = c.summary.max_deflection.abs().max(c.summary.min_deflection.abs());
         for p in ["a", "b"] {
             let dev = (c.probes[p].w - d.probes[p].w).abs() / sc;
             assert!(dev < 1e-9, "{theory} supported, {p}: {dev:e}");
         }
-        assert!((c.summary.support_reaction - d.summary.support_reaction).abs() < 1e-9 * c.summary.total_load.abs());
+        assert!(
+            (c.summary.support_reaction - d.summary.support_reaction).abs()
+                < 1e-9 * c.summary.total_load.abs()
+        );
         assert!(c.summary.support_reaction.abs() > 1e-3, "the support carries load");
         let scale = a.summary.max_deflection.abs().max(a.summary.min_deflection.abs());
         let mut worst = 0.0f64;
