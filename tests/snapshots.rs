@@ -151,10 +151,16 @@ fn digest(g: &Generated) -> String {
         }
     }
     let grid = &r.grid;
-    let _ = writeln!(s, "contact map ({} x {} vertices, y up; # contact, . lift-off):", grid.nx(), grid.ny());
+    let shaped = if grid.cells.is_empty() { "" } else { ", blank off the plate" };
+    let _ = writeln!(s, "contact map ({} x {} vertices, y up; # contact, . lift-off{shaped}):", grid.nx(), grid.ny());
     for j in (0..grid.ny()).rev() {
-        let row: String =
-            (0..grid.nx()).map(|i| if grid.in_contact[grid.index(i, j)] { '#' } else { '.' }).collect();
+        let row: String = (0..grid.nx())
+            .map(|i| match (grid.vertex_on_plate(i, j), grid.in_contact[grid.index(i, j)]) {
+                (false, _) => ' ',
+                (true, true) => '#',
+                (true, false) => '.',
+            })
+            .collect();
         let _ = writeln!(s, "  {row}");
     }
     s
