@@ -155,8 +155,10 @@ pub(super) fn lcp_rule(p: &[Seg], layout: &Layout) -> Rule {
 pub(super) fn ordering_rule(p: &[Seg]) -> Rule {
     let rel = |class: &str| Rule::Relative { tol: tol::GEOMETRY, class: class.into(), family: class.into() };
     match key_at(p, 0) {
-        "nodes" | "region" => rel("model.nodes"),
+        "nodes" | "region" | "grid_x" | "grid_y" => rel("model.nodes"),
         "contact_weights" => rel("model.contact_weights"),
+        // the zones' values as the scene gives them (relative: a port may read them in other units)
+        "materials" | "element_modulus" => rel("model.materials"),
         _ => Rule::Exact,
     }
 }

@@ -277,6 +277,29 @@ fn scaled_scene(s: &Scene) -> Scene {
     s.plate.young *= F / (L * L);
     s.foundation.modulus *= F / (L * L * L);
     s.foundation.young *= F / (L * L);
+    // the raft geometry: polygons, zones, soil zones, grid sizes, supported stretches
+    let pts = |v: &mut Vec<[f64; 2]>| v.iter_mut().flatten().for_each(|c| *c *= L);
+    pts(&mut s.plate.outline);
+    s.openings.iter_mut().for_each(|o| pts(&mut o.outline));
+    for z in &mut s.zones {
+        pts(&mut z.outline);
+        z.thickness = z.thickness.map(|t| t * L);
+        z.young = z.young.map(|e| e * F / (L * L));
+    }
+    for z in &mut s.foundation.zones {
+        pts(&mut z.outline);
+        z.modulus = z.modulus.map(|k| k * F / (L * L * L));
+    }
+    s.mesh.size = s.mesh.size.map(|h| h * L);
+    for r in &mut s.mesh.refine {
+        pts(&mut r.outline);
+        r.size *= L;
+    }
+    for sup in &mut s.supports {
+        if let tensionless::scene::SupportAt::Stretch { from, to } = &mut sup.at {
+            from.iter_mut().chain(to.iter_mut()).for_each(|c| *c *= L);
+        }
+    }
     for l in &mut s.loads {
         match l {
             Load::Point { x, y, force } => {
@@ -350,9 +373,22 @@ fn discrete_factor(p: &[String], names: &[String]) -> Option<f64> {
         }
         "r" => Some(F / (L * L)),
         "g" | "au" => Some(L * L * L),
-        "model" => match key(2) {
-            "nodes" | "region" => Some(L),
-            "contact_weights" => Some(L * L),
+        "model" => model_factor(&p[2..]),
+        _ => None,
+    }
+}
+
+/// The unit of a path inside an ordering block (`model`): coordinates, weights, the zones'
+/// materials and soil moduli.
+fn model_factor(p: &[String]) -> Option<f64> {
+    let key = |i: usize| p.get(i).map(String::as_str).unwrap_or("");
+    match key(0) {
+        "nodes" | "region" | "grid_x" | "grid_y" => Some(L),
+        "contact_weights" => Some(L * L),
+        "element_modulus" => Some(F / (L * L * L)),
+        "materials" => match key(2) {
+            "young" => Some(F / (L * L)),
+            "thickness" => Some(L),
             _ => None,
         },
         _ => None,
@@ -567,15 +603,7 @@ fn tolerances_hold_under_a_change_of_units() {
                     doc[k][i] = (x / unit(u)).into();
                 }
             }
-            unscale(
-                &mut doc["model"],
-                &|p: &[String]| match p.first().map(String::as_str) {
-                    Some("nodes" | "region") => Some(L),
-                    Some("contact_weights") => Some(L * L),
-                    _ => None,
-                },
-                &mut vec![],
-            );
+            unscale(&mut doc["model"], &|p: &[String]| model_factor(p), &mut vec![]);
             // the equilibration factors are powers of two chosen from the magnitudes: they
             // change with the units by design
             doc["scaling"] = golden_doc["scaling"].clone();
