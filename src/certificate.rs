@@ -94,13 +94,16 @@ pub fn balance(model: &Model, sys: &System, f: &Fields) -> (BalanceOut, f64) {
         }
     }
     p_s *= copies;
-    let half_x = model.nodes.iter().fold(0.0_f64, |a, p| a.max(p[0].abs()));
-    let half_y = model.nodes.iter().fold(0.0_f64, |a, p| a.max(p[1].abs()));
+    // moments about the full plate's centre (the origin of an lx/ly plate): a raft written far
+    // from the origin keeps the check's sensitivity
+    let [xc, yc] = model.centre();
+    let half_x = model.nodes.iter().fold(0.0_f64, |a, p| a.max((p[0] - xc).abs()));
+    let half_y = model.nodes.iter().fold(0.0_f64, |a, p| a.max((p[1] - yc).abs()));
     let l = 2.0 * half_x.max(half_y);
     let mut out = BalanceOut { total_load_scale: p_s, length_scale: l, ..BalanceOut::default() };
     let mut support_w = 0.0;
     let mut worst: f64 = 0.0;
-    for (k, c) in [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]].iter().enumerate() {
+    for (k, c) in [[1.0, 0.0, 0.0], [-xc, 1.0, 0.0], [-yc, 0.0, 1.0]].iter().enumerate() {
         if (k == 1 && model.mirror.x) || (k == 2 && model.mirror.y) {
             continue; // a symmetry plane balances this moment
         }

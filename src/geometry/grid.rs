@@ -26,8 +26,17 @@
 
 /// The grid lines through `breaks` (any order; must span the axis: its smallest and largest
 /// values are the ends) with target size `size` and the refine ranges `(lo, hi, size)`; with
-/// `mirror = Some(c)` the lines are symmetric about `c` (the breakpoints must be).
-pub fn graded_lines(breaks: &[f64], size: f64, refine: &[(f64, f64, f64)], mirror: Option<f64>) -> Vec<f64> {
+/// `mirror = Some(c)` the lines are symmetric about `c` (the breakpoints must be). `None` when
+/// the grid would have more than `max_cells` cells: counted before any line is built (step 2's
+/// count is a sum of ceilings) and again after each balancing sweep, so a size far too small is
+/// refused in microseconds, not by exhausting memory.
+pub fn graded_lines(
+    breaks: &[f64],
+    size: f64,
+    refine: &[(f64, f64, f64)],
+    mirror: Option<f64>,
+    max_cells: usize,
+) -> Option<Vec<f64>> {
     let mut b: Vec<f64> = breaks.iter().copied().filter(|v| v.is_finite()).collect();
     b.sort_by(f64::total_cmp);
     let (lo, hi) = (b[0], b[b.len() - 1]);
@@ -42,14 +51,22 @@ pub fn graded_lines(breaks: &[f64], size: f64, refine: &[(f64, f64, f64)], mirro
             merged.push(v);
         }
     }
-    // step 2: equal cells per interval
+    // step 2: equal cells per interval (counted first)
+    let count = |a: f64, z: f64| -> f64 {
+        let mid = 0.5 * (a + z);
+        let target = refine.iter().filter(|r| mid >= r.0 && mid <= r.1).map(|r| r.2).fold(size, f64::min);
+        ((z - a) / target * (1.0 - 1e-12)).ceil().max(1.0)
+    };
+    let factor = if mirror.is_some() { 2.0 } else { 1.0 };
+    let total: f64 = merged.windows(2).map(|w| count(w[0], w[1])).sum::<f64>() * factor;
+    if !(total <= max_cells as f64) {
+        return None;
+    }
     let mut cells: Vec<f64> = Vec::new(); // lengths
     let mut lines: Vec<f64> = vec![merged[0]];
     for w in merged.windows(2) {
         let (a, z) = (w[0], w[1]);
-        let mid = 0.5 * (a + z);
-        let target = refine.iter().filter(|r| mid >= r.0 && mid <= r.1).map(|r| r.2).fold(size, f64::min);
-        let n = ((z - a) / target * (1.0 - 1e-12)).ceil().max(1.0) as usize;
+        let n = count(a, z) as usize;
         for k in 1..=n {
             let x = if k == n { z } else { a + (z - a) * k as f64 / n as f64 };
             lines.push(x);
@@ -71,6 +88,9 @@ pub fn graded_lines(breaks: &[f64], size: f64, refine: &[(f64, f64, f64)], mirro
         if !any {
             break;
         }
+        if (cells.len() + split.iter().filter(|&&s| s).count()) as f64 * factor > max_cells as f64 {
+            return None;
+        }
         let mut next = Vec::with_capacity(lines.len() * 2);
         next.push(lines[0]);
         for i in 0..cells.len() {
@@ -81,20 +101,14 @@ pub fn graded_lines(breaks: &[f64], size: f64, refine: &[(f64, f64, f64)], mirro
         }
         lines = next;
     }
-    match mirror {
+    Some(match mirror {
         Some(c) => {
             let mut full: Vec<f64> = lines[1..].iter().rev().map(|&x| 2.0 * c - x).collect();
             full.extend(lines);
             full
         }
         None => lines,
-    }
-}
-
-/// The number of cells [`graded_lines`] makes, without building them twice: for the memory
-/// estimate before any work.
-pub fn count_cells(breaks: &[f64], size: f64, refine: &[(f64, f64, f64)], mirror: Option<f64>) -> usize {
-    graded_lines(breaks, size, refine, mirror).len() - 1
+    })
 }
 
 /// Whether the lines are equally spaced (to 10⁻¹² of the extent).
@@ -118,18 +132,18 @@ mod tests {
 
     #[test]
     fn uniform_when_nothing_forces_grading() {
-        let l = graded_lines(&[-5.0, 5.0], 0.25, &[], None);
+        let l = graded_lines(&[-5.0, 5.0], 0.25, &[], None, 1000).unwrap();
         assert_eq!(l.len(), 41);
         assert!(is_uniform(&l));
         // exactly divisible: no extra cell from round-off
-        let l = graded_lines(&[0.0, 0.3], 0.1, &[], None);
+        let l = graded_lines(&[0.0, 0.3], 0.1, &[], None, 1000).unwrap();
         assert_eq!(l.len(), 4);
     }
 
     #[test]
     fn passes_through_breakpoints_with_spacing_below_size_and_ratio_two() {
         let breaks = [0.0, 0.01, 3.3, 7.0, 12.0];
-        let l = graded_lines(&breaks, 0.5, &[], None);
+        let l = graded_lines(&breaks, 0.5, &[], None, 1000).unwrap();
         for b in breaks {
             assert!(l.contains(&b), "{b} missing");
         }
@@ -142,17 +156,20 @@ mod tests {
 
     #[test]
     fn refine_ranges_and_mirror() {
-        let l = graded_lines(&[0.0, 4.0, 6.0, 10.0], 1.0, &[(4.0, 6.0, 0.1)], None);
+        let l = graded_lines(&[0.0, 4.0, 6.0, 10.0], 1.0, &[(4.0, 6.0, 0.1)], None, 1000).unwrap();
         let inside: Vec<f64> =
             l.windows(2).filter(|w| w[0] >= 4.0 && w[1] <= 6.0).map(|w| w[1] - w[0]).collect();
         assert!(inside.iter().all(|&h| h <= 0.1 + 1e-12));
         assert!(ratios_ok(&l));
         let m =
-            graded_lines(&[0.0, 1.0, 9.0, 10.0, 5.0], 0.7, &[(0.0, 1.0, 0.1), (9.0, 10.0, 0.1)], Some(5.0));
+            graded_lines(&[0.0, 1.0, 9.0, 10.0, 5.0], 0.7, &[(0.0, 1.0, 0.1), (9.0, 10.0, 0.1)], Some(5.0), 1000).unwrap();
         let n = m.len();
         for i in 0..n {
             assert_eq!(m[i] - 5.0, 5.0 - m[n - 1 - i], "line {i}");
         }
+        // far too small a size is refused before any line is built
+        assert!(graded_lines(&[0.0, 10.0], 1e-12, &[], None, 2000).is_none());
+        assert!(graded_lines(&[0.0, 10.0], 0.01, &[], None, 2000).is_some());
         assert!(ratios_ok(&m));
     }
 }

@@ -102,6 +102,16 @@ impl Polygon {
                 return Err(PolygonError::NotRectilinear(i, (i + 1) % n));
             }
         }
+        // a path that turns back on itself (the next edge runs back along the previous one) is
+        // not simple, though dropping the straight vertex would hide it
+        for i in 0..n {
+            let (p, c, q) = (points[(i + n - 1) % n], points[i], points[(i + 1) % n]);
+            let straight = (p[0] == c[0] && c[0] == q[0]) || (p[1] == c[1] && c[1] == q[1]);
+            let back = (p[0] - c[0]) * (q[0] - c[0]) + (p[1] - c[1]) * (q[1] - c[1]) > 0.0;
+            if straight && back {
+                return Err(PolygonError::SelfIntersecting((i + n - 1) % n, i));
+            }
+        }
         // drop collinear vertices (keeping the original indices for the error messages)
         let keep: Vec<usize> = (0..n)
             .filter(|&i| {
@@ -239,17 +249,6 @@ impl Polygon {
         let at = |t: f64| if horizontal { [t, a[1]] } else { [a[0], t] };
         ts.windows(2).all(|w| self.on_boundary(at(0.5 * (w[0] + w[1])), tol))
             && ts.iter().all(|&t| self.on_boundary(at(t), tol))
-    }
-
-    /// The polygon mirrored about x = c (`about_x`) or y = c, counter-clockwise again.
-    pub fn mirrored(&self, about_x: bool, c: f64) -> Polygon {
-        let mut v: Vec<Point> = self
-            .vertices
-            .iter()
-            .map(|p| if about_x { [2.0 * c - p[0], p[1]] } else { [p[0], 2.0 * c - p[1]] })
-            .collect();
-        v.reverse();
-        Polygon { vertices: v }
     }
 
     /// Whether two polygons are the same point set (vertex sets equal within `tol`).
@@ -418,6 +417,11 @@ mod tests {
         // a spike folding back
         let spike = [[0.0, 0.0], [2.0, 0.0], [2.0, 1.0], [3.0, 1.0], [2.0, 1.0], [0.0, 1.0]];
         assert!(Polygon::new(&spike).is_err());
+        // paths that run back along themselves (review findings): not the unit square, not an L
+        let back = [[0.0, 0.0], [2.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
+        assert!(matches!(Polygon::new(&back), Err(PolygonError::SelfIntersecting(..))));
+        let closing_back = [[0.0, 4.0], [4.0, 4.0], [4.0, 0.0], [0.0, 0.0], [0.0, 1.0], [1.0, 1.0], [1.0, 4.0]];
+        assert!(matches!(Polygon::new(&closing_back), Err(PolygonError::SelfIntersecting(..))));
         assert_eq!(
             Polygon::new(&[[0.0, 0.0], [1.0, 0.0], [2.0, 0.0], [3.0, 0.0]]),
             Err(PolygonError::ZeroArea)

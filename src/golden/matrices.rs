@@ -52,7 +52,7 @@ fn element_block(scene: &Scene, a: &Analysis) -> Value {
         .unwrap_or(0);
     let elem = &m.elements[e];
     let r = &elem.rect;
-    let mat = &m.material;
+    let mat = m.material_of(&m.elements[e]);
     let mut doc = json!({
         "element": el.name(),
         "index": e,

@@ -255,56 +255,53 @@ impl Layout {
         let fzones: Vec<Polygon> = scene.foundation.zones.iter().map(|z| poly(&z.outline)).collect();
         let refine: Vec<(Polygon, f64)> =
             scene.mesh.refine.iter().map(|r| (poly(&r.outline), r.size)).collect();
-        // breakpoints per axis, with the key that brought each (for the nx/ny check)
-        let mut breaks: [Vec<(f64, String)>; 2] = [Vec::new(), Vec::new()];
-        let mut add_poly = |p: &Polygon, key: String| {
-            for v in p.vertices() {
-                breaks[0].push((v[0], key.clone()));
-                breaks[1].push((v[1], key.clone()));
+        // breakpoints, with the key that brought each (for the nx/ny check), clamped to the
+        // bounding box: a refine outline or a mistyped support reaching beyond the plate must
+        // not stretch the grid (the validation refuses such a support afterwards)
+        let mut points: Vec<([f64; 2], String)> = Vec::new();
+        let polys = std::iter::once((&outer, "plate.outline".to_string()))
+            .chain(holes.iter().enumerate().map(|(i, h)| (h, format!("opening[{i}].outline"))))
+            .chain(zones.iter().enumerate().map(|(i, z)| (z, format!("zone[{i}].outline"))))
+            .chain(fzones.iter().enumerate().map(|(i, z)| (z, format!("foundation.zone[{i}].outline"))));
+        for (p, key) in polys {
+            points.extend(p.vertices().iter().map(|&v| (v, key.clone())));
+        }
+        // the ends of supported stretches (with nx/ny they must fall on grid lines too)
+        for (i, s) in scene.supports.iter().enumerate() {
+            if let crate::scene::SupportAt::Stretch { from, to } = s.at {
+                points.push((from, format!("support[{i}].from")));
+                points.push((to, format!("support[{i}].to")));
             }
-        };
-        add_poly(&outer, "plate.outline".into());
-        for (i, h) in holes.iter().enumerate() {
-            add_poly(h, format!("opening[{i}].outline"));
-        }
-        for (i, z) in zones.iter().enumerate() {
-            add_poly(z, format!("zone[{i}].outline"));
-        }
-        for (i, z) in fzones.iter().enumerate() {
-            add_poly(z, format!("foundation.zone[{i}].outline"));
         }
         let sized = scene.mesh.size.is_some();
         if sized {
             for (i, (r, _)) in refine.iter().enumerate() {
-                add_poly(r, format!("mesh.refine[{i}].outline"));
+                points.extend(r.vertices().iter().map(|&v| (v, format!("mesh.refine[{i}].outline"))));
             }
-            for p in load_points(scene) {
-                breaks[0].push((p[0].clamp(bbox[0], bbox[1]), String::new()));
-                breaks[1].push((p[1].clamp(bbox[2], bbox[3]), String::new()));
-            }
-            for s in &scene.supports {
-                if let crate::scene::SupportAt::Stretch { from, to } = s.at {
-                    for p in [from, to] {
-                        breaks[0].push((p[0], String::new()));
-                        breaks[1].push((p[1], String::new()));
-                    }
-                }
-            }
+            points.extend(load_points(scene).into_iter().map(|p| (p, String::new())));
         }
+        let breaks: [Vec<(f64, String)>; 2] = [0, 1].map(|k| {
+            let (lo, hi) = (bbox[2 * k], bbox[2 * k + 1]);
+            points.iter().map(|(p, key)| (p[k].clamp(lo, hi), key.clone())).collect()
+        });
         let extent = [bbox[1] - bbox[0], bbox[3] - bbox[2]];
         let tol = [1e-9 * extent[0], 1e-9 * extent[1]];
+        // symmetric about the centre: the sorted breakpoints equal their mirror images
         let symmetric_breaks = |k: usize| {
             let c = centre[k];
-            breaks[k].iter().all(|(v, _)| breaks[k].iter().any(|(w, _)| (2.0 * c - v - w).abs() <= tol[k]))
+            let mut v: Vec<f64> = breaks[k].iter().map(|b| b.0).collect();
+            v.sort_by(f64::total_cmp);
+            let n = v.len();
+            (0..n).all(|i| (2.0 * c - v[i] - v[n - 1 - i]).abs() <= tol[k])
         };
         let sym_b = [symmetric_breaks(0), symmetric_breaks(1)];
         let axes: Vec<Axis> = (0..2)
-            .map(|k| {
+            .map(|k| -> Result<Axis, LayoutError> {
                 let (lo, hi) = if k == 0 { (bbox[0], bbox[1]) } else { (bbox[2], bbox[3]) };
                 match scene.mesh.size {
                     None => {
                         let n = if k == 0 { scene.mesh.nx } else { scene.mesh.ny };
-                        Axis::uniform(lo, hi, n.max(1))
+                        Ok(Axis::uniform(lo, hi, n.max(1)))
                     }
                     Some(h) => {
                         let vals: Vec<f64> = breaks[k].iter().map(|b| b.0).collect();
@@ -312,21 +309,28 @@ impl Layout {
                             .iter()
                             .map(|(p, s)| {
                                 let b = p.bbox();
-                                if k == 0 {
-                                    (b[0], b[1], *s)
-                                } else {
-                                    (b[2], b[3], *s)
-                                }
+                                (b[2 * k].clamp(lo, hi), b[2 * k + 1].clamp(lo, hi), *s)
                             })
                             .collect();
                         let mirror = sym_b[k].then_some(centre[k]);
-                        Axis::graded(grid::graded_lines(&vals, h, &ranges, mirror))
+                        let lines = grid::graded_lines(&vals, h, &ranges, mirror, crate::scene::MAX_ELEMENTS_PER_AXIS)
+                            .ok_or_else(|| LayoutError {
+                                key: "mesh.size".into(),
+                                value: crate::scene::fmt_value(h),
+                                message: format!(
+                                    "gives more than {} elements along {} (at most {} are allowed): choose a \
+                                     larger size, or refine only where needed with [[mesh.refine]]",
+                                    crate::scene::MAX_ELEMENTS_PER_AXIS,
+                                    if k == 0 { "x" } else { "y" },
+                                    crate::scene::MAX_ELEMENTS_PER_AXIS
+                                ),
+                            })?;
+                        Ok(Axis::graded(lines))
                     }
                 }
             })
-            .collect();
+            .collect::<Result<_, _>>()?;
         let (x, y) = (axes[0].clone(), axes[1].clone());
-        let _ = &fzones;
         if !sized {
             // every corner on a grid line
             for (k, axis) in [&x, &y].into_iter().enumerate() {

@@ -144,13 +144,12 @@ impl Model {
         let material = materials[0];
         let mirror = symmetry::resolve(scene, layout);
         // the modelled part of each axis: from the mirror plane on, or whole
-        let part = |axis: &Axis, mirrored: bool, c: f64| -> (Axis, usize) {
+        let part = |axis: &Axis, mirrored: bool, c: f64, hi: f64| -> (Axis, usize) {
             let n = axis.cells();
             if !mirrored {
                 return (axis.clone(), 0);
             }
             let first = n / 2;
-            let hi = axis.lines[n];
             match axis.uniform {
                 Some(_) => (Axis::uniform(c, hi, n - first), first),
                 None => {
@@ -160,8 +159,10 @@ impl Model {
                 }
             }
         };
-        let (xs, ix0) = part(&layout.x, mirror.x, mirror.cx);
-        let (ys, iy0) = part(&layout.y, mirror.y, mirror.cy);
+        // (the half ends at the bounding box's edge, lx/2 for an lx/ly plate: the mesh of every
+        // earlier version bit for bit)
+        let (xs, ix0) = part(&layout.x, mirror.x, mirror.cx, layout.bbox[1]);
+        let (ys, iy0) = part(&layout.y, mirror.y, mirror.cy, layout.bbox[3]);
         let (nx, ny) = (xs.cells(), ys.cells());
         let region = [xs.lines[0], xs.lines[nx], ys.lines[0], ys.lines[ny]];
         let refs = element.node_ref_coords();
@@ -228,6 +229,10 @@ impl Model {
         let dpn = element.dofs_per_node();
         let ders = element.dof_derivatives();
         let tol = 1e-9 * xs.min_width().min(ys.min_width());
+        // a node on a supported stretch: within the validation's tolerance of it (1e-9 of the
+        // plate's extent; breakpoints closer than that are merged, so no two nodes are)
+        let extent = (layout.bbox[1] - layout.bbox[0]).max(layout.bbox[3] - layout.bbox[2]);
+        let support_tol = 1e-9 * extent;
         let segments = support_segments(scene);
         let mut fixed = vec![false; nodes.len() * dpn];
         for (n, p) in nodes.iter().enumerate() {
@@ -236,7 +241,7 @@ impl Model {
                 // simple: the DOFs with no derivative across the stretch (a = 0 on x = const,
                 // b = 0 on y = const); clamped: every DOF
                 for &(s0, s1, kind) in &segments {
-                    if crate::geometry::polygon::distance_to_segment(*p, s0, s1) > tol {
+                    if crate::geometry::polygon::distance_to_segment(*p, s0, s1) > support_tol {
                         continue;
                     }
                     let along_y = (s0[0] - s1[0]).abs() <= (s0[1] - s1[1]).abs();
@@ -312,6 +317,16 @@ impl Model {
         model
     }
 
+    /// The full plate's centre: the mirror planes where used, else the modelled region's middle
+    /// (0, 0 for an lx/ly plate); the reference point of the rigid motions and the balance's
+    /// moments.
+    pub fn centre(&self) -> [f64; 2] {
+        [
+            if self.mirror.x { self.mirror.cx } else { 0.5 * (self.region[0] + self.region[1]) },
+            if self.mirror.y { self.mirror.cy } else { 0.5 * (self.region[2] + self.region[3]) },
+        ]
+    }
+
     /// The material of an element.
     pub fn material_of(&self, e: &Element) -> &Material {
         &self.materials[e.material]
@@ -322,9 +337,9 @@ impl Model {
         self.xs.min_width().min(self.ys.min_width())
     }
 
-    /// Whether every element is the same rectangle of the same material and soil (the grid
-    /// equally spaced, no zones): one element matrix serves the whole mesh, and the half-space
-    /// convolution structure holds.
+    /// Whether the grid lines are equally spaced along both axes (every element the same
+    /// rectangle; zones may still change materials and soils): the half-space's convolution
+    /// structure holds (offset table, FFT).
     pub fn is_uniform(&self) -> bool {
         self.xs.uniform.is_some() && self.ys.uniform.is_some()
     }
@@ -410,9 +425,11 @@ impl Model {
 
     fn compute_rigid_modes(&self) -> Vec<Vec<f64>> {
         // Columns: the three candidate motions, scaled so that each has unit size over the
-        // modelled region (w = 1, w = x/L, w = y/L).
+        // modelled region (w = 1, w = (x − x_c)/L, w = (y − y_c)/L about the full plate's centre,
+        // so that a raft far from the origin keeps its digits; x_c = 0 for an lx/ly plate).
         let l = (self.region[1] - self.region[0]).max(self.region[3] - self.region[2]);
-        let cand: Vec<Vec<f64>> = [[1.0, 0.0, 0.0], [0.0, 1.0 / l, 0.0], [0.0, 0.0, 1.0 / l]]
+        let [xc, yc] = self.centre();
+        let cand: Vec<Vec<f64>> = [[1.0, 0.0, 0.0], [-xc / l, 1.0 / l, 0.0], [-yc / l, 0.0, 1.0 / l]]
             .iter()
             .map(|&c| self.rigid_motion(c))
             .collect();
@@ -524,6 +541,17 @@ impl Model {
             }
         }
         out
+    }
+
+    /// [`Self::locate_all`], or the nearest element ([`Self::locate`]) for a point that lies off
+    /// every element by no more than the scene's tolerance: never empty.
+    pub fn hits(&self, x: f64, y: f64) -> Vec<(usize, f64, f64)> {
+        let hits = self.locate_all(x, y);
+        if hits.is_empty() {
+            vec![self.locate(x, y)]
+        } else {
+            hits
+        }
     }
 
     /// Map a point of the full plate into the modelled region: returns the point and the

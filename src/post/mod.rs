@@ -240,7 +240,7 @@ impl<'a> Solved<'a> {
     /// fine contact point ([`crate::run::coarse`]).
     pub fn contact_at(&self, x: f64, y: f64) -> (bool, f64) {
         let ([px, py], _, _) = self.model.fold(x, y);
-        let hits = self.model.locate_all(px, py);
+        let hits = self.model.hits(px, py);
         let (reaction, _, _, in_contact) = self.contact_fields(x, y, &hits);
         (in_contact, reaction)
     }
@@ -294,13 +294,13 @@ impl<'a> Solved<'a> {
     pub fn at(&self, x: f64, y: f64) -> ProbeOut {
         let m = self.model;
         let ([px, py], sx, sy) = m.fold(x, y);
-        let hits = m.locate_all(px, py);
+        let hits = m.hits(px, py);
         let mut f = PointFields::default();
         let (mut qx, mut qy) = (Some(0.0), Some(0.0));
         for &(e, xi, eta) in &hits {
             let el = &m.elements[e];
             let ue: Vec<f64> = m.element_dofs(el).iter().map(|&g| self.u[g]).collect();
-            let fe = m.element.fields(&el.rect, &m.material, &ue, xi, eta);
+            let fe = m.element.fields(&el.rect, m.material_of(el), &ue, xi, eta);
             f.w += fe.w;
             f.mx += fe.mx;
             f.my += fe.my;

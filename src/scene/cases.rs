@@ -73,10 +73,26 @@ impl Scene {
             .then(|| Load::uniform(self.plate.density * self.gravity * self.plate.thickness))
     }
 
+    /// Whether the plate or one of its zones has a density (then the self-weight ρ g t acts,
+    /// element by element, and `gravity` is set).
+    pub fn has_self_weight(&self) -> bool {
+        self.plate.density > 0.0 || self.zones.iter().any(|z| z.density.is_some_and(|d| d > 0.0))
+    }
+
+    /// Whether the plate is uniform: no zone changes its thickness, material or density (then
+    /// its self-weight is the one uniform pressure [`Scene::self_weight`]).
+    pub fn is_homogeneous(&self) -> bool {
+        self.zones.is_empty()
+    }
+
     /// The same scene with its self-weight as an explicit uniform `[[load]]` (density and
-    /// gravity 0): the same problem, for code that reads the loads (analytic references).
+    /// gravity 0): the same problem, for code that reads the loads (analytic references). A
+    /// zoned plate's self-weight is not uniform: the scene is returned as it is.
     pub fn self_weight_as_load(&self) -> Scene {
         let mut s = self.clone();
+        if !self.is_homogeneous() {
+            return s;
+        }
         if let Some(w) = self.self_weight() {
             s.loads.push(w);
             s.plate.density = 0.0;
@@ -122,8 +138,12 @@ impl Scene {
                 case.loads.iter().filter(move |_| f != 0.0).map(move |l| l.scaled(f))
             })
             .collect();
-        s.plate.density = self.plate.density * c.factor(SELF_WEIGHT);
-        if s.plate.density == 0.0 {
+        let f = c.factor(SELF_WEIGHT);
+        s.plate.density = self.plate.density * f;
+        for z in &mut s.zones {
+            z.density = z.density.map(|d| d * f);
+        }
+        if !s.has_self_weight() {
             s.gravity = 0.0;
         }
         s.title = format!("{} [combination {}]", self.title, c.name);
@@ -191,7 +211,7 @@ impl Scene {
             for (n, f) in &c.factors {
                 let fkey = format!("combination[{k}].factors.{n}");
                 let is_case = names.contains_key(n.as_str());
-                if n == SELF_WEIGHT && s.self_weight().is_none() {
+                if n == SELF_WEIGHT && !s.has_self_weight() {
                     return fail_key(
                         fkey,
                         super::write::fmt_num(*f),
@@ -215,7 +235,7 @@ impl Scene {
                 }
             }
             let plain = s.combination_scene(c);
-            if plain.loads.is_empty() && plain.self_weight().is_none() {
+            if plain.loads.is_empty() && !plain.has_self_weight() {
                 return fail_key(
                     format!("combination[{k}].factors"),
                     "",

@@ -545,7 +545,7 @@ impl Scene {
         }
         if p.density > 0.0 {
             positive("gravity", s.gravity, "with plate.density, the acceleration of gravity")?;
-        } else if s.gravity != 0.0 {
+        } else if s.gravity != 0.0 && !s.has_self_weight() {
             return fail(
                 "gravity",
                 fmt_num(s.gravity),
@@ -709,20 +709,9 @@ impl Scene {
                         );
                     }
                 }
-                // the grid's size before any work: one line count per axis (cheap, 1-D)
-                let cells = crate::model::layout::Layout::count_cells(s);
-                for (key_axis, n) in [("x", cells.0), ("y", cells.1)] {
-                    if n > MAX_ELEMENTS_PER_AXIS {
-                        return fail(
-                            "mesh.size",
-                            fmt_num(h),
-                            format!(
-                                "gives {n} elements along {key_axis}; at most {MAX_ELEMENTS_PER_AXIS} are allowed \
-                                 (choose a larger size, or refine only where needed with [[mesh.refine]])"
-                            ),
-                        );
-                    }
-                }
+                // the grid's size before any work: the lines are counted per axis (1-D, cheap)
+                // and refused beyond MAX_ELEMENTS_PER_AXIS before any is built
+                crate::model::Layout::axes(s).map_err(|e| SceneError::new(e.key, e.value, e.message))?;
             }
             None => {
                 if !m.refine.is_empty() {
@@ -851,7 +840,7 @@ impl Scene {
         }
 
         // [[load]]
-        if s.loads.is_empty() && s.self_weight().is_none() {
+        if s.loads.is_empty() && !s.has_self_weight() {
             return fail("load", "", "at least one [[load]] (or a plate.density) is required");
         }
         if s.loads.len() > MAX_ITEMS {
@@ -887,6 +876,17 @@ impl Scene {
                                 format!("the patch must lie inside the plate: {name} in {range}"),
                             );
                         }
+                    }
+                    // a patch must cover some of the plate (not only an opening or a notch)
+                    let on_plate = area.outer.clipped_area([x[0], x[1], y[0], y[1]])
+                        - area.holes.iter().map(|h| h.clipped_area([x[0], x[1], y[0], y[1]])).sum::<f64>();
+                    if !(on_plate > 1e-12 * (x[1] - x[0]) * (y[1] - y[0])) {
+                        return fail(
+                            k("x"),
+                            fmt_pair(x),
+                            "the patch covers no part of the plate (it lies in an opening or outside the \
+                             outline): it would apply no load",
+                        );
                     }
                     nonzero(&k("pressure"), pressure, "the pressure")?;
                 }

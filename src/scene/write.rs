@@ -23,13 +23,13 @@ pub(crate) fn fmt_pair(p: [f64; 2]) -> String {
     format!("[{}, {}]", fmt_num(p[0]), fmt_num(p[1]))
 }
 
-/// A TOML basic string, quoted and escaped.
 /// A polygon's vertices as `[[x, y], ...]`.
 pub(crate) fn fmt_points(points: &[[f64; 2]]) -> String {
     let v: Vec<String> = points.iter().map(|p| fmt_pair(*p)).collect();
     format!("[{}]", v.join(", "))
 }
 
+/// A TOML basic string, quoted and escaped.
 pub(crate) fn fmt_str(s: &str) -> String {
     let mut out = String::with_capacity(s.len() + 2);
     out.push('"');

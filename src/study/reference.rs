@@ -58,12 +58,21 @@ pub fn richardson(h: &[f64], f: &[f64], tiny: f64) -> Result<(f64, f64, bool), S
     Ok((f3 + (f3 - f2) * c, p, true))
 }
 
+/// Whether the scene is the uniform `lx`/`ly` rectangle the closed forms describe: no outline,
+/// opening, plate or soil zone.
+fn plain_rectangle(scene: &Scene) -> bool {
+    !scene.has_outline() && scene.openings.is_empty() && scene.zones.is_empty() && scene.foundation.zones.is_empty()
+}
+
 /// The exact beam solution of a scene that is a beam (module docs): a rectangle with ν = 0,
 /// simply supported on its x-edges only, free along y, loaded by edge moments on the x-edges
 /// only, on no foundation or a Winkler one. With ν = 0 such a plate bends cylindrically and is
 /// exactly an Euler–Bernoulli (Kirchhoff) or Timoshenko (Mindlin, S = κ G t b) beam with
 /// EI = D b, k = K b, end moments m b.
 pub fn beam_reference(scene: &Scene) -> Option<BeamSolution> {
+    if !plain_rectangle(scene) {
+        return None;
+    }
     let p = &scene.plate;
     if p.poisson != 0.0 {
         return None;
@@ -144,6 +153,9 @@ pub(super) fn beam_values(scene: &Scene, sol: &BeamSolution, lift_off: bool) -> 
 
 /// The Navier reference values of the quantities, when the scene is one the series solves.
 pub(super) fn navier_reference(scene: &Scene) -> Option<Vec<f64>> {
+    if !plain_rectangle(scene) {
+        return None;
+    }
     let all_simple = [Edge::XMinus, Edge::XPlus, Edge::YMinus, Edge::YPlus]
         .iter()
         .all(|e| scene.supports.iter().any(|s| s.edge_of() == Some(*e) && s.kind == SupportKind::Simple));

@@ -399,6 +399,10 @@ fn zone_over_the_whole_plate_equals_the_plate_values() {
     );
     let (a, b) = (run(&scene(&plain)).unwrap(), run(&scene(&zoned)).unwrap());
     assert_eq!(a.probes["c"].w.to_bits(), b.probes["c"].w.to_bits());
+    // the moments too: every field is recovered with the element's own (zone) material
+    assert_eq!(a.probes["c"].mx.to_bits(), b.probes["c"].mx.to_bits());
+    assert_eq!(a.probes["c"].my.to_bits(), b.probes["c"].my.to_bits());
+    assert_eq!(a.probes["c"].qx.map(f64::to_bits), b.probes["c"].qx.map(f64::to_bits));
     assert_eq!(a.summary.contact_area.to_bits(), b.summary.contact_area.to_bits());
     // and a soil zone over the whole plate = the foundation's modulus
     let soil =
@@ -486,4 +490,29 @@ fn l_raft_converges_under_mesh_size_halving() {
         println!("{theory}: w(tip) at h = 1, 0.5, 0.25, 0.125 m: {w:?}; observed orders {orders:.2?}");
         assert!(orders.iter().all(|&p| p >= 1.0), "{theory}: orders {orders:?}");
     }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Self-weight of zones, and in combinations.
+
+#[test]
+fn zone_self_weight_counts_in_the_total_and_in_combinations() {
+    // the plate weightless, a zone of density 2500 and thickness 0.9 over the square arm
+    let zone = format!("\n[[zone]]\noutline = [[0.0, 0.0], [6.0, 0.0], [6.0, 6.0], [0.0, 6.0]]\nthickness = 0.9\ndensity = 2500.0\n");
+    let base = l_raft("mindlin", 30e9, 1.0, "tensionless", "", &zone).replace("schema = 1\n", "schema = 1\ngravity = 10.0\n");
+    let weight = 2500.0 * 10.0 * 0.9 * 36.0;
+    let s = scene(&base);
+    assert!((tensionless::assembly::total_load(&s) - weight).abs() < 1e-9 * weight);
+    let r = run(&s).unwrap();
+    assert!((r.summary.total_reaction - weight).abs() < 1e-8 * weight, "{}", r.summary.total_reaction);
+    // as a case with a self-weight factor of 1.35
+    let cases = base.replace(
+        "[foundation]",
+        "[[case]]\nname = \"live\"\n[[case.load]]\nkind = \"uniform\"\npressure = 1e3\n[[combination]]\nname = \"ULS\"\nfactors = { self-weight = 1.35, live = 1.5 }\n[foundation]",
+    );
+    let s = scene(&cases);
+    let c = s.combination_scene(&s.combinations[0]);
+    let total = tensionless::assembly::total_load(&c);
+    let want = 1.35 * weight + 1.5 * 1e3 * 108.0;
+    assert!((total - want).abs() < 1e-9 * want, "{total} vs {want}");
 }
