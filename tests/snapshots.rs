@@ -152,7 +152,12 @@ fn digest(g: &Generated) -> String {
     }
     let grid = &r.grid;
     let shaped = if grid.cells.is_empty() { "" } else { ", blank off the plate" };
-    let _ = writeln!(s, "contact map ({} x {} vertices, y up; # contact, . lift-off{shaped}):", grid.nx(), grid.ny());
+    let _ = writeln!(
+        s,
+        "contact map ({} x {} vertices, y up; # contact, . lift-off{shaped}):",
+        grid.nx(),
+        grid.ny()
+    );
     for j in (0..grid.ny()).rev() {
         let row: String = (0..grid.nx())
             .map(|i| match (grid.vertex_on_plate(i, j), grid.in_contact[grid.index(i, j)]) {

@@ -161,8 +161,14 @@ mod tests {
             l.windows(2).filter(|w| w[0] >= 4.0 && w[1] <= 6.0).map(|w| w[1] - w[0]).collect();
         assert!(inside.iter().all(|&h| h <= 0.1 + 1e-12));
         assert!(ratios_ok(&l));
-        let m =
-            graded_lines(&[0.0, 1.0, 9.0, 10.0, 5.0], 0.7, &[(0.0, 1.0, 0.1), (9.0, 10.0, 0.1)], Some(5.0), 1000).unwrap();
+        let m = graded_lines(
+            &[0.0, 1.0, 9.0, 10.0, 5.0],
+            0.7,
+            &[(0.0, 1.0, 0.1), (9.0, 10.0, 0.1)],
+            Some(5.0),
+            1000,
+        )
+        .unwrap();
         let n = m.len();
         for i in 0..n {
             assert_eq!(m[i] - 5.0, 5.0 - m[n - 1 - i], "line {i}");

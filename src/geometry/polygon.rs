@@ -102,6 +102,10 @@ impl Polygon {
                 return Err(PolygonError::NotRectilinear(i, (i + 1) % n));
             }
         }
+        // every vertex on one line: no area (said so, rather than as a path turning back)
+        if points.iter().all(|p| p[0] == points[0][0]) || points.iter().all(|p| p[1] == points[0][1]) {
+            return Err(PolygonError::ZeroArea);
+        }
         // a path that turns back on itself (the next edge runs back along the previous one) is
         // not simple, though dropping the straight vertex would hide it
         for i in 0..n {
@@ -420,7 +424,8 @@ mod tests {
         // paths that run back along themselves (review findings): not the unit square, not an L
         let back = [[0.0, 0.0], [2.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
         assert!(matches!(Polygon::new(&back), Err(PolygonError::SelfIntersecting(..))));
-        let closing_back = [[0.0, 4.0], [4.0, 4.0], [4.0, 0.0], [0.0, 0.0], [0.0, 1.0], [1.0, 1.0], [1.0, 4.0]];
+        let closing_back =
+            [[0.0, 4.0], [4.0, 4.0], [4.0, 0.0], [0.0, 0.0], [0.0, 1.0], [1.0, 1.0], [1.0, 4.0]];
         assert!(matches!(Polygon::new(&closing_back), Err(PolygonError::SelfIntersecting(..))));
         assert_eq!(
             Polygon::new(&[[0.0, 0.0], [1.0, 0.0], [2.0, 0.0], [3.0, 0.0]]),

@@ -313,18 +313,24 @@ impl Layout {
                             })
                             .collect();
                         let mirror = sym_b[k].then_some(centre[k]);
-                        let lines = grid::graded_lines(&vals, h, &ranges, mirror, crate::scene::MAX_ELEMENTS_PER_AXIS)
-                            .ok_or_else(|| LayoutError {
-                                key: "mesh.size".into(),
-                                value: crate::scene::fmt_value(h),
-                                message: format!(
-                                    "gives more than {} elements along {} (at most {} are allowed): choose a \
+                        let lines = grid::graded_lines(
+                            &vals,
+                            h,
+                            &ranges,
+                            mirror,
+                            crate::scene::MAX_ELEMENTS_PER_AXIS,
+                        )
+                        .ok_or_else(|| LayoutError {
+                            key: "mesh.size".into(),
+                            value: crate::scene::fmt_value(h),
+                            message: format!(
+                                "gives more than {} elements along {} (at most {} are allowed): choose a \
                                      larger size, or refine only where needed with [[mesh.refine]]",
-                                    crate::scene::MAX_ELEMENTS_PER_AXIS,
-                                    if k == 0 { "x" } else { "y" },
-                                    crate::scene::MAX_ELEMENTS_PER_AXIS
-                                ),
-                            })?;
+                                crate::scene::MAX_ELEMENTS_PER_AXIS,
+                                if k == 0 { "x" } else { "y" },
+                                crate::scene::MAX_ELEMENTS_PER_AXIS
+                            ),
+                        })?;
                         Ok(Axis::graded(lines))
                     }
                 }

@@ -61,7 +61,10 @@ pub fn richardson(h: &[f64], f: &[f64], tiny: f64) -> Result<(f64, f64, bool), S
 /// Whether the scene is the uniform `lx`/`ly` rectangle the closed forms describe: no outline,
 /// opening, plate or soil zone.
 fn plain_rectangle(scene: &Scene) -> bool {
-    !scene.has_outline() && scene.openings.is_empty() && scene.zones.is_empty() && scene.foundation.zones.is_empty()
+    !scene.has_outline()
+        && scene.openings.is_empty()
+        && scene.zones.is_empty()
+        && scene.foundation.zones.is_empty()
 }
 
 /// The exact beam solution of a scene that is a beam (module docs): a rectangle with ν = 0,
