@@ -44,7 +44,7 @@ fn sized(text: &str, size: f64) -> Scene {
     Scene::from_toml_str(&s).expect("valid")
 }
 
-fn square(n: usize, opening: bool, theory: &str) -> Scene {
+fn square(n: usize, opening: bool, theory: &str, contact: &str) -> Scene {
     let hole = if opening {
         "[[opening]]\noutline = [[20.3125, 21.875], [30.46875, 21.875], [30.46875, 28.125], [20.3125, 28.125]]\n"
     } else {
@@ -67,6 +67,7 @@ symmetry = "none"
 [foundation]
 model = "winkler"
 modulus = 20e6
+contact = "{contact}"
 [[load]]
 kind = "uniform"
 pressure = 10e3
@@ -107,23 +108,23 @@ fn main() {
         );
     }
 
-    // 2. opening against rectangle, the same grid
+    // 2. opening against rectangle, the same grid, each contact law (the two may take different
+    // paths: full contact needs no LCP, the coarse level may predict the set)
     let theory = if grid >= 400 { "kirchhoff" } else { "mindlin" };
-    let (to, ro) = time(&square(grid, true, theory), repeat);
-    let (tr, rr) = time(&square(grid, false, theory), repeat);
-    println!(
-        "| 50 m raft with opening, {grid}² {theory} | {} | {} | {} | {to:.3} |",
-        ro.model.elements,
-        ro.model.contact_nodes,
-        ro.solve.lcp.clone()
-    );
-    println!(
-        "| 50 m rectangle, {grid}² {theory} | {} | {} | {} | {tr:.3} |",
-        rr.model.elements,
-        rr.model.contact_nodes,
-        rr.solve.lcp.clone()
-    );
-    println!("\nopening / rectangle (same run): {:.2}\n", to / tr);
+    for contact in ["tensionless", "bilateral"] {
+        let (to, ro) = time(&square(grid, true, theory, contact), repeat);
+        let (tr, rr) = time(&square(grid, false, theory, contact), repeat);
+        for (what, t, r) in [("with opening", to, &ro), ("rectangle", tr, &rr)] {
+            println!(
+                "| 50 m raft {what}, {grid}² {theory}, {contact} | {} | {} | {} | {t:.3} |",
+                r.model.elements,
+                r.model.contact_nodes,
+                if r.solve.lcp.is_empty() { "linear solve".to_string() } else { r.solve.lcp.clone() }
+            );
+        }
+        println!("| opening / rectangle ({contact}, same run) | | | | {:.2} |", to / tr);
+    }
+    println!();
 
     // 3. graded against uniform
     let graded = Scene::from_file("benches/scenes/raft-l-columns-graded.toml").expect("bench scene");
