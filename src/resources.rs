@@ -165,7 +165,7 @@ fn scene_sizes(scene: &crate::scene::Scene) -> Counts {
         Symmetry::Xy | Symmetry::Auto => 4,
     };
     // a lower bound on an outline with openings: the grid's counts scaled by the plate's cells
-    let share = |v: u64| if nx * ny == 0 { v } else { v * plate / (nx * ny) };
+    let share = |v: u64| (v * plate).checked_div(nx * ny).unwrap_or(v);
     let vertices = (nx + 1) * (ny + 1);
     let (dofs_per_node, nodes, element_nodes) = match scene.plate.theory {
         Theory::Mindlin => (3, (2 * nx + 1) * (ny + 1) + (nx + 1) * ny, 8),

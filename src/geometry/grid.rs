@@ -59,7 +59,7 @@ pub fn graded_lines(
     };
     let factor = if mirror.is_some() { 2.0 } else { 1.0 };
     let total: f64 = merged.windows(2).map(|w| count(w[0], w[1])).sum::<f64>() * factor;
-    if !(total <= max_cells as f64) {
+    if total.is_nan() || total > max_cells as f64 {
         return None;
     }
     let mut cells: Vec<f64> = Vec::new(); // lengths

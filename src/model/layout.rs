@@ -192,7 +192,7 @@ pub struct Layout {
     pub materials: Vec<CellPlate>,
     /// the candidate mirror planes (the bounding box's centre lines)
     pub centre: [f64; 2],
-    /// the geometry (cells, lines) is symmetric about x = centre[0], y = centre[1]
+    /// the geometry (cells, lines) is symmetric about x = `centre[0]`, y = `centre[1]`
     pub symmetric: (bool, bool),
     /// the outline's bounding box [x0, x1, y0, y1]
     pub bbox: [f64; 4],

@@ -880,7 +880,7 @@ impl Scene {
                     // a patch must cover some of the plate (not only an opening or a notch)
                     let on_plate = area.outer.clipped_area([x[0], x[1], y[0], y[1]])
                         - area.holes.iter().map(|h| h.clipped_area([x[0], x[1], y[0], y[1]])).sum::<f64>();
-                    if !(on_plate > 1e-12 * (x[1] - x[0]) * (y[1] - y[0])) {
+                    if on_plate.is_nan() || on_plate <= 1e-12 * (x[1] - x[0]) * (y[1] - y[0]) {
                         return fail(
                             k("x"),
                             fmt_pair(x),

@@ -498,7 +498,7 @@ fn l_raft_converges_under_mesh_size_halving() {
 #[test]
 fn zone_self_weight_counts_in_the_total_and_in_combinations() {
     // the plate weightless, a zone of density 2500 and thickness 0.9 over the square arm
-    let zone = format!("\n[[zone]]\noutline = [[0.0, 0.0], [6.0, 0.0], [6.0, 6.0], [0.0, 6.0]]\nthickness = 0.9\ndensity = 2500.0\n");
+    let zone = "\n[[zone]]\noutline = [[0.0, 0.0], [6.0, 0.0], [6.0, 6.0], [0.0, 6.0]]\nthickness = 0.9\ndensity = 2500.0\n".to_string();
     let base = l_raft("mindlin", 30e9, 1.0, "tensionless", "", &zone)
         .replace("schema = 1\n", "schema = 1\ngravity = 10.0\n");
     let weight = 2500.0 * 10.0 * 0.9 * 36.0;
