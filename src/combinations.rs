@@ -10,7 +10,8 @@
 //! probe: $\max_c w_c$, $\min_c w_c$, $\max_c r_c$ (the largest contact pressure), $\max_c$ and
 //! $\min_c$ of $m_x$, $m_y$, $m_{xy}$, each with the combination that governs it (the first in
 //! file order on a tie). The values are exactly those of the runs (no interpolation or
-//! rounding), so the envelope of one combination is that combination.
+//! rounding), so the envelope of one combination is that combination. A vertex of no plate cell
+//! (outside a raft's outline, inside an opening) has no value (NaN, `null` in the JSON).
 
 use crate::report::json::{to_json, to_pretty_string};
 use crate::report::vtk::{num, write_rows};
@@ -162,6 +163,13 @@ pub fn envelope(runs: &[CombinationRun]) -> Envelope {
         .map(|&(_, field, max)| {
             let mut e = Extremes { value: Vec::with_capacity(n), combination: Vec::with_capacity(n) };
             for i in 0..n {
+                // a vertex of no plate cell (outside an outline, inside an opening) carries no
+                // value: NaN (null in the JSON), never governing the plate's extremes
+                if !g.vertex_on_plate(i % g.nx(), i / g.nx()) {
+                    e.value.push(f64::NAN);
+                    e.combination.push(0);
+                    continue;
+                }
                 let (v, c) = govern(runs.iter().map(|r| vertex_field(&r.result, field)[i]), max);
                 e.value.push(v);
                 e.combination.push(c);
@@ -312,7 +320,9 @@ impl CombinedResult {
             }
         }
         for ((key, _, _), e) in QUANTITIES.iter().zip(&self.envelope.vertices) {
-            scalar(&mut s, key, &e.value);
+            // (0 off the plate, as the per-combination fields)
+            let value: Vec<f64> = e.value.iter().map(|v| if v.is_nan() { 0.0 } else { *v }).collect();
+            scalar(&mut s, key, &value);
             let by: Vec<f64> = e.combination.iter().map(|&c| c as f64).collect();
             scalar(&mut s, &format!("{key}_combination"), &by);
         }

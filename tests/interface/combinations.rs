@@ -220,3 +220,57 @@ fn malformed_cases_and_combinations_are_refused_with_key_and_line() {
     let s = two_cases();
     assert_eq!(Scene::from_toml_str(&s.to_toml_string()).unwrap(), s);
 }
+
+// Real geometry (issue 23): the combinations of an L-shaped raft on a mesh.size grid share one
+// mesh (each case's load points are grid lines of every combination), and the envelope has no
+// value off the plate (outside the L's notch), so that the plate's extremes are the runs'
+// extremes over the plate.
+#[test]
+fn combinations_of_an_l_share_one_mesh_and_the_envelope_skips_the_notch() {
+    let text = r#"schema = 1
+[plate]
+theory = "mindlin"
+outline = [[0.0, 0.0], [12.0, 0.0], [12.0, 6.0], [6.0, 6.0], [6.0, 12.0], [0.0, 12.0]]
+thickness = 0.6
+young = 30e9
+poisson = 0.2
+[mesh]
+size = 1.0
+[foundation]
+model = "winkler"
+modulus = 20e6
+[[case]]
+name = "a"
+[[case.load]]
+kind = "point"
+x = 1.3
+y = 1.1
+force = 2e6
+[[case]]
+name = "b"
+[[case.load]]
+kind = "point"
+x = 10.7
+y = 2.9
+force = 2e6
+"#;
+    let scene = Scene::from_toml_str(text).unwrap();
+    let combined = run_all(&scene, &Options::default(), None).unwrap();
+    let grids: Vec<_> = combined.runs.iter().map(|r| (&r.result.grid.xs, &r.result.grid.ys)).collect();
+    assert!(grids.windows(2).all(|w| w[0] == w[1]), "one mesh for every combination");
+    let g = &combined.runs[0].result.grid;
+    assert!(!g.cells.is_empty(), "the L masks the notch");
+    let env = &combined.envelope;
+    let min_w = QUANTITIES.iter().position(|q| q.0 == "min_w").unwrap();
+    for (i, v) in env.vertices[min_w].value.iter().enumerate() {
+        assert_eq!(v.is_nan(), !g.vertex_on_plate(i % g.nx(), i / g.nx()), "vertex {i}");
+    }
+    let lowest =
+        env.vertices[min_w].value.iter().copied().filter(|v| !v.is_nan()).fold(f64::INFINITY, f64::min);
+    let runs_lowest =
+        combined.runs.iter().map(|r| r.result.summary.min_deflection).fold(f64::INFINITY, f64::min);
+    assert_eq!(lowest, runs_lowest);
+    // the JSON holds null there, and parses
+    let json: serde_json::Value = serde_json::from_str(&combined.to_json_string()).unwrap();
+    assert!(json["envelope"]["vertices"]["min_w"]["value"].as_array().unwrap().iter().any(|v| v.is_null()));
+}
