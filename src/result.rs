@@ -612,6 +612,8 @@ pub struct Applied {
     pub uniform: f64,
     /// supported edges: edge (`x-`, `x+`, `y-`, `y+`) and kind (`simple`, `clamped`)
     pub supports: Vec<(String, String)>,
+    /// supported stretches of an outline (`from`, `to`) and their kind
+    pub stretches: Vec<([f64; 2], [f64; 2], String)>,
     /// edge moments: edge and moment per unit length
     pub edge_moments: Vec<(String, f64)>,
 }
@@ -631,17 +633,14 @@ impl Applied {
                 Load::EdgeMoment { edge, moment } => a.edge_moments.push((edge.to_string(), *moment)),
             }
         }
-        a.supports = scene
-            .supports
-            .iter()
-            .map(|s| {
-                let at = match s.at {
-                    crate::scene::SupportAt::Edge(e) => e.to_string(),
-                    crate::scene::SupportAt::Stretch { from, to } => format!("{from:?}-{to:?}"),
-                };
-                (at, s.kind.to_string())
-            })
-            .collect();
+        for s in &scene.supports {
+            match s.at {
+                crate::scene::SupportAt::Edge(e) => a.supports.push((e.to_string(), s.kind.to_string())),
+                crate::scene::SupportAt::Stretch { from, to } => {
+                    a.stretches.push((from, to, s.kind.to_string()))
+                }
+            }
+        }
         a
     }
 }

@@ -148,7 +148,7 @@ impl Sweep {
             let loads: Vec<[f64; 2]> = ok.iter().flat_map(|(_, r)| r.load_points.iter().copied()).collect();
             let svg = crate::report::svg::contact_curves_svg(
                 "contact boundaries across the sweep",
-                first.plate,
+                first,
                 &sets,
                 &loads,
             );

@@ -71,9 +71,10 @@ fn sample_study_figures() {
         })
         .collect();
     let loads = [[0.0, 0.0], [0.15, 0.0], [0.3, 0.0], [0.45, 0.0]];
+    let plate = Bell::default().run_result(60, 50);
     let curves = contact_curves_svg(
         "Contact boundaries for several load positions (synthetic)",
-        (1.2, 1.0),
+        &plate,
         &sets,
         &loads,
     );

@@ -260,9 +260,11 @@ fn silva2001_ex33_figures() {
         series.push(Series::new(&format!("x_p = {xp}"), &x, &w));
     }
     let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/docs/figures");
+    // the plate drawn: the first scene's (the same square for every load position)
+    let first = tensionless::run::run(&ex33_scene(LOADS[0].0, 40, Theory::Mindlin)).unwrap();
     let svg = contact_curves_svg(
         "Fig. 12: contact boundaries, k = 1000, load at (x_p, 0) (40 × 40 Mindlin)",
-        (2.0 * A, 2.0 * A),
+        &first,
         &sets,
         &loads,
     );

@@ -67,6 +67,33 @@ pub(super) fn draw_applied(s: &mut String, plan: &Plan, a: &Applied, units: &cra
             let _ = writeln!(s, r#"<path d="{d}" stroke="{SUPPORT}" stroke-width="1.2" fill="none"/>"#);
         }
     }
+    // supported stretches of an outline: on the outline itself, hatched across when clamped
+    for (from, to, kind) in &a.stretches {
+        if !(from.iter().chain(to).all(|v| v.is_finite())) {
+            continue;
+        }
+        let (x0, y0, x1, y1) = (plan.x(from[0]), plan.y(from[1]), plan.x(to[0]), plan.y(to[1]));
+        draw_line(s, (x0, y0), (x1, y1), SUPPORT, 4.0, "");
+        if kind == "clamped" {
+            let len = (x1 - x0).hypot(y1 - y0).max(1e-9);
+            let (nx, ny) = (-(y1 - y0) / len, (x1 - x0) / len);
+            let n = (len / 8.0).floor() as usize;
+            let mut d = String::new();
+            for k in 0..=n {
+                let t = k as f64 / n.max(1) as f64;
+                let (cx, cy) = (x0 + t * (x1 - x0), y0 + t * (y1 - y0));
+                let _ = write!(
+                    d,
+                    "M{} {}L{} {}",
+                    px(cx - 5.0 * nx),
+                    px(cy - 5.0 * ny),
+                    px(cx + 5.0 * nx),
+                    px(cy + 5.0 * ny)
+                );
+            }
+            let _ = writeln!(s, r#"<path d="{d}" stroke="{SUPPORT}" stroke-width="1.2" fill="none"/>"#);
+        }
+    }
     for (edge, m) in &a.edge_moments {
         let Some(((x0, y0, x1, y1), (nx, ny))) = edge_segment(plan, edge, 12.0) else { continue };
         draw_line(s, (x0, y0), (x1, y1), EDGE_MOMENT, 2.0, r#" stroke-dasharray="7 3""#);
@@ -103,10 +130,11 @@ pub(super) fn applied_entries(a: &Applied) -> Vec<Entry> {
     if !a.patches.is_empty() {
         e.push(Entry::Swatch { name: "patch load".into(), fill: "#f6d0d0".into(), stroke: PATCH.into() });
     }
-    if a.supports.iter().any(|s| s.1 == "simple") {
+    let kinds = || a.supports.iter().map(|s| s.1.as_str()).chain(a.stretches.iter().map(|s| s.2.as_str()));
+    if kinds().any(|k| k == "simple") {
         e.push(line("simple support", SUPPORT, false));
     }
-    if a.supports.iter().any(|s| s.1 == "clamped") {
+    if kinds().any(|k| k == "clamped") {
         e.push(line("clamped support (hatched)", SUPPORT, false));
     }
     if !a.edge_moments.is_empty() {

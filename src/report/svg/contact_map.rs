@@ -391,10 +391,11 @@ pub fn contact_map_svg(r: &RunResult) -> String {
 
 /// Several sets of contact boundary curves on one plate outline, one colour per set, with a
 /// legend (e.g. the boundaries for several load positions, the paper's Fig. 12). Load points,
-/// if any, are marked.
+/// if any, are marked. The plate (bounding box, outline and openings, in the scene's own
+/// coordinates) is `plate`'s, a run of the set (they share the plate).
 pub fn contact_curves_svg(
     title: &str,
-    plate: (f64, f64),
+    plate: &RunResult,
     sets: &[(String, Vec<Vec<[f64; 2]>>)],
     load_points: &[[f64; 2]],
 ) -> String {
@@ -413,7 +414,8 @@ pub fn contact_curves_svg(
     if !load_points.is_empty() {
         entries.push(Entry::Swatch { name: "load point".into(), fill: "none".into(), stroke: "none".into() });
     }
-    let shape = Shape::centred(plate);
+    // the plate (its outline and openings, at its own coordinates) of a run of the set
+    let shape = Shape::of(plate);
     let (mut s, plan, (lx, top)) = plan_frame(title, "", &shape, legend_size(&entries), &Default::default());
     let clip = plate_clip(&mut s, &plan, &shape, title);
     plate_outline(&mut s, &plan, &shape, "white");

@@ -215,6 +215,6 @@ mod tests {
         );
         let sets =
             vec![("xp = 0".to_string(), r.summary.contact_boundary.clone()), ("none".to_string(), vec![])];
-        assert_well_formed(&contact_curves_svg("Fig. 12", r.plate, &sets, &r.load_points));
+        assert_well_formed(&contact_curves_svg("Fig. 12", &r, &sets, &r.load_points));
     }
 }
