@@ -29,7 +29,18 @@ fn edge_segment(plan: &Plan, edge: &str, off: f64) -> Option<Segment> {
 }
 
 /// Draws the patches, supports and edge moments, then the point loads on top.
-pub(super) fn draw_applied(s: &mut String, plan: &Plan, a: &Applied, units: &crate::scene::Units) {
+/// The patches are drawn inside the plate's clip path `clip` (nothing over an opening or outside
+/// an outline: a patch acts on the part of it that is plate).
+pub(super) fn draw_applied(
+    s: &mut String,
+    plan: &Plan,
+    a: &Applied,
+    units: &crate::scene::Units,
+    clip: &str,
+) {
+    if !a.patches.is_empty() {
+        let _ = writeln!(s, r#"<g clip-path="url(#{clip})">"#);
+    }
     for (x, y, _) in &a.patches {
         if !(x.iter().chain(y).all(|v| v.is_finite())) {
             continue;
@@ -44,6 +55,9 @@ pub(super) fn draw_applied(s: &mut String, plan: &Plan, a: &Applied, units: &cra
             px((px1 - px0).max(1.0)),
             px((py1 - py0).max(1.0))
         );
+    }
+    if !a.patches.is_empty() {
+        s.push_str("</g>\n");
     }
     for (edge, kind) in &a.supports {
         let Some(((x0, y0, x1, y1), (nx, ny))) = edge_segment(plan, edge, 3.0) else { continue };

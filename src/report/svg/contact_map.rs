@@ -370,7 +370,7 @@ pub fn contact_map_svg(r: &RunResult) -> String {
     }
     s.push_str("</g>\n");
     plate_border(&mut s, &plan, &shape);
-    draw_applied(&mut s, &plan, &r.applied, &r.units);
+    draw_applied(&mut s, &plan, &r.applied, &r.units, &clip);
     if r.applied.points.is_empty() {
         // a result built in code with load points only
         for p in &r.load_points {

@@ -249,7 +249,7 @@ pub fn field_map_svg(r: &RunResult, field: MapField) -> String {
     }
     s.push_str("</g>\n");
     plate_border(&mut s, &plan, &shape);
-    draw_applied(&mut s, &plan, &r.applied, &r.units);
+    draw_applied(&mut s, &plan, &r.applied, &r.units, &clip);
     colour_bar(&mut s, sx, sy, &scale, &bar_label);
     if !entries.is_empty() {
         let lx = sx + bw + 24.0;
