@@ -133,6 +133,29 @@ pub fn rescale(s: &Scene, u: Units) -> Scene {
     for pr in &mut t.profiles {
         pr.from.iter_mut().chain(pr.to.iter_mut()).for_each(|c| *c *= l);
     }
+    // the raft geometry: polygons, zones, soil zones, sizes, supported stretches
+    let pts = |v: &mut Vec<[f64; 2]>| v.iter_mut().flatten().for_each(|c| *c *= l);
+    pts(&mut t.plate.outline);
+    t.openings.iter_mut().for_each(|o| pts(&mut o.outline));
+    for z in &mut t.zones {
+        pts(&mut z.outline);
+        z.thickness = z.thickness.map(|v| v * l);
+        z.young = z.young.map(|v| v * p);
+    }
+    for z in &mut t.foundation.zones {
+        pts(&mut z.outline);
+        z.modulus = z.modulus.map(|v| v * p / l);
+    }
+    t.mesh.size = t.mesh.size.map(|h| h * l);
+    for r in &mut t.mesh.refine {
+        pts(&mut r.outline);
+        r.size *= l;
+    }
+    for sup in &mut t.supports {
+        if let crate::scene::SupportAt::Stretch { from, to } = &mut sup.at {
+            from.iter_mut().chain(to.iter_mut()).for_each(|c| *c *= l);
+        }
+    }
     t
 }
 
@@ -303,7 +326,117 @@ fn try_generate(rng: &mut Rng, opts: &GenOptions) -> Scene {
         scene = scene.with_load(l);
     }
     let symmetry = if rng.chance(0.7) { Symmetry::Auto } else { Symmetry::None };
-    scene.with_symmetry(symmetry)
+    let scene = scene.with_symmetry(symmetry);
+    // real geometry (issue 23) in 30 % of the scenes, drawn last so that the rest of the stream
+    // is the rectangle's
+    if rng.chance(0.3) {
+        shaped(rng, scene, (nx, ny))
+    } else {
+        scene
+    }
+}
+
+/// The rectangle of `s` as a raft in its own coordinates (an outline shifted off the origin), on
+/// the same nx × ny grid: sometimes a notch cut from one corner (an L), an opening, a thickened
+/// or softened zone and a soil zone, every corner on a grid line. Supported edges become
+/// supported stretches of the outline; loads, probes and profiles move with the plate (a scene
+/// whose load falls into the notch or the opening is refused and generated anew).
+fn shaped(rng: &mut Rng, s: Scene, (nx, ny): (usize, usize)) -> Scene {
+    let (lx, ly) = (s.plate.lx, s.plate.ly);
+    let (hx, hy) = (lx / nx as f64, ly / ny as f64);
+    let (dx, dy) = (rng.uniform(-3.0, 3.0) * lx, rng.uniform(-3.0, 3.0) * ly);
+    let (x0, y0) = (dx - lx / 2.0, dy - ly / 2.0);
+    let gx = |i: usize| x0 + i as f64 * hx;
+    let gy = |j: usize| y0 + j as f64 * hy;
+    // a notch of a x b cells at the (+, +) corner, when the grid has room
+    let notch = (nx >= 2 && ny >= 2 && rng.chance(0.5)).then(|| (rng.int(1, nx - 1), rng.int(1, ny - 1)));
+    let outline: Vec<[f64; 2]> = match notch {
+        Some((a, b)) => vec![
+            [gx(0), gy(0)],
+            [gx(nx), gy(0)],
+            [gx(nx), gy(ny - b)],
+            [gx(nx - a), gy(ny - b)],
+            [gx(nx - a), gy(ny)],
+            [gx(0), gy(ny)],
+        ],
+        None => vec![[gx(0), gy(0)], [gx(nx), gy(0)], [gx(nx), gy(ny)], [gx(0), gy(ny)]],
+    };
+    let mut t = s.clone();
+    t.plate = t.plate.with_outline(&outline);
+    let shift = |p: [f64; 2]| [p[0] + dx, p[1] + dy];
+    for load in &mut t.loads {
+        match load {
+            Load::Point { x, y, .. } => {
+                *x += dx;
+                *y += dy;
+            }
+            Load::Patch { x, y, .. } => {
+                x.iter_mut().for_each(|c| *c += dx);
+                y.iter_mut().for_each(|c| *c += dy);
+            }
+            _ => {}
+        }
+    }
+    t.loads.retain(|l| !matches!(l, Load::EdgeMoment { .. }));
+    for pr in &mut t.probes {
+        pr.x += dx;
+        pr.y += dy;
+    }
+    for pr in &mut t.profiles {
+        pr.from = shift(pr.from);
+        pr.to = shift(pr.to);
+    }
+    // supported sides: the stretch of the outline along that side (cut short by the notch)
+    let (xa, xb, ya, yb) = (gx(0), gx(nx), gy(0), gy(ny));
+    let (xn, yn) = notch.map_or((xb, yb), |(a, b)| (gx(nx - a), gy(ny - b)));
+    t.supports = s
+        .supports
+        .iter()
+        .filter_map(|sup| {
+            let (from, to) = match sup.edge_of()? {
+                Edge::XMinus => ([xa, ya], [xa, yb]),
+                Edge::YMinus => ([xa, ya], [xb, ya]),
+                Edge::XPlus => ([xb, ya], [xb, yn]),
+                Edge::YPlus => ([xa, yb], [xn, yb]),
+            };
+            Some(crate::scene::Support::stretch(from, to, sup.kind))
+        })
+        .collect();
+    // an opening of one cell, strictly inside (away from the outline and the notch)
+    if nx >= 3 && ny >= 3 && rng.chance(0.4) {
+        let (i, j) = (rng.int(1, nx - 2), rng.int(1, ny - 2));
+        let clear = notch.is_none_or(|(a, b)| i + 1 < nx - a || j + 1 < ny - b);
+        if clear {
+            t = t.with_opening(&[
+                [gx(i), gy(j)],
+                [gx(i + 1), gy(j)],
+                [gx(i + 1), gy(j + 1)],
+                [gx(i), gy(j + 1)],
+            ]);
+        }
+    }
+    // a zone over the lower-left cells: thicker or softer plate
+    if rng.chance(0.4) {
+        let (i, j) = (rng.int(1, nx), rng.int(1, ny.min(ny - notch.map_or(0, |n| n.1)).max(1)));
+        let f = rng.log_uniform(0.5, 2.0);
+        let zone = crate::scene::Zone {
+            outline: vec![[gx(0), gy(0)], [gx(i), gy(0)], [gx(i), gy(j)], [gx(0), gy(j)]],
+            thickness: Some(t.plate.thickness * f),
+            ..Default::default()
+        };
+        t = t.with_zone(zone);
+    }
+    // a soil zone (Winkler) over the same kind of region at the other corner
+    if t.foundation.model == FoundationModel::Winkler && rng.chance(0.4) {
+        let i = rng.int(0, nx - 1);
+        let j = rng.int(0, ny.saturating_sub(notch.map_or(0, |n| n.1)).max(1) - 1);
+        let m = t.foundation.modulus * rng.log_uniform(0.2, 5.0);
+        t = t.with_foundation_zone(
+            &[[gx(i), gy(0)], [gx(nx), gy(0)], [gx(nx), gy(j + 1)], [gx(i), gy(j + 1)]],
+            m,
+        );
+    }
+    t
 }
 
 /// A random small valid scene, reproducible from `seed`: theory, mesh (2 … max per side, even
@@ -311,7 +444,8 @@ fn try_generate(rng: &mut Rng, opts: &GenOptions) -> Scene {
 /// (consistent or lumped) or half-space foundation, tensionless (85 %) or bilateral, free
 /// (55 %) or with simply supported / clamped edges, 1 … 3 point, patch or uniform loads
 /// (anywhere, near and on edges and corners, on node lines; 10 % of them pulling), symmetric
-/// loads and supports in 30 % of the scenes, symmetry auto (70 %) or none.
+/// loads and supports in 30 % of the scenes, symmetry auto (70 %) or none; in 30 % real
+/// geometry ([`shaped`]: an outline off the origin, a notch, an opening, zones).
 pub fn generate(seed: u64, opts: &GenOptions) -> Scene {
     let mut rng = Rng::new(seed);
     loop {

@@ -306,6 +306,13 @@ impl Polygon {
     /// (Sutherland–Hodgman clipping against the rectangle's four half-planes: exact for any
     /// simple polygon, the clipped ring's degenerate edges enclosing no area).
     pub fn clipped_area(&self, rect: [f64; 4]) -> f64 {
+        self.clipped_moments(rect)[0]
+    }
+
+    /// The area and first moments `[∫1, ∫x, ∫y]` of the polygon's intersection with the
+    /// rectangle `[x0, x1, y0, y1]` (the same clipping as [`Self::clipped_area`], Green's theorem
+    /// on the clipped ring).
+    pub fn clipped_moments(&self, rect: [f64; 4]) -> [f64; 3] {
         let mut ring: Vec<Point> = self.vertices.clone();
         // (axis, bound, keep >= bound)
         for (axis, bound, upper) in
@@ -333,10 +340,20 @@ impl Polygon {
             }
             ring = out;
             if ring.is_empty() {
-                return 0.0;
+                return [0.0; 3];
             }
         }
-        signed_area(&ring).abs()
+        // the ring keeps the polygon's counter-clockwise orientation
+        let n = ring.len();
+        let mut m = [0.0; 3];
+        for i in 0..n {
+            let ([x0, y0], [x1, y1]) = (ring[i], ring[(i + 1) % n]);
+            let c = x0 * y1 - x1 * y0;
+            m[0] += c / 2.0;
+            m[1] += (x0 + x1) * c / 6.0;
+            m[2] += (y0 + y1) * c / 6.0;
+        }
+        m
     }
 }
 
@@ -454,5 +471,12 @@ mod tests {
         assert_eq!(outer.clipped_area([4.0, 14.0, -1.0, 8.0]), 8.0 * 6.0 + 2.0 * 2.0);
         assert_eq!(outer.clipped_area([7.0, 9.0, 7.0, 9.0]), 0.0);
         assert_eq!(outer.clipped_area([-1.0, 13.0, -1.0, 13.0]), 108.0);
+        // first moments: the L's centroid (area 108: the 12 × 6 arm at (6, 3) and the 6 × 6 one
+        // at (3, 9))
+        let m = outer.clipped_moments([-1.0, 13.0, -1.0, 13.0]);
+        assert!(
+            (m[1] - (72.0 * 6.0 + 36.0 * 3.0)).abs() < 1e-12
+                && (m[2] - (72.0 * 3.0 + 36.0 * 9.0)).abs() < 1e-12
+        );
     }
 }
