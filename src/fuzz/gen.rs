@@ -445,7 +445,7 @@ fn shaped(rng: &mut Rng, s: Scene, (nx, ny): (usize, usize)) -> Scene {
 /// (55 %) or with simply supported / clamped edges, 1 … 3 point, patch or uniform loads
 /// (anywhere, near and on edges and corners, on node lines; 10 % of them pulling), symmetric
 /// loads and supports in 30 % of the scenes, symmetry auto (70 %) or none; in 30 % real
-/// geometry ([`shaped`]: an outline off the origin, a notch, an opening, zones).
+/// geometry (`shaped`: an outline off the origin, a notch, an opening, zones).
 pub fn generate(seed: u64, opts: &GenOptions) -> Scene {
     let mut rng = Rng::new(seed);
     loop {
