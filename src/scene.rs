@@ -44,6 +44,33 @@
 //! let supported = scene.clone().with_support(Edge::XMinus, SupportKind::Clamped);
 //! supported.validate().unwrap();
 //! ```
+//!
+//! A raft (docs/scenes.md, "Raft geometry"): an L-shaped outline in its own coordinates, an
+//! opening, a thickened zone, a stiffer soil zone, a graded mesh refined under the zone, and a
+//! supported stretch of the outline.
+//!
+//! ```
+//! use tensionless::scene::{Foundation, Load, Mesh, Plate, Scene, SupportKind, Zone};
+//!
+//! let l = [[0.0, 0.0], [12.0, 0.0], [12.0, 6.0], [6.0, 6.0], [6.0, 12.0], [0.0, 12.0]];
+//! let core = [[1.0, 1.0], [4.0, 1.0], [4.0, 4.0], [1.0, 4.0]];
+//! let scene = Scene::new(
+//!     Plate::mindlin(0.0, 0.0, 0.6, 30e9, 0.2).with_outline(&l),
+//!     Mesh::sized(0.5).with_refine(&core, 0.25),
+//!     Foundation::winkler(20e6),
+//! )
+//! .with_opening(&[[2.0, 2.0], [3.0, 2.0], [3.0, 3.0], [2.0, 3.0]])
+//! .with_zone(Zone { outline: core.to_vec(), thickness: Some(0.9), ..Zone::default() })
+//! .with_foundation_zone(&[[6.0, 0.0], [12.0, 0.0], [12.0, 6.0], [6.0, 6.0]], 40e6)
+//! .with_support_stretch([0.0, 12.0], [6.0, 12.0], SupportKind::Simple)
+//! .with_load(Load::uniform(10e3));
+//! scene.validate().unwrap();
+//! assert_eq!(scene.plate.lx, 12.0); // the bounding box's extents
+//! assert_eq!(Scene::from_toml_str(&scene.to_toml_string()).unwrap(), scene);
+//! // a point load inside the opening is refused, naming the load
+//! let bad = scene.clone().with_load(Load::point(2.5, 2.5, 1e5));
+//! assert_eq!(bad.validate().unwrap_err().key, "load[1]");
+//! ```
 
 use serde::{Deserialize, Serialize};
 
