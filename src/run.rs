@@ -193,11 +193,10 @@ pub fn analyse_on(scene: &Scene, options: &Options, path: HalfSpacePath) -> Resu
     // (a scene the matrix-free path will solve holds no n_c² matrix)
     let pre_dense_t = matrix_free_reason(scene, nc as usize, path).is_none();
     let pre = crate::resources::estimate_scene(scene, pre_dense_t);
+    let (cx, cy) = crate::model::Layout::count_cells(scene);
     crate::resources::check(
         &format!(
-            "a {} × {} mesh (assembling and factorizing at least {dofs} DOFs and {nc} contact nodes)",
-            crate::model::Layout::count_cells(scene).0,
-            crate::model::Layout::count_cells(scene).1
+            "a {cx} × {cy} mesh (assembling and factorizing at least {dofs} DOFs and {nc} contact nodes)"
         ),
         pre.assembly + pre.factorization,
         options.memory_budget,

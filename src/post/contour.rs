@@ -681,22 +681,30 @@ mod tests {
             self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
             (self.0 >> 11) as f64 / (1u64 << 53) as f64
         }
+
+        /// Ragged grid lines: 2 … 10 along each axis, spacings 0.1 … 1.1, x from 0, y from −1.
+        fn ragged_lines(&mut self) -> (Vec<f64>, Vec<f64>) {
+            let nx = 2 + (self.next() * 9.0) as usize;
+            let ny = 2 + (self.next() * 9.0) as usize;
+            let mut line = |n: usize, start: f64| {
+                let mut v = vec![start];
+                for _ in 1..n {
+                    v.push(v.last().unwrap() + 0.1 + self.next());
+                }
+                v
+            };
+            let xs = line(nx, 0.0);
+            let ys = line(ny, -1.0);
+            (xs, ys)
+        }
     }
 
     #[test]
     fn ragged_fields_give_closed_curves_matching_the_area() {
         let mut rng = Lcg(42);
         for case in 0..300 {
-            let nx = 2 + (rng.next() * 9.0) as usize;
-            let ny = 2 + (rng.next() * 9.0) as usize;
-            let mut xs = vec![0.0];
-            for _ in 1..nx {
-                xs.push(xs.last().unwrap() + 0.1 + rng.next());
-            }
-            let mut ys = vec![-1.0];
-            for _ in 1..ny {
-                ys.push(ys.last().unwrap() + 0.1 + rng.next());
-            }
+            let (xs, ys) = rng.ragged_lines();
+            let (nx, ny) = (xs.len(), ys.len());
             let s: Vec<f64> = (0..nx * ny)
                 .map(|_| {
                     let u = rng.next();
@@ -880,16 +888,8 @@ mod tests {
     fn ragged_masks_give_closed_curves_matching_the_area() {
         let mut rng = Lcg(7);
         for case in 0..200 {
-            let nx = 2 + (rng.next() * 9.0) as usize;
-            let ny = 2 + (rng.next() * 9.0) as usize;
-            let mut xs = vec![0.0];
-            for _ in 1..nx {
-                xs.push(xs.last().unwrap() + 0.1 + rng.next());
-            }
-            let mut ys = vec![-1.0];
-            for _ in 1..ny {
-                ys.push(ys.last().unwrap() + 0.1 + rng.next());
-            }
+            let (xs, ys) = rng.ragged_lines();
+            let (nx, ny) = (xs.len(), ys.len());
             let s: Vec<f64> = (0..nx * ny).map(|_| rng.next() - 0.3).collect();
             let cells: Vec<bool> = (0..(nx - 1) * (ny - 1)).map(|_| rng.next() < 0.7).collect();
             let loops = positive_region_boundary_on(&xs, &ys, &cells, &s);

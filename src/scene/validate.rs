@@ -306,6 +306,20 @@ fn polygon(key: &str, points: &[[f64; 2]]) -> Result<Polygon, SceneError> {
     Polygon::new(points).map_err(|e| SceneError::new(key, fmt_points(points), e.to_string()))
 }
 
+/// A zone's polygon (key `key`), checked, and inside the plate's outline (closed: it may cross
+/// an opening, with no effect there).
+fn zone_polygon(key: &str, points: &[[f64; 2]], outer: &Polygon, tol: f64, what: &str) -> Res {
+    if polygon(key, points)?.inside(outer, tol) {
+        Ok(())
+    } else {
+        fail(
+            key,
+            fmt_points(points),
+            format!("{what} must lie inside the plate's outline (it may cross an opening)"),
+        )
+    }
+}
+
 /// Vertices as a scene file writes them (shortened for a message).
 fn fmt_points(points: &[[f64; 2]]) -> String {
     crate::truncate::truncate(&super::write::fmt_points(points), 200)
@@ -598,14 +612,7 @@ impl Scene {
         }
         for (i, z) in s.zones.iter().enumerate() {
             let k = |f: &str| format!("zone[{i}].{f}");
-            let zp = polygon(&k("outline"), &z.outline)?;
-            if !zp.inside(&outer, gtol) {
-                return fail(
-                    k("outline"),
-                    fmt_points(&z.outline),
-                    "a zone must lie inside the plate's outline (it may cross an opening)",
-                );
-            }
+            zone_polygon(&k("outline"), &z.outline, &outer, gtol, "a zone")?;
             if z.thickness.is_none() && z.young.is_none() && z.poisson.is_none() && z.density.is_none() {
                 return fail(
                     k("outline"),
@@ -644,14 +651,7 @@ impl Scene {
                     "[[foundation.zone]] sets a Winkler modulus: it applies to model = \"winkler\" only",
                 );
             }
-            let zp = polygon(&k("outline"), &z.outline)?;
-            if !zp.inside(&outer, gtol) {
-                return fail(
-                    k("outline"),
-                    fmt_points(&z.outline),
-                    "a foundation zone must lie inside the plate's outline (it may cross an opening)",
-                );
-            }
+            zone_polygon(&k("outline"), &z.outline, &outer, gtol, "a foundation zone")?;
             match z.modulus {
                 None => {
                     return fail(

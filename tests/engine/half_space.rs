@@ -561,6 +561,7 @@ fn negligible_stiffness_plate_on_uniform_pressure() {
 // ---------------------------------------------------------------------------------------------
 // Unequal rectangles and masked grids (src/foundation/half_space_cells.rs).
 
+use super::half_space_fft::rand_vec;
 use tensionless::foundation::element_pressure;
 use tensionless::foundation::half_space_cells::{flexibility_cells, PressureCell};
 use tensionless::foundation::half_space_fft::FftFlexibility;
@@ -813,20 +814,6 @@ fn brute_force_masked(
         }
     }
     t
-}
-
-fn rand_vec(n: usize, seed: u64) -> Vec<f64> {
-    let mut s = seed;
-    (0..n)
-        .map(|_| {
-            s = s.wrapping_add(0x9E37_79B9_7F4A_7C15);
-            let mut z = s;
-            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-            z ^= z >> 31;
-            (z >> 11) as f64 / (1u64 << 53) as f64 * 1.5 - 0.5
-        })
-        .collect()
 }
 
 /// Source/idea: eq. (22) with hats restricted to the active cells is the element-pair sum over

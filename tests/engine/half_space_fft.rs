@@ -15,19 +15,11 @@
 use tensionless::foundation::half_space::{flexibility, Surface, VertexGridSpec};
 use tensionless::foundation::half_space_fft::FftFlexibility;
 
-/// splitmix64 pseudo-random numbers in [−0.5, 1) (a pressure mostly positive, some negative)
-fn rand_vec(n: usize, seed: u64) -> Vec<f64> {
-    let mut s = seed;
-    (0..n)
-        .map(|_| {
-            s = s.wrapping_add(0x9E37_79B9_7F4A_7C15);
-            let mut z = s;
-            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-            z ^= z >> 31;
-            (z >> 11) as f64 / (1u64 << 53) as f64 * 1.5 - 0.5
-        })
-        .collect()
+/// splitmix64 pseudo-random numbers in [−0.5, 1) (a pressure mostly positive, some negative):
+/// the fuzzer's generator ([`tensionless::fuzz::Rng`]).
+pub(crate) fn rand_vec(n: usize, seed: u64) -> Vec<f64> {
+    let mut rng = tensionless::fuzz::Rng::new(seed);
+    (0..n).map(|_| rng.unit() * 1.5 - 0.5).collect()
 }
 
 fn dense_apply(t: &faer::Mat<f64>, r: &[f64]) -> Vec<f64> {

@@ -14,7 +14,7 @@ use serde_json::Value;
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 use tensionless::golden::{self, FileStatus, Generation};
-use tensionless::scene::{Load, Scene};
+use tensionless::scene::Scene;
 
 fn generation() -> &'static Generation {
     static G: OnceLock<Generation> = OnceLock::new();
@@ -269,60 +269,10 @@ fn formulation_1_and_3_give_the_same_result() {
 const L: f64 = 3.7;
 const F: f64 = 1234.5;
 
+/// The scene in the units of lengths × L, forces × F: the fuzzer's consistent change of units
+/// ([`tensionless::fuzz::rescale`]: geometry, moduli, pressures, loads, probes, profiles).
 fn scaled_scene(s: &Scene) -> Scene {
-    let mut s = s.clone();
-    s.plate.lx *= L;
-    s.plate.ly *= L;
-    s.plate.thickness *= L;
-    s.plate.young *= F / (L * L);
-    s.foundation.modulus *= F / (L * L * L);
-    s.foundation.young *= F / (L * L);
-    // the raft geometry: polygons, zones, soil zones, grid sizes, supported stretches
-    let pts = |v: &mut Vec<[f64; 2]>| v.iter_mut().flatten().for_each(|c| *c *= L);
-    pts(&mut s.plate.outline);
-    s.openings.iter_mut().for_each(|o| pts(&mut o.outline));
-    for z in &mut s.zones {
-        pts(&mut z.outline);
-        z.thickness = z.thickness.map(|t| t * L);
-        z.young = z.young.map(|e| e * F / (L * L));
-    }
-    for z in &mut s.foundation.zones {
-        pts(&mut z.outline);
-        z.modulus = z.modulus.map(|k| k * F / (L * L * L));
-    }
-    s.mesh.size = s.mesh.size.map(|h| h * L);
-    for r in &mut s.mesh.refine {
-        pts(&mut r.outline);
-        r.size *= L;
-    }
-    for sup in &mut s.supports {
-        if let tensionless::scene::SupportAt::Stretch { from, to } = &mut sup.at {
-            from.iter_mut().chain(to.iter_mut()).for_each(|c| *c *= L);
-        }
-    }
-    for l in &mut s.loads {
-        match l {
-            Load::Point { x, y, force } => {
-                *x *= L;
-                *y *= L;
-                *force *= F;
-            }
-            Load::Uniform { pressure } => *pressure *= F / (L * L),
-            Load::Patch { x, y, pressure } => {
-                x.iter_mut().chain(y.iter_mut()).for_each(|c| *c *= L);
-                *pressure *= F / (L * L);
-            }
-            Load::EdgeMoment { moment, .. } => *moment *= F,
-        }
-    }
-    for p in &mut s.probes {
-        p.x *= L;
-        p.y *= L;
-    }
-    for p in &mut s.profiles {
-        p.from.iter_mut().chain(p.to.iter_mut()).for_each(|c| *c *= L);
-    }
-    s
+    tensionless::fuzz::rescale(s, tensionless::fuzz::Units { length: L, force: F })
 }
 
 /// Divide every number of `v` by the unit factor its path says.

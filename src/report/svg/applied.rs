@@ -28,6 +28,30 @@ fn edge_segment(plan: &Plan, edge: &str, off: f64) -> Option<Segment> {
     })
 }
 
+/// A supported line from `a` to `b` (plan coordinates), hatched every 8 px when clamped with the
+/// hatch `tick(cx, cy) = [x0, y0, x1, y1]` at each point of the line.
+fn draw_support(
+    s: &mut String,
+    a: (f64, f64),
+    b: (f64, f64),
+    clamped: bool,
+    tick: &dyn Fn(f64, f64) -> [f64; 4],
+) {
+    draw_line(s, a, b, SUPPORT, 4.0, "");
+    if !clamped {
+        return;
+    }
+    let len = (b.0 - a.0).hypot(b.1 - a.1);
+    let n = (len / 8.0).floor() as usize;
+    let mut d = String::new();
+    for k in 0..=n {
+        let t = k as f64 / n.max(1) as f64;
+        let [x0, y0, x1, y1] = tick(a.0 + t * (b.0 - a.0), a.1 + t * (b.1 - a.1));
+        let _ = write!(d, "M{} {}L{} {}", px(x0), px(y0), px(x1), px(y1));
+    }
+    let _ = writeln!(s, r#"<path d="{d}" stroke="{SUPPORT}" stroke-width="1.2" fill="none"/>"#);
+}
+
 /// Draws the patches, supports and edge moments, then the point loads on top.
 /// The patches are drawn inside the plate's clip path `clip` (nothing over an opening or outside
 /// an outline: a patch acts on the part of it that is plate).
@@ -61,25 +85,11 @@ pub(super) fn draw_applied(
     }
     for (edge, kind) in &a.supports {
         let Some(((x0, y0, x1, y1), (nx, ny))) = edge_segment(plan, edge, 3.0) else { continue };
-        draw_line(s, (x0, y0), (x1, y1), SUPPORT, 4.0, "");
-        if kind == "clamped" {
-            let len = (x1 - x0).hypot(y1 - y0);
-            let n = (len / 8.0).floor() as usize;
-            let mut d = String::new();
-            for k in 0..=n {
-                let t = k as f64 / n.max(1) as f64;
-                let (cx, cy) = (x0 + t * (x1 - x0), y0 + t * (y1 - y0));
-                let _ = write!(
-                    d,
-                    "M{} {}L{} {}",
-                    px(cx + 2.0 * nx),
-                    px(cy + 2.0 * ny),
-                    px(cx + 7.0 * nx + 4.0 * ny.abs()),
-                    px(cy + 7.0 * ny + 4.0 * nx.abs())
-                );
-            }
-            let _ = writeln!(s, r#"<path d="{d}" stroke="{SUPPORT}" stroke-width="1.2" fill="none"/>"#);
-        }
+        // hatches outward from the side
+        let tick = |cx: f64, cy: f64| {
+            [cx + 2.0 * nx, cy + 2.0 * ny, cx + 7.0 * nx + 4.0 * ny.abs(), cy + 7.0 * ny + 4.0 * nx.abs()]
+        };
+        draw_support(s, (x0, y0), (x1, y1), kind == "clamped", &tick);
     }
     // supported stretches of an outline: on the outline itself, hatched across when clamped
     for (from, to, kind) in &a.stretches {
@@ -87,26 +97,10 @@ pub(super) fn draw_applied(
             continue;
         }
         let (x0, y0, x1, y1) = (plan.x(from[0]), plan.y(from[1]), plan.x(to[0]), plan.y(to[1]));
-        draw_line(s, (x0, y0), (x1, y1), SUPPORT, 4.0, "");
-        if kind == "clamped" {
-            let len = (x1 - x0).hypot(y1 - y0).max(1e-9);
-            let (nx, ny) = (-(y1 - y0) / len, (x1 - x0) / len);
-            let n = (len / 8.0).floor() as usize;
-            let mut d = String::new();
-            for k in 0..=n {
-                let t = k as f64 / n.max(1) as f64;
-                let (cx, cy) = (x0 + t * (x1 - x0), y0 + t * (y1 - y0));
-                let _ = write!(
-                    d,
-                    "M{} {}L{} {}",
-                    px(cx - 5.0 * nx),
-                    px(cy - 5.0 * ny),
-                    px(cx + 5.0 * nx),
-                    px(cy + 5.0 * ny)
-                );
-            }
-            let _ = writeln!(s, r#"<path d="{d}" stroke="{SUPPORT}" stroke-width="1.2" fill="none"/>"#);
-        }
+        let len = (x1 - x0).hypot(y1 - y0).max(1e-9);
+        let (nx, ny) = (-(y1 - y0) / len, (x1 - x0) / len);
+        let tick = |cx: f64, cy: f64| [cx - 5.0 * nx, cy - 5.0 * ny, cx + 5.0 * nx, cy + 5.0 * ny];
+        draw_support(s, (x0, y0), (x1, y1), kind == "clamped", &tick);
     }
     for (edge, m) in &a.edge_moments {
         let Some(((x0, y0, x1, y1), (nx, ny))) = edge_segment(plan, edge, 12.0) else { continue };
