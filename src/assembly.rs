@@ -63,10 +63,58 @@ pub struct System {
     pub pressure: Pressure,
     /// position of each contact unknown (its vertex, or its element's centre)
     pub points: Vec<[f64; 2]>,
+    /// the number of soil contact unknowns: rows `0..n_soil` of A and T are the soil's, rows
+    /// `n_soil..` the compression-only piles' ([`Self::piles`])
+    pub n_soil: usize,
+    /// the piles of the modelled part, each a row of A and T (compression only) or a spring in K
+    /// (bilateral) — docs/method/piles.md
+    pub piles: Vec<PileRow>,
     /// total vertical load on the FULL plate (from the scene)
     pub total_load: f64,
     /// total vertical load on the modelled part
     pub model_load: f64,
+}
+
+/// A pile of the modelled part as the system holds it. Its head deflection is
+/// $w_p = N_w(\xi_p, \eta_p)\,\mathbf u_e$ (the element's own interpolation at the head, so a
+/// head between nodes is coupled consistently); its stiffness in the part is $k_p = s\,k$ with s
+/// the part's share ([`crate::model::PileSite::share`]).
+///
+/// * compression only: contact unknown $n_{soil} + j$ with the unknown $r = F/a_p$ (the force
+///   over the nominal area $a_p$, the area of the element at the head, so that it is a
+///   pressure like the soil's, in every unit system), coupling row $a_p N_w$ in $A$, flexibility
+///   $T = a_p^2/k_p$ and weight $a_p$: eq. (24) row by row says $F = k_p w_p$ in contact,
+///   $F = 0 \le$ and $w_p \le 0$ lifted off;
+/// * bilateral: $k_p N_w^\top N_w$ added to the element's stiffness (no contact unknown).
+#[derive(Debug, Clone)]
+pub struct PileRow {
+    /// index into `Model::piles`
+    pub site: usize,
+    /// the contact unknown (row of A and T) of a compression-only pile; `None` for a spring in K
+    pub row: Option<usize>,
+    /// the nominal area $a_p$ (the weight of its row)
+    pub area: f64,
+    /// the stiffness in the modelled part, $s\,k$
+    pub k: f64,
+    /// $N_w$ at the head over the free DOFs (index, value)
+    pub free: Vec<(usize, f64)>,
+    /// $N_w$ at the head over the constrained DOFs (index, value)
+    pub fixed: Vec<(usize, f64)>,
+}
+
+impl PileRow {
+    /// The head deflection $w_p = N_w \mathbf u$ (constrained DOFs are zero).
+    pub fn deflection(&self, u: &[f64]) -> f64 {
+        self.free.iter().map(|&(j, v)| v * u[j]).sum()
+    }
+    /// The pile's force in the modelled part: $a_p r$ (compression only, from the contact
+    /// unknowns `r`) or $k_p w_p$ (a spring, from the free DOFs `u`).
+    pub fn force(&self, u: &[f64], r: &[f64]) -> f64 {
+        match self.row {
+            Some(i) => self.area * r[i],
+            None => self.k * self.deflection(u),
+        }
+    }
 }
 
 /// The nested-dissection ordering of the plate's DOFs ([`crate::factorization::plate_order`]),
@@ -166,13 +214,23 @@ pub fn total_load(scene: &Scene) -> f64 {
                 Load::Uniform { pressure } => pressure * scene.plate_area(),
                 Load::Patch { x, y, pressure } => pressure * on_plate([x[0], x[1], y[0], y[1]]),
                 Load::EdgeMoment { .. } => 0.0,
+                Load::Line { from, to, force } => {
+                    0.5 * (force[0] + force[1]) * (to[0] - from[0]).hypot(to[1] - from[1])
+                }
             })
             .sum::<f64>()
+        + scene.columns.iter().map(|c| c.force).sum::<f64>()
 }
 
-/// The number of contact unknowns (the rows of A and T): the contact nodes for the bilinear
-/// pressure, the elements for one constant pressure per element (none without a foundation).
+/// The number of contact unknowns (the rows of A and T): the soil's ([`soil_unknowns`]) and
+/// one per compression-only pile of the modelled part.
 pub fn contact_unknowns(model: &Model, scene: &Scene) -> usize {
+    soil_unknowns(model, scene) + model.piles.iter().filter(|p| !p.tension).count()
+}
+
+/// The soil's contact unknowns (without the piles'): the contact nodes, or the elements for one
+/// constant pressure per element, none without a foundation.
+pub fn soil_unknowns(model: &Model, scene: &Scene) -> usize {
     match scene.foundation.model {
         FoundationModel::None => model.contact_nodes.len(),
         _ if scene.foundation.pressure != Pressure::Bilinear => model.elements.len(),
@@ -193,6 +251,26 @@ impl System {
     pub fn nodal_deflection_max(&self, u: &[f64]) -> f64 {
         let au = self.A.mul_vec(u);
         au.iter().zip(&self.weights).map(|(v, a)| (v / a).abs()).fold(0.0, f64::max)
+    }
+
+    /// The nodes whose DOFs contact unknown `c` couples: its vertex, its element's nodes (one
+    /// pressure per element), or the nodes of the element at a pile's head.
+    pub fn row_nodes(&self, model: &Model, c: usize) -> Vec<usize> {
+        if c >= self.n_soil {
+            let p = self.piles.iter().find(|p| p.row == Some(c)).expect("a pile row");
+            return model.elements[model.piles[p.site].element].nodes.clone();
+        }
+        if self.pressure != Pressure::Bilinear {
+            model.elements[c].nodes.clone()
+        } else {
+            vec![model.contact_nodes[c]]
+        }
+    }
+
+    /// The force of every pile of the modelled part (in `Model::piles` order) from the fields
+    /// `u` (free DOFs) and `r` (contact unknowns).
+    pub fn pile_forces(&self, u: &[f64], r: &[f64]) -> Vec<f64> {
+        self.piles.iter().map(|p| p.force(u, r)).collect()
     }
 
     /// $T\mathbf r$, by the stored matrix or the matrix-free operator.
@@ -218,22 +296,31 @@ impl System {
             if found == FoundationModel::None { Pressure::Bilinear } else { scene.foundation.pressure };
         let per_element = pressure != Pressure::Bilinear;
         let nc = contact_unknowns(model, scene);
+        let n_soil = soil_unknowns(model, scene);
+        let piles = pile_rows(model, n_soil);
         let mut a = Triplets::new(nc, nf);
         let mut a_fixed = Triplets::new(nc, model.n_fixed);
         let mut t = Triplets::new(nc, nc);
         let mut weights = vec![0.0; nc];
         let mut f_all = vec![0.0; model.n_dofs()];
         // the ordering needs only the mesh: it runs while K is assembled
-        let plate_order = if found != FoundationModel::None && nf > 0 {
-            PlateOrder::start(model)
-        } else {
-            PlateOrder::none()
-        };
+        let plate_order = if nc > 0 && nf > 0 { PlateOrder::start(model) } else { PlateOrder::none() };
         // Element matrices: one per distinct (rectangle size, material) — a uniform mesh of one
         // material has a single one, a graded mesh one per spacing pair.
         let stiff = ElementCache::new(model, |e| el.stiffness(&e.rect, model.material_of(e)), true);
-        let (k, k_fixed) = stiffness::assemble(model, &|e| stiff.get(e));
+        // a bilateral pile adds k_p N_wᵀ N_w to the stiffness of the element at its head
+        let mut with_springs: std::collections::HashMap<usize, nalgebra::DMatrix<f64>> =
+            std::collections::HashMap::new();
+        for p in piles.iter().filter(|p| p.row.is_none()) {
+            let site = &model.piles[p.site];
+            let n = el.w_shape(&model.elements[site.element].rect, site.xi, site.eta);
+            let ke = with_springs.entry(site.element).or_insert_with(|| stiff.get(site.element).clone());
+            *ke += &n * n.transpose() * p.k;
+        }
+        let (k, k_fixed) =
+            stiffness::assemble(model, &|e| with_springs.get(&e).unwrap_or_else(|| stiff.get(e)));
         drop(stiff);
+        drop(with_springs);
         let k = Arc::new(k);
         // The pressure interpolation, hence A, is the same for every foundation; T per element
         // only for Winkler (the half-space T is dense and global).
@@ -314,7 +401,7 @@ impl System {
             }
         }
         let mut t_op = None;
-        if found == FoundationModel::HalfSpace && nc > 0 {
+        if found == FoundationModel::HalfSpace && n_soil > 0 {
             // Galerkin T of the Boussinesq kernel (eq. 22), with the mirror images of the modelled
             // part: on a full equally spaced grid by its element-offset table
             // (src/foundation/half_space.rs), on an equally spaced grid with cells that are not
@@ -382,7 +469,7 @@ impl System {
                     .collect();
                 Some(half_space_cells::flexibility_cells(
                     &cells,
-                    nc,
+                    n_soil,
                     young,
                     poisson,
                     mirror_at.0,
@@ -390,18 +477,37 @@ impl System {
                 ))
             };
             if let Some(tm) = tm {
-                t.entries.reserve(nc * nc);
-                for j in 0..nc {
-                    for i in 0..nc {
+                t.entries.reserve(n_soil * n_soil);
+                for j in 0..n_soil {
+                    for i in 0..n_soil {
                         t.push(i, j, tm[(i, j)]);
                     }
                 }
             }
         }
+        // The compression-only piles: rows n_soil.. of A and T (after the soil's, dense or not).
+        for p in &piles {
+            let Some(i) = p.row else { continue };
+            for &(j, v) in &p.free {
+                a.push(i, j, p.area * v);
+            }
+            for &(j, v) in &p.fixed {
+                a_fixed.push(i, j, p.area * v);
+            }
+            t.push(i, i, p.area * p.area / p.k);
+            weights[i] = p.area;
+        }
         // Loads.
         let mut model_load = 0.0;
         for load in scene.loads.iter() {
             model_load += add_load(model, load, &mut |e, fe| {
+                for (l, g) in model.element_dofs(&model.elements[e]).into_iter().enumerate() {
+                    f_all[g] += fe[l];
+                }
+            });
+        }
+        for column in &scene.columns {
+            model_load += add_column(model, column, &mut |e, fe| {
                 for (l, g) in model.element_dofs(&model.elements[e]).into_iter().enumerate() {
                     f_all[g] += fe[l];
                 }
@@ -434,11 +540,18 @@ impl System {
             T_op: t_op,
             weights,
             pressure,
-            points: if per_element {
-                model.elements.iter().map(|e| [e.rect.xc, e.rect.yc]).collect()
-            } else {
-                model.contact_nodes.iter().map(|&n| model.nodes[n]).collect()
+            points: {
+                let mut pts: Vec<[f64; 2]> = if per_element {
+                    model.elements.iter().map(|e| [e.rect.xc, e.rect.yc]).collect()
+                } else {
+                    model.contact_nodes.iter().map(|&n| model.nodes[n]).collect()
+                };
+                pts.truncate(n_soil);
+                pts.extend(piles.iter().filter(|p| p.row.is_some()).map(|p| model.piles[p.site].at));
+                pts
             },
+            n_soil,
+            piles,
             total_load: total_load(scene),
             model_load,
         }
@@ -459,8 +572,42 @@ pub fn element_load(model: &Model, scene: &Scene, e: usize) -> DVector<f64> {
     for load in scene.loads.iter() {
         add_load(model, load, &mut sink);
     }
+    for column in &scene.columns {
+        add_column(model, column, &mut sink);
+    }
     add_self_weight(model, scene, &mut sink);
     out
+}
+
+/// The piles of the modelled part as rows of the system ([`PileRow`]): the compression-only
+/// ones numbered from `n_soil` on in scene order.
+fn pile_rows(model: &Model, n_soil: usize) -> Vec<PileRow> {
+    let mut next = n_soil;
+    model
+        .piles
+        .iter()
+        .enumerate()
+        .map(|(site, p)| {
+            let e = &model.elements[p.element];
+            let n = model.element.w_shape(&e.rect, p.xi, p.eta);
+            let (mut free, mut fixed) = (Vec::new(), Vec::new());
+            for (l, g) in model.element_dofs(e).into_iter().enumerate() {
+                if n[l] == 0.0 {
+                    continue;
+                }
+                if let Some(j) = model.free_index[g] {
+                    free.push((j, n[l]));
+                } else if let Some(j) = model.fixed_index[g] {
+                    fixed.push((j, n[l]));
+                }
+            }
+            let row = (!p.tension).then(|| {
+                next += 1;
+                next - 1
+            });
+            PileRow { site, row, area: e.rect.hx * e.rect.hy, k: p.share * p.stiffness, free, fixed }
+        })
+        .collect()
 }
 
 /// An element's rectangle `[x0, x1, y0, y1]` from its grid lines (exactly the lines, so that
@@ -530,20 +677,11 @@ fn add_self_weight(model: &Model, scene: &Scene, sink: &mut dyn FnMut(usize, &DV
 /// vector), to `sink`; returns its vertical resultant on the modelled part.
 fn add_load(model: &Model, load: &Load, sink: &mut dyn FnMut(usize, &DVector<f64>)) -> f64 {
     let el = model.element;
-    let [x0, _, y0, _] = model.region;
     let tol = 1e-9 * model.h_min();
     match load {
         Load::Point { x, y, force } => {
-            if *x < x0 - tol || *y < y0 - tol {
-                return 0.0; // mirror image of a load that is applied in the modelled part
-            }
-            let mut factor = 1.0;
-            if model.mirror.x && (x - model.mirror.cx).abs() <= tol {
-                factor *= 0.5;
-            }
-            if model.mirror.y && (y - model.mirror.cy).abs() <= tol {
-                factor *= 0.5;
-            }
+            // (a mirror image of a load that is applied in the modelled part adds nothing)
+            let Some(factor) = model.mirror.share(*x, *y, tol) else { return 0.0 };
             let (e, xi, eta) = model.locate(*x, *y);
             let n = el.w_shape(&model.elements[e].rect, xi, eta);
             sink(e, &(n * (force * factor)));
@@ -575,6 +713,7 @@ fn add_load(model: &Model, load: &Load, sink: &mut dyn FnMut(usize, &DVector<f64
             }
             total
         }
+        Load::Line { from, to, force } => add_line(model, *from, *to, *force, sink),
         Load::EdgeMoment { edge, moment } => {
             let (side, pick): (Side, Box<dyn Fn(usize, usize) -> bool>) = match edge {
                 Edge::XPlus => (Side::East, Box::new(|ix, _| ix == model.nx - 1)),
@@ -591,4 +730,125 @@ fn add_load(model: &Model, load: &Load, sink: &mut dyn FnMut(usize, &DVector<f64
             0.0
         }
     }
+}
+
+/// The consistent load of a line load (a wall) from `a` to `b`, `force` per unit length linear
+/// from `force[0]` at `a` to `force[1]` at `b`: the segment is cut at every grid line of the
+/// modelled part, and each piece, lying in one element (the one [`Model::locate`] gives its
+/// middle: a piece along an element side is counted once), adds
+/// $f_e = \int N_w^\top f(s)\,ds$ on the 4-point Gauss rule along it — exact, as $N_w$ restricted to
+/// a straight line is of degree ≤ 6 (bicubic BFS; ≤ 3 for Q8) and $f$ linear. A piece on a
+/// mirror plane counts half; pieces in the mirrored-away part none (their images are modelled).
+/// Returns the resultant on the modelled part.
+fn add_line(
+    model: &Model,
+    a: [f64; 2],
+    b: [f64; 2],
+    force: [f64; 2],
+    sink: &mut dyn FnMut(usize, &DVector<f64>),
+) -> f64 {
+    let d = [b[0] - a[0], b[1] - a[1]];
+    let len = d[0].hypot(d[1]);
+    let tol = 1e-9 * model.h_min();
+    let mut ts = vec![0.0, 1.0];
+    for (axis, lines) in [(0, &model.xs.lines), (1, &model.ys.lines)] {
+        if d[axis] == 0.0 {
+            continue;
+        }
+        for &c in lines.iter() {
+            let t = (c - a[axis]) / d[axis];
+            if t > 0.0 && t < 1.0 {
+                ts.push(t);
+            }
+        }
+    }
+    ts.sort_by(f64::total_cmp);
+    ts.dedup();
+    let [x0, x1, y0, y1] = model.region;
+    let at = |t: f64| [a[0] + t * d[0], a[1] + t * d[1]];
+    let mut total = 0.0;
+    for w in ts.windows(2) {
+        let (t0, t1) = (w[0], w[1]);
+        if (t1 - t0) * len <= tol {
+            continue;
+        }
+        let mid = at(0.5 * (t0 + t1));
+        if mid[0] < x0 - tol || mid[0] > x1 + tol || mid[1] < y0 - tol || mid[1] > y1 + tol {
+            continue; // in the mirrored-away part
+        }
+        let Some(share) = model.mirror.share(mid[0], mid[1], tol) else { continue };
+        let (e, _, _) = model.locate(mid[0], mid[1]);
+        let rect = &model.elements[e].rect;
+        let mut fe = DVector::zeros(model.element.node_ref_coords().len() * model.dofs_per_node);
+        for (t, wt) in crate::element::quadrature::gauss_interval(4, t0, t1) {
+            let p = at(t);
+            let (xi, eta) = rect.to_reference(p[0], p[1]);
+            let (xi, eta) = (crate::model::snap_reference(xi), crate::model::snap_reference(eta));
+            let f = force[0] + t * (force[1] - force[0]);
+            fe += model.element.w_shape(rect, xi, eta) * (f * wt * len * share);
+        }
+        sink(e, &fe);
+        let (f0, f1) = (force[0] + t0 * (force[1] - force[0]), force[0] + t1 * (force[1] - force[0]));
+        total += 0.5 * (f0 + f1) * (t1 - t0) * len * share;
+    }
+    total
+}
+
+/// The consistent load of a column ([`crate::scene::Column`]); returns its vertical resultant on
+/// the modelled part.
+///
+/// * With a footprint $b_x \times b_y$ centred at $(x_c, y_c)$: the pressure
+///   $q = F/(b_x b_y) + 12 M_x (x - x_c)/(b_x^3 b_y) + 12 M_y (y - y_c)/(b_x b_y^3)$ (resultant F,
+///   first moments $M_x$, $M_y$) on the part of the footprint in each element,
+///   $f_e = \int N_w^\top q\,dA$ on the 3 × 3 Gauss rule mapped onto that part (exact: $N_w q$ is at
+///   most of degree 4 in each variable).
+/// * Without one: the force at its point as a point load, and the couple by virtual work —
+///   moving the force by $e$ toward +x does the work $F\,w(x_c + e) \approx F w + (F e)\,w_{,x}$, so
+///   a base moment $M_x$ does $M_x \theta_x$: $f_e = M_x N_{\theta_x}^\top + M_y N_{\theta_y}^\top$ at the
+///   point ([`crate::element::PlateElement::slope_shape`]: the slope dofs of the BFS element, the
+///   rotations of the Mindlin one).
+fn add_column(model: &Model, c: &crate::scene::Column, sink: &mut dyn FnMut(usize, &DVector<f64>)) -> f64 {
+    let el = model.element;
+    let tol = 1e-9 * model.h_min();
+    let [mx, my] = c.moment;
+    let Some([bx, by]) = c.size else {
+        let Some(share) = model.mirror.share(c.at[0], c.at[1], tol) else { return 0.0 };
+        let (e, xi, eta) = model.locate(c.at[0], c.at[1]);
+        let rect = &model.elements[e].rect;
+        let mut fe = el.w_shape(rect, xi, eta) * c.force;
+        if mx != 0.0 {
+            fe += el.slope_shape(rect, xi, eta, crate::element::Axis::X) * mx;
+        }
+        if my != 0.0 {
+            fe += el.slope_shape(rect, xi, eta, crate::element::Axis::Y) * my;
+        }
+        sink(e, &(fe * share));
+        return c.force * share;
+    };
+    let [fx0, fx1, fy0, fy1] = c.footprint();
+    let q0 = c.force / (bx * by);
+    let gx = 12.0 * mx / (bx.powi(3) * by);
+    let gy = 12.0 * my / (bx * by.powi(3));
+    let q = |x: f64, y: f64| q0 + gx * (x - c.at[0]) + gy * (y - c.at[1]);
+    let mut total = 0.0;
+    for (e, elem) in model.elements.iter().enumerate() {
+        let r = &elem.rect;
+        let (cx0, cx1) = (fx0.max(r.xc - r.hx / 2.0), fx1.min(r.xc + r.hx / 2.0));
+        let (cy0, cy1) = (fy0.max(r.yc - r.hy / 2.0), fy1.min(r.yc + r.hy / 2.0));
+        if cx1 - cx0 <= tol || cy1 - cy0 <= tol {
+            continue;
+        }
+        let (xi0, eta0) = r.to_reference(cx0, cy0);
+        let (xi1, eta1) = r.to_reference(cx1, cy1);
+        let det_j = 0.25 * r.hx * r.hy;
+        let mut fe = DVector::zeros(el.node_ref_coords().len() * model.dofs_per_node);
+        for (xi, eta, w) in crate::element::quadrature::gauss_rectangle(3, (xi0, xi1), (eta0, eta1)) {
+            let (x, y) = r.to_physical(xi, eta);
+            fe += el.w_shape(r, xi, eta) * (q(x, y) * w * det_j);
+        }
+        sink(e, &fe);
+        // ∫q over the part: q (linear) at the part's centre times its area
+        total += q(0.5 * (cx0 + cx1), 0.5 * (cy0 + cy1)) * (cx1 - cx0) * (cy1 - cy0);
+    }
+    total
 }

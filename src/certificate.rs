@@ -14,7 +14,8 @@
 //! * **global balance** of the whole plate: for each rigid motion $\varphi$ of the full plate
 //!   that the modelled part can represent — the vertical translation, and the rotations
 //!   $w = x$, $w = y$ about the centroid unless a symmetry plane balances them — the work of the
-//!   loads equals the work of the foundation pressure plus that of the support reactions,
+//!   loads equals the work of the foundation pressure (and pile forces) plus that of the support
+//!   reactions,
 //!
 //!   $$ \varphi^\top R_{\rm all} - \varphi^\top A_{\rm all}^\top\mathbf r - \varphi_{\rm fixed}^\top
 //!   \big(R_{\rm fixed} - K_{\rm fixed}\mathbf v - A_{\rm fixed}^\top\mathbf r\big) = 0 , $$
@@ -112,6 +113,19 @@ pub fn balance(model: &Model, sys: &System, f: &Fields) -> (BalanceOut, f64) {
         let a_phi = sys.A.mul_vec(&phi_free);
         let af_phi = sys.A_fixed.mul_vec(&phi_fixed);
         let found: f64 = f.r.iter().zip(a_phi.iter().zip(&af_phi)).map(|(r, (a, b))| r * (a + b)).sum();
+        // the piles that pull as they push are springs inside K: their forces k_p N_w v do work
+        // along φ at their heads (the compression-only ones are rows of A, inside `found`)
+        let springs: Vec<f64> = sys
+            .piles
+            .iter()
+            .filter(|p| p.row.is_none())
+            .map(|p| {
+                let at: f64 = p.free.iter().map(|&(j, v)| v * phi_free[j]).sum::<f64>()
+                    + p.fixed.iter().map(|&(j, v)| v * phi_fixed[j]).sum::<f64>();
+                p.k * p.deflection(&f.elastic) * at
+            })
+            .collect();
+        let found = found + springs.iter().sum::<f64>();
         let supp: f64 = dot(&phi_fixed, &support_force);
         let supp_abs: f64 = phi_fixed.iter().zip(&support_abs).map(|(p, s)| (p * s).abs()).sum();
         let imbalance = (load - found - supp) * copies;
@@ -121,7 +135,8 @@ pub fn balance(model: &Model, sys: &System, f: &Fields) -> (BalanceOut, f64) {
         let ext: f64 = phi_free.iter().zip(&sys.R).map(|(p, r)| (p * r).abs()).sum::<f64>()
             + phi_fixed.iter().zip(&sys.R_fixed).map(|(p, r)| (p * r).abs()).sum::<f64>()
             + f.r.iter().zip(a_phi.iter().zip(&af_phi)).map(|(r, (a, b))| (r * (a + b)).abs()).sum::<f64>()
-            + phi_fixed.iter().zip(&support_force).map(|(p, s)| (p * s).abs()).sum::<f64>();
+            + phi_fixed.iter().zip(&support_force).map(|(p, s)| (p * s).abs()).sum::<f64>()
+            + springs.iter().map(|s| s.abs()).sum::<f64>();
         let scale = (if k == 0 { p_s } else { p_s * l }).max(ext * copies);
         // the round-off of the support sum itself: γ ε Σ|terms| (γ = 64: the terms' count per
         // row and the error already in v); a balance within it is limited by the arithmetic, not

@@ -44,7 +44,7 @@
 
 use crate::report::{ErrorEstimate, QuantityError, RunResult};
 use crate::run::Options;
-use crate::scene::{Contact, FoundationModel, Load, Scene, SceneError, Theory};
+use crate::scene::{FoundationModel, Load, Scene, SceneError, Theory};
 use crate::Error;
 
 /// Safety factor of the GCI with an observed order.
@@ -55,8 +55,7 @@ pub const FS_DOCUMENTED: f64 = 3.0;
 /// The documented order of a quantity (`w`, `reaction`, `gap`, `mx`, `contact_area`, …) for the
 /// scene's problem (module docs, "Documented orders").
 pub fn documented_order(scene: &Scene, field: &str) -> f64 {
-    let tensionless =
-        scene.foundation.model != FoundationModel::None && scene.foundation.contact == Contact::Tensionless;
+    let tensionless = scene.is_unilateral();
     if tensionless {
         1.0
     } else {

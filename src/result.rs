@@ -25,6 +25,10 @@ pub struct ModelInfo {
     pub dofs: usize,
     /// nodes where the foundation reacts (the LCP unknowns)
     pub contact_nodes: usize,
+    /// piles on the modelled part (present when the scene has piles); a compression-only pile
+    /// is one more LCP unknown beside the contact nodes
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub piles: Option<usize>,
     /// physical effects in the model, e.g. "plate bending", "unilateral contact"
     pub effects: Vec<String>,
     /// elastic half-space scenes only: the dimensionless numbers of the paper's §3.2
@@ -299,6 +303,82 @@ pub struct Summary {
     /// areas, times the mirror copies of a symmetric model); the denominator of
     /// `contact_fraction` and `tension_fraction`
     pub plate_area: f64,
+    /// the force the piles carry, full plate (present when the scene has piles);
+    /// `soil_load + pile_load = total_reaction`
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub pile_load: Option<f64>,
+    /// the force the soil carries, full plate (present when the scene has piles)
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub soil_load: Option<f64>,
+}
+
+/// What a column applies and what it meets (`columns.<name>`; docs/method/columns-and-piles.md).
+#[derive(Debug, Clone, Serialize, PartialEq, Default)]
+pub struct ColumnOut {
+    /// the column's axis `[x, y]`
+    pub at: [f64; 2],
+    /// the footprint `[bx, by]` (absent: a point column)
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub size: Option<[f64; 2]>,
+    /// the force applied (after the combination's factors), onto the foundation
+    pub force: f64,
+    /// the base moments applied `[mx, my]` (toward +x, toward +y)
+    pub moment: [f64; 2],
+    /// the deflection at the axis
+    pub w: f64,
+    /// the slopes at the axis `[θx, θy]` (w_,x and w_,y; Mindlin: the rotations of the normal)
+    pub rotation: [f64; 2],
+    /// the mean soil pressure under the footprint (the pressure at the axis for a point column)
+    pub mean_pressure: f64,
+    /// the plate's moments averaged over the footprint `[mx, my, mxy]` (absent for a point
+    /// column, whose peak moment grows without bound as the mesh is refined)
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub footprint_moments: Option<[f64; 3]>,
+    /// the punching load V = F − (soil reaction + pile forces inside the control perimeter)
+    pub punching_load: f64,
+    /// how the punching load was obtained
+    pub punching: PunchingOut,
+}
+
+/// The control perimeter of a column's punching check (EN 1992-1-1 §6.4.2, §6.4.4).
+#[derive(Debug, Clone, Serialize, PartialEq, Default)]
+pub struct PunchingOut {
+    /// the perimeter's distance from the footprint (`design.punching_distance`, or 2 d with
+    /// d = 0.9 t of the plate at the column)
+    pub distance: f64,
+    /// where `distance` came from: `design.punching_distance` or `2 d, d = 0.9 t`
+    pub distance_source: String,
+    /// the perimeter's length u₁ = 2 (bx + by) + 2 π a (the full one: a perimeter that reaches
+    /// off the plate is not shortened here)
+    pub perimeter: f64,
+    /// the area of the control region that is plate
+    pub area: f64,
+    /// the soil reaction inside the control region
+    pub soil_reaction: f64,
+    /// the forces of the piles whose heads are inside it
+    pub pile_load: f64,
+}
+
+/// A pile's answer (`piles.<name>`).
+#[derive(Debug, Clone, Serialize, PartialEq, Default)]
+pub struct PileOut {
+    /// the head's position `[x, y]`
+    pub at: [f64; 2],
+    /// the axial force, positive in compression
+    pub force: f64,
+    /// the head deflection (positive toward the foundation: a compressed pile has w > 0)
+    pub w: f64,
+    /// carries force: always for a pile with `tension = true`; for a compression-only pile,
+    /// force > 0 (false means force exactly 0: it has lifted off)
+    pub active: bool,
+    /// force / capacity in compression, −force / tension_capacity in tension (absent when that
+    /// capacity is not given)
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub utilisation: Option<f64>,
+    /// the pile's axial stiffness
+    pub stiffness: f64,
+    /// whether it also pulls
+    pub tension: bool,
 }
 
 /// Every field at one point.
@@ -540,6 +620,12 @@ pub struct RunResult {
     pub probes: BTreeMap<String, ProbeOut>,
     /// profile name → every field along that line
     pub profiles: BTreeMap<String, ProfileOut>,
+    /// column name → what it applies and meets (present when the scene has columns)
+    #[serde(skip_serializing_if = "BTreeMap::is_empty")]
+    pub columns: BTreeMap<String, ColumnOut>,
+    /// pile name → its force and head deflection (present when the scene has piles)
+    #[serde(skip_serializing_if = "BTreeMap::is_empty")]
+    pub piles: BTreeMap<String, PileOut>,
     /// nodal fields on the full-plate vertex grid, for VTK and the contact map (not part of
     /// the JSON)
     #[serde(skip)]
@@ -616,6 +702,13 @@ pub struct Applied {
     pub stretches: Vec<([f64; 2], [f64; 2], String)>,
     /// edge moments: edge and moment per unit length
     pub edge_moments: Vec<(String, f64)>,
+    /// line loads (walls): from, to, force per unit length at each end
+    pub lines: Vec<([f64; 2], [f64; 2], [f64; 2])>,
+    /// columns: name, axis, footprint `[x0, x1, y0, y1]` (a point for a point column), force
+    pub columns: Vec<(String, [f64; 2], [f64; 4], f64)>,
+    /// piles: name, head position, whether it carries force (set from the answer; `true`
+    /// from the scene alone)
+    pub piles: Vec<(String, [f64; 2], bool)>,
 }
 
 impl Applied {
@@ -631,8 +724,11 @@ impl Applied {
                 Load::Uniform { pressure } => a.uniform += pressure,
                 Load::Patch { x, y, pressure } => a.patches.push((*x, *y, *pressure)),
                 Load::EdgeMoment { edge, moment } => a.edge_moments.push((edge.to_string(), *moment)),
+                Load::Line { from, to, force } => a.lines.push((*from, *to, *force)),
             }
         }
+        a.columns = scene.columns.iter().map(|c| (c.name.clone(), c.at, c.footprint(), c.force)).collect();
+        a.piles = scene.piles.iter().map(|p| (p.name.clone(), p.at, true)).collect();
         for s in &scene.supports {
             match s.at {
                 crate::scene::SupportAt::Edge(e) => a.supports.push((e.to_string(), s.kind.to_string())),

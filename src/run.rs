@@ -21,7 +21,7 @@ use crate::formulation::{self, matrix_free, Fields, Formulation, Outcome};
 use crate::lcp::{Settings, SolverKind};
 use crate::model::Model;
 use crate::report::{CertificateOut, RunResult, Seconds};
-use crate::scene::{Contact, FormulationChoice, FoundationModel, LcpChoice, Scene};
+use crate::scene::{FormulationChoice, FoundationModel, LcpChoice, Scene};
 use crate::sparse::{dot, norm_inf};
 use crate::Error;
 use std::time::Instant;
@@ -130,6 +130,7 @@ fn matrix_free_reason(scene: &Scene, nc: usize, path: HalfSpacePath) -> Option<S
     if scene.foundation.model != FoundationModel::HalfSpace
         || nc == 0
         || scene.foundation.pressure != crate::scene::Pressure::Bilinear
+        || !scene.piles.is_empty()
     {
         return None;
     }
@@ -173,6 +174,13 @@ pub fn analyse_on(scene: &Scene, options: &Options, path: HalfSpacePath) -> Resu
             "a scene with [[case]]s is solved per combination (crate::combinations::run_all)".into(),
         ));
     }
+    if path == HalfSpacePath::MatrixFree && !scene.piles.is_empty() {
+        return Err(Error::Unsupported(
+            "the matrix-free half-space path applies the soil's flexibility by FFT and has no pile \
+             rows: a scene with [[pile]]s takes the dense half-space path (or Winkler soil)"
+                .into(),
+        ));
+    }
     if path == HalfSpacePath::MatrixFree && scene.foundation.model == FoundationModel::HalfSpace {
         let (ax, ay) = crate::model::Layout::axes(scene).map_err(|e| Error::Unsupported(e.message))?;
         if ax.uniform.is_none() || ay.uniform.is_none() {
@@ -186,8 +194,7 @@ pub fn analyse_on(scene: &Scene, options: &Options, path: HalfSpacePath) -> Resu
     }
     let t0 = Instant::now();
     let mut seconds = Seconds::default();
-    let tensionless =
-        scene.foundation.model != FoundationModel::None && scene.foundation.contact == Contact::Tensionless;
+    let tensionless = scene.is_unilateral();
     // before the model is built: a lower bound from the scene's sizes alone
     let (dofs, nc) = crate::resources::scene_counts(scene);
     // (a scene the matrix-free path will solve holds no n_c² matrix)
@@ -252,7 +259,7 @@ pub fn analyse_on(scene: &Scene, options: &Options, path: HalfSpacePath) -> Resu
     });
     // the coarse levels' time beyond the assembly (so that the stages add up to the total)
     seconds.warm_start = t_assembled.elapsed().as_secs_f64();
-    let prediction = coarse.map(|c| c.predict(&system));
+    let prediction = coarse.map(|c| c.predict(&system, &model));
     if tensionless && !model.rigid_modes.is_empty() {
         refuse_if_unsolvable(&model, &system)?;
     }
@@ -373,7 +380,9 @@ pub fn analyse_on(scene: &Scene, options: &Options, path: HalfSpacePath) -> Resu
         seconds.factorize = tf.elapsed().as_secs_f64();
         let r_scale = norm_inf(&bil.r);
         if !tensionless {
-            let why = if scene.foundation.model == FoundationModel::None {
+            let why = if scene.foundation.model == FoundationModel::None && !scene.piles.is_empty() {
+                "piles that pull as they push, no soil: one linear solve"
+            } else if scene.foundation.model == FoundationModel::None {
                 "no foundation: one linear solve"
             } else {
                 "bilateral contact: one linear solve"
@@ -541,6 +550,15 @@ fn refuse_if_unsolvable(model: &Model, system: &System) -> Result<(), Error> {
     let at = ex.centre.map_or(String::new(), |c| {
         format!(" (the loads' centre of pressure is at x = {:.6e}, y = {:.6e})", c[0], c[1])
     });
+    if system.n_soil == 0 {
+        return Err(Error::IllPosed(format!(
+            "no compressive forces of the piles can balance the loads{at}: their resultant lies outside \
+             the cone of the piles' resultants (relative distance {:.2e}). A cap on compression-only \
+             piles needs the loads' centre of pressure inside the polygon of the piles that push: move \
+             the load, add piles, or let piles pull (tension = true)",
+            ex.distance
+        )));
+    }
     Err(Error::IllPosed(format!(
         "no compressive contact pressure of this mesh can balance the loads{at}: their resultant lies \
              outside the cone of the nodal pressure resultants (relative distance {:.2e}). For a free \

@@ -99,8 +99,8 @@ pub use keywords::{
     Symmetry, Theory,
 };
 pub use parts::{
-    flexural_rigidity, Foundation, FoundationZone, Load, Mesh, Opening, Plate, Probe, Profile, Refine,
-    Solver, Support, SupportAt, Zone,
+    flexural_rigidity, Column, Design, Foundation, FoundationZone, Load, Mesh, Opening, Pile, Plate, Probe,
+    Profile, Refine, Solver, Support, SupportAt, Zone,
 };
 
 #[cfg(test)]
@@ -149,8 +149,17 @@ pub struct Scene {
     pub zones: Vec<Zone>,
     /// Supported edges or stretches (`[[support]]`), each edge at most once; the rest is free.
     pub supports: Vec<Support>,
-    /// Loads (`[[load]]`), at least one.
+    /// Loads (`[[load]]`); a scene needs at least one load, column or self-weight.
     pub loads: Vec<Load>,
+    /// Columns (`[[column]]`), names unique.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub columns: Vec<Column>,
+    /// Piles (`[[pile]]`): point springs under the plate, part of the foundation.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub piles: Vec<Pile>,
+    /// Design parameters (`[design]`).
+    #[serde(default, skip_serializing_if = "Design::is_empty")]
+    pub design: Design,
     /// Probes (`[[probe]]`).
     pub probes: Vec<Probe>,
     /// Profiles (`[[profile]]`).
@@ -182,6 +191,9 @@ impl Scene {
             zones: Vec::new(),
             supports: Vec::new(),
             loads: Vec::new(),
+            columns: Vec::new(),
+            piles: Vec::new(),
+            design: Design::default(),
             probes: Vec::new(),
             profiles: Vec::new(),
             solver: Solver::default(),
@@ -254,6 +266,18 @@ impl Scene {
     /// Adds a load.
     pub fn with_load(mut self, load: Load) -> Scene {
         self.loads.push(load);
+        self
+    }
+
+    /// Adds a column.
+    pub fn with_column(mut self, column: Column) -> Scene {
+        self.columns.push(column);
+        self
+    }
+
+    /// Adds a pile.
+    pub fn with_pile(mut self, pile: Pile) -> Scene {
+        self.piles.push(pile);
         self
     }
 

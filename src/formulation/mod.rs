@@ -175,9 +175,18 @@ pub fn pick_pins(modes: &[Vec<f64>], candidates: &[usize]) -> Vec<usize> {
     pins
 }
 
-/// Free w-DOF indices of the contact nodes (candidates for pins).
+/// Free w-DOF indices of the contact nodes (candidates for pins); without soil (a plate on
+/// piles only), of every element vertex.
 pub fn contact_w_dofs(model: &Model) -> Vec<usize> {
     let dpn = model.dofs_per_node;
     let wd = model.element.w_dof();
-    model.contact_nodes.iter().filter_map(|&n| model.free_index[n * dpn + wd]).collect()
+    let w_dof = |n: usize| model.free_index[n * dpn + wd];
+    if model.contact_nodes.is_empty() {
+        let mut v: Vec<usize> =
+            model.elements.iter().flat_map(|e| e.nodes[..4].iter().copied()).filter_map(w_dof).collect();
+        v.sort_unstable();
+        v.dedup();
+        return v;
+    }
+    model.contact_nodes.iter().filter_map(|&n| w_dof(n)).collect()
 }

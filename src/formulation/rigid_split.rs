@@ -262,15 +262,10 @@ impl SplitFactor {
                     .flat_map(|&n| (0..dpn).filter_map(move |d| model.free_index[n * dpn + d]))
                     .collect()
             };
-            let per_element = sys.pressure != crate::scene::Pressure::Bilinear;
             let mut anchors: Vec<Vec<usize>> = vec![Vec::new(); rows];
             for (c, r) in row_of.iter().enumerate() {
                 if let Some(r) = *r {
-                    anchors[r] = if per_element {
-                        free_dofs(&model.elements[c].nodes)
-                    } else {
-                        free_dofs(&[model.contact_nodes[c]])
-                    };
+                    anchors[r] = free_dofs(&sys.row_nodes(model, c));
                 }
             }
             // the plate block by nested dissection of the mesh (each DOF at its node): the

@@ -86,8 +86,17 @@ fn load_work(scene: &Scene, c: [f64; 3]) -> f64 {
             Load::Uniform { pressure } => pressure * work(plate_moments(scene, everywhere)),
             Load::Patch { x, y, pressure } => pressure * work(plate_moments(scene, [x[0], x[1], y[0], y[1]])),
             Load::EdgeMoment { .. } => 0.0,
+            Load::Line { from, to, force } => {
+                // ∫₀¹ (f₀ + t Δf)(v₀ + t Δv) L dt in closed form
+                let len = (to[0] - from[0]).hypot(to[1] - from[1]);
+                let (v0, dv) = (v(from[0], from[1]), v(to[0], to[1]) - v(from[0], from[1]));
+                let (f0, df) = (force[0], force[1] - force[0]);
+                len * (f0 * v0 + 0.5 * (f0 * dv + df * v0) + df * dv / 3.0)
+            }
         })
-        .sum()
+        .sum::<f64>()
+        // a column: its force at its axis and its base moments, the first moments about it
+        + scene.columns.iter().map(|k| k.force * v(k.at[0], k.at[1]) + c[1] * k.moment[0] + c[2] * k.moment[1]).sum::<f64>()
 }
 
 /// Σ |resultant| of the loads: the force scale P.
@@ -100,8 +109,12 @@ fn load_scale(scene: &Scene) -> f64 {
             Load::Uniform { pressure } => pressure.abs() * scene.plate.lx * scene.plate.ly,
             Load::Patch { x, y, pressure } => pressure.abs() * (x[1] - x[0]) * (y[1] - y[0]),
             Load::EdgeMoment { .. } => 0.0,
+            Load::Line { from, to, force } => {
+                0.5 * (force[0].abs() + force[1].abs()) * (to[0] - from[0]).hypot(to[1] - from[1])
+            }
         })
-        .sum()
+        .sum::<f64>()
+        + scene.columns.iter().map(|k| k.force.abs()).sum::<f64>()
 }
 
 /// ∫ p (c₀ + c₁x + c₂y) dA over the modelled region, p bilinear on the vertices (r at the
@@ -143,6 +156,18 @@ fn reaction_work(a: &Analysis, c: [f64; 3]) -> f64 {
     total
 }
 
+/// Work of the piles' forces against the rigid motion, over the modelled region.
+fn pile_work(a: &Analysis, c: [f64; 3]) -> f64 {
+    a.system
+        .piles
+        .iter()
+        .map(|p| {
+            let [x, y] = a.model.piles[p.site].at;
+            p.force(&a.fields.u, &a.fields.r) * (c[0] + c[1] * x + c[2] * y)
+        })
+        .sum()
+}
+
 /// Virtual work of the support reactions against the rigid motion, over the modelled region,
 /// and the round-off allowance of that sum: 64 ε Σ|terms| (the same allowance as the engine's
 /// certificate, `certificate::SUPPORT_ROUNDOFF_GAMMA`).
@@ -180,14 +205,14 @@ pub fn check(scene: &Scene, a: &Analysis) -> Balance {
     let l = scene.plate.lx.max(scene.plate.ly);
     let vertical = [1.0, 0.0, 0.0];
     let load = load_work(scene, vertical);
-    let reaction = copies * reaction_work(a, vertical);
+    let reaction = copies * (reaction_work(a, vertical) + pile_work(a, vertical));
     let (support, floor) = support_work(a, vertical);
     let (support, floor) = (copies * support, copies * floor);
     // what exceeds the round-off of the support sum, relative to the load's scale
     let force = ((load - reaction - support).abs() - floor).max(0.0) / p;
     let moment = |c: [f64; 3]| {
         let (sw, fl) = support_work(a, c);
-        let res = load_work(scene, c) - copies * (reaction_work(a, c) + sw);
+        let res = load_work(scene, c) - copies * (reaction_work(a, c) + pile_work(a, c) + sw);
         (res.abs() - copies * fl).max(0.0) / (p * l)
     };
     Balance {

@@ -86,8 +86,12 @@ pub fn field_floors(scene: &Scene) -> (f64, f64) {
             crate::scene::Load::EdgeMoment { moment, .. } => {
                 moment.abs() * scene.plate.lx.max(scene.plate.ly)
             }
+            crate::scene::Load::Line { from, to, force } => {
+                force[0].abs().max(force[1].abs()) * (to[0] - from[0]).hypot(to[1] - from[1])
+            }
         })
-        .sum();
+        .sum::<f64>()
+        + scene.columns.iter().map(|c| c.force.abs()).sum::<f64>();
     let (a, l) = (scene.plate.lx * scene.plate.ly, scene.plate.lx.max(scene.plate.ly));
     (1e-8 * p * l * l / scene.plate.flexural_rigidity(), 1e-8 * p / a)
 }

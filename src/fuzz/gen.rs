@@ -124,8 +124,27 @@ pub fn rescale(s: &Scene, u: Units) -> Scene {
                 *pressure *= p;
             }
             Load::EdgeMoment { moment, .. } => *moment *= f,
+            Load::Line { from, to, force } => {
+                from.iter_mut().chain(to.iter_mut()).for_each(|c| *c *= l);
+                force.iter_mut().for_each(|q| *q *= f / l);
+            }
         }
     }
+    for c in t.columns.iter_mut().chain(t.cases.iter_mut().flat_map(|k| k.columns.iter_mut())) {
+        c.at.iter_mut().for_each(|v| *v *= l);
+        if let Some(b) = &mut c.size {
+            b.iter_mut().for_each(|v| *v *= l);
+        }
+        c.force *= f;
+        c.moment.iter_mut().for_each(|m| *m *= f * l);
+    }
+    for pile in &mut t.piles {
+        pile.at.iter_mut().for_each(|v| *v *= l);
+        pile.stiffness *= f / l;
+        pile.capacity = pile.capacity.map(|c| c * f);
+        pile.tension_capacity = pile.tension_capacity.map(|c| c * f);
+    }
+    t.design.punching_distance = t.design.punching_distance.map(|d| d * l);
     for pr in &mut t.probes {
         pr.x *= l;
         pr.y *= l;
@@ -219,6 +238,12 @@ fn symmetrize(loads: &mut Vec<Load>, about_x: bool) {
                 let (mx, my) = if about_x { ([-x[1], -x[0]], *y) } else { (*x, [-y[1], -y[0]]) };
                 if (mx, my) != (*x, *y) {
                     images.push(Load::patch(mx, my, *pressure));
+                }
+            }
+            Load::Line { from, to, force } => {
+                let m = |p: &[f64; 2]| if about_x { [-p[0], p[1]] } else { [p[0], -p[1]] };
+                if (m(from), m(to)) != (*from, *to) && (m(to), m(from)) != (*from, *to) {
+                    images.push(Load::Line { from: m(from), to: m(to), force: *force });
                 }
             }
             Load::Uniform { .. } | Load::EdgeMoment { .. } => {}

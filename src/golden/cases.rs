@@ -21,6 +21,12 @@ pub(super) const KIRCHHOFF_L_GRADED: &str = include_str!("ports/kirchhoff-l-grad
 /// Mindlin plate with an opening and a thickened zone, quarter model about (0.5, 0.5).
 pub(super) const MINDLIN_OPENING: &str = include_str!("ports/mindlin-opening.toml");
 
+/// Kirchhoff pile cap on compression-only piles, no soil (issue 24).
+pub(super) const KIRCHHOFF_CAP_PILES: &str = include_str!("ports/kirchhoff-cap-piles.toml");
+
+/// The example piled-raft's wind combination on a coarse equally spaced grid (issue 24).
+pub(super) const PILED_RAFT_WIND: &str = include_str!("ports/piled-raft-wind.toml");
+
 pub(super) const CASES: &[Case] = &[
     Case {
         name: "ex31",
@@ -93,6 +99,18 @@ pub(super) const CASES: &[Case] = &[
         benchmark: false,
         purpose: "port: Mindlin Q8 plate with an opening and a thickened zone, 8 × 8, quarter model about x = y = 0.5",
         source: Source::Toml(MINDLIN_OPENING),
+    },
+    Case {
+        name: "kirchhoff-cap-piles",
+        benchmark: false,
+        purpose: "port: Kirchhoff pile cap on four compression-only piles between nodes, no soil, point column with base moments, diagonal wall; one pile lifts off (order 4)",
+        source: Source::Toml(KIRCHHOFF_CAP_PILES),
+    },
+    Case {
+        name: "piled-raft-wind",
+        benchmark: false,
+        purpose: "port: Mindlin piled raft (example piled-raft, wind combination, nx = ny = 12): soil and pile rows in one LCP, footprint columns with moments, a wall",
+        source: Source::Toml(PILED_RAFT_WIND),
     },
 ];
 

@@ -215,7 +215,8 @@ pub fn all_loads(scene: &Scene) -> impl Iterator<Item = &Load> {
 }
 
 /// The points whose coordinates are grid lines of a `mesh.size` grid because of the loads (of
-/// every case): point loads and patch corners, and the scene's pinned points.
+/// every case): point loads, patch corners, line-load ends, columns and their footprints' corners,
+/// piles, and the scene's pinned points.
 pub fn load_points(scene: &Scene) -> Vec<[f64; 2]> {
     let mut out = scene.mesh.pinned.clone();
     for l in all_loads(scene) {
@@ -225,9 +226,19 @@ pub fn load_points(scene: &Scene) -> Vec<[f64; 2]> {
                 out.push([x[0], y[0]]);
                 out.push([x[1], y[1]]);
             }
+            Load::Line { from, to, .. } => {
+                out.push(from);
+                out.push(to);
+            }
             _ => {}
         }
     }
+    // columns (their axis and footprint corners, in every case) and piles
+    for c in scene.columns.iter().chain(scene.cases.iter().flat_map(|c| c.columns.iter())) {
+        let [x0, x1, y0, y1] = c.footprint();
+        out.extend([c.at, [x0, y0], [x1, y1]]);
+    }
+    out.extend(scene.piles.iter().map(|p| p.at));
     out
 }
 

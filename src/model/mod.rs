@@ -102,6 +102,30 @@ pub struct Model {
     pub rigid_modes: Vec<Vec<f64>>,
     /// the foundation is tensionless Winkler springs: contact exactly where w > 0
     pub tensionless_winkler: bool,
+    /// the piles whose heads stand on the modelled part, in scene order (docs/method/piles.md)
+    pub piles: Vec<PileSite>,
+}
+
+/// A pile head on the modelled part of the plate: where it couples to the mesh and which share
+/// of the pile the part holds (½ on a mirror plane, ¼ on two).
+#[derive(Debug, Clone, PartialEq)]
+pub struct PileSite {
+    /// index into the scene's `piles`
+    pub pile: usize,
+    /// the head's position
+    pub at: [f64; 2],
+    /// the share of the pile in the modelled part ([`Mirror::share`])
+    pub share: f64,
+    /// the pile's full axial stiffness
+    pub stiffness: f64,
+    /// bilateral (also in tension)
+    pub tension: bool,
+    /// the element the head lies in, and its reference coordinates there ([`Model::locate`])
+    pub element: usize,
+    /// ξ in that element
+    pub xi: f64,
+    /// η in that element
+    pub eta: f64,
 }
 
 /// The supported stretches of a scene as segments (an `edge` support of an lx/ly plate is its
@@ -312,7 +336,28 @@ impl Model {
             tensionless_winkler: scene.foundation.model == FoundationModel::Winkler
                 && scene.foundation.contact == crate::scene::Contact::Tensionless,
             rigid_modes: Vec::new(),
+            piles: Vec::new(),
         };
+        let tol = 1e-9 * model.h_min();
+        model.piles = scene
+            .piles
+            .iter()
+            .enumerate()
+            .filter_map(|(i, p)| {
+                let share = mirror.share(p.at[0], p.at[1], tol)?;
+                let (element, xi, eta) = model.locate(p.at[0], p.at[1]);
+                Some(PileSite {
+                    pile: i,
+                    at: p.at,
+                    share,
+                    stiffness: p.stiffness,
+                    tension: p.tension,
+                    element,
+                    xi,
+                    eta,
+                })
+            })
+            .collect();
         model.rigid_modes = model.compute_rigid_modes();
         model
     }
@@ -433,8 +478,11 @@ impl Model {
             .iter()
             .map(|&c| self.rigid_motion(c))
             .collect();
-        // Constrained rows must vanish: null space of C (n_fixed × 3) via SVD.
-        let mut c = nalgebra::DMatrix::<f64>::zeros(self.n_fixed.max(1), 3);
+        // Constrained rows must vanish: null space of C (n_fixed × 3) via SVD; so must the
+        // deflection at a pile that pulls as it pushes (a bilateral spring in K: docs/method/piles.md).
+        let springs: Vec<&PileSite> = self.piles.iter().filter(|p| p.tension).collect();
+        let rows = self.n_fixed + springs.len();
+        let mut c = nalgebra::DMatrix::<f64>::zeros(rows.max(1), 3);
         for (g, fi) in self.fixed_index.iter().enumerate() {
             if let Some(i) = fi {
                 for k in 0..3 {
@@ -442,7 +490,13 @@ impl Model {
                 }
             }
         }
-        let null: Vec<nalgebra::DVector<f64>> = if self.n_fixed == 0 {
+        for (j, p) in springs.iter().enumerate() {
+            let w = [1.0, (p.at[0] - xc) / l, (p.at[1] - yc) / l];
+            for k in 0..3 {
+                c[(self.n_fixed + j, k)] = w[k];
+            }
+        }
+        let null: Vec<nalgebra::DVector<f64>> = if rows == 0 {
             (0..3).map(|k| nalgebra::DVector::from_fn(3, |i, _| if i == k { 1.0 } else { 0.0 })).collect()
         } else {
             let svd = c.clone().svd(false, true);

@@ -35,6 +35,24 @@ impl Mirror {
             (true, true) => "xy",
         }
     }
+    /// The share of the full plate's point item at (x, y) (a point load, a column, a pile) that
+    /// the modelled part takes: 1 inside it, ½ on one mirror plane, ¼ on both (within `tol`), and
+    /// `None` in the mirrored-away part, whose items are the images of modelled ones.
+    pub fn share(&self, x: f64, y: f64, tol: f64) -> Option<f64> {
+        let mut f = 1.0;
+        for (on, c, v) in [(self.x, self.cx, x), (self.y, self.cy, y)] {
+            if !on {
+                continue;
+            }
+            if v < c - tol {
+                return None;
+            }
+            if (v - c).abs() <= tol {
+                f *= 0.5;
+            }
+        }
+        Some(f)
+    }
     /// Number of copies of the modelled part in the full plate.
     pub fn copies(&self) -> f64 {
         (if self.x { 2.0 } else { 1.0 }) * (if self.y { 2.0 } else { 1.0 })

@@ -14,12 +14,16 @@
 //!   ($\theta_x, m_{xy}, q_x$ odd in $x$; $\theta_y, m_{xy}, q_y$ odd in $y$).
 
 //!
+//! [`piles`] reports each pile's force and head deflection, [`columns`] what each column applies
+//! and meets (the punching load over its control perimeter).
 //! [`contact`] defines the contact indicator that every output uses; [`contour`] draws its zero
 //! line and measures its positive region (marching squares); [`principal`] gives the principal
 //! moments of the maps.
 
+pub mod columns;
 pub mod contact;
 pub mod contour;
+pub mod piles;
 pub mod principal;
 
 use crate::analytical::beam_winkler::brent;
@@ -29,7 +33,7 @@ use crate::formulation::Fields;
 use crate::foundation::bilinear;
 use crate::model::Model;
 use crate::result::{ProbeOut, ProfileOut, VertexGrid};
-use crate::scene::{Contact, FoundationModel, Scene};
+use crate::scene::{FoundationModel, Scene};
 
 /// Nodal results ready for interpolation.
 pub struct Solved<'a> {
@@ -63,12 +67,15 @@ pub struct Solved<'a> {
 /// Boussinesq settlement for a half-space): a displacement scale that does not vanish when the
 /// plate does not move (its load carried by the supports). 0 without foundation.
 pub fn settlement_scale(model: &Model, sys: &System, r: &[f64]) -> f64 {
-    if sys.weights.is_empty() {
+    if sys.n_soil == 0 {
         return 0.0;
     }
     let copies = model.mirror.copies();
-    let row = sys.t_mul(&vec![1.0; sys.weights.len()]);
-    let per_pressure = row.iter().zip(&sys.weights).map(|(t, a)| t / a).fold(0.0f64, f64::max);
+    // the soil's rows (a pile's flexibility is not the soil's)
+    let mut ones = vec![0.0; sys.weights.len()];
+    ones[..sys.n_soil].iter_mut().for_each(|v| *v = 1.0);
+    let row = sys.t_mul(&ones);
+    let per_pressure = row[..sys.n_soil].iter().zip(&sys.weights).map(|(t, a)| t / a).fold(0.0f64, f64::max);
     let reaction: f64 = r.iter().zip(&sys.weights).map(|(r, a)| (r * a).abs()).sum::<f64>() * copies;
     let force = sys.total_load.abs().max(reaction);
     let area: f64 = model.elements.iter().map(|e| e.rect.hx * e.rect.hy).sum::<f64>() * copies;
@@ -91,7 +98,7 @@ impl<'a> Solved<'a> {
     /// As [`Solved::new`], for the scene the model was built from (which says whether a
     /// bilateral foundation is Winkler springs: its tension zone is then `w < 0`).
     pub fn for_scene(scene: &Scene, model: &'a Model, sys: &System, f: &Fields) -> Self {
-        let unilateral = scene.foundation.contact == Contact::Tensionless;
+        let unilateral = scene.is_unilateral();
         Self::build(model, sys, f, unilateral, scene.foundation.model == FoundationModel::Winkler)
     }
 
@@ -357,6 +364,53 @@ impl<'a> Solved<'a> {
             }
         }
         f64::NAN
+    }
+
+    /// The slopes $(\theta_x, \theta_y)$ at a point of the full plate (averaged over the elements
+    /// sharing it; odd under their own mirror, zero on it).
+    pub fn slopes(&self, x: f64, y: f64) -> [f64; 2] {
+        let m = self.model;
+        let ([px, py], sx, sy) = m.fold(x, y);
+        let hits = m.hits(px, py);
+        let (mut tx, mut ty) = (0.0, 0.0);
+        for &(e, xi, eta) in &hits {
+            let el = &m.elements[e];
+            let ue: Vec<f64> = m.element_dofs(el).iter().map(|&g| self.u[g]).collect();
+            let f = m.element.fields(&el.rect, m.material_of(el), &ue, xi, eta);
+            tx += f.theta_x;
+            ty += f.theta_y;
+        }
+        let k = hits.len() as f64;
+        let tol = 1e-9 * m.h_min();
+        let on_x = m.mirror.x && (px - m.mirror.cx).abs() <= tol;
+        let on_y = m.mirror.y && (py - m.mirror.cy).abs() <= tol;
+        [if on_x { 0.0 } else { tx / k * sx }, if on_y { 0.0 } else { ty / k * sy }]
+    }
+
+    /// The model the fields belong to.
+    pub fn model(&self) -> &Model {
+        self.model
+    }
+
+    /// The contact pressure on the full plate's grid as an integrable field
+    /// ([`crate::geometry::perimeter::GridField`]): bilinear on the vertices (the vertex grid's
+    /// reaction), or one constant per cell for one pressure per element.
+    pub fn pressure_cells(&self) -> Option<Vec<f64>> {
+        if !self.per_element {
+            return None;
+        }
+        let m = self.model;
+        let (xs, ys, _) = m.full_grid();
+        let mut out = Vec::with_capacity((xs.len() - 1) * (ys.len() - 1));
+        for j in 0..ys.len() - 1 {
+            for i in 0..xs.len() - 1 {
+                let ([px, py], _, _) = m.fold(0.5 * (xs[i] + xs[i + 1]), 0.5 * (ys[j] + ys[j + 1]));
+                let (ix, _) = m.xs.locate(px);
+                let (iy, _) = m.ys.locate(py);
+                out.push(m.element_at(ix, iy).map_or(0.0, |e| self.r.get(e).copied().unwrap_or(0.0)));
+            }
+        }
+        Some(out)
     }
 
     /// Fields at equally spaced points along a segment.

@@ -207,7 +207,98 @@ pub fn run_sections_titled(p: &mut Page, r: &RunResult, prefix: &str) {
         ("contact fraction".into(), format!("{:.1} %", 100.0 * s.contact_fraction)),
         (u.label("plate area", "area"), num(s.plate_area)),
     ];
+    let mut rows = rows;
+    if let (Some(pl), Some(sl)) = (s.pile_load, s.soil_load) {
+        rows.push((u.label("carried by the piles", "force"), num(pl)));
+        rows.push((u.label("carried by the soil", "force"), num(sl)));
+    }
     p.pairs(&rows);
+
+    if !r.columns.is_empty() {
+        p.section(&format!("{prefix}Columns"));
+        p.para(
+            "Force and base moments as applied (after the combination's factors); the punching load is \
+             the force less the soil reaction and pile forces inside the control perimeter at the \
+             given distance from the footprint (EN 1992-1-1 §6.4.4; docs/method/columns-and-piles.md). \
+             Moments over the footprint: the plate's moments averaged over it (a point column has \
+             none: its peak moment depends on the mesh).",
+        );
+        let header: Vec<String> = vec![
+            "column".into(),
+            u.label("x", "length"),
+            u.label("y", "length"),
+            u.label("force", "force"),
+            u.label("mx", "moment"),
+            u.label("my", "moment"),
+            u.label("w", "length"),
+            u.label("mean pressure", "pressure"),
+            u.label("perimeter distance", "length"),
+            u.label("soil inside", "force"),
+            u.label("piles inside", "force"),
+            u.label("punching load", "force"),
+            u.label("footprint mx", "moment"),
+            u.label("footprint my", "moment"),
+        ];
+        let rows: Vec<Vec<String>> = r
+            .columns
+            .iter()
+            .map(|(name, c)| {
+                let fm = |k: usize| c.footprint_moments.map_or("—".to_string(), |m| num(m[k]));
+                vec![
+                    name.clone(),
+                    format!("{}", c.at[0]),
+                    format!("{}", c.at[1]),
+                    num(c.force),
+                    num(c.moment[0]),
+                    num(c.moment[1]),
+                    num(c.w),
+                    num(c.mean_pressure),
+                    num(c.punching.distance),
+                    num(c.punching.soil_reaction),
+                    num(c.punching.pile_load),
+                    num(c.punching_load),
+                    fm(0),
+                    fm(1),
+                ]
+            })
+            .collect();
+        p.table(&header, &rows);
+    }
+    if !r.piles.is_empty() {
+        p.section(&format!("{prefix}Piles"));
+        let header: Vec<String> = vec![
+            "pile".into(),
+            u.label("x", "length"),
+            u.label("y", "length"),
+            u.label("force", "force"),
+            u.label("head deflection", "length"),
+            "state".into(),
+            "utilisation".into(),
+        ];
+        let rows: Vec<Vec<String>> = r
+            .piles
+            .iter()
+            .map(|(name, q)| {
+                vec![
+                    name.clone(),
+                    format!("{}", q.at[0]),
+                    format!("{}", q.at[1]),
+                    num(q.force),
+                    num(q.w),
+                    if q.tension {
+                        "bilateral"
+                    } else if q.active {
+                        "in compression"
+                    } else {
+                        "lifted off"
+                    }
+                    .into(),
+                    q.utilisation.map_or("—".to_string(), |v| format!("{:.1} %", 100.0 * v)),
+                ]
+            })
+            .collect();
+        p.table(&header, &rows);
+    }
 
     if !r.probes.is_empty() {
         p.section(&format!("{prefix}Probes"));

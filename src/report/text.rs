@@ -106,7 +106,52 @@ pub fn summary(r: &RunResult) -> String {
             u.min_reaction
         );
     }
+    if let (Some(pl), Some(sl)) = (u.pile_load, u.soil_load) {
+        let _ = writeln!(s, "piles     carry {pl:.6e}{uf}, the soil {sl:.6e}{uf}");
+    }
     let un = &r.units;
+    let um = un.suffix("moment");
+    for (name, p) in &r.piles {
+        let util = p.utilisation.map_or(String::new(), |u| format!(", utilisation {:.1} %", 100.0 * u));
+        let _ = writeln!(
+            s,
+            "pile {name} ({}, {}){ul}: force {:.6e}{uf}, w {:.6e}{ul}, {}{util}",
+            p.at[0],
+            p.at[1],
+            p.force,
+            p.w,
+            if p.tension {
+                "bilateral"
+            } else if p.active {
+                "in compression"
+            } else {
+                "lifted off"
+            },
+        );
+    }
+    for (name, c) in &r.columns {
+        let fm = c.footprint_moments.map_or(String::new(), |m| {
+            format!(
+                ", moments over the footprint mx {:.6e}{um}, my {:.6e}{um}, mxy {:.6e}{um}",
+                m[0], m[1], m[2]
+            )
+        });
+        let _ = writeln!(
+            s,
+            "column {name} ({}, {}){ul}: force {:.6e}{uf}, moment [{:.6e}, {:.6e}]{um}, w {:.6e}{ul}, mean pressure {:.6e}{up}, punching load {:.6e}{uf} (perimeter at {:.4}{ul}: soil {:.6e}{uf}, piles {:.6e}{uf}){fm}",
+            c.at[0],
+            c.at[1],
+            c.force,
+            c.moment[0],
+            c.moment[1],
+            c.w,
+            c.mean_pressure,
+            c.punching_load,
+            c.punching.distance,
+            c.punching.soil_reaction,
+            c.punching.pile_load,
+        );
+    }
     for (name, p) in &r.probes {
         let _ = writeln!(
             s,
@@ -120,7 +165,6 @@ pub fn summary(r: &RunResult) -> String {
             p.mx,
             p.my,
             p.mxy,
-            um = un.suffix("moment"),
         );
     }
     if let Some(e) = &r.error_estimate {

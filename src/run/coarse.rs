@@ -143,11 +143,26 @@ pub fn solve(scene: &Scene, options: &Options, model: &Model) -> Option<Coarse> 
 impl Coarse {
     /// The first contact set and pressures of the fine system `sys`: the coarse answer's
     /// contact indicator and pressure at its contact points ([`System::points`]).
-    pub fn predict(self, sys: &System) -> Prediction {
+    pub fn predict(self, sys: &System, fine_model: &Model) -> Prediction {
         let t0 = Instant::now();
         let a = &self.analysis;
         let solved = crate::post::Solved::new(&a.model, &a.system, &a.fields, true);
-        let (set, pressures) = sys.points.iter().map(|&[x, y]| solved.contact_at(x, y)).unzip();
+        let (mut set, mut pressures): (Vec<bool>, Vec<f64>) =
+            sys.points[..sys.n_soil].iter().map(|&[x, y]| solved.contact_at(x, y)).unzip();
+        // a pile row: the same pile's force on the coarse mesh (over the fine row's area)
+        let coarse_forces = a.system.pile_forces(&a.fields.u, &a.fields.r);
+        for p in sys.piles.iter().filter(|p| p.row.is_some()) {
+            let pile = fine_model.piles[p.site].pile;
+            let force = a
+                .system
+                .piles
+                .iter()
+                .zip(&coarse_forces)
+                .find(|(q, _)| a.model.piles[q.site].pile == pile)
+                .map_or(0.0, |(_, f)| *f);
+            set.push(force > 0.0);
+            pressures.push(force.max(0.0) / p.area);
+        }
         Prediction { set, pressures, levels: self.levels, seconds: self.seconds + t0.elapsed().as_secs_f64() }
     }
 }

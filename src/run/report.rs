@@ -12,8 +12,39 @@ use crate::sparse::norm_inf;
 use std::collections::BTreeMap;
 
 /// The warnings of an analysis (`solve.warnings`).
-fn warnings(a: &Analysis) -> Vec<String> {
+fn warnings(scene: &Scene, a: &Analysis) -> Vec<String> {
     let mut w = Vec::new();
+    // a force on a point: the plate's moment under it is singular (logarithmic in the mesh size)
+    let singular: Vec<String> = scene
+        .loads
+        .iter()
+        .enumerate()
+        .filter_map(|(i, l)| match l {
+            Load::Point { x, y, force } => Some(format!(
+                "load[{i}] (point force {} at ({}, {}))",
+                crate::scene::fmt_value(*force),
+                crate::scene::fmt_value(*x),
+                crate::scene::fmt_value(*y)
+            )),
+            _ => None,
+        })
+        .chain(
+            scene
+                .columns
+                .iter()
+                .filter(|c| c.size.is_none())
+                .map(|c| format!("column \"{}\" (no footprint)", c.name)),
+        )
+        .collect();
+    if !singular.is_empty() {
+        w.push(format!(
+            "concentrated force without a footprint: {}; the bending moment under a point force grows \
+             without bound as the mesh is refined, so the peak moments near it depend on the mesh and \
+             are no design values: give the load a footprint (a patch, or a column `size`) and read \
+             the moments averaged over it (columns.NAME.footprint_moments)",
+            singular.join(", ")
+        ));
+    }
     let rank_deficient = a.rigid_rank.is_some_and(|k| k < a.model.rigid_modes.len());
     if a.formulation.is_some()
         && (rank_deficient || !contact_restrains_rigid_modes(&a.model, &a.system, &a.fields.r))
@@ -63,14 +94,19 @@ pub fn report_with(scene: &Scene, a: &Analysis, node_grid: bool) -> RunResult {
         crate::report::contact_summary(&grid)
     };
     let (tension_area, tension_fraction) = crate::report::tension_summary(&grid);
-    let min_reaction = a.fields.r.iter().copied().fold(f64::INFINITY, f64::min);
-    let min_reaction = match (a.fields.r.is_empty(), scene.foundation.contact) {
+    // the soil's unknowns (a pile's is its force over a nominal area, no pressure)
+    let soil_r = &a.fields.r[..a.system.n_soil];
+    let min_reaction = soil_r.iter().copied().fold(f64::INFINITY, f64::min);
+    let min_reaction = match (soil_r.is_empty(), scene.foundation.contact) {
         (true, _) => 0.0,
         // (within the certificate's tolerance of zero: reported as zero)
         (false, Contact::Tensionless) => min_reaction.max(0.0),
         (false, Contact::Bilateral) => min_reaction,
     };
-    let max_reaction = a.fields.r.iter().copied().fold(0.0, f64::max);
+    let max_reaction = soil_r.iter().copied().fold(0.0, f64::max);
+    let piles_out = crate::post::piles::results(scene, &a.model, &a.system, &a.fields);
+    let pile_load: f64 = piles_out.iter().map(|(_, p)| p.force).sum();
+    let columns = crate::post::columns::results(scene, &s, &grid, &piles_out);
     let mut effects = vec!["plate bending".to_string()];
     if scene.plate.theory == Theory::Mindlin {
         effects.push("transverse shear".into());
@@ -83,6 +119,9 @@ pub fn report_with(scene: &Scene, a: &Analysis, node_grid: bool) -> RunResult {
     if !scene.supports.is_empty() {
         effects.push("supports".into());
     }
+    if !scene.piles.is_empty() {
+        effects.push("piles".into());
+    }
     if a.formulation.is_some() {
         effects.push("unilateral contact".into());
     }
@@ -94,7 +133,7 @@ pub fn report_with(scene: &Scene, a: &Analysis, node_grid: bool) -> RunResult {
         ),
         // the active-set solver's LCP (formulation 2's, never formed) has one pair per contact node
         (None, Some(i)) if a.formulation.is_some() => {
-            ("active-set".to_string(), a.model.contact_nodes.len(), i.iterations)
+            ("active-set".to_string(), a.system.weights.len(), i.iterations)
         }
         (None, _) => match &a.matrix_free {
             Some(i) => (matrix_free::SOLVER_NAME.to_string(), a.model.contact_nodes.len(), i.inner),
@@ -122,7 +161,8 @@ pub fn report_with(scene: &Scene, a: &Analysis, node_grid: bool) -> RunResult {
             elements: a.model.elements.len(),
             nodes: a.model.nodes.len(),
             dofs: a.model.n_free,
-            contact_nodes: a.system.weights.len(),
+            contact_nodes: a.system.n_soil,
+            piles: (!scene.piles.is_empty()).then_some(a.model.piles.len()),
             effects,
             half_space: (scene.foundation.model == FoundationModel::HalfSpace).then(|| {
                 let copies = a.model.mirror.copies();
@@ -166,7 +206,7 @@ pub fn report_with(scene: &Scene, a: &Analysis, node_grid: bool) -> RunResult {
             reason: a.reason.clone(),
             certificate_relative: a.relative,
             balance: a.balance,
-            warnings: warnings(a),
+            warnings: warnings(scene, a),
             active_set: a.active_set.as_ref().map(|i| crate::report::ActiveSetOut {
                 status: i.status.as_str().into(),
                 iterations: i.iterations,
@@ -206,9 +246,13 @@ pub fn report_with(scene: &Scene, a: &Analysis, node_grid: bool) -> RunResult {
             tension_area,
             tension_fraction,
             plate_area,
+            pile_load: (!scene.piles.is_empty()).then_some(pile_load),
+            soil_load: (!scene.piles.is_empty()).then_some(total_reaction - pile_load),
         },
         probes,
         profiles,
+        columns: columns.into_iter().collect(),
+        piles: piles_out.iter().cloned().collect(),
         grid,
         node_grid,
         plate: (scene.plate.lx, scene.plate.ly),
@@ -217,7 +261,13 @@ pub fn report_with(scene: &Scene, a: &Analysis, node_grid: bool) -> RunResult {
             [b[0], b[2]]
         },
         load_points,
-        applied: crate::result::Applied::from_scene(scene),
+        applied: {
+            let mut applied = crate::result::Applied::from_scene(scene);
+            for (mark, (_, p)) in applied.piles.iter_mut().zip(&piles_out) {
+                mark.2 = p.active;
+            }
+            applied
+        },
         units: scene.units.clone(),
         error_estimate: None,
     }

@@ -31,8 +31,12 @@ pub const SELF_WEIGHT: &str = "self-weight";
 pub struct Case {
     /// Unique, non-empty name (not [`SELF_WEIGHT`]).
     pub name: String,
-    /// Its loads (`[[case.load]]`), at least one.
+    /// Its loads (`[[case.load]]`); a case needs at least one load or column.
     pub loads: Vec<Load>,
+    /// Its shares of the columns' loads (`[[case.column]]`): a column of one name may appear in
+    /// several cases, at the same place with the same footprint; a combination adds its shares.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub columns: Vec<super::Column>,
 }
 
 /// A load combination (`[[combination]]`): a factor per case.
@@ -53,6 +57,9 @@ impl Load {
             Load::Uniform { pressure } => Load::Uniform { pressure: pressure * factor },
             Load::Patch { x, y, pressure } => Load::Patch { x, y, pressure: pressure * factor },
             Load::EdgeMoment { edge, moment } => Load::EdgeMoment { edge, moment: moment * factor },
+            Load::Line { from, to, force } => {
+                Load::Line { from, to, force: [force[0] * factor, force[1] * factor] }
+            }
         }
     }
 }
@@ -101,6 +108,17 @@ impl Scene {
         s
     }
 
+    /// Whether the contact is unilateral, so that the problem is an LCP: a tensionless
+    /// foundation, or compression-only piles under a plate without soil (the validation refuses
+    /// compression-only piles on bilateral soil).
+    pub fn is_unilateral(&self) -> bool {
+        use super::{Contact, FoundationModel};
+        match self.foundation.model {
+            FoundationModel::None => self.piles.iter().any(|p| !p.tension),
+            _ => self.foundation.contact == Contact::Tensionless,
+        }
+    }
+
     /// Whether the scene has load cases (then `run` solves its combinations).
     pub fn has_cases(&self) -> bool {
         !self.cases.is_empty()
@@ -138,6 +156,26 @@ impl Scene {
                 case.loads.iter().filter(move |_| f != 0.0).map(move |l| l.scaled(f))
             })
             .collect();
+        // the columns: each case's share times its factor, added by name (in order of first
+        // appearance)
+        s.columns = Vec::new();
+        for case in &self.cases {
+            let f = c.factor(&case.name);
+            if f == 0.0 {
+                continue;
+            }
+            for col in &case.columns {
+                let share = col.scaled(f);
+                match s.columns.iter_mut().find(|k| k.name == col.name) {
+                    Some(k) => {
+                        k.force += share.force;
+                        k.moment[0] += share.moment[0];
+                        k.moment[1] += share.moment[1];
+                    }
+                    None => s.columns.push(share),
+                }
+            }
+        }
         let f = c.factor(SELF_WEIGHT);
         s.plate.density = self.plate.density * f;
         for z in &mut s.zones {
@@ -163,6 +201,14 @@ impl Scene {
                  [[case]] tables",
             );
         }
+        if !s.columns.is_empty() {
+            return fail_key(
+                "column[0]",
+                "",
+                "with [[case]]s every column load belongs to a case: move this [[column]] into a \
+                 [[case.column]] (a column of one name may appear in several cases)",
+            );
+        }
         if !s.loads.is_empty() {
             return fail_key(
                 "load[0]",
@@ -186,17 +232,60 @@ impl Scene {
                     "\"self-weight\" is reserved: it is the plate's own weight (plate.density)",
                 );
             }
-            if c.loads.is_empty() {
-                return fail_key(format!("case[{i}].load"), "", "a case needs at least one [[case.load]]");
+            if c.loads.is_empty() && c.columns.is_empty() {
+                return fail_key(
+                    format!("case[{i}].load"),
+                    "",
+                    "a case needs at least one [[case.load]] or [[case.column]]",
+                );
             }
             let mut plain = s.clone();
             plain.cases.clear();
             plain.combinations.clear();
             plain.loads = c.loads.clone();
-            plain.validate().map_err(|e| match e.key.strip_prefix("load") {
-                Some(rest) => SceneError { key: format!("case[{i}].load{rest}"), ..e },
-                None => e,
+            plain.columns = c.columns.clone();
+            plain.validate().map_err(|e| {
+                for (what, inner) in [("load", "load"), ("column", "column")] {
+                    if let Some(rest) = e.key.strip_prefix(what) {
+                        return SceneError { key: format!("case[{i}].{inner}{rest}"), ..e };
+                    }
+                }
+                e
             })?;
+        }
+        // a column of one name stands at one place with one footprint in every case
+        let mut first: HashMap<&str, (usize, usize)> = HashMap::new();
+        for (i, c) in s.cases.iter().enumerate() {
+            for (j, col) in c.columns.iter().enumerate() {
+                match first.get(col.name.as_str()) {
+                    None => {
+                        first.insert(&col.name, (i, j));
+                    }
+                    Some(&(i0, j0)) => {
+                        let other = &s.cases[i0].columns[j0];
+                        if i0 == i {
+                            return fail_key(
+                                format!("case[{i}].column[{j}].name"),
+                                super::write::fmt_str(&col.name),
+                                format!("duplicate column name in this case, already used by case[{i}].column[{j0}]"),
+                            );
+                        }
+                        if other.at != col.at || other.size != col.size {
+                            return fail_key(
+                                format!("case[{i}].column[{j}].at"),
+                                super::write::fmt_pair(col.at),
+                                format!(
+                                    "column \"{}\" is placed differently in case[{i0}] (at {}{}): a column's \
+                                     shares in several cases must have the same `at` and `size`",
+                                    col.name,
+                                    super::write::fmt_pair(other.at),
+                                    other.size.map_or(String::new(), |b| format!(", size {}", super::write::fmt_pair(b)))
+                                ),
+                            );
+                        }
+                    }
+                }
+            }
         }
         let mut seen: HashMap<&str, usize> = HashMap::new();
         for (k, c) in s.combinations.iter().enumerate() {
@@ -235,7 +324,7 @@ impl Scene {
                 }
             }
             let plain = s.combination_scene(c);
-            if plain.loads.is_empty() && !plain.has_self_weight() {
+            if plain.loads.is_empty() && plain.columns.is_empty() && !plain.has_self_weight() {
                 return fail_key(
                     format!("combination[{k}].factors"),
                     "",
@@ -243,7 +332,11 @@ impl Scene {
                 );
             }
             plain.validate().map_err(|e| SceneError {
-                key: if e.key.starts_with("load") { format!("combination[{k}]") } else { e.key },
+                key: if e.key.starts_with("load") || e.key.starts_with("column") {
+                    format!("combination[{k}]")
+                } else {
+                    e.key
+                },
                 message: format!("in combination \"{}\": {}", c.name, e.message),
                 ..e
             })?;

@@ -110,6 +110,12 @@ const SCENES: &[(&str, &str, &str)] = &[
          tensionless Winkler, graded mesh refined at the core",
         include_str!("../../examples/scenes/raft-opening.toml"),
     ),
+    (
+        "piled-raft",
+        "piled raft 12 × 12 m on soft clay and 9 compression-only piles, four columns with a wind \
+         case and a wall; the wind combination lifts the west piles off",
+        include_str!("../../examples/scenes/piled-raft.toml"),
+    ),
 ];
 
 const LIST: &[(&str, &str)] = &{

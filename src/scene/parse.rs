@@ -6,9 +6,9 @@
 use toml::de::{DeTable, DeValue};
 
 use super::{
-    Case, Combination, Edge, FormulationChoice, Foundation, FoundationModel, FoundationZone, LcpChoice, Load,
-    Mesh, Opening, Plate, Probe, Profile, Refine, Scene, SceneError, Solver, Support, SupportKind, Symmetry,
-    Theory, Zone, DEFAULT_SHEAR_FACTOR, SCHEMA,
+    Case, Column, Combination, Design, Edge, FormulationChoice, Foundation, FoundationModel, FoundationZone,
+    LcpChoice, Load, Mesh, Opening, Pile, Plate, Probe, Profile, Refine, Scene, SceneError, Solver, Support,
+    SupportKind, Symmetry, Theory, Zone, DEFAULT_SHEAR_FACTOR, SCHEMA,
 };
 
 type Res<T> = Result<T, SceneError>;
@@ -27,6 +27,9 @@ const ROOT_KEYS: &[&str] = &[
     "zone",
     "support",
     "load",
+    "column",
+    "pile",
+    "design",
     "case",
     "combination",
     "probe",
@@ -36,7 +39,10 @@ const ROOT_KEYS: &[&str] = &[
 ];
 const PLATE_KEYS: &[&str] =
     &["theory", "lx", "ly", "outline", "thickness", "young", "poisson", "shear_factor", "density"];
-const CASE_KEYS: &[&str] = &["name", "load"];
+const CASE_KEYS: &[&str] = &["name", "load", "column"];
+const COLUMN_KEYS: &[&str] = &["name", "at", "size", "force", "moment"];
+const PILE_KEYS: &[&str] = &["name", "at", "stiffness", "tension", "capacity", "tension_capacity"];
+const DESIGN_KEYS: &[&str] = &["punching_distance"];
 const COMBINATION_KEYS: &[&str] = &["name", "factors"];
 const MESH_KEYS: &[&str] = &["nx", "ny", "size", "refine", "symmetry"];
 const REFINE_KEYS: &[&str] = &["outline", "size"];
@@ -46,7 +52,7 @@ const FOUNDATION_ZONE_KEYS: &[&str] = &["outline", "modulus"];
 const OPENING_KEYS: &[&str] = &["outline"];
 const ZONE_KEYS: &[&str] = &["outline", "thickness", "young", "poisson", "density"];
 const SUPPORT_KEYS: &[&str] = &["edge", "from", "to", "kind"];
-const LOAD_KEYS: &[&str] = &["kind", "x", "y", "force", "pressure", "edge", "moment"];
+const LOAD_KEYS: &[&str] = &["kind", "x", "y", "force", "pressure", "edge", "moment", "from", "to"];
 const PROBE_KEYS: &[&str] = &["name", "x", "y"];
 const PROFILE_KEYS: &[&str] = &["name", "from", "to", "points"];
 const SOLVER_KEYS: &[&str] = &["formulation", "lcp"];
@@ -98,6 +104,12 @@ pub(crate) fn parse(text: &str) -> Res<(Scene, Locations)> {
     let zones = each_table(&mut cx, &root, "zone", parse_zone)?;
     let supports = each_table(&mut cx, &root, "support", parse_support)?;
     let loads = each_table(&mut cx, &root, "load", parse_load)?;
+    let columns = each_table(&mut cx, &root, "column", parse_column)?;
+    let piles = each_table(&mut cx, &root, "pile", parse_pile)?;
+    let design = match table(&mut cx, &root, "design")? {
+        Some(t) => parse_design(&mut cx, &t)?,
+        None => Design::default(),
+    };
     let probes = each_table(&mut cx, &root, "probe", parse_probe)?;
     let profiles = each_table(&mut cx, &root, "profile", parse_profile)?;
     let solver = match table(&mut cx, &root, "solver")? {
@@ -136,6 +148,9 @@ pub(crate) fn parse(text: &str) -> Res<(Scene, Locations)> {
         zones,
         supports,
         loads,
+        columns,
+        piles,
+        design,
         probes,
         profiles,
         solver,
@@ -241,7 +256,8 @@ fn parse_case(cx: &mut Cx<'_>, t: &Tab<'_, '_>) -> Res<Case> {
     t.check_unknown(cx, CASE_KEYS)?;
     let name = t.require(cx, "name", "a unique, non-empty name")?.string()?.to_string();
     let loads = each_table(cx, t, "load", parse_load)?;
-    Ok(Case { name, loads })
+    let columns = each_table(cx, t, "column", parse_column)?;
+    Ok(Case { name, loads, columns })
 }
 
 fn parse_combination(cx: &mut Cx<'_>, t: &Tab<'_, '_>) -> Res<Combination> {
@@ -347,7 +363,7 @@ fn parse_support(cx: &mut Cx<'_>, t: &Tab<'_, '_>) -> Res<Support> {
 
 fn parse_load(cx: &mut Cx<'_>, t: &Tab<'_, '_>) -> Res<Load> {
     t.check_unknown(cx, LOAD_KEYS)?;
-    const KINDS: &str = "\"point\", \"uniform\", \"patch\", \"edge-moment\"";
+    const KINDS: &str = "\"point\", \"uniform\", \"patch\", \"edge-moment\", \"line\"";
     let kind_leaf = t.require(cx, "kind", &format!("one of {KINDS}"))?;
     let kind = kind_leaf
         .string()
@@ -357,6 +373,7 @@ fn parse_load(cx: &mut Cx<'_>, t: &Tab<'_, '_>) -> Res<Load> {
         "uniform" => &["kind", "pressure"],
         "patch" => &["kind", "x", "y", "pressure"],
         "edge-moment" => &["kind", "edge", "moment"],
+        "line" => &["kind", "from", "to", "force"],
         _ => return Err(kind_leaf.err(format!("unknown load kind; allowed: {KINDS}"))),
     };
     let others: Vec<&str> = LOAD_KEYS.iter().copied().filter(|k| !keys.contains(k)).collect();
@@ -375,11 +392,73 @@ fn parse_load(cx: &mut Cx<'_>, t: &Tab<'_, '_>) -> Res<Load> {
             y: t.require(cx, "y", "[y0, y1], y0 < y1")?.pair(cx, "[y0, y1]")?,
             pressure: t.num(cx, "pressure", "the pressure, ≠ 0")?,
         },
+        "line" => Load::Line {
+            from: t.require(cx, "from", "the line's start point [x, y]")?.pair(cx, "[x, y]")?,
+            to: t.require(cx, "to", "the line's end point [x, y]")?.pair(cx, "[x, y]")?,
+            force: t
+                .require(cx, "force", "force per unit length: a number, or [f0, f1] (f0 at `from`)")?
+                .num_or_pair(cx, "[f0, f1]")?,
+        },
         _ => Load::EdgeMoment {
             edge: t.req_named(cx, "edge")?,
             moment: t.num(cx, "moment", "moment per unit length, ≠ 0")?,
         },
     })
+}
+
+fn parse_column(cx: &mut Cx<'_>, t: &Tab<'_, '_>) -> Res<Column> {
+    t.check_unknown(cx, COLUMN_KEYS)?;
+    let name = t.require(cx, "name", "a unique, non-empty name")?.string()?.to_string();
+    let at = t.require(cx, "at", "the column's position [x, y]")?.pair(cx, "[x, y]")?;
+    let size = match t.get(cx, "size") {
+        Some(l) => Some(l.pair(cx, "[bx, by]")?),
+        None => None,
+    };
+    let force = match t.get(cx, "force") {
+        Some(l) => l.num()?,
+        None => 0.0,
+    };
+    let moment = match t.get(cx, "moment") {
+        Some(l) => l.pair(cx, "[mx, my]")?,
+        None => [0.0, 0.0],
+    };
+    if t.get(cx, "force").is_none() && t.get(cx, "moment").is_none() {
+        return Err(SceneError {
+            key: t.key("force"),
+            value: String::new(),
+            line: t.line,
+            message: "a column needs a `force` (onto the foundation) or a `moment = [mx, my]`".into(),
+        });
+    }
+    Ok(Column { name, at, size, force, moment })
+}
+
+fn parse_pile(cx: &mut Cx<'_>, t: &Tab<'_, '_>) -> Res<Pile> {
+    t.check_unknown(cx, PILE_KEYS)?;
+    let name = t.require(cx, "name", "a unique, non-empty name")?.string()?.to_string();
+    let at = t.require(cx, "at", "the pile head's position [x, y]")?.pair(cx, "[x, y]")?;
+    let stiffness = t.num(cx, "stiffness", "the pile's axial stiffness, force per length, > 0")?;
+    let tension = match t.get(cx, "tension") {
+        Some(l) => l.boolean()?,
+        None => false,
+    };
+    let capacity = opt_num(cx, t, "capacity")?;
+    let tension_capacity = match t.get(cx, "tension_capacity") {
+        Some(l) if !tension => {
+            return Err(l.err(
+                "a compression-only pile (tension = false, the default) carries no tension: set \
+                 tension = true or remove tension_capacity",
+            ))
+        }
+        Some(l) => Some(l.num()?),
+        None => None,
+    };
+    Ok(Pile { name, at, stiffness, tension, capacity, tension_capacity })
+}
+
+fn parse_design(cx: &mut Cx<'_>, t: &Tab<'_, '_>) -> Res<Design> {
+    t.check_unknown(cx, DESIGN_KEYS)?;
+    Ok(Design { punching_distance: opt_num(cx, t, "punching_distance")? })
 }
 
 fn parse_probe(cx: &mut Cx<'_>, t: &Tab<'_, '_>) -> Res<Probe> {

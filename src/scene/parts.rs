@@ -369,6 +369,17 @@ pub enum Load {
         /// Moment per unit length (≠ 0).
         moment: f64,
     },
+    /// `kind = "line"`: a force per unit length along the segment `from` → `to` (a wall), in
+    /// any direction, linear from `force[0]` at `from` to `force[1]` at `to` (a scalar `force`
+    /// in the file is both).
+    Line {
+        /// Start point `[x, y]`, on the plate.
+        from: [f64; 2],
+        /// End point `[x, y]`, on the plate, ≠ `from`.
+        to: [f64; 2],
+        /// Force per unit length at `from` and at `to` (not both 0).
+        force: [f64; 2],
+    },
 }
 
 impl Load {
@@ -388,6 +399,10 @@ impl Load {
     pub fn edge_moment(edge: Edge, moment: f64) -> Load {
         Load::EdgeMoment { edge, moment }
     }
+    /// A line load (a wall) of `force` per unit length from `from` to `to`.
+    pub fn line(from: [f64; 2], to: [f64; 2], force: f64) -> Load {
+        Load::Line { from, to, force: [force, force] }
+    }
     /// The scene-file spelling of this load's `kind`.
     pub fn kind_name(&self) -> &'static str {
         match self {
@@ -395,7 +410,109 @@ impl Load {
             Load::Uniform { .. } => "uniform",
             Load::Patch { .. } => "patch",
             Load::EdgeMoment { .. } => "edge-moment",
+            Load::Line { .. } => "line",
         }
+    }
+}
+
+/// A column standing on the plate (`[[column]]`, or `[[case.column]]` for its share in a load
+/// case): a force onto the foundation and two base moments, over a footprint or at a point.
+///
+/// With a footprint $b_x \times b_y$ centred at $(x_c, y_c)$ the column applies the pressure
+/// $$ q(x, y) = \frac{F}{b_x b_y} + \frac{12\,M_x\,(x - x_c)}{b_x^3 b_y}
+/// \;+\; \frac{12\,M_y\,(y - y_c)}{b_x b_y^3} $$
+/// over it (resultant F, first moments $\int q\,(x - x_c)\,dA = M_x$, $\int q\,(y - y_c)\,dA = M_y$:
+/// `moment[0]` tilts the column toward +x, as moving the force by $M_x/F$ toward +x would);
+/// without one, the force is a point load and the moments a point couple on the slopes of the
+/// plate (docs/method/columns-and-piles.md).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Column {
+    /// Unique, non-empty name (the key of the result's `columns` object; in cases, the column
+    /// whose share this is).
+    pub name: String,
+    /// Position of the column's axis `[x, y]` (the footprint's centre), on the plate.
+    pub at: [f64; 2],
+    /// Footprint `[bx, by]` (axis-aligned, centred at `at`, on the plate), or a point column.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub size: Option<[f64; 2]>,
+    /// Force onto the foundation (negative: uplift).
+    pub force: f64,
+    /// Base moments `[mx, my]`: the first moments of the column's load about its axis, toward
+    /// +x and toward +y.
+    pub moment: [f64; 2],
+}
+
+impl Column {
+    /// A point column carrying `force`, no moment.
+    pub fn point(name: &str, at: [f64; 2], force: f64) -> Column {
+        Column { name: name.to_string(), at, size: None, force, moment: [0.0, 0.0] }
+    }
+    /// This column with a footprint `[bx, by]`.
+    pub fn with_size(mut self, size: [f64; 2]) -> Column {
+        self.size = Some(size);
+        self
+    }
+    /// This column with the base moments `[mx, my]`.
+    pub fn with_moment(mut self, moment: [f64; 2]) -> Column {
+        self.moment = moment;
+        self
+    }
+    /// The footprint `[x0, x1, y0, y1]` (a point column's is its point).
+    pub fn footprint(&self) -> [f64; 4] {
+        let [bx, by] = self.size.unwrap_or([0.0, 0.0]);
+        [self.at[0] - bx / 2.0, self.at[0] + bx / 2.0, self.at[1] - by / 2.0, self.at[1] + by / 2.0]
+    }
+    /// This column with its force and moments multiplied by `factor`.
+    pub fn scaled(&self, factor: f64) -> Column {
+        Column {
+            force: self.force * factor,
+            moment: [self.moment[0] * factor, self.moment[1] * factor],
+            ..self.clone()
+        }
+    }
+}
+
+/// A pile (`[[pile]]`): an axial spring under the plate at a point, part of the foundation.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Pile {
+    /// Unique, non-empty name (the key of the result's `piles` object).
+    pub name: String,
+    /// Position of the pile head `[x, y]`, on the plate.
+    pub at: [f64; 2],
+    /// Axial stiffness, force per unit deflection, > 0.
+    pub stiffness: f64,
+    /// `true`: the pile also pulls (a bilateral spring); `false` (default): compression only,
+    /// a unilateral constraint of the same LCP as the soil.
+    pub tension: bool,
+    /// Compression capacity (> 0), reported as utilisation, not enforced.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub capacity: Option<f64>,
+    /// Tension capacity (> 0, only with `tension = true`), reported as utilisation.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tension_capacity: Option<f64>,
+}
+
+impl Pile {
+    /// A compression-only pile of `stiffness` at `at`.
+    pub fn new(name: &str, at: [f64; 2], stiffness: f64) -> Pile {
+        Pile { name: name.to_string(), at, stiffness, tension: false, capacity: None, tension_capacity: None }
+    }
+}
+
+/// Design parameters (`[design]`).
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct Design {
+    /// The distance of the punching control perimeter from a column's footprint
+    /// (`design.punching_distance`, > 0); `None`: 2 d with the effective depth d = 0.9 t of the
+    /// plate at the column (EN 1992-1-1 §6.4.2).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub punching_distance: Option<f64>,
+}
+
+impl Design {
+    /// Whether nothing is set (then `[design]` is not written).
+    pub fn is_empty(&self) -> bool {
+        self.punching_distance.is_none()
     }
 }
 

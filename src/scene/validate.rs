@@ -218,7 +218,30 @@ fn check_derived(s: &Scene, hx: f64, hy: f64, layout: &crate::model::Layout) -> 
                     &[(&k("moment"), moment, 1.0), (len_key, len, 1.0)],
                 )?
             }
+            Load::Line { from, to, force } => {
+                let len = (to[0] - from[0]).hypot(to[1] - from[1]);
+                let f = force[0].abs().max(force[1].abs());
+                derived(
+                    f * len,
+                    "the resultant of the line load",
+                    "f·(line length)",
+                    &[(&k("force"), f, 1.0), (&k("to"), len, 1.0)],
+                )?
+            }
         }
+    }
+    for (i, c) in s.columns.iter().enumerate() {
+        if c.force != 0.0 {
+            derived(c.force, "the column force", "F", &[(&format!("column[{i}].force"), c.force, 1.0)])?;
+        }
+    }
+    for (i, pile) in s.piles.iter().enumerate() {
+        derived(
+            pile.stiffness,
+            "the pile stiffness",
+            "k",
+            &[(&format!("pile[{i}].stiffness"), pile.stiffness, 1.0)],
+        )?;
     }
     Ok(())
 }
@@ -264,6 +287,40 @@ impl PlateArea {
             "on the plate: inside its outline (or on it) and not inside an opening (its edge is fine)"
                 .to_string()
         }
+    }
+    /// Whether the whole segment a → b lies on the plate: its end points and the middle of
+    /// every piece between its crossings with the outline's and the openings' edges are on it
+    /// (exact for the rectilinear polygons, whatever the segment's direction).
+    fn covers_segment(&self, a: [f64; 2], b: [f64; 2]) -> bool {
+        let mut ts = vec![0.0, 1.0];
+        let d = [b[0] - a[0], b[1] - a[1]];
+        for poly in std::iter::once(&self.outer).chain(&self.holes) {
+            for (p, q) in poly.edges() {
+                // the segment's parameter where it crosses the edge's line
+                let t = if p[0] == q[0] && d[0] != 0.0 {
+                    (p[0] - a[0]) / d[0]
+                } else if p[1] == q[1] && d[1] != 0.0 {
+                    (p[1] - a[1]) / d[1]
+                } else {
+                    continue;
+                };
+                if t > 0.0 && t < 1.0 {
+                    ts.push(t);
+                }
+            }
+        }
+        ts.sort_by(f64::total_cmp);
+        self.covers(a)
+            && self.covers(b)
+            && ts.windows(2).all(|w| {
+                let t = 0.5 * (w[0] + w[1]);
+                self.covers([a[0] + t * d[0], a[1] + t * d[1]])
+            })
+    }
+    /// The part of the rectangle `[x0, x1, y0, y1]` that is plate, and its area.
+    fn rect_on_plate(&self, r: [f64; 4]) -> (f64, f64) {
+        let on = self.outer.clipped_area(r) - self.holes.iter().map(|h| h.clipped_area(r)).sum::<f64>();
+        (on, (r[1] - r[0]) * (r[3] - r[2]))
     }
     fn point(&self, key: &str, p: [f64; 2], what: &str) -> Res {
         if self.covers(p) {
@@ -337,7 +394,25 @@ fn mirror(load: &Load, along_x: bool, c: f64) -> Load {
         Load::EdgeMoment { edge, moment } => {
             Load::EdgeMoment { edge: if along_x { edge.mirror_x() } else { edge.mirror_y() }, moment }
         }
+        Load::Line { from, to, force } => {
+            let mp = |p: [f64; 2]| if along_x { [m(p[0]), p[1]] } else { [p[0], m(p[1])] };
+            Load::Line { from: mp(from), to: mp(to), force }
+        }
     }
+}
+
+/// The mirror of a column about x = c (`along_x`) or y = c: its base moment about the mirrored
+/// axis changes sign.
+fn mirror_column(col: &super::Column, along_x: bool, c: f64) -> super::Column {
+    let mut m = col.clone();
+    if along_x {
+        m.at[0] = 2.0 * c - col.at[0];
+        m.moment[0] = -col.moment[0];
+    } else {
+        m.at[1] = 2.0 * c - col.at[1];
+        m.moment[1] = -col.moment[1];
+    }
+    m
 }
 
 fn close(a: f64, b: f64, tol: f64) -> bool {
@@ -364,6 +439,14 @@ fn same_load(a: &Load, b: &Load, tol: f64) -> bool {
         (Load::EdgeMoment { edge, moment }, Load::EdgeMoment { edge: e2, moment: m2 }) => {
             edge == e2 && rel_close(*moment, *m2)
         }
+        (Load::Line { from, to, force }, Load::Line { from: f2, to: t2, force: g2 }) => {
+            let eq = |p: [f64; 2], q: [f64; 2]| close(p[0], q[0], tol) && close(p[1], q[1], tol);
+            (eq(*from, *f2) && eq(*to, *t2) && rel_close(force[0], g2[0]) && rel_close(force[1], g2[1]))
+                || (eq(*from, *t2)
+                    && eq(*to, *f2)
+                    && rel_close(force[0], g2[1])
+                    && rel_close(force[1], g2[0]))
+        }
         _ => false,
     }
 }
@@ -380,6 +463,12 @@ fn describe(load: &Load) -> String {
         Load::EdgeMoment { edge, moment } => {
             format!("edge moment {} on edge {edge}", fmt_num(*moment))
         }
+        Load::Line { from, to, force } => format!(
+            "line load {} from {} to {}",
+            if force[0] == force[1] { fmt_num(force[0]) } else { fmt_pair(*force) },
+            fmt_pair(*from),
+            fmt_pair(*to)
+        ),
     }
 }
 
@@ -433,6 +522,54 @@ fn mirror_violation(s: &Scene, along_x: bool, c: f64, tol: f64) -> Option<String
             Some(j) => used[j] = true,
             None => {
                 return Some(format!("load[{i}] ({}) has no mirror image ({})", describe(load), describe(&m)))
+            }
+        }
+    }
+    // columns: the mirror image at the mirrored place with the same force and footprint and
+    // the mirrored moment (any name)
+    let same_column = |a: &super::Column, b: &super::Column| {
+        close(a.at[0], b.at[0], tol)
+            && close(a.at[1], b.at[1], tol)
+            && a.size == b.size
+            && rel_close(a.force, b.force)
+            && rel_close(a.moment[0], b.moment[0])
+            && rel_close(a.moment[1], b.moment[1])
+    };
+    let mut used = vec![false; s.columns.len()];
+    for (i, col) in s.columns.iter().enumerate() {
+        let m = mirror_column(col, along_x, c);
+        match (0..s.columns.len()).find(|&j| !used[j] && same_column(&s.columns[j], &m)) {
+            Some(j) => used[j] = true,
+            None => {
+                return Some(format!(
+                    "column[{i}] (\"{}\", force {}, moment {} at {}) has no mirror image",
+                    col.name,
+                    fmt_num(col.force),
+                    fmt_pair(col.moment),
+                    fmt_pair(col.at)
+                ))
+            }
+        }
+    }
+    // piles: the same pile at the mirrored place
+    let mut used = vec![false; s.piles.len()];
+    for (i, p) in s.piles.iter().enumerate() {
+        let at = if along_x { [2.0 * c - p.at[0], p.at[1]] } else { [p.at[0], 2.0 * c - p.at[1]] };
+        let twin = |q: &super::Pile| {
+            close(q.at[0], at[0], tol)
+                && close(q.at[1], at[1], tol)
+                && rel_close(q.stiffness, p.stiffness)
+                && q.tension == p.tension
+        };
+        match (0..s.piles.len()).find(|&j| !used[j] && twin(&s.piles[j])) {
+            Some(j) => used[j] = true,
+            None => {
+                return Some(format!(
+                    "pile[{i}] (\"{}\", stiffness {} at {}) has no mirror image",
+                    p.name,
+                    fmt_num(p.stiffness),
+                    fmt_pair(p.at)
+                ))
             }
         }
     }
@@ -506,6 +643,119 @@ impl Scene {
 }
 
 impl Scene {
+    /// `[[column]]`s and `[[pile]]`s: unique names, on the plate (a footprint wholly on it),
+    /// finite values, something applied; piles apart, positive stiffness and capacities.
+    fn validate_columns_and_piles(&self, bounds: &PlateArea) -> Res {
+        let s = self;
+        for (what, n) in [("column", s.columns.len()), ("pile", s.piles.len())] {
+            if n > MAX_ITEMS {
+                return fail(what, "", format!("at most {MAX_ITEMS} [[{what}]] tables are allowed"));
+            }
+        }
+        let mut names: HashMap<&str, usize> = HashMap::new();
+        for (i, c) in s.columns.iter().enumerate() {
+            let k = |f: &str| format!("column[{i}].{f}");
+            name(&k("name"), &c.name, "column")?;
+            if let Some(j) = names.insert(&c.name, i) {
+                return fail(
+                    k("name"),
+                    fmt_str(&c.name),
+                    format!("duplicate column name, already used by column[{j}]; names must be unique"),
+                );
+            }
+            bounds.point(&k("at"), c.at, "the column")?;
+            if let Some(b) = c.size {
+                if !(b[0].is_finite() && b[1].is_finite() && b[0] > 0.0 && b[1] > 0.0) {
+                    return fail(
+                        k("size"),
+                        fmt_pair(b),
+                        "the footprint [bx, by] needs two finite sizes > 0 (omit `size` for a point column)",
+                    );
+                }
+                let (on, all) = bounds.rect_on_plate(c.footprint());
+                if on.is_nan() || on < all * (1.0 - 1e-12) {
+                    return fail(
+                        k("size"),
+                        fmt_pair(b),
+                        format!(
+                            "the footprint {} × {} centred at {} reaches off the plate (outside the outline \
+                             or into an opening): it must lie wholly on the plate",
+                            fmt_num(b[0]),
+                            fmt_num(b[1]),
+                            fmt_pair(c.at)
+                        ),
+                    );
+                }
+            }
+            if !c.force.is_finite() {
+                return fail(k("force"), fmt_num(c.force), "the column force must be a finite number");
+            }
+            if !(c.moment[0].is_finite() && c.moment[1].is_finite()) {
+                return fail(k("moment"), fmt_pair(c.moment), "the base moments must be finite numbers");
+            }
+            if c.force == 0.0 && c.moment == [0.0, 0.0] {
+                return fail(
+                    k("force"),
+                    fmt_num(c.force),
+                    "the column applies nothing: give a non-zero force or moment (a moment alone, a \
+                     couple, is allowed)",
+                );
+            }
+        }
+        let mut names: HashMap<&str, usize> = HashMap::new();
+        for (i, p) in s.piles.iter().enumerate() {
+            let k = |f: &str| format!("pile[{i}].{f}");
+            name(&k("name"), &p.name, "pile")?;
+            if let Some(j) = names.insert(&p.name, i) {
+                return fail(
+                    k("name"),
+                    fmt_str(&p.name),
+                    format!("duplicate pile name, already used by pile[{j}]; names must be unique"),
+                );
+            }
+            bounds.point(&k("at"), p.at, "the pile")?;
+            if let Some(j) = s.piles[..i].iter().position(|q| {
+                (q.at[0] - p.at[0]).abs() <= bounds.tol && (q.at[1] - p.at[1]).abs() <= bounds.tol
+            }) {
+                return fail(
+                    k("at"),
+                    fmt_pair(p.at),
+                    format!("pile[{j}] stands at the same point: two piles need two positions (or give one pile their summed stiffness)"),
+                );
+            }
+            positive(&k("stiffness"), p.stiffness, "the pile's axial stiffness")?;
+            if !p.tension
+                && s.foundation.model != FoundationModel::None
+                && s.foundation.contact == crate::scene::Contact::Bilateral
+            {
+                return fail(
+                    k("tension"),
+                    "false",
+                    "a compression-only pile is a unilateral contact, but foundation.contact = \"bilateral\" \
+                     makes the soil pull too: set tension = true on the piles, or contact = \"tensionless\"",
+                );
+            }
+            if let Some(c) = p.capacity {
+                positive(&k("capacity"), c, "the pile's compression capacity")?;
+            }
+            if let Some(c) = p.tension_capacity {
+                if !p.tension {
+                    return fail(
+                        k("tension_capacity"),
+                        fmt_num(c),
+                        "a compression-only pile (tension = false, the default) carries no tension: set \
+                         tension = true or remove tension_capacity",
+                    );
+                }
+                positive(&k("tension_capacity"), c, "the pile's tension capacity")?;
+            }
+        }
+        if let Some(d) = s.design.punching_distance {
+            positive("design.punching_distance", d, "the punching control perimeter's distance")?;
+        }
+        Ok(())
+    }
+
     /// Checks a scene (also one built in code): schema 1; positive, finite sizes and moduli;
     /// 0 ≤ ν < 0.5; Mindlin shear factor in (0, 1]; 1 ≤ nx, ny ≤ 2000, even along an axis an
     /// explicit symmetry halves; a foundation that can hold the plate or supports that can
@@ -815,13 +1065,13 @@ impl Scene {
                 }
             }
         }
-        if f.model == FoundationModel::None {
+        if f.model == FoundationModel::None && s.piles.is_empty() {
             if s.supports.is_empty() {
                 return fail(
                     "foundation.model",
                     fmt_str("none"),
-                    "a free plate without foundation has no equilibrium: add a [[support]] or \
-                     a foundation",
+                    "a free plate without foundation has no equilibrium: add a [[support]], \
+                     [[pile]]s or a foundation",
                 );
             }
             let clamped = s.supports.iter().any(|x| x.kind == SupportKind::Clamped);
@@ -840,8 +1090,8 @@ impl Scene {
         }
 
         // [[load]]
-        if s.loads.is_empty() && !s.has_self_weight() {
-            return fail("load", "", "at least one [[load]] (or a plate.density) is required");
+        if s.loads.is_empty() && s.columns.is_empty() && !s.has_self_weight() {
+            return fail("load", "", "at least one [[load]] or [[column]] (or a plate.density) is required");
         }
         if s.loads.len() > MAX_ITEMS {
             return fail("load", "", format!("at most {MAX_ITEMS} [[load]] tables are allowed"));
@@ -890,6 +1140,37 @@ impl Scene {
                     }
                     nonzero(&k("pressure"), pressure, "the pressure")?;
                 }
+                Load::Line { from, to, force } => {
+                    bounds.point(&k("from"), from, "the line load's start point")?;
+                    bounds.point(&k("to"), to, "the line load's end point")?;
+                    if from == to {
+                        return fail(
+                            k("to"),
+                            fmt_pair(to),
+                            "a line load needs two distinct points: `to` equals `from` (a zero length \
+                             line carries no load; use a point load)",
+                        );
+                    }
+                    if !bounds.covers_segment(from, to) {
+                        return fail(
+                            k("to"),
+                            fmt_pair(to),
+                            format!(
+                                "the line from {} to {} leaves the plate (it crosses an opening or a notch): \
+                                 a wall stands on the plate; split it at the opening",
+                                fmt_pair(from),
+                                fmt_pair(to)
+                            ),
+                        );
+                    }
+                    if !(force[0].is_finite() && force[1].is_finite()) || force == [0.0, 0.0] {
+                        return fail(
+                            k("force"),
+                            if force[0] == force[1] { fmt_num(force[0]) } else { fmt_pair(force) },
+                            "the force per unit length must be finite and not zero at both ends",
+                        );
+                    }
+                }
                 Load::EdgeMoment { edge, moment } => {
                     nonzero(&k("moment"), moment, "the edge moment")?;
                     if s.has_outline() {
@@ -912,6 +1193,8 @@ impl Scene {
                 }
             }
         }
+
+        s.validate_columns_and_piles(bounds)?;
 
         // [[probe]]
         if s.probes.len() > MAX_ITEMS {

@@ -158,11 +158,35 @@ pub(crate) fn to_toml(s: &Scene) -> String {
         write_load(&mut o, "load", load);
     }
 
+    for col in &s.columns {
+        write_column(&mut o, "column", col);
+    }
+    for p in &s.piles {
+        w!("\n[[pile]]");
+        w!("name = {}", fmt_str(&p.name));
+        w!("at = {}", fmt_pair(p.at));
+        w!("stiffness = {}", fmt_num(p.stiffness));
+        w!("tension = {}", p.tension);
+        if let Some(c) = p.capacity {
+            w!("capacity = {}", fmt_num(c));
+        }
+        if let Some(c) = p.tension_capacity {
+            w!("tension_capacity = {}", fmt_num(c));
+        }
+    }
+    if let Some(d) = s.design.punching_distance {
+        w!("\n[design]");
+        w!("punching_distance = {}", fmt_num(d));
+    }
+
     for case in &s.cases {
         w!("\n[[case]]");
         w!("name = {}", fmt_str(&case.name));
         for load in &case.loads {
             write_load(&mut o, "case.load", load);
+        }
+        for col in &case.columns {
+            write_column(&mut o, "case.column", col);
         }
     }
 
@@ -224,5 +248,31 @@ fn write_load(o: &mut String, header: &str, load: &Load) {
             w!("edge = \"{edge}\"");
             w!("moment = {}", fmt_num(*moment));
         }
+        Load::Line { from, to, force } => {
+            w!("from = {}", fmt_pair(*from));
+            w!("to = {}", fmt_pair(*to));
+            if force[0] == force[1] {
+                w!("force = {}", fmt_num(force[0]));
+            } else {
+                w!("force = {}", fmt_pair(*force));
+            }
+        }
+    }
+}
+
+/// One `[[HEADER]]` column table.
+fn write_column(o: &mut String, header: &str, c: &crate::scene::Column) {
+    macro_rules! w {
+        ($($t:tt)*) => {{ let _ = writeln!(o, $($t)*); }};
+    }
+    w!("\n[[{header}]]");
+    w!("name = {}", fmt_str(&c.name));
+    w!("at = {}", fmt_pair(c.at));
+    if let Some(b) = c.size {
+        w!("size = {}", fmt_pair(b));
+    }
+    w!("force = {}", fmt_num(c.force));
+    if c.moment != [0.0, 0.0] {
+        w!("moment = {}", fmt_pair(c.moment));
     }
 }

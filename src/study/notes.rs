@@ -35,7 +35,9 @@ pub(super) fn describe(scene: &Scene) -> String {
             Load::Uniform { pressure } => format!("uniform {pressure}"),
             Load::Patch { x, y, pressure } => format!("patch {pressure} on {x:?} × {y:?}"),
             Load::EdgeMoment { edge, moment } => format!("edge moment {moment} on {edge}"),
+            Load::Line { from, to, force } => format!("line {force:?} from {from:?} to {to:?}"),
         })
+        .chain(scene.columns.iter().map(|c| format!("column {} {} at {:?}", c.name, c.force, c.at)))
         .collect();
     format!(
         "{} plate {} × {}, t = {}, E = {}, ν = {}; {}; {}; loads: {}",

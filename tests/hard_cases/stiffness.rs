@@ -29,7 +29,8 @@ fn winkler_relative_stiffness_sweep() {
         let (err, refs) = against_formulations(&s, &a, &[2, 3], &what);
         finish(&format!("Winkler k=Ka⁴/D={k:.0e}, P at x=0.25"), &m, &refs, err, tol);
         // k = 1e6: one node carries the load, the plate may tilt about it — the result says so
-        let warned = !tensionless::run::report(&s, &a).solve.warnings.is_empty();
+        let warned =
+            tensionless::run::report(&s, &a).solve.warnings.iter().any(|w| w.contains("rigid-body motion"));
         let restrained = tensionless::run::contact_restrains_rigid_modes(&a.model, &a.system, &a.fields.r);
         assert_eq!(warned, !restrained, "{what}: the non-uniqueness warning follows the rank test");
         assert_eq!(restrained, k < 1e6, "{what}: only the k = 1e6 contact set (one node) leaves a tilt free");

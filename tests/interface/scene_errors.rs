@@ -166,7 +166,7 @@ const CASES: &[Case] = &[
     case("unknown pressure discretization", &[("modulus = 100.0\n", "modulus = 100.0\npressure = \"quadratic\"\n")], "foundation.pressure", Line("pressure = \"quadratic\""), "\"constant-collocation\""),
     case("bad edge name", &[("edge = \"x-\"", "edge = \"left\"")], "support[0].edge", Line("edge"), "\"x-\", \"x+\", \"y-\", \"y+\""),
     case("bad support kind", &[("kind = \"simple\"", "kind = \"pinned\"")], "support[0].kind", Line("pinned"), "\"clamped\""),
-    case("unknown load kind", &[("kind = \"point\"", "kind = \"line\"")], "load[0].kind", Line("\"line\""), "\"edge-moment\""),
+    case("unknown load kind", &[("kind = \"point\"", "kind = \"circle\"")], "load[0].kind", Line("\"circle\""), "\"edge-moment\""),
     case("schema 2", &[("schema = 1", "schema = 2")], "schema", Line("schema"), "schema = 1"),
     case("formulation 4", &[("formulation = \"auto\"", "formulation = 4")], "solver.formulation", Line("formulation"), "1, 2, 3"),
     case("formulation as a quoted number", &[("formulation = \"auto\"", "formulation = \"2\"")], "solver.formulation", Line("formulation"), "without quotes"),

@@ -1,7 +1,8 @@
 //! What is applied to the plate and how it is held, drawn on a plan view ([`Plan`]): patch
 //! loads (dashed, lightly filled rectangles), point loads (red discs with a cross), supported
-//! edges (a green bar outside the edge; clamped edges hatched) and edge moments (a purple dashed
-//! line further out, labelled with the moment), with their legend entries.
+//! edges (a green bar outside the edge; clamped edges hatched), edge moments (a purple dashed
+//! line further out, labelled with the moment), walls (brown lines), columns (grey footprints,
+//! named) and piles (blue discs; hollow where lifted off), with their legend entries.
 
 use super::*;
 use crate::result::Applied;
@@ -9,6 +10,9 @@ use crate::result::Applied;
 pub(super) const SUPPORT: &str = "#2ca02c";
 pub(super) const EDGE_MOMENT: &str = "#7b3294";
 pub(super) const PATCH: &str = "#d62728";
+pub(super) const WALL: &str = "#8c564b";
+pub(super) const COLUMN: &str = "#1f1f1f";
+pub(super) const PILE: &str = "#1f77b4";
 /// The legend name of the point loads.
 pub(super) const LOAD_ENTRY: &str = "load point";
 
@@ -116,6 +120,43 @@ pub(super) fn draw_applied(
         let label = format!("M = {}{}", format_number(*m, 3), units.suffix("moment"));
         text(s, cx, cy, 10.0, anchor, &format!(r#" fill="{EDGE_MOMENT}""#), &label);
     }
+    // walls: a thick line along the load
+    for (from, to, _) in &a.lines {
+        if from.iter().chain(to).all(|v| v.is_finite()) {
+            draw_line(s, (plan.x(from[0]), plan.y(from[1])), (plan.x(to[0]), plan.y(to[1])), WALL, 4.0, "");
+        }
+    }
+    // piles: a blue disc in compression (or pulling too), a hollow ring where it has lifted off
+    for (_, [x, y], active) in &a.piles {
+        if x.is_finite() && y.is_finite() {
+            let fill = if *active { PILE } else { "white" };
+            let _ = writeln!(
+                s,
+                r#"<circle cx="{}" cy="{}" r="4.5" fill="{fill}" stroke="{PILE}" stroke-width="1.8"/>"#,
+                px(plan.x(*x)),
+                px(plan.y(*y))
+            );
+        }
+    }
+    // columns: the footprint (at least 8 px) with the column's name
+    for (name, [x, y], fp, _) in &a.columns {
+        if !(x.is_finite() && y.is_finite() && fp.iter().all(|v| v.is_finite())) {
+            continue;
+        }
+        let (x0, x1) = (plan.x(fp[0]), plan.x(fp[1]));
+        let (y0, y1) = (plan.y(fp[3]), plan.y(fp[2]));
+        let (cx, cy) = (plan.x(*x), plan.y(*y));
+        let (w, h) = ((x1 - x0).max(8.0), (y1 - y0).max(8.0));
+        let _ = writeln!(
+            s,
+            r#"<rect x="{}" y="{}" width="{}" height="{}" fill="{COLUMN}" fill-opacity="0.25" stroke="{COLUMN}" stroke-width="1.5"/>"#,
+            px(cx - w / 2.0),
+            px(cy - h / 2.0),
+            px(w),
+            px(h)
+        );
+        text(s, cx + w / 2.0 + 3.0, cy - h / 2.0 - 2.0, 9.0, "start", &format!(r#" fill="{COLUMN}""#), name);
+    }
     for ([x, y], _) in &a.points {
         if x.is_finite() && y.is_finite() {
             load_marker(s, plan.x(*x), plan.y(*y));
@@ -147,6 +188,22 @@ pub(super) fn applied_entries(a: &Applied) -> Vec<Entry> {
     }
     if !a.edge_moments.is_empty() {
         e.push(line("edge moment", EDGE_MOMENT, true));
+    }
+    if !a.lines.is_empty() {
+        e.push(line("wall (line load)", WALL, false));
+    }
+    if !a.columns.is_empty() {
+        e.push(Entry::Swatch {
+            name: "column (footprint)".into(),
+            fill: "#bcbcbc".into(),
+            stroke: COLUMN.into(),
+        });
+    }
+    if a.piles.iter().any(|p| p.2) {
+        e.push(Entry::Swatch { name: "pile".into(), fill: PILE.into(), stroke: PILE.into() });
+    }
+    if a.piles.iter().any(|p| !p.2) {
+        e.push(Entry::Swatch { name: "pile lifted off".into(), fill: "white".into(), stroke: PILE.into() });
     }
     if !a.points.is_empty() {
         e.push(Entry::Swatch { name: LOAD_ENTRY.into(), fill: "none".into(), stroke: "none".into() });

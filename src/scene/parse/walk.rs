@@ -145,6 +145,25 @@ impl<'a, 'i> Leaf<'a, 'i> {
         usize::try_from(n).map_err(|_| self.err(format!("must be {allowed}")))
     }
 
+    pub(super) fn boolean(&self) -> Res<bool> {
+        match self.v.get_ref() {
+            DeValue::Boolean(b) => Ok(*b),
+            _ => Err(self.type_err("a boolean (true or false, without quotes)")),
+        }
+    }
+
+    /// A number or an array of two numbers `[a, b]`; a number `v` is `[v, v]`.
+    pub(super) fn num_or_pair(&self, cx: &Cx<'_>, what: &str) -> Res<[f64; 2]> {
+        match self.v.get_ref() {
+            DeValue::Array(_) => self.pair(cx, what),
+            DeValue::Float(_) | DeValue::Integer(_) => {
+                let v = self.num()?;
+                Ok([v, v])
+            }
+            _ => Err(self.type_err(&format!("a number or an array of two numbers {what}"))),
+        }
+    }
+
     pub(super) fn string(&self) -> Res<&'a str> {
         match self.v.get_ref() {
             DeValue::String(s) => Ok(s.as_ref()),
