@@ -182,8 +182,20 @@ fn case(name: &'static str) -> Case {
 }
 
 fn snapshot(name: &'static str) {
-    let g = golden::generate(&case(name)).unwrap_or_else(|e| panic!("{name}: {e}"));
-    insta::assert_snapshot!(name, digest(&g));
+    let c = case(name);
+    let scene = c.scene().unwrap_or_else(|e| panic!("{name}: {e}"));
+    if !scene.has_cases() {
+        let g = golden::generate(&c).unwrap_or_else(|e| panic!("{name}: {e}"));
+        insta::assert_snapshot!(name, digest(&g));
+        return;
+    }
+    // a scene with load cases: one snapshot per combination, each solved as its own plain scene
+    for combination in scene.effective_combinations() {
+        let text: &'static str = Box::leak(scene.combination_scene(&combination).to_toml_string().into_boxed_str());
+        let plain = Case { source: Source::Toml(text), ..c };
+        let g = golden::generate(&plain).unwrap_or_else(|e| panic!("{name} {}: {e}", combination.name));
+        insta::assert_snapshot!(format!("{name}-{}", combination.name), digest(&g));
+    }
 }
 
 macro_rules! snapshots {
@@ -224,6 +236,9 @@ snapshots! {
     raft_opening => "raft-opening",
     kirchhoff_l_graded => "kirchhoff-l-graded",
     mindlin_opening => "mindlin-opening",
+    piled_raft => "piled-raft",
+    kirchhoff_cap_piles => "kirchhoff-cap-piles",
+    piled_raft_wind => "piled-raft-wind",
 }
 
 /// Every built-in scene and every golden case has a snapshot test (or is pending), so a new

@@ -4,6 +4,8 @@
 
 mod common;
 
+#[path = "verification/columns_and_piles.rs"]
+mod columns_and_piles;
 #[path = "verification/geometry_rafts.rs"]
 mod geometry_rafts;
 #[path = "verification/navier_ss_winkler.rs"]

@@ -482,7 +482,8 @@ impl Model {
         // deflection at a pile that pulls as it pushes (a bilateral spring in K: docs/method/piles.md).
         let springs: Vec<&PileSite> = self.piles.iter().filter(|p| p.tension).collect();
         let rows = self.n_fixed + springs.len();
-        let mut c = nalgebra::DMatrix::<f64>::zeros(rows.max(1), 3);
+        // (at least 3 rows, zero-padded, so that the SVD's V is the full 3 × 3 basis)
+        let mut c = nalgebra::DMatrix::<f64>::zeros(rows.max(3), 3);
         for (g, fi) in self.fixed_index.iter().enumerate() {
             if let Some(i) = fi {
                 for k in 0..3 {

@@ -20,12 +20,8 @@ fn warnings(scene: &Scene, a: &Analysis) -> Vec<String> {
         .iter()
         .enumerate()
         .filter_map(|(i, l)| match l {
-            Load::Point { x, y, force } => Some(format!(
-                "load[{i}] (point force {} at ({}, {}))",
-                crate::scene::fmt_value(*force),
-                crate::scene::fmt_value(*x),
-                crate::scene::fmt_value(*y)
-            )),
+            // (no numbers: the warning reads the same in every unit system)
+            Load::Point { .. } => Some(format!("load[{i}] (a point force)")),
             _ => None,
         })
         .chain(

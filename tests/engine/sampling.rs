@@ -23,8 +23,16 @@ fn sampled_reaction_is_zero_where_the_plate_has_lifted() {
     let mut profiles_seen = 0;
     let mut lifted_samples = 0;
     let mut compared = 0;
-    for &(name, _) in examples::list() {
+    let plain = examples::list().iter().flat_map(|&(name, _)| {
         let scene = Scene::from_toml_str(examples::get(name).unwrap()).unwrap();
+        // a scene with load cases: each combination as the plain scene it is solved as
+        if scene.has_cases() {
+            scene.effective_combinations().iter().map(|c| (name, scene.combination_scene(c))).collect()
+        } else {
+            vec![(name, scene)]
+        }
+    });
+    for (name, scene) in plain {
         let r = tensionless::run::run(&scene).expect("built-in scenes run and are certified");
         for (pname, p) in &r.profiles {
             profiles_seen += 1;

@@ -35,6 +35,12 @@ fn check_files(name: &str, files: &[(String, String)]) {
 fn every_built_in_scene_has_a_well_formed_report_and_maps() {
     for (name, _) in examples::list() {
         let scene = Scene::from_toml_str(examples::get(name).unwrap()).unwrap();
+        // a scene with load cases: its first combination as the plain scene it is solved as
+        // (the combined report is tests/interface/combinations.rs's)
+        let scene = match scene.effective_combinations().first() {
+            Some(c) => scene.combination_scene(c),
+            None => scene,
+        };
         let files = files_of(&scene);
         check_files(name, &files);
         let has = |f: &str| files.iter().any(|x| x.0 == f);
