@@ -9,6 +9,8 @@ mod common;
 mod cli;
 #[path = "interface/cli_workflow.rs"]
 mod cli_workflow;
+#[path = "interface/columns_piles_errors.rs"]
+mod columns_piles_errors;
 #[path = "interface/combinations.rs"]
 mod combinations;
 #[path = "interface/fields_csv.rs"]
