@@ -542,6 +542,12 @@ fn refuse_if_unsolvable(model: &Model, system: &System) -> Result<(), Error> {
         } else {
             format!("net uplift: the loads' vertical resultant is {:.6e}", system.total_load)
         };
+        if system.n_soil == 0 {
+            return Err(Error::IllPosed(format!(
+                "{what}, but it must push the cap onto its piles: compression-only piles cannot pull \
+                 a plate that has no supports (let piles pull: tension = true)"
+            )));
+        }
         return Err(Error::IllPosed(format!(
             "{what}, but it must push the plate onto the foundation: a tensionless foundation \
              cannot pull a plate that has no supports"

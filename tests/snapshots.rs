@@ -191,10 +191,11 @@ fn snapshot(name: &'static str) {
     }
     // a scene with load cases: one snapshot per combination, each solved as its own plain scene
     for combination in scene.effective_combinations() {
-        let text: &'static str = Box::leak(scene.combination_scene(&combination).to_toml_string().into_boxed_str());
+        let text: &'static str =
+            Box::leak(scene.combination_scene(&combination).to_toml_string().into_boxed_str());
         let plain = Case { source: Source::Toml(text), ..c };
         let g = golden::generate(&plain).unwrap_or_else(|e| panic!("{name} {}: {e}", combination.name));
-        insta::assert_snapshot!(format!("{name}-{}", combination.name), digest(&g));
+        insta::assert_snapshot!(format!("{name}.{}", combination.name), digest(&g));
     }
 }
 

@@ -20,8 +20,9 @@ use super::*;
 /// `element_material` (index into `materials`: young, poisson, thickness per zone material),
 /// `element_modulus` (the Winkler modulus under each element, 0 without Winkler soil), `free_dofs` (`[node, component]` per free DOF
 /// index), `contact_nodes` (node ids), `contact_vertices` (`[ix, iy]` vertex lattice indices),
-/// `contact_weights` (∫Hᵢ dS over the modelled part: gapᵢ = gᵢ / weightᵢ), `rigid_modes`
-/// (their number). golden/README.md, "Ordering".
+/// `contact_weights` (∫Hᵢ dS over the modelled part: gapᵢ = gᵢ / weightᵢ; a pile row's nominal
+/// area), `rigid_modes` (their number), `piles` (with piles only: row, element, ξ, η, share,
+/// stiffness, area of each). golden/README.md, "Ordering".
 pub fn ordering(a: &Analysis) -> Value {
     let m = &a.model;
     let dpn = m.dofs_per_node;
@@ -40,7 +41,7 @@ pub fn ordering(a: &Analysis) -> Value {
             }
         }
     }
-    json!({
+    let mut block = json!({
         "theory": if m.element.name() == "kirchhoff-bfs" { "kirchhoff" } else { "mindlin" },
         "element": m.element.name(),
         "symmetry": m.mirror.name(),
@@ -62,7 +63,34 @@ pub fn ordering(a: &Analysis) -> Value {
         "contact_vertices": vertices,
         "contact_weights": a.system.weights,
         "rigid_modes": m.rigid_modes.len(),
-    })
+    });
+    // the piles of the modelled part (only when there are any): which contact unknown each
+    // compression-only pile is (rows `contact_nodes.len()..`, after the soil's), where its head
+    // couples (element, ξ, η), its share of the pile, the stiffness in the part and the nominal
+    // area a_p (its row's weight: A = a_p N_w, T = a_p²/k_part); a pile that pulls too has no row
+    // (a spring k_part N_wᵀ N_w in K)
+    if !a.system.piles.is_empty() {
+        block["piles"] = a
+            .system
+            .piles
+            .iter()
+            .map(|p| {
+                let site = &m.piles[p.site];
+                json!({
+                    "pile": site.pile,
+                    "row": p.row,
+                    "element": site.element,
+                    "xi": site.xi,
+                    "eta": site.eta,
+                    "share": site.share,
+                    "stiffness": p.k,
+                    "area": p.area,
+                })
+            })
+            .collect::<Vec<_>>()
+            .into();
+    }
+    block
 }
 
 /// The `discrete` block of a golden result file: `u` (every DOF of the modelled part, global

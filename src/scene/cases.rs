@@ -245,10 +245,13 @@ impl Scene {
             plain.loads = c.loads.clone();
             plain.columns = c.columns.clone();
             plain.validate().map_err(|e| {
-                for (what, inner) in [("load", "load"), ("column", "column")] {
-                    if let Some(rest) = e.key.strip_prefix(what) {
-                        return SceneError { key: format!("case[{i}].{inner}{rest}"), ..e };
-                    }
+                // the case's own tables: keys and the indices its message names
+                let inner = |s: &str| {
+                    s.replace("load[", &format!("case[{i}].load["))
+                        .replace("column[", &format!("case[{i}].column["))
+                };
+                if e.key.starts_with("load") || e.key.starts_with("column") {
+                    return SceneError { key: inner(&e.key), message: inner(&e.message), ..e };
                 }
                 e
             })?;
@@ -263,17 +266,20 @@ impl Scene {
                     }
                     Some(&(i0, j0)) => {
                         let other = &s.cases[i0].columns[j0];
-                        if i0 == i {
-                            return fail_key(
-                                format!("case[{i}].column[{j}].name"),
-                                super::write::fmt_str(&col.name),
-                                format!("duplicate column name in this case, already used by case[{i}].column[{j0}]"),
-                            );
-                        }
+                        // (a duplicate inside one case was refused by its own validation)
                         if other.at != col.at || other.size != col.size {
+                            // the key that differs: `at`, else `size` (absent in one of them: its
+                            // column's table)
+                            let (key, value) = if other.at != col.at {
+                                (format!("case[{i}].column[{j}].at"), super::write::fmt_pair(col.at))
+                            } else if let Some(b) = col.size {
+                                (format!("case[{i}].column[{j}].size"), super::write::fmt_pair(b))
+                            } else {
+                                (format!("case[{i}].column[{j}]"), String::new())
+                            };
                             return fail_key(
-                                format!("case[{i}].column[{j}].at"),
-                                super::write::fmt_pair(col.at),
+                                key,
+                                value,
                                 format!(
                                     "column \"{}\" is placed differently in case[{i0}] (at {}{}): a column's \
                                      shares in several cases must have the same `at` and `size`",

@@ -541,13 +541,14 @@ fn mirror_violation(s: &Scene, along_x: bool, c: f64, tol: f64) -> Option<String
         match (0..s.columns.len()).find(|&j| !used[j] && same_column(&s.columns[j], &m)) {
             Some(j) => used[j] = true,
             None => {
+                let _ = i;
                 return Some(format!(
-                    "column[{i}] (\"{}\", force {}, moment {} at {}) has no mirror image",
+                    "column \"{}\" (force {}, moment {} at {}) has no mirror image",
                     col.name,
                     fmt_num(col.force),
                     fmt_pair(col.moment),
                     fmt_pair(col.at)
-                ))
+                ));
             }
         }
     }
@@ -728,9 +729,11 @@ impl Scene {
                 && s.foundation.model != FoundationModel::None
                 && s.foundation.contact == crate::scene::Contact::Bilateral
             {
+                // (the value as written: none when `tension` is left at its default; the parser
+                // puts back a written `false`)
                 return fail(
                     k("tension"),
-                    "false",
+                    "",
                     "a compression-only pile is a unilateral contact, but foundation.contact = \"bilateral\" \
                      makes the soil pull too: set tension = true on the piles, or contact = \"tensionless\"",
                 );

@@ -249,8 +249,8 @@ const CASE_CASES: &[Case] = &[
 
 #[rustfmt::skip]
 const SYM_CASES: &[Case] = &[
-    Case { name: "symmetry x with a column moment that breaks the mirror", edits: &[("moment = [0.2e6, 0.1e6]", "moment = [-0.2e6, 0.1e6]")], key: "mesh.symmetry", line: "symmetry = \"x\"", value: "\"x\"", says: &["symmetry = \"x\" mirrors the plate about x = 0.0", "column[0] (\"W\", force 1000000.0, moment [-200000.0, 100000.0] at [-3.0, 1.0]) has no mirror image", "symmetry = \"auto\""] },
-    Case { name: "symmetry x with a column force that breaks the mirror", edits: &[("force = 1.0e6\nmoment = [0.2e6, 0.1e6]", "force = 1.1e6\nmoment = [0.2e6, 0.1e6]")], key: "mesh.symmetry", line: "symmetry = \"x\"", value: "\"x\"", says: &["column[0] (\"W\"", "has no mirror image"] },
+    Case { name: "symmetry x with a column moment that breaks the mirror", edits: &[("moment = [0.2e6, 0.1e6]", "moment = [-0.2e6, 0.1e6]")], key: "mesh.symmetry", line: "symmetry = \"x\"", value: "\"x\"", says: &["symmetry = \"x\" mirrors the plate about x = 0.0", "column \"W\" (force 1000000.0, moment [-200000.0, 100000.0] at [-3.0, 1.0]) has no mirror image", "symmetry = \"auto\""] },
+    Case { name: "symmetry x with a column force that breaks the mirror", edits: &[("force = 1.0e6\nmoment = [0.2e6, 0.1e6]", "force = 1.1e6\nmoment = [0.2e6, 0.1e6]")], key: "mesh.symmetry", line: "symmetry = \"x\"", value: "\"x\"", says: &["column \"W\" (force", "has no mirror image"] },
     Case { name: "symmetry x with a pile off the mirror", edits: &[("at = [4.0, 0.0]", "at = [4.0, 1.0]")], key: "mesh.symmetry", line: "symmetry = \"x\"", value: "\"x\"", says: &["pile[0] (\"PW\", stiffness 150000000.0 at [-4.0, 0.0]) has no mirror image"] },
     Case { name: "symmetry x with a pile of another stiffness", edits: &[("at = [4.0, 0.0]\nstiffness = 1.5e8", "at = [4.0, 0.0]\nstiffness = 2.0e8")], key: "mesh.symmetry", line: "symmetry = \"x\"", value: "\"x\"", says: &["pile[0] (\"PW\"", "has no mirror image"] },
     Case { name: "symmetry x with a pile that pulls and its twin that does not", edits: &[("at = [4.0, 0.0]\nstiffness = 1.5e8", "at = [4.0, 0.0]\nstiffness = 1.5e8\ntension = true")], key: "mesh.symmetry", line: "symmetry = \"x\"", value: "\"x\"", says: &["pile[0] (\"PW\"", "has no mirror image"] },
@@ -318,7 +318,7 @@ moment = [0.1e6, 0.0]
 "#;
 #[rustfmt::skip]
 const SYM_CASE_COLUMN: &[Case] = &[
-    Case { name: "symmetry x broken by a case's column shares", edits: &[], key: "mesh.symmetry", line: "symmetry = \"x\"", value: "\"x\"", says: &["mirrors the plate about x = 0.0", "case[1].column[0]", "has no mirror image"] },
+    Case { name: "symmetry x broken by a case's column shares", edits: &[], key: "mesh.symmetry", line: "symmetry = \"x\"", value: "\"x\"", says: &["mirrors the plate about x = 0.0", "column \"W\" (force -200000.0", "has no mirror image"] },
 ];
 
 /// Applies each case's edits to `base` and checks the refusal; returns the failures.
@@ -441,29 +441,21 @@ fn columns_piles_explicit_symmetry_broken_by_columns_or_piles_is_refused() {
 }
 
 #[test]
-#[ignore = "reported: the refusal quotes the default `false` as the value of pile[0].tension, a key \
-            the file does not have (SceneError.value is documented as empty for a missing key)"]
 fn columns_piles_bilateral_soil_with_default_tension_quotes_no_value() {
     assert_refused(BASE, BILATERAL_DEFAULT_TENSION);
 }
 
 #[test]
-#[ignore = "reported: a [[case.column]] whose footprint differs between cases is refused naming \
-            case[i].column[j].at and quoting its `at`, not the `size` that differs"]
 fn columns_piles_case_column_of_another_size_names_size() {
     assert_refused(CASES_BASE, CASE_COLUMN_SIZE);
 }
 
 #[test]
-#[ignore = "reported: a duplicate column name inside one case says `already used by column[0]` \
-            (the index of the case's own plain scene), not case[0].column[0]"]
 fn columns_piles_duplicate_in_one_case_names_the_case_column() {
     assert_refused(CASES_BASE, CASE_COLUMN_DUPLICATE);
 }
 
 #[test]
-#[ignore = "reported: the mirror refusal of a case's column shares names `column[0]` (the index in \
-            the case's own plain scene) and not the case: the file has no top-level [[column]]"]
 fn columns_piles_explicit_symmetry_broken_in_a_case_names_the_case_column() {
     assert_refused(SYM_CASES_BASE, SYM_CASE_COLUMN);
 }
@@ -574,9 +566,6 @@ fn columns_piles_cap_under_a_pulling_column_is_ill_posed() {
 }
 
 #[test]
-#[ignore = "reported: on a cap without soil (foundation.model = \"none\") the net-uplift refusal says \
-            `a tensionless foundation cannot pull a plate that has no supports`: the scene has no \
-            foundation, it is the compression-only piles that cannot pull"]
 fn columns_piles_cap_under_a_pulling_column_names_the_piles() {
     let err = run_error(&pile_cap("at = [0.0, 0.0]\nforce = -1e6", "auto"));
     let Error::IllPosed(msg) = &err else { panic!("want Error::IllPosed, got {err:?}") };

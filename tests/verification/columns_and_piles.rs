@@ -88,7 +88,12 @@ fn rigid_cap(piles: &[([f64; 2], f64, bool)], p: f64, sx: f64, sy: f64) -> (Vec<
         let w: Vec<f64> = piles.iter().map(|(at, _, _)| abc[0] + abc[1] * at[0] + abc[2] * at[1]).collect();
         let next: Vec<bool> = piles.iter().zip(&w).map(|((_, _, tension), w)| *tension || *w > 0.0).collect();
         if next == active {
-            let forces = piles.iter().zip(&w).zip(&active).map(|(((_, k, _), w), a)| if *a { k * w } else { 0.0 }).collect();
+            let forces = piles
+                .iter()
+                .zip(&w)
+                .zip(&active)
+                .map(|(((_, k, _), w), a)| if *a { k * w } else { 0.0 })
+                .collect();
             return (forces, active);
         }
         active = next;
@@ -124,22 +129,52 @@ fn rigid_cap_on_compression_piles_follows_the_closed_form() {
         let (f0, df) = (wall.1[0], wall.1[1] - wall.1[0]);
         len * (f0 * p0 + 0.5 * (f0 * dp + df * p0) + df * dp / 3.0)
     };
-    for (theory, moment) in [("kirchhoff", [2e5, -1e5]), ("mindlin", [2e5, -1e5]), ("kirchhoff", [1.1e6, 1.0e6]), ("mindlin", [1.1e6, 1.0e6])] {
+    for (theory, moment) in [
+        ("kirchhoff", [2e5, -1e5]),
+        ("mindlin", [2e5, -1e5]),
+        ("kirchhoff", [1.1e6, 1.0e6]),
+        ("mindlin", [1.1e6, 1.0e6]),
+    ] {
         let (f, at) = (1e6, [0.2, -0.1]);
         let loads = format!(
             "[[column]]\nname = \"C\"\nat = [{}, {}]\nforce = {f:e}\nmoment = [{:e}, {:e}]\n\
              [[load]]\nkind = \"line\"\nfrom = [{}, {}]\nto = [{}, {}]\nforce = [{:e}, {:e}]\n",
-            at[0], at[1], moment[0], moment[1], wall.0 .0[0], wall.0 .0[1], wall.0 .1[0], wall.0 .1[1], wall.1[0], wall.1[1]
+            at[0],
+            at[1],
+            moment[0],
+            moment[1],
+            wall.0 .0[0],
+            wall.0 .0[1],
+            wall.0 .1[0],
+            wall.0 .1[1],
+            wall.1[0],
+            wall.1[1]
         );
         let s = scene(&cap(theory, 3e16, 8, &SIX, &loads));
         let r = run(&s).expect("the cap is certified");
-        let (expect, active) =
-            rigid_cap(&SIX, f + wall_loads(0), f * at[0] + moment[0] + wall_loads(1), f * at[1] + moment[1] + wall_loads(2));
+        let (expect, active) = rigid_cap(
+            &SIX,
+            f + wall_loads(0),
+            f * at[0] + moment[0] + wall_loads(1),
+            f * at[1] + moment[1] + wall_loads(2),
+        );
         let got = forces(&r);
         let scale = expect.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let dev = got.iter().zip(&expect).fold(0.0f64, |m, (g, e)| m.max((g - e).abs())) / scale;
+        eprintln!(
+            "rigid cap {theory} {moment:?}: max |N − N_rigid| / max N = {dev:.1e}, lifted {:?}",
+            active.iter().map(|a| !a).collect::<Vec<_>>()
+        );
         for (i, (g, e)) in got.iter().zip(&expect).enumerate() {
-            assert!((g - e).abs() <= 1e-6 * scale, "{theory} {moment:?} pile {i}: {g} vs the rigid cap's {e}");
-            assert_eq!(r.piles[&format!("P{i}")].active, active[i], "{theory} {moment:?} pile {i}: active set");
+            assert!(
+                (g - e).abs() <= 1e-6 * scale,
+                "{theory} {moment:?} pile {i}: {g} vs the rigid cap's {e}"
+            );
+            assert_eq!(
+                r.piles[&format!("P{i}")].active,
+                active[i],
+                "{theory} {moment:?} pile {i}: active set"
+            );
         }
         let lifted = active.iter().filter(|a| !**a).count();
         assert_eq!(lifted > 0, moment[0] > 1e6, "{theory} {moment:?}: the large moment lifts piles off");
@@ -161,10 +196,16 @@ fn piles_that_pull_follow_the_rigid_cap_without_dropping_out() {
     // have no such limit (the test above runs at E = 3e16).
     let three = [([-1.5, -1.5], 2e8, true), ([1.5, -1.0], 1e8, true), ([0.0, 1.5], 1.5e8, true)];
     let (f, m) = (1e6, [-1.5e6, 0.0]);
-    let loads = format!("[[column]]\nname = \"C\"\nat = [0.0, 0.0]\nforce = {f:e}\nmoment = [{:e}, {:e}]\n", m[0], m[1]);
+    let loads = format!(
+        "[[column]]\nname = \"C\"\nat = [0.0, 0.0]\nforce = {f:e}\nmoment = [{:e}, {:e}]\n",
+        m[0], m[1]
+    );
     match analyse(&scene(&cap("mindlin", 3e16, 8, &three, &loads))) {
         Err(tensionless::Error::Certificate(_)) => {}
-        other => panic!("a stiff cap on pulling piles alone: the typed certificate error, got {:?}", other.map(|_| ())),
+        other => panic!(
+            "a stiff cap on pulling piles alone: the typed certificate error, got {:?}",
+            other.map(|_| ())
+        ),
     }
     let s = scene(&cap("mindlin", 3e13, 8, &three, &loads));
     let a = analyse(&s).expect("certified");
@@ -180,7 +221,10 @@ fn piles_that_pull_follow_the_rigid_cap_without_dropping_out() {
     // compression-only pile restrains (the moment toward +x presses it)
     let mixed = [([-1.5, -1.5], 2e8, true), ([1.5, 1.5], 1e8, true), ([1.5, -1.5], 1.5e8, false)];
     let m = [1.5e6, 0.0];
-    let loads = format!("[[column]]\nname = \"C\"\nat = [0.0, 0.0]\nforce = {f:e}\nmoment = [{:e}, {:e}]\n", m[0], m[1]);
+    let loads = format!(
+        "[[column]]\nname = \"C\"\nat = [0.0, 0.0]\nforce = {f:e}\nmoment = [{:e}, {:e}]\n",
+        m[0], m[1]
+    );
     // (E = 3e12: with one rigid mode split off, the two the springs restrain keep the condition
     // D/(k h²) of the springs in K; the cap's flexibility is then ~1e-4 of the rigid distribution)
     let s = scene(&cap("kirchhoff", 3e12, 8, &mixed, &loads));
@@ -233,11 +277,20 @@ fn a_base_moment_is_the_force_moved_by_m_over_f() {
     let f = 1e6;
     // resultant and first moments of the assembled loads, exactly those of the force moved by
     // e = M_x/F (the work of R along the rigid motions 1, x, y; round-off)
-    for (theory, size) in [("kirchhoff", ""), ("mindlin", ""), ("kirchhoff", "size = [0.3, 0.2]\n"), ("mindlin", "size = [0.3, 0.2]\n")] {
+    for (theory, size) in [
+        ("kirchhoff", ""),
+        ("mindlin", ""),
+        ("kirchhoff", "size = [0.3, 0.2]\n"),
+        ("mindlin", "size = [0.3, 0.2]\n"),
+    ] {
         let (e, ey) = (0.05, -0.03);
         let s = soil_plate(
             theory,
-            &format!("[[column]]\nname = \"C\"\nat = [0.07, 0.03]\n{size}force = {f:e}\nmoment = [{:e}, {:e}]\n", f * e, f * ey),
+            &format!(
+                "[[column]]\nname = \"C\"\nat = [0.07, 0.03]\n{size}force = {f:e}\nmoment = [{:e}, {:e}]\n",
+                f * e,
+                f * ey
+            ),
         );
         let model = Model::new(&s);
         let r = System::assemble(&model, &s).R;
@@ -248,7 +301,9 @@ fn a_base_moment_is_the_force_moved_by_m_over_f() {
             assert!((work - exact).abs() <= 1e-12 * f, "{theory} {size}: moment {k}: {work} vs {exact}");
         }
     }
-    for (theory, size) in [("kirchhoff", None), ("mindlin", None), ("kirchhoff", Some(0.3)), ("mindlin", Some(0.3))] {
+    for (theory, size) in
+        [("kirchhoff", None), ("mindlin", None), ("kirchhoff", Some(0.3)), ("mindlin", Some(0.3))]
+    {
         let diffs: Vec<f64> = [0.02, 0.01]
             .iter()
             .map(|&e| {
@@ -265,6 +320,10 @@ fn a_base_moment_is_the_force_moved_by_m_over_f() {
             })
             .collect();
         let ratio = diffs[0] / diffs[1];
+        eprintln!(
+            "moment vs moved force {theory} {size:?}: {:.2e}, {:.2e}, ratio {ratio:.3}",
+            diffs[0], diffs[1]
+        );
         assert!(diffs[0] < 1e-2, "{theory} {size:?}: the fields differ by {:.2e}", diffs[0]);
         if size.is_some() {
             // a footprint: the linear pressure and the moved uniform one have the same resultant
@@ -276,9 +335,15 @@ fn a_base_moment_is_the_force_moved_by_m_over_f() {
             // the Mindlin couple works on the rotation θ, the moved force on w_,x: they differ by
             // the shear strain θ − ∇w at the point, an O(e) term (ratio 2) that vanishes in the
             // Kirchhoff limit; small here (t/L = 0.1)
-            assert!((ratio - 2.0).abs() <= 0.2, "{theory}: O(e) shear remainder, ratio {ratio:.3} ({diffs:?})");
+            assert!(
+                (ratio - 2.0).abs() <= 0.2,
+                "{theory}: O(e) shear remainder, ratio {ratio:.3} ({diffs:?})"
+            );
         } else {
-            assert!((ratio - 4.0).abs() <= 0.4, "{theory} {size:?}: O(e²) remainder, ratio {ratio:.3} ({diffs:?})");
+            assert!(
+                (ratio - 4.0).abs() <= 0.4,
+                "{theory} {size:?}: O(e²) remainder, ratio {ratio:.3} ({diffs:?})"
+            );
         }
     }
 }
@@ -292,7 +357,10 @@ fn a_line_load_is_the_limit_of_point_loads_along_it() {
     for theory in ["kirchhoff", "mindlin"] {
         let line = soil_plate(
             theory,
-            &format!("[[load]]\nkind = \"line\"\nfrom = [{}, {}]\nto = [{}, {}]\nforce = [{:e}, {:e}]\n", a[0], a[1], b[0], b[1], f[0], f[1]),
+            &format!(
+                "[[load]]\nkind = \"line\"\nfrom = [{}, {}]\nto = [{}, {}]\nforce = [{:e}, {:e}]\n",
+                a[0], a[1], b[0], b[1], f[0], f[1]
+            ),
         );
         let model = Model::new(&line);
         let r_line = System::assemble(&model, &line).R;
@@ -323,6 +391,7 @@ fn a_line_load_is_the_limit_of_point_loads_along_it() {
         };
         let (d1, d2) = (diff(64), diff(128));
         let ratio = d1 / d2;
+        eprintln!("line vs point loads {theory}: N = 64 {d1:.2e}, N = 128 {d2:.2e}, ratio {ratio:.2}");
         // at least second order (the Q8 sums converge faster still in this range: ratio ≈ 7)
         assert!(ratio >= 3.0, "{theory}: O(1/N²), ratio {ratio:.3} ({d1:.2e}, {d2:.2e})");
     }
@@ -372,15 +441,24 @@ fn a_stiff_pile_holds_its_head_and_a_soft_one_is_no_pile() {
     };
     let (f1, f2, f3) = (f(1e11), f(1e13), f(1e15));
     let ratio = (f1 - f3) / (f2 - f3);
+    eprintln!("stiff pile: F(1e11) {f1:.6e}, F(1e13) {f2:.6e}, F(1e15) {f3:.6e}, ratio {ratio:.1}");
     assert!(f3 > 0.0 && f3 < 1e6, "the stiff pile carries part of the column: {f3}");
-    assert!((50.0..=200.0).contains(&ratio), "the force converges as 1/k: ratio {ratio:.1} ({f1}, {f2}, {f3})");
+    assert!(
+        (50.0..=200.0).contains(&ratio),
+        "the force converges as 1/k: ratio {ratio:.1} ({f1}, {f2}, {f3})"
+    );
     // a vanishing pile: the raft without it
     let without = run(&raft_with_pile(None, false)).unwrap();
     for tension in [false, true] {
         let soft = run(&raft_with_pile(Some(1e-6), tension)).unwrap();
         let scale = without.grid.w.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         let d = soft.grid.w.iter().zip(&without.grid.w).fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
-        assert!(d <= 1e-9 * scale, "tension {tension}: a pile of 1e-6 N/m moves the raft by {:.2e}", d / scale);
+        eprintln!("pile of 1e-6 N/m (tension {tension}): max |Δw| / max |w| = {:.1e}", d / scale);
+        assert!(
+            d <= 1e-9 * scale,
+            "tension {tension}: a pile of 1e-6 N/m moves the raft by {:.2e}",
+            d / scale
+        );
     }
 }
 
@@ -422,9 +500,7 @@ symmetry = "{symmetry}"
         }
     }
     for (x, y) in [(-1.5, -1.5), (1.5, -1.5), (-1.5, 1.5), (1.5, 1.5)] {
-        s += &format!(
-            "[[column]]\nname = \"C{x}{y}\"\nat = [{x}, {y}]\nsize = [0.5, 0.5]\nforce = 8e5\n"
-        );
+        s += &format!("[[column]]\nname = \"C{x}{y}\"\nat = [{x}, {y}]\nsize = [0.5, 0.5]\nforce = 8e5\n");
     }
     s += "[[load]]\nkind = \"line\"\nfrom = [-2.5, 0.0]\nto = [2.5, 0.0]\nforce = 4e4\n";
     scene(&(s + loads))
@@ -487,12 +563,18 @@ fn piles_in_other_units_give_the_same_answer_scaled() {
     let (a, b) = (run(&s).unwrap(), run(&rescale(&s, u)).unwrap());
     for (name, p) in &a.piles {
         let q = &b.piles[name];
-        assert!((q.force - p.force * u.force).abs() <= 1e-9 * p.force.abs().max(1.0) * u.force, "{name} force");
+        assert!(
+            (q.force - p.force * u.force).abs() <= 1e-9 * p.force.abs().max(1.0) * u.force,
+            "{name} force"
+        );
         assert!((q.w - p.w * u.length).abs() <= 1e-9 * p.w.abs() * u.length + 1e-15, "{name} w");
     }
     for (name, c) in &a.columns {
         let q = &b.columns[name];
-        assert!((q.punching_load - c.punching_load * u.force).abs() <= 1e-9 * 8e5 * u.force, "{name} punching");
+        assert!(
+            (q.punching_load - c.punching_load * u.force).abs() <= 1e-9 * 8e5 * u.force,
+            "{name} punching"
+        );
     }
 }
 
@@ -512,7 +594,11 @@ fn the_global_balance_holds_with_piles() {
         let a = analyse(&plain).unwrap();
         let b = tensionless::fuzz::balance::check(&plain, &a);
         assert!(b.force <= 1e-9, "{}: {b:?}", c.name);
-        assert!(b.moment_x.map_or(true, |m| m <= 1e-9) && b.moment_y.map_or(true, |m| m <= 1e-9), "{}: {b:?}", c.name);
+        assert!(
+            b.moment_x.map_or(true, |m| m <= 1e-9) && b.moment_y.map_or(true, |m| m <= 1e-9),
+            "{}: {b:?}",
+            c.name
+        );
     }
 }
 
@@ -551,6 +637,11 @@ force = {f:e}
     let expect = f * (1.0 - area / 64.0);
     assert!((c.punching.distance - a).abs() <= 1e-15, "the default distance 2 d, d = 0.9 t");
     assert!((c.punching.area - area).abs() <= 1e-12 * area, "the control region's area");
+    eprintln!(
+        "punching: {:.6e} vs F (1 − A_crit/A) = {expect:.6e} ({:.1e} of F)",
+        c.punching_load,
+        (c.punching_load - expect).abs() / f
+    );
     assert!((c.punching_load - expect).abs() <= 1e-5 * f, "{} vs {expect}", c.punching_load);
     assert!((c.mean_pressure - f / 64.0).abs() <= 1e-5 * f / 64.0, "uniform pressure under the footprint");
     // the same with design.punching_distance
@@ -594,23 +685,35 @@ y = 0.0
     let footprint: Vec<f64> = sizes
         .iter()
         .map(|&h| {
-            let r = run(&plate(h, &format!("[[column]]\nname = \"C\"\nat = [0.0, 0.0]\nsize = [0.4, 0.4]\nforce = {f:e}\n"))).unwrap();
+            let r = run(&plate(
+                h,
+                &format!("[[column]]\nname = \"C\"\nat = [0.0, 0.0]\nsize = [0.4, 0.4]\nforce = {f:e}\n"),
+            ))
+            .unwrap();
             r.columns["C"].footprint_moments.expect("a footprint")[0]
         })
         .collect();
     let point: Vec<f64> = sizes
         .iter()
         .map(|&h| {
-            let r = run(&plate(h, &format!("[[column]]\nname = \"C\"\nat = [0.0, 0.0]\nforce = {f:e}\n"))).unwrap();
-            assert!(r.solve.warnings.iter().any(|w| w.contains("column \"C\"")), "the point column is warned of");
+            let r = run(&plate(h, &format!("[[column]]\nname = \"C\"\nat = [0.0, 0.0]\nforce = {f:e}\n")))
+                .unwrap();
+            assert!(
+                r.solve.warnings.iter().any(|w| w.contains("column \"C\"")),
+                "the point column is warned of"
+            );
             assert!(r.columns["C"].footprint_moments.is_none());
             r.probes["axis"].mx
         })
         .collect();
+    eprintln!("footprint mx at h = {sizes:?}: {footprint:?}; point-force mx: {point:?}");
     let (d1, d2) = ((footprint[1] - footprint[0]).abs(), (footprint[2] - footprint[1]).abs());
     assert!(d2 * 2.0 <= d1, "footprint moments converge: {footprint:?}");
     let step = (1.0 + 0.2) * f * std::f64::consts::LN_2 / (4.0 * std::f64::consts::PI);
     for w in point.windows(2) {
-        assert!(w[1] - w[0] >= 0.5 * step, "the point moment keeps growing by ~{step:.3e} per halving: {point:?}");
+        assert!(
+            w[1] - w[0] >= 0.5 * step,
+            "the point moment keeps growing by ~{step:.3e} per halving: {point:?}"
+        );
     }
 }
