@@ -99,7 +99,9 @@ impl Units {
 }
 
 /// The scene in other units: every length × λ_L, every force × λ_F; E (and pressures) ×
-/// λ_F/λ_L², the Winkler modulus × λ_F/λ_L³, edge moments (force·length/length) × λ_F.
+/// λ_F/λ_L², the Winkler modulus and the densities (ρ g with g kept) × λ_F/λ_L³, edge moments
+/// (force·length/length) and line loads' forces per length × λ_F (/λ_L), a column's moments ×
+/// λ_F λ_L, a pile's stiffness × λ_F/λ_L.
 /// The answer must follow exactly: w × λ_L, r × λ_F/λ_L².
 pub fn rescale(s: &Scene, u: Units) -> Scene {
     let (l, f) = (u.length, u.force);
@@ -109,6 +111,8 @@ pub fn rescale(s: &Scene, u: Units) -> Scene {
     t.plate.ly *= l;
     t.plate.thickness *= l;
     t.plate.young *= p;
+    // the self-weight ρ g t is a pressure: ρ g (gravity kept) scales as force / length³
+    t.plate.density *= p / l;
     t.foundation.modulus *= p / l;
     t.foundation.young *= p;
     for load in &mut t.loads {
@@ -160,6 +164,7 @@ pub fn rescale(s: &Scene, u: Units) -> Scene {
         pts(&mut z.outline);
         z.thickness = z.thickness.map(|v| v * l);
         z.young = z.young.map(|v| v * p);
+        z.density = z.density.map(|v| v * p / l);
     }
     for z in &mut t.foundation.zones {
         pts(&mut z.outline);

@@ -96,7 +96,7 @@ pub(super) fn result_rule(p: &[Seg], u: &(usize, Vec<String>)) -> Rule {
         "summary" => match key_at(p, 1) {
             "max_deflection" | "min_deflection" => rel("deflection"),
             "max_reaction" | "min_reaction" => rel("reaction"),
-            "total_load" | "total_reaction" | "support_reaction" => rel("force"),
+            "total_load" | "total_reaction" | "support_reaction" | "pile_load" | "soil_load" => rel("force"),
             "contact_area" | "tension_area" | "plate_area" => rel("area"),
             "contact_fraction" | "tension_fraction" => rel("fraction"),
             "contact_boundary" => rel("coordinate"),
@@ -110,6 +110,31 @@ pub(super) fn result_rule(p: &[Seg], u: &(usize, Vec<String>)) -> Rule {
                 Rule::Relative { tol: tol::RESULT_SHEAR, class: "shear".into(), family: "shear".into() }
             }
             "x" | "y" => rel("coordinate"),
+            _ => Rule::Exact,
+        },
+        // columns.NAME.KEY and piles.NAME.KEY (docs/scenes.md, "Columns, walls and piles")
+        "columns" => match key_at(p, 2) {
+            "at" | "size" => rel("coordinate"),
+            "force" | "punching_load" => rel("force"),
+            "moment" => rel("column moment"),
+            "w" => rel("deflection"),
+            "rotation" => rel("slope"),
+            "mean_pressure" => rel("reaction"),
+            "footprint_moments" => rel("moment"),
+            "punching" => match key_at(p, 3) {
+                "distance" | "perimeter" => rel("coordinate"),
+                "area" => rel("area"),
+                "soil_reaction" | "pile_load" => rel("force"),
+                _ => Rule::Exact,
+            },
+            _ => Rule::Exact,
+        },
+        "piles" => match key_at(p, 2) {
+            "at" => rel("coordinate"),
+            "force" => rel("force"),
+            "w" => rel("deflection"),
+            "utilisation" => rel("fraction"),
+            "stiffness" => rel("parameter"),
             _ => Rule::Exact,
         },
         "model" if key_at(p, 1) == "half_space" => match key_at(p, 2) {
@@ -159,6 +184,13 @@ pub(super) fn ordering_rule(p: &[Seg]) -> Rule {
         "contact_weights" => rel("model.contact_weights"),
         // the zones' values as the scene gives them (relative: a port may read them in other units)
         "materials" | "element_modulus" => rel("model.materials"),
+        // a pile's coupling: reference coordinates, share, stiffness and nominal area
+        "piles" => match key_at(p, 2) {
+            "xi" | "eta" | "share" => rel("model.piles"),
+            "stiffness" => rel("model.materials"),
+            "area" => rel("model.contact_weights"),
+            _ => Rule::Exact,
+        },
         _ => Rule::Exact,
     }
 }

@@ -120,7 +120,8 @@ pub struct PileSite {
     pub stiffness: f64,
     /// bilateral (also in tension)
     pub tension: bool,
-    /// the element the head lies in, and its reference coordinates there ([`Model::locate`])
+    /// the element the head lies in (the last of [`Model::hits`]: the largest index on a node or
+    /// a side), and its reference coordinates there
     pub element: usize,
     /// ξ in that element
     pub xi: f64,
@@ -345,7 +346,10 @@ impl Model {
             .enumerate()
             .filter_map(|(i, p)| {
                 let share = mirror.share(p.at[0], p.at[1], tol)?;
-                let (element, xi, eta) = model.locate(p.at[0], p.at[1]);
+                // the last of the elements whose closed rectangle holds the head (snapped onto
+                // their sides within ON_SIDE): the same element in every unit system, and on a
+                // node or a side the one of larger index, as the docs say
+                let (element, xi, eta) = *model.hits(p.at[0], p.at[1]).last().expect("hits is never empty");
                 Some(PileSite {
                     pile: i,
                     at: p.at,

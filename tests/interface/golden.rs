@@ -336,6 +336,11 @@ fn model_factor(p: &[String]) -> Option<f64> {
         "nodes" | "region" | "grid_x" | "grid_y" => Some(L),
         "contact_weights" => Some(L * L),
         "element_modulus" => Some(F / (L * L * L)),
+        "piles" => match key(2) {
+            "stiffness" => Some(F / L),
+            "area" => Some(L * L),
+            _ => None,
+        },
         "materials" => match key(2) {
             "young" => Some(F / (L * L)),
             "thickness" => Some(L),
@@ -358,11 +363,31 @@ fn result_factor(p: &[String]) -> Option<f64> {
         "summary" => match key(1) {
             "max_deflection" | "min_deflection" | "contact_boundary" => Some(L),
             "max_reaction" | "min_reaction" => Some(F / (L * L)),
-            "total_load" | "total_reaction" | "support_reaction" => Some(F),
+            "total_load" | "total_reaction" | "support_reaction" | "pile_load" | "soil_load" => Some(F),
             "contact_area" | "tension_area" | "plate_area" => Some(L * L),
             _ => None,
         },
         "probes" | "profiles" => by_name(key(2)),
+        "columns" => match key(2) {
+            "at" | "size" | "w" => Some(L),
+            "force" | "punching_load" => Some(F),
+            "moment" => Some(F * L),
+            "mean_pressure" => Some(F / (L * L)),
+            "footprint_moments" => Some(F),
+            "punching" => match key(3) {
+                "distance" | "perimeter" => Some(L),
+                "area" => Some(L * L),
+                "soil_reaction" | "pile_load" => Some(F),
+                _ => None,
+            },
+            _ => None, // rotation: a slope
+        },
+        "piles" => match key(2) {
+            "at" | "w" => Some(L),
+            "force" => Some(F),
+            "stiffness" => Some(F / L),
+            _ => None, // utilisation
+        },
         "model" if key(1) == "half_space" => match key(2) {
             "half_side" | "rigid_settlement" | "rigid_punch_settlement" => Some(L),
             _ => None, // gamma: dimensionless
