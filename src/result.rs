@@ -334,6 +334,10 @@ pub struct ColumnOut {
     /// column, whose peak moment grows without bound as the mesh is refined)
     #[serde(skip_serializing_if = "Option::is_none")]
     pub footprint_moments: Option<[f64; 3]>,
+    /// the plate's moments at the footprint's faces, each averaged along its face:
+    /// `[mx at x = x0, mx at x = x1, my at y = y0, my at y = y1]` (absent for a point column)
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub face_moments: Option<[f64; 4]>,
     /// the punching load V = F − (soil reaction + pile forces inside the control perimeter)
     pub punching_load: f64,
     /// how the punching load was obtained

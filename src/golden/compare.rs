@@ -120,7 +120,7 @@ pub(super) fn result_rule(p: &[Seg], u: &(usize, Vec<String>)) -> Rule {
             "w" => rel("deflection"),
             "rotation" => rel("slope"),
             "mean_pressure" => rel("reaction"),
-            "footprint_moments" => rel("moment"),
+            "footprint_moments" | "face_moments" => rel("moment"),
             "punching" => match key_at(p, 3) {
                 "distance" | "perimeter" => rel("coordinate"),
                 "area" => rel("area"),

@@ -17,7 +17,8 @@
 //! Kirchhoff moment under a point force is logarithmic), so its peak is no design value; with
 //! a footprint the moments converge and `footprint_moments` — the plate's moments averaged over
 //! the footprint, by the 3 × 3 Gauss rule on each element's part of it — are the values to use
-//! (docs/method/columns-and-piles.md).
+//! (docs/method/columns-and-piles.md); so are `face_moments`, the normal moments at the
+//! footprint's four faces averaged along each — the design section of a column base.
 
 use crate::element::quadrature::gauss_rectangle;
 use crate::geometry::perimeter::{self, ControlRegion, FieldKind, GridField};
@@ -82,6 +83,7 @@ fn one(
         }
         None => (probe.reaction, None),
     };
+    let face_moments = c.size.map(|_| face_moments(s, footprint));
     ColumnOut {
         at: c.at,
         size: c.size,
@@ -91,6 +93,7 @@ fn one(
         rotation: s.slopes(x, y),
         mean_pressure,
         footprint_moments,
+        face_moments,
         punching_load: c.force - soil_reaction - pile_load,
         punching: PunchingOut {
             distance,
@@ -101,6 +104,35 @@ fn one(
             pile_load,
         },
     }
+}
+
+/// The normal moments at the four faces of the footprint `[x0, x1, y0, y1]`, each averaged along
+/// its face: $m_x$ on $x = x_0$ and $x = x_1$, $m_y$ on $y = y_0$ and $y = y_1$ (the 3-point Gauss
+/// rule on each grid cell's piece of the face; the fields sampled as the probes are, so a face on
+/// an element side takes the mean of the two elements).
+fn face_moments(s: &Solved<'_>, r: [f64; 4]) -> [f64; 4] {
+    let m = s.model();
+    let (xs, ys, _) = m.full_grid();
+    let along = |lines: &[f64], lo: f64, hi: f64, at: &dyn Fn(f64) -> f64| -> f64 {
+        let mut cuts: Vec<f64> = std::iter::once(lo)
+            .chain(lines.iter().copied().filter(|&l| l > lo && l < hi))
+            .chain(std::iter::once(hi))
+            .collect();
+        cuts.dedup();
+        let mut sum = 0.0;
+        for w in cuts.windows(2) {
+            for (t, wt) in crate::element::quadrature::gauss_interval(3, w[0], w[1]) {
+                sum += at(t) * wt;
+            }
+        }
+        sum / (hi - lo)
+    };
+    [
+        along(&ys, r[2], r[3], &|y| s.at(r[0], y).mx),
+        along(&ys, r[2], r[3], &|y| s.at(r[1], y).mx),
+        along(&xs, r[0], r[1], &|x| s.at(x, r[2]).my),
+        along(&xs, r[0], r[1], &|x| s.at(x, r[3]).my),
+    ]
 }
 
 /// The plate's moments $(m_x, m_y, m_{xy})$ averaged over the rectangle `[x0, x1, y0, y1]`: the

@@ -238,6 +238,8 @@ pub fn run_sections_titled(p: &mut Page, r: &RunResult, prefix: &str) {
             u.label("punching load", "force"),
             u.label("footprint mx", "moment"),
             u.label("footprint my", "moment"),
+            u.label("face mx x−/x+", "moment"),
+            u.label("face my y−/y+", "moment"),
         ];
         let rows: Vec<Vec<String>> = r
             .columns
@@ -259,6 +261,8 @@ pub fn run_sections_titled(p: &mut Page, r: &RunResult, prefix: &str) {
                     num(c.punching_load),
                     fm(0),
                     fm(1),
+                    c.face_moments.map_or("—".to_string(), |m| format!("{} / {}", num(m[0]), num(m[1]))),
+                    c.face_moments.map_or("—".to_string(), |m| format!("{} / {}", num(m[2]), num(m[3]))),
                 ]
             })
             .collect();

@@ -136,6 +136,13 @@ pub fn summary(r: &RunResult) -> String {
                 m[0], m[1], m[2]
             )
         });
+        let fm = fm
+            + &c.face_moments.map_or(String::new(), |m| {
+                format!(
+                    ", at the faces mx {:.6e} / {:.6e}{um} (x−/x+), my {:.6e} / {:.6e}{um} (y−/y+)",
+                    m[0], m[1], m[2], m[3]
+                )
+            });
         let _ = writeln!(
             s,
             "column {name} ({}, {}){ul}: force {:.6e}{uf}, moment [{:.6e}, {:.6e}]{um}, w {:.6e}{ul}, mean pressure {:.6e}{up}, punching load {:.6e}{uf} (perimeter at {:.4}{ul}: soil {:.6e}{uf}, piles {:.6e}{uf}){fm}",

@@ -373,7 +373,7 @@ fn result_factor(p: &[String]) -> Option<f64> {
             "force" | "punching_load" => Some(F),
             "moment" => Some(F * L),
             "mean_pressure" => Some(F / (L * L)),
-            "footprint_moments" => Some(F),
+            "footprint_moments" | "face_moments" => Some(F),
             "punching" => match key(3) {
                 "distance" | "perimeter" => Some(L),
                 "area" => Some(L * L),

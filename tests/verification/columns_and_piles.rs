@@ -682,6 +682,7 @@ y = 0.0
     };
     let f = 1e6;
     let sizes = [0.2, 0.1, 0.05];
+    let mut faces = Vec::new();
     let footprint: Vec<f64> = sizes
         .iter()
         .map(|&h| {
@@ -690,9 +691,18 @@ y = 0.0
                 &format!("[[column]]\nname = \"C\"\nat = [0.0, 0.0]\nsize = [0.4, 0.4]\nforce = {f:e}\n"),
             ))
             .unwrap();
-            r.columns["C"].footprint_moments.expect("a footprint")[0]
+            let c = &r.columns["C"];
+            let face = c.face_moments.expect("a footprint");
+            // a centred column on a square raft: the four faces alike (symmetry)
+            assert!((face[0] - face[1]).abs() <= 1e-9 * face[0].abs(), "{face:?}");
+            assert!((face[2] - face[0]).abs() <= 1e-6 * face[0].abs(), "{face:?}");
+            faces.push(face[0]);
+            c.footprint_moments.expect("a footprint")[0]
         })
         .collect();
+    let (e1, e2) = ((faces[1] - faces[0]).abs(), (faces[2] - faces[1]).abs());
+    eprintln!("face mx at h = {sizes:?}: {faces:?}");
+    assert!(e2 * 2.0 <= e1, "face moments converge: {faces:?}");
     let point: Vec<f64> = sizes
         .iter()
         .map(|&h| {
