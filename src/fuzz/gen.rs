@@ -359,11 +359,53 @@ fn try_generate(rng: &mut Rng, opts: &GenOptions) -> Scene {
     let scene = scene.with_symmetry(symmetry);
     // real geometry (issue 23) in 30 % of the scenes, drawn last so that the rest of the stream
     // is the rectangle's
-    if rng.chance(0.3) {
-        shaped(rng, scene, (nx, ny))
+    let scene = if rng.chance(0.3) { shaped(rng, scene, (nx, ny)) } else { scene };
+    // columns, walls and piles (issue 24) in 25 %, drawn after everything else
+    if rng.chance(0.25) {
+        members(rng, scene, scale)
     } else {
         scene
     }
+}
+
+/// Columns, walls and piles on a generated scene, in its own coordinates: 1 … 5 piles (pulling
+/// too in 20 %, always on bilateral soil) of stiffness 10⁻² … 10³ × D/L², a column in half the
+/// scenes (a point or a footprint of 0.5 … 2 elements, a base moment in half of them), a wall in
+/// 30 %. A scene whose member falls off the plate is refused by the validation and drawn anew.
+fn members(rng: &mut Rng, mut s: Scene, scale: f64) -> Scene {
+    let b = s.region().0.bbox();
+    let (lx, ly) = (b[1] - b[0], b[3] - b[2]);
+    let (hx, hy) = (lx / s.mesh.nx.max(1) as f64, ly / s.mesh.ny.max(1) as f64);
+    let l = lx.max(ly);
+    let point = |rng: &mut Rng| {
+        [b[0] + 0.5 * lx + coordinate(rng, 0.5 * lx, hx), b[2] + 0.5 * ly + coordinate(rng, 0.5 * ly, hy)]
+    };
+    let d = s.plate.flexural_rigidity();
+    let bilateral = s.foundation.contact == Contact::Bilateral;
+    for i in 0..rng.int(1, 5) {
+        let mut p =
+            crate::scene::Pile::new(&format!("P{i}"), point(rng), d / (l * l) * rng.log_uniform(1e-2, 1e3));
+        p.tension = bilateral || rng.chance(0.2);
+        s = s.with_pile(p);
+    }
+    if rng.chance(0.5) {
+        let mut c = crate::scene::Column::point("C", point(rng), force(rng, scale));
+        if rng.chance(0.5) {
+            c = c.with_size([hx * rng.uniform(0.5, 2.0), hy * rng.uniform(0.5, 2.0)]);
+        }
+        if rng.chance(0.5) {
+            let f = c.force;
+            c = c.with_moment([f * rng.uniform(-0.1, 0.1) * l, f * rng.uniform(-0.1, 0.1) * l]);
+        }
+        s = s.with_column(c);
+    }
+    if rng.chance(0.3) {
+        let (a, e) = (point(rng), point(rng));
+        if a != e {
+            s = s.with_load(Load::line(a, e, force(rng, scale) / l));
+        }
+    }
+    s
 }
 
 /// The rectangle of `s` as a raft in its own coordinates (an outline shifted off the origin), on
