@@ -181,7 +181,7 @@ fn rigid_cap_on_compression_piles_follows_the_closed_form() {
         // the balance: piles carry everything, soil nothing
         let s_ = &r.summary;
         assert!((s_.pile_load.unwrap() - s_.total_load).abs() <= 1e-9 * s_.total_load);
-        assert_eq!(s_.soil_load.unwrap().abs() <= 1e-9 * s_.total_load, true);
+        assert!(s_.soil_load.unwrap().abs() <= 1e-9 * s_.total_load);
     }
 }
 
@@ -595,7 +595,7 @@ fn the_global_balance_holds_with_piles() {
         let b = tensionless::fuzz::balance::check(&plain, &a);
         assert!(b.force <= 1e-9, "{}: {b:?}", c.name);
         assert!(
-            b.moment_x.map_or(true, |m| m <= 1e-9) && b.moment_y.map_or(true, |m| m <= 1e-9),
+            b.moment_x.is_none_or(|m| m <= 1e-9) && b.moment_y.is_none_or(|m| m <= 1e-9),
             "{}: {b:?}",
             c.name
         );
