@@ -188,7 +188,16 @@ pub fn solve(
     // columns met so far (None until a first factorization exists)
     let (mut base, mut active, levels) = match start {
         Start::Bilateral(bilateral, bil) => {
-            (Some(bilateral.clone()), bil.r.iter().map(|&r| r > 0.0).collect::<Vec<bool>>(), Vec::new())
+            let mut set: Vec<bool> = bil.r.iter().map(|&r| r > 0.0).collect();
+            // a start with no node in contact leaves a free plate's rigid modes without
+            // equilibrium (the bilateral solution pulls everywhere: the load hangs on piles that
+            // pull, say): start from the node the bilateral solution pulls least instead
+            if !model.rigid_modes.is_empty() && !set.iter().any(|&a| a) {
+                if let Some(i) = (0..bil.r.len()).max_by(|&a, &b| bil.r[a].total_cmp(&bil.r[b])) {
+                    set[i] = true;
+                }
+            }
+            (Some(bilateral.clone()), set, Vec::new())
         }
         Start::Set(set, levels) => (None, set, levels),
     };

@@ -574,7 +574,12 @@ impl SplitFactor {
                 rhs[(p, c)] = z.d[p] * (given - zx);
             }
         }
-        let y = z.lu.solve(&rhs).unwrap_or_else(|| nalgebra::DMatrix::zeros(k, nc));
+        // (no node changed side: an empty border, whose LU nalgebra cannot solve with)
+        let y = if k == 0 {
+            nalgebra::DMatrix::zeros(0, nc)
+        } else {
+            z.lu.solve(&rhs).unwrap_or_else(|| nalgebra::DMatrix::zeros(k, nc))
+        };
         for c in 0..nc {
             let col = top
                 .col_mut(c)
