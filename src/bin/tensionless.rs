@@ -300,13 +300,25 @@ fn execute(cmd: Command) -> Result<(), Error> {
         }
         Command::Check { scene } => {
             let s = Scene::from_file(&scene)?;
-            println!(
-                "{}: valid scene ({} loads, {} probes, {} profiles)",
-                scene.display(),
-                s.loads.len(),
-                s.probes.len(),
-                s.profiles.len()
-            );
+            // the loads of every case too, and the columns and piles
+            let loads = s.loads.len() + s.cases.iter().map(|c| c.loads.len()).sum::<usize>();
+            let columns = s.columns.len() + s.cases.iter().map(|c| c.columns.len()).sum::<usize>();
+            let mut parts = vec![format!("{loads} loads")];
+            if columns > 0 {
+                parts.push(format!("{columns} column loads"));
+            }
+            if !s.piles.is_empty() {
+                parts.push(format!("{} piles", s.piles.len()));
+            }
+            if s.has_cases() {
+                parts.push(format!(
+                    "{} cases, {} combinations",
+                    s.cases.len(),
+                    s.effective_combinations().len()
+                ));
+            }
+            parts.push(format!("{} probes, {} profiles", s.probes.len(), s.profiles.len()));
+            println!("{}: valid scene ({})", scene.display(), parts.join(", "));
             Ok(())
         }
         Command::Example { name, list: _ } => {
