@@ -168,8 +168,9 @@ pub struct ActiveSetOut {
     /// extension: the coarse levels that predicted the first contact set, coarsest first
     /// (empty: the bilateral start)
     pub coarse_levels: Vec<CoarseLevelOut>,
-    /// extension: seconds of `solve.seconds.lcp` in the fine numeric factorizations (the first
-    /// one with its symbolic analysis when the start was predicted)
+    /// extension: seconds of `solve.seconds.lcp` in the fine numeric factorizations and the
+    /// bordered updates of the sets in between (the first factorization with its symbolic
+    /// analysis when the start was predicted)
     pub factor_seconds: f64,
     /// extension: sparse factorizations of the fine system (the sets in between were solved
     /// by bordering the last one, `updates`)
