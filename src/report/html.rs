@@ -87,18 +87,22 @@ impl Page {
         self.table(&["".into(), "".into()], &rows);
     }
 
-    /// An inline SVG figure with its file name as caption (an XML declaration is dropped).
+    /// An inline SVG figure with its file name as caption (an XML declaration is dropped). The
+    /// figure's element ids (its clip paths) and their references (`url(#…)`, `href="#…"`) are
+    /// prefixed with the figure's own id ([`scoped_ids`]): in one HTML document every id is one
+    /// element, so two figures that each define `clip-0` would otherwise clip each other.
     pub fn figure(&mut self, name: &str, svg: &str) {
         let svg = svg.trim_start();
         let svg = match svg.strip_prefix("<?xml") {
             Some(rest) => rest.split_once("?>").map_or("", |x| x.1),
             None => svg,
         };
+        let fid = figure_id(name);
         let _ = writeln!(
             self.body,
             "<figure id=\"{}\">\n{}<figcaption>{}</figcaption>\n</figure>",
-            esc(&figure_id(name)),
-            svg.trim(),
+            esc(&fid),
+            scoped_ids(svg.trim(), &fid),
             esc(name)
         );
     }
@@ -114,6 +118,36 @@ impl Page {
             env!("CARGO_PKG_VERSION")
         )
     }
+}
+
+/// `svg` with every `id="v"` renamed `id="{prefix}-v"` and every reference to it
+/// (`url(#v)`, `href="#v"`) renamed alike; references to ids the figure does not define are
+/// left alone.
+pub fn scoped_ids(svg: &str, prefix: &str) -> String {
+    let mut ids: Vec<&str> = Vec::new();
+    let mut rest = svg;
+    while let Some(at) = rest.find(" id=\"") {
+        let tail = &rest[at + 5..];
+        let Some(end) = tail.find('"') else { break };
+        ids.push(&tail[..end]);
+        rest = &tail[end..];
+    }
+    ids.sort_unstable();
+    ids.dedup();
+    // longest first, so that an id that is a prefix of another is not renamed inside it
+    ids.sort_by_key(|v| std::cmp::Reverse(v.len()));
+    let mut out = svg.to_string();
+    for v in ids {
+        let new = format!("{prefix}-{v}");
+        for (a, b) in [
+            (format!(" id=\"{v}\""), format!(" id=\"{new}\"")),
+            (format!("url(#{v})"), format!("url(#{new})")),
+            (format!("href=\"#{v}\""), format!("href=\"#{new}\"")),
+        ] {
+            out = out.replace(&a, &b);
+        }
+    }
+    out
 }
 
 /// The `id` of a figure's element: `fig-` and the file name with `.` → `-`.

@@ -160,3 +160,32 @@ fn run_estimate_error_writes_the_estimate_into_json_summary_and_report() {
     assert_eq!(v["error_estimate"]["meshes"].as_array().unwrap().len(), 3);
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// Issue 25 ("figures that mislead"): in a report of combinations every embedded figure
+/// defined its clip paths under the same ids, so a browser clipped later figures by an earlier
+/// one's rectangle. Every `id` of the page must be defined once, and every `url(#…)` reference
+/// must name an id that is defined.
+#[test]
+fn ids_are_unique_across_the_figures_of_a_combined_report() {
+    let scene = Scene::from_toml_str(examples::get("piled-raft").unwrap()).unwrap();
+    let combined =
+        tensionless::combinations::run_all(&scene, &tensionless::run::Options::default(), None).unwrap();
+    let files = combined.output_files().unwrap();
+    let html = &files.iter().find(|f| f.0 == "report.html").expect("report.html").1;
+    let values = |key: &str, close: char| -> Vec<String> {
+        html.match_indices(key)
+            .filter_map(|(at, _)| {
+                let tail = &html[at + key.len()..];
+                tail.find(close).map(|end| tail[..end].to_string())
+            })
+            .collect()
+    };
+    let ids = values(" id=\"", '"');
+    let mut seen = std::collections::HashSet::new();
+    let repeated: Vec<&String> = ids.iter().filter(|v| !seen.insert(v.as_str())).collect();
+    assert!(ids.len() > 20, "the report embeds figures with clip paths: {} ids", ids.len());
+    assert!(repeated.is_empty(), "ids defined more than once: {repeated:?}");
+    for r in values("url(#", ')') {
+        assert!(seen.contains(r.as_str()), "url(#{r}) names no element of the page");
+    }
+}
