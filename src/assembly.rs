@@ -498,22 +498,7 @@ impl System {
             weights[i] = p.area;
         }
         // Loads.
-        let mut model_load = 0.0;
-        for load in scene.loads.iter() {
-            model_load += add_load(model, load, &mut |e, fe| {
-                for (l, g) in model.element_dofs(&model.elements[e]).into_iter().enumerate() {
-                    f_all[g] += fe[l];
-                }
-            });
-        }
-        for column in &scene.columns {
-            model_load += add_column(model, column, &mut |e, fe| {
-                for (l, g) in model.element_dofs(&model.elements[e]).into_iter().enumerate() {
-                    f_all[g] += fe[l];
-                }
-            });
-        }
-        model_load += add_self_weight(model, scene, &mut |e, fe| {
+        let model_load = scene_loads(model, scene, &mut |e, fe| {
             for (l, g) in model.element_dofs(&model.elements[e]).into_iter().enumerate() {
                 f_all[g] += fe[l];
             }
@@ -564,19 +549,26 @@ impl System {
 pub fn element_load(model: &Model, scene: &Scene, e: usize) -> DVector<f64> {
     let n = model.element.node_ref_coords().len() * model.dofs_per_node;
     let mut out = DVector::zeros(n);
-    let mut sink = |k: usize, fe: &DVector<f64>| {
+    scene_loads(model, scene, &mut |k, fe| {
         if k == e {
             out += fe;
         }
-    };
+    });
+    out
+}
+
+/// Hand every load of the scene — its `[[load]]`s, its columns, the self-weight — element by
+/// element to `sink` (the one pass both $R$ and [`element_load`] read); returns their vertical
+/// resultant on the modelled part.
+fn scene_loads(model: &Model, scene: &Scene, sink: &mut dyn FnMut(usize, &DVector<f64>)) -> f64 {
+    let mut total = 0.0;
     for load in scene.loads.iter() {
-        add_load(model, load, &mut sink);
+        total += add_load(model, load, sink);
     }
     for column in &scene.columns {
-        add_column(model, column, &mut sink);
+        total += add_column(model, column, sink);
     }
-    add_self_weight(model, scene, &mut sink);
-    out
+    total + add_self_weight(model, scene, sink)
 }
 
 /// The piles of the modelled part as rows of the system ([`PileRow`]): the compression-only
