@@ -101,6 +101,19 @@ fn rigid_cap(piles: &[([f64; 2], f64, bool)], p: f64, sx: f64, sy: f64) -> (Vec<
     panic!("the rigid cap's active set did not settle");
 }
 
+/// Resultant and first moments about the origin, ∫ f (1, x, y) ds, of a line load from `a` to `b`
+/// with the force per length `f[0]` at `a`, `f[1]` at `b`: ∫₀¹ (f₀ + t Δf)(p₀ + t Δp) L dt in
+/// closed form, for p = 1, x, y.
+fn line_moments(a: [f64; 2], b: [f64; 2], f: [f64; 2]) -> [f64; 3] {
+    let len = f64::hypot(b[0] - a[0], b[1] - a[1]);
+    let (f0, df) = (f[0], f[1] - f[0]);
+    [0, 1, 2].map(|k| {
+        let p0 = [1.0, a[0], a[1]][k];
+        let dp = [0.0, b[0] - a[0], b[1] - a[1]][k];
+        len * (f0 * p0 + 0.5 * (f0 * dp + df * p0) + df * dp / 3.0)
+    })
+}
+
 fn forces(r: &tensionless::report::RunResult) -> Vec<f64> {
     // piles are named P0, P1, … in scene order; the map is sorted by name, fine below 10
     r.piles.values().map(|p| p.force).collect()
@@ -120,15 +133,7 @@ fn rigid_cap_on_compression_piles_follows_the_closed_form() {
     // a column (point force + base moments) and a diagonal wall; the first moments about the
     // origin: F x_c + M_x, F y_c + M_y and the wall's ∫ f (x, y) ds
     let wall = (([-1.0, -0.5], [0.8, 1.2]), [3e4, 6e4]);
-    let len = f64::hypot(wall.0 .1[0] - wall.0 .0[0], wall.0 .1[1] - wall.0 .0[1]);
-    let wall_loads = |k: usize| -> f64 {
-        // ∫₀¹ (f₀ + t Δf)(p₀ + t Δp) L dt, for p = 1, x, y
-        let (a, b) = wall.0;
-        let p0 = [1.0, a[0], a[1]][k];
-        let dp = [0.0, b[0] - a[0], b[1] - a[1]][k];
-        let (f0, df) = (wall.1[0], wall.1[1] - wall.1[0]);
-        len * (f0 * p0 + 0.5 * (f0 * dp + df * p0) + df * dp / 3.0)
-    };
+    let wall_loads = |k: usize| line_moments(wall.0 .0, wall.0 .1, wall.1)[k];
     for (theory, moment) in [
         ("kirchhoff", [2e5, -1e5]),
         ("mindlin", [2e5, -1e5]),
@@ -368,10 +373,7 @@ fn a_line_load_is_the_limit_of_point_loads_along_it() {
         for (k, c) in [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]].iter().enumerate() {
             let (phi, _) = model.rigid_motion_split(*c);
             let work: f64 = phi.iter().zip(&r_line).map(|(p, r)| p * r).sum();
-            let p0 = [1.0, a[0], a[1]][k];
-            let dp = [0.0, b[0] - a[0], b[1] - a[1]][k];
-            let (f0, df) = (f[0], f[1] - f[0]);
-            let exact = len * (f0 * p0 + 0.5 * (f0 * dp + df * p0) + df * dp / 3.0);
+            let exact = line_moments(a, b, f)[k];
             let scale = len * f[1] * 1.0;
             assert!((work - exact).abs() <= 1e-13 * scale, "{theory} moment {k}: {work} vs {exact}");
         }
