@@ -175,17 +175,16 @@ fn dissection_mesh(model: &Model) -> crate::factorization::nested_dissection::Me
 }
 
 /// Total vertical load of a scene on the full plate (the self-weight included), from the scene's
-/// geometry: a uniform pressure times the plate's area (outline minus openings), a patch's
-/// pressure times the area of the patch that is plate (polygon clipping); the self-weight of
-/// zoned plates cell by cell on the full grid ([`crate::model::layout`]). Independent of the
-/// symmetry used, so that the certificate's balance compares the modelled part's loads with it.
+/// geometry: [`self_weight_load`] plus [`applied_load`]. Independent of the symmetry used, so
+/// that the certificate's balance compares the modelled part's loads with it.
 pub fn total_load(scene: &Scene) -> f64 {
-    let (outer, holes) = scene.region();
-    let on_plate =
-        |rect: [f64; 4]| outer.clipped_area(rect) - holes.iter().map(|h| h.clipped_area(rect)).sum::<f64>();
-    let weight = if scene.zones.iter().any(|z| z.density.is_some() || z.thickness.is_some())
-        && scene.gravity > 0.0
-    {
+    self_weight_load(scene) + applied_load(scene)
+}
+
+/// The plate's self-weight on the full plate: ρ g t times the plate's area (outline minus
+/// openings), or, for zoned plates, cell by cell on the full grid ([`crate::model::layout`]).
+pub fn self_weight_load(scene: &Scene) -> f64 {
+    if scene.zones.iter().any(|z| z.density.is_some() || z.thickness.is_some()) && scene.gravity > 0.0 {
         let layout = crate::model::Layout::new(scene).expect("a validated scene has a layout");
         let (nx, ny) = layout.size();
         let mut w = 0.0;
@@ -204,21 +203,29 @@ pub fn total_load(scene: &Scene) -> f64 {
             Load::Uniform { pressure } => pressure * scene.plate_area(),
             _ => 0.0,
         })
-    };
-    weight
-        + scene
-            .loads
-            .iter()
-            .map(|l| match l {
-                Load::Point { force, .. } => *force,
-                Load::Uniform { pressure } => pressure * scene.plate_area(),
-                Load::Patch { x, y, pressure } => pressure * on_plate([x[0], x[1], y[0], y[1]]),
-                Load::EdgeMoment { .. } => 0.0,
-                Load::Line { from, to, force } => {
-                    0.5 * (force[0] + force[1]) * (to[0] - from[0]).hypot(to[1] - from[1])
-                }
-            })
-            .sum::<f64>()
+    }
+}
+
+/// The resultant of the scene's loads and columns on the full plate (no self-weight): a
+/// uniform pressure times the plate's area, a patch's pressure times the area of the patch
+/// that is plate (polygon clipping), a line load's mean times its length.
+pub fn applied_load(scene: &Scene) -> f64 {
+    let (outer, holes) = scene.region();
+    let on_plate =
+        |rect: [f64; 4]| outer.clipped_area(rect) - holes.iter().map(|h| h.clipped_area(rect)).sum::<f64>();
+    scene
+        .loads
+        .iter()
+        .map(|l| match l {
+            Load::Point { force, .. } => *force,
+            Load::Uniform { pressure } => pressure * scene.plate_area(),
+            Load::Patch { x, y, pressure } => pressure * on_plate([x[0], x[1], y[0], y[1]]),
+            Load::EdgeMoment { .. } => 0.0,
+            Load::Line { from, to, force } => {
+                0.5 * (force[0] + force[1]) * (to[0] - from[0]).hypot(to[1] - from[1])
+            }
+        })
+        .sum::<f64>()
         + scene.columns.iter().map(|c| c.force).sum::<f64>()
 }
 

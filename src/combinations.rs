@@ -77,6 +77,9 @@ pub struct CombinedResult {
     pub runs: Vec<CombinationRun>,
     /// the envelope over `runs`
     pub envelope: Envelope,
+    /// the input echo of the whole scene, its cases and every factor
+    /// ([`crate::report::input`]; the runs' own results carry none)
+    pub input: Value,
 }
 
 /// Solve every combination of `scene` (or only the one named `only`) and envelope them.
@@ -97,11 +100,13 @@ pub fn run_all(scene: &Scene, options: &Options, only: Option<&str>) -> Result<C
     let mut runs = Vec::with_capacity(combos.len());
     for c in combos {
         let plain = scene.combination_scene(&c);
-        let result = crate::run::run_with(&plain, options).map_err(|e| in_combination(e, &c.name))?;
-        runs.push(CombinationRun { combination: c, result });
+        let mut result = crate::run::run_with(&plain, options).map_err(|e| in_combination(e, &c.name))?;
+        result.input = None;
+        runs.push(CombinationRun { combination: scene.explicit_factors(&c), result });
     }
     let envelope = envelope(&runs);
-    Ok(CombinedResult { title: scene.title.clone(), runs, envelope })
+    let input = crate::report::input::to_json(scene);
+    Ok(CombinedResult { title: scene.title.clone(), runs, envelope, input })
 }
 
 /// The error of one combination, saying which.
@@ -195,6 +200,17 @@ pub fn envelope(runs: &[CombinationRun]) -> Envelope {
 }
 
 impl CombinedResult {
+    /// Each combination's tag in file and VTK array names, in the order of
+    /// [`CombinedResult::runs`]: [`vtk_name`], with `-2`, `-3`, … added where two names
+    /// sanitize alike (`a b` and `a_b`), so that no file or array overwrites another.
+    pub fn tags(&self) -> Vec<String> {
+        let mut used = std::collections::BTreeSet::from(["envelope".to_string()]);
+        self.runs
+            .iter()
+            .map(|r| crate::report::write::unique_name(&vtk_name(&r.combination.name), &mut used))
+            .collect()
+    }
+
     /// The combination names, in the order of [`CombinedResult::runs`].
     pub fn names(&self) -> Vec<&str> {
         self.runs.iter().map(|r| r.combination.name.as_str()).collect()
@@ -238,6 +254,7 @@ impl CombinedResult {
         json!({
             "schema": 1,
             "title": self.title,
+            "input": self.input,
             "combinations": combinations,
             "envelope": { "combinations": names, "vertices": vertices, "probes": probes },
         })
@@ -303,8 +320,7 @@ impl CombinedResult {
             let _ = writeln!(s, "SCALARS {name} double 1\nLOOKUP_TABLE default");
             write_rows(s, values);
         };
-        for r in &self.runs {
-            let tag = vtk_name(&r.combination.name);
+        for (r, tag) in self.runs.iter().zip(self.tags()) {
             let g = &r.result.grid;
             let contact: Vec<f64> = g.in_contact.iter().map(|&c| f64::from(u8::from(c))).collect();
             for (field, values) in [
@@ -341,14 +357,15 @@ impl CombinedResult {
             files.push(("result.vtk".into(), v));
         }
         if let Some(first) = self.runs.first() {
+            let mut used = std::collections::BTreeSet::new();
             for name in first.result.profiles.keys() {
                 let curves: Vec<(String, &crate::report::ProfileOut)> = self
                     .runs
                     .iter()
                     .filter_map(|r| Some((r.combination.name.clone(), r.result.profiles.get(name)?)))
                     .collect();
-                let stem = crate::report::write::profile_file_name(name);
-                let stem = stem.trim_end_matches(".svg");
+                let base = crate::report::write::profile_file_name(name);
+                let stem = crate::report::write::unique_name(base.trim_end_matches(".svg"), &mut used);
                 for field in ["w", "reaction", "mx", "my"] {
                     let title = format!("{field} along {name}, every combination");
                     let svg = crate::report::overlay::profile_overlay(&title, field, &curves);
@@ -356,8 +373,7 @@ impl CombinedResult {
                 }
             }
         }
-        for r in &self.runs {
-            let tag = vtk_name(&r.combination.name);
+        for (r, tag) in self.runs.iter().zip(self.tags()) {
             let vtk = crate::report::vtk::VtkOptions::default();
             for (name, content) in crate::report::write::run_files_with(&r.result, vtk)? {
                 if name != "result.json" && name != "result.vtk" {
@@ -377,17 +393,30 @@ impl CombinedResult {
         use crate::report::html::{num, run_sections_titled, Page};
         let names = self.names();
         let mut p = Page::new(&self.title);
+        let header = crate::report::document::header_line(
+            &self.title,
+            Some(&self.input),
+            &crate::report::document::utc_now(),
+        );
+        let warnings: Vec<(&str, &[String])> = self
+            .runs
+            .iter()
+            .map(|r| (r.combination.name.as_str(), r.result.solve.warnings.as_slice()))
+            .collect();
+        crate::report::document::opening(&mut p, &header, &warnings);
         p.para(&format!(
             "{} combination(s), each solved as its own tensionless problem (never by superposing case results): {}.",
             names.len(),
             names.join(", ")
         ));
+        p.part("Input");
+        crate::report::document::input_tables(&mut p, &self.input);
         for r in &self.runs {
             let f: Vec<String> = r.combination.factors.iter().map(|(n, f)| format!("{f} × {n}")).collect();
-            p.section(&format!("Combination {}: {}", r.combination.name, f.join(" + ")));
+            p.part(&format!("Combination {}: {}", r.combination.name, f.join(" + ")));
             run_sections_titled(&mut p, &r.result, &format!("{}: ", r.combination.name));
         }
-        p.section("Envelope over the plate");
+        p.part("Envelope over the plate");
         let rows: Vec<Vec<String>> = QUANTITIES
             .iter()
             .zip(&self.envelope.vertices)

@@ -659,6 +659,11 @@ pub struct RunResult {
     /// the discretization error estimate of `run --estimate-error` (in the JSON only then)
     #[serde(skip_serializing_if = "Option::is_none")]
     pub error_estimate: Option<ErrorEstimate>,
+    /// the input echo ([`crate::report::input`]): the scene as read, every default explicit,
+    /// with `source` (file name and SHA-256) when the caller knows the file; `None` inside a
+    /// combined document, which carries one for the whole scene
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub input: Option<serde_json::Value>,
 }
 
 /// The estimated discretization error of a run (`run --estimate-error`): the scene solved

@@ -11,6 +11,7 @@
 //! the coarse contact set and pressures the same way.
 
 pub mod coarse;
+pub mod plausibility;
 mod report;
 
 pub use report::{report, report_with};

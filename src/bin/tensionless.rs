@@ -158,20 +158,27 @@ enum Command {
 
 /// A scene file, or a built-in scene by name (a file of that name wins).
 fn scene_by_name(name: &str) -> Result<Scene, Error> {
+    Ok(scene_source(name)?.0)
+}
+
+/// [`scene_by_name`] with where it came from: its file name (`built-in:NAME` for a built-in
+/// scene) and its text, for the result's `input.source` (name and SHA-256).
+fn scene_source(name: &str) -> Result<(Scene, String, String), Error> {
     match (std::path::Path::new(name).is_file(), examples::get(name)) {
-        (false, Some(text)) => Ok(Scene::from_toml_str(text)?),
-        _ => Scene::from_file(name),
+        (false, Some(text)) => {
+            Ok((Scene::from_toml_str(text)?, format!("built-in:{name}"), text.to_string()))
+        }
+        _ => {
+            let scene = Scene::from_file(name)?;
+            // (read again for the hash: the file parsed, so it is readable UTF-8)
+            let text = std::fs::read_to_string(name).unwrap_or_default();
+            Ok((scene, name.to_string(), text))
+        }
     }
 }
 
-fn load_scene(path: &Option<String>) -> Result<Scene, Error> {
-    match path {
-        Some(p) => scene_by_name(p),
-        None => {
-            let text = examples::get(examples::DEFAULT).expect("the default example exists");
-            Ok(Scene::from_toml_str(text)?)
-        }
-    }
+fn load_scene(path: &Option<String>) -> Result<(Scene, String, String), Error> {
+    scene_source(path.as_deref().unwrap_or(examples::DEFAULT))
 }
 
 /// Print to stdout; a closed pipe (`| head`) ends the program quietly instead of panicking.
@@ -224,6 +231,7 @@ fn lcp_outcome(sol: &tensionless::lcp::Solution) -> Result<(), Error> {
 /// `run` on a scene with load cases: every combination (or one), then the envelope.
 fn run_combinations(
     scene: &Scene,
+    source: (&str, &str),
     options: &tensionless::run::Options,
     only: Option<&str>,
     out: Option<PathBuf>,
@@ -236,7 +244,8 @@ fn run_combinations(
             "the scene has no [[case]]s, so it has no combinations",
         )));
     }
-    let result = tensionless::combinations::run_all(scene, options, only)?;
+    let mut result = tensionless::combinations::run_all(scene, options, only)?;
+    tensionless::report::input::set_source(&mut result.input, source.0, source.1);
     if let Some(dir) = out {
         let io = |e| Error::Io { context: format!("writing outputs into {}", dir.display()), source: e };
         let files = result.output_files().map_err(io)?;
@@ -257,7 +266,7 @@ fn run_combinations(
 fn execute(cmd: Command) -> Result<(), Error> {
     match cmd {
         Command::Run { scene, combination, vtk_z_up, out, json, memory_mb, estimate_error } => {
-            let scene = load_scene(&scene)?;
+            let (scene, file, text) = load_scene(&scene)?;
             let mut options = tensionless::run::Options::default();
             if let Some(mb) = memory_mb {
                 options.memory_budget = (mb.max(0.0) * 1024.0 * 1024.0) as u64;
@@ -269,13 +278,16 @@ fn execute(cmd: Command) -> Result<(), Error> {
                             .into(),
                     ));
                 }
-                return run_combinations(&scene, &options, combination.as_deref(), out, json);
+                return run_combinations(&scene, (&file, &text), &options, combination.as_deref(), out, json);
             }
             // (the nodes of a Mindlin mesh are sampled for the VTK file only)
             let mut result = tensionless::run::run_with(
                 &scene,
                 &tensionless::run::Options { node_grid: out.is_some(), ..options },
             )?;
+            if let Some(input) = result.input.as_mut() {
+                tensionless::report::input::set_source(input, &file, &text);
+            }
             if let Some(levels) = estimate_error {
                 result.error_estimate =
                     Some(tensionless::estimate::estimate_error(&scene, &result, &options, levels)?);

@@ -69,6 +69,8 @@ pub(super) fn index_at(p: &[Seg], i: usize) -> Option<usize> {
 pub(super) fn result_rule(p: &[Seg], u: &(usize, Vec<String>)) -> Rule {
     let rel = |class: &str| Rule::Relative { tol: tol::RESULT, class: class.into(), family: class.into() };
     match key_at(p, 0) {
+        // the scene is compared as scenes/NAME.toml; a port need not echo it
+        "input" => Rule::Ignored("the input echo (the scene file is compared on its own)"),
         "discrete" => match key_at(p, 1) {
             "u" => {
                 let (dpn, names) = u;

@@ -15,9 +15,17 @@ use std::fmt::Write;
 const STYLE: &str =
     "body{font-family:DejaVu Sans,Helvetica,Arial,sans-serif;max-width:1100px;margin:2em auto;\
 padding:0 1em;color:#222}h1{font-size:1.5em}h2{font-size:1.2em;border-bottom:1px solid #ccc;margin-top:2em}\
+h2.part{font-size:1.35em;border-bottom:2px solid #888}\
 table{border-collapse:collapse;margin:0.5em 0;font-size:0.9em}td,th{border:1px solid #ccc;padding:2px 8px;\
 text-align:left}td.n{text-align:right;font-variant-numeric:tabular-nums}figure{margin:1em 0}\
-figcaption{color:#666;font-size:0.85em}svg{max-width:100%;height:auto}.warn{color:#a40000}";
+figcaption{color:#444;font-size:0.85em}svg{max-width:100%;height:auto}.warn{color:#a40000}\
+.header{color:#444;font-size:0.85em;border-bottom:1px solid #ccc;padding-bottom:0.3em}\
+.warnbox{border:2px solid #a40000;padding:0.3em 1em;margin:1em 0}.warnbox li{color:#a40000}\
+@page{size:A4;margin:16mm 14mm 16mm 14mm}@page landscape{size:A4 landscape}\
+@media print{body{max-width:none;margin:0;padding:0;font-size:9pt}h2{break-after:avoid}\
+h2.part{break-before:page}h2.part.first{break-before:auto}table,figure,.warnbox{break-inside:avoid}\
+table{font-size:8pt}td,th{padding:1px 4px}figure svg{width:170mm;max-height:215mm}\
+.wide{page:landscape}.wide table{font-size:7pt}}";
 
 /// Escapes text for HTML character data and attribute values.
 pub fn esc(s: &str) -> String {
@@ -37,15 +45,43 @@ pub fn num(v: f64) -> String {
 pub struct Page {
     body: String,
     title: String,
+    /// the document's header line, also printed at the top of every page
+    header: String,
 }
+
+/// Columns above which a table prints on a landscape page (class `wide`).
+pub const WIDE_TABLE: usize = 8;
 
 impl Page {
     /// An empty page with this title (the `<title>` and the top heading).
     pub fn new(title: &str) -> Page {
         let title = if title.trim().is_empty() { "tensionless run".to_string() } else { title.to_string() };
-        let mut p = Page { body: String::new(), title };
+        let mut p = Page { body: String::new(), title, header: String::new() };
         let _ = writeln!(p.body, "<h1>{}</h1>", esc(&p.title));
         p
+    }
+
+    /// The header line under the title (title, date, engine version, scene hash): shown once
+    /// and printed at the top of every page.
+    pub fn header(&mut self, line: &str) {
+        self.header = line.to_string();
+        let _ = writeln!(self.body, "<p class=\"header\">{}</p>", esc(line));
+    }
+
+    /// A part of the document (`<h2 class="part">`): printed from a new page, except the first.
+    pub fn part(&mut self, title: &str) {
+        let first = !self.body.contains("class=\"part");
+        let class = if first { "part first" } else { "part" };
+        let _ = writeln!(self.body, "<h2 class=\"{class}\">{}</h2>", esc(title));
+    }
+
+    /// A list of warnings in a framed box (the top of a report).
+    pub fn warning_box(&mut self, title: &str, items: &[String]) {
+        let _ = writeln!(self.body, "<div class=\"warnbox\">\n<p><strong>{}</strong></p>\n<ul>", esc(title));
+        for w in items {
+            let _ = writeln!(self.body, "<li>{}</li>", esc(w));
+        }
+        self.body.push_str("</ul>\n</div>\n");
     }
 
     /// A section heading (`<h2>`).
@@ -65,6 +101,10 @@ impl Page {
 
     /// A table: header cells, then rows; cells that parse as numbers are right-aligned.
     pub fn table(&mut self, header: &[String], rows: &[Vec<String>]) {
+        let wide = header.len() > WIDE_TABLE;
+        if wide {
+            self.body.push_str("<div class=\"wide\">\n");
+        }
         self.body.push_str("<table>\n<tr>");
         for h in header {
             let _ = write!(self.body, "<th>{}</th>", esc(h));
@@ -79,6 +119,9 @@ impl Page {
             self.body.push_str("</tr>\n");
         }
         self.body.push_str("</table>\n");
+        if wide {
+            self.body.push_str("</div>\n");
+        }
     }
 
     /// A key–value table.
@@ -100,19 +143,41 @@ impl Page {
         let fid = figure_id(name);
         let _ = writeln!(
             self.body,
-            "<figure id=\"{}\">\n{}<figcaption>{}</figcaption>\n</figure>",
+            "<figure id=\"{}\">\n{}<figcaption>{} <span class=\"file\">({})</span></figcaption>\n</figure>",
             esc(&fid),
             scoped_ids(svg.trim(), &fid),
+            esc(&super::document::caption(name)),
             esc(name)
         );
     }
 
     /// The finished document.
     pub fn finish(self) -> String {
+        // the header line and page numbers in the printed page's margins (CSS page-margin boxes)
+        let css_string = |s: &str| {
+            let mut out = String::from("\"");
+            for c in s.chars().filter(|c| !c.is_control()) {
+                match c {
+                    // (a style element's text is raw: no entities; CSS escapes instead)
+                    '"' | '\\' | '<' | '>' | '&' => {
+                        let _ = write!(out, "\\{:x} ", c as u32);
+                    }
+                    c => out.push(c),
+                }
+            }
+            out.push('"');
+            out
+        };
+        let margins = format!(
+            "@page{{@top-left{{content:{};font-size:7pt;color:#555}}\
+             @bottom-right{{content:\"page \" counter(page) \" of \" counter(pages);font-size:7pt;color:#555}}}}",
+            css_string(if self.header.is_empty() { &self.title } else { &self.header })
+        );
         format!(
             "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\"/>\n<title>{}</title>\n\
-             <style>{STYLE}</style>\n</head>\n<body>\n{}<p class=\"foot\">Written by tensionless {}; \
-             a static page: no scripts, no external resources.</p>\n</body>\n</html>\n",
+             <style>{STYLE}{margins}</style>\n</head>\n<body>\n{}<p class=\"foot\">Written by tensionless {}; \
+             a static page: no scripts, no external resources. To print or save as PDF: open it in a \
+             browser and print (A4; the page rules set the margins).</p>\n</body>\n</html>\n",
             esc(&self.title),
             self.body,
             env!("CARGO_PKG_VERSION")
@@ -222,10 +287,10 @@ pub fn run_sections_titled(p: &mut Page, r: &RunResult, prefix: &str) {
     if !v.reason.is_empty() {
         rows.push(("solver choice".into(), v.reason.clone()));
     }
-    p.pairs(&rows);
-    for w in &v.warnings {
-        p.warning(&format!("warning: {w}"));
+    if !v.warnings.is_empty() {
+        rows.push(("warnings".into(), format!("{} (listed at the top of the report)", v.warnings.len())));
     }
+    p.pairs(&rows);
 
     p.section(&format!("{prefix}Summary"));
     let s = &r.summary;
@@ -433,7 +498,7 @@ pub fn figure_sections(p: &mut Page, files: &[(String, String)]) {
     if figures.is_empty() {
         return;
     }
-    p.section("Figures");
+    p.part("Figures");
     for (name, svg) in figures {
         p.figure(name, svg);
     }
@@ -442,6 +507,13 @@ pub fn figure_sections(p: &mut Page, files: &[(String, String)]) {
 /// The report of one run, with the figures among `files`.
 pub fn run_report_html(r: &RunResult, files: &[(String, String)]) -> String {
     let mut p = Page::new(&r.title);
+    let header = super::document::header_line(&r.title, r.input.as_ref(), &super::document::utc_now());
+    super::document::opening(&mut p, &header, &[("", &r.solve.warnings)]);
+    if let Some(input) = &r.input {
+        p.part("Input");
+        super::document::input_tables(&mut p, input);
+    }
+    p.part("Results");
     run_sections(&mut p, r);
     figure_sections(&mut p, files);
     p.finish()

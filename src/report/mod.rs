@@ -22,7 +22,9 @@
 #![warn(missing_docs)]
 
 pub mod csv;
+pub mod document;
 pub mod html;
+pub mod input;
 pub mod json;
 pub mod overlay;
 pub mod sample;

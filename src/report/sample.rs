@@ -223,6 +223,7 @@ impl Bell {
             applied: crate::result::Applied { points: vec![([self.x0, 0.0], 1.0)], ..Default::default() },
             units: Default::default(),
             error_estimate: None,
+            input: None,
         }
     }
 }

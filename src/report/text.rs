@@ -9,6 +9,10 @@ pub fn summary(r: &RunResult) -> String {
     let m = &r.model;
     let v = &r.solve;
     let _ = writeln!(s, "{}", if r.title.is_empty() { "tensionless run" } else { &r.title });
+    // the warnings first: they say how far to trust what follows
+    for w in &r.solve.warnings {
+        let _ = writeln!(s, "warning   {w}");
+    }
     let _ = writeln!(
         s,
         "model     {} plate, {} foundation ({}), symmetry {}: {} elements, {} nodes, {} DOFs, {} contact nodes",
@@ -38,23 +42,40 @@ pub fn summary(r: &RunResult) -> String {
             let _ = writeln!(s, "solve     no LCP needed (linear solve)");
         }
     }
-    let c = &v.certificate;
+    // the certificate's checks are relative (to the scales of docs/method/verification.md):
+    // those numbers first, against their thresholds, then the same residuals in the scene's units
+    let (c, rel) = (&v.certificate, &v.certificate_relative);
     if m.contact == "bilateral" {
         // no sign condition to certify: the reactions' sign is on the `reaction` line
         let _ = writeln!(
             s,
-            "certified constraint residual {:.2e} (bilateral: no sign condition), equilibrium residual {:.2e}",
-            c.complementarity, c.equilibrium
+            "certified relative constraint residual {:.2e} (≤ {:.0e}), equilibrium {:.2e} (≤ {:.0e}); in the \
+             scene's units {:.2e} and {:.2e} (bilateral: no sign condition)",
+            rel.complementarity,
+            crate::certificate::CERT_COMPLEMENTARITY,
+            rel.equilibrium,
+            crate::certificate::CERT_EQUILIBRIUM,
+            c.complementarity,
+            c.equilibrium
         );
     } else {
         let _ = writeln!(
             s,
-            "certified complementarity {:.2e}, min reaction {:.2e}, min gap {:.2e}, equilibrium residual {:.2e}",
-            c.complementarity, c.min_z, c.min_w, c.equilibrium
+            "certified relative complementarity {:.2e} (≤ {:.0e}), min reaction {:.2e} and min gap {:.2e} \
+             (≥ −{:.0e}), equilibrium {:.2e} (≤ {:.0e}); in the scene's units complementarity {:.2e}, \
+             min reaction {:.2e}, min gap {:.2e}, equilibrium residual {:.2e}",
+            rel.complementarity,
+            crate::certificate::CERT_COMPLEMENTARITY,
+            rel.min_z,
+            rel.min_w,
+            crate::certificate::CERT_SIGN,
+            rel.equilibrium,
+            crate::certificate::CERT_EQUILIBRIUM,
+            c.complementarity,
+            c.min_z,
+            c.min_w,
+            c.equilibrium
         );
-    }
-    for w in &v.warnings {
-        let _ = writeln!(s, "warning   {w}");
     }
     let t = &v.seconds;
     // (the coarse levels of a grid-sequenced start, when there were any)

@@ -67,6 +67,19 @@ pub fn profile_file_name(name: &str) -> String {
     format!("profile-{clean}.svg")
 }
 
+/// `base`, or else `base-2`, `base-3`, …: the first that is not in `used`, which it then
+/// joins. Names that sanitize alike (profiles, combinations) get distinct files this way.
+pub fn unique_name(base: &str, used: &mut BTreeSet<String>) -> String {
+    let mut name = base.to_string();
+    let mut k = 2;
+    while used.contains(&name) {
+        name = format!("{base}-{k}");
+        k += 1;
+    }
+    used.insert(name.clone());
+    name
+}
+
 /// Every output of a run as `(file name, content)`, in the order they are written.
 /// Fails (with [`io::ErrorKind::InvalidData`]) only for a vertex grid that is present but
 /// malformed ([`super::VertexGrid::check`]).
@@ -99,19 +112,16 @@ pub fn run_files_with(r: &RunResult, vtk: VtkOptions) -> io::Result<Vec<(String,
             files.push((f.file_name().to_string(), field_map_svg(r, f)));
         }
     }
-    let mut used: BTreeSet<String> = files.iter().map(|f| f.0.clone()).collect();
+    // (by stem: a profile's .svg and .csv share one)
+    let mut used: BTreeSet<String> = files
+        .iter()
+        .map(|f| f.0.rsplit_once('.').map_or(f.0.clone(), |(stem, _)| stem.to_string()))
+        .collect();
     for (name, p) in &r.profiles {
         let base = profile_file_name(name);
-        let mut file = base.clone();
-        let mut k = 2;
-        while used.contains(&file) {
-            file = format!("{}-{k}.svg", base.trim_end_matches(".svg"));
-            k += 1;
-        }
-        used.insert(file.clone());
-        let csv = format!("{}.csv", file.strip_suffix(".svg").unwrap_or(&file));
-        files.push((csv, super::csv::profile_csv(p)));
-        files.push((file, profile_svg_in(name, p, &r.grid, &r.units)));
+        let stem = unique_name(base.trim_end_matches(".svg"), &mut used);
+        files.push((format!("{stem}.csv"), super::csv::profile_csv(p)));
+        files.push((format!("{stem}.svg"), profile_svg_in(name, p, &r.grid, &r.units)));
     }
     Ok(files)
 }

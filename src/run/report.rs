@@ -141,7 +141,7 @@ pub fn report_with(scene: &Scene, a: &Analysis, node_grid: bool) -> RunResult {
         .iter()
         .filter_map(|l| if let Load::Point { x, y, .. } = l { Some([*x, *y]) } else { None })
         .collect();
-    RunResult {
+    let mut result = RunResult {
         schema: 1,
         title: scene.title.clone(),
         model: ModelInfo {
@@ -266,7 +266,13 @@ pub fn report_with(scene: &Scene, a: &Analysis, node_grid: bool) -> RunResult {
         },
         units: scene.units.clone(),
         error_estimate: None,
-    }
+        input: Some(crate::report::input::to_json(scene)),
+    };
+    let self_weight = crate::assembly::self_weight_load(scene);
+    let applied = crate::assembly::applied_load(scene);
+    let checks = super::plausibility::warnings(scene, &a.model, &result, self_weight, applied);
+    result.solve.warnings.extend(checks);
+    result
 }
 
 /// The coarse levels of a solver's record, coarsest first (`coarse_levels` of

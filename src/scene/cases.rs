@@ -119,6 +119,19 @@ impl Scene {
         }
     }
 
+    /// Combination `c` with every factor written out, in the cases' order: 0 for a case it
+    /// leaves out, then the self-weight's (1 unless given) when the plate has weight. The same
+    /// combination ([`Combination::factor`] is unchanged); what the reports and the input echo
+    /// show, so that no factor is implicit.
+    pub fn explicit_factors(&self, c: &Combination) -> Combination {
+        let mut factors: Vec<(String, f64)> =
+            self.cases.iter().map(|case| (case.name.clone(), c.factor(&case.name))).collect();
+        if self.has_self_weight() {
+            factors.push((SELF_WEIGHT.to_string(), c.factor(SELF_WEIGHT)));
+        }
+        Combination { name: c.name.clone(), factors }
+    }
+
     /// Whether the scene has load cases (then `run` solves its combinations).
     pub fn has_cases(&self) -> bool {
         !self.cases.is_empty()

@@ -1,0 +1,407 @@
+//! The input echo: the scene as the engine read it, every default made explicit, so that a
+//! result file (`input` in the result JSON) and its report (the "Input" tables of report.html)
+//! say on their own what they answer (docs/scenes.md, "Input echo").
+//!
+//! The echo is built once, as [`Section`]s of [`Field`]s in the scene file's own key names
+//! and order; the JSON object and the HTML tables are two renderings of it. Each field names
+//! its quantity (`length`, `pressure`, …), from which the scene's `[units]` give its unit
+//! ([`crate::scene::Units::of`]). What a default resolves to is written out: a zone's thickness
+//! that the plate's applies, a combination's factor 0 for a case it leaves out and 1 for the
+//! self-weight, the punching distance of 2 d.
+
+use crate::scene::{FoundationModel, Load, Scene, SupportAt, Theory, Units};
+use serde_json::{json, Map, Value};
+
+/// One key of the echo: its scene-file name, its value and its quantity (for the unit; ""
+/// for a number without one, a name or a flag).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Field {
+    /// the scene-file key (`thickness`, `force`, …)
+    pub key: &'static str,
+    /// its value as parsed, defaults resolved
+    pub value: Value,
+    /// `length`, `area`, `force`, `pressure`, `moment`, `shear`, `modulus`, `stiffness`,
+    /// `density`, `acceleration`, or "" (no unit)
+    pub quantity: &'static str,
+}
+
+/// A table of the scene file (`[plate]`: one item) or an array of tables (`[[load]]`: one item
+/// per entry).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Section {
+    /// the scene-file name (`plate`, `load`, …), the key of the echo's JSON
+    pub key: &'static str,
+    /// the heading of the report's table
+    pub title: &'static str,
+    /// whether the file holds an array of tables (`[[load]]`)
+    pub list: bool,
+    /// the entries (exactly one for a plain table)
+    pub items: Vec<Vec<Field>>,
+}
+
+fn f(key: &'static str, value: impl Into<Value>, quantity: &'static str) -> Field {
+    Field { key, value: value.into(), quantity }
+}
+
+/// An enum keyword as the scene file spells it (its serde name).
+fn word<T: serde::Serialize>(v: T) -> Value {
+    serde_json::to_value(v).unwrap_or(Value::Null)
+}
+
+fn pair(p: [f64; 2]) -> Value {
+    json!(p)
+}
+
+/// The fields of one load (`[[load]]` or `[[case.load]]`).
+fn load_fields(l: &Load) -> Vec<Field> {
+    let mut v = vec![f("kind", l.kind_name(), "")];
+    match *l {
+        Load::Point { x, y, force } => {
+            v.extend([f("x", x, "length"), f("y", y, "length"), f("force", force, "force")]);
+        }
+        Load::Uniform { pressure } => v.push(f("pressure", pressure, "pressure")),
+        Load::Patch { x, y, pressure } => v.extend([
+            f("x", pair(x), "length"),
+            f("y", pair(y), "length"),
+            f("pressure", pressure, "pressure"),
+        ]),
+        Load::EdgeMoment { edge, moment } => {
+            v.extend([f("edge", word(edge), ""), f("moment", moment, "moment")]);
+        }
+        Load::Line { from, to, force } => v.extend([
+            f("from", pair(from), "length"),
+            f("to", pair(to), "length"),
+            f("force", pair(force), "shear"),
+        ]),
+    }
+    v
+}
+
+fn column_fields(c: &crate::scene::Column) -> Vec<Field> {
+    vec![
+        f("name", c.name.as_str(), ""),
+        f("at", pair(c.at), "length"),
+        f("size", c.size.map_or(Value::from("point"), pair), "length"),
+        f("force", c.force, "force"),
+        f("moment", pair(c.moment), "force·length"),
+    ]
+}
+
+/// The sections of the echo in the scene file's order, and their headings in the report
+/// (the top-level keys, `scene`, come first and have none).
+pub const SECTIONS: &[(&str, &str)] = &[
+    ("plate", "Plate"),
+    ("opening", "Openings"),
+    ("zone", "Plate zones (a key a zone leaves out is the plate's)"),
+    ("mesh", "Mesh"),
+    ("mesh.refine", "Mesh refinement"),
+    ("foundation", "Foundation"),
+    ("foundation.zone", "Soil zones"),
+    ("pile", "Piles"),
+    ("support", "Supports"),
+    ("load", "Loads"),
+    ("column", "Columns"),
+    ("case", "Load cases"),
+    ("combination", "Combinations (every factor written out)"),
+    ("design", "Design"),
+    ("probe", "Probes"),
+    ("profile", "Profiles"),
+    ("solver", "Solver choices"),
+];
+
+fn title(key: &str) -> &'static str {
+    SECTIONS.iter().find(|(k, _)| *k == key).map_or("Scene", |(_, t)| t)
+}
+
+/// The prefix of an item's keys in the echo's `quantities` (`load.line` for a line load,
+/// whose force is per unit length; `column` for a case's column share; else the section).
+pub fn quantity_prefix(section: &str, item: &Value) -> String {
+    match (item.get("kind").and_then(Value::as_str), item.get("table").and_then(Value::as_str)) {
+        (Some(k), _) => format!("load.{k}"),
+        (None, Some(t)) => t.to_string(),
+        (None, None) => section.to_string(),
+    }
+}
+
+/// The echo of `scene`: its sections in the scene file's order (empty ones left out).
+pub fn sections(scene: &Scene) -> Vec<Section> {
+    let one =
+        |key, _title: &str, fields| Section { key, title: title(key), list: false, items: vec![fields] };
+    let many =
+        |key, _title: &str, items: Vec<Vec<Field>>| Section { key, title: title(key), list: true, items };
+    let p = &scene.plate;
+    let mut out = Vec::new();
+    let mut top = vec![f("schema", scene.schema, ""), f("title", scene.title.as_str(), "")];
+    top.push(f("gravity", scene.gravity, "acceleration"));
+    out.push(one("scene", "Scene", top));
+
+    let mut plate = vec![f("theory", word(p.theory), "")];
+    if p.outline.is_empty() {
+        plate.extend([f("lx", p.lx, "length"), f("ly", p.ly, "length")]);
+    } else {
+        plate.push(f("outline", json!(p.outline), "length"));
+    }
+    plate.extend([
+        f("thickness", p.thickness, "length"),
+        f("young", p.young, "pressure"),
+        f("poisson", p.poisson, ""),
+    ]);
+    if p.theory == Theory::Mindlin {
+        plate.push(f("shear_factor", p.shear_factor, ""));
+    }
+    plate.push(f("density", p.density, "density"));
+    out.push(one("plate", "Plate", plate));
+    if !scene.openings.is_empty() {
+        let items = scene.openings.iter().map(|o| vec![f("outline", json!(o.outline), "length")]).collect();
+        out.push(many("opening", "Openings", items));
+    }
+    if !scene.zones.is_empty() {
+        // a key left out of a zone is the plate's
+        let items = scene
+            .zones
+            .iter()
+            .map(|z| {
+                vec![
+                    f("outline", json!(z.outline), "length"),
+                    f("thickness", z.thickness.unwrap_or(p.thickness), "length"),
+                    f("young", z.young.unwrap_or(p.young), "pressure"),
+                    f("poisson", z.poisson.unwrap_or(p.poisson), ""),
+                    f("density", z.density.unwrap_or(p.density), "density"),
+                ]
+            })
+            .collect();
+        out.push(many("zone", "Plate zones", items));
+    }
+
+    let m = &scene.mesh;
+    let mut mesh = Vec::new();
+    match m.size {
+        Some(size) => mesh.push(f("size", size, "length")),
+        None => mesh.extend([f("nx", m.nx, ""), f("ny", m.ny, "")]),
+    }
+    mesh.push(f("symmetry", word(m.symmetry), ""));
+    out.push(one("mesh", "Mesh", mesh));
+    if !m.refine.is_empty() {
+        let items = m
+            .refine
+            .iter()
+            .map(|r| vec![f("outline", json!(r.outline), "length"), f("size", r.size, "length")])
+            .collect();
+        out.push(many("mesh.refine", "Mesh refinement", items));
+    }
+
+    let fd = &scene.foundation;
+    let mut foundation = vec![f("model", word(fd.model), "")];
+    match fd.model {
+        FoundationModel::Winkler => foundation.extend([
+            f("modulus", fd.modulus, "modulus"),
+            f("interpolation", word(fd.interpolation), ""),
+            f("contact", word(fd.contact), ""),
+            f("pressure", word(fd.pressure), ""),
+        ]),
+        FoundationModel::HalfSpace => foundation.extend([
+            f("young", fd.young, "pressure"),
+            f("poisson", fd.poisson, ""),
+            f("contact", word(fd.contact), ""),
+            f("pressure", word(fd.pressure), ""),
+        ]),
+        FoundationModel::None => {}
+    }
+    out.push(one("foundation", "Foundation", foundation));
+    if !fd.zones.is_empty() {
+        let items = fd
+            .zones
+            .iter()
+            .map(|z| {
+                vec![
+                    f("outline", json!(z.outline), "length"),
+                    f("modulus", z.modulus.unwrap_or(fd.modulus), "modulus"),
+                ]
+            })
+            .collect();
+        out.push(many("foundation.zone", "Soil zones", items));
+    }
+    if !scene.piles.is_empty() {
+        let opt = |v: Option<f64>| v.map_or(Value::Null, Value::from);
+        let items = scene
+            .piles
+            .iter()
+            .map(|q| {
+                vec![
+                    f("name", q.name.as_str(), ""),
+                    f("at", pair(q.at), "length"),
+                    f("stiffness", q.stiffness, "stiffness"),
+                    f("tension", q.tension, ""),
+                    f("capacity", opt(q.capacity), "force"),
+                    f("tension_capacity", opt(q.tension_capacity), "force"),
+                ]
+            })
+            .collect();
+        out.push(many("pile", "Piles", items));
+    }
+    if !scene.supports.is_empty() {
+        let items = scene
+            .supports
+            .iter()
+            .map(|s| {
+                let mut v = match s.at {
+                    SupportAt::Edge(e) => vec![f("edge", word(e), "")],
+                    SupportAt::Stretch { from, to } => {
+                        vec![f("from", pair(from), "length"), f("to", pair(to), "length")]
+                    }
+                };
+                v.push(f("kind", word(s.kind), ""));
+                v
+            })
+            .collect();
+        out.push(many("support", "Supports", items));
+    }
+    if !scene.loads.is_empty() {
+        out.push(many("load", "Loads", scene.loads.iter().map(load_fields).collect()));
+    }
+    if !scene.columns.is_empty() {
+        out.push(many("column", "Columns", scene.columns.iter().map(column_fields).collect()));
+    }
+    if !scene.cases.is_empty() {
+        // one row per load or column share, under its case's name
+        let mut items = Vec::new();
+        for c in &scene.cases {
+            for l in &c.loads {
+                let mut v = vec![f("case", c.name.as_str(), ""), f("table", "load", "")];
+                v.extend(load_fields(l));
+                items.push(v);
+            }
+            for col in &c.columns {
+                let mut v = vec![f("case", c.name.as_str(), ""), f("table", "column", "")];
+                v.extend(column_fields(col));
+                items.push(v);
+            }
+        }
+        out.push(many("case", "Load cases", items));
+        // every factor written: 0 for a case left out, 1 for the self-weight unless given
+        let items = scene
+            .effective_combinations()
+            .iter()
+            .map(|c| {
+                let c = scene.explicit_factors(c);
+                let factors: Map<String, Value> =
+                    c.factors.iter().map(|(n, x)| (n.clone(), json!(x))).collect();
+                vec![f("name", c.name.as_str(), ""), f("factors", Value::Object(factors), "")]
+            })
+            .collect();
+        out.push(many("combination", "Combinations (every factor, defaults written out)", items));
+    }
+    let punching = match scene.design.punching_distance {
+        Some(a) => f("punching_distance", a, "length"),
+        None => f("punching_distance", "2 d, d = 0.9 t (EN 1992-1-1 §6.4.2)", ""),
+    };
+    if !scene.columns.is_empty() || scene.cases.iter().any(|c| !c.columns.is_empty()) {
+        out.push(one("design", "Design", vec![punching]));
+    }
+    if !scene.probes.is_empty() {
+        let items = scene
+            .probes
+            .iter()
+            .map(|q| vec![f("name", q.name.as_str(), ""), f("x", q.x, "length"), f("y", q.y, "length")])
+            .collect();
+        out.push(many("probe", "Probes", items));
+    }
+    if !scene.profiles.is_empty() {
+        let items = scene
+            .profiles
+            .iter()
+            .map(|q| {
+                vec![
+                    f("name", q.name.as_str(), ""),
+                    f("from", pair(q.from), "length"),
+                    f("to", pair(q.to), "length"),
+                    f("points", q.points, ""),
+                ]
+            })
+            .collect();
+        out.push(many("profile", "Profiles", items));
+    }
+    out.push(one(
+        "solver",
+        "Solver choices",
+        vec![f("formulation", word(scene.solver.formulation), ""), f("lcp", word(scene.solver.lcp), "")],
+    ));
+    out
+}
+
+/// The unit of a quantity of the echo in the scene's units ("" when not named).
+pub fn unit(units: &Units, quantity: &str) -> String {
+    let (l, force) = (&units.length, &units.force);
+    match quantity {
+        "modulus" if !l.is_empty() && !force.is_empty() => format!("{force}/{l}³"),
+        "stiffness" if !l.is_empty() && !force.is_empty() => format!("{force}/{l}"),
+        "force·length" if !l.is_empty() && !force.is_empty() => format!("{force}·{l}"),
+        "density" if !l.is_empty() && !force.is_empty() => format!("{force}·s²/{l}⁴"),
+        "acceleration" if !l.is_empty() => format!("{l}/s²"),
+        q => units.of(q),
+    }
+}
+
+/// The echo as the result JSON's `input` object: `{ plate: {…}, load: [{…}, …], …, units,
+/// quantities }`, where `quantities` maps `section.key` (`load.force`, by the load's kind
+/// where it matters: `load.line.force`) to its quantity and `units` gives each quantity's unit
+/// name from `[units]` (empty without one).
+pub fn to_json(scene: &Scene) -> Value {
+    let mut doc = Map::new();
+    let mut quantities = Map::new();
+    for s in sections(scene) {
+        let objects: Vec<Value> = s
+            .items
+            .iter()
+            .map(|item| {
+                let kinds: Map<String, Value> = item
+                    .iter()
+                    .filter(|x| x.key == "kind" || x.key == "table")
+                    .map(|x| (x.key.to_string(), x.value.clone()))
+                    .collect();
+                let prefix = quantity_prefix(s.key, &Value::Object(kinds));
+                let mut o = Map::new();
+                for x in item {
+                    if !x.quantity.is_empty() {
+                        quantities.insert(format!("{prefix}.{}", x.key), Value::from(x.quantity));
+                    }
+                    o.insert(x.key.into(), x.value.clone());
+                }
+                Value::Object(o)
+            })
+            .collect();
+        let v =
+            if s.list { Value::Array(objects) } else { objects.into_iter().next().unwrap_or(Value::Null) };
+        if s.key == "scene" {
+            if let Value::Object(top) = v {
+                doc.extend(top);
+            }
+        } else {
+            doc.insert(s.key.into(), v);
+        }
+    }
+    let names = ["length", "area", "force", "pressure", "moment", "shear", "modulus", "stiffness", "density"];
+    let mut units = Map::new();
+    units.insert("length".into(), Value::from(scene.units.length.as_str()));
+    units.insert("force".into(), Value::from(scene.units.force.as_str()));
+    for q in names.iter().skip(1).filter(|q| **q != "force") {
+        units.insert((*q).into(), Value::from(unit(&scene.units, q)));
+    }
+    units.insert("acceleration".into(), Value::from(unit(&scene.units, "acceleration")));
+    units.insert("force·length".into(), Value::from(unit(&scene.units, "force·length")));
+    doc.insert("units".into(), Value::Object(units));
+    doc.insert("quantities".into(), Value::Object(quantities));
+    Value::Object(doc)
+}
+
+/// Records the scene file in an echo as `source = { file, bytes, sha256 }` (the SHA-256 as
+/// lower-case hex, what `sha256sum FILE` prints), so that a result names the exact file it
+/// answers. `input` that is not an object is left alone.
+pub fn set_source(input: &mut Value, file: &str, text: &str) {
+    use sha2::{Digest, Sha256};
+    let digest = Sha256::digest(text.as_bytes());
+    let hex: String = digest.iter().map(|b| format!("{b:02x}")).collect();
+    if let Value::Object(o) = input {
+        o.insert("source".into(), json!({ "file": file, "bytes": text.len(), "sha256": hex }));
+    }
+}
