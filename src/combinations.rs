@@ -79,7 +79,7 @@ pub struct CombinedResult {
     pub envelope: Envelope,
     /// the input echo of the whole scene, its cases and every factor
     /// ([`crate::report::input`]; the runs' own results carry none)
-    pub input: Value,
+    pub input: crate::report::input::Echo,
 }
 
 /// Solve every combination of `scene` (or only the one named `only`) and envelope them.
@@ -105,7 +105,7 @@ pub fn run_all(scene: &Scene, options: &Options, only: Option<&str>) -> Result<C
         runs.push(CombinationRun { combination: scene.explicit_factors(&c), result });
     }
     let envelope = envelope(&runs);
-    let input = crate::report::input::to_json(scene);
+    let input = crate::report::input::Echo::of(scene);
     Ok(CombinedResult { title: scene.title.clone(), runs, envelope, input })
 }
 
@@ -254,7 +254,7 @@ impl CombinedResult {
         json!({
             "schema": 1,
             "title": self.title,
-            "input": self.input,
+            "input": serde_json::to_value(&self.input).unwrap_or(Value::Null),
             "combinations": combinations,
             "envelope": { "combinations": names, "vertices": vertices, "probes": probes },
         })

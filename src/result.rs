@@ -663,7 +663,7 @@ pub struct RunResult {
     /// with `source` (file name and SHA-256) when the caller knows the file; `None` inside a
     /// combined document, which carries one for the whole scene
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub input: Option<serde_json::Value>,
+    pub input: Option<crate::report::input::Echo>,
 }
 
 /// The estimated discretization error of a run (`run --estimate-error`): the scene solved

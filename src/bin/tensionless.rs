@@ -245,7 +245,7 @@ fn run_combinations(
         )));
     }
     let mut result = tensionless::combinations::run_all(scene, options, only)?;
-    tensionless::report::input::set_source(&mut result.input, source.0, source.1);
+    result.input = result.input.with_source(source.0, source.1);
     if let Some(dir) = out {
         let io = |e| Error::Io { context: format!("writing outputs into {}", dir.display()), source: e };
         let files = result.output_files().map_err(io)?;
@@ -285,9 +285,7 @@ fn execute(cmd: Command) -> Result<(), Error> {
                 &scene,
                 &tensionless::run::Options { node_grid: out.is_some(), ..options },
             )?;
-            if let Some(input) = result.input.as_mut() {
-                tensionless::report::input::set_source(input, &file, &text);
-            }
+            result.input = result.input.map(|i| i.with_source(&file, &text));
             if let Some(levels) = estimate_error {
                 result.error_estimate =
                     Some(tensionless::estimate::estimate_error(&scene, &result, &options, levels)?);

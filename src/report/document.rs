@@ -4,24 +4,19 @@
 //! A4 print rules) is [`super::html::Page`].
 
 use super::html::Page;
+use super::input::{Echo, Field};
 use serde_json::Value;
 
 /// The header line of a report: the title, the date (UTC), the engine's version and the scene
-/// (its file and SHA-256 when `input.source` has them, else the SHA-256 of the scene as the
-/// engine writes it back).
-pub fn header_line(title: &str, input: Option<&Value>, date: &str) -> String {
-    let source = input.and_then(|i| i.get("source"));
-    let file = source.and_then(|s| s.get("file")).and_then(Value::as_str);
-    let hash = source.and_then(|s| s.get("sha256")).and_then(Value::as_str);
+/// file with its SHA-256 (when the echo knows it).
+pub fn header_line(title: &str, input: Option<&Echo>, date: &str) -> String {
     let mut parts = vec![
         if title.trim().is_empty() { "tensionless run".to_string() } else { title.to_string() },
         date.to_string(),
         format!("tensionless {}", env!("CARGO_PKG_VERSION")),
     ];
-    match (file, hash) {
-        (Some(f), Some(h)) => parts.push(format!("scene {f}, SHA-256 {h}")),
-        (None, Some(h)) => parts.push(format!("scene SHA-256 {h}")),
-        _ => {}
+    if let Some(src) = input.and_then(|i| i.source.as_ref()) {
+        parts.push(format!("scene {}, SHA-256 {}", src.file, src.sha256));
     }
     parts.join(" · ")
 }
@@ -87,6 +82,12 @@ pub fn show(v: &Value) -> String {
         Value::Array(a) if a.iter().all(Value::is_number) => {
             format!("({})", a.iter().map(show).collect::<Vec<_>>().join(", "))
         }
+        // a combination's factors: `[case, factor]` pairs
+        Value::Array(a)
+            if a.iter().all(|x| x.as_array().is_some_and(|p| p.len() == 2 && p[0].is_string())) =>
+        {
+            a.iter().map(|p| format!("{} × {}", show(&p[1]), show(&p[0]))).collect::<Vec<_>>().join(" + ")
+        }
         Value::Array(a) => a.iter().map(show).collect::<Vec<_>>().join(" "),
         Value::Object(o) => {
             o.iter().map(|(k, x)| format!("{} × {k}", show(x))).collect::<Vec<_>>().join(" + ")
@@ -105,116 +106,75 @@ fn plain(v: f64) -> String {
     }
 }
 
-/// The input echo's tables: one per section of the scene, in the file's order, with a unit per
-/// value from `[units]` (none when the scene names none).
-pub fn input_tables(p: &mut Page, input: &Value) {
-    let units = input.get("units");
-    let quantities = input.get("quantities");
-    let unit_of = |path: &str| -> String {
-        let q = quantities.and_then(|q| q.get(path)).and_then(Value::as_str).unwrap_or("");
-        units.and_then(|u| u.get(q)).and_then(Value::as_str).unwrap_or("").to_string()
-    };
+/// The input echo's tables: one per section of the scene, in the file's order, with the unit
+/// of each value from `[units]` (none when the scene names none).
+pub fn input_tables(p: &mut Page, input: &Echo) {
     p.para(
         "The scene as the engine read it, every default written out (a zone's inherited \
          values, every combination factor including the self-weight's). The same data is the \
          `input` object of result.json.",
     );
-    let with_unit = |v: &Value, path: &str| {
-        let u = unit_of(path);
-        let s = show(v);
-        if u.is_empty() || v.is_null() || v.is_string() {
+    let cell = |x: &Field| {
+        let u = input.unit(x.quantity);
+        let s = show(&x.value);
+        if u.is_empty() || x.value.is_null() || x.value.is_string() {
             s
         } else {
             format!("{s} {u}")
         }
     };
-    // the top-level keys
-    let mut rows = Vec::new();
-    for key in ["title", "schema", "gravity"] {
-        if let Some(v) = input.get(key) {
-            rows.push((key.to_string(), with_unit(v, &format!("scene.{key}"))));
-        }
-    }
-    if let Some(src) = input.get("source") {
-        rows.push(("source".into(), show_source(src)));
-    }
-    let u = |k: &str| units.and_then(|u| u.get(k)).and_then(Value::as_str).unwrap_or("").to_string();
-    let (l, f) = (u("length"), u("force"));
-    rows.push((
-        "units".into(),
-        if l.is_empty() && f.is_empty() {
-            "none named ([units] absent): any consistent set".into()
-        } else {
-            format!(
-                "length {}, force {}",
-                if l.is_empty() { "—" } else { &l },
-                if f.is_empty() { "—" } else { &f }
-            )
-        },
-    ));
-    p.section("Scene");
-    p.pairs(&rows);
-    for (key, title) in super::input::SECTIONS {
-        let Some(v) = input.get(*key) else { continue };
-        p.section(&format!("{title} ([{}{key}{}])", bracket(v), bracket_close(v)));
-        match v {
-            Value::Object(o) => {
-                let rows: Vec<(String, String)> =
-                    o.iter().map(|(k, x)| (k.clone(), with_unit(x, &format!("{key}.{k}")))).collect();
-                p.pairs(&rows);
+    for s in &input.sections {
+        if s.key == "scene" {
+            p.section("Scene");
+            let mut rows: Vec<(String, String)> =
+                s.items.iter().flatten().map(|x| (x.key.to_string(), cell(x))).collect();
+            if let Some(src) = &input.source {
+                rows.push((
+                    "source".into(),
+                    format!("{}, {} bytes, SHA-256 {}", src.file, src.bytes, src.sha256),
+                ));
             }
-            Value::Array(items) => {
-                // the union of the items' keys, in first-seen order
-                let mut header: Vec<String> = Vec::new();
-                for it in items {
-                    if let Value::Object(o) = it {
-                        for k in o.keys() {
-                            if !header.contains(k) {
-                                header.push(k.clone());
-                            }
-                        }
-                    }
+            let (l, f) = (&input.units.length, &input.units.force);
+            let or_dash = |x: &String| if x.is_empty() { "—".to_string() } else { x.clone() };
+            rows.push((
+                "units".into(),
+                if input.units.is_empty() {
+                    "none named ([units] absent): any consistent set".into()
+                } else {
+                    format!("length {}, force {}", or_dash(l), or_dash(f))
+                },
+            ));
+            p.pairs(&rows);
+            continue;
+        }
+        if s.list {
+            p.section(&format!("{} ([[{}]])", s.title, s.key));
+            // the union of the items' keys, in first-seen order
+            let mut header: Vec<&'static str> = Vec::new();
+            for x in s.items.iter().flatten() {
+                if !header.contains(&x.key) {
+                    header.push(x.key);
                 }
-                let rows: Vec<Vec<String>> = items
-                    .iter()
-                    .map(|it| {
-                        let prefix = super::input::quantity_prefix(key, it);
-                        header
-                            .iter()
-                            .map(|k| {
-                                it.get(k).map_or(String::new(), |x| with_unit(x, &format!("{prefix}.{k}")))
-                            })
-                            .collect()
-                    })
-                    .collect();
-                p.table(&header, &rows);
             }
-            other => p.para(&show(other)),
+            let rows: Vec<Vec<String>> = s
+                .items
+                .iter()
+                .map(|item| {
+                    header
+                        .iter()
+                        .map(|k| item.iter().find(|x| x.key == *k).map_or(String::new(), cell))
+                        .collect()
+                })
+                .collect();
+            let header: Vec<String> = header.iter().map(|k| k.to_string()).collect();
+            p.table(&header, &rows);
+        } else {
+            p.section(&format!("{} ([{}])", s.title, s.key));
+            let rows: Vec<(String, String)> =
+                s.items.iter().flatten().map(|x| (x.key.to_string(), cell(x))).collect();
+            p.pairs(&rows);
         }
     }
-}
-
-fn bracket(v: &Value) -> &'static str {
-    if v.is_array() {
-        "["
-    } else {
-        ""
-    }
-}
-
-fn bracket_close(v: &Value) -> &'static str {
-    if v.is_array() {
-        "]"
-    } else {
-        ""
-    }
-}
-
-fn show_source(src: &Value) -> String {
-    let file = src.get("file").and_then(Value::as_str).unwrap_or("—");
-    let hash = src.get("sha256").and_then(Value::as_str).unwrap_or("—");
-    let bytes = src.get("bytes").and_then(Value::as_u64).map_or(String::new(), |b| format!(", {b} bytes"));
-    format!("{file}{bytes}, SHA-256 {hash}")
 }
 
 /// A figure's caption from its file name: what it shows (the map's description, the profile's

@@ -49,8 +49,11 @@ pub struct Page {
     header: String,
 }
 
-/// Columns above which a table prints on a landscape page (class `wide`).
-pub const WIDE_TABLE: usize = 8;
+/// Characters per line of a printed table on A4 portrait (182 mm at 8 pt, ≈ 1.55 mm per
+/// character of DejaVu Sans); a wider table prints on a landscape page (class `wide`).
+pub const PORTRAIT_CHARS: usize = 115;
+/// The most a cell of text that can wrap (it has spaces) counts toward a table's width.
+pub const WRAPPED_CHARS: usize = 30;
 
 impl Page {
     /// An empty page with this title (the `<title>` and the top heading).
@@ -101,9 +104,29 @@ impl Page {
 
     /// A table: header cells, then rows; cells that parse as numbers are right-aligned.
     pub fn table(&mut self, header: &[String], rows: &[Vec<String>]) {
-        let wide = header.len() > WIDE_TABLE;
+        // the printed width: the widest cell of each column, plus two characters of padding
+        let chars: usize = (0..header.len())
+            .map(|k| {
+                // (text with spaces wraps: it counts for at most WRAPPED_CHARS)
+                let width = |c: &String| {
+                    let n = c.chars().count();
+                    if c.contains(' ') {
+                        n.min(WRAPPED_CHARS)
+                    } else {
+                        n
+                    }
+                };
+                let widest = rows.iter().filter_map(|r| r.get(k)).map(width).max().unwrap_or(0);
+                widest.max(header[k].chars().count()) + 2
+            })
+            .sum();
+        let wide = chars > PORTRAIT_CHARS;
         if wide {
+            // the section's heading goes onto the landscape page with its table
+            let heading = self.body.rfind("<h2").filter(|&i| !self.body[i..].contains("<table"));
+            let moved = heading.map(|i| self.body.split_off(i)).unwrap_or_default();
             self.body.push_str("<div class=\"wide\">\n");
+            self.body.push_str(&moved);
         }
         self.body.push_str("<table>\n<tr>");
         for h in header {

@@ -43,9 +43,9 @@ fn f(key: &'static str, value: impl Into<Value>, quantity: &'static str) -> Fiel
     Field { key, value: value.into(), quantity }
 }
 
-/// An enum keyword as the scene file spells it (its serde name).
-fn word<T: serde::Serialize>(v: T) -> Value {
-    serde_json::to_value(v).unwrap_or(Value::Null)
+/// An enum keyword as the scene file spells it (its `Display`).
+fn word<T: std::fmt::Display>(v: T) -> Value {
+    Value::from(v.to_string())
 }
 
 fn pair(p: [f64; 2]) -> Value {
@@ -111,16 +111,6 @@ pub const SECTIONS: &[(&str, &str)] = &[
 
 fn title(key: &str) -> &'static str {
     SECTIONS.iter().find(|(k, _)| *k == key).map_or("Scene", |(_, t)| t)
-}
-
-/// The prefix of an item's keys in the echo's `quantities` (`load.line` for a line load,
-/// whose force is per unit length; `column` for a case's column share; else the section).
-pub fn quantity_prefix(section: &str, item: &Value) -> String {
-    match (item.get("kind").and_then(Value::as_str), item.get("table").and_then(Value::as_str)) {
-        (Some(k), _) => format!("load.{k}"),
-        (None, Some(t)) => t.to_string(),
-        (None, None) => section.to_string(),
-    }
 }
 
 /// The echo of `scene`: its sections in the scene file's order (empty ones left out).
@@ -283,10 +273,9 @@ pub fn sections(scene: &Scene) -> Vec<Section> {
             .effective_combinations()
             .iter()
             .map(|c| {
+                // (as `[case, factor]` pairs in the cases' order, the self-weight last)
                 let c = scene.explicit_factors(c);
-                let factors: Map<String, Value> =
-                    c.factors.iter().map(|(n, x)| (n.clone(), json!(x))).collect();
-                vec![f("name", c.name.as_str(), ""), f("factors", Value::Object(factors), "")]
+                vec![f("name", c.name.as_str(), ""), f("factors", json!(c.factors), "")]
             })
             .collect();
         out.push(many("combination", "Combinations (every factor, defaults written out)", items));
@@ -330,7 +319,7 @@ pub fn sections(scene: &Scene) -> Vec<Section> {
 }
 
 /// The unit of a quantity of the echo in the scene's units ("" when not named).
-pub fn unit(units: &Units, quantity: &str) -> String {
+fn unit(units: &Units, quantity: &str) -> String {
     let (l, force) = (&units.length, &units.force);
     match quantity {
         "modulus" if !l.is_empty() && !force.is_empty() => format!("{force}/{l}³"),
@@ -342,66 +331,146 @@ pub fn unit(units: &Units, quantity: &str) -> String {
     }
 }
 
-/// The echo as the result JSON's `input` object: `{ plate: {…}, load: [{…}, …], …, units,
-/// quantities }`, where `quantities` maps `section.key` (`load.force`, by the load's kind
-/// where it matters: `load.line.force`) to its quantity and `units` gives each quantity's unit
-/// name from `[units]` (empty without one).
-pub fn to_json(scene: &Scene) -> Value {
-    let mut doc = Map::new();
-    let mut quantities = Map::new();
-    for s in sections(scene) {
-        let objects: Vec<Value> = s
-            .items
-            .iter()
-            .map(|item| {
-                let kinds: Map<String, Value> = item
-                    .iter()
-                    .filter(|x| x.key == "kind" || x.key == "table")
-                    .map(|x| (x.key.to_string(), x.value.clone()))
-                    .collect();
-                let prefix = quantity_prefix(s.key, &Value::Object(kinds));
-                let mut o = Map::new();
-                for x in item {
-                    if !x.quantity.is_empty() {
-                        quantities.insert(format!("{prefix}.{}", x.key), Value::from(x.quantity));
-                    }
-                    o.insert(x.key.into(), x.value.clone());
-                }
-                Value::Object(o)
-            })
-            .collect();
-        let v =
-            if s.list { Value::Array(objects) } else { objects.into_iter().next().unwrap_or(Value::Null) };
-        if s.key == "scene" {
-            if let Value::Object(top) = v {
-                doc.extend(top);
-            }
-        } else {
-            doc.insert(s.key.into(), v);
-        }
-    }
-    let names = ["length", "area", "force", "pressure", "moment", "shear", "modulus", "stiffness", "density"];
-    let mut units = Map::new();
-    units.insert("length".into(), Value::from(scene.units.length.as_str()));
-    units.insert("force".into(), Value::from(scene.units.force.as_str()));
-    for q in names.iter().skip(1).filter(|q| **q != "force") {
-        units.insert((*q).into(), Value::from(unit(&scene.units, q)));
-    }
-    units.insert("acceleration".into(), Value::from(unit(&scene.units, "acceleration")));
-    units.insert("force·length".into(), Value::from(unit(&scene.units, "force·length")));
-    doc.insert("units".into(), Value::Object(units));
-    doc.insert("quantities".into(), Value::Object(quantities));
-    Value::Object(doc)
+/// Where a scene came from: its file (`built-in:NAME` for a built-in scene), size and SHA-256.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Source {
+    /// the file as given on the command line, or `built-in:NAME`
+    pub file: String,
+    /// its length in bytes
+    pub bytes: usize,
+    /// its SHA-256, lower-case hex (what `sha256sum FILE` prints)
+    pub sha256: String,
 }
 
-/// Records the scene file in an echo as `source = { file, bytes, sha256 }` (the SHA-256 as
-/// lower-case hex, what `sha256sum FILE` prints), so that a result names the exact file it
-/// answers. `input` that is not an object is left alone.
-pub fn set_source(input: &mut Value, file: &str, text: &str) {
-    use sha2::{Digest, Sha256};
-    let digest = Sha256::digest(text.as_bytes());
-    let hex: String = digest.iter().map(|b| format!("{b:02x}")).collect();
-    if let Value::Object(o) = input {
-        o.insert("source".into(), json!({ "file": file, "bytes": text.len(), "sha256": hex }));
+impl Source {
+    /// The source record of `text` read from `file`.
+    pub fn of(file: &str, text: &str) -> Source {
+        use sha2::{Digest, Sha256};
+        let digest = Sha256::digest(text.as_bytes());
+        Source {
+            file: file.to_string(),
+            bytes: text.len(),
+            sha256: digest.iter().map(|b| format!("{b:02x}")).collect(),
+        }
+    }
+}
+
+/// The input echo of a scene: its [`Section`]s, its `[units]` and, when the caller knows it,
+/// the file it came from. Serialized (in this order) as the result JSON's `input`:
+/// `{ source?, schema, title, gravity, plate: {…}, load: [{…}, …], …, units, quantities }`,
+/// where `units` gives each quantity's unit name from `[units]` (empty without one) and
+/// `quantities` maps `section.key` (`plate.thickness`; a load's by its kind, `load.line.force`)
+/// to its quantity.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Echo {
+    /// the scene's sections, in the file's order
+    pub sections: Vec<Section>,
+    /// the scene's `[units]`
+    pub units: Units,
+    /// the scene file ([`Echo::with_source`])
+    pub source: Option<Source>,
+}
+
+/// Every quantity of the echo (the keys of `input.units`).
+pub const QUANTITIES: [&str; 11] = [
+    "length",
+    "area",
+    "force",
+    "pressure",
+    "moment",
+    "shear",
+    "modulus",
+    "stiffness",
+    "force·length",
+    "density",
+    "acceleration",
+];
+
+impl Echo {
+    /// The echo of `scene` (no source).
+    pub fn of(scene: &Scene) -> Echo {
+        Echo { sections: sections(scene), units: scene.units.clone(), source: None }
+    }
+
+    /// The same echo naming the scene file `file` with text `text` (its SHA-256).
+    pub fn with_source(mut self, file: &str, text: &str) -> Echo {
+        self.source = Some(Source::of(file, text));
+        self
+    }
+
+    /// The unit of a field's quantity in the scene's units ("" when none).
+    pub fn unit(&self, quantity: &str) -> String {
+        unit(&self.units, quantity)
+    }
+
+    /// `section.key` → quantity, for the JSON's `quantities` (a load's keys by its kind).
+    pub fn quantities(&self) -> Vec<(String, &'static str)> {
+        let mut out: Vec<(String, &'static str)> = Vec::new();
+        for s in &self.sections {
+            for item in &s.items {
+                let prefix = item_prefix(s.key, item);
+                for x in item.iter().filter(|x| !x.quantity.is_empty()) {
+                    let path =
+                        if s.key == "scene" { x.key.to_string() } else { format!("{prefix}.{}", x.key) };
+                    if !out.iter().any(|(p, _)| *p == path) {
+                        out.push((path, x.quantity));
+                    }
+                }
+            }
+        }
+        out
+    }
+}
+
+/// The prefix of an item's keys in `quantities`: `load.KIND` for a load (a line load's force
+/// is per unit length), `column` for a case's column share, else the section's key.
+fn item_prefix(section: &str, item: &[Field]) -> String {
+    let get = |k: &str| item.iter().find(|x| x.key == k).and_then(|x| x.value.as_str());
+    match (get("kind"), get("table")) {
+        (Some(k), _) => format!("load.{k}"),
+        (None, Some(t)) => t.to_string(),
+        (None, None) => section.to_string(),
+    }
+}
+
+struct Item<'a>(&'a [Field]);
+
+impl serde::Serialize for Item<'_> {
+    fn serialize<S: serde::Serializer>(&self, ser: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeMap;
+        let mut m = ser.serialize_map(Some(self.0.len()))?;
+        for x in self.0 {
+            m.serialize_entry(x.key, &x.value)?;
+        }
+        m.end()
+    }
+}
+
+impl serde::Serialize for Echo {
+    fn serialize<S: serde::Serializer>(&self, ser: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeMap;
+        let mut m = ser.serialize_map(None)?;
+        if let Some(src) = &self.source {
+            m.serialize_entry("source", src)?;
+        }
+        for s in &self.sections {
+            if s.key == "scene" {
+                for x in s.items.iter().flatten() {
+                    m.serialize_entry(x.key, &x.value)?;
+                }
+            } else if s.list {
+                let items: Vec<Item> = s.items.iter().map(|i| Item(i)).collect();
+                m.serialize_entry(s.key, &items)?;
+            } else if let Some(i) = s.items.first() {
+                m.serialize_entry(s.key, &Item(i))?;
+            }
+        }
+        let units: Map<String, Value> =
+            QUANTITIES.iter().map(|q| ((*q).to_string(), Value::from(self.unit(q)))).collect();
+        m.serialize_entry("units", &units)?;
+        let quantities: Map<String, Value> =
+            self.quantities().into_iter().map(|(p, q)| (p, Value::from(q))).collect();
+        m.serialize_entry("quantities", &quantities)?;
+        m.end()
     }
 }

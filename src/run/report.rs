@@ -266,7 +266,7 @@ pub fn report_with(scene: &Scene, a: &Analysis, node_grid: bool) -> RunResult {
         },
         units: scene.units.clone(),
         error_estimate: None,
-        input: Some(crate::report::input::to_json(scene)),
+        input: Some(crate::report::input::Echo::of(scene)),
     };
     let self_weight = crate::assembly::self_weight_load(scene);
     let applied = crate::assembly::applied_load(scene);
