@@ -1,70 +1,103 @@
 //! `run --estimate-error`: is the mesh fine enough? The scene is solved again on the mesh with
-//! half the elements per side (and a quarter, for three levels), and each reported quantity is
-//! extrapolated to its mesh limit.
+//! half the elements per side (and a quarter, for three levels), and each reported quantity gets
+//! an error bar that is Roache's grid convergence index, or an honest refusal.
 //!
-//! # The estimate
+//! # The grid convergence index
 //!
-//! With mesh sizes $h_1 < h_2 (< h_3)$, $h = 1/n_x$, values $f_1, f_2 (, f_3)$ and the ratio
-//! $r = h_2/h_1$ (2 here):
+//! With mesh sizes $h_1 < h_2 (< h_3)$, $h = 1/n_x$, values $f_1, f_2 (, f_3)$, the ratio
+//! $r = h_2/h_1$ (2 here) and an order $p$, the estimated error of the run's value $f_1$ is
+//! Roache's **grid convergence index**
 //!
-//! * **three levels**, differences of one sign: the observed order $p$ solves
-//!   $(f_3 - f_2)/(f_2 - f_1) = (h_3^p - h_2^p)/(h_2^p - h_1^p)$
-//!   ([`crate::study::richardson`], which refuses $p < 0.5$ and a sign change: "not asymptotic"),
-//!   capped at the element's order on smooth problems ([`element_order`]: a higher observed
-//!   order comes from pre-asymptotic data);
-//! * **two levels**, or three that do not give an order: the **documented order** $p_d$ of the
-//!   problem ([`documented_order`]), labelled as such.
+//! $$\mathrm{GCI} = F_s\,\frac{|f_2 - f_1|}{r^p - 1},$$
 //!
-//! The mesh limit is Richardson's $f_\infty = f_1 + (f_1 - f_2)/(r^p - 1)$, and the **estimated
-//! error** of the run's value $f_1$ is Roache's grid convergence index
-//! $\mathrm{GCI} = F_s\,|f_1 - f_2|/(r^p - 1)$ with the safety factor $F_s = 1.25$ for an
-//! observed order and $F_s = 3$ otherwise (P. J. Roache, *Verification and Validation in
-//! Computational Science and Engineering*, Hermosa 1998, §5.6; Celik et al., ASME J. Fluids
-//! Eng. 130 (2008) 078001). The bare Richardson correction $|f_\infty - f_1|$ is the GCI with
-//! $F_s = 1$: it assumes the coarse mesh is already asymptotic, which a tensionless problem on a
-//! coarse mesh often is not (ex33 at 10 → 20 → 64: the contact area goes 0.1928, 0.1908, 0.1931),
-//! hence the factor.
+//! and the bar is the interval $[f_1 - \mathrm{GCI},\ f_1 + \mathrm{GCI}]$ (P. J. Roache,
+//! "Perspective: a method for uniform reporting of grid refinement studies", ASME J. Fluids
+//! Eng. 116 (1994) 405–413; *Verification and Validation in Computational Science and
+//! Engineering*, Hermosa 1998). The safety factor is Roache's: $F_s = 1.25$ when three
+//! meshes give an observed order (Roache 1998; Celik et al., "Procedure for estimation and
+//! reporting of uncertainty due to discretization in CFD applications", ASME J. Fluids Eng.
+//! 130 (2008) 078001, step 5), $F_s = 3$ for two meshes and an assumed order (Roache 1994). The
+//! Richardson mesh limit $f_\infty = f_1 + (f_1 - f_2)/(r^p - 1)$ is reported only with an
+//! observed order in range (below): it is the bar's centre shifted by $\mathrm{GCI}/F_s$, and
+//! without an observed order nothing says on which side of $f_1$ the limit lies.
 //!
-//! # Documented orders
+//! * **Three levels.** The observed order $\hat p$ solves
+//!   $(f_3 - f_2)/(f_2 - f_1) = (h_3^{\hat p} - h_2^{\hat p})/(h_2^{\hat p} - h_1^{\hat p})$
+//!   ([`crate::study::richardson`]). The values are **in the asymptotic range** when their two
+//!   differences have one sign and $\hat p$ lies in the problem's band of orders
+//!   $[p_{lo}, p_{hi}]$ ([`order_band`]) to within 10 % ($0.9\,p_{lo} \le \hat p \le
+//!   1.1\,p_{hi}$: the criterion under which C. J. Roy, "Review of discretization error
+//!   estimators in scientific computing", AIAA Paper 2010-126, keeps $F_s = 1.25$, applied to
+//!   the band's ends).
+//!   Then $p = \min(\hat p, p_{hi})$ and $F_s = 1.25$; status `estimated`. Otherwise the
+//!   quantity gets **no number**: status `not in the asymptotic range`, the observed order and
+//!   the reason in the note. A 1.25 bar on a pre-asymptotic triple is what made the coarse-mesh
+//!   bars 1.6–10× too small (issue 25): an order of 3–4 from a Kirchhoff plate's contact problem,
+//!   or 2.4 from a Mindlin moment, says the coarse mesh is not yet converging, not that it
+//!   converges fast.
+//! * **Two levels** cannot test the asymptotic range: $p = p_{lo}$ (the documented order) and
+//!   $F_s = 3$; status `estimated`, order source `documented`, no limit.
 //!
-//! | problem | order $p_d$ | why |
+//! # Orders
+//!
+//! | problem | band $[p_{lo}, p_{hi}]$ | why |
 //! |---|---|---|
-//! | tensionless contact on a foundation | 1 | the contact boundary is located by nodal contact flags, to within one element: an $O(h)$ error in the region that every field depends on (observed orders 1.5–2 once asymptotic, docs/accuracy-cost.md) |
-//! | otherwise, Mindlin Q8 | 2 | nodal moments $O(h^2)$ (docs/method/elements.md §2.7); deflections converge at least as fast |
-//! | otherwise, Kirchhoff BFS | 4 for w, reaction, gap; 2 for moments and the rest | docs/method/elements.md (BFS table) |
+//! | tensionless contact (or compression-only piles) | [1, 2] (Kirchhoff and Mindlin, every quantity) | the contact boundary is located by nodal contact flags, to within one element: $O(h)$ in the region every field depends on; observed 1.5–2 once asymptotic (docs/accuracy-cost.md), never above the moments' 2 |
+//! | otherwise, Mindlin Q8 | [2, 2] | nodal moments $O(h^2)$ (docs/method/elements.md §2.7); deflections at least as fast |
+//! | otherwise, Kirchhoff BFS | [4, 4] for w, reaction, gap; [2, 2] for moments and the rest | docs/method/elements.md (BFS table) |
 //!
 //! # Quantities without a mesh limit
 //!
-//! Flagged, not estimated: the Mindlin deflection (and a Winkler reaction, $k w$) at a point
-//! load (the shear deflection is logarithmically singular), the moments at a point load (both
-//! theories), the summary's maximum deflection and reaction of a Mindlin plate with a point load,
-//! and the maximum contact pressure on a half-space (singular at the edge of a contact region).
-//! Values that agree on every mesh to $10^{-10}$ of their scale are **mesh-independent**
-//! (error 0).
+//! Flagged `no mesh limit`, not estimated, where a concentrated force (a point load, a point
+//! column, a pile head) sits at the quantity's location: the moments at a probe there (both
+//! theories); the Mindlin deflection (and a Winkler reaction, $k w$) at a probe there; the
+//! summary's largest or smallest deflection (and largest reaction) of a Mindlin plate when it
+//! sits within one element of such a force on the run's mesh; the half-space pressure at a
+//! probe on the plate's edge and the summary's largest half-space pressure (singular at the
+//! edge of a contact region). Values that agree on every mesh to $10^{-10}$ of their scale are
+//! **mesh-independent** (error 0).
 
 use crate::report::{ErrorEstimate, QuantityError, RunResult};
 use crate::run::Options;
 use crate::scene::{FoundationModel, Load, Scene, SceneError, Theory};
 use crate::Error;
 
-/// Safety factor of the GCI with an observed order.
+/// Roache's safety factor of the GCI with an observed order (three meshes).
 pub const FS_OBSERVED: f64 = 1.25;
-/// Safety factor of the GCI with the documented order.
+/// Roache's safety factor of the GCI with an assumed (documented) order (two meshes).
 pub const FS_DOCUMENTED: f64 = 3.0;
+/// The relative tolerance on the band of orders (Roy 2010, module docs): an observed order
+/// within 10 % of the band counts as asymptotic.
+pub const ORDER_TOLERANCE: f64 = 0.1;
 
-/// The documented order of a quantity (`w`, `reaction`, `gap`, `mx`, `contact_area`, …) for the
-/// scene's problem (module docs, "Documented orders").
+/// Status of a quantity with a GCI (module docs).
+pub const ESTIMATED: &str = "estimated";
+/// Status of a quantity whose three values are not in the asymptotic range (no number).
+pub const NOT_ASYMPTOTIC: &str = "not in the asymptotic range";
+/// Status of a quantity whose values agree on every mesh (error 0).
+pub const MESH_INDEPENDENT: &str = "mesh-independent";
+/// Status of a quantity without a mesh limit (a concentrated force at its location).
+pub const NO_MESH_LIMIT: &str = "no mesh limit";
+/// Status of a quantity not estimated for want of meshes.
+pub const NOT_ESTIMATED: &str = "not estimated";
+
+/// The documented order $p_{lo}$ of a quantity (`w`, `reaction`, `gap`, `mx`,
+/// `contact_area`, …) for the scene's problem: the lower end of [`order_band`].
 pub fn documented_order(scene: &Scene, field: &str) -> f64 {
-    let tensionless = scene.is_unilateral();
-    if tensionless {
-        1.0
+    order_band(scene, field)[0]
+}
+
+/// The band $[p_{lo}, p_{hi}]$ of asymptotic orders of a quantity (module docs, "Orders").
+pub fn order_band(scene: &Scene, field: &str) -> [f64; 2] {
+    if scene.is_unilateral() {
+        [1.0, 2.0]
     } else {
-        element_order(scene, field)
+        let p = element_order(scene, field);
+        [p, p]
     }
 }
 
-/// The element's order on smooth problems (the documented order without contact, module docs):
-/// an observed order above it comes from pre-asymptotic data and is capped to it.
+/// The element's order on smooth problems (the band without contact, module docs).
 pub fn element_order(scene: &Scene, field: &str) -> f64 {
     match (scene.plate.theory, field) {
         (
@@ -75,36 +108,82 @@ pub fn element_order(scene: &Scene, field: &str) -> f64 {
     }
 }
 
-/// Why a quantity has no mesh limit (module docs), or None.
-fn singular(scene: &Scene, field: &str, at: Option<[f64; 2]>) -> Option<String> {
+/// The positions of the scene's concentrated forces: point loads, point columns, pile heads.
+fn concentrated(scene: &Scene) -> Vec<[f64; 2]> {
+    let loads = scene.loads.iter().filter_map(|l| match l {
+        Load::Point { x, y, .. } => Some([*x, *y]),
+        _ => None,
+    });
+    let columns = scene.columns.iter().filter(|c| c.size.is_none()).map(|c| c.at);
+    loads.chain(columns).chain(scene.piles.iter().map(|p| p.at)).collect()
+}
+
+/// Where the summary's extreme `field` (`max_deflection`, `min_deflection`, `max_reaction`)
+/// sits on the vertex grid of `r`: every plate vertex that attains it.
+fn extreme_at(r: &RunResult, field: &str) -> Vec<[f64; 2]> {
+    let g = &r.grid;
+    let (values, target) = match field {
+        "max_deflection" => (&g.w, r.summary.max_deflection),
+        "min_deflection" => (&g.w, r.summary.min_deflection),
+        "max_reaction" => (&g.reaction, r.summary.max_reaction),
+        _ => return Vec::new(),
+    };
+    let nx = g.nx();
+    if nx == 0 || values.len() != g.len() {
+        return Vec::new();
+    }
+    let tie = 1e-12 * target.abs().max(f64::MIN_POSITIVE);
+    (0..g.len())
+        .filter(|&k| g.vertex_on_plate(k % nx, k / nx) && (values[k] - target).abs() <= tie)
+        .map(|k| [g.xs[k % nx], g.ys[k / nx]])
+        .collect()
+}
+
+/// Why a quantity has no mesh limit (module docs), or None. `at` is the probe's position (None
+/// for a summary value); `fine` the run's result (where its extremes sit, its element size).
+fn singular(scene: &Scene, fine: &RunResult, field: &str, at: Option<[f64; 2]>) -> Option<String> {
     let scale = scene.plate.lx.max(scene.plate.ly);
-    let points: Vec<[f64; 2]> = scene
-        .loads
-        .iter()
-        .filter_map(|l| if let Load::Point { x, y, .. } = l { Some([*x, *y]) } else { None })
-        .collect();
+    let points = concentrated(scene);
     let mindlin = scene.plate.theory == Theory::Mindlin;
-    let at_load = at.is_some_and(|p| points.iter().any(|q| (p[0] - q[0]).hypot(p[1] - q[1]) <= 1e-9 * scale));
     let winkler = scene.foundation.model == FoundationModel::Winkler;
+    let half_space = scene.foundation.model == FoundationModel::HalfSpace;
+    let near = |p: [f64; 2], d: f64| points.iter().any(|q| (p[0] - q[0]).hypot(p[1] - q[1]) <= d);
+    let at_load = at.is_some_and(|p| near(p, 1e-9 * scale));
+    // the run's largest element side: an extreme within it of a force is the force's vertex
+    let g = &fine.grid;
+    let side = |v: &[f64]| v.windows(2).map(|w| w[1] - w[0]).fold(0.0_f64, f64::max);
+    let h = side(&g.xs).max(side(&g.ys));
+    let extreme_at_load = || extreme_at(fine, field).iter().any(|p| near(*p, h * (1.0 + 1e-9)));
+    let on_edge = || {
+        at.is_some_and(|p| {
+            let (outer, holes) = scene.region();
+            let tol = 1e-9 * scale;
+            outer.on_boundary(p, tol) || holes.iter().any(|o| o.on_boundary(p, tol))
+        })
+    };
     match field {
         "w" | "gap" if mindlin && at_load => {
-            Some("no mesh limit: the Mindlin deflection under a point load is log-singular".into())
+            Some("the Mindlin deflection under a concentrated force is log-singular".into())
         }
         "reaction" if mindlin && at_load && winkler => {
-            Some("no mesh limit: the Winkler reaction k·w under a point load on a Mindlin plate".into())
+            Some("the Winkler reaction k·w under a concentrated force on a Mindlin plate".into())
         }
         "mx" | "my" | "mxy" if at_load => {
-            Some("no mesh limit: the moment under a point load is log-singular".into())
+            Some("the moment under a concentrated force is log-singular".into())
         }
-        "max_deflection" if mindlin && !points.is_empty() => Some(
-            "no mesh limit: the largest Mindlin deflection sits under a point load (log-singular)".into(),
-        ),
-        "max_reaction" if mindlin && !points.is_empty() && winkler => {
-            Some("no mesh limit: the largest reaction k·w sits under a point load on a Mindlin plate".into())
+        "reaction" if half_space && on_edge() => {
+            Some("the half-space pressure is singular at the plate's edge".into())
         }
-        "max_reaction" if scene.foundation.model == FoundationModel::HalfSpace => Some(
-            "no mesh limit: the half-space pressure is singular at the edge of the contact region".into(),
-        ),
+        "max_deflection" | "min_deflection" if mindlin && extreme_at_load() => Some(format!(
+            "the {} Mindlin deflection sits under a concentrated force (log-singular)",
+            if field == "max_deflection" { "largest" } else { "smallest" }
+        )),
+        "max_reaction" if mindlin && winkler && extreme_at_load() => {
+            Some("the largest reaction k·w sits under a concentrated force on a Mindlin plate".into())
+        }
+        "max_reaction" if half_space => {
+            Some("the half-space pressure is singular at the edge of the contact region".into())
+        }
         _ => None,
     }
 }
@@ -129,10 +208,12 @@ fn quantities(r: &RunResult) -> Vec<(String, String, Option<[f64; 2]>)> {
     q
 }
 
-fn value(r: &RunResult, name: &str, field: &str) -> Option<f64> {
+/// The value of the quantity `name` (`summary.max_deflection`, `probe.NAME.w`, … as in
+/// [`QuantityError::name`]) in the result `r`, or None when `r` has no such quantity.
+pub fn value_of(r: &RunResult, name: &str) -> Option<f64> {
     let s = &r.summary;
     if let Some(rest) = name.strip_prefix("probe.") {
-        let probe = rest.strip_suffix(&format!(".{field}"))?;
+        let (probe, field) = rest.rsplit_once('.')?;
         let p = r.probes.get(probe)?;
         return Some(match field {
             "w" => p.w,
@@ -142,7 +223,7 @@ fn value(r: &RunResult, name: &str, field: &str) -> Option<f64> {
             _ => return None,
         });
     }
-    Some(match field {
+    Some(match name.strip_prefix("summary.")? {
         "max_deflection" => s.max_deflection,
         "min_deflection" => s.min_deflection,
         "max_reaction" => s.max_reaction,
@@ -151,50 +232,79 @@ fn value(r: &RunResult, name: &str, field: &str) -> Option<f64> {
     })
 }
 
-/// The estimate of one quantity from its values `f` (the run's mesh first) on mesh sizes `h`:
-/// observed order (capped at `max_order`) from three levels, else `documented`.
-pub fn estimate(h: &[f64], f: &[f64], documented: f64, max_order: f64, tiny: f64) -> QuantityError {
+/// The estimate of one quantity from its values `f` (the run's mesh first) on mesh sizes `h`,
+/// with the band of asymptotic orders `band` (module docs): a GCI with an observed order in the
+/// band (three levels), with the documented order `band[0]` (two levels), or a refusal.
+/// `tiny` is the absolute size below which two values are equal.
+pub fn estimate(h: &[f64], f: &[f64], band: [f64; 2], tiny: f64) -> QuantityError {
     let mut q = QuantityError { values: f.to_vec(), ..Default::default() };
     if f.len() < 2 || h.len() < f.len() || f.iter().any(|v| !v.is_finite()) {
-        q.order_source = "not estimated".into();
+        q.status = NOT_ESTIMATED.into();
+        q.order_source = NOT_ESTIMATED.into();
         q.note = "fewer than two meshes solved".into();
         return q;
     }
     if f.iter().all(|v| (v - f[0]).abs() <= tiny) {
         q.limit = Some(f[0]);
         q.error = Some(0.0);
+        q.interval = Some([f[0], f[0]]);
         q.order = Some(f64::INFINITY);
-        q.order_source = "mesh-independent".into();
+        q.status = MESH_INDEPENDENT.into();
+        q.order_source = MESH_INDEPENDENT.into();
         return q;
     }
     let r = h[1] / h[0];
     let d = f[0] - f[1];
+    let gci = |fs: f64, p: f64| fs * d.abs() / (r.powf(p) - 1.0);
     if f.len() >= 3 {
         // crate::study::richardson takes coarse → fine
         let hc: Vec<f64> = h[..3].iter().rev().copied().collect();
         let fc: Vec<f64> = f[..3].iter().rev().copied().collect();
+        let (lo, hi) = ((1.0 - ORDER_TOLERANCE) * band[0], (1.0 + ORDER_TOLERANCE) * band[1]);
+        q.status = NOT_ASYMPTOTIC.into();
+        q.order_source = NOT_ESTIMATED.into();
         match crate::study::richardson(&hc, &fc, tiny) {
-            Ok((limit, p, true)) if p.is_finite() => {
-                let used = p.min(max_order);
-                q.limit = Some(if used < p { f[0] + d / (r.powf(used) - 1.0) } else { limit });
+            Ok((_, p, true)) if p.is_finite() && (lo..=hi).contains(&p) => {
+                let used = p.min(band[0]);
+                q.observed_order = Some(p);
                 q.order = Some(used);
-                q.error = Some(FS_OBSERVED * d.abs() / (r.powf(used) - 1.0));
+                q.safety_factor = Some(FS_OBSERVED);
+                q.error = Some(gci(FS_OBSERVED, used));
+                q.limit = Some(f[0] + d / (r.powf(used) - 1.0));
+                q.status = ESTIMATED.into();
                 q.order_source = "observed".into();
                 if used < p {
-                    q.note = format!("observed order {p:.2} capped at the element's order {max_order}");
+                    q.note = format!("observed order {p:.2}; the GCI takes the guaranteed order {}", band[0]);
                 }
-                return q;
             }
-            Ok(_) => {}
-            Err(why) => q.note = format!("three meshes give no order ({why}); "),
+            Ok((_, p, _)) => {
+                q.observed_order = p.is_finite().then_some(p);
+                q.note = format!(
+                    "observed order {p:.2} outside [{lo:.2}, {hi:.2}] (the band [{}, {}] ± {} %)",
+                    band[0],
+                    band[1],
+                    100.0 * ORDER_TOLERANCE
+                );
+            }
+            Err(why) => q.note = why,
         }
+        if let (Some(e), ESTIMATED) = (q.error, q.status.as_str()) {
+            q.interval = Some([f[0] - e, f[0] + e]);
+        }
+        return q;
     }
-    let p = documented;
-    q.limit = Some(f[0] + d / (r.powf(p) - 1.0));
+    let p = band[0];
+    let e = gci(FS_DOCUMENTED, p);
     q.order = Some(p);
-    q.error = Some(FS_DOCUMENTED * d.abs() / (r.powf(p) - 1.0));
+    q.safety_factor = Some(FS_DOCUMENTED);
+    q.error = Some(e);
+    q.interval = Some([f[0] - e, f[0] + e]);
+    q.status = ESTIMATED.into();
     q.order_source = "documented".into();
-    q.note.push_str(&format!("the problem's documented order p = {p}, safety factor {FS_DOCUMENTED}"));
+    q.note = format!(
+        "two meshes: the problem's documented order p = {p}, safety factor {FS_DOCUMENTED}; no limit \
+         (three meshes test the asymptotic range)"
+    );
     q
 }
 
@@ -256,17 +366,18 @@ pub fn estimate_error(
     let h: Vec<f64> = meshes.iter().map(|m| 1.0 / m[0] as f64).collect();
     let mut out = ErrorEstimate { meshes, quantities: Vec::new() };
     for (name, field, at) in quantities(fine) {
-        let f: Vec<f64> = results.iter().filter_map(|r| value(r, &name, &field)).collect();
-        let mut q = match singular(scene, &field, at) {
+        let f: Vec<f64> = results.iter().filter_map(|r| value_of(r, &name)).collect();
+        let mut q = match singular(scene, fine, &field, at) {
             Some(why) => QuantityError {
                 values: f.clone(),
-                order_source: "not estimated".into(),
+                status: NO_MESH_LIMIT.into(),
+                order_source: NOT_ESTIMATED.into(),
                 note: why,
                 ..Default::default()
             },
             None => {
                 let scale = f.iter().fold(0.0_f64, |m, v| m.max(v.abs())).max(f64::MIN_POSITIVE);
-                estimate(&h, &f, documented_order(scene, &field), element_order(scene, &field), 1e-10 * scale)
+                estimate(&h, &f, order_band(scene, &field), 1e-10 * scale)
             }
         };
         if !failed.is_empty() {
@@ -287,34 +398,55 @@ mod tests {
         // f(h) = 1 + h²: the observed order is 2 and the limit 1, to the bisection's round-off
         let h = [0.05_f64, 0.1, 0.2];
         let f: Vec<f64> = h.iter().map(|h| 1.0 + h * h).collect();
-        let q = estimate(&h, &f, 1.0, 2.0, 1e-14);
-        assert_eq!(q.order_source, "observed");
+        let q = estimate(&h, &f, [2.0, 2.0], 1e-14);
+        assert_eq!((q.status.as_str(), q.order_source.as_str()), (ESTIMATED, "observed"));
         assert!((q.order.unwrap() - 2.0).abs() < 1e-9, "{q:?}");
         assert!((q.limit.unwrap() - 1.0).abs() < 1e-12);
-        // GCI = 1.25 |f1 − f2| / 3 and it bounds the true error 0.0025
-        assert!((q.error.unwrap() - 1.25 * 0.0075 / 3.0).abs() < 1e-15);
+        // GCI = 1.25 |f1 − f2| / (2² − 1) (Roache) and it bounds the true error 0.0025
+        let gci = 1.25 * 0.0075 / 3.0;
+        assert!((q.error.unwrap() - gci).abs() < 1e-15);
+        assert_eq!(q.safety_factor, Some(1.25));
+        let [lo, hi] = q.interval.unwrap();
+        assert!((lo - (f[0] - gci)).abs() < 1e-15 && (hi - (f[0] + gci)).abs() < 1e-15);
         assert!(q.error.unwrap() >= 0.0025);
     }
 
     #[test]
-    fn two_levels_use_the_documented_order_and_say_so() {
-        let q = estimate(&[0.1, 0.2], &[1.01, 1.04], 2.0, 2.0, 1e-14);
-        assert_eq!(q.order_source, "documented");
+    fn two_levels_use_the_documented_order_and_give_no_limit() {
+        // GCI = 3 |f1 − f2| / (2² − 1) (Roache's two-grid factor); no limit: two meshes cannot
+        // say on which side of f1 it lies
+        let q = estimate(&[0.1, 0.2], &[1.01, 1.04], [2.0, 2.0], 1e-14);
+        assert_eq!((q.status.as_str(), q.order_source.as_str()), (ESTIMATED, "documented"));
         assert!(q.note.contains("documented order p = 2"));
-        assert!((q.limit.unwrap() - 1.0).abs() < 1e-12);
+        assert_eq!((q.limit, q.safety_factor), (None, Some(3.0)));
         assert!((q.error.unwrap() - 3.0 * 0.03 / 3.0).abs() < 1e-12);
         // mesh-independent values
-        let q = estimate(&[0.1, 0.2], &[2.0, 2.0], 2.0, 2.0, 1e-12);
-        assert_eq!((q.order_source.as_str(), q.error), ("mesh-independent", Some(0.0)));
-        // a sign change on three levels falls back to the documented order
-        let q = estimate(&[0.1, 0.2, 0.4], &[1.0, 1.1, 0.5], 1.0, 2.0, 1e-14);
-        assert_eq!(q.order_source, "documented");
-        assert!(q.note.contains("three meshes give no order"), "{}", q.note);
-        // an observed order above the element's is capped: f = 1 + h⁴ seen by an order-2 element
+        let q = estimate(&[0.1, 0.2], &[2.0, 2.0], [2.0, 2.0], 1e-12);
+        assert_eq!((q.status.as_str(), q.error), (MESH_INDEPENDENT, Some(0.0)));
+    }
+
+    #[test]
+    fn three_levels_outside_the_asymptotic_range_get_no_number() {
+        // a sign change of the differences
+        let q = estimate(&[0.1, 0.2, 0.4], &[1.0, 1.1, 0.5], [1.0, 2.0], 1e-14);
+        assert_eq!(q.status, NOT_ASYMPTOTIC);
+        assert_eq!((q.error, q.limit, q.order, q.interval), (None, None, None, None));
+        assert!(q.note.contains("change sign"), "{}", q.note);
+        // f = 1 + h⁴ where the band is [2, 2]: p̂ = 4 > 1.1 × 2, a pre-asymptotic triple for an
+        // order-2 element (the capped order used to give a bar of 1.25·|f1 − f2|/3 from it)
         let h = [0.05, 0.1, 0.2];
         let f: Vec<f64> = h.iter().map(|h: &f64| 1.0 + h.powi(4)).collect();
-        let q = estimate(&h, &f, 1.0, 2.0, 1e-16);
-        assert_eq!((q.order_source.as_str(), q.order), ("observed", Some(2.0)));
-        assert!(q.note.contains("capped"), "{}", q.note);
+        let q = estimate(&h, &f, [2.0, 2.0], 1e-16);
+        assert_eq!((q.status.as_str(), q.error), (NOT_ASYMPTOTIC, None));
+        assert!((q.observed_order.unwrap() - 4.0).abs() < 1e-9, "{q:?}");
+        assert!(q.note.contains("outside [1.80, 2.20]"), "{}", q.note);
+        // p̂ = 2.1 in the band [1, 2] ± 10 %: estimated with p = 1 (the guaranteed order)
+        let f: Vec<f64> = h.iter().map(|h: &f64| 1.0 + h.powf(2.1)).collect();
+        let q = estimate(&h, &f, [1.0, 2.0], 1e-16);
+        assert_eq!((q.status.as_str(), q.order), (ESTIMATED, Some(1.0)));
+        assert!((q.error.unwrap() - 1.25 * (f[1] - f[0]) / 1.0).abs() < 1e-15);
+        // p̂ = 0.8 < 0.9 × 1: too slow
+        let f: Vec<f64> = h.iter().map(|h: &f64| 1.0 + h.powf(0.8)).collect();
+        assert_eq!(estimate(&h, &f, [1.0, 2.0], 1e-16).status, NOT_ASYMPTOTIC);
     }
 }

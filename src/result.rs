@@ -672,24 +672,36 @@ pub struct ErrorEstimate {
     pub quantities: Vec<QuantityError>,
 }
 
-/// The error estimate of one quantity.
+/// The error estimate of one quantity (src/estimate.rs: Roache's GCI, or a refusal).
 #[derive(Debug, Clone, PartialEq, Serialize, Default)]
 pub struct QuantityError {
     /// `summary.contact_area`, `summary.max_deflection`, `probe.NAME.w`, …
     pub name: String,
     /// the value on each mesh of [`ErrorEstimate::meshes`] (the run's own first)
     pub values: Vec<f64>,
-    /// the extrapolated mesh limit (None when not estimated)
+    /// the Richardson mesh limit: only with an observed order in the asymptotic range (and the
+    /// value itself when mesh-independent); None otherwise
     pub limit: Option<f64>,
-    /// the estimated error of the run's value, |limit − value| (None when not estimated)
+    /// the estimated error of the run's value: Roache's GCI = F_s |f₂ − f₁|/(rᵖ − 1) (None when
+    /// the quantity gets no number)
     pub error: Option<f64>,
-    /// the order p used (None when not estimated; infinite when the values agree)
+    /// the order p used in the GCI (None without a number; infinite when the values agree)
     pub order: Option<f64>,
-    /// `observed` (three meshes), `documented` (two meshes: the element's documented order),
-    /// `mesh-independent`, or `not estimated`
+    /// `observed` (three meshes, in the asymptotic range), `documented` (two meshes: the
+    /// problem's documented order), `mesh-independent`, or `not estimated`
     pub order_source: String,
     /// why the quantity is not estimated, or a caveat (empty when none)
     pub note: String,
+    /// `estimated`, `not in the asymptotic range`, `mesh-independent`, `no mesh limit` or
+    /// `not estimated` (fewer than two meshes)
+    pub status: String,
+    /// the bar [value − error, value + error] (None without a number)
+    pub interval: Option<[f64; 2]>,
+    /// the GCI's safety factor F_s: 1.25 with an observed order, 3 with the documented one
+    pub safety_factor: Option<f64>,
+    /// the order the three meshes show, also when it is out of range (None with two meshes, a
+    /// sign change of the differences, or values that agree)
+    pub observed_order: Option<f64>,
 }
 
 /// The loads and supports of a scene as the plan maps draw them (full-plate coordinates).

@@ -390,17 +390,23 @@ pub fn error_section(p: &mut Page, e: &ErrorEstimate) {
     p.section("Discretization error estimate");
     let meshes: Vec<String> = e.meshes.iter().map(|m| format!("{} × {}", m[0], m[1])).collect();
     p.para(&format!(
-        "The scene solved on the meshes {} (the run's own first); Richardson extrapolation of each \
-         quantity to its mesh limit; the error is |limit − value on the run's mesh|.",
+        "The scene solved on the meshes {} (the run's own first). The estimated error of the run's \
+         value f₁ is Roache's grid convergence index GCI = F_s |f₂ − f₁|/(rᵖ − 1), r = 2, with \
+         F_s = 1.25 when three meshes show an order p in the problem's range and F_s = 3 with \
+         the documented order on two meshes; the bar is [f₁ − GCI, f₁ + GCI]. Three meshes that \
+         are not in the asymptotic range get no number; the limit (Richardson) is given only \
+         with an observed order.",
         meshes.join(", ")
     ));
     let mut header: Vec<String> = vec!["quantity".into()];
     header.extend(meshes.iter().map(|m| format!("on {m}")));
     header.extend([
-        "limit".into(),
-        "estimated error".into(),
+        "bar [f₁ − GCI, f₁ + GCI]".into(),
+        "GCI".into(),
         "order p".into(),
-        "order from".into(),
+        "F_s".into(),
+        "limit".into(),
+        "status".into(),
         "note".into(),
     ]);
     let opt = |v: Option<f64>| v.map_or("—".to_string(), num);
@@ -410,7 +416,7 @@ pub fn error_section(p: &mut Page, e: &ErrorEstimate) {
         .map(|q| {
             let mut row = vec![q.name.clone()];
             row.extend((0..e.meshes.len()).map(|k| q.values.get(k).map_or("—".into(), |v| num(*v))));
-            row.push(opt(q.limit));
+            row.push(q.interval.map_or("—".into(), |[lo, hi]| format!("[{}, {}]", num(lo), num(hi))));
             row.push(opt(q.error));
             row.push(q.order.map_or("—".into(), |p| {
                 if p.is_finite() {
@@ -419,7 +425,9 @@ pub fn error_section(p: &mut Page, e: &ErrorEstimate) {
                     "∞".into()
                 }
             }));
-            row.push(q.order_source.clone());
+            row.push(opt(q.safety_factor));
+            row.push(opt(q.limit));
+            row.push(format!("{} ({})", q.status, q.order_source));
             row.push(q.note.clone());
             row
         })

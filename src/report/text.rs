@@ -195,8 +195,9 @@ fn error_lines(s: &mut String, e: &super::ErrorEstimate, units: &crate::scene::U
             _ => "",
         });
         let value = q.values.first().copied().unwrap_or(f64::NAN);
-        match (q.error, q.limit) {
-            (Some(err), Some(limit)) => {
+        let note = if q.note.is_empty() { String::new() } else { format!("; {}", q.note) };
+        match (q.error, q.interval) {
+            (Some(err), Some([lo, hi])) => {
                 let p = q.order.map_or("—".to_string(), |p| {
                     if p.is_finite() {
                         format!("{p:.2}")
@@ -204,16 +205,17 @@ fn error_lines(s: &mut String, e: &super::ErrorEstimate, units: &crate::scene::U
                         "∞".into()
                     }
                 });
+                let fs = q.safety_factor.map_or(String::new(), |f| format!(", F_s {f}"));
+                let limit =
+                    q.limit.filter(|_| err > 0.0).map_or(String::new(), |l| format!(", limit {l:.6e}"));
                 let _ = writeln!(
                     s,
-                    "  {:<28} {value:.6e}{unit} ± {err:.2e} (limit {limit:.6e}, order {p} {}{})",
-                    q.name,
-                    q.order_source,
-                    if q.note.is_empty() { String::new() } else { format!("; {}", q.note) }
+                    "  {:<28} {value:.6e}{unit} ± {err:.2e} in [{lo:.6e}, {hi:.6e}] ({}, order {p} {}{fs}{limit}{note})",
+                    q.name, q.status, q.order_source,
                 );
             }
             _ => {
-                let _ = writeln!(s, "  {:<28} {value:.6e}{unit} not estimated: {}", q.name, q.note);
+                let _ = writeln!(s, "  {:<28} {value:.6e}{unit} {}{note}", q.name, q.status);
             }
         }
     }
