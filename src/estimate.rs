@@ -308,17 +308,10 @@ pub fn estimate(h: &[f64], f: &[f64], band: [f64; 2], tiny: f64) -> QuantityErro
     q
 }
 
-/// Solves `scene` on the coarser meshes (`levels` − 1 of them: nx/2, nx/4, with
-/// [`crate::study::mesh_for`] keeping the aspect ratio) and estimates the error of every
-/// quantity of `fine` (the scene's own result). `levels` is 2 or 3. A coarse mesh that fails
-/// to solve leaves fewer levels (said in the notes), never an error; a mesh too coarse to halve
-/// is a [`SceneError`] on `--estimate-error`.
-pub fn estimate_error(
-    scene: &Scene,
-    fine: &RunResult,
-    options: &Options,
-    levels: usize,
-) -> Result<ErrorEstimate, Error> {
+/// Whether `scene` can be estimated with `levels` meshes: 2 or 3, and `mesh.nx` halved
+/// `levels` − 1 times (a graded `mesh.size` is always coarsened). A [`SceneError`] on
+/// `--estimate-error` otherwise, before any solve.
+pub fn check_levels(scene: &Scene, levels: usize) -> Result<(), Error> {
     let bad = |m: String| Error::Scene(SceneError::new("--estimate-error", levels.to_string(), m));
     if !(2..=3).contains(&levels) {
         return Err(bad("the number of mesh levels is 2 or 3".into()));
@@ -331,6 +324,40 @@ pub fn estimate_error(
             levels - 1
         )));
     }
+    Ok(())
+}
+
+/// The estimate of every combination of a scene with cases (those of `combined`: all, or the
+/// one chosen with `--combination`), each from its own plain scene
+/// ([`Scene::combination_scene`]) as [`estimate_error`] does for a scene without cases. The
+/// envelope gets no bar of its own: each of its values is one combination's, whose bar it is.
+pub fn estimate_combinations(
+    scene: &Scene,
+    combined: &mut crate::combinations::CombinedResult,
+    options: &Options,
+    levels: usize,
+) -> Result<(), Error> {
+    check_levels(scene, levels)?;
+    for run in &mut combined.runs {
+        let plain = scene.combination_scene(&run.combination);
+        run.result.error_estimate = Some(estimate_error(&plain, &run.result, options, levels)?);
+    }
+    Ok(())
+}
+
+/// Solves `scene` on the coarser meshes (`levels` − 1 of them: nx/2, nx/4, with
+/// [`crate::study::mesh_for`] keeping the aspect ratio) and estimates the error of every
+/// quantity of `fine` (the scene's own result). `levels` is 2 or 3. A coarse mesh that fails
+/// to solve leaves fewer levels (said in the notes), never an error; a mesh too coarse to halve
+/// is a [`SceneError`] on `--estimate-error`.
+pub fn estimate_error(
+    scene: &Scene,
+    fine: &RunResult,
+    options: &Options,
+    levels: usize,
+) -> Result<ErrorEstimate, Error> {
+    check_levels(scene, levels)?;
+    let nx = scene.mesh.nx;
     let mut results = vec![fine.clone()];
     let (fx, fy) = crate::model::Layout::count_cells(scene);
     let mut meshes = vec![[fx, fy]];

@@ -228,6 +228,7 @@ fn run_combinations(
     only: Option<&str>,
     out: Option<PathBuf>,
     json: bool,
+    estimate_error: Option<usize>,
 ) -> Result<(), Error> {
     if !scene.has_cases() {
         return Err(Error::Scene(tensionless::scene::SceneError::new(
@@ -236,7 +237,11 @@ fn run_combinations(
             "the scene has no [[case]]s, so it has no combinations",
         )));
     }
-    let result = tensionless::combinations::run_all(scene, options, only)?;
+    let mut result = tensionless::combinations::run_all(scene, options, only)?;
+    if let Some(levels) = estimate_error {
+        // each combination's own estimate, from its plain scene (docs/scenes.md)
+        tensionless::estimate::estimate_combinations(scene, &mut result, options, levels)?;
+    }
     if let Some(dir) = out {
         let io = |e| Error::Io { context: format!("writing outputs into {}", dir.display()), source: e };
         let files = result.output_files().map_err(io)?;
@@ -262,14 +267,11 @@ fn execute(cmd: Command) -> Result<(), Error> {
             if let Some(mb) = memory_mb {
                 options.memory_budget = (mb.max(0.0) * 1024.0 * 1024.0) as u64;
             }
+            if let Some(levels) = estimate_error {
+                tensionless::estimate::check_levels(&scene, levels)?;
+            }
             if scene.has_cases() || combination.is_some() {
-                if estimate_error.is_some() {
-                    return Err(Error::Unsupported(
-                        "--estimate-error on a scene with [[case]]s: estimate one combination's loads as a plain scene"
-                            .into(),
-                    ));
-                }
-                return run_combinations(&scene, &options, combination.as_deref(), out, json);
+                return run_combinations(&scene, &options, combination.as_deref(), out, json, estimate_error);
             }
             // (the nodes of a Mindlin mesh are sampled for the VTK file only)
             let mut result = tensionless::run::run_with(

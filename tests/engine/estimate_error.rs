@@ -232,3 +232,37 @@ fn estimate_bars_contain_the_4x_finer_value() {
     assert!(numbered > 0 && refused.get(NOT_ASYMPTOTIC).is_some_and(|n| *n > 0));
     assert!(share >= 0.95, "only {inside} of {numbered} bars contain the 4× finer value");
 }
+
+// SOURCE:    issue 25 ("its 'under a point load' note fires where there is none").
+// GOAL:      "no mesh limit" is said only where a concentrated force sits at the quantity:
+//            with an upward point load (−0.3 at (0.45, 0)) over a uniform pressure, the largest
+//            deflection is not under the force (it was flagged before: any point load on a
+//            Mindlin plate flagged it) and the smallest is; a point column counts as a
+//            concentrated force (it was ignored: only `[[load]] kind = "point"` did).
+// MESH:      Q8 16 × 16 (half plate by symmetry), its half; no reference needed.
+// TOLERANCE: none (statuses).
+#[test]
+fn no_mesh_limit_only_under_a_concentrated_force() {
+    use tensionless::estimate::NO_MESH_LIMIT;
+    let options = Options::default();
+    let upward = "[[load]]\nkind = \"point\"\nx = 0.45\ny = 0.0\nforce = -0.3\n\
+                  [[load]]\nkind = \"uniform\"\npressure = 1.0\n";
+    let column = "[[column]]\nname = \"C1\"\nat = [-0.25, 0.0]\nforce = 1.0\n";
+    for (loads, flagged, estimated) in [
+        (upward, &["summary.min_deflection"][..], &["summary.max_deflection"][..]),
+        (column, &["probe.left.mx", "probe.left.my", "probe.left.w", "summary.max_deflection"][..], &[][..]),
+    ] {
+        let scene = with_mesh(hard_case("mindlin", 0.018, "auto", loads), 16);
+        let fine = run_with(&scene, &options).unwrap();
+        let e = estimate_error(&scene, &fine, &options, 2).unwrap();
+        let status = |name: &str| e.quantities.iter().find(|q| q.name == name).unwrap().status.clone();
+        for name in flagged {
+            assert_eq!(status(name), NO_MESH_LIMIT, "{loads}: {name}");
+        }
+        for name in estimated {
+            assert_ne!(status(name), NO_MESH_LIMIT, "{loads}: {name}");
+        }
+        // the probes away from the force are estimated
+        assert_ne!(status("probe.corner.mx"), NO_MESH_LIMIT);
+    }
+}

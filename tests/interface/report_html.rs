@@ -161,6 +161,76 @@ fn run_estimate_error_writes_the_estimate_into_json_summary_and_report() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
+/// Issue 25 ("`--estimate-error` refuse[s] scenes with cases"): each combination gets its own
+/// estimate, from its own plain scene (all of them, or the one chosen with `--combination`),
+/// in the JSON, the text summary and report.html; a mesh that cannot be halved is refused
+/// before any solve. (Before: every scene with cases was refused as unsupported.)
+#[test]
+fn run_estimate_error_on_a_scene_with_cases_estimates_each_combination() {
+    let dir = std::env::temp_dir().join(format!("tensionless-estimate-cases-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let scene = |nx: usize| {
+        format!(
+            "schema = 1\ntitle = \"cases\"\n[plate]\ntheory = \"mindlin\"\nlx = 1.0\nly = 1.0\n\
+             thickness = 0.018\nyoung = 10.0\npoisson = 0.25\n[mesh]\nnx = {nx}\nny = {nx}\n\
+             [foundation]\nmodel = \"winkler\"\nmodulus = 0.082944\ncontact = \"tensionless\"\n\
+             [[case]]\nname = \"dead\"\n[[case.load]]\nkind = \"uniform\"\npressure = 1.0\n\
+             [[case]]\nname = \"live\"\n[[case.load]]\nkind = \"patch\"\nx = [0.0, 0.5]\n\
+             y = [-0.5, 0.5]\npressure = 2.0\n\
+             [[combination]]\nname = \"SLS\"\nfactors = {{ dead = 1.0, live = 1.0 }}\n\
+             [[combination]]\nname = \"ULS\"\nfactors = {{ dead = 1.35, live = 1.5 }}\n\
+             [[probe]]\nname = \"corner\"\nx = -0.5\ny = 0.5\n"
+        )
+    };
+    let file = dir.join("cases.toml");
+    std::fs::write(&file, scene(8)).unwrap();
+    let bin = env!("CARGO_BIN_EXE_tensionless");
+    let run =
+        |args: &[&str]| std::process::Command::new(bin).arg("run").arg(&file).args(args).output().unwrap();
+    let out = run(&["--estimate-error", "--json"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let combinations = v["combinations"].as_array().unwrap();
+    assert_eq!(combinations.len(), 2);
+    for c in combinations {
+        let e = &c["result"]["error_estimate"];
+        assert_eq!(e["meshes"][1][0], 4, "{}", c["name"]);
+        let q = e["quantities"].as_array().unwrap();
+        assert!(q.iter().any(|q| q["name"] == "probe.corner.w" && q["status"].is_string()), "{e}");
+    }
+    // the two combinations differ, so do their estimates: each from its own scene
+    let corner = |c: &serde_json::Value| {
+        c["result"]["error_estimate"]["quantities"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|q| q["name"] == "probe.corner.w")
+            .unwrap()["values"]
+            .clone()
+    };
+    assert_ne!(corner(&combinations[0]), corner(&combinations[1]));
+    // one combination, its summary says the estimate
+    let out = run(&["--estimate-error", "--combination", "ULS"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(text.matches("error     estimate from the meshes 8 × 8, 4 × 4").count(), 1, "{text}");
+    assert!(text.contains("== combination ULS") && !text.contains("== combination SLS"), "{text}");
+    // report.html has each combination's estimate
+    let out_dir = dir.join("out");
+    let out = run(&["--estimate-error", "--out", out_dir.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let html = std::fs::read_to_string(out_dir.join("report.html")).unwrap();
+    assert_eq!(html.matches("Discretization error estimate").count(), 2);
+    // 3 levels on nx = 10: refused before any work, naming the flag and the value
+    std::fs::write(&file, scene(10)).unwrap();
+    let out = run(&["--estimate-error", "3"]);
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("--estimate-error") && err.contains("multiple of 4"), "{err}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
 /// Issue 25 ("figures that mislead"): in a report of combinations every embedded figure
 /// defined its clip paths under the same ids, so a browser clipped later figures by an earlier
 /// one's rectangle. Every `id` of the page must be defined once, and every `url(#…)` reference
