@@ -29,7 +29,13 @@
 //!   1.1\,p_{hi}$: the criterion under which C. J. Roy, "Review of discretization error
 //!   estimators in scientific computing", AIAA Paper 2010-126, keeps $F_s = 1.25$, applied to
 //!   the band's ends).
-//!   Then $p = \min(\hat p, p_{hi})$ and $F_s = 1.25$; status `estimated`. Otherwise the
+//!   Then $F_s = 1.25$ and $p = \min(\hat p, p_{lo})$, status `estimated`: the GCI never
+//!   assumes faster convergence than the problem guarantees (Roy's $p = \min(\hat p, p_f)$
+//!   with the formal order $p_f = p_{lo}$). On a contact problem the $O(h)$ part of the error
+//!   (the contact boundary snapping to nodes) oscillates with the mesh and can hide behind an
+//!   $O(h^2)$ part on three coarse meshes: the Kirchhoff plate with a load at $e = 0.375$ shows
+//!   $\hat p = 1.8$ for its largest deflection on 8, 16, 32 and then moves as far again from
+//!   32 to 128 (a bar with $p = 1.8$ holds half of that). Otherwise the
 //!   quantity gets **no number**: status `not in the asymptotic range`, the observed order and
 //!   the reason in the note. A 1.25 bar on a pre-asymptotic triple is what made the coarse-mesh
 //!   bars 1.6–10× too small (issue 25): an order of 3–4 from a Kirchhoff plate's contact problem,
@@ -37,6 +43,14 @@
 //!   converges fast.
 //! * **Two levels** cannot test the asymptotic range: $p = p_{lo}$ (the documented order) and
 //!   $F_s = 3$; status `estimated`, order source `documented`, no limit.
+//!
+//! Coverage (tests/engine/estimate_error.rs, `estimate_bars_contain_the_4x_finer_value`): on
+//! the paper's examples and hard cases at 32 (24) elements per side, three levels, every one
+//! of the 33 estimated quantities contains the solution on the mesh 4× finer (the largest
+//! |f₄ₙ − f₁|/GCI is 0.78); 69 are not in the asymptotic range, 28 have no mesh limit. With
+//! the former rule (the observed order capped at the element's, and the documented order with
+//! $F_s = 3$ where three meshes give none) 106 of 122 did, 86.9 %, on 16 (ex31: 20) per side,
+//! where this rule estimates 24, all inside, and refuses 77.
 //!
 //! # Orders
 //!
@@ -302,8 +316,7 @@ pub fn estimate(h: &[f64], f: &[f64], band: [f64; 2], tiny: f64) -> QuantityErro
     q.status = ESTIMATED.into();
     q.order_source = "documented".into();
     q.note = format!(
-        "two meshes: the problem's documented order p = {p}, safety factor {FS_DOCUMENTED}; no limit \
-         (three meshes test the asymptotic range)"
+        "two meshes: the problem's documented order p = {p}; no limit (three meshes test the asymptotic range)"
     );
     q
 }

@@ -46,7 +46,8 @@ enum Command {
         #[arg(long)]
         memory_mb: Option<f64>,
         /// also solve on the mesh with half the elements per side (LEVELS = 3: and a quarter)
-        /// and report the estimated discretization error of every summary and probe value
+        /// and report Roache's GCI of every summary and probe value, or why it has none (three
+        /// levels test the asymptotic range); with cases, per combination
         #[arg(long, value_name = "LEVELS", num_args = 0..=1, default_missing_value = "2")]
         estimate_error: Option<usize>,
     },

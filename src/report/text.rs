@@ -208,10 +208,15 @@ fn error_lines(s: &mut String, e: &super::ErrorEstimate, units: &crate::scene::U
                 let fs = q.safety_factor.map_or(String::new(), |f| format!(", F_s {f}"));
                 let limit =
                     q.limit.filter(|_| err > 0.0).map_or(String::new(), |l| format!(", limit {l:.6e}"));
+                let how = if q.status == crate::estimate::MESH_INDEPENDENT {
+                    q.status.clone()
+                } else {
+                    format!("{}, order {p} {}{fs}{limit}{note}", q.status, q.order_source)
+                };
                 let _ = writeln!(
                     s,
-                    "  {:<28} {value:.6e}{unit} ± {err:.2e} in [{lo:.6e}, {hi:.6e}] ({}, order {p} {}{fs}{limit}{note})",
-                    q.name, q.status, q.order_source,
+                    "  {:<28} {value:.6e}{unit} ± {err:.2e} in [{lo:.6e}, {hi:.6e}] ({how})",
+                    q.name
                 );
             }
             _ => {
