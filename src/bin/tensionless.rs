@@ -46,7 +46,8 @@ enum Command {
         #[arg(long)]
         memory_mb: Option<f64>,
         /// also solve on the mesh with half the elements per side (LEVELS = 3: and a quarter)
-        /// and report the estimated discretization error of every summary and probe value
+        /// and report Roache's GCI of every summary and probe value, or why it has none (three
+        /// levels test the asymptotic range); with cases, per combination
         #[arg(long, value_name = "LEVELS", num_args = 0..=1, default_missing_value = "2")]
         estimate_error: Option<usize>,
     },
@@ -236,6 +237,7 @@ fn run_combinations(
     only: Option<&str>,
     out: Option<PathBuf>,
     json: bool,
+    estimate_error: Option<usize>,
 ) -> Result<(), Error> {
     if !scene.has_cases() {
         return Err(Error::Scene(tensionless::scene::SceneError::new(
@@ -246,6 +248,10 @@ fn run_combinations(
     }
     let mut result = tensionless::combinations::run_all(scene, options, only)?;
     result.input = result.input.with_source(source.0, source.1);
+    if let Some(levels) = estimate_error {
+        // each combination's own estimate, from its plain scene (docs/scenes.md)
+        tensionless::estimate::estimate_combinations(scene, &mut result, options, levels)?;
+    }
     if let Some(dir) = out {
         let io = |e| Error::Io { context: format!("writing outputs into {}", dir.display()), source: e };
         let files = result.output_files().map_err(io)?;
@@ -271,14 +277,19 @@ fn execute(cmd: Command) -> Result<(), Error> {
             if let Some(mb) = memory_mb {
                 options.memory_budget = (mb.max(0.0) * 1024.0 * 1024.0) as u64;
             }
+            if let Some(levels) = estimate_error {
+                tensionless::estimate::check_levels(&scene, levels)?;
+            }
             if scene.has_cases() || combination.is_some() {
-                if estimate_error.is_some() {
-                    return Err(Error::Unsupported(
-                        "--estimate-error on a scene with [[case]]s: estimate one combination's loads as a plain scene"
-                            .into(),
-                    ));
-                }
-                return run_combinations(&scene, (&file, &text), &options, combination.as_deref(), out, json);
+                return run_combinations(
+                    &scene,
+                    (&file, &text),
+                    &options,
+                    combination.as_deref(),
+                    out,
+                    json,
+                    estimate_error,
+                );
             }
             // (the nodes of a Mindlin mesh are sampled for the VTK file only)
             let mut result = tensionless::run::run_with(

@@ -216,8 +216,9 @@ fn error_lines(s: &mut String, e: &super::ErrorEstimate, units: &crate::scene::U
             _ => "",
         });
         let value = q.values.first().copied().unwrap_or(f64::NAN);
-        match (q.error, q.limit) {
-            (Some(err), Some(limit)) => {
+        let note = if q.note.is_empty() { String::new() } else { format!("; {}", q.note) };
+        match (q.error, q.interval) {
+            (Some(err), Some([lo, hi])) => {
                 let p = q.order.map_or("—".to_string(), |p| {
                     if p.is_finite() {
                         format!("{p:.2}")
@@ -225,16 +226,22 @@ fn error_lines(s: &mut String, e: &super::ErrorEstimate, units: &crate::scene::U
                         "∞".into()
                     }
                 });
+                let fs = q.safety_factor.map_or(String::new(), |f| format!(", F_s {f}"));
+                let limit =
+                    q.limit.filter(|_| err > 0.0).map_or(String::new(), |l| format!(", limit {l:.6e}"));
+                let how = if q.status == crate::estimate::MESH_INDEPENDENT {
+                    q.status.clone()
+                } else {
+                    format!("{}, order {p} {}{fs}{limit}{note}", q.status, q.order_source)
+                };
                 let _ = writeln!(
                     s,
-                    "  {:<28} {value:.6e}{unit} ± {err:.2e} (limit {limit:.6e}, order {p} {}{})",
-                    q.name,
-                    q.order_source,
-                    if q.note.is_empty() { String::new() } else { format!("; {}", q.note) }
+                    "  {:<28} {value:.6e}{unit} ± {err:.2e} in [{lo:.6e}, {hi:.6e}] ({how})",
+                    q.name
                 );
             }
             _ => {
-                let _ = writeln!(s, "  {:<28} {value:.6e}{unit} not estimated: {}", q.name, q.note);
+                let _ = writeln!(s, "  {:<28} {value:.6e}{unit} {}{note}", q.name, q.status);
             }
         }
     }
