@@ -364,6 +364,77 @@ pub struct PunchingOut {
     pub pile_load: f64,
 }
 
+/// `design` (the engineer's view, docs/scenes.md "Design outputs"): Wood–Armer design moments,
+/// bearing utilisation and differential settlement of one run.
+#[derive(Debug, Clone, Serialize, PartialEq, Default)]
+pub struct DesignOut {
+    /// the largest Wood–Armer design moment of each face and direction over the plate
+    /// ([`crate::post::wood_armer`]), keyed `mx_bottom`, `my_bottom`, `mx_top`, `my_top` (top:
+    /// hogging magnitudes); empty without a vertex grid
+    pub wood_armer: BTreeMap<String, ExtremeAt>,
+    /// the bearing check against `foundation.allowable` (absent when no allowable applies to
+    /// this run: none given, or the combination is not in `foundation.allowable_group`)
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub bearing: Option<BearingOut>,
+    /// the differential settlement between the columns, or without columns between the probes
+    /// (absent with fewer than two)
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub settlement: Option<SettlementOut>,
+}
+
+/// A largest value over the plate and the vertex where it occurs (the first in grid order on a
+/// tie).
+#[derive(Debug, Clone, Copy, Serialize, PartialEq, Default)]
+pub struct ExtremeAt {
+    /// the value
+    pub max: f64,
+    /// the vertex `[x, y]`
+    pub at: [f64; 2],
+}
+
+/// `design.bearing`: the contact pressure against the allowable bearing pressure
+/// ([`crate::post::bearing`]).
+#[derive(Debug, Clone, Copy, Serialize, PartialEq, Default)]
+pub struct BearingOut {
+    /// `foundation.allowable`, the scene's pressure units
+    pub allowable: f64,
+    /// the largest utilisation pressure / allowable over the plate's vertices
+    pub max_utilisation: f64,
+    /// where it occurs `[x, y]`
+    pub at: [f64; 2],
+    /// the pressure there
+    pub max_pressure: f64,
+    /// the area where the utilisation exceeds 1 (marching squares on utilisation − 1)
+    pub area_exceeding: f64,
+    /// that area / the plate's area
+    pub fraction_exceeding: f64,
+}
+
+/// `design.settlement`: the differential settlement between named points
+/// ([`crate::post::settlement`]).
+#[derive(Debug, Clone, Serialize, PartialEq, Default)]
+pub struct SettlementOut {
+    /// `"columns"` (their `w`) or `"probes"` (their `w`, when the scene has no columns)
+    pub between: String,
+    /// the pair with the largest |Δw|
+    pub max_difference: SettlementPair,
+    /// the pair with the largest angular distortion |Δw| / L
+    pub max_distortion: SettlementPair,
+}
+
+/// Two points' differential settlement.
+#[derive(Debug, Clone, Serialize, PartialEq, Default)]
+pub struct SettlementPair {
+    /// the two names, in scene order
+    pub between: [String; 2],
+    /// |w_a − w_b|
+    pub difference: f64,
+    /// their distance L in plan
+    pub distance: f64,
+    /// the angular distortion |w_a − w_b| / L
+    pub distortion: f64,
+}
+
 /// A pile's answer (`piles.<name>`).
 #[derive(Debug, Clone, Serialize, PartialEq, Default)]
 pub struct PileOut {
@@ -496,6 +567,9 @@ pub struct VertexGrid {
     pub my: Vec<f64>,
     /// twisting moment mxy
     pub mxy: Vec<f64>,
+    /// the bearing utilisation pressure / `foundation.allowable` per vertex (empty when no
+    /// allowable applies; [`crate::post::bearing`])
+    pub utilisation: Vec<f64>,
     /// transverse shear forces qx, qy (empty when the element gives none)
     pub qx: Vec<f64>,
     /// see `qx`
@@ -631,6 +705,9 @@ pub struct RunResult {
     /// pile name → its force and head deflection (present when the scene has piles)
     #[serde(skip_serializing_if = "BTreeMap::is_empty")]
     pub piles: BTreeMap<String, PileOut>,
+    /// the design outputs ([`DesignOut`]; absent from results built without them)
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub design: Option<DesignOut>,
     /// nodal fields on the full-plate vertex grid, for VTK and the contact map (not part of
     /// the JSON)
     #[serde(skip)]

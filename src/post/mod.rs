@@ -18,13 +18,19 @@
 //! and meets (the punching load over its control perimeter).
 //! [`contact`] defines the contact indicator that every output uses; [`contour`] draws its zero
 //! line and measures its positive region (marching squares); [`principal`] gives the principal
-//! moments of the maps.
+//! moments of the maps. [`design`] gathers the engineer's view: the Wood–Armer design moments
+//! ([`wood_armer`]), the bearing utilisation against `foundation.allowable` ([`bearing`]) and
+//! the differential settlement between columns or probes ([`settlement`]).
 
+pub mod bearing;
 pub mod columns;
 pub mod contact;
 pub mod contour;
+pub mod design;
 pub mod piles;
 pub mod principal;
+pub mod settlement;
+pub mod wood_armer;
 
 use crate::analytical::beam_winkler::brent;
 use crate::assembly::System;

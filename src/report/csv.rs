@@ -6,6 +6,9 @@
 //! none outside the outline or inside an opening) and, when the element
 //! gives shear forces (Mindlin; the Kirchhoff BFS element's third derivatives too, as the
 //! probes' `qx`, `qy`), `qx, qy` — the values of the VTK file ([`super::vtk`]), vertex by vertex with x fastest;
+//! then the Wood–Armer design moments `mx_bottom, my_bottom, mx_top, my_top`
+//! ([`crate::post::wood_armer`]) and, when an allowable bearing pressure applies, `utilisation`
+//! ([`crate::post::bearing`]);
 //! `contact` is the engine's contact flag (1/0). A profile's columns: `s` (the arc length from
 //! its start), `x, y, w, reaction, gap, contact, mx, my, mxy` (and `qx, qy` as above) — the
 //! JSON's profile values. Numbers are written in Rust's shortest round-trip form, so the
@@ -59,6 +62,16 @@ pub fn nodes_csv(g: &VertexGrid) -> String {
     if g.qx.len() == n && g.qy.len() == n {
         names.extend(["qx", "qy"]);
         cols.extend([g.qx.clone(), g.qy.clone()]);
+    }
+    // the design fields, last: the Wood–Armer moments and, when an allowable applies, the
+    // bearing utilisation
+    if g.mx.len() == n {
+        names.extend(crate::post::wood_armer::FIELDS);
+        cols.extend(crate::post::wood_armer::fields(g));
+    }
+    if g.utilisation.len() == n {
+        names.push("utilisation");
+        cols.push(g.utilisation.clone());
     }
     if !g.cells.is_empty() && g.nx() >= 2 && g.ny() >= 2 {
         // a plate that is not its bounding box: the vertices of plate cells only

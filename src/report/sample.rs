@@ -215,6 +215,7 @@ impl Bell {
             profiles,
             columns: BTreeMap::new(),
             piles: BTreeMap::new(),
+            design: None,
             grid,
             node_grid: VertexGrid::default(),
             plate: (self.lx, self.ly),

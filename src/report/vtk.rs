@@ -13,6 +13,8 @@
 //! | `tension` | scalar (0/1) | 1 where a bilateral foundation pulls the plate (tension indicator > 0); all 0 for a tensionless foundation |
 //! | `tension_indicator` | scalar | the signed tension indicator of [`crate::post::contact::tension_indicator`] (> 0 tension: −w for Winkler springs, −r/k̂ for a half-space); contour it at 0 to get the tension zone |
 //! | `mx`, `my`, `mxy` | scalar | bending and twisting moments per unit length |
+//! | `mx_bottom`, `my_bottom`, `mx_top`, `my_top` | scalar | Wood–Armer design moments ([`crate::post::wood_armer`]; top as hogging magnitudes) |
+//! | `utilisation` | scalar | contact pressure / `foundation.allowable` (only when an allowable applies) |
 //! | `displacement` | vector | `(0, 0, w)`: apply *Warp By Vector* for the deformed shape; with [`VtkOptions::z_up`] (`run --vtk-z-up`) `(0, 0, −w)`, so the plate sags *down* in ParaView's default view |
 //!
 //! With [`VtkOptions::warp`] set, the points themselves are displaced to `z = warp · w` instead
@@ -133,6 +135,19 @@ pub fn to_vtk(grid: &VertexGrid, title: &str, opts: VtkOptions) -> Result<String
         ("mxy", &grid.mxy),
     ];
     for (name, values) in scalars {
+        let _ = writeln!(s, "SCALARS {name} double 1");
+        let _ = writeln!(s, "LOOKUP_TABLE default");
+        write_rows(&mut s, &pick(values));
+    }
+    // the design fields: the Wood–Armer moments, and the bearing utilisation when an
+    // allowable applies
+    let design = crate::post::wood_armer::fields(grid);
+    let mut extra: Vec<(&str, &[f64])> =
+        crate::post::wood_armer::FIELDS.iter().copied().zip(design.iter().map(|v| v.as_slice())).collect();
+    if grid.utilisation.len() == n {
+        extra.push(("utilisation", &grid.utilisation));
+    }
+    for (name, values) in extra {
         let _ = writeln!(s, "SCALARS {name} double 1");
         let _ = writeln!(s, "LOOKUP_TABLE default");
         write_rows(&mut s, &pick(values));

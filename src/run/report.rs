@@ -65,13 +65,15 @@ pub fn report(scene: &Scene, a: &Analysis) -> RunResult {
 /// [`report`], with the node grid of a Mindlin mesh (for the VTK file) only when `node_grid`.
 pub fn report_with(scene: &Scene, a: &Analysis, node_grid: bool) -> RunResult {
     let s = Solved::for_scene(scene, &a.model, &a.system, &a.fields);
-    let grid = s.vertex_grid();
+    let mut grid = s.vertex_grid();
+    grid.utilisation = crate::post::bearing::utilisation(&grid, scene.foundation.allowable);
     // Mindlin Q8: the mid-side nodes too, for the VTK file
-    let node_grid = if node_grid && scene.plate.theory == Theory::Mindlin && !grid.is_empty() {
+    let mut node_grid = if node_grid && scene.plate.theory == Theory::Mindlin && !grid.is_empty() {
         s.node_grid(2)
     } else {
         crate::result::VertexGrid::default()
     };
+    node_grid.utilisation = crate::post::bearing::utilisation(&node_grid, scene.foundation.allowable);
     let probes: BTreeMap<_, _> = scene.probes.iter().map(|p| (p.name.clone(), s.at(p.x, p.y))).collect();
     let profiles: BTreeMap<_, _> =
         scene.profiles.iter().map(|p| (p.name.clone(), s.profile(p.from, p.to, p.points))).collect();
@@ -103,6 +105,7 @@ pub fn report_with(scene: &Scene, a: &Analysis, node_grid: bool) -> RunResult {
     let piles_out = crate::post::piles::results(scene, &a.model, &a.system, &a.fields);
     let pile_load: f64 = piles_out.iter().map(|(_, p)| p.force).sum();
     let columns = crate::post::columns::results(scene, &s, &grid, &piles_out);
+    let design = crate::post::design::results(scene, &grid, &probes, &columns);
     let mut effects = vec!["plate bending".to_string()];
     if scene.plate.theory == Theory::Mindlin {
         effects.push("transverse shear".into());
@@ -249,6 +252,7 @@ pub fn report_with(scene: &Scene, a: &Analysis, node_grid: bool) -> RunResult {
         profiles,
         columns: columns.into_iter().collect(),
         piles: piles_out.iter().cloned().collect(),
+        design: Some(design),
         grid,
         node_grid,
         plate: (scene.plate.lx, scene.plate.ly),

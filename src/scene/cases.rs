@@ -47,6 +47,11 @@ pub struct Combination {
     /// `(case name, factor)` in file order; cases not listed have factor 0, the self-weight
     /// ([`SELF_WEIGHT`]) factor 1.
     pub factors: Vec<(String, f64)>,
+    /// The combination's group (`group = "ULS"`, `"SLS"` or any name): the envelope is also
+    /// formed per group, and `foundation.allowable_group` names the group the allowable
+    /// bearing pressure applies to. `None`: in no group (the envelope over all only).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub group: Option<String>,
 }
 
 impl Load {
@@ -130,7 +135,11 @@ impl Scene {
         if self.combinations.is_empty() {
             self.cases
                 .iter()
-                .map(|c| Combination { name: c.name.clone(), factors: vec![(c.name.clone(), 1.0)] })
+                .map(|c| Combination {
+                    name: c.name.clone(),
+                    factors: vec![(c.name.clone(), 1.0)],
+                    group: None,
+                })
                 .collect()
         } else {
             self.combinations.clone()
@@ -184,6 +193,13 @@ impl Scene {
         if !s.has_self_weight() {
             s.gravity = 0.0;
         }
+        // the allowable bearing pressure applies to the combinations of its group only
+        if let Some(g) = &self.foundation.allowable_group {
+            if c.group.as_deref() != Some(g.as_str()) {
+                s.foundation.allowable = None;
+            }
+        }
+        s.foundation.allowable_group = None;
         s.title = format!("{} [combination {}]", self.title, c.name);
         s
     }
@@ -244,6 +260,7 @@ impl Scene {
             plain.combinations.clear();
             plain.loads = c.loads.clone();
             plain.columns = c.columns.clone();
+            plain.foundation.allowable_group = None;
             plain.validate().map_err(|e| {
                 // the case's own tables: keys and the indices its message names
                 let inner = |s: &str| {
@@ -296,6 +313,9 @@ impl Scene {
         let mut seen: HashMap<&str, usize> = HashMap::new();
         for (k, c) in s.combinations.iter().enumerate() {
             new_name(&mut seen, "combination", k, &c.name, "")?;
+            if let Some(g) = &c.group {
+                super::validate::name(&format!("combination[{k}].group"), g, "combination group")?;
+            }
             if c.factors.is_empty() {
                 return fail_key(
                     format!("combination[{k}].factors"),
@@ -347,7 +367,32 @@ impl Scene {
                 ..e
             })?;
         }
+        if let Some(g) = &s.foundation.allowable_group {
+            let groups: Vec<&str> = s.groups();
+            if !groups.contains(&g.as_str()) {
+                let known = if groups.is_empty() {
+                    "no [[combination]] has a `group`: give the combinations it applies to \
+                     group = NAME"
+                        .to_string()
+                } else {
+                    format!("no combination is in this group; groups: {}", groups.join(", "))
+                };
+                return fail_key("foundation.allowable_group", super::write::fmt_str(g), known);
+            }
+        }
         Ok(())
+    }
+
+    /// The combination groups (`group` of the `[[combination]]`s), in order of first
+    /// appearance.
+    pub fn groups(&self) -> Vec<&str> {
+        let mut out: Vec<&str> = Vec::new();
+        for g in self.combinations.iter().filter_map(|c| c.group.as_deref()) {
+            if !out.contains(&g) {
+                out.push(g);
+            }
+        }
+        out
     }
 }
 

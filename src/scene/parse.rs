@@ -43,11 +43,11 @@ const CASE_KEYS: &[&str] = &["name", "load", "column"];
 const COLUMN_KEYS: &[&str] = &["name", "at", "size", "force", "moment"];
 const PILE_KEYS: &[&str] = &["name", "at", "stiffness", "tension", "capacity", "tension_capacity"];
 const DESIGN_KEYS: &[&str] = &["punching_distance"];
-const COMBINATION_KEYS: &[&str] = &["name", "factors"];
+const COMBINATION_KEYS: &[&str] = &["name", "factors", "group"];
 const MESH_KEYS: &[&str] = &["nx", "ny", "size", "refine", "symmetry"];
 const REFINE_KEYS: &[&str] = &["outline", "size"];
 const FOUNDATION_KEYS: &[&str] =
-    &["model", "modulus", "interpolation", "young", "poisson", "contact", "pressure", "zone"];
+    &["model", "modulus", "interpolation", "young", "poisson", "contact", "pressure", "zone", "allowable", "allowable_group"];
 const FOUNDATION_ZONE_KEYS: &[&str] = &["outline", "modulus"];
 const OPENING_KEYS: &[&str] = &["outline"];
 const ZONE_KEYS: &[&str] = &["outline", "thickness", "young", "poisson", "density"];
@@ -274,7 +274,11 @@ fn parse_combination(cx: &mut Cx<'_>, t: &Tab<'_, '_>) -> Res<Combination> {
         let f = ft.require(cx, case, "a factor")?.num()?;
         factors.push((case.to_string(), f));
     }
-    Ok(Combination { name, factors })
+    let group = match t.get(cx, "group") {
+        Some(l) => Some(l.string()?.to_string()),
+        None => None,
+    };
+    Ok(Combination { name, factors, group })
 }
 
 fn parse_mesh(cx: &mut Cx<'_>, t: &Tab<'_, '_>) -> Res<Mesh> {
@@ -331,7 +335,17 @@ fn parse_foundation(cx: &mut Cx<'_>, t: &Tab<'_, '_>) -> Res<Foundation> {
         FoundationModel::None => {
             t.refuse_present(
                 cx,
-                &["modulus", "interpolation", "young", "poisson", "contact", "pressure", "zone"],
+                &[
+                    "modulus",
+                    "interpolation",
+                    "young",
+                    "poisson",
+                    "contact",
+                    "pressure",
+                    "zone",
+                    "allowable",
+                    "allowable_group",
+                ],
                 |k| {
                     format!(
                         "`{k}` describes a foundation, but model = \"none\" has none (only \
@@ -340,6 +354,16 @@ fn parse_foundation(cx: &mut Cx<'_>, t: &Tab<'_, '_>) -> Res<Foundation> {
                 },
             )?;
         }
+    }
+    f.allowable = opt_num(cx, t, "allowable")?;
+    if let Some(l) = t.get(cx, "allowable_group") {
+        if f.allowable.is_none() {
+            return Err(l.err(
+                "allowable_group says which combinations foundation.allowable applies to: set \
+                 foundation.allowable (the allowable bearing pressure) or remove allowable_group",
+            ));
+        }
+        f.allowable_group = Some(l.string()?.to_string());
     }
     Ok(f)
 }

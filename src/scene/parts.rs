@@ -200,6 +200,15 @@ pub struct Foundation {
     /// `[[foundation.zone]]`: soil properties by region (Winkler only).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub zones: Vec<FoundationZone>,
+    /// winkler and half-space: the allowable bearing pressure (`foundation.allowable`, > 0, in
+    /// the scene's pressure units); the result then carries the utilisation pressure /
+    /// allowable ([`crate::post::bearing`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub allowable: Option<f64>,
+    /// the combination group the allowable applies to (`foundation.allowable_group`, e.g.
+    /// `"SLS"`); `None`: every combination (and a scene without cases).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub allowable_group: Option<String>,
 }
 
 impl Foundation {
@@ -224,6 +233,8 @@ impl Foundation {
             contact: Contact::Tensionless,
             pressure: Pressure::Bilinear,
             zones: Vec::new(),
+            allowable: None,
+            allowable_group: None,
         }
     }
 

@@ -756,6 +756,24 @@ impl Scene {
         if let Some(d) = s.design.punching_distance {
             positive("design.punching_distance", d, "the punching control perimeter's distance")?;
         }
+        if let Some(a) = s.foundation.allowable {
+            positive("foundation.allowable", a, "the allowable bearing pressure")?;
+            if s.foundation.model == FoundationModel::None {
+                return fail(
+                    "foundation.allowable",
+                    fmt_num(a),
+                    "an allowable bearing pressure needs a foundation (model = \"none\" has no soil)",
+                );
+            }
+        }
+        if let (Some(g), false) = (&s.foundation.allowable_group, s.has_cases()) {
+            return fail(
+                "foundation.allowable_group",
+                fmt_str(g),
+                "a scene without [[case]]s has no combinations and no groups: remove \
+                 allowable_group (the allowable then applies to the one load set)",
+            );
+        }
         Ok(())
     }
 

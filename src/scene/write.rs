@@ -118,6 +118,12 @@ pub(crate) fn to_toml(s: &Scene) -> String {
         }
         FoundationModel::None => {}
     }
+    if let Some(a) = f.allowable {
+        w!("allowable = {}", fmt_num(a));
+    }
+    if let Some(g) = &f.allowable_group {
+        w!("allowable_group = {}", fmt_str(g));
+    }
     for z in &f.zones {
         w!("\n[[foundation.zone]]");
         w!("outline = {}", fmt_points(&z.outline));
@@ -196,6 +202,9 @@ pub(crate) fn to_toml(s: &Scene) -> String {
         let f: Vec<String> =
             c.factors.iter().map(|(n, v)| format!("{} = {}", fmt_str(n), fmt_num(*v))).collect();
         w!("factors = {{ {} }}", f.join(", "));
+        if let Some(g) = &c.group {
+            w!("group = {}", fmt_str(g));
+        }
     }
 
     for pr in &s.probes {

@@ -12,6 +12,7 @@
 
 use super::*;
 use crate::post::principal::principal_fields;
+use crate::post::wood_armer;
 
 /// Most cells drawn per side.
 pub const MAX_CELLS: usize = 96;
@@ -31,12 +32,33 @@ pub enum MapField {
     M1,
     /// the smaller principal moment `m2`
     M2,
+    /// Wood–Armer design moment `m*x` of the bottom face ([`crate::post::wood_armer`])
+    MxBottom,
+    /// Wood–Armer `m*y`, bottom face
+    MyBottom,
+    /// Wood–Armer `m*x`, top face (hogging magnitude)
+    MxTop,
+    /// Wood–Armer `m*y`, top face (hogging magnitude)
+    MyTop,
+    /// bearing utilisation pressure / `foundation.allowable` ([`crate::post::bearing`])
+    Utilisation,
 }
 
 impl MapField {
     /// Every field, in the order of the report.
-    pub const ALL: [MapField; 6] =
-        [MapField::Deflection, MapField::Pressure, MapField::Mx, MapField::My, MapField::M1, MapField::M2];
+    pub const ALL: [MapField; 11] = [
+        MapField::Deflection,
+        MapField::Pressure,
+        MapField::Mx,
+        MapField::My,
+        MapField::M1,
+        MapField::M2,
+        MapField::MxBottom,
+        MapField::MyBottom,
+        MapField::MxTop,
+        MapField::MyTop,
+        MapField::Utilisation,
+    ];
 
     /// The output file name, `map-KEY.svg`.
     pub fn file_name(self) -> &'static str {
@@ -47,6 +69,11 @@ impl MapField {
             MapField::My => "map-my.svg",
             MapField::M1 => "map-m1.svg",
             MapField::M2 => "map-m2.svg",
+            MapField::MxBottom => "map-mx-bottom.svg",
+            MapField::MyBottom => "map-my-bottom.svg",
+            MapField::MxTop => "map-mx-top.svg",
+            MapField::MyTop => "map-my-top.svg",
+            MapField::Utilisation => "map-utilisation.svg",
         }
     }
 
@@ -59,6 +86,11 @@ impl MapField {
             MapField::My => "Bending moment my (sagging positive)",
             MapField::M1 => "Principal moment m1 (the larger)",
             MapField::M2 => "Principal moment m2 (the smaller)",
+            MapField::MxBottom => "Wood–Armer design moment m*x, bottom face (sagging)",
+            MapField::MyBottom => "Wood–Armer design moment m*y, bottom face (sagging)",
+            MapField::MxTop => "Wood–Armer design moment m*x, top face (hogging magnitude)",
+            MapField::MyTop => "Wood–Armer design moment m*y, top face (hogging magnitude)",
+            MapField::Utilisation => "Bearing utilisation pressure / allowable (> 1 exceeds it)",
         }
     }
 
@@ -71,6 +103,11 @@ impl MapField {
             MapField::My => ("my", "moment"),
             MapField::M1 => ("m1", "moment"),
             MapField::M2 => ("m2", "moment"),
+            MapField::MxBottom => ("m*x bottom", "moment"),
+            MapField::MyBottom => ("m*y bottom", "moment"),
+            MapField::MxTop => ("m*x top", "moment"),
+            MapField::MyTop => ("m*y top", "moment"),
+            MapField::Utilisation => ("utilisation", ""),
         }
     }
 
@@ -83,17 +120,24 @@ impl MapField {
             MapField::My => g.my.clone(),
             MapField::M1 => principal_fields(g).0,
             MapField::M2 => principal_fields(g).1,
+            MapField::MxBottom => wood_armer::fields(g)[0].clone(),
+            MapField::MyBottom => wood_armer::fields(g)[1].clone(),
+            MapField::MxTop => wood_armer::fields(g)[2].clone(),
+            MapField::MyTop => wood_armer::fields(g)[3].clone(),
+            MapField::Utilisation => g.utilisation.clone(),
         }
     }
 }
 
 /// The maps of a run: every [`MapField`], without the pressure map when the run has no
-/// foundation (nothing to show there).
+/// foundation (nothing to show there) and without the utilisation map when no allowable
+/// bearing pressure applies.
 pub fn map_fields(r: &RunResult) -> Vec<MapField> {
     MapField::ALL
         .iter()
         .copied()
         .filter(|f| *f != MapField::Pressure || r.model.foundation != "none")
+        .filter(|f| *f != MapField::Utilisation || r.grid.utilisation.len() == r.grid.len())
         .collect()
 }
 
