@@ -68,6 +68,17 @@ pub struct Envelope {
     pub probes: BTreeMap<String, Vec<(f64, usize)>>,
 }
 
+/// The envelope of one combination group (`group = NAME` on its combinations).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct GroupEnvelope {
+    /// the group's name
+    pub name: String,
+    /// its combinations: indices into [`CombinedResult::runs`], in file order
+    pub members: Vec<usize>,
+    /// the envelope over them (its combination indices index `members`)
+    pub envelope: Envelope,
+}
+
 /// Every combination's result and their envelope.
 #[derive(Debug, Clone)]
 pub struct CombinedResult {
@@ -77,6 +88,9 @@ pub struct CombinedResult {
     pub runs: Vec<CombinationRun>,
     /// the envelope over `runs`
     pub envelope: Envelope,
+    /// the envelope of each combination group, in order of first appearance (empty when no
+    /// combination has a group)
+    pub groups: Vec<GroupEnvelope>,
 }
 
 /// Solve every combination of `scene` (or only the one named `only`) and envelope them.
@@ -101,7 +115,26 @@ pub fn run_all(scene: &Scene, options: &Options, only: Option<&str>) -> Result<C
         runs.push(CombinationRun { combination: c, result });
     }
     let envelope = envelope(&runs);
-    Ok(CombinedResult { title: scene.title.clone(), runs, envelope })
+    let groups = group_envelopes(&runs);
+    Ok(CombinedResult { title: scene.title.clone(), runs, envelope, groups })
+}
+
+/// The envelope of each group of `runs` ([`GroupEnvelope`]), groups in order of first
+/// appearance; combinations without a group are in none.
+pub fn group_envelopes(runs: &[CombinationRun]) -> Vec<GroupEnvelope> {
+    let mut groups: Vec<GroupEnvelope> = Vec::new();
+    for (i, r) in runs.iter().enumerate() {
+        let Some(g) = &r.combination.group else { continue };
+        match groups.iter_mut().find(|e| &e.name == g) {
+            Some(e) => e.members.push(i),
+            None => groups.push(GroupEnvelope { name: g.clone(), members: vec![i], ..Default::default() }),
+        }
+    }
+    for g in &mut groups {
+        let members: Vec<&CombinationRun> = g.members.iter().map(|&i| &runs[i]).collect();
+        g.envelope = envelope_of(&members);
+    }
+    groups
 }
 
 /// The error of one combination, saying which.
@@ -153,6 +186,11 @@ fn govern(values: impl Iterator<Item = f64>, max: bool) -> (f64, usize) {
 
 /// The envelope of `runs` (see the module docs).
 pub fn envelope(runs: &[CombinationRun]) -> Envelope {
+    envelope_of(&runs.iter().collect::<Vec<_>>())
+}
+
+/// [`envelope`] of some of the runs (its combination indices index `runs`).
+fn envelope_of(runs: &[&CombinationRun]) -> Envelope {
     let Some(first) = runs.first() else {
         return Envelope::default();
     };
@@ -201,8 +239,11 @@ impl CombinedResult {
     }
 
     /// The result document of a scene with cases (docs/scenes.md, "Load combinations"):
-    /// `{ schema, title, combinations: [{ name, factors, result }], envelope }`, each `result`
-    /// a complete schema-1 result of SCENES.md.
+    /// `{ schema, title, combinations: [{ name, factors, group?, result }], envelope, groups? }`,
+    /// each `result` a complete schema-1 result of SCENES.md; `envelope.design` the largest
+    /// design quantity over the combinations with the one that governs it; `groups` (present
+    /// when some combination has a group) one envelope per group, in the format of `envelope`
+    /// with its own `combinations`.
     pub fn to_json(&self) -> Value {
         let combinations: Vec<Value> = self
             .runs
@@ -210,18 +251,63 @@ impl CombinedResult {
             .map(|r| {
                 let factors: Map<String, Value> =
                     r.combination.factors.iter().map(|(n, f)| (n.clone(), json!(f))).collect();
-                json!({ "name": r.combination.name, "factors": factors, "result": to_json(&r.result) })
+                let mut c = json!({ "name": r.combination.name, "factors": factors, "result": to_json(&r.result) });
+                if let Some(g) = &r.combination.group {
+                    c["group"] = json!(g);
+                }
+                c
             })
             .collect();
-        let names = self.names();
+        let all: Vec<usize> = (0..self.runs.len()).collect();
+        let mut doc = json!({
+            "schema": 1,
+            "title": self.title,
+            "combinations": combinations,
+            "envelope": self.envelope_json(&self.envelope, &all),
+        });
+        if !self.groups.is_empty() {
+            let groups: Vec<Value> = self
+                .groups
+                .iter()
+                .map(|g| {
+                    let mut v = self.envelope_json(&g.envelope, &g.members);
+                    v["name"] = json!(g.name);
+                    v
+                })
+                .collect();
+            doc["groups"] = json!(groups);
+        }
+        doc
+    }
+
+    /// The names of the runs `members` (indices into [`CombinedResult::runs`]).
+    fn names_of(&self, members: &[usize]) -> Vec<&str> {
+        members.iter().map(|&i| self.runs[i].combination.name.as_str()).collect()
+    }
+
+    /// The design quantities of the runs `members` with the governing combination
+    /// ([`crate::report::design::governing`]).
+    fn design_of(&self, members: &[usize]) -> Vec<(&'static str, f64, &str)> {
+        let designs: Vec<(&str, &crate::report::DesignOut)> = members
+            .iter()
+            .filter_map(|&i| {
+                let r = &self.runs[i];
+                Some((r.combination.name.as_str(), r.result.design.as_ref()?))
+            })
+            .collect();
+        crate::report::design::governing(&designs)
+    }
+
+    /// `{ combinations, vertices, probes, design }` of an envelope over the runs `members`.
+    fn envelope_json(&self, env: &Envelope, members: &[usize]) -> Value {
+        let names = self.names_of(members);
         let mut vertices = Map::new();
-        vertices.insert("x".into(), json!(self.envelope.xs));
-        vertices.insert("y".into(), json!(self.envelope.ys));
-        for ((key, _, _), e) in QUANTITIES.iter().zip(&self.envelope.vertices) {
+        vertices.insert("x".into(), json!(env.xs));
+        vertices.insert("y".into(), json!(env.ys));
+        for ((key, _, _), e) in QUANTITIES.iter().zip(&env.vertices) {
             vertices.insert((*key).into(), json!({ "value": e.value, "combination": e.combination }));
         }
-        let probes: Map<String, Value> = self
-            .envelope
+        let probes: Map<String, Value> = env
             .probes
             .iter()
             .map(|(name, per)| {
@@ -235,12 +321,12 @@ impl CombinedResult {
                 (name.clone(), Value::Object(q))
             })
             .collect();
-        json!({
-            "schema": 1,
-            "title": self.title,
-            "combinations": combinations,
-            "envelope": { "combinations": names, "vertices": vertices, "probes": probes },
-        })
+        let design: Vec<Value> = self
+            .design_of(members)
+            .iter()
+            .map(|(q, v, c)| json!({ "quantity": q, "value": v, "combination": c }))
+            .collect();
+        json!({ "combinations": names, "vertices": vertices, "probes": probes, "design": design })
     }
 
     /// [`CombinedResult::to_json`] pretty-printed, ending with a newline.
@@ -249,18 +335,33 @@ impl CombinedResult {
     }
 
     /// The text summary: each combination's summary, then the envelope (extremes over the plate
-    /// and per probe, with the governing combination).
+    /// and per probe, with the governing combination, and the design quantities), then the
+    /// envelope of each group.
     pub fn summary(&self) -> String {
         let names = self.names();
         let mut s = String::new();
         for r in &self.runs {
             let f: Vec<String> = r.combination.factors.iter().map(|(n, f)| format!("{f} × {n}")).collect();
-            let _ = writeln!(s, "== combination {}: {}", r.combination.name, f.join(" + "));
+            let group = r.combination.group.as_ref().map_or(String::new(), |g| format!(" (group {g})"));
+            let _ = writeln!(s, "== combination {}{group}: {}", r.combination.name, f.join(" + "));
             s.push_str(&crate::report::text::summary(&r.result));
             s.push('\n');
         }
         let _ = writeln!(s, "== envelope over {} combination(s): {}", names.len(), names.join(", "));
-        for ((key, _, _), e) in QUANTITIES.iter().zip(&self.envelope.vertices) {
+        let all: Vec<usize> = (0..self.runs.len()).collect();
+        self.envelope_lines(&mut s, &self.envelope, &all);
+        for g in &self.groups {
+            let names = self.names_of(&g.members);
+            let _ = writeln!(s, "== envelope of group {}: {}", g.name, names.join(", "));
+            self.envelope_lines(&mut s, &g.envelope, &g.members);
+        }
+        s
+    }
+
+    /// The text lines of an envelope over the runs `members`.
+    fn envelope_lines(&self, s: &mut String, env: &Envelope, members: &[usize]) {
+        let names = self.names_of(members);
+        for ((key, _, _), e) in QUANTITIES.iter().zip(&env.vertices) {
             let max = key.starts_with("max");
             let (v, i) = govern(e.value.iter().copied(), max);
             if e.value.is_empty() {
@@ -268,7 +369,7 @@ impl CombinedResult {
             }
             let _ = writeln!(s, "plate  {key:<13} {v:>14.6e}  ({})", names[e.combination[i]]);
         }
-        for (name, per) in &self.envelope.probes {
+        for (name, per) in &env.probes {
             let cells: Vec<String> = QUANTITIES
                 .iter()
                 .zip(per)
@@ -276,7 +377,9 @@ impl CombinedResult {
                 .collect();
             let _ = writeln!(s, "probe {name}: {}", cells.join(", "));
         }
-        s
+        for (q, v, c) in self.design_of(members) {
+            let _ = writeln!(s, "design {q}: {v:.6e} ({c})");
+        }
     }
 
     /// A legacy VTK structured grid with, per combination NAME, the point fields `w_NAME`,
@@ -317,6 +420,13 @@ impl CombinedResult {
                 ("mxy", &g.mxy),
             ] {
                 scalar(&mut s, &format!("{field}_{tag}"), values);
+            }
+            // the design fields (docs of crate::report::vtk)
+            for (field, values) in crate::post::wood_armer::FIELDS.iter().zip(crate::post::wood_armer::fields(g)) {
+                scalar(&mut s, &format!("{field}_{tag}"), &values);
+            }
+            if g.utilisation.len() == n {
+                scalar(&mut s, &format!("utilisation_{tag}"), &g.utilisation);
             }
         }
         for ((key, _, _), e) in QUANTITIES.iter().zip(&self.envelope.vertices) {
@@ -370,11 +480,12 @@ impl CombinedResult {
         Ok(files)
     }
 
-    /// `report.html` of a scene with cases: each combination's sections (factors, model,
-    /// certificate, summary, probes), the envelope over the plate and per probe with the
-    /// governing combination, and every figure among `files`.
+    /// `report.html` of a scene with cases: each combination's sections (factors, group, model,
+    /// certificate, summary, probes, design outputs), the envelope over the plate, its design
+    /// quantities and per probe with the governing combination, the same for each combination
+    /// group, the differential settlement by combination, and every figure among `files`.
     pub fn report_html(&self, files: &[(String, String)]) -> String {
-        use crate::report::html::{num, run_sections_titled, Page};
+        use crate::report::html::{run_sections_titled, Page};
         let names = self.names();
         let mut p = Page::new(&self.title);
         p.para(&format!(
@@ -384,13 +495,39 @@ impl CombinedResult {
         ));
         for r in &self.runs {
             let f: Vec<String> = r.combination.factors.iter().map(|(n, f)| format!("{f} × {n}")).collect();
-            p.section(&format!("Combination {}: {}", r.combination.name, f.join(" + ")));
+            let group = r.combination.group.as_ref().map_or(String::new(), |g| format!(" (group {g})"));
+            p.section(&format!("Combination {}{group}: {}", r.combination.name, f.join(" + ")));
             run_sections_titled(&mut p, &r.result, &format!("{}: ", r.combination.name));
         }
-        p.section("Envelope over the plate");
+        let all: Vec<usize> = (0..self.runs.len()).collect();
+        self.envelope_sections(&mut p, &self.envelope, &all, "Envelope");
+        for g in &self.groups {
+            let title = format!("Envelope of group {}", g.name);
+            p.section(&title);
+            p.para(&format!("The combinations of group {}: {}.", g.name, self.names_of(&g.members).join(", ")));
+            self.envelope_sections(&mut p, &g.envelope, &g.members, &title);
+        }
+        if let Some(first) = self.runs.first() {
+            let designs: Vec<(&str, &crate::report::DesignOut)> = self
+                .runs
+                .iter()
+                .filter_map(|r| Some((r.combination.name.as_str(), r.result.design.as_ref()?)))
+                .collect();
+            crate::report::design::settlement_by_combination(&mut p, &first.result.units, &designs);
+        }
+        crate::report::html::figure_sections(&mut p, files);
+        p.finish()
+    }
+
+    /// The envelope tables of the runs `members`: over the plate, the design quantities, at the
+    /// probes (section titles `TITLE over the plate`, …).
+    fn envelope_sections(&self, p: &mut crate::report::html::Page, env: &Envelope, members: &[usize], title: &str) {
+        use crate::report::html::num;
+        let names = self.names_of(members);
+        p.section(&format!("{title} over the plate"));
         let rows: Vec<Vec<String>> = QUANTITIES
             .iter()
-            .zip(&self.envelope.vertices)
+            .zip(&env.vertices)
             .filter(|(_, e)| !e.value.is_empty())
             .map(|((key, _, max), e)| {
                 let (v, i) = govern(e.value.iter().copied(), *max);
@@ -398,12 +535,16 @@ impl CombinedResult {
             })
             .collect();
         p.table(&["quantity".into(), "value".into(), "governing combination".into()], &rows);
-        if !self.envelope.probes.is_empty() {
-            p.section("Envelope at the probes");
+        let design = self.design_of(members);
+        if !design.is_empty() {
+            p.section(&format!("{title}: design quantities"));
+            crate::report::design::governing_table(p, &design);
+        }
+        if !env.probes.is_empty() {
+            p.section(&format!("{title} at the probes"));
             let mut header = vec!["probe".to_string()];
             header.extend(QUANTITIES.iter().map(|q| q.0.to_string()));
-            let rows: Vec<Vec<String>> = self
-                .envelope
+            let rows: Vec<Vec<String>> = env
                 .probes
                 .iter()
                 .map(|(name, per)| {
@@ -414,8 +555,6 @@ impl CombinedResult {
                 .collect();
             p.table(&header, &rows);
         }
-        crate::report::html::figure_sections(&mut p, files);
-        p.finish()
     }
 }
 

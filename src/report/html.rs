@@ -372,6 +372,7 @@ pub fn run_sections_titled(p: &mut Page, r: &RunResult, prefix: &str) {
             .collect();
         p.table(&header, &rows);
     }
+    super::design::run_section(p, r, prefix);
     if let Some(e) = &r.error_estimate {
         error_section(p, e);
     }

@@ -22,6 +22,7 @@
 #![warn(missing_docs)]
 
 pub mod csv;
+pub mod design;
 pub mod html;
 pub mod json;
 pub mod overlay;

@@ -174,10 +174,58 @@ pub fn summary(r: &RunResult) -> String {
             p.mxy,
         );
     }
+    if let Some(d) = &r.design {
+        design_lines(&mut s, d, un);
+    }
     if let Some(e) = &r.error_estimate {
         error_lines(&mut s, e, un);
     }
     s
+}
+
+/// The design outputs (`design`): Wood–Armer maxima, the bearing check, the differential
+/// settlement.
+fn design_lines(s: &mut String, d: &super::DesignOut, units: &crate::scene::Units) {
+    let (ul, up, ua, um) =
+        (units.suffix("length"), units.suffix("pressure"), units.suffix("area"), units.suffix("moment"));
+    if !d.wood_armer.is_empty() {
+        let cells: Vec<String> = crate::post::wood_armer::FIELDS
+            .iter()
+            .filter_map(|k| {
+                let e = d.wood_armer.get(*k)?;
+                Some(format!("{k} {:.6e}{um} at ({}, {})", e.max, e.at[0], e.at[1]))
+            })
+            .collect();
+        let _ = writeln!(s, "design    Wood–Armer max {} (top: hogging magnitudes)", cells.join(", "));
+    }
+    if let Some(b) = &d.bearing {
+        let _ = writeln!(
+            s,
+            "bearing   allowable {:.6e}{up}: max utilisation {:.4} at ({}, {}) (pressure {:.6e}{up}); area exceeding {:.6e}{ua} ({:.1} % of the plate)",
+            b.allowable,
+            b.max_utilisation,
+            b.at[0],
+            b.at[1],
+            b.max_pressure,
+            b.area_exceeding,
+            100.0 * b.fraction_exceeding
+        );
+    }
+    if let Some(t) = &d.settlement {
+        let pair = |p: &super::SettlementPair| {
+            format!(
+                "{}–{}: |Δw| {:.6e}{ul} over L {:.6e}{ul}, Δw/L {:.6e}",
+                p.between[0], p.between[1], p.difference, p.distance, p.distortion
+            )
+        };
+        let _ = writeln!(
+            s,
+            "settle    between {}: largest |Δw| {}; largest distortion {}",
+            t.between,
+            pair(&t.max_difference),
+            pair(&t.max_distortion)
+        );
+    }
 }
 
 /// The lines of the error estimate of `run --estimate-error`.
