@@ -13,6 +13,8 @@ mod cli_workflow;
 mod columns_piles_errors;
 #[path = "interface/combinations.rs"]
 mod combinations;
+#[path = "interface/design_outputs.rs"]
+mod design_outputs;
 #[path = "interface/fields_csv.rs"]
 mod fields_csv;
 #[path = "interface/geometry_errors.rs"]

@@ -172,16 +172,18 @@ at = [4.0, 0.0]
 stiffness = 1.5e8
 "#;
 
-struct Case {
-    name: &'static str,
-    edits: &'static [(&'static str, &'static str)],
-    key: &'static str,
+/// One malformed scene: the edits of a base text and the error they must give (also used by
+/// the design outputs' refusals, tests/interface/design_outputs.rs).
+pub(crate) struct Case {
+    pub(crate) name: &'static str,
+    pub(crate) edits: &'static [(&'static str, &'static str)],
+    pub(crate) key: &'static str,
     /// a string on the line the error must name (the first line that contains it)
-    line: &'static str,
+    pub(crate) line: &'static str,
     /// the value the error must quote, exactly ("" for a missing key or a table at fault)
-    value: &'static str,
+    pub(crate) value: &'static str,
     /// fragments the message must contain
-    says: &'static [&'static str],
+    pub(crate) says: &'static [&'static str],
 }
 
 const C1_LOAD: &str = "force = 1.6e6\nmoment = [0.2e6, 0.0]";
@@ -370,7 +372,7 @@ fn refusals(base: &str, cases: &[Case]) -> Vec<String> {
     failures
 }
 
-fn assert_refused(base: &str, cases: &[Case]) {
+pub(crate) fn assert_refused(base: &str, cases: &[Case]) {
     let failures = refusals(base, cases);
     assert!(failures.is_empty(), "{} of {} failed:\n{}", failures.len(), cases.len(), failures.join("\n"));
 }
