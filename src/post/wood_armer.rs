@@ -1,5 +1,5 @@
 //! Wood–Armer design moments (Wood 1968; Armer 1968, "The reinforcement of slabs in accordance
-//! with a pre-determined field of moments", Concrete 2(2), 69–76): the moments
+//! with a pre-determined field of moments", Concrete 2(2)): the moments
 //! $m^*_x, m^*_y$ that orthogonal reinforcement along x and y must resist on each face so that,
 //! in **every** direction θ, the resisting normal moment is at least the applied one,
 //!
