@@ -137,6 +137,26 @@ pub(super) fn result_rule(p: &[Seg], u: &(usize, Vec<String>)) -> Rule {
             "stiffness" => rel("parameter"),
             _ => Rule::Exact,
         },
+        // design.* (docs/scenes.md, "Design outputs"): derived from the fields above; where a
+        // maximum sits, and which pair governs, may flip between tied candidates (a symmetric
+        // plate) under round-off, so only the values are compared
+        "design" => match (key_at(p, 1), key_at(p, 3)) {
+            (_, "at") | (_, "between") => Rule::Ignored("the place of a maximum: a tie may pick either"),
+            ("wood_armer", _) => rel("moment"),
+            ("bearing", _) => match key_at(p, 2) {
+                "allowable" | "max_pressure" => rel("reaction"),
+                "area_exceeding" => rel("area"),
+                "at" => Rule::Ignored("the place of a maximum: a tie may pick either"),
+                _ => rel("fraction"),
+            },
+            ("settlement", _) => match key_at(p, 3) {
+                "difference" => rel("deflection"),
+                "distance" => rel("coordinate"),
+                "distortion" => rel("slope"),
+                _ => Rule::Exact,
+            },
+            _ => Rule::Exact,
+        },
         "model" if key_at(p, 1) == "half_space" => match key_at(p, 2) {
             "half_side" => rel("coordinate"),
             "rigid_settlement" | "rigid_punch_settlement" => rel("deflection"),
