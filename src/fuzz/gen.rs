@@ -115,6 +115,7 @@ pub fn rescale(s: &Scene, u: Units) -> Scene {
     t.plate.density *= p / l;
     t.foundation.modulus *= p / l;
     t.foundation.young *= p;
+    t.foundation.allowable = t.foundation.allowable.map(|a| a * p);
     for load in &mut t.loads {
         match load {
             Load::Point { x, y, force } => {

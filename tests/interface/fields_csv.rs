@@ -25,7 +25,14 @@ fn nodes_csv_rows_are_the_vertex_fields_and_match_the_probes() {
         let scene = Scene::from_toml_str(examples::get(name).unwrap()).unwrap();
         let r = run(&scene).unwrap();
         let (header, rows) = parse(&nodes_csv(&r.grid));
-        assert_eq!(header, ["x", "y", "w", "reaction", "gap", "contact", "mx", "my", "mxy", "qx", "qy"]);
+        // then the design fields: the Wood–Armer moments (no allowable in these scenes)
+        assert_eq!(
+            header,
+            [
+                "x", "y", "w", "reaction", "gap", "contact", "mx", "my", "mxy", "qx", "qy", "mx_bottom", "my_bottom",
+                "mx_top", "my_top"
+            ]
+        );
         assert_eq!(rows.len(), r.grid.len());
         for (k, row) in rows.iter().enumerate() {
             assert_eq!(row[2], r.grid.w[k]);
@@ -79,5 +86,6 @@ fn profile_csv_has_arc_length_contact_flag_and_the_json_values() {
     let has_shear = rk.probes.values().all(|q| q.qx.is_some());
     let (header, _) = parse(&profile_csv(rk.profiles.values().next().unwrap()));
     assert_eq!(header.len(), if has_shear { 12 } else { 10 }, "{header:?}");
-    assert_eq!(parse(&nodes_csv(&rk.grid)).0.len(), if has_shear { 11 } else { 9 });
+    // (and the four Wood–Armer columns)
+    assert_eq!(parse(&nodes_csv(&rk.grid)).0.len(), if has_shear { 15 } else { 13 });
 }

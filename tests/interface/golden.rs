@@ -388,6 +388,19 @@ fn result_factor(p: &[String]) -> Option<f64> {
             "stiffness" => Some(F / L),
             _ => None, // utilisation
         },
+        // design.* (docs/scenes.md, "Design outputs"): moments per length scale as a force
+        "design" => match (key(1), key(3)) {
+            ("wood_armer", "max") => Some(F),
+            (_, "at") => Some(L),
+            ("bearing", _) => match key(2) {
+                "allowable" | "max_pressure" => Some(F / (L * L)),
+                "area_exceeding" => Some(L * L),
+                "at" => Some(L),
+                _ => None, // utilisation, fraction
+            },
+            ("settlement", "difference" | "distance") => Some(L),
+            _ => None, // distortion: a slope; names
+        },
         "model" if key(1) == "half_space" => match key(2) {
             "half_side" | "rigid_settlement" | "rigid_punch_settlement" => Some(L),
             _ => None, // gamma: dimensionless

@@ -26,9 +26,9 @@ fn sample_run_outputs() {
     let _ = std::fs::remove_dir_all(&dir);
     let r = synthetic_result();
     let paths = write_outputs(&r, &dir).expect("write outputs");
-    // result.json, result.vtk, contact.svg, nodes.csv, six maps, a .svg and a .csv per profile
-    // (3), report.html
-    assert_eq!(paths.len(), 17);
+    // result.json, result.vtk, contact.svg, nodes.csv, six maps and the four Wood–Armer maps
+    // (no allowable: no utilisation map), a .svg and a .csv per profile (3), report.html
+    assert_eq!(paths.len(), 21);
     for p in &paths {
         let text = std::fs::read_to_string(p).unwrap();
         assert!(!text.is_empty(), "{}", p.display());
