@@ -251,7 +251,8 @@ impl CombinedResult {
             .map(|r| {
                 let factors: Map<String, Value> =
                     r.combination.factors.iter().map(|(n, f)| (n.clone(), json!(f))).collect();
-                let mut c = json!({ "name": r.combination.name, "factors": factors, "result": to_json(&r.result) });
+                let mut c =
+                    json!({ "name": r.combination.name, "factors": factors, "result": to_json(&r.result) });
                 if let Some(g) = &r.combination.group {
                     c["group"] = json!(g);
                 }
@@ -422,7 +423,9 @@ impl CombinedResult {
                 scalar(&mut s, &format!("{field}_{tag}"), values);
             }
             // the design fields (docs of crate::report::vtk)
-            for (field, values) in crate::post::wood_armer::FIELDS.iter().zip(crate::post::wood_armer::fields(g)) {
+            for (field, values) in
+                crate::post::wood_armer::FIELDS.iter().zip(crate::post::wood_armer::fields(g))
+            {
                 scalar(&mut s, &format!("{field}_{tag}"), &values);
             }
             if g.utilisation.len() == n {
@@ -504,7 +507,11 @@ impl CombinedResult {
         for g in &self.groups {
             let title = format!("Envelope of group {}", g.name);
             p.section(&title);
-            p.para(&format!("The combinations of group {}: {}.", g.name, self.names_of(&g.members).join(", ")));
+            p.para(&format!(
+                "The combinations of group {}: {}.",
+                g.name,
+                self.names_of(&g.members).join(", ")
+            ));
             self.envelope_sections(&mut p, &g.envelope, &g.members, &title);
         }
         if let Some(first) = self.runs.first() {
@@ -521,7 +528,13 @@ impl CombinedResult {
 
     /// The envelope tables of the runs `members`: over the plate, the design quantities, at the
     /// probes (section titles `TITLE over the plate`, …).
-    fn envelope_sections(&self, p: &mut crate::report::html::Page, env: &Envelope, members: &[usize], title: &str) {
+    fn envelope_sections(
+        &self,
+        p: &mut crate::report::html::Page,
+        env: &Envelope,
+        members: &[usize],
+        title: &str,
+    ) {
         use crate::report::html::num;
         let names = self.names_of(members);
         p.section(&format!("{title} over the plate"));

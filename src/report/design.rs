@@ -73,10 +73,13 @@ fn settlement_table(p: &mut Page, u: &Units, rows: &[(&str, &SettlementPair)]) {
     p.table(&header, &rows);
 }
 
+/// The design quantities of one run: `(name, value)` in report order.
+pub type Quantities = [(&'static str, Option<f64>); 8];
+
 /// The design quantities of one run, in report order: the Wood–Armer maxima of [`FIELDS`],
 /// the largest bearing utilisation and the area exceeding the allowable, the largest
 /// differential settlement and angular distortion (None: the run has no such value).
-pub fn quantities(d: &DesignOut) -> [(&'static str, Option<f64>); 8] {
+pub fn quantities(d: &DesignOut) -> Quantities {
     let wa = |k: &str| d.wood_armer.get(k).map(|e| e.max);
     [
         ("max mx_bottom", wa(FIELDS[0])),
@@ -94,7 +97,7 @@ pub fn quantities(d: &DesignOut) -> [(&'static str, Option<f64>); 8] {
 /// the combination that governs each: the largest over the runs (the first on a tie); a
 /// quantity no run has is left out.
 pub fn governing<'a>(runs: &[(&'a str, &'a DesignOut)]) -> Vec<(&'static str, f64, &'a str)> {
-    let per: Vec<(&str, [(&'static str, Option<f64>); 8])> = runs.iter().map(|(n, d)| (*n, quantities(d))).collect();
+    let per: Vec<(&str, Quantities)> = runs.iter().map(|(n, d)| (*n, quantities(d))).collect();
     let Some(first) = per.first() else { return Vec::new() };
     (0..first.1.len())
         .filter_map(|q| {
@@ -127,7 +130,10 @@ pub fn settlement_by_combination(p: &mut Page, u: &Units, runs: &[(&str, &Design
         .iter()
         .filter_map(|(n, d)| Some((n, d.settlement.as_ref()?)))
         .flat_map(|(n, t)| {
-            [(format!("{n}: largest |Δw|"), &t.max_difference), (format!("{n}: largest Δw/L"), &t.max_distortion)]
+            [
+                (format!("{n}: largest |Δw|"), &t.max_difference),
+                (format!("{n}: largest Δw/L"), &t.max_distortion),
+            ]
         })
         .collect();
     if rows.is_empty() {

@@ -46,8 +46,18 @@ const DESIGN_KEYS: &[&str] = &["punching_distance"];
 const COMBINATION_KEYS: &[&str] = &["name", "factors", "group"];
 const MESH_KEYS: &[&str] = &["nx", "ny", "size", "refine", "symmetry"];
 const REFINE_KEYS: &[&str] = &["outline", "size"];
-const FOUNDATION_KEYS: &[&str] =
-    &["model", "modulus", "interpolation", "young", "poisson", "contact", "pressure", "zone", "allowable", "allowable_group"];
+const FOUNDATION_KEYS: &[&str] = &[
+    "model",
+    "modulus",
+    "interpolation",
+    "young",
+    "poisson",
+    "contact",
+    "pressure",
+    "zone",
+    "allowable",
+    "allowable_group",
+];
 const FOUNDATION_ZONE_KEYS: &[&str] = &["outline", "modulus"];
 const OPENING_KEYS: &[&str] = &["outline"];
 const ZONE_KEYS: &[&str] = &["outline", "thickness", "young", "poisson", "density"];

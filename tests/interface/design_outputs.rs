@@ -20,8 +20,14 @@ use tensionless::scene::{examples, Scene};
 fn piled_raft_text() -> String {
     let s = examples::get("piled-raft").unwrap();
     let edits = [
-        ("contact = \"tensionless\"\n", "contact = \"tensionless\"\nallowable = 20e3\nallowable_group = \"SLS\"\n"),
-        ("name = \"SLS\"\nfactors = { dead = 1.0 }", "name = \"SLS\"\nfactors = { dead = 1.0 }\ngroup = \"SLS\""),
+        (
+            "contact = \"tensionless\"\n",
+            "contact = \"tensionless\"\nallowable = 20e3\nallowable_group = \"SLS\"\n",
+        ),
+        (
+            "name = \"SLS\"\nfactors = { dead = 1.0 }",
+            "name = \"SLS\"\nfactors = { dead = 1.0 }\ngroup = \"SLS\"",
+        ),
         (
             "name = \"wind\"\nfactors = { dead = 1.0, wind = 1.5 }",
             "name = \"wind\"\nfactors = { dead = 1.0, wind = 1.5 }\ngroup = \"ULS\"",
@@ -80,7 +86,8 @@ fn piled_raft_design_outputs_match_a_recomputation_from_the_result() {
             let e = &d.wood_armer[*key];
             assert_eq!((e.max, e.at), best, "{name} {key}");
         }
-        let max_of = |f: &dyn Fn(usize) -> f64| verts.iter().map(|&(k, _, _)| f(k)).fold(f64::NEG_INFINITY, f64::max);
+        let max_of =
+            |f: &dyn Fn(usize) -> f64| verts.iter().map(|&(k, _, _)| f(k)).fold(f64::NEG_INFINITY, f64::max);
         assert!(d.wood_armer["mx_bottom"].max >= max_of(&|k| g.mx[k]));
         assert!(d.wood_armer["my_bottom"].max >= max_of(&|k| g.my[k]));
         assert!(d.wood_armer["mx_top"].max >= max_of(&|k| -g.mx[k]));
@@ -132,11 +139,18 @@ fn piled_raft_design_outputs_match_a_recomputation_from_the_result() {
             }
         }
     }
-    assert!(whole <= b.area_exceeding && b.area_exceeding <= partly, "{whole} ≤ {} ≤ {partly}", b.area_exceeding);
+    assert!(
+        whole <= b.area_exceeding && b.area_exceeding <= partly,
+        "{whole} ≤ {} ≤ {partly}",
+        b.area_exceeding
+    );
     // the plate's area summed over the grid's cells there and over the model's elements (times
     // the mirror copies) here: the same areas added in another order, round-off of a sum of
     // ~600 terms, 1e-12 relative
-    assert!((b.fraction_exceeding - b.area_exceeding / r.summary.plate_area).abs() <= 1e-12 * b.fraction_exceeding);
+    assert!(
+        (b.fraction_exceeding - b.area_exceeding / r.summary.plate_area).abs()
+            <= 1e-12 * b.fraction_exceeding
+    );
 
     // the documents: JSON keys, groups, text, report, CSV columns
     let json: serde_json::Value = serde_json::from_str(&combined.to_json_string()).unwrap();
@@ -144,20 +158,35 @@ fn piled_raft_design_outputs_match_a_recomputation_from_the_result() {
     assert_eq!((sls["name"].as_str(), sls["group"].as_str()), (Some("SLS"), Some("SLS")));
     assert_eq!(sls["result"]["design"]["bearing"]["max_utilisation"].as_f64(), Some(b.max_utilisation));
     assert!(json["combinations"][1]["result"]["design"].get("bearing").is_none());
-    let groups: Vec<&str> = json["groups"].as_array().unwrap().iter().map(|g| g["name"].as_str().unwrap()).collect();
+    let groups: Vec<&str> =
+        json["groups"].as_array().unwrap().iter().map(|g| g["name"].as_str().unwrap()).collect();
     assert_eq!(groups, ["SLS", "ULS"]);
     assert_eq!(json["groups"][1]["combinations"], serde_json::json!(["wind"]));
     let design = json["envelope"]["design"].as_array().unwrap();
     let util = design.iter().find(|q| q["quantity"] == "max bearing utilisation").unwrap();
-    assert_eq!((util["value"].as_f64(), util["combination"].as_str()), (Some(b.max_utilisation), Some("SLS")));
+    assert_eq!(
+        (util["value"].as_f64(), util["combination"].as_str()),
+        (Some(b.max_utilisation), Some("SLS"))
+    );
     let text = combined.summary();
-    for needle in ["== combination SLS (group SLS)", "== envelope of group ULS: wind", "bearing   allowable", "settle    between columns", "design    Wood–Armer max"] {
+    for needle in [
+        "== combination SLS (group SLS)",
+        "== envelope of group ULS: wind",
+        "bearing   allowable",
+        "settle    between columns",
+        "design    Wood–Armer max",
+    ] {
         assert!(text.contains(needle), "summary lacks {needle:?}");
     }
     let files = combined.output_files().unwrap();
     let file = |n: &str| &files.iter().find(|f| f.0 == n).unwrap_or_else(|| panic!("no {n}")).1;
     let html = file("report.html");
-    for needle in ["SLS: Design outputs", "Envelope of group SLS over the plate", "Envelope: design quantities", "Differential settlement by combination"] {
+    for needle in [
+        "SLS: Design outputs",
+        "Envelope of group SLS over the plate",
+        "Envelope: design quantities",
+        "Differential settlement by combination",
+    ] {
         assert!(html.contains(needle), "report lacks {needle:?}");
     }
     assert!(files.iter().any(|f| f.0 == "SLS-map-utilisation.svg"));
@@ -227,7 +256,8 @@ fn envelope_per_group_is_the_envelope_of_its_combinations() {
     // settlement without columns: between the probes — two_cases has one probe, so none
     assert!(combined.runs[0].result.design.as_ref().unwrap().settlement.is_none());
     // no groups: as before
-    let plain = Scene::from_file(concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/cases/two_cases.toml")).unwrap();
+    let plain =
+        Scene::from_file(concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/cases/two_cases.toml")).unwrap();
     let c = run_all(&plain, &Options::default(), None).unwrap();
     assert!(c.groups.is_empty() && c.to_json().get("groups").is_none());
 }
@@ -236,9 +266,10 @@ fn envelope_per_group_is_the_envelope_of_its_combinations() {
 // probes' own w. Tolerance: exact (one subtraction, one division, repeated).
 #[test]
 fn settlement_between_probes_without_columns() {
-    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/cases/two_cases.toml"))
-        .unwrap()
-        + "\n[[probe]]\nname = \"edge\"\nx = 0.5\ny = 0.0\n";
+    let text =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/cases/two_cases.toml"))
+            .unwrap()
+            + "\n[[probe]]\nname = \"edge\"\nx = 0.5\ny = 0.0\n";
     let scene = Scene::from_toml_str(&text).unwrap();
     let combined = run_all(&scene, &Options::default(), Some("offset-only")).unwrap();
     let r = &combined.runs[0].result;

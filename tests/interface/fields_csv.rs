@@ -29,8 +29,21 @@ fn nodes_csv_rows_are_the_vertex_fields_and_match_the_probes() {
         assert_eq!(
             header,
             [
-                "x", "y", "w", "reaction", "gap", "contact", "mx", "my", "mxy", "qx", "qy", "mx_bottom", "my_bottom",
-                "mx_top", "my_top"
+                "x",
+                "y",
+                "w",
+                "reaction",
+                "gap",
+                "contact",
+                "mx",
+                "my",
+                "mxy",
+                "qx",
+                "qy",
+                "mx_bottom",
+                "my_bottom",
+                "mx_top",
+                "my_top"
             ]
         );
         assert_eq!(rows.len(), r.grid.len());
