@@ -348,10 +348,16 @@ mod tests {
                 "tension_indicator",
                 "mx",
                 "my",
-                "mxy"
+                "mxy",
+                "mx_bottom",
+                "my_bottom",
+                "mx_top",
+                "my_top"
             ]
         );
         assert_eq!(p.vectors.len(), 1);
+        // the design fields: those of crate::post::wood_armer at every vertex
+        assert_eq!(p.scalars[10].1, crate::post::wood_armer::fields(g)[0]);
         // round trip, x fastest
         let k = g.index(3, 5);
         assert_eq!(p.points[k], [g.xs[3], g.ys[5], 0.0]);

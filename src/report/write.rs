@@ -303,7 +303,12 @@ mod tests {
             .chain(extra)
             .map(|s| s.to_string())
             .collect();
-        v.extend(["m1", "m2", "mx", "my", "pressure", "w"].iter().map(|m| format!("map-{m}.svg")));
+        // (and the Wood–Armer maps; the synthetic result has no allowable: no utilisation map)
+        v.extend(
+            ["m1", "m2", "mx", "my", "pressure", "w", "mx-bottom", "my-bottom", "mx-top", "my-top"]
+                .iter()
+                .map(|m| format!("map-{m}.svg")),
+        );
         for p in profiles {
             v.push(format!("profile-{p}.csv"));
             v.push(format!("profile-{p}.svg"));
