@@ -197,6 +197,15 @@ pub fn sections(scene: &Scene) -> Vec<Section> {
         ]),
         FoundationModel::None => {}
     }
+    if let Some(q) = fd.allowable {
+        foundation.push(f("allowable", q, "pressure"));
+        // (without a group it applies to every combination)
+        foundation.push(f(
+            "allowable_group",
+            fd.allowable_group.as_deref().map_or(Value::from("every combination"), Value::from),
+            "",
+        ));
+    }
     out.push(one("foundation", "Foundation", foundation));
     if !fd.zones.is_empty() {
         let items = fd
@@ -275,7 +284,11 @@ pub fn sections(scene: &Scene) -> Vec<Section> {
             .map(|c| {
                 // (as `[case, factor]` pairs in the cases' order, the self-weight last)
                 let c = scene.explicit_factors(c);
-                vec![f("name", c.name.as_str(), ""), f("factors", json!(c.factors), "")]
+                vec![
+                    f("name", c.name.as_str(), ""),
+                    f("group", c.group.as_deref().map_or(Value::Null, Value::from), ""),
+                    f("factors", json!(c.factors), ""),
+                ]
             })
             .collect();
         out.push(many("combination", "Combinations (every factor, defaults written out)", items));
