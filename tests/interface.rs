@@ -15,6 +15,8 @@ mod columns_piles_errors;
 mod combinations;
 #[path = "interface/fields_csv.rs"]
 mod fields_csv;
+#[path = "interface/figures.rs"]
+mod figures;
 #[path = "interface/geometry_errors.rs"]
 mod geometry_errors;
 #[path = "interface/golden.rs"]

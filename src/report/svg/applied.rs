@@ -1,5 +1,7 @@
 //! What is applied to the plate and how it is held, drawn on a plan view ([`Plan`]): patch
-//! loads (dashed, lightly filled rectangles), point loads (red discs with a cross), supported
+//! loads (dashed, lightly filled rectangles), point loads and column forces (a
+//! triangle pointing the way the force acts: filled red downward, toward the foundation; hollow
+//! blue upward), supported
 //! edges (a green bar outside the edge; clamped edges hatched), edge moments (a purple dashed
 //! line further out, labelled with the moment), walls (brown lines), columns (grey footprints,
 //! named) and piles (blue discs; hollow where lifted off), with their legend entries.
@@ -13,8 +15,6 @@ pub(super) const PATCH: &str = "#d62728";
 pub(super) const WALL: &str = "#8c564b";
 pub(super) const COLUMN: &str = "#1f1f1f";
 pub(super) const PILE: &str = "#1f77b4";
-/// The legend name of the point loads.
-pub(super) const LOAD_ENTRY: &str = "load point";
 
 /// The pixel segment of `edge` (`x-`, `x+`, `y-`, `y+`) moved `off` px outward, and its outward
 /// normal in pixels.
@@ -157,15 +157,17 @@ pub(super) fn draw_applied(
         );
         text(s, cx + w / 2.0 + 3.0, cy - h / 2.0 - 2.0, 9.0, "start", &format!(r#" fill="{COLUMN}""#), name);
     }
-    for ([x, y], _) in &a.points {
+    // the column forces and point loads, each marked the way it acts
+    let forces = a.columns.iter().map(|c| (c.1, c.3)).chain(a.points.iter().copied());
+    for ([x, y], force) in forces.filter(|(_, f)| *f != 0.0) {
         if x.is_finite() && y.is_finite() {
-            load_marker(s, plan.x(*x), plan.y(*y));
+            load_marker(s, plan.x(x), plan.y(y), LoadDir::of(force));
         }
     }
 }
 
-/// Legend entries for what [`draw_applied`] draws (only the kinds present); the load-point
-/// entry, when present, is last (its marker is drawn over the legend by [`mark_load_entry`]).
+/// Legend entries for what [`draw_applied`] draws (only the kinds present), the force
+/// directions last.
 pub(super) fn applied_entries(a: &Applied) -> Vec<Entry> {
     let line = |name: &str, color: &str, dash: bool| Entry::Series {
         name: name.into(),
@@ -205,16 +207,11 @@ pub(super) fn applied_entries(a: &Applied) -> Vec<Entry> {
     if a.piles.iter().any(|p| !p.2) {
         e.push(Entry::Swatch { name: "pile lifted off".into(), fill: "white".into(), stroke: PILE.into() });
     }
-    if !a.points.is_empty() {
-        e.push(Entry::Swatch { name: LOAD_ENTRY.into(), fill: "none".into(), stroke: "none".into() });
+    let forces = || a.columns.iter().map(|c| c.3).chain(a.points.iter().map(|p| p.1)).filter(|f| *f != 0.0);
+    for dir in [LoadDir::Down, LoadDir::Up] {
+        if forces().any(|f| LoadDir::of(f) == dir) {
+            e.push(Entry::Load(dir));
+        }
     }
     e
-}
-
-/// Draws the load marker over the last entry of a legend at (x, y) when that entry is the
-/// point load of [`applied_entries`].
-pub(super) fn mark_load_entry(s: &mut String, x: f64, y: f64, entries: &[Entry]) {
-    if entries.last().is_some_and(|e| e.name() == LOAD_ENTRY) {
-        load_marker(s, x + 23.0, y + 14.0 + 18.0 * (entries.len() - 1) as f64);
-    }
 }

@@ -9,6 +9,8 @@ pub(super) const LIFTED_FILL: &str = "#f4f4f4";
 pub(super) const TENSION_FILL: &str = "#fdae61";
 pub(super) const TENSION_EDGE: &str = "#d95f02";
 pub(super) const LOAD: &str = "#d62728";
+/// stroke of an upward point load
+pub(super) const LOAD_UP: &str = "#1f4fb4";
 
 /// Plan-view frame of a plate drawing: maps plate coordinates into a pixel rectangle (the
 /// plate's bounding box).
@@ -231,16 +233,23 @@ pub(super) fn plate_border(s: &mut String, plan: &Plan, shape: &Shape) {
     }
 }
 
-pub(super) fn load_marker(s: &mut String, x: f64, y: f64) {
+pub(super) fn load_marker(s: &mut String, x: f64, y: f64, dir: LoadDir) {
+    // a triangle pointing the way the force acts (plan view: down the page for a force
+    // toward the foundation), filled red downward, hollow blue upward, so that the two read
+    // apart in colour, shape and fill (and in grey print)
+    let (class, d, fill, stroke) = match dir {
+        LoadDir::Down => ("load-down", [(-6.0, -4.5), (6.0, -4.5), (0.0, 6.0)], LOAD, "white"),
+        LoadDir::Up => ("load-up", [(-6.0, 4.5), (6.0, 4.5), (0.0, -6.0)], "white", LOAD_UP),
+    };
     let _ = writeln!(
         s,
-        r#"<circle cx="{0}" cy="{1}" r="5.5" fill="{LOAD}" stroke="white" stroke-width="1.2"/><path d="M{2} {1}H{3}M{0} {4}V{5}" stroke="white" stroke-width="1.2"/>"#,
-        px(x),
-        px(y),
-        px(x - 3.2),
-        px(x + 3.2),
-        px(y - 3.2),
-        px(y + 3.2)
+        r#"<path class="{class}" d="M{} {}L{} {}L{} {}Z" fill="{fill}" stroke="{stroke}" stroke-width="1.6" stroke-linejoin="round"/>"#,
+        px(x + d[0].0),
+        px(y + d[0].1),
+        px(x + d[1].0),
+        px(y + d[1].1),
+        px(x + d[2].0),
+        px(y + d[2].1)
     );
 }
 
@@ -311,7 +320,7 @@ pub fn contact_map_svg(r: &RunResult) -> String {
     }
     entries.extend(applied_entries(&r.applied));
     if r.applied.points.is_empty() && !r.load_points.is_empty() {
-        entries.push(Entry::Swatch { name: LOAD_ENTRY.into(), fill: "none".into(), stroke: "none".into() });
+        entries.push(Entry::Load(LoadDir::Down));
     }
     let (lw, lh) = legend_size(&entries);
     let mut stats = vec![
@@ -375,13 +384,12 @@ pub fn contact_map_svg(r: &RunResult) -> String {
         // a result built in code with load points only
         for p in &r.load_points {
             if p[0].is_finite() && p[1].is_finite() {
-                load_marker(&mut s, plan.x(p[0]), plan.y(p[1]));
+                load_marker(&mut s, plan.x(p[0]), plan.y(p[1]), LoadDir::Down);
             }
         }
     }
     // legend at the right of the plate
     legend_box(&mut s, lx, top, &entries);
-    mark_load_entry(&mut s, lx, top, &entries);
     for (k, t) in stats.iter().enumerate() {
         text(&mut s, lx + 2.0, top + lh + 24.0 + 18.0 * k as f64, 12.0, "start", "", t);
     }
@@ -412,7 +420,7 @@ pub fn contact_curves_svg(
         })
         .collect();
     if !load_points.is_empty() {
-        entries.push(Entry::Swatch { name: "load point".into(), fill: "none".into(), stroke: "none".into() });
+        entries.push(Entry::Load(LoadDir::Down));
     }
     // the plate (its outline and openings, at its own coordinates) of a run of the set
     let shape = Shape::of(plate);
@@ -433,15 +441,11 @@ pub fn contact_curves_svg(
     plate_border(&mut s, &plan, &shape);
     for p in load_points {
         if p[0].is_finite() && p[1].is_finite() {
-            load_marker(&mut s, plan.x(p[0]), plan.y(p[1]));
+            load_marker(&mut s, plan.x(p[0]), plan.y(p[1]), LoadDir::Down);
         }
     }
     if !entries.is_empty() {
         legend_box(&mut s, lx, top, &entries);
-        if !load_points.is_empty() {
-            let k = entries.len() - 1;
-            load_marker(&mut s, lx + 23.0, top + 14.0 + 18.0 * k as f64);
-        }
     }
     s.push_str("</svg>\n");
     s

@@ -254,7 +254,6 @@ pub fn field_map_svg(r: &RunResult, field: MapField) -> String {
     if !entries.is_empty() {
         let lx = sx + bw + 24.0;
         legend_box(&mut s, lx, sy, &entries);
-        mark_load_entry(&mut s, lx, sy, &entries);
     }
     let ty = sy + bh.max(lh) + 24.0;
     for (k, t) in stats.iter().enumerate() {

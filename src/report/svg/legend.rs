@@ -4,14 +4,47 @@ use super::*;
 
 /// A legend entry.
 pub(super) enum Entry {
-    Series { name: String, color: String, line: bool, dash: bool, mark: Mark, fill: bool },
-    Swatch { name: String, fill: String, stroke: String },
+    Series {
+        name: String,
+        color: String,
+        line: bool,
+        dash: bool,
+        mark: Mark,
+        fill: bool,
+    },
+    Swatch {
+        name: String,
+        fill: String,
+        stroke: String,
+    },
+    /// a point force (or column force) acting in a direction, drawn with its load marker
+    Load(LoadDir),
+}
+
+/// Which way a point force acts: down (toward the foundation, force > 0) or up.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) enum LoadDir {
+    Down,
+    Up,
+}
+
+impl LoadDir {
+    /// The direction of a force (positive toward the foundation).
+    pub(super) fn of(force: f64) -> LoadDir {
+        if force < 0.0 {
+            LoadDir::Up
+        } else {
+            LoadDir::Down
+        }
+    }
 }
 
 impl Entry {
     pub(super) fn name(&self) -> &str {
         match self {
             Entry::Series { name, .. } | Entry::Swatch { name, .. } => name,
+            Entry::Load(LoadDir::Down) => "force downward (toward the foundation)",
+            Entry::Load(LoadDir::Up) => "force upward (away from the foundation)",
         }
     }
 }
@@ -56,6 +89,7 @@ pub(super) fn legend_box(s: &mut String, x: f64, y: f64, entries: &[Entry]) {
                     px(x1 - x0)
                 );
             }
+            Entry::Load(dir) => load_marker(s, (x0 + x1) / 2.0, cy, *dir),
         }
         text(s, x1 + 8.0, cy + 4.0, 12.0, "start", "", e.name());
     }
