@@ -13,6 +13,7 @@
 //! rounding), so the envelope of one combination is that combination. A vertex of no plate cell
 //! (outside a raft's outline, inside an opening) has no value (NaN, `null` in the JSON).
 
+use crate::report::csv::column_quantity;
 use crate::report::json::{to_json, to_pretty_string};
 use crate::report::vtk::{num, write_rows};
 use crate::report::RunResult;
@@ -248,10 +249,16 @@ impl CombinedResult {
         to_pretty_string(&self.to_json())
     }
 
+    /// The scene's `[units]` (every combination's result carries the same).
+    pub fn units(&self) -> crate::scene::Units {
+        self.runs.first().map(|r| r.result.units.clone()).unwrap_or_default()
+    }
+
     /// The text summary: each combination's summary, then the envelope (extremes over the plate
     /// and per probe, with the governing combination).
     pub fn summary(&self) -> String {
         let names = self.names();
+        let units = self.units();
         let mut s = String::new();
         for r in &self.runs {
             let f: Vec<String> = r.combination.factors.iter().map(|(n, f)| format!("{f} × {n}")).collect();
@@ -260,19 +267,26 @@ impl CombinedResult {
             s.push('\n');
         }
         let _ = writeln!(s, "== envelope over {} combination(s): {}", names.len(), names.join(", "));
-        for ((key, _, _), e) in QUANTITIES.iter().zip(&self.envelope.vertices) {
+        for ((key, field, _), e) in QUANTITIES.iter().zip(&self.envelope.vertices) {
             let max = key.starts_with("max");
             let (v, i) = govern(e.value.iter().copied(), max);
             if e.value.is_empty() {
                 continue;
             }
-            let _ = writeln!(s, "plate  {key:<13} {v:>14.6e}  ({})", names[e.combination[i]]);
+            let _ = writeln!(
+                s,
+                "plate  {key:<13} {v:>14.6e}{}  ({})",
+                units.suffix(column_quantity(field)),
+                names[e.combination[i]]
+            );
         }
         for (name, per) in &self.envelope.probes {
             let cells: Vec<String> = QUANTITIES
                 .iter()
                 .zip(per)
-                .map(|((key, _, _), (v, c))| format!("{key} {v:.6e} ({})", names[*c]))
+                .map(|((key, field, _), (v, c))| {
+                    format!("{key} {v:.6e}{} ({})", units.suffix(column_quantity(field)), names[*c])
+                })
                 .collect();
             let _ = writeln!(s, "probe {name}: {}", cells.join(", "));
         }
@@ -351,7 +365,8 @@ impl CombinedResult {
                 let stem = stem.trim_end_matches(".svg");
                 for field in ["w", "reaction", "mx", "my"] {
                     let title = format!("{field} along {name}, every combination");
-                    let svg = crate::report::overlay::profile_overlay(&title, field, &curves);
+                    let svg =
+                        crate::report::overlay::profile_overlay(&title, field, &curves, &first.result.units);
                     files.push((format!("envelope-{stem}-{field}.svg"), svg));
                 }
             }
@@ -376,6 +391,7 @@ impl CombinedResult {
     pub fn report_html(&self, files: &[(String, String)]) -> String {
         use crate::report::html::{num, run_sections_titled, Page};
         let names = self.names();
+        let units = self.units();
         let mut p = Page::new(&self.title);
         p.para(&format!(
             "{} combination(s), each solved as its own tensionless problem (never by superposing case results): {}.",
@@ -392,16 +408,16 @@ impl CombinedResult {
             .iter()
             .zip(&self.envelope.vertices)
             .filter(|(_, e)| !e.value.is_empty())
-            .map(|((key, _, max), e)| {
+            .map(|((key, field, max), e)| {
                 let (v, i) = govern(e.value.iter().copied(), *max);
-                vec![(*key).to_string(), num(v), names[e.combination[i]].to_string()]
+                vec![units.label(key, column_quantity(field)), num(v), names[e.combination[i]].to_string()]
             })
             .collect();
         p.table(&["quantity".into(), "value".into(), "governing combination".into()], &rows);
         if !self.envelope.probes.is_empty() {
             p.section("Envelope at the probes");
             let mut header = vec!["probe".to_string()];
-            header.extend(QUANTITIES.iter().map(|q| q.0.to_string()));
+            header.extend(QUANTITIES.iter().map(|q| units.label(q.0, column_quantity(q.1))));
             let rows: Vec<Vec<String>> = self
                 .envelope
                 .probes

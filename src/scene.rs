@@ -86,7 +86,7 @@ mod cases;
 mod error;
 pub mod examples;
 mod keywords;
-mod parse;
+pub(crate) mod parse;
 mod parts;
 mod units;
 mod validate;

@@ -393,7 +393,13 @@ fn execute(cmd: Command) -> Result<(), Error> {
             let s = scene_by_name(&scene)?;
             let keys =
                 sets.iter().map(|a| tensionless::sweep::parse_set(a)).collect::<Result<Vec<_>, _>>()?;
-            let options = tensionless::sweep::SweepOptions { threads, progress: true, ..Default::default() };
+            // the scene's own text, so that an error of a point names the user's line
+            let source = match examples::get(&scene) {
+                Some(text) if !std::path::Path::new(&scene).is_file() => Some(text.to_string()),
+                _ => std::fs::read_to_string(&scene).ok(),
+            };
+            let options =
+                tensionless::sweep::SweepOptions { threads, progress: true, source, ..Default::default() };
             let sweep = tensionless::sweep::run(&s, &keys, &options)?;
             if let Some(dir) = out {
                 let files =

@@ -11,8 +11,15 @@
 //! JSON's profile values. Numbers are written in Rust's shortest round-trip form, so the
 //! tables parse back to exactly the result's values; non-finite values are `nan`, `inf`,
 //! `-inf`.
+//!
+//! **Units.** When the scene names its units (`[units]`), the table opens with one comment line
+//! before the header, `# units: x [m], y [m], w [m], reaction [kN/m²], …` ([`units_comment`]:
+//! each column whose unit is named); without `[units]` there is no such line. The header's
+//! names stay as documented, so a reader that skips `#` lines (or one that never sees a
+//! scene with units) reads the same columns.
 
 use super::{ProfileOut, VertexGrid};
+use crate::scene::Units;
 use std::fmt::Write;
 
 fn cell(v: f64) -> String {
@@ -93,6 +100,43 @@ pub fn profile_csv(p: &ProfileOut) -> String {
         cols.extend([p.qx.clone(), p.qy.clone()]);
     }
     table(&names, &cols)
+}
+
+/// The quantity of a field or column by name, for its unit ([`Units::of`]): coordinates, arc
+/// length, `w` and `gap` are lengths, `reaction` a pressure, `mx`, `my`, `mxy` moments, `qx`,
+/// `qy` shears; anything else (`contact`, …) has none.
+pub fn column_quantity(name: &str) -> &'static str {
+    match name {
+        "x" | "y" | "s" | "w" | "gap" => "length",
+        "reaction" => "pressure",
+        "mx" | "my" | "mxy" => "moment",
+        "qx" | "qy" => "shear",
+        _ => "",
+    }
+}
+
+/// The `# units: NAME [UNIT], …` line (with its newline) for the columns `names` whose unit
+/// `unit(name)` is not empty; "" when none is (see the module docs).
+pub fn units_comment<'a>(names: impl IntoIterator<Item = &'a str>, unit: impl Fn(&str) -> String) -> String {
+    let cells: Vec<String> = names
+        .into_iter()
+        .filter_map(|n| {
+            let u = unit(n);
+            (!u.is_empty()).then(|| format!("{n} [{u}]"))
+        })
+        .collect();
+    if cells.is_empty() {
+        String::new()
+    } else {
+        format!("# units: {}\n", cells.join(", "))
+    }
+}
+
+/// `csv` (a table of this module) opened by its [`units_comment`] in `units`.
+pub fn with_units(csv: String, units: &Units) -> String {
+    let header = csv.lines().next().unwrap_or("");
+    let comment = units_comment(header.split(','), |n| units.of(column_quantity(n)));
+    comment + &csv
 }
 
 /// Cumulative distance along the points.

@@ -94,7 +94,10 @@ pub fn run_files_with(r: &RunResult, vtk: VtkOptions) -> io::Result<Vec<(String,
         files.push(("contact.svg".to_string(), contact_map_svg(r)));
     }
     if !r.grid.is_empty() {
-        files.push(("nodes.csv".to_string(), super::csv::nodes_csv(&r.grid)));
+        files.push((
+            "nodes.csv".to_string(),
+            super::csv::with_units(super::csv::nodes_csv(&r.grid), &r.units),
+        ));
         for f in map_fields(r) {
             files.push((f.file_name().to_string(), field_map_svg(r, f)));
         }
@@ -110,7 +113,7 @@ pub fn run_files_with(r: &RunResult, vtk: VtkOptions) -> io::Result<Vec<(String,
         }
         used.insert(file.clone());
         let csv = format!("{}.csv", file.strip_suffix(".svg").unwrap_or(&file));
-        files.push((csv, super::csv::profile_csv(p)));
+        files.push((csv, super::csv::with_units(super::csv::profile_csv(p), &r.units)));
         files.push((file, profile_svg_in(name, p, &r.grid, &r.units)));
     }
     Ok(files)

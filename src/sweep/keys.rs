@@ -119,13 +119,47 @@ fn set(table: &mut Table, key: &str, value: f64) -> Result<(), String> {
     Err(format!("`{key}` names a table, not a number"))
 }
 
+/// Checks, before any point is solved, that `key` names a number the scene can hold: the
+/// tables and array elements on the way exist and the leaf is a key the scene file allows (a
+/// number at it parses). A key that fails here fails at every point, so the sweep is refused
+/// with this error (naming `--set` and the key) instead of solving a table of failed rows.
+pub fn check_key(scene: &Scene, key: &str) -> Result<(), SceneError> {
+    let not = |m: String| SceneError::new("--set", key, m);
+    let mut table: Table =
+        scene.to_toml_string().parse().map_err(|e| not(format!("internal: the scene's TOML: {e}")))?;
+    // 0 is integral, so only the structure can fail here, never the value
+    set(&mut table, key, 0.0).map_err(not)?;
+    let text = toml::to_string(&table).map_err(|e| not(format!("internal: writing TOML: {e}")))?;
+    match crate::scene::parse::parse(&text) {
+        // an unknown or misplaced key at the swept path; any other refusal is about the value
+        // 0 (left to each point, with its own value)
+        Err(e) if e.key == key && e.message.starts_with("unknown key") => Err(not(e.message)),
+        _ => Ok(()),
+    }
+}
+
 /// The scene with each `(key, value)` set (then parsed and validated again).
-pub fn with_values(scene: &Scene, values: &[(&str, f64)]) -> Result<Scene, SceneError> {
+///
+/// An error names a line of the user's file, never of the regenerated TOML: one about a swept
+/// key names its `--set KEY=VALUE` (no line); one about any other key is located in `source`,
+/// the text the scene was read from (no line without it).
+pub fn with_values(scene: &Scene, values: &[(&str, f64)], source: Option<&str>) -> Result<Scene, SceneError> {
     let text = scene.to_toml_string();
     let mut table: Table = text.parse().map_err(|e| bad("", format!("internal: the scene's TOML: {e}")))?;
     for (key, v) in values {
         set(&mut table, key, *v).map_err(|m| SceneError::new(*key, crate::scene::fmt_value(*v), m))?;
     }
     let text = toml::to_string(&table).map_err(|e| bad("", format!("internal: writing TOML: {e}")))?;
-    Scene::from_toml_str(&text)
+    Scene::from_toml_str(&text).map_err(|mut e| {
+        e.line = None;
+        let swept = values.iter().find(|(k, _)| e.key == *k || e.key.starts_with(&format!("{k}.")));
+        match (swept, source.map(crate::scene::parse::parse)) {
+            (Some((k, v)), _) => {
+                e.message = format!("{} (the value of --set {k}={})", e.message, crate::scene::fmt_value(*v));
+                e
+            }
+            (None, Some(Ok((_, locations)))) => locations.locate(e),
+            _ => e,
+        }
+    })
 }

@@ -4,8 +4,11 @@
 //! A point is the scene with each swept key set to its value ([`keys::with_values`]: written,
 //! re-parsed and validated like a file), solved by [`crate::run::run_with`] — every point is a
 //! complete, certified run, and a point that fails (invalid value, ill-posed problem, refused
-//! certificate) is a row with its error, never an abort of the sweep. The table and figures
-//! are in [`table`].
+//! certificate) is a row with its error, never an abort of the sweep; a key the scene cannot
+//! hold (no such table, element or key) refuses the sweep before any point is solved
+//! ([`keys::check_key`]). A scene with `[[case]]`s is swept combination by combination: each
+//! point's scene is solved once per combination ([`Scene::combination_scene`], as `run` does),
+//! one row per point and combination. The table and figures are in [`table`].
 
 pub mod keys;
 pub mod table;
@@ -26,6 +29,8 @@ pub use keys::{parse_set, SweepKey};
 pub struct Point {
     /// the value of each swept key (in the order of [`Sweep::keys`])
     pub values: Vec<f64>,
+    /// the combination solved (a scene with `[[case]]`s), else `None`
+    pub combination: Option<String>,
     /// the result, or the error message of a failed point
     pub outcome: Result<RunResult, String>,
     /// wall-clock seconds of the point (scene set-up and run)
@@ -41,7 +46,10 @@ pub struct Sweep {
     pub keys: Vec<SweepKey>,
     /// the probe names of the scene (columns of the table)
     pub probes: Vec<String>,
-    /// every point of the cartesian product, the last key fastest
+    /// the combinations of a scene with `[[case]]`s (empty for a plain scene)
+    pub combinations: Vec<String>,
+    /// every point of the cartesian product, the last key fastest (and, for a scene with
+    /// cases, every combination of each point, the combination fastest)
     pub points: Vec<Point>,
 }
 
@@ -54,6 +62,9 @@ pub struct SweepOptions {
     pub progress: bool,
     /// options of each run
     pub run: Options,
+    /// the text the scene was read from: errors of a point name its lines (without it, no
+    /// line is named for keys that came from the file)
+    pub source: Option<String>,
 }
 
 /// The cartesian product of the value lists, the last key fastest.
@@ -77,13 +88,6 @@ pub fn product(keys: &[SweepKey]) -> Vec<Vec<f64>> {
 /// Solves `scene` at every point of the product of `keys`.
 pub fn run(scene: &Scene, keys: &[SweepKey], options: &SweepOptions) -> Result<Sweep, Error> {
     scene.validate()?;
-    if scene.has_cases() {
-        return Err(Error::Unsupported(
-            "a sweep solves a plain scene; this one has [[case]]s (sweep one combination's loads \
-             as [[load]]s)"
-                .into(),
-        ));
-    }
     if keys.is_empty() {
         return Err(Error::Scene(crate::scene::SceneError::new(
             "--set",
@@ -91,8 +95,18 @@ pub fn run(scene: &Scene, keys: &[SweepKey], options: &SweepOptions) -> Result<S
             "give at least one --set KEY=VALUES",
         )));
     }
-    let points = product(keys);
-    let n = points.len();
+    for k in keys {
+        keys::check_key(scene, &k.key)?;
+    }
+    let combinations = scene.effective_combinations();
+    let values = product(keys);
+    // (point, combination) pairs, the combination fastest; one `None` for a plain scene
+    let jobs: Vec<(usize, Option<usize>)> = if combinations.is_empty() {
+        (0..values.len()).map(|i| (i, None)).collect()
+    } else {
+        (0..values.len()).flat_map(|i| (0..combinations.len()).map(move |c| (i, Some(c)))).collect()
+    };
+    let n = jobs.len();
     let threads = match options.threads {
         0 => std::thread::available_parallelism().map_or(1, |t| t.get()),
         t => t,
@@ -110,13 +124,23 @@ pub fn run(scene: &Scene, keys: &[SweepKey], options: &SweepOptions) -> Result<S
                     break;
                 }
                 let t0 = Instant::now();
+                let (pi, ci) = jobs[i];
                 let pairs: Vec<(&str, f64)> =
-                    keys.iter().map(|k| k.key.as_str()).zip(points[i].iter().copied()).collect();
-                let outcome = keys::with_values(scene, &pairs)
+                    keys.iter().map(|k| k.key.as_str()).zip(values[pi].iter().copied()).collect();
+                // the combination of the point's own scene (a swept factor is in it)
+                let outcome = keys::with_values(scene, &pairs, options.source.as_deref())
                     .map_err(Error::from)
-                    .and_then(|s| crate::run::run_with(&s, &options.run))
+                    .and_then(|s| match ci.and_then(|c| s.effective_combinations().get(c).cloned()) {
+                        Some(c) => crate::run::run_with(&s.combination_scene(&c), &options.run),
+                        None => crate::run::run_with(&s, &options.run),
+                    })
                     .map_err(|e| e.to_string());
-                let point = Point { values: points[i].clone(), outcome, seconds: t0.elapsed().as_secs_f64() };
+                let point = Point {
+                    values: values[pi].clone(),
+                    combination: ci.map(|c| combinations[c].name.clone()),
+                    outcome,
+                    seconds: t0.elapsed().as_secs_f64(),
+                };
                 if let Ok(mut v) = slots.lock() {
                     v[i] = Some(point);
                 }
@@ -138,6 +162,7 @@ pub fn run(scene: &Scene, keys: &[SweepKey], options: &SweepOptions) -> Result<S
     Ok(Sweep {
         title: scene.title.clone(),
         keys: keys.to_vec(),
+        combinations: combinations.iter().map(|c| c.name.clone()).collect(),
         probes: scene.probes.iter().map(|p| p.name.clone()).collect(),
         points,
     })

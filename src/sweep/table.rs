@@ -2,14 +2,22 @@
 //! deflection and pressure overlaid across the points, and each scalar output against each
 //! swept key (one series per combination of the other keys' values).
 //!
-//! Columns: the swept keys, `contact_fraction`, `contact_area`, `max_w`
+//! Columns: the swept keys, `combination` (a scene with `[[case]]`s only: one row per point
+//! and combination), `contact_fraction`, `contact_area`, `max_w`
 //! (`summary.max_deflection`), `max_reaction`, `max_abs_mx`, `max_abs_my` (the largest |mx|,
 //! |my| over the full plate's vertex grid), per probe NAME `lifted:NAME` (1 when the probe is
 //! lifted off, 0 in contact), `complementarity` (the certificate's max |rᵢ gᵢ|),
 //! `balance_relative` (the global balance, ≤ 1e-9 for every certified answer), `seconds`, and
 //! `error` (empty for a certified point; a failed point has only its values and its error).
+//!
+//! **Units.** When the scene names its `[units]`, the Markdown header cells carry them
+//! (`max_w [m]`) and the CSV opens with a `# units: …` comment line before its header
+//! ([`crate::report::csv::units_comment`]; the header's names stay as above): the scalar
+//! columns, `seconds [s]`, and a swept key when its unit follows from its name (a coordinate,
+//! size or thickness is a length, `force` a force, `pressure` and `young` pressures, `moment`
+//! a moment per unit length).
 
-use super::Sweep;
+use super::{Point, Sweep};
 use crate::report::svg::{line_plot, Axis, Series};
 use crate::report::RunResult;
 use crate::scene::fmt_value;
@@ -31,10 +39,44 @@ pub fn scalars(r: &RunResult) -> Vec<(&'static str, f64)> {
 const SCALARS: [&str; 6] =
     ["contact_fraction", "contact_area", "max_w", "max_reaction", "max_abs_mx", "max_abs_my"];
 
+/// The quantity of a column ([`crate::scene::Units::of`]; "" for none or unknown), `seconds`
+/// aside: a scalar column's, or a swept key's from its last name (`load[0].x` → `x`).
+fn column_quantity(column: &str) -> &'static str {
+    let leaf = column.rsplit('.').next().unwrap_or(column);
+    let leaf = leaf.split('[').next().unwrap_or(leaf);
+    match (column, leaf) {
+        ("contact_area", _) => "area",
+        ("max_w", _) => "length",
+        ("max_reaction", _) => "pressure",
+        ("max_abs_mx" | "max_abs_my", _) => "moment",
+        (_, "x" | "y" | "lx" | "ly" | "thickness" | "size") if column.contains('.') => "length",
+        (_, "force") => "force",
+        (_, "pressure" | "young") => "pressure",
+        (_, "moment") => "moment",
+        _ => "",
+    }
+}
+
 impl Sweep {
+    /// The scene's `[units]` (those of its first certified point; none without one).
+    pub fn units(&self) -> crate::scene::Units {
+        self.points.iter().find_map(|p| p.outcome.as_ref().ok()).map(|r| r.units.clone()).unwrap_or_default()
+    }
+
+    /// The unit of a column in the scene's units ("" when not named or dimensionless).
+    fn unit(&self, column: &str) -> String {
+        if column == "seconds" {
+            return "s".into();
+        }
+        self.units().of(column_quantity(column))
+    }
+
     /// Column names.
     pub fn header(&self) -> Vec<String> {
         let mut h: Vec<String> = self.keys.iter().map(|k| k.key.clone()).collect();
+        if !self.combinations.is_empty() {
+            h.push("combination".into());
+        }
         h.extend(SCALARS.iter().map(|s| s.to_string()));
         h.extend(self.probes.iter().map(|p| format!("lifted:{p}")));
         h.extend(["complementarity", "balance_relative", "seconds", "error"].map(String::from));
@@ -47,6 +89,9 @@ impl Sweep {
             .iter()
             .map(|p| {
                 let mut row: Vec<String> = p.values.iter().map(|&v| fmt_value(v)).collect();
+                if !self.combinations.is_empty() {
+                    row.push(p.combination.clone().unwrap_or_default());
+                }
                 match &p.outcome {
                     Ok(r) => {
                         row.extend(scalars(r).into_iter().map(|(_, v)| fmt_value(v)));
@@ -78,8 +123,14 @@ impl Sweep {
                 c.to_string()
             }
         };
-        let mut s = String::new();
-        for row in std::iter::once(self.header()).chain(self.rows()) {
+        let header = self.header();
+        // (the seconds column has a unit whatever the scene names: only with named units)
+        let mut s = if self.units().is_empty() {
+            String::new()
+        } else {
+            crate::report::csv::units_comment(header.iter().map(String::as_str), |c| self.unit(c))
+        };
+        for row in std::iter::once(header).chain(self.rows()) {
             let cells: Vec<String> = row.iter().map(|c| quote(c)).collect();
             let _ = writeln!(s, "{}", cells.join(","));
         }
@@ -91,7 +142,14 @@ impl Sweep {
         let mut s = String::new();
         let title = if self.title.is_empty() { "sweep" } else { &self.title };
         let _ = writeln!(s, "# {title}: {} points\n", self.points.len());
-        let header = self.header();
+        let header: Vec<String> = self
+            .header()
+            .into_iter()
+            .map(|c| match self.unit(&c) {
+                u if u.is_empty() || self.units().is_empty() => c,
+                u => format!("{c} [{u}]"),
+            })
+            .collect();
         let _ = writeln!(s, "| {} |", header.join(" | "));
         let _ = writeln!(s, "|{}", "---|".repeat(header.len()));
         for row in self.rows() {
@@ -101,15 +159,17 @@ impl Sweep {
         s
     }
 
-    /// A point's label in legends: `key=value, …`.
-    fn label(&self, values: &[f64], skip: Option<usize>) -> String {
+    /// A point's label in legends: `key=value, …` (and its combination, if any), without the
+    /// key `skip`.
+    fn label(&self, p: &Point, skip: Option<usize>) -> String {
         let parts: Vec<String> = self
             .keys
             .iter()
-            .zip(values)
+            .zip(&p.values)
             .enumerate()
             .filter(|(i, _)| Some(*i) != skip)
             .map(|(_, (k, v))| format!("{}={}", k.key, fmt_value(*v)))
+            .chain(p.combination.clone())
             .collect();
         parts.join(", ")
     }
@@ -122,11 +182,8 @@ impl Sweep {
     /// plate outline (with the point loads marked).
     pub fn figures(&self) -> Vec<(String, String)> {
         let mut files = Vec::new();
-        let ok: Vec<(&[f64], &RunResult)> = self
-            .points
-            .iter()
-            .filter_map(|p| p.outcome.as_ref().ok().map(|r| (p.values.as_slice(), r)))
-            .collect();
+        let ok: Vec<(&Point, &RunResult)> =
+            self.points.iter().filter_map(|p| p.outcome.as_ref().ok().map(|r| (p, r))).collect();
         if let Some((_, first)) = ok.first() {
             for name in first.profiles.keys() {
                 let curves: Vec<(String, &crate::report::ProfileOut)> = ok
@@ -137,7 +194,7 @@ impl Sweep {
                 let stem = file.trim_start_matches("profile-").trim_end_matches(".svg");
                 for field in ["w", "reaction"] {
                     let title = format!("{field} along {name} across the sweep");
-                    let svg = crate::report::overlay::profile_overlay(&title, field, &curves);
+                    let svg = crate::report::overlay::profile_overlay(&title, field, &curves, &first.units);
                     files.push((format!("overlay-{stem}-{field}.svg"), svg));
                 }
             }
@@ -169,12 +226,13 @@ impl Sweep {
                 for (v, r) in &ok {
                     let label = self.label(v, Some(ki));
                     let y = scalars(r)[si].1;
+                    let x = v.values[ki];
                     match groups.iter_mut().find(|g| g.0 == label) {
                         Some(g) => {
-                            g.1.push(v[ki]);
+                            g.1.push(x);
                             g.2.push(y);
                         }
-                        None => groups.push((label, vec![v[ki]], vec![y])),
+                        None => groups.push((label, vec![x], vec![y])),
                     }
                 }
                 let series = groups
@@ -184,9 +242,11 @@ impl Sweep {
                         Series::new(&name, &x, &y).marker(crate::report::svg::Mark::Circle)
                     })
                     .collect();
-                let x = if log { Axis::log(&key.key) } else { Axis::linear(&key.key) };
-                let svg =
-                    line_plot(&format!("{scalar} against {}", key.key), x, Axis::linear(scalar), series);
+                let units = self.units();
+                let xl = units.label(&key.key, column_quantity(&key.key));
+                let x = if log { Axis::log(&xl) } else { Axis::linear(&xl) };
+                let y = Axis::linear(&units.label(scalar, column_quantity(scalar)));
+                let svg = line_plot(&format!("{scalar} against {}", key.key), x, y, series);
                 let stem: String = key
                     .key
                     .chars()

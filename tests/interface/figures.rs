@@ -60,3 +60,130 @@ fn upward_and_downward_point_loads_are_drawn_apart_with_legend_entries() {
         assert!(svg.contains("force downward") && svg.contains("force upward"), "{name}: legend");
     }
 }
+
+/// The output files of a scene with cases (every combination and the envelope).
+fn combined_files_of(text: &str) -> Vec<(String, String)> {
+    let scene = Scene::from_toml_str(text).unwrap();
+    let c = tensionless::combinations::run_all(&scene, &tensionless::run::Options::default(), None).unwrap();
+    c.output_files().unwrap()
+}
+
+/// The y tick labels of the first panel of a figure, top to bottom, as numbers (a tick label
+/// is a `<text … font-size="11" text-anchor="end">` left of the frame; the first panel's come
+/// first and the pixel y grows along them).
+fn first_panel_y_ticks(svg: &str) -> Vec<f64> {
+    let mut out: Vec<(f64, f64)> = Vec::new();
+    for l in
+        svg.lines().filter(|l| l.starts_with("<text") && l.contains(r#"font-size="11" text-anchor="end""#))
+    {
+        let y: f64 =
+            l.split(" y=\"").nth(1).and_then(|r| r.split('"').next()).and_then(|v| v.parse().ok()).unwrap();
+        let v: f64 =
+            l.split('>').nth(1).and_then(|r| r.split('<').next()).unwrap().replace('−', "-").parse().unwrap();
+        if out.last().is_some_and(|p| y <= p.0) {
+            break; // the next panel starts again at the top
+        }
+        out.push((y, v));
+    }
+    out.into_iter().map(|p| p.1).collect()
+}
+
+#[test]
+fn the_envelope_draws_w_positive_down_like_every_combination() {
+    // Goal: the envelope's w must read the same way as each combination's profile (issue 25:
+    // "the envelope plots w with the opposite sign to the combinations").
+    // Input: the built-in piled-raft (two combinations, SLS and wind) and its profile
+    // "x-axis".
+    // Checked: the y tick values of the envelope's w figure grow downward (inverted axis,
+    // positive toward the foundation), as those of SLS-profile-x-axis.svg do, and its label
+    // says "positive down".
+    let files = combined_files_of(&example("piled-raft"));
+    let down = |ticks: &[f64]| ticks.len() >= 2 && ticks.windows(2).all(|w| w[1] > w[0]);
+    let combination = first_panel_y_ticks(file(&files, "SLS-profile-x-axis.svg"));
+    assert!(down(&combination), "a combination's w axis: {combination:?}");
+    let env = file(&files, "envelope-profile-x-axis-w.svg");
+    let ticks = first_panel_y_ticks(env);
+    assert!(down(&ticks), "the envelope's w axis must grow downward too: {ticks:?}");
+    assert!(env.contains("positive down"));
+}
+
+#[test]
+fn the_envelope_tables_and_figures_carry_the_scene_units() {
+    // Goal: the envelope's numbers come with their units (issue 25: "units are missing on the
+    // envelope").
+    // Input: piled-raft with [units] length = "m", force = "N".
+    // Checked: report.html's envelope table names max_w [m], max_reaction [N/m²] and
+    // max_mx [N·m/m]; the overlaid figures label their axes with m, N/m², N·m/m; the text
+    // summary prints the envelope lines with their unit.
+    let text = example("piled-raft") + "\n[units]\nlength = \"m\"\nforce = \"N\"\n";
+    let files = combined_files_of(&text);
+    let html = file(&files, "report.html");
+    for label in ["max_w [m]", "max_reaction [N/m²]", "max_mx [N·m/m]"] {
+        assert!(html.contains(label), "report.html: no {label}");
+    }
+    assert!(file(&files, "envelope-profile-x-axis-w.svg").contains("deflection w [m]"));
+    assert!(file(&files, "envelope-profile-x-axis-w.svg").contains("arc length from the start [m]"));
+    assert!(file(&files, "envelope-profile-x-axis-reaction.svg").contains("reaction [N/m²]"));
+    assert!(file(&files, "envelope-profile-x-axis-mx.svg").contains("mx [N·m/m]"));
+    let scene = Scene::from_toml_str(&text).unwrap();
+    let c = tensionless::combinations::run_all(&scene, &tensionless::run::Options::default(), None).unwrap();
+    let summary = c.summary();
+    let line = summary.lines().find(|l| l.starts_with("plate  max_w")).unwrap();
+    assert!(line.contains(" m  ("), "{line}");
+}
+
+/// `(x, text, font size)` of every bold heading line of an SVG and its viewBox width.
+fn headings(svg: &str) -> (f64, Vec<(f64, String, f64)>) {
+    let attr = |l: &str, a: &str| -> f64 {
+        l.split(&format!(" {a}=\""))
+            .nth(1)
+            .and_then(|r| r.split('"').next())
+            .and_then(|v| v.parse().ok())
+            .unwrap()
+    };
+    let vb = svg.split("viewBox=\"0 0 ").nth(1).and_then(|r| r.split(' ').next()).unwrap().parse().unwrap();
+    let lines = svg
+        .lines()
+        .filter(|l| l.starts_with("<text") && l.contains(r#"font-weight="bold""#))
+        .map(|l| {
+            let t = l.split('>').nth(1).and_then(|r| r.split('<').next()).unwrap().to_string();
+            (attr(l, "x"), t, attr(l, "font-size"))
+        })
+        .collect();
+    (vb, lines)
+}
+
+#[test]
+fn sweep_figure_titles_fit_inside_the_figure() {
+    // Goal: no title runs off the figure (issue 25: "the sweep title is cut off": a wide legend
+    // beside the plot moved the plot's centre, where the title was centred, to the left).
+    // Input: ex33-center at 4 × 4 swept over three keys (3 × 3 × 2 = 18 points: the overlay
+    // legends are long and drawn beside the plot).
+    // Checked: in every figure, each centred bold title line, at an estimated 0.62 em per
+    // character (DejaVu Sans Bold's average advance; an estimate, not a measurement, so a
+    // 12 px margin is kept by the layout and not asked of the test), lies within the viewBox.
+    let mut scene = Scene::from_toml_str(&example("ex33-center")).unwrap();
+    scene.mesh.nx = 4;
+    scene.mesh.ny = 4;
+    let keys: Vec<_> =
+        ["load[0].x=0,0.1,0.2", "foundation.modulus=0.05,0.1,0.2", "plate.thickness=0.018,0.02"]
+            .iter()
+            .map(|k| tensionless::sweep::parse_set(k).unwrap())
+            .collect();
+    let s = tensionless::sweep::run(&scene, &keys, &Default::default()).unwrap();
+    let mut checked = 0;
+    for (name, svg) in s.figures() {
+        let (width, lines) = headings(&svg);
+        for (x, t, size) in lines {
+            let half = t.chars().count() as f64 * size * 0.62 / 2.0;
+            assert!(
+                x - half >= 0.0 && x + half <= width,
+                "{name}: “{t}” spans {}…{} of 0…{width}",
+                x - half,
+                x + half
+            );
+            checked += 1;
+        }
+    }
+    assert!(checked >= 10, "titles checked: {checked}");
+}

@@ -103,6 +103,13 @@ fn abscissa_label(label: &str, units: &Units) -> String {
     }
 }
 
+/// The y axis of every plot of the deflection `w` along a line: "down is down" (`w` is
+/// positive toward the foundation, the axis is inverted, and its label says so).
+pub fn deflection_axis(units: &Units) -> Axis {
+    Axis::linear(&format!("{}\npositive down ↓ (axis inverted)", units.label("deflection w", "length")))
+        .inverted()
+}
+
 /// [`profile_svg`] with the axes labelled in `units`.
 pub fn profile_svg_in(name: &str, p: &ProfileOut, grid: &VertexGrid, units: &Units) -> String {
     let (t, xlabel) = profile_abscissa(p);
@@ -111,11 +118,7 @@ pub fn profile_svg_in(name: &str, p: &ProfileOut, grid: &VertexGrid, units: &Uni
     let band_label = "lift-off".to_string();
     let upper = Panel {
         x: Axis::linear(&xlabel).tight(),
-        y: Axis::linear(&format!(
-            "{}\npositive down ↓ (axis inverted)",
-            units.label("deflection w", "length")
-        ))
-        .inverted(),
+        y: deflection_axis(units),
         series: vec![Series::new("deflection w", &t, &p.w).color(PALETTE[0])],
         bands: bands.clone(),
         band_label: band_label.clone(),

@@ -62,13 +62,22 @@ pub(super) fn wrap(s: &str, max_chars: usize, max_lines: usize) -> Vec<String> {
 pub(super) struct Heading {
     pub(super) title: Vec<String>,
     pub(super) subtitle: Vec<String>,
+    width: f64,
 }
+
+/// Space kept free at each side of a heading line, px.
+const HEADING_MARGIN: f64 = 12.0;
+/// Estimated advance of a bold character, em (DejaVu Sans Bold averages ≈ 0.62 em; the regular
+/// face's 0.6 em is [`text_width`]'s).
+const BOLD_EM: f64 = 0.62;
 
 impl Heading {
     pub(super) fn new(title: &str, subtitle: &str, width: f64) -> Self {
+        let free = (width - 2.0 * HEADING_MARGIN).max(60.0);
         Heading {
-            title: wrap(title, (width / (15.0 * 0.62)) as usize, 2),
-            subtitle: wrap(subtitle, (width / (12.0 * 0.6)) as usize, 1),
+            title: wrap(title, (free / (15.0 * BOLD_EM)) as usize, 2),
+            subtitle: wrap(subtitle, (free / (12.0 * 0.6)) as usize, 1),
+            width,
         }
     }
 
@@ -80,19 +89,31 @@ impl Heading {
             + 12.0
     }
 
-    /// Draws the heading centred on `cx`.
+    /// Draws the heading centred on `cx` (the plot area's centre), each line moved toward the
+    /// middle as far as needed to stay inside the figure (a wide legend beside the plot moves
+    /// the plot's centre left: centred there, a long title would run off the left edge).
     pub(super) fn draw(&self, s: &mut String, cx: f64) {
+        let at = |w: f64| {
+            let (lo, hi) = (HEADING_MARGIN + w / 2.0, self.width - HEADING_MARGIN - w / 2.0);
+            if lo > hi {
+                self.width / 2.0
+            } else {
+                cx.clamp(lo, hi)
+            }
+        };
         let mut y = 14.0;
         for line in &self.title {
             y += 20.0;
-            text(s, cx, y - 4.0, 15.0, "middle", r#" font-weight="bold""#, line);
+            let x = at(line.chars().count() as f64 * 15.0 * BOLD_EM);
+            text(s, x, y - 4.0, 15.0, "middle", r#" font-weight="bold""#, line);
         }
         if !self.title.is_empty() {
             y += 4.0;
         }
         for line in &self.subtitle {
             y += 17.0;
-            text(s, cx, y - 3.0, 12.0, "middle", &format!(r#" fill="{MUTED}""#), line);
+            let x = at(text_width(line, 12.0));
+            text(s, x, y - 3.0, 12.0, "middle", &format!(r#" fill="{MUTED}""#), line);
         }
     }
 }
