@@ -68,10 +68,11 @@ fn combined_files_of(text: &str) -> Vec<(String, String)> {
     c.output_files().unwrap()
 }
 
-/// The y tick labels of the first panel of a figure, top to bottom, as numbers (a tick label
-/// is a `<text … font-size="11" text-anchor="end">` left of the frame; the first panel's come
-/// first and the pixel y grows along them).
-fn first_panel_y_ticks(svg: &str) -> Vec<f64> {
+/// The y tick labels of the first panel of a figure as `(pixel y, value)`, in the order they
+/// are written (a tick label is a `<text … font-size="11" text-anchor="end">` left of the
+/// frame; each panel writes its ticks by increasing value, so the first panel's end where the
+/// value falls back).
+fn first_panel_y_ticks(svg: &str) -> Vec<(f64, f64)> {
     let mut out: Vec<(f64, f64)> = Vec::new();
     for l in
         svg.lines().filter(|l| l.starts_with("<text") && l.contains(r#"font-size="11" text-anchor="end""#))
@@ -80,12 +81,12 @@ fn first_panel_y_ticks(svg: &str) -> Vec<f64> {
             l.split(" y=\"").nth(1).and_then(|r| r.split('"').next()).and_then(|v| v.parse().ok()).unwrap();
         let v: f64 =
             l.split('>').nth(1).and_then(|r| r.split('<').next()).unwrap().replace('−', "-").parse().unwrap();
-        if out.last().is_some_and(|p| y <= p.0) {
-            break; // the next panel starts again at the top
+        if out.last().is_some_and(|p| v <= p.1) {
+            break;
         }
         out.push((y, v));
     }
-    out.into_iter().map(|p| p.1).collect()
+    out
 }
 
 #[test]
@@ -98,7 +99,8 @@ fn the_envelope_draws_w_positive_down_like_every_combination() {
     // positive toward the foundation), as those of SLS-profile-x-axis.svg do, and its label
     // says "positive down".
     let files = combined_files_of(&example("piled-raft"));
-    let down = |ticks: &[f64]| ticks.len() >= 2 && ticks.windows(2).all(|w| w[1] > w[0]);
+    // larger values lower on the page: the pixel y grows with the value
+    let down = |ticks: &[(f64, f64)]| ticks.len() >= 2 && ticks.windows(2).all(|w| w[1].0 > w[0].0);
     let combination = first_panel_y_ticks(file(&files, "SLS-profile-x-axis.svg"));
     assert!(down(&combination), "a combination's w axis: {combination:?}");
     let env = file(&files, "envelope-profile-x-axis-w.svg");
@@ -186,4 +188,33 @@ fn sweep_figure_titles_fit_inside_the_figure() {
         }
     }
     assert!(checked >= 10, "titles checked: {checked}");
+}
+
+#[test]
+fn a_half_space_pressure_map_clips_the_corner_singularity_and_says_so() {
+    // Goal: the corner singularity of a plate on a half-space must not set the colour scale
+    // alone (issue 25: "the rest of the plate is one colour").
+    // Input: the built-in ex32-uniform-g3 (uniform load, Kirchhoff plate on a half-space,
+    // 13 × 13 vertices: the four corners carry the largest pressures).
+    // Checked: the pressure map's colour bar is clipped (a `colour-clip` mark, "≥ LIMIT
+    // (clipped; max MAX)") with MAX the true largest nodal pressure of the result (formatted
+    // as the map formats it, 4 significant digits) and LIMIT at most half of it, so that the
+    // rest of the plate gets at least twice the colour resolution; the smooth deflection map
+    // is not clipped (its values have no outlying tail).
+    let scene = Scene::from_toml_str(&example("ex32-uniform-g3")).unwrap();
+    let r = run(&scene).unwrap();
+    let files = output_files(&r).unwrap();
+    let svg = file(&files, "map-pressure.svg");
+    let max = r.grid.reaction.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let label = svg
+        .lines()
+        .find(|l| l.contains("(clipped; max "))
+        .unwrap_or_else(|| panic!("the pressure scale is not marked as clipped"));
+    let text = label.split('>').nth(1).and_then(|r| r.split('<').next()).unwrap();
+    let want_max = tensionless::report::svg::format_number(max, 4);
+    assert!(text.ends_with(&format!("max {want_max})")), "{text} (true max {max})");
+    let limit: f64 = text.trim_start_matches("≥ ").split(' ').next().unwrap().parse().unwrap();
+    assert!(limit <= 0.5 * max, "clipped at {limit} of {max}");
+    assert!(svg.contains("class=\"colour-clip\""));
+    assert!(!file(&files, "map-w.svg").contains("clipped"), "w has no outlying tail");
 }

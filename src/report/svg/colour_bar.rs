@@ -7,6 +7,15 @@
 //!   red (positive), on the symmetric range `[−a, a]`, `a = max |v|`, so that white is zero.
 //!
 //! Both interpolate linearly in sRGB between anchor colours.
+//!
+//! **Clipping** ([`ColourScale::robust`]). A singular field — the contact pressure of a plate
+//! on a half-space at its corners, a moment under a point load — has a few vertices far above
+//! the rest; a scale spanning them paints the rest of the plate one colour. So the scale spans
+//! the 5th to 95th percentile of the vertex values when the values beyond one of them span more
+//! than those between (an outlying tail; a smooth peak, such as the deflection under a point
+//! load, spans about half as much and is not clipped), and the colour bar says so: a
+//! triangle beyond the clipped end in its colour, labelled `≥ limit (clipped; max value)` (or
+//! `≤ … min …`), the true extreme stated. Values beyond the limit get the end colour.
 
 use super::*;
 
@@ -30,6 +39,23 @@ const BLUE_WHITE_RED: [[u8; 3]; 7] = [
     [239, 138, 98],
     [178, 24, 43],
 ];
+
+/// What a [`ColourScale::robust`] scale leaves out: the true largest (smallest) value when
+/// values above (below) the scale's range were clipped to its end colour.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub(super) struct Clip {
+    pub(super) above: Option<f64>,
+    pub(super) below: Option<f64>,
+}
+
+/// Height of the mark of a clipped end (its triangle and gap), px.
+const CLIP_MARK: f64 = 16.0;
+
+/// The label of a clipped end: `≥ 3.2 (clipped; max 41.7)`.
+fn clip_label(limit: f64, extreme: f64, above: bool) -> String {
+    let (op, what) = if above { ("≥", "max") } else { ("≤", "min") };
+    format!("{op} {} (clipped; {what} {})", format_number(limit, 3), format_number(extreme, 4))
+}
 
 /// The colour scale of a map and its value range.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -61,6 +87,44 @@ impl ColourScale {
         ColourScale::Sequential { lo, hi }
     }
 
+    /// The scale for `v` with outlying tails clipped (see the module docs), and what was
+    /// clipped. Fewer than 50 finite values are never clipped (5 % of them, 2 vertices, is not a
+    /// tail).
+    pub(super) fn robust(v: &[f64]) -> (ColourScale, Clip) {
+        let exact = ColourScale::for_values(v);
+        let mut f: Vec<f64> = v.iter().copied().filter(|x| x.is_finite()).collect();
+        if f.len() < 50 {
+            return (exact, Clip::default());
+        }
+        f.sort_by(f64::total_cmp);
+        let q = |p: f64| f[((f.len() - 1) as f64 * p).round() as usize];
+        let (lo, hi) = (f[0], f[f.len() - 1]);
+        // a tail is outlying when it spans more than the 90 % of the values between
+        let tail = |beyond: f64, body: f64| beyond > body && body > 0.0;
+        match exact {
+            ColourScale::Diverging { a } => {
+                let mut m: Vec<f64> = f.iter().map(|x| x.abs()).collect();
+                m.sort_by(f64::total_cmp);
+                let qa = m[((m.len() - 1) as f64 * 0.95).round() as usize];
+                if !tail(a - qa, qa) {
+                    return (exact, Clip::default());
+                }
+                let clip = Clip { above: (hi > qa).then_some(hi), below: (lo < -qa).then_some(lo) };
+                (ColourScale::Diverging { a: qa }, clip)
+            }
+            ColourScale::Sequential { .. } => {
+                let (qlo, qhi) = (q(0.05), q(0.95));
+                let (top, bottom) = (tail(hi - qhi, qhi - qlo), tail(qlo - lo, qhi - qlo));
+                if !(top || bottom) {
+                    return (exact, Clip::default());
+                }
+                let clip = Clip { above: top.then_some(hi), below: bottom.then_some(lo) };
+                let range = [if bottom { qlo } else { lo }, if top { qhi } else { hi }];
+                (ColourScale::for_values(&range), clip)
+            }
+        }
+    }
+
     pub(super) fn range(&self) -> (f64, f64) {
         match *self {
             ColourScale::Sequential { lo, hi } => (lo, hi),
@@ -89,12 +153,19 @@ impl ColourScale {
     }
 }
 
-/// Size of the colour bar drawn by [`colour_bar`] (width including tick labels, height
-/// including its label).
-pub(super) fn colour_bar_size(scale: &ColourScale, label: &str) -> (f64, f64) {
+/// Size of the colour bar drawn by [`colour_bar`] (width including tick labels and clip labels,
+/// height including its label and clip marks).
+pub(super) fn colour_bar_size(scale: &ColourScale, clip: &Clip, label: &str) -> (f64, f64) {
     let r = bar_axis(scale, label);
     let tick_w = r.ticks.iter().map(|t| text_width(&t.1, 11.0)).fold(0.0, f64::max);
-    ((18.0 + 8.0 + tick_w).max(text_width(&r.label, 12.0)), 22.0 + BAR_HEIGHT)
+    let (lo, hi) = scale.range();
+    let clip_w = [clip.above.map(|m| clip_label(hi, m, true)), clip.below.map(|m| clip_label(lo, m, false))]
+        .iter()
+        .flatten()
+        .map(|t| 25.0 + text_width(t, 11.0))
+        .fold(0.0, f64::max);
+    let marks = CLIP_MARK * (usize::from(clip.above.is_some()) + usize::from(clip.below.is_some())) as f64;
+    ((18.0 + 8.0 + tick_w).max(text_width(&r.label, 12.0)).max(clip_w), 22.0 + BAR_HEIGHT + marks)
 }
 
 const BAR_HEIGHT: f64 = 220.0;
@@ -104,13 +175,36 @@ fn bar_axis(scale: &ColourScale, label: &str) -> Resolved {
     resolve_linear(&Axis::linear(label).range(lo, hi), &[], 5)
 }
 
+/// A triangle of `colour` pointing up (`up`) or down with its base on `y`, and `label` beside.
+fn clip_mark(s: &mut String, x: f64, y: f64, up: bool, colour: &str, label: &str) {
+    let tip = if up { y - CLIP_MARK + 3.0 } else { y + CLIP_MARK - 3.0 };
+    let _ = writeln!(
+        s,
+        r#"<path class="colour-clip" d="M{} {}L{} {}L{} {}Z" fill="{colour}" stroke="{INK}" stroke-width="0.8"/>"#,
+        px(x),
+        px(y),
+        px(x + 18.0),
+        px(y),
+        px(x + 9.0),
+        px(tip)
+    );
+    text(s, x + 25.0, (y + tip) / 2.0 + 4.0, 11.0, "start", "", label);
+}
+
 /// A vertical colour bar with its top-left corner at (x, y): the label (with the axis's common
-/// factor, e.g. `w [m] (×10⁻³)`) above, the ramp in 48 steps, ticks and values on the right.
-pub(super) fn colour_bar(s: &mut String, x: f64, y: f64, scale: &ColourScale, label: &str) {
+/// factor, e.g. `w [m] (×10⁻³)`) above, the ramp in 48 steps, ticks and values on the right,
+/// and a mark at each clipped end ([`Clip`]).
+pub(super) fn colour_bar(s: &mut String, x: f64, y: f64, scale: &ColourScale, clip: &Clip, label: &str) {
     let r = bar_axis(scale, label);
     text(s, x, y + 12.0, 12.0, "start", "", &r.label);
-    let top = y + 22.0;
+    let top = y + 22.0 + if clip.above.is_some() { CLIP_MARK } else { 0.0 };
     let (lo, hi) = (r.lo, r.hi);
+    if let Some(m) = clip.above {
+        clip_mark(s, x, top, true, &scale.colour(hi), &clip_label(hi, m, true));
+    }
+    if let Some(m) = clip.below {
+        clip_mark(s, x, top + BAR_HEIGHT, false, &scale.colour(lo), &clip_label(lo, m, false));
+    }
     let steps = 48;
     for k in 0..steps {
         let v = lo + (hi - lo) * (k as f64 + 0.5) / steps as f64;

@@ -5,7 +5,7 @@
 //! Each grid cell is filled with the colour of the mean of its four vertex values (at most
 //! [`MAX_CELLS`] cells per side: finer grids are drawn in blocks of cells), on the scale of
 //! [`super::colour_bar`] (sequential for a field of one sign, diverging around zero
-//! otherwise). Over the colours: the contact boundary ([`super::contour::contact_boundary`],
+//! otherwise; an outlying tail of a singular field clipped and marked on the colour bar). Over the colours: the contact boundary ([`super::contour::contact_boundary`],
 //! when the run has a foundation), the applied loads, supports and edge moments
 //! ([`super::applied`]). Beside the plate: the colour bar with values, the legend, and the
 //! extremes with their positions. Labels carry the scene's `[units]`.
@@ -181,7 +181,7 @@ pub fn field_map_svg(r: &RunResult, field: MapField) -> String {
     let g = &r.grid;
     let grid_ok = g.check().is_ok();
     let values = if grid_ok { field.values(g) } else { Vec::new() };
-    let scale = ColourScale::for_values(&if grid_ok { plate_values(g, &values) } else { Vec::new() });
+    let (scale, clipped) = ColourScale::robust(&if grid_ok { plate_values(g, &values) } else { Vec::new() });
     let (symbol, quantity) = field.symbol();
     let bar_label = r.units.label(symbol, quantity);
     let shape = Shape::of(r);
@@ -217,7 +217,7 @@ pub fn field_map_svg(r: &RunResult, field: MapField) -> String {
             r.units.suffix("pressure")
         ));
     }
-    let (bw, bh) = colour_bar_size(&scale, &bar_label);
+    let (bw, bh) = colour_bar_size(&scale, &clipped, &bar_label);
     let stats_w = stats.iter().map(|t| text_width(t, 12.0)).fold(0.0, f64::max);
     let side_w = (bw + 24.0 + lw).max(stats_w);
     let side_h = bh.max(lh) + 18.0 * stats.len() as f64 + 20.0;
@@ -250,7 +250,7 @@ pub fn field_map_svg(r: &RunResult, field: MapField) -> String {
     s.push_str("</g>\n");
     plate_border(&mut s, &plan, &shape);
     draw_applied(&mut s, &plan, &r.applied, &r.units, &clip);
-    colour_bar(&mut s, sx, sy, &scale, &bar_label);
+    colour_bar(&mut s, sx, sy, &scale, &clipped, &bar_label);
     if !entries.is_empty() {
         let lx = sx + bw + 24.0;
         legend_box(&mut s, lx, sy, &entries);
