@@ -218,3 +218,104 @@ fn a_half_space_pressure_map_clips_the_corner_singularity_and_says_so() {
     assert!(svg.contains("class=\"colour-clip\""));
     assert!(!file(&files, "map-w.svg").contains("clipped"), "w has no outlying tail");
 }
+
+/// The numbers of an SVG path's `d` as points.
+fn path_points(d: &str) -> Vec<(f64, f64)> {
+    let nums: Vec<f64> =
+        d.split(|c: char| c.is_ascii_alphabetic() || c == ' ').filter_map(|t| t.parse().ok()).collect();
+    nums.chunks(2).filter(|c| c.len() == 2).map(|c| (c[0], c[1])).collect()
+}
+
+/// The legend boxes `[x0, y0, x1, y1]` of an SVG (a `<rect … rx="3" fill="white"…>`) and the
+/// bounding box of the data drawn in each clipped group (every point of its paths' `d` and its
+/// circles' centres), cut to the bounding box of its clip path (what can be seen of it).
+fn legends_and_data(svg: &str) -> (Vec<[f64; 4]>, Vec<[f64; 4]>) {
+    let attr = |l: &str, a: &str| -> Option<f64> {
+        l.split(&format!(" {a}=\"")).nth(1).and_then(|r| r.split('"').next()).and_then(|v| v.parse().ok())
+    };
+    let mut legends = Vec::new();
+    let mut data = Vec::new();
+    let mut group: Option<Vec<(f64, f64)>> = None;
+    let mut clips: std::collections::HashMap<String, [f64; 4]> = Default::default();
+    let mut clip = [f64::NEG_INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::INFINITY];
+    for l in svg.lines() {
+        if let Some(rest) = l.strip_prefix("<clipPath id=\"") {
+            let id = rest.split('"').next().unwrap().to_string();
+            let r = rest.split("<rect").nth(1).unwrap_or("");
+            let b = match (attr(r, "x"), attr(r, "y"), attr(r, "width"), attr(r, "height")) {
+                (Some(x), Some(y), Some(w), Some(h)) => [x, y, x + w, y + h],
+                _ => {
+                    let d = rest.split(" d=\"").nth(1).and_then(|r| r.split('"').next()).unwrap_or("");
+                    let inf = f64::INFINITY;
+                    path_points(d).iter().fold([inf, inf, -inf, -inf], |b, p| {
+                        [b[0].min(p.0), b[1].min(p.1), b[2].max(p.0), b[3].max(p.1)]
+                    })
+                }
+            };
+            clips.insert(id, b);
+        }
+        if l.starts_with("<rect") && l.contains(r#"rx="3" fill="white""#) {
+            let (x, y) = (attr(l, "x").unwrap(), attr(l, "y").unwrap());
+            legends.push([x, y, x + attr(l, "width").unwrap(), y + attr(l, "height").unwrap()]);
+        } else if let Some(rest) = l.strip_prefix("<g clip-path=\"url(#") {
+            let id = rest.split(')').next().unwrap();
+            clip = *clips.get(id).unwrap_or_else(|| panic!("no clipPath {id}"));
+            group = Some(Vec::new());
+        } else if l.starts_with("</g>") {
+            if let Some(pts) = group.take().filter(|p| !p.is_empty()) {
+                let f = |g: fn(f64, f64) -> f64, k: fn(&(f64, f64)) -> f64, init: f64| {
+                    pts.iter().map(k).fold(init, g)
+                };
+                data.push([
+                    f(f64::min, |p| p.0, f64::INFINITY).max(clip[0]),
+                    f(f64::min, |p| p.1, f64::INFINITY).max(clip[1]),
+                    f(f64::max, |p| p.0, f64::NEG_INFINITY).min(clip[2]),
+                    f(f64::max, |p| p.1, f64::NEG_INFINITY).min(clip[3]),
+                ]);
+            }
+        } else if let Some(pts) = group.as_mut() {
+            if let Some(d) = l.split(" d=\"").nth(1).and_then(|r| r.split('"').next()) {
+                pts.extend(path_points(d));
+            }
+            if let (Some(x), Some(y)) = (attr(l, "cx"), attr(l, "cy")) {
+                pts.push((x, y));
+            }
+        }
+    }
+    (legends, data)
+}
+
+#[test]
+fn legends_do_not_cover_the_plotted_data() {
+    // Goal: a legend never hides data (issue 25: "legends cover data").
+    // Input: every figure of ex33-center, raft-l and piled-raft (its combinations and
+    // envelope overlays) and of a 2-point sweep of ex33-center.
+    // Checked: in each figure, no legend box overlaps the bounding box of the data drawn in
+    // any clipped group (profile curves and fills, markers, contact lines); the boxes are
+    // compared exactly as written (an overlap of any positive area fails).
+    let mut figures: Vec<(String, String)> = Vec::new();
+    for name in ["ex33-center", "raft-l"] {
+        figures.extend(files_of(&example(name)).into_iter().map(|(f, s)| (format!("{name}/{f}"), s)));
+    }
+    figures.extend(
+        combined_files_of(&example("piled-raft")).into_iter().map(|(f, s)| (format!("piled-raft/{f}"), s)),
+    );
+    let mut scene = Scene::from_toml_str(&example("ex33-center")).unwrap();
+    scene.mesh.nx = 6;
+    scene.mesh.ny = 6;
+    let keys = [tensionless::sweep::parse_set("foundation.modulus=0.05,0.1").unwrap()];
+    let s = tensionless::sweep::run(&scene, &keys, &Default::default()).unwrap();
+    figures.extend(s.figures().into_iter().map(|(f, s)| (format!("sweep/{f}"), s)));
+    let mut checked = 0;
+    for (name, svg) in figures.iter().filter(|f| f.0.ends_with(".svg")) {
+        let (legends, data) = legends_and_data(svg);
+        for l in &legends {
+            for d in &data {
+                let overlap = l[0] < d[2] && d[0] < l[2] && l[1] < d[3] && d[1] < l[3];
+                assert!(!overlap, "{name}: legend {l:?} overlaps the data {d:?}");
+                checked += 1;
+            }
+        }
+    }
+    assert!(checked > 20, "pairs checked: {checked}");
+}

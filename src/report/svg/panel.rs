@@ -53,10 +53,10 @@ pub(super) fn render_panel(
     );
     draw_bands(s, p, &map);
     draw_grid(s, p, &map);
-    let points = draw_series(s, p, &map, id);
+    draw_series(s, p, &map, id);
     draw_frame_and_ticks(s, &map, show_x);
     draw_axis_labels(s, &map, show_x);
-    place_legend(s, p, &map, points);
+    place_legend(s, p, &map);
 }
 
 /// The shaded x intervals of the panel (lift-off stretches), full height.
@@ -223,7 +223,7 @@ fn draw_axis_labels(s: &mut String, m: &PanelMap<'_>, show_x: bool) {
 
 /// The legend: outside to the right, at the asked corner, or (auto) in the inner corner that
 /// covers the fewest of the drawn `points` and samples of the line segments.
-fn place_legend(s: &mut String, p: &Panel, m: &PanelMap<'_>, points: Vec<(f64, f64)>) {
+fn place_legend(s: &mut String, p: &Panel, m: &PanelMap<'_>) {
     let r = m.r;
     let entries = panel_entries(p);
     if entries.is_empty() || p.legend == LegendPos::Hidden {
@@ -234,47 +234,77 @@ fn place_legend(s: &mut String, p: &Panel, m: &PanelMap<'_>, points: Vec<(f64, f
         legend_box(s, r.x + r.w + 14.0, r.y, &entries);
         return;
     }
+    let (lx, ly) = match p.legend {
+        // the first corner clear of the data (the figure's layout put the legend outside when
+        // none is, see [`legend_fits_inside`])
+        LegendPos::Auto => free_corner(p, m, lw, lh).unwrap_or((r.x + r.w + 14.0, r.y)),
+        pos => {
+            let corners = corners(r, lw, lh);
+            let c = corners.iter().find(|c| c.0 == pos).unwrap_or(&corners[0]);
+            (c.1, c.2)
+        }
+    };
+    legend_box(s, lx, ly, &entries);
+}
+
+/// The four inner corners of panel `r` for a `lw` × `lh` legend, 8 px in, as (position, x, y).
+fn corners(r: Rect, lw: f64, lh: f64) -> [(LegendPos, f64, f64); 4] {
     let margin = 8.0;
-    let corners = [
+    [
         (LegendPos::TopRight, r.x + r.w - lw - margin, r.y + margin),
         (LegendPos::TopLeft, r.x + margin, r.y + margin),
         (LegendPos::BottomRight, r.x + r.w - lw - margin, r.y + r.h - lh - margin),
         (LegendPos::BottomLeft, r.x + margin, r.y + r.h - lh - margin),
-    ];
-    let (_, lx, ly) = match p.legend {
-        LegendPos::Auto => {
-            // fewest covered points; sample line segments too so that lines are avoided
-            let mut dense = points;
-            for ser in &p.series {
-                let n = ser.x.len().min(ser.y.len());
-                for i in 1..n {
-                    if let (Some(a), Some(b), Some(c), Some(d)) =
-                        (m.x(ser.x[i - 1]), m.y(ser.y[i - 1]), m.x(ser.x[i]), m.y(ser.y[i]))
-                    {
-                        for t in [0.25, 0.5, 0.75] {
-                            dense.push((a + t * (c - a), b + t * (d - b)));
-                        }
-                    }
-                }
-            }
-            let cover = |x: f64, y: f64| {
-                dense
-                    .iter()
-                    .filter(|&&(a, b)| a >= x - 4.0 && a <= x + lw + 4.0 && b >= y - 4.0 && b <= y + lh + 4.0)
-                    .count()
-            };
-            let mut best = corners[0];
-            let mut best_n = usize::MAX;
-            for c in corners {
-                let n = cover(c.1, c.2);
-                if n < best_n {
-                    best = c;
-                    best_n = n;
-                }
-            }
-            best
-        }
-        pos => *corners.iter().find(|c| c.0 == pos).unwrap_or(&corners[0]),
+    ]
+}
+
+/// The pixel bounding box `[x0, y0, x1, y1]` of the drawn data of `p` (every point the panel can
+/// show, and a filled series' zero line), or None when nothing is drawn.
+fn data_box(p: &Panel, m: &PanelMap<'_>) -> Option<[f64; 4]> {
+    let mut b: Option<[f64; 4]> = None;
+    let mut add = |x: f64, y: f64| {
+        let (x, y) = (x.clamp(m.r.x, m.r.x + m.r.w), y.clamp(m.r.y, m.r.y + m.r.h));
+        b = Some(match b {
+            None => [x, y, x, y],
+            Some([a, c, d, e]) => [a.min(x), c.min(y), d.max(x), e.max(y)],
+        });
     };
-    legend_box(s, lx, ly, &entries);
+    for ser in &p.series {
+        let n = ser.x.len().min(ser.y.len());
+        let base = if ser.fill { m.y(0.0) } else { None };
+        for i in 0..n {
+            if let (Some(x), Some(y)) = (m.x(ser.x[i]), m.y(ser.y[i])) {
+                add(x, y);
+                if let Some(y0) = base {
+                    add(x, y0);
+                }
+            }
+        }
+    }
+    b
+}
+
+/// The top-left corner of the first inner corner (top right, top left, bottom right, bottom
+/// left) where a `lw` × `lh` legend, with 4 px to spare, does not overlap the data's bounding
+/// box ([`data_box`]); None when every corner does.
+fn free_corner(p: &Panel, m: &PanelMap<'_>, lw: f64, lh: f64) -> Option<(f64, f64)> {
+    let Some([x0, y0, x1, y1]) = data_box(p, m) else {
+        let c = corners(m.r, lw, lh)[0];
+        return Some((c.1, c.2));
+    };
+    corners(m.r, lw, lh)
+        .into_iter()
+        .find(|&(_, x, y)| x - 4.0 > x1 || x + lw + 4.0 < x0 || y - 4.0 > y1 || y + lh + 4.0 < y0)
+        .map(|c| (c.1, c.2))
+}
+
+/// Whether the legend of `p` (an automatic one, drawn inside) has a corner clear of the data
+/// when the panel is `r` with the resolved axes `xr`, `yr`: else the figure puts it outside.
+pub(super) fn legend_fits_inside(p: &Panel, xr: &Resolved, yr: &Resolved, r: Rect) -> bool {
+    let entries = panel_entries(p);
+    if entries.is_empty() || p.legend != LegendPos::Auto {
+        return true;
+    }
+    let (lw, lh) = legend_size(&entries);
+    free_corner(p, &PanelMap { xr, yr, r }, lw, lh).is_some()
 }

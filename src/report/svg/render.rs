@@ -236,26 +236,35 @@ impl Figure {
             ys.iter().flat_map(|r| r.ticks.iter().map(|t| text_width(&t.1, 11.0))).fold(0.0, f64::max);
         let extra_lines = ys.iter().map(|r| r.label.lines().count().saturating_sub(1)).max().unwrap_or(0);
         let left = (tick_w + 42.0 + 15.0 * extra_lines as f64).max(64.0);
-        let right = 24.0
-            + self
+        let width = self.width.max(240.0);
+        let ph = self.panel_height.max(60.0);
+        // legends outside the plot: those asked so, and those with no inner corner clear of
+        // the data (checked at the plot width left by the others, then again at the width
+        // left once they are out, which can only be narrower)
+        let mut outside: Vec<bool> =
+            self.panels.iter().map(|p| legend_outside(p, &panel_entries(p))).collect();
+        let right_of = |outside: &[bool]| {
+            24.0 + self
                 .panels
                 .iter()
-                .map(|p| {
-                    let e = panel_entries(p);
-                    if legend_outside(p, &e) {
-                        legend_size(&e).0 + 14.0
-                    } else {
-                        0.0
-                    }
-                })
-                .fold(0.0, f64::max);
-        let width = self.width.max(240.0);
+                .zip(outside)
+                .filter(|(_, &o)| o)
+                .map(|(p, _)| legend_size(&panel_entries(p)).0 + 14.0)
+                .fold(0.0, f64::max)
+        };
+        for _ in 0..2 {
+            let pw = width - left - right_of(&outside);
+            for (k, p) in self.panels.iter().enumerate() {
+                let r = Rect { x: left, y: 0.0, w: pw, h: ph };
+                outside[k] = outside[k] || !legend_fits_inside(p, &xs[k], &ys[k], r);
+            }
+        }
+        let right = right_of(&outside);
         let heading = Heading::new(&self.title, &self.subtitle, width);
         let top = heading.height();
         let gap = if self.share_x { 16.0 } else { 62.0 };
         let x_lines = self.panels.last().map(|p| p.x.label.lines().count().max(1)).unwrap_or(1);
         let bottom = 54.0 + 15.0 * (x_lines - 1) as f64;
-        let ph = self.panel_height.max(60.0);
         let height = top + n as f64 * ph + (n - 1) as f64 * gap + bottom;
         let pw = width - left - right;
 
