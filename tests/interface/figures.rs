@@ -319,3 +319,28 @@ fn legends_do_not_cover_the_plotted_data() {
     }
     assert!(checked > 20, "pairs checked: {checked}");
 }
+
+#[test]
+fn field_csv_tables_name_their_units_before_the_unchanged_header() {
+    // Goal: the CSV tables say in which units their numbers are (issue 25: "units are missing
+    // on … the CSV headers"), without renaming the documented columns (docs/scenes.md).
+    // Input: ex33-center at 4 × 4, with and without [units] length = "m", force = "kN".
+    // Checked: with units, nodes.csv and profile-x-axis.csv open with `# units: ` naming
+    // x [m], w [m], reaction [kN/m²], mx [kN·m/m] (and not `contact`, which has none); the
+    // next line is the header written without units, byte for byte; without units there is
+    // no comment line.
+    let text = example("ex33-center").replace("nx = 20\nny = 20", "nx = 4\nny = 4");
+    let bare = files_of(&text);
+    let with = files_of(&(text.clone() + "\n[units]\nlength = \"m\"\nforce = \"kN\"\n"));
+    for name in ["nodes.csv", "profile-x-axis.csv"] {
+        let (b, w) = (file(&bare, name), file(&with, name));
+        let first = w.lines().next().unwrap();
+        assert!(first.starts_with("# units: "), "{name}: {first}");
+        for label in ["x [m]", "w [m]", "reaction [kN/m²]", "mx [kN·m/m]"] {
+            assert!(first.contains(label), "{name}: no {label} in {first}");
+        }
+        assert!(!first.contains("contact ["), "{name}: {first}");
+        assert_eq!(w.lines().nth(1), b.lines().next(), "{name}: the header is unchanged");
+        assert!(!b.starts_with('#'), "{name}: no units line without [units]");
+    }
+}
