@@ -24,13 +24,12 @@ pub fn esc(s: &str) -> String {
     s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
 }
 
-/// `{:.6e}` of a value (an empty cell for a non-finite one… written as such).
+/// A value for a table or a label read by people: the figures' [`super::svg::format_number`]
+/// to 6 significant digits (fixed notation from 10⁻³ to 10⁵, else `1.5×10⁻⁵` with superscript
+/// digits and no space, which a browser does not break across lines; a true minus sign).
+/// The JSON keeps every digit.
 pub fn num(v: f64) -> String {
-    if v.is_finite() {
-        format!("{v:.6e}")
-    } else {
-        format!("{v}")
-    }
+    super::svg::format_number(v, 6)
 }
 
 /// A page under construction.

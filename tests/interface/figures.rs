@@ -344,3 +344,44 @@ fn field_csv_tables_name_their_units_before_the_unchanged_header() {
         assert!(!b.starts_with('#'), "{name}: no units line without [units]");
     }
 }
+
+#[test]
+fn report_tables_print_numbers_without_e_notation_or_breakable_exponents() {
+    // Goal: numbers a designer reads print as 0.0123 or 1.5×10⁻⁵, never `1.5e-2`, and an
+    // exponent cannot be broken onto the next line (issue 25).
+    // Input: piled-raft's combined report.html and ex33-center's (4 × 4).
+    // Checked: no table cell holds a number in e-notation (a digit, `e`, an optional sign and
+    // a digit); no cell holds a space or a line-break opportunity inside `×10ⁿ` (the factor is
+    // written `×10` followed directly by superscript digits); and the typical summary values
+    // (of magnitude 10⁻³…10⁵) print in fixed notation.
+    let ex33 = example("ex33-center").replace("nx = 20\nny = 20", "nx = 4\nny = 4");
+    let pages = [
+        file(&combined_files_of(&example("piled-raft")), "report.html").to_string(),
+        file(&files_of(&ex33), "report.html").to_string(),
+    ];
+    for html in &pages {
+        // every `<td …>…</td>` (number cells carry class="n")
+        let cells: Vec<&str> = html
+            .split("<td")
+            .skip(1)
+            .map(|c| c.split_once('>').unwrap().1.split("</td>").next().unwrap())
+            .collect();
+        assert!(cells.len() > 20, "cells: {}", cells.len());
+        for c in &cells {
+            let b = c.as_bytes();
+            let e_notation = (1..b.len().saturating_sub(1)).any(|i| {
+                b[i] == b'e'
+                    && b[i - 1].is_ascii_digit()
+                    && (b[i + 1].is_ascii_digit()
+                        || (matches!(b[i + 1], b'-' | b'+') && b.get(i + 2).is_some_and(u8::is_ascii_digit)))
+            });
+            assert!(!e_notation, "e-notation in a table cell: {c}");
+            assert!(
+                !c.contains("× 10") && !c.contains("×10 ") && !c.contains("10^"),
+                "breakable exponent: {c}"
+            );
+        }
+    }
+    // the total load of ex33-center is 1 (its point load): fixed notation
+    assert!(pages[1].contains("total load</td><td class=\"n\">1</td>"), "total load 1");
+}
