@@ -13,6 +13,7 @@
 //! rounding), so the envelope of one combination is that combination. A vertex of no plate cell
 //! (outside a raft's outline, inside an opening) has no value (NaN, `null` in the JSON).
 
+use crate::report::csv::column_quantity;
 use crate::report::json::{to_json, to_pretty_string};
 use crate::report::vtk::{num, write_rows};
 use crate::report::RunResult;
@@ -352,6 +353,11 @@ impl CombinedResult {
         to_pretty_string(&self.to_json())
     }
 
+    /// The scene's `[units]` (every combination's result carries the same).
+    pub fn units(&self) -> crate::scene::Units {
+        self.runs.first().map(|r| r.result.units.clone()).unwrap_or_default()
+    }
+
     /// The text summary: each combination's summary, then the envelope (extremes over the plate
     /// and per probe, with the governing combination, and the design quantities), then the
     /// envelope of each group.
@@ -379,19 +385,27 @@ impl CombinedResult {
     /// The text lines of an envelope over the runs `members`.
     fn envelope_lines(&self, s: &mut String, env: &Envelope, members: &[usize]) {
         let names = self.names_of(members);
-        for ((key, _, _), e) in QUANTITIES.iter().zip(&env.vertices) {
+        let units = self.units();
+        for ((key, field, _), e) in QUANTITIES.iter().zip(&env.vertices) {
             let max = key.starts_with("max");
             let (v, i) = govern(e.value.iter().copied(), max);
             if e.value.is_empty() {
                 continue;
             }
-            let _ = writeln!(s, "plate  {key:<13} {v:>14.6e}  ({})", names[e.combination[i]]);
+            let _ = writeln!(
+                s,
+                "plate  {key:<13} {v:>14.6e}{}  ({})",
+                units.suffix(column_quantity(field)),
+                names[e.combination[i]]
+            );
         }
         for (name, per) in &env.probes {
             let cells: Vec<String> = QUANTITIES
                 .iter()
                 .zip(per)
-                .map(|((key, _, _), (v, c))| format!("{key} {v:.6e} ({})", names[*c]))
+                .map(|((key, field, _), (v, c))| {
+                    format!("{key} {v:.6e}{} ({})", units.suffix(column_quantity(field)), names[*c])
+                })
                 .collect();
             let _ = writeln!(s, "probe {name}: {}", cells.join(", "));
         }
@@ -481,7 +495,8 @@ impl CombinedResult {
                 let stem = crate::report::write::unique_name(base.trim_end_matches(".svg"), &mut used);
                 for field in ["w", "reaction", "mx", "my"] {
                     let title = format!("{field} along {name}, every combination");
-                    let svg = crate::report::overlay::profile_overlay(&title, field, &curves);
+                    let svg =
+                        crate::report::overlay::profile_overlay(&title, field, &curves, &first.result.units);
                     files.push((format!("envelope-{stem}-{field}.svg"), svg));
                 }
             }
@@ -567,14 +582,15 @@ impl CombinedResult {
     ) {
         use crate::report::html::num;
         let names = self.names_of(members);
+        let units = self.units();
         p.section(&format!("{title} over the plate"));
         let rows: Vec<Vec<String>> = QUANTITIES
             .iter()
             .zip(&env.vertices)
             .filter(|(_, e)| !e.value.is_empty())
-            .map(|((key, _, max), e)| {
+            .map(|((key, field, max), e)| {
                 let (v, i) = govern(e.value.iter().copied(), *max);
-                vec![(*key).to_string(), num(v), names[e.combination[i]].to_string()]
+                vec![units.label(key, column_quantity(field)), num(v), names[e.combination[i]].to_string()]
             })
             .collect();
         p.table(&["quantity".into(), "value".into(), "governing combination".into()], &rows);
@@ -586,7 +602,7 @@ impl CombinedResult {
         if !env.probes.is_empty() {
             p.section(&format!("{title} at the probes"));
             let mut header = vec!["probe".to_string()];
-            header.extend(QUANTITIES.iter().map(|q| q.0.to_string()));
+            header.extend(QUANTITIES.iter().map(|q| units.label(q.0, column_quantity(q.1))));
             let rows: Vec<Vec<String>> = env
                 .probes
                 .iter()

@@ -17,6 +17,8 @@ mod combinations;
 mod design_outputs;
 #[path = "interface/fields_csv.rs"]
 mod fields_csv;
+#[path = "interface/figures.rs"]
+mod figures;
 #[path = "interface/geometry_errors.rs"]
 mod geometry_errors;
 #[path = "interface/golden.rs"]

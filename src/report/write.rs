@@ -107,7 +107,10 @@ pub fn run_files_with(r: &RunResult, vtk: VtkOptions) -> io::Result<Vec<(String,
         files.push(("contact.svg".to_string(), contact_map_svg(r)));
     }
     if !r.grid.is_empty() {
-        files.push(("nodes.csv".to_string(), super::csv::nodes_csv(&r.grid)));
+        files.push((
+            "nodes.csv".to_string(),
+            super::csv::with_units(super::csv::nodes_csv(&r.grid), &r.units),
+        ));
         for f in map_fields(r) {
             files.push((f.file_name().to_string(), field_map_svg(r, f)));
         }
@@ -120,7 +123,7 @@ pub fn run_files_with(r: &RunResult, vtk: VtkOptions) -> io::Result<Vec<(String,
     for (name, p) in &r.profiles {
         let base = profile_file_name(name);
         let stem = unique_name(base.trim_end_matches(".svg"), &mut used);
-        files.push((format!("{stem}.csv"), super::csv::profile_csv(p)));
+        files.push((format!("{stem}.csv"), super::csv::with_units(super::csv::profile_csv(p), &r.units)));
         files.push((format!("{stem}.svg"), profile_svg_in(name, p, &r.grid, &r.units)));
     }
     Ok(files)

@@ -62,13 +62,22 @@ pub(super) fn wrap(s: &str, max_chars: usize, max_lines: usize) -> Vec<String> {
 pub(super) struct Heading {
     pub(super) title: Vec<String>,
     pub(super) subtitle: Vec<String>,
+    width: f64,
 }
+
+/// Space kept free at each side of a heading line, px.
+const HEADING_MARGIN: f64 = 12.0;
+/// Estimated advance of a bold character, em (DejaVu Sans Bold averages ≈ 0.62 em; the regular
+/// face's 0.6 em is [`text_width`]'s).
+const BOLD_EM: f64 = 0.62;
 
 impl Heading {
     pub(super) fn new(title: &str, subtitle: &str, width: f64) -> Self {
+        let free = (width - 2.0 * HEADING_MARGIN).max(60.0);
         Heading {
-            title: wrap(title, (width / (15.0 * 0.62)) as usize, 2),
-            subtitle: wrap(subtitle, (width / (12.0 * 0.6)) as usize, 1),
+            title: wrap(title, (free / (15.0 * BOLD_EM)) as usize, 2),
+            subtitle: wrap(subtitle, (free / (12.0 * 0.6)) as usize, 1),
+            width,
         }
     }
 
@@ -80,19 +89,31 @@ impl Heading {
             + 12.0
     }
 
-    /// Draws the heading centred on `cx`.
+    /// Draws the heading centred on `cx` (the plot area's centre), each line moved toward the
+    /// middle as far as needed to stay inside the figure (a wide legend beside the plot moves
+    /// the plot's centre left: centred there, a long title would run off the left edge).
     pub(super) fn draw(&self, s: &mut String, cx: f64) {
+        let at = |w: f64| {
+            let (lo, hi) = (HEADING_MARGIN + w / 2.0, self.width - HEADING_MARGIN - w / 2.0);
+            if lo > hi {
+                self.width / 2.0
+            } else {
+                cx.clamp(lo, hi)
+            }
+        };
         let mut y = 14.0;
         for line in &self.title {
             y += 20.0;
-            text(s, cx, y - 4.0, 15.0, "middle", r#" font-weight="bold""#, line);
+            let x = at(line.chars().count() as f64 * 15.0 * BOLD_EM);
+            text(s, x, y - 4.0, 15.0, "middle", r#" font-weight="bold""#, line);
         }
         if !self.title.is_empty() {
             y += 4.0;
         }
         for line in &self.subtitle {
             y += 17.0;
-            text(s, cx, y - 3.0, 12.0, "middle", &format!(r#" fill="{MUTED}""#), line);
+            let x = at(text_width(line, 12.0));
+            text(s, x, y - 3.0, 12.0, "middle", &format!(r#" fill="{MUTED}""#), line);
         }
     }
 }
@@ -215,26 +236,35 @@ impl Figure {
             ys.iter().flat_map(|r| r.ticks.iter().map(|t| text_width(&t.1, 11.0))).fold(0.0, f64::max);
         let extra_lines = ys.iter().map(|r| r.label.lines().count().saturating_sub(1)).max().unwrap_or(0);
         let left = (tick_w + 42.0 + 15.0 * extra_lines as f64).max(64.0);
-        let right = 24.0
-            + self
+        let width = self.width.max(240.0);
+        let ph = self.panel_height.max(60.0);
+        // legends outside the plot: those asked so, and those with no inner corner clear of
+        // the data (checked at the plot width left by the others, then again at the width
+        // left once they are out, which can only be narrower)
+        let mut outside: Vec<bool> =
+            self.panels.iter().map(|p| legend_outside(p, &panel_entries(p))).collect();
+        let right_of = |outside: &[bool]| {
+            24.0 + self
                 .panels
                 .iter()
-                .map(|p| {
-                    let e = panel_entries(p);
-                    if legend_outside(p, &e) {
-                        legend_size(&e).0 + 14.0
-                    } else {
-                        0.0
-                    }
-                })
-                .fold(0.0, f64::max);
-        let width = self.width.max(240.0);
+                .zip(outside)
+                .filter(|(_, &o)| o)
+                .map(|(p, _)| legend_size(&panel_entries(p)).0 + 14.0)
+                .fold(0.0, f64::max)
+        };
+        for _ in 0..2 {
+            let pw = width - left - right_of(&outside);
+            for (k, p) in self.panels.iter().enumerate() {
+                let r = Rect { x: left, y: 0.0, w: pw, h: ph };
+                outside[k] = outside[k] || !legend_fits_inside(p, &xs[k], &ys[k], r);
+            }
+        }
+        let right = right_of(&outside);
         let heading = Heading::new(&self.title, &self.subtitle, width);
         let top = heading.height();
         let gap = if self.share_x { 16.0 } else { 62.0 };
         let x_lines = self.panels.last().map(|p| p.x.label.lines().count().max(1)).unwrap_or(1);
         let bottom = 54.0 + 15.0 * (x_lines - 1) as f64;
-        let ph = self.panel_height.max(60.0);
         let height = top + n as f64 * ph + (n - 1) as f64 * gap + bottom;
         let pw = width - left - right;
 
