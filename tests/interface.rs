@@ -5,6 +5,8 @@
 
 mod common;
 
+#[path = "interface/calculation_document.rs"]
+mod calculation_document;
 #[path = "interface/cli.rs"]
 mod cli;
 #[path = "interface/cli_workflow.rs"]

@@ -93,6 +93,9 @@ pub(super) fn result_rule(p: &[Seg], u: &(usize, Vec<String>)) -> Rule {
             "seconds" => Rule::Ignored("timings (zeroed in golden files)"),
             "certificate" | "certificate_relative" | "balance" => Rule::Ignored("round-off diagnostics"),
             "pivots" => Rule::ExactUnlessDegenerate,
+            // messages whose numbers are in the scene's units (their rules are tested in
+            // src/run/plausibility.rs and tests/interface/calculation_document.rs)
+            "warnings" => Rule::Ignored("messages, with numbers in the scene's units"),
             _ => Rule::Exact,
         },
         "summary" => match key_at(p, 1) {

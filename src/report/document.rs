@@ -95,14 +95,16 @@ pub fn show(v: &Value) -> String {
     }
 }
 
-/// A number exactly as read, short: `{}` between 10⁻⁴ and 10⁹, else `{:e}` (both the shortest
-/// digits that round-trip).
+/// A number exactly as read: the shortest digits that round-trip, plain between 10⁻⁴ and
+/// 10⁹, else as `m×10ᵏ` (superscript exponent, nothing to break across lines).
 fn plain(v: f64) -> String {
     let a = v.abs();
     if a == 0.0 || (1e-4..1e9).contains(&a) || !a.is_finite() {
         format!("{v}")
     } else {
-        format!("{v:e}")
+        let e = format!("{v:e}");
+        let (m, k) = e.split_once('e').unwrap_or((&e, "0"));
+        format!("{m}×10{}", super::svg::superscript(k.parse().unwrap_or(0)))
     }
 }
 

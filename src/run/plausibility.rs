@@ -70,21 +70,10 @@ fn kilonewtons(name: &str) -> Option<f64> {
     })
 }
 
-/// `v` to 4 significant digits in the scene's units, with the unit name when it has one.
+/// `v` to 6 significant digits (the reports' format, [`crate::report::svg::format_number`]) in
+/// the scene's units, with the unit name when it has one.
 fn with_unit(scene: &Scene, v: f64, quantity: &str) -> String {
-    let a = v.abs();
-    let text = if a == 0.0 || (1e-3..1e6).contains(&a) {
-        let digits = (3 - a.log10().floor() as i32).clamp(0, 9) as usize;
-        let t = format!("{v:.digits$}");
-        if t.contains('.') {
-            t.trim_end_matches('0').trim_end_matches('.').to_string()
-        } else {
-            t
-        }
-    } else {
-        format!("{v:.3e}")
-    };
-    format!("{text}{}", scene.units.suffix(quantity))
+    format!("{}{}", crate::report::svg::format_number(v, 6), scene.units.suffix(quantity))
 }
 
 /// The plausibility warnings of a finished run.
@@ -106,8 +95,9 @@ pub fn warnings(scene: &Scene, model: &Model, r: &RunResult, self_weight: f64, a
         ));
     } else if w_max.is_finite() && w_max > span / SPAN_RATIO {
         warn(format!(
-            "the largest deflection |w| = {} exceeds span/{SPAN_RATIO} = {} (L = {}, the shorter side \
-             of the plate's bounding box): check the moduli and the loads, and their units",
+            "the largest deflection |w| = {} exceeds span/{SPAN_RATIO} = {} (rule: |w| ≤ L/{SPAN_RATIO}, \
+             L = {} the shorter side of the plate's bounding box): check the moduli and the loads, \
+             and their units",
             with_unit(scene, w_max, "length"),
             with_unit(scene, span / SPAN_RATIO, "length"),
             with_unit(scene, span, "length")
@@ -133,7 +123,7 @@ pub fn warnings(scene: &Scene, model: &Model, r: &RunResult, self_weight: f64, a
                 "the unit weight ρ g = {} {}/{}³ (= {:.4} kN/m³) is above any building material's \
                  (rule: ≤ {MAX_UNIT_WEIGHT_KN_M3} kN/m³; steel 78.5, concrete 25): is plate.density \
                  in kg/m³ while forces are in {}? Use the mass unit of force/acceleration (t/m³ with kN)",
-                crate::scene::fmt_value(densities * scene.gravity),
+                crate::report::svg::format_number(densities * scene.gravity, 6),
                 scene.units.force,
                 scene.units.length,
                 unit_weight,

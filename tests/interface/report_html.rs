@@ -23,8 +23,12 @@ fn check_files(name: &str, files: &[(String, String)]) {
         check_well_formed(svg).unwrap_or_else(|e| panic!("{name}: {file}: {e}"));
         assert!(html.contains(&format!("id=\"{}\"", figure_id(file))), "{name}: {file} not in report.html");
     }
-    for section in ["Scene and model", "Solve and certificate", "Summary", "Figures"] {
+    for section in ["Scene and model", "Solve and certificate", "Summary"] {
         assert!(html.contains(&format!("<h2>{section}</h2>")), "{name}: no {section}");
+    }
+    // the document's parts (each printed from a new page)
+    for part in ["Input", "Results", "Figures"] {
+        assert!(html.contains(&format!("\">{part}</h2>")), "{name}: no part {part}");
     }
     for map in ["map-w.svg", "map-mx.svg", "map-my.svg", "map-m1.svg", "map-m2.svg"] {
         assert!(files.iter().any(|f| f.0 == map), "{name}: no {map}");

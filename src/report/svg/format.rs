@@ -59,7 +59,8 @@ pub(super) fn draw_line(s: &mut String, a: (f64, f64), b: (f64, f64), color: &st
     );
 }
 
-pub(super) fn superscript(n: i32) -> String {
+/// `n` in superscript digits (`10⁻³`'s exponent), with a superscript minus.
+pub fn superscript(n: i32) -> String {
     const D: [char; 10] = ['⁰', '¹', '²', '³', '⁴', '⁵', '⁶', '⁷', '⁸', '⁹'];
     let mut s = String::new();
     if n < 0 {
