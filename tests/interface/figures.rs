@@ -215,6 +215,19 @@ fn a_half_space_pressure_map_clips_the_corner_singularity_and_says_so() {
     assert!(text.ends_with(&format!("max {want_max})")), "{text} (true max {max})");
     let limit: f64 = text.trim_start_matches("≥ ").split(' ').next().unwrap().parse().unwrap();
     assert!(limit <= 0.5 * max, "clipped at {limit} of {max}");
+    // and the rest of the plate is not one colour: at most half of the vertices (on the
+    // plate) lie in the scale's lowest tenth (the half-space's edge pressure covers more than
+    // 5 % of them, so the 5–95 % clip alone left 84 of 100 interior cells in it)
+    let g = &r.grid;
+    let on: Vec<f64> =
+        (0..g.len()).filter(|&k| g.vertex_on_plate(k % g.nx(), k / g.nx())).map(|k| g.reaction[k]).collect();
+    let lo = on.iter().copied().fold(f64::INFINITY, f64::min);
+    let low_tenth = on.iter().filter(|&&v| v < lo + 0.1 * (limit - lo)).count();
+    assert!(
+        2 * low_tenth <= on.len(),
+        "{low_tenth} of {} vertices in the lowest tenth of [{lo}, {limit}]",
+        on.len()
+    );
     assert!(svg.contains("class=\"colour-clip\""));
     assert!(!file(&files, "map-w.svg").contains("clipped"), "w has no outlying tail");
 }

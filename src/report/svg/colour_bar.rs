@@ -15,7 +15,10 @@
 //! than those between (an outlying tail; a smooth peak, such as the deflection under a point
 //! load, spans about half as much and is not clipped), and the colour bar says so: a
 //! triangle beyond the clipped end in its colour, labelled `≥ limit (clipped; max value)` (or
-//! `≤ … min …`), the true extreme stated. Values beyond the limit get the end colour.
+//! `≤ … min …`), the true extreme stated. Values beyond the limit get the end colour. A tail
+//! thicker than 5 % (the pressure along a half-space plate's whole edge) that still crowds more
+//! than half of the values into the scale's lowest tenth lowers the upper limit further, to the
+//! highest of the 90th, 85th, … 50th percentiles at which it no longer does.
 
 use super::*;
 
@@ -114,13 +117,30 @@ impl ColourScale {
             }
             ColourScale::Sequential { .. } => {
                 let (qlo, qhi) = (q(0.05), q(0.95));
-                let (top, bottom) = (tail(hi - qhi, qhi - qlo), tail(qlo - lo, qhi - qlo));
+                let (mut top, bottom) = (tail(hi - qhi, qhi - qlo), tail(qlo - lo, qhi - qlo));
+                let low = if bottom { qlo } else { lo };
+                let mut high = if top { qhi } else { hi };
+                // a tail thicker than 5 % (a half-space's whole edge, not only its corners)
+                // still crowds the body into the scale's lowest tenth: lower the upper limit to
+                // the highest quantile, no lower than the median, at which at most half of the
+                // values lie in the lowest tenth
+                let crowded = |hi: f64| {
+                    let tenth = low + 0.1 * (hi - low);
+                    f.iter().filter(|&&x| x < tenth).count() * 2 > f.len()
+                };
+                if crowded(high) {
+                    if let Some(h) =
+                        (10..=18).rev().map(|k| q(k as f64 * 0.05)).find(|&h| h > low && !crowded(h))
+                    {
+                        high = h;
+                        top = true;
+                    }
+                }
                 if !(top || bottom) {
                     return (exact, Clip::default());
                 }
                 let clip = Clip { above: top.then_some(hi), below: bottom.then_some(lo) };
-                let range = [if bottom { qlo } else { lo }, if top { qhi } else { hi }];
-                (ColourScale::for_values(&range), clip)
+                (ColourScale::for_values(&[low, high]), clip)
             }
         }
     }
