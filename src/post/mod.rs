@@ -8,7 +8,8 @@
 //!   $\hat g_i = g_i / \int H_i\,dS$, interpolated the same way; it is exactly zero where the
 //!   LCP put the node in contact;
 //! * sampled pressure and gap are complementary: a point is in contact where the interpolated
-//!   contact indicator is $\ge 0$; there the gap is 0 and the pressure is (19), elsewhere the
+//!   contact indicator is $> 0$ (strictly: $s = 0$ is the contact boundary, not contact;
+//!   src/post/contact.rs); there the gap is 0 and the pressure is (19), elsewhere the
 //!   pressure is 0 and the gap is the interpolated $\hat g$ (docs/method/foundations.md §4.1);
 //! * a point of a mirrored part takes the mirrored value, with the sign of the odd fields
 //!   ($\theta_x, m_{xy}, q_x$ odd in $x$; $\theta_y, m_{xy}, q_y$ odd in $y$).
