@@ -723,3 +723,30 @@ fn golden_discrete_solution_satisfies_the_golden_system() {
         assert!((re_w - share).abs() <= 1e-13 * total.abs(), "{name}: Σ Re_w = {re_w}, expected {share}");
     }
 }
+
+/// Issue 27: a port reads the `discrete` block of every result file from golden/README.md
+/// alone, so every key of that block and of its ordering block (`discrete.model`) must be
+/// described there, in the sections on the files (`results/NAME.json` … the ordering block,
+/// before `manifest.json`), as a code span `` `key` ``. Fails when a key is added to the
+/// block without its description.
+#[test]
+fn every_discrete_block_key_is_described_in_the_golden_readme() {
+    let readme = std::fs::read_to_string(repo_golden().join("README.md")).unwrap();
+    let from = readme.find("### `results/NAME.json`").expect("the results section");
+    let to = readme.find("### `manifest.json`").expect("the manifest section");
+    let files_part = &readme[from..to];
+    let mut missing = Vec::new();
+    for entry in std::fs::read_dir(repo_golden().join("results")).unwrap() {
+        let path = entry.unwrap().path();
+        let doc = read_json(&path);
+        let discrete =
+            doc["discrete"].as_object().unwrap_or_else(|| panic!("{}: no discrete block", path.display()));
+        let model = discrete["model"].as_object().expect("discrete.model");
+        for key in discrete.keys().chain(model.keys()) {
+            if !files_part.contains(&format!("`{key}`")) {
+                missing.push(format!("{}: {key}", path.file_name().unwrap().to_string_lossy()));
+            }
+        }
+    }
+    assert!(missing.is_empty(), "keys of the discrete block not described in golden/README.md: {missing:?}");
+}
