@@ -115,15 +115,13 @@ fn title(key: &str) -> &'static str {
 
 /// The echo of `scene`: its sections in the scene file's order (empty ones left out).
 pub fn sections(scene: &Scene) -> Vec<Section> {
-    let one =
-        |key, _title: &str, fields| Section { key, title: title(key), list: false, items: vec![fields] };
-    let many =
-        |key, _title: &str, items: Vec<Vec<Field>>| Section { key, title: title(key), list: true, items };
+    let one = |key, fields| Section { key, title: title(key), list: false, items: vec![fields] };
+    let many = |key, items: Vec<Vec<Field>>| Section { key, title: title(key), list: true, items };
     let p = &scene.plate;
     let mut out = Vec::new();
     let mut top = vec![f("schema", scene.schema, ""), f("title", scene.title.as_str(), "")];
     top.push(f("gravity", scene.gravity, "acceleration"));
-    out.push(one("scene", "Scene", top));
+    out.push(one("scene", top));
 
     let mut plate = vec![f("theory", word(p.theory), "")];
     if p.outline.is_empty() {
@@ -140,10 +138,10 @@ pub fn sections(scene: &Scene) -> Vec<Section> {
         plate.push(f("shear_factor", p.shear_factor, ""));
     }
     plate.push(f("density", p.density, "density"));
-    out.push(one("plate", "Plate", plate));
+    out.push(one("plate", plate));
     if !scene.openings.is_empty() {
         let items = scene.openings.iter().map(|o| vec![f("outline", json!(o.outline), "length")]).collect();
-        out.push(many("opening", "Openings", items));
+        out.push(many("opening", items));
     }
     if !scene.zones.is_empty() {
         // a key left out of a zone is the plate's
@@ -160,7 +158,7 @@ pub fn sections(scene: &Scene) -> Vec<Section> {
                 ]
             })
             .collect();
-        out.push(many("zone", "Plate zones", items));
+        out.push(many("zone", items));
     }
 
     let m = &scene.mesh;
@@ -170,14 +168,14 @@ pub fn sections(scene: &Scene) -> Vec<Section> {
         None => mesh.extend([f("nx", m.nx, ""), f("ny", m.ny, "")]),
     }
     mesh.push(f("symmetry", word(m.symmetry), ""));
-    out.push(one("mesh", "Mesh", mesh));
+    out.push(one("mesh", mesh));
     if !m.refine.is_empty() {
         let items = m
             .refine
             .iter()
             .map(|r| vec![f("outline", json!(r.outline), "length"), f("size", r.size, "length")])
             .collect();
-        out.push(many("mesh.refine", "Mesh refinement", items));
+        out.push(many("mesh.refine", items));
     }
 
     let fd = &scene.foundation;
@@ -206,7 +204,7 @@ pub fn sections(scene: &Scene) -> Vec<Section> {
             "",
         ));
     }
-    out.push(one("foundation", "Foundation", foundation));
+    out.push(one("foundation", foundation));
     if !fd.zones.is_empty() {
         let items = fd
             .zones
@@ -218,7 +216,7 @@ pub fn sections(scene: &Scene) -> Vec<Section> {
                 ]
             })
             .collect();
-        out.push(many("foundation.zone", "Soil zones", items));
+        out.push(many("foundation.zone", items));
     }
     if !scene.piles.is_empty() {
         let opt = |v: Option<f64>| v.map_or(Value::Null, Value::from);
@@ -236,7 +234,7 @@ pub fn sections(scene: &Scene) -> Vec<Section> {
                 ]
             })
             .collect();
-        out.push(many("pile", "Piles", items));
+        out.push(many("pile", items));
     }
     if !scene.supports.is_empty() {
         let items = scene
@@ -253,13 +251,13 @@ pub fn sections(scene: &Scene) -> Vec<Section> {
                 v
             })
             .collect();
-        out.push(many("support", "Supports", items));
+        out.push(many("support", items));
     }
     if !scene.loads.is_empty() {
-        out.push(many("load", "Loads", scene.loads.iter().map(load_fields).collect()));
+        out.push(many("load", scene.loads.iter().map(load_fields).collect()));
     }
     if !scene.columns.is_empty() {
-        out.push(many("column", "Columns", scene.columns.iter().map(column_fields).collect()));
+        out.push(many("column", scene.columns.iter().map(column_fields).collect()));
     }
     if !scene.cases.is_empty() {
         // one row per load or column share, under its case's name
@@ -276,7 +274,7 @@ pub fn sections(scene: &Scene) -> Vec<Section> {
                 items.push(v);
             }
         }
-        out.push(many("case", "Load cases", items));
+        out.push(many("case", items));
         // every factor written: 0 for a case left out, 1 for the self-weight unless given
         let items = scene
             .effective_combinations()
@@ -291,14 +289,14 @@ pub fn sections(scene: &Scene) -> Vec<Section> {
                 ]
             })
             .collect();
-        out.push(many("combination", "Combinations (every factor, defaults written out)", items));
+        out.push(many("combination", items));
     }
     let punching = match scene.design.punching_distance {
         Some(a) => f("punching_distance", a, "length"),
         None => f("punching_distance", "2 d, d = 0.9 t (EN 1992-1-1 §6.4.2)", ""),
     };
     if !scene.columns.is_empty() || scene.cases.iter().any(|c| !c.columns.is_empty()) {
-        out.push(one("design", "Design", vec![punching]));
+        out.push(one("design", vec![punching]));
     }
     if !scene.probes.is_empty() {
         let items = scene
@@ -306,7 +304,7 @@ pub fn sections(scene: &Scene) -> Vec<Section> {
             .iter()
             .map(|q| vec![f("name", q.name.as_str(), ""), f("x", q.x, "length"), f("y", q.y, "length")])
             .collect();
-        out.push(many("probe", "Probes", items));
+        out.push(many("probe", items));
     }
     if !scene.profiles.is_empty() {
         let items = scene
@@ -321,27 +319,13 @@ pub fn sections(scene: &Scene) -> Vec<Section> {
                 ]
             })
             .collect();
-        out.push(many("profile", "Profiles", items));
+        out.push(many("profile", items));
     }
     out.push(one(
         "solver",
-        "Solver choices",
         vec![f("formulation", word(scene.solver.formulation), ""), f("lcp", word(scene.solver.lcp), "")],
     ));
     out
-}
-
-/// The unit of a quantity of the echo in the scene's units ("" when not named).
-fn unit(units: &Units, quantity: &str) -> String {
-    let (l, force) = (&units.length, &units.force);
-    match quantity {
-        "modulus" if !l.is_empty() && !force.is_empty() => format!("{force}/{l}³"),
-        "stiffness" if !l.is_empty() && !force.is_empty() => format!("{force}/{l}"),
-        "force·length" if !l.is_empty() && !force.is_empty() => format!("{force}·{l}"),
-        "density" if !l.is_empty() && !force.is_empty() => format!("{force}·s²/{l}⁴"),
-        "acceleration" if !l.is_empty() => format!("{l}/s²"),
-        q => units.of(q),
-    }
 }
 
 /// Where a scene came from: its file (`built-in:NAME` for a built-in scene), size and SHA-256.
@@ -413,7 +397,7 @@ impl Echo {
 
     /// The unit of a field's quantity in the scene's units ("" when none).
     pub fn unit(&self, quantity: &str) -> String {
-        unit(&self.units, quantity)
+        self.units.of(quantity)
     }
 
     /// `section.key` → quantity, for the JSON's `quantities` (a load's keys by its kind).

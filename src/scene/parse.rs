@@ -343,26 +343,13 @@ fn parse_foundation(cx: &mut Cx<'_>, t: &Tab<'_, '_>) -> Res<Foundation> {
             f.pressure = t.opt_named(cx, "pressure")?.unwrap_or_default();
         }
         FoundationModel::None => {
-            t.refuse_present(
-                cx,
-                &[
-                    "modulus",
-                    "interpolation",
-                    "young",
-                    "poisson",
-                    "contact",
-                    "pressure",
-                    "zone",
-                    "allowable",
-                    "allowable_group",
-                ],
-                |k| {
-                    format!(
-                        "`{k}` describes a foundation, but model = \"none\" has none (only \
+            // every key but `model` describes a foundation that is not there
+            t.refuse_present(cx, &FOUNDATION_KEYS[1..], |k| {
+                format!(
+                    "`{k}` describes a foundation, but model = \"none\" has none (only \
                          `model` is allowed)"
-                    )
-                },
-            )?;
+                )
+            })?;
         }
     }
     f.allowable = opt_num(cx, t, "allowable")?;

@@ -61,6 +61,7 @@ impl Units {
             1 => l.clone(),
             2 => format!("{l}²"),
             3 => format!("{l}³"),
+            4 => format!("{l}⁴"),
             _ => format!("{l}^{p}"),
         };
         match (force, length_power) {
@@ -72,14 +73,27 @@ impl Units {
     }
 
     /// The unit of a quantity by name: `length`, `area`, `force`, `pressure`, `moment`, `shear`
-    /// (anything else: none). "" when the needed names are not given.
+    /// (force per length), `modulus` (force/length³, a subgrade modulus), `stiffness`
+    /// (force/length, a pile's), `force·length` (a column's base moment), `density`
+    /// (force·s²/length⁴, mass per volume in the units' own mass) and `acceleration`
+    /// (length/s²) (anything else: none). "" when the needed names are not given.
     pub fn of(&self, quantity: &str) -> String {
         match quantity {
             "length" => self.compose(false, 1),
             "area" => self.compose(false, 2),
             "force" => self.compose(true, 0),
             "pressure" => self.compose(true, -2),
-            "shear" => self.compose(true, -1),
+            "shear" | "stiffness" => self.compose(true, -1),
+            "modulus" => self.compose(true, -3),
+            "force·length" => self.compose(true, 1),
+            "density" => match self.compose(true, -4) {
+                u if u.is_empty() => u,
+                u => u.replacen('/', "·s²/", 1),
+            },
+            "acceleration" => match self.compose(false, 1) {
+                u if u.is_empty() => u,
+                u => format!("{u}/s²"),
+            },
             "moment" => {
                 if self.force.is_empty() || self.length.is_empty() {
                     String::new()
