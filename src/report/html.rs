@@ -18,7 +18,7 @@ padding:0 1em;color:#222}h1{font-size:1.5em}h2{font-size:1.2em;border-bottom:1px
 h2.part{font-size:1.35em;border-bottom:2px solid #888}\
 table{border-collapse:collapse;margin:0.5em 0;font-size:0.9em}td,th{border:1px solid #ccc;padding:2px 8px;\
 text-align:left}td.n{text-align:right;font-variant-numeric:tabular-nums}figure{margin:1em 0}\
-figcaption{color:#444;font-size:0.85em}svg{max-width:100%;height:auto}.warn{color:#a40000}\
+figcaption{color:#444;font-size:0.85em}svg{max-width:100%;height:auto}\
 .header{color:#444;font-size:0.85em;border-bottom:1px solid #ccc;padding-bottom:0.3em}\
 .warnbox{border:2px solid #a40000;padding:0.3em 1em;margin:1em 0}.warnbox li{color:#a40000}\
 @page{size:A4;margin:16mm 14mm 16mm 14mm}@page landscape{size:A4 landscape}\
@@ -94,11 +94,6 @@ impl Page {
     /// A paragraph of text (escaped).
     pub fn para(&mut self, text: &str) {
         let _ = writeln!(self.body, "<p>{}</p>", esc(text));
-    }
-
-    /// A paragraph shown as a warning.
-    pub fn warning(&mut self, text: &str) {
-        let _ = writeln!(self.body, "<p class=\"warn\">{}</p>", esc(text));
     }
 
     /// A table: header cells, then rows; cells that parse as numbers are right-aligned.

@@ -87,8 +87,9 @@ fn each_plausibility_rule_fires_with_its_number() {
     // soft soil: w ≈ (20 + 24.5)/64 = 0.70 m, above span/50 = 0.2 m, below t = 1 m
     let ws = plausibility(&raft(1.0, 2.5, 20, "mindlin", 64.0));
     assert!(has(&ws, "exceeds span/50 = 0.2 m"), "{ws:#?}");
-    // the paper's §3.3 plate under its central point load on a 10 × 10 mesh: 81 % lifts off and
-    // the contact zone is under one element across (√(0.19 / 0.01) ≈ 4.4 would be four)
+    // the paper's §3.3 free plate under its central point load bears on a near circle of radius
+    // r = 0.48 a (a = 0.5, the half side; §3.3, Fig. 12): π (0.24)² = 0.18 of the unit plate,
+    // so about 82 % lifts off, far above the rule's 50 % (measured here: 80.9 %)
     let ex33 = tensionless::scene::examples::get("ex33-center").unwrap();
     let ws = plausibility(&ex33.replace("nx = 20", "nx = 10").replace("ny = 20", "ny = 10"));
     assert!(has(&ws, "of the plate lifts off the foundation"), "{ws:#?}");
