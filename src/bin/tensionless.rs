@@ -340,6 +340,13 @@ fn execute(cmd: Command) -> Result<(), Error> {
             }
             parts.push(format!("{} probes, {} profiles", s.probes.len(), s.profiles.len()));
             println!("{}: valid scene ({})", scene.display(), parts.join(", "));
+            // the path each solve would take, decided as `run` decides it (no solve)
+            for (name, plan) in tensionless::run::plan(&s, &tensionless::run::Options::default())? {
+                match name {
+                    Some(n) => println!("plan ({n}): {}", plan.describe()),
+                    None => println!("plan: {}", plan.describe()),
+                }
+            }
             Ok(())
         }
         Command::Example { name, list: _ } => {

@@ -96,6 +96,9 @@ pub(super) fn result_rule(p: &[Seg], u: &(usize, Vec<String>)) -> Rule {
             // messages whose numbers are in the scene's units (their rules are tested in
             // src/run/plausibility.rs and tests/interface/calculation_document.rs)
             "warnings" => Rule::Ignored("messages, with numbers in the scene's units"),
+            // the engine's own path planning and its predictions (its route and formulation are
+            // compared as `solve.formulation`, `solve.lcp` and `solve.reason`)
+            "plan" => Rule::Ignored("the engine's plan and predictions"),
             _ => Rule::Exact,
         },
         "summary" => match key_at(p, 1) {

@@ -191,6 +191,7 @@ impl Bell {
                 warnings: Vec::new(),
                 active_set: None,
                 matrix_free: None,
+                plan: None,
                 peak_memory_mb: None,
                 memory_estimate_mb: None,
             },

@@ -228,6 +228,7 @@ pub fn report_with(scene: &Scene, a: &Analysis, node_grid: bool) -> RunResult {
                 solve_seconds: i.solve_seconds,
                 coarse_levels: coarse_levels(&i.levels),
             }),
+            plan: Some(a.plan.out()),
             peak_memory_mb: None,
             memory_estimate_mb: None,
         },
