@@ -10,7 +10,7 @@
 //! ([`coarse`], grid sequencing); the matrix-free half-space path starts its outer loop from
 //! the coarse contact set and pressures the same way.
 //!
-//! The path is decided once, before anything is assembled: [`Plan`] ([`plan`]) names the route
+//! The path is decided once, before anything is assembled: [`Plan`] ([`mod@plan`]) names the route
 //! (matrix-free half-space, linear, sparse active set, or the paper's reference path), the
 //! formulation and LCP solver, how T is represented, the symmetry, where the solve starts, and
 //! what the memory guard admitted; [`analyse_on`] then executes it top to bottom, and only what

@@ -25,5 +25,7 @@ mod half_space_matrix_free;
 mod halves;
 #[path = "engine/invariants.rs"]
 mod invariants;
+#[path = "engine/plan.rs"]
+mod plan;
 #[path = "engine/sampling.rs"]
 mod sampling;

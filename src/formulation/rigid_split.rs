@@ -56,6 +56,10 @@ use crate::Error;
 use faer::Mat;
 use std::sync::Arc;
 
+mod border;
+use border::Border;
+pub use border::BorderCache;
+
 /// The factor of the plate–foundation system on a contact set, with the rigid modes split off.
 #[allow(non_snake_case)]
 #[derive(Clone)]
@@ -126,57 +130,6 @@ struct BaseRows {
     row_of: Vec<Option<usize>>,
     /// the base set
     active: Vec<bool>,
-}
-
-/// The bordered system of a contact set $C'$ obtained from the base set $C$ by adding the
-/// nodes $J$ and removing the nodes $D$ ([`SplitFactor::update`]): with $S_0$ the factorized
-/// matrix of $C$,
-///
-/// $$ \begin{bmatrix} S_0 & W_J & E_D\\ W_J^\top & -T_{JJ} & 0\\ E_D^\top & 0 & 0\end{bmatrix}
-///    \begin{bmatrix}\mathbf x\\ \mathbf r_J\\ \boldsymbol\lambda_D\end{bmatrix}
-///  = \begin{bmatrix}\mathbf b\\ \mathbf b_J\\ 0\end{bmatrix}, $$
-///
-/// $W_J$ the columns of the added nodes' rows $[A_J\;\; -T_{JC}]$, $E_D$ unit columns at the
-/// removed nodes' rows: $\mathbf r_D = 0$ is imposed and their gap equations are released by
-/// the multipliers $\boldsymbol\lambda_D$. This is the system of $C'$ (eqs. 23–24 on $C'$)
-/// with the inert rows of $D$; it is solved by the Schur complement
-/// $\Sigma = \operatorname{diag}(-T_{JJ}, 0) - Z^\top S_0^{-1} Z$, $Z = [W_J\; E_D]$: one
-/// solve with $S_0$ and a dense solve of order $|J| + |D|$ per right-hand side, after the
-/// $|J| + |D|$ columns $S_0^{-1}Z$ ([`BorderCache`]).
-#[derive(Clone)]
-struct Border {
-    /// rows of the base layout, n_u + the base factor's contact rows
-    n0: usize,
-    /// the added nodes' count; the columns are the added nodes, then the removed ones
-    added: usize,
-    /// the removed nodes' rows in the base layout
-    removed_rows: Vec<usize>,
-    /// the columns of Z (sparse, base layout)
-    z: Vec<Arc<Vec<(usize, f64)>>>,
-    /// S₀⁻¹ Z, by column
-    x: Vec<Arc<Vec<f64>>>,
-    /// symmetric scaling of Σ
-    d: Vec<f64>,
-    /// LU of the scaled Σ
-    lu: nalgebra::LU<f64, nalgebra::Dyn, nalgebra::Dyn>,
-}
-
-/// The columns $S_0^{-1}\mathbf z$ of the border nodes already met, kept across the updates
-/// of one base factorization ([`SplitFactor::update`]): a node added (or removed) again costs
-/// no solve.
-#[derive(Default)]
-pub struct BorderCache {
-    columns: std::collections::HashMap<usize, BorderColumn>,
-}
-
-/// One node's column of the border: z (sparse, base layout) and S₀⁻¹ z.
-type BorderColumn = (Arc<Vec<(usize, f64)>>, Arc<Vec<f64>>);
-
-impl BorderCache {
-    /// Forget every column (a new base factorization).
-    pub fn clear(&mut self) {
-        self.columns.clear();
-    }
 }
 
 /// One solution of the split system.
@@ -387,168 +340,6 @@ impl SplitFactor {
         Ok(f)
     }
 
-    /// The largest border ([`Self::update`]: nodes added plus removed) worth solving against
-    /// this factor instead of factorizing the new set: its columns $S_0^{-1}Z$ cost about
-    /// $4\,{\rm nnz}(L)$ operations each against the factorization's $\sum_j c_j^2$
-    /// ([`Ldlt::factor_flops`]), and take no more memory than the factor (at least 8).
-    /// 0 without a foundation.
-    pub fn border_limit(&self) -> usize {
-        self.ldlt().map_or(0, |p| {
-            let (entries, n) = (p.factor_entries() as f64, p.n() as f64);
-            let by_cost = p.factor_flops() / (4.0 * entries);
-            let by_memory = entries / n;
-            (by_cost.min(by_memory) as usize).max(8)
-        })
-    }
-
-    /// How many nodes differ between this factor's base set and `active` (the size of the
-    /// border [`Self::update`] would solve with).
-    pub fn border_size(&self, active: &[bool]) -> usize {
-        self.base.active.iter().zip(active).filter(|(a, b)| a != b).count()
-    }
-
-    /// The system on the contact set `active` without a new factorization: the base factor of
-    /// `self` bordered by the nodes added to and removed from its set (`Border`), the columns
-    /// $S_0^{-1}Z$ taken from `cache` or solved for (one block solve of the new ones).
-    /// Exact up to round-off (the solves are refined and certified as every other); fails only
-    /// when the bordered system is singular to working precision, and then the set must be
-    /// factorized afresh.
-    pub fn update(
-        &self,
-        model: &Model,
-        sys: &System,
-        active: &[bool],
-        cache: &mut BorderCache,
-    ) -> Result<Self, Error> {
-        let (nf, base) = (self.nf, &self.base);
-        let n0 = nf + base.rows;
-        if active.len() != base.active.len() || base.rows == 0 {
-            return Err(Error::Numerical(
-                "bordered update: no contact rows to border, or a set of another length".into(),
-            ));
-        }
-        let added: Vec<usize> = (0..active.len()).filter(|&i| active[i] && !base.active[i]).collect();
-        let removed: Vec<usize> = (0..active.len()).filter(|&i| !active[i] && base.active[i]).collect();
-        let nodes: Vec<usize> = added.iter().chain(&removed).copied().collect();
-        let mut pos = vec![usize::MAX; active.len()];
-        added.iter().enumerate().for_each(|(p, &i)| pos[i] = p);
-        let mut is_pin = vec![false; nf];
-        self.pins.iter().for_each(|&p| is_pin[p] = true);
-        // the new columns of Z: an added node's row [A_j, −T_jC] (C the base set), a removed
-        // node's unit column at its row
-        let missing: Vec<usize> = nodes.iter().copied().filter(|i| !cache.columns.contains_key(i)).collect();
-        if !missing.is_empty() {
-            let mut slot = vec![usize::MAX; active.len()];
-            missing.iter().enumerate().for_each(|(p, &i)| slot[i] = p);
-            let mut cols: Vec<Vec<(usize, f64)>> = vec![Vec::new(); missing.len()];
-            for &(i, j, v) in &sys.A.entries {
-                if slot[i] != usize::MAX && !base.active[i] && !is_pin[j] {
-                    cols[slot[i]].push((j, v));
-                }
-            }
-            for &(c, j, v) in &sys.T.entries {
-                if slot[j] != usize::MAX && !base.active[j] && base.active[c] {
-                    if let Some(rc) = base.row_of[c] {
-                        cols[slot[j]].push((nf + rc, -v));
-                    }
-                }
-            }
-            for (p, &i) in missing.iter().enumerate() {
-                if base.active[i] {
-                    let row = base.row_of[i].ok_or_else(|| {
-                        Error::Numerical("bordered update: a base node without a row".into())
-                    })?;
-                    cols[p].push((nf + row, 1.0));
-                }
-            }
-            let mut x = Mat::<f64>::zeros(n0, missing.len());
-            for (p, col) in cols.iter().enumerate() {
-                for &(r, v) in col {
-                    x[(r, p)] += v;
-                }
-            }
-            self.f0.solve_mat(&mut x);
-            for (p, (&i, col)) in missing.iter().zip(cols).enumerate() {
-                let xp =
-                    x.col(p).try_as_col_major().expect("a column of a Mat is contiguous").as_slice().to_vec();
-                cache.columns.insert(i, (Arc::new(col), Arc::new(xp)));
-            }
-        }
-        let (z, x): (Vec<_>, Vec<_>) = nodes
-            .iter()
-            .map(|i| {
-                let (z, x) = &cache.columns[i];
-                (z.clone(), x.clone())
-            })
-            .unzip();
-        // Σ = diag(−T_JJ, 0) − Zᵀ S₀⁻¹ Z, symmetrized, scaled to unit diagonal magnitude
-        let k = nodes.len();
-        let mut sigma = nalgebra::DMatrix::<f64>::zeros(k, k);
-        for &(i, j, v) in &sys.T.entries {
-            if pos[i] != usize::MAX && pos[j] != usize::MAX {
-                sigma[(pos[i], pos[j])] -= v;
-            }
-        }
-        for p in 0..k {
-            for q in 0..k {
-                let zx: f64 = z[p].iter().map(|&(r, v)| v * x[q][r]).sum();
-                sigma[(p, q)] -= zx;
-            }
-        }
-        let sigma = (&sigma + sigma.transpose()) * 0.5;
-        let d: Vec<f64> = (0..k)
-            .map(|p| {
-                let v = sigma[(p, p)].abs();
-                if v > 0.0 && v.is_finite() {
-                    1.0 / v.sqrt()
-                } else {
-                    1.0
-                }
-            })
-            .collect();
-        let lu = nalgebra::DMatrix::<f64>::from_fn(k, k, |p, q| d[p] * sigma[(p, q)] * d[q]).lu();
-        let (max, min) = lu
-            .u()
-            .diagonal()
-            .iter()
-            .fold((0.0f64, f64::INFINITY), |(a, b), &v| (a.max(v.abs()), b.min(v.abs())));
-        if k > 0 && (min.is_nan() || min <= 1e-13 * max) {
-            return Err(Error::Numerical(format!(
-                "bordered update: the system of the new contact set is singular to working precision \
-                 ({} added, {} removed nodes)",
-                added.len(),
-                removed.len()
-            )));
-        }
-        let removed_rows: Vec<usize> =
-            removed.iter().filter_map(|&i| base.row_of[i].map(|r| nf + r)).collect();
-        // S₀⁻¹ of the rigid modes' border on the new set, without a solve: this factor's
-        // S₀⁻¹ B less the removed nodes' rows, S₀⁻¹ e_d G_d = x_d G_d (their border columns)
-        let y_top = (self.border.is_none() && self.Y.nrows() == n0).then(|| {
-            let mut top = self.Y.clone();
-            for (q, &d) in removed.iter().enumerate() {
-                let col = &x[added.len() + q];
-                for (k, g) in self.G.iter().enumerate() {
-                    let gd = g[base.row_of[d].expect("a removed node has a base row")];
-                    for r in 0..n0 {
-                        top[(r, k)] -= col[r] * gd;
-                    }
-                }
-            }
-            top
-        });
-        let border = Border { n0, added: added.len(), removed_rows, z, x, d, lu };
-        Self::on_set(
-            model,
-            sys,
-            self.f0.clone(),
-            self.base.clone(),
-            Some((border, added, removed)),
-            self.pins.clone(),
-            y_top,
-        )
-    }
-
     /// Solve with S₀ and the border (no rigid modes), in place on a block of columns of the
     /// layout's length (the pins' rows of the right-hand side must be zero).
     fn solve_contact(&self, b: &mut Mat<f64>) {
@@ -559,47 +350,6 @@ impl SplitFactor {
         let mut top = Mat::<f64>::from_fn(z.n0, b.ncols(), |i, c| b[(i, c)]);
         self.f0.solve_mat(&mut top);
         self.apply_border(z, top, b);
-    }
-
-    /// The border's part of [`Self::solve_contact`]: `top` holds $S_0^{-1}$ of the base rows
-    /// of `b`, whose added rows are read as given; `b` receives the solution.
-    fn apply_border(&self, z: &Border, mut top: Mat<f64>, b: &mut Mat<f64>) {
-        let (n0, k, nc) = (z.n0, z.z.len(), b.ncols());
-        let mut rhs = nalgebra::DMatrix::<f64>::zeros(k, nc);
-        for c in 0..nc {
-            let col = top.col(c).try_as_col_major().expect("a column of a Mat is contiguous").as_slice();
-            for p in 0..k {
-                let given = if p < z.added { b[(n0 + p, c)] } else { 0.0 };
-                let zx: f64 = z.z[p].iter().map(|&(r, v)| v * col[r]).sum();
-                rhs[(p, c)] = z.d[p] * (given - zx);
-            }
-        }
-        // (no node changed side: an empty border, whose LU nalgebra cannot solve with)
-        let y = if k == 0 {
-            nalgebra::DMatrix::zeros(0, nc)
-        } else {
-            z.lu.solve(&rhs).unwrap_or_else(|| nalgebra::DMatrix::zeros(k, nc))
-        };
-        for c in 0..nc {
-            let col = top
-                .col_mut(c)
-                .try_as_col_major_mut()
-                .expect("a column of a Mat is contiguous")
-                .as_slice_mut();
-            for q in 0..k {
-                let yq = z.d[q] * y[(q, c)];
-                col.iter_mut().zip(z.x[q].iter()).for_each(|(t, x)| *t -= x * yq);
-            }
-            for &row in &z.removed_rows {
-                col[row] = 0.0;
-            }
-            for i in 0..n0 {
-                b[(i, c)] = col[i];
-            }
-            for p in 0..z.added {
-                b[(n0 + p, c)] = z.d[p] * y[(p, c)];
-            }
-        }
     }
 
     /// How many rigid modes the contact set restrains (the rank of C); equal to the number of

@@ -48,6 +48,8 @@ mod io;
 pub use io::*;
 mod compare;
 pub use compare::*;
+mod rules;
+pub use rules::*;
 mod solution;
 pub use solution::*;
 mod matrices;

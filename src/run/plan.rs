@@ -132,7 +132,7 @@ pub struct Plan {
     /// the order of the first formulation's dense LCP, when the route may build one
     pub lcp_order: Option<usize>,
     /// the memory the run is admitted with (assembly and factorizations; the dense LCP is
-    /// checked when it is built, [`super::reference`])
+    /// checked when it is built, by the reference route's fallback chain)
     pub estimate: Estimate,
     /// the rough prediction of the run's seconds ([`crate::resources::predicted_seconds`])
     pub predicted_seconds: f64,

@@ -201,3 +201,21 @@ fn long_profile_name_is_refused_at_check_and_nothing_is_written() {
     assert_eq!(left, [std::ffi::OsString::from("long.toml")], "nothing created");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// `tensionless check` prints the plan each solve would execute, without solving: for a scene
+/// with cases one line per combination, each naming its route (piled-raft: the service
+/// combination's 441 contact unknowns take the reference path, the wind combination, without
+/// the x mirror, has more than 800 and takes the sparse active set).
+#[test]
+fn check_prints_the_plan_of_every_combination() {
+    let dir = scratch("check-plan");
+    let scene = dir.join("piled-raft.toml");
+    std::fs::write(&scene, example("piled-raft")).unwrap();
+    let out = bin().arg("check").arg(&scene).output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let s = String::from_utf8(out.stdout).unwrap();
+    assert!(s.contains("valid scene"), "{s}");
+    assert!(s.contains("plan (SLS): route reference"), "{s}");
+    assert!(s.contains("plan (wind): route active_set"), "{s}");
+    assert!(s.contains("start coarse_mesh"), "{s}");
+}

@@ -62,12 +62,12 @@
 //! # Where each part lives
 //! - this file: the driver (the pivot loop, drift and ray handling, the fallback from a start
 //!   block, the final recompute and certificate);
-//! - [`tableau`]: $B^{-1}$ by its active columns, the basic values, the pivot, the start block;
-//! - [`ratio`]: the minimum-ratio test with its Harris window and the lexicographic rule;
-//! - [`lex_rows`]: the lazily updated rows of $B^{-1}B_0$ the lexicographic rule reads after a
+//! - `tableau.rs`: $B^{-1}$ by its active columns, the basic values, the pivot, the start block;
+//! - `ratio.rs`: the minimum-ratio test with its Harris window and the lexicographic rule;
+//! - `lex_rows.rs`: the lazily updated rows of $B^{-1}B_0$ the lexicographic rule reads after a
 //!   start block;
-//! - [`refactor`]: the fresh LU of the basis (drift, ray confirmation) and its condition;
-//! - [`ray`]: the ray's direction, its Farkas vector, the PSD test and the diagnosis.
+//! - `refactor.rs`: the fresh LU of the basis (drift, ray confirmation) and its condition;
+//! - `ray.rs`: the ray's direction, its Farkas vector, the PSD test and the diagnosis.
 
 mod lex_rows;
 mod ratio;
