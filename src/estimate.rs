@@ -371,7 +371,7 @@ pub fn estimate_error(
 ) -> Result<ErrorEstimate, Error> {
     check_levels(scene, levels)?;
     let nx = scene.mesh.nx;
-    let mut results = vec![fine.clone()];
+    let mut results: Vec<RunResult> = Vec::new();
     let (fx, fy) = crate::model::Layout::count_cells(scene);
     let mut meshes = vec![[fx, fy]];
     let mut failed = String::new();
@@ -403,6 +403,22 @@ pub fn estimate_error(
             }
         }
     }
+    Ok(estimate_from(scene, fine, &results, &meshes, &failed))
+}
+
+/// The estimate of every quantity of `fine` (solved on `meshes[0]`) from the same scene solved
+/// on the coarser `meshes[1..]` (`coarse`, finest first; fewer than `meshes.len() − 1` when a
+/// coarse mesh failed, which `failed` says); used by [`estimate_error`] and by the
+/// refinement sequence of [`crate::target_error`].
+pub fn estimate_from(
+    scene: &Scene,
+    fine: &RunResult,
+    coarse: &[RunResult],
+    meshes: &[[usize; 2]],
+    failed: &str,
+) -> ErrorEstimate {
+    let results: Vec<&RunResult> = std::iter::once(fine).chain(coarse).collect();
+    let meshes: Vec<[usize; 2]> = meshes.iter().take(results.len()).copied().collect();
     let h: Vec<f64> = meshes.iter().map(|m| 1.0 / m[0] as f64).collect();
     let mut out = ErrorEstimate { meshes, quantities: Vec::new() };
     for (name, field, at) in quantities(fine) {
@@ -421,12 +437,12 @@ pub fn estimate_error(
             }
         };
         if !failed.is_empty() {
-            q.note = if q.note.is_empty() { failed.clone() } else { format!("{}; {failed}", q.note) };
+            q.note = if q.note.is_empty() { failed.to_string() } else { format!("{}; {failed}", q.note) };
         }
         q.name = name;
         out.quantities.push(q);
     }
-    Ok(out)
+    out
 }
 
 #[cfg(test)]

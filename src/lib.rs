@@ -48,6 +48,7 @@ pub mod scene;
 pub mod sparse;
 pub mod study;
 pub mod sweep;
+pub mod target_error;
 pub mod truncate;
 
 pub use error::Error;

@@ -29,3 +29,5 @@ mod invariants;
 mod plan;
 #[path = "engine/sampling.rs"]
 mod sampling;
+#[path = "engine/target_error.rs"]
+mod target_error;

@@ -50,6 +50,12 @@ enum Command {
         /// levels test the asymptotic range); with cases, per combination
         #[arg(long, value_name = "LEVELS", num_args = 0..=1, default_missing_value = "2")]
         estimate_error: Option<usize>,
+        /// choose the mesh: refine until the estimated error (Roache's GCI on the last three
+        /// meshes) of every summary and probe value with a mesh limit is at most this relative
+        /// error (`0.5%` or `0.005`); refused, naming the quantity, when the memory budget ends
+        /// the sequence first
+        #[arg(long, value_name = "ERROR")]
+        target_error: Option<String>,
     },
     /// Validate a scene without solving it
     Check {
@@ -271,7 +277,7 @@ fn run_combinations(
 
 fn execute(cmd: Command) -> Result<(), Error> {
     match cmd {
-        Command::Run { scene, combination, vtk_z_up, out, json, memory_mb, estimate_error } => {
+        Command::Run { scene, combination, vtk_z_up, out, json, memory_mb, estimate_error, target_error } => {
             let (scene, file, text) = load_scene(&scene)?;
             let mut options = tensionless::run::Options::default();
             if let Some(mb) = memory_mb {
@@ -279,6 +285,15 @@ fn execute(cmd: Command) -> Result<(), Error> {
             }
             if let Some(levels) = estimate_error {
                 tensionless::estimate::check_levels(&scene, levels)?;
+            }
+            let target = target_error.as_deref().map(tensionless::target_error::parse_target).transpose()?;
+            if target.is_some() && (estimate_error.is_some() || combination.is_some() || scene.has_cases()) {
+                return Err(Error::Scene(tensionless::scene::SceneError::new(
+                    "--target-error",
+                    target_error.unwrap_or_default(),
+                    "chooses the mesh of one scene without cases (its result carries the estimate): \
+                     not with --estimate-error, --combination or [[case]]s",
+                )));
             }
             if scene.has_cases() || combination.is_some() {
                 return run_combinations(
@@ -292,10 +307,15 @@ fn execute(cmd: Command) -> Result<(), Error> {
                 );
             }
             // (the nodes of a Mindlin mesh are sampled for the VTK file only)
-            let mut result = tensionless::run::run_with(
-                &scene,
-                &tensionless::run::Options { node_grid: out.is_some(), ..options },
-            )?;
+            let run_options = tensionless::run::Options { node_grid: out.is_some(), ..options };
+            let mut result = match target {
+                Some(t) => {
+                    let (mut r, record) = tensionless::target_error::run_to_target(&scene, &run_options, t)?;
+                    r.target_error = Some(record);
+                    r
+                }
+                None => tensionless::run::run_with(&scene, &run_options)?,
+            };
             result.input = result.input.map(|i| i.with_source(&file, &text));
             if let Some(levels) = estimate_error {
                 result.error_estimate =

@@ -166,6 +166,8 @@ impl Bell {
                 contact: "tensionless".into(),
                 symmetry: "y".into(),
                 elements: nx * ny,
+                nx: None,
+                ny: None,
                 nodes,
                 dofs: 3 * nodes,
                 contact_nodes: nodes,
@@ -225,6 +227,7 @@ impl Bell {
             applied: crate::result::Applied { points: vec![([self.x0, 0.0], 1.0)], ..Default::default() },
             units: Default::default(),
             error_estimate: None,
+            target_error: None,
             input: None,
         }
     }

@@ -32,6 +32,13 @@ pub struct ModelInfo {
     pub dofs: usize,
     /// nodes where the foundation reacts (the LCP unknowns)
     pub contact_nodes: usize,
+    /// elements along x of the full plate's grid, when the engine chose the mesh
+    /// (`--target-error`, [`crate::target_error`])
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub nx: Option<usize>,
+    /// elements along y, as [`ModelInfo::nx`]
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub ny: Option<usize>,
     /// piles on the modelled part (present when the scene has piles); a compression-only pile
     /// is one more LCP unknown beside the contact nodes
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -247,6 +254,10 @@ pub struct RunResult {
     /// the discretization error estimate of `run --estimate-error` (in the JSON only then)
     #[serde(skip_serializing_if = "Option::is_none")]
     pub error_estimate: Option<ErrorEstimate>,
+    /// the record of `run --target-error` (in the JSON only then): the meshes tried, the one
+    /// chosen, each targeted quantity's estimated relative error on it
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub target_error: Option<crate::target_error::TargetOut>,
     /// the input echo ([`crate::report::input`]): the scene as read, every default explicit,
     /// with `source` (file name and SHA-256) when the caller knows the file; `None` inside a
     /// combined document, which carries one for the whole scene

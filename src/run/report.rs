@@ -158,6 +158,8 @@ pub fn report_with(scene: &Scene, a: &Analysis, node_grid: bool) -> RunResult {
             contact: format!("{:?}", scene.foundation.contact).to_lowercase(),
             symmetry: a.model.mirror.name().into(),
             elements: a.model.elements.len(),
+            nx: None,
+            ny: None,
             nodes: a.model.nodes.len(),
             dofs: a.model.n_free,
             contact_nodes: a.system.n_soil,
@@ -271,6 +273,7 @@ pub fn report_with(scene: &Scene, a: &Analysis, node_grid: bool) -> RunResult {
         },
         units: scene.units.clone(),
         error_estimate: None,
+        target_error: None,
         input: Some(crate::report::input::Echo::of(scene)),
     };
     let self_weight = crate::assembly::self_weight_load(scene);
