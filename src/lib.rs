@@ -22,6 +22,7 @@
 
 pub mod analytical;
 pub mod assembly;
+pub mod cancel;
 pub mod certificate;
 pub mod combinations;
 pub mod element;

@@ -42,6 +42,8 @@ impl Progress {
 
     /// Show the current stage (replaces the previous line).
     pub fn stage(&self, what: &str) {
+        // a stage boundary is where a cancelled run stops ([`crate::cancel`])
+        crate::cancel::check();
         if self.enabled {
             let mut e = std::io::stderr().lock();
             let _ = write!(e, "\r\x1b[K[{:7.1} s] {what}", self.t0.elapsed().as_secs_f64());

@@ -301,6 +301,7 @@ pub fn solve(
     let mut tol =
         if unilateral { settings.loose_tolerance.max(settings.tolerance) } else { settings.tolerance };
     loop {
+        crate::cancel::check();
         info.outer += 1;
         let proj = Projector::new(&G, &active, &precond);
         match pcg(&p, &proj, &active, &H, &b, &mut r, tol, settings.max_inner, &mut info) {
@@ -448,6 +449,7 @@ fn pcg(
             .fold(0.0, f64::max)
     };
     for _ in 0..=max_inner {
+        crate::cancel::check();
         // the gap on the set: y − G λ, relative to the settlement scale ‖P̃ r‖ (= ‖y + h‖), ‖h‖
         let p_scale = (0..nc).filter(|&i| active[i]).map(|i| (y[i] + h[i]).abs()).fold(h_scale, f64::max);
         info.residual = gap_on_set(&y, &lam) / p_scale;

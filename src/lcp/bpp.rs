@@ -85,6 +85,7 @@ pub(crate) fn solve(lcp: &Lcp, settings: &Settings) -> Solution {
         )
     };
     loop {
+        crate::cancel::check();
         let p = principal::point(lcp, mt, &qt, &scaling, &basis, symmetric);
         if p.singular() {
             let why = format!(

@@ -146,6 +146,7 @@ pub(crate) fn solve(lcp: &Lcp, settings: &Settings) -> Solution {
         Ending::Solved
     } else {
         loop {
+            crate::cancel::check();
             if pivots >= cap {
                 break Ending::Cap;
             }
