@@ -644,6 +644,36 @@ impl VertexGrid {
         j * self.xs.len() + i
     }
 
+    /// The indices of the vertices of plate cells, in grid order (x fastest): every vertex
+    /// without a cell mask; the points of `nodes.csv` and of the VTK file.
+    pub fn plate_vertices(&self) -> Vec<usize> {
+        let n = self.len();
+        if self.cells.is_empty() || self.nx() < 2 || self.ny() < 2 {
+            return (0..n).collect();
+        }
+        (0..n).filter(|&k| self.vertex_on_plate(k % self.nx(), k / self.nx())).collect()
+    }
+
+    /// Every plate cell as its four corners, counter-clockwise from (i, j), numbered as
+    /// positions in [`VertexGrid::plate_vertices`]; cells row by row, x fastest.
+    pub fn plate_quads(&self) -> Vec<[usize; 4]> {
+        if self.nx() < 2 || self.ny() < 2 {
+            return Vec::new();
+        }
+        let mut id = vec![usize::MAX; self.len()];
+        for (p, k) in self.plate_vertices().into_iter().enumerate() {
+            id[k] = p;
+        }
+        (0..self.ny() - 1)
+            .flat_map(|j| (0..self.nx() - 1).map(move |i| (i, j)))
+            .filter(|&(i, j)| self.cell_on_plate(i, j))
+            .map(|(i, j)| {
+                [self.index(i, j), self.index(i + 1, j), self.index(i + 1, j + 1), self.index(i, j + 1)]
+                    .map(|k| id[k])
+            })
+            .collect()
+    }
+
     /// Checks the shape: at least 2 × 2 vertices, finite strictly increasing coordinates, and
     /// every value vector of length `nx · ny`. Values themselves may be non-finite.
     pub fn check(&self) -> Result<(), String> {

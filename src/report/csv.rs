@@ -51,6 +51,14 @@ fn flags(v: &[bool]) -> Vec<f64> {
 
 /// `nodes.csv` of a vertex grid (see the module docs).
 pub fn nodes_csv(g: &VertexGrid) -> String {
+    let (names, cols) = nodes_columns(g);
+    table(&names, &cols)
+}
+
+/// The columns of [`nodes_csv`] (names and values, on the vertices of plate cells, x
+/// fastest; `contact` as 1/0), for callers that want the numbers rather than the text (the
+/// Python package's nodal arrays).
+pub fn nodes_columns(g: &VertexGrid) -> (Vec<&'static str>, Vec<Vec<f64>>) {
     let n = g.len();
     let x: Vec<f64> = (0..n).map(|k| g.xs[k % g.nx()]).collect();
     let y: Vec<f64> = (0..n).map(|k| g.ys[k / g.nx()]).collect();
@@ -82,12 +90,12 @@ pub fn nodes_csv(g: &VertexGrid) -> String {
     }
     if !g.cells.is_empty() && g.nx() >= 2 && g.ny() >= 2 {
         // a plate that is not its bounding box: the vertices of plate cells only
-        let keep: Vec<usize> = (0..n).filter(|&k| g.vertex_on_plate(k % g.nx(), k / g.nx())).collect();
+        let keep = g.plate_vertices();
         for c in &mut cols {
             *c = keep.iter().map(|&k| c[k]).collect();
         }
     }
-    table(&names, &cols)
+    (names, cols)
 }
 
 /// One profile as CSV (see the module docs).

@@ -71,11 +71,7 @@ pub fn to_vtk(grid: &VertexGrid, title: &str, opts: VtkOptions) -> Result<String
     let _ = writeln!(s, "ASCII");
     // the points written: every vertex, or those of plate cells (then an unstructured grid)
     let shaped = !grid.cells.is_empty();
-    let kept: Vec<usize> = if shaped {
-        (0..n).filter(|&k| grid.vertex_on_plate(k % grid.nx(), k / grid.nx())).collect()
-    } else {
-        (0..n).collect()
-    };
+    let kept = grid.plate_vertices();
     let np = kept.len();
     if shaped {
         let _ = writeln!(s, "DATASET UNSTRUCTURED_GRID");
@@ -94,19 +90,7 @@ pub fn to_vtk(grid: &VertexGrid, title: &str, opts: VtkOptions) -> Result<String
         let _ = writeln!(s, "{} {} {}", num(grid.xs[i]), num(grid.ys[j]), num(z));
     }
     if shaped {
-        // the point number of each grid vertex written
-        let mut id = vec![usize::MAX; n];
-        for (p, &k) in kept.iter().enumerate() {
-            id[k] = p;
-        }
-        let quads: Vec<[usize; 4]> = (0..grid.ny() - 1)
-            .flat_map(|j| (0..grid.nx() - 1).map(move |i| (i, j)))
-            .filter(|&(i, j)| grid.cell_on_plate(i, j))
-            .map(|(i, j)| {
-                [grid.index(i, j), grid.index(i + 1, j), grid.index(i + 1, j + 1), grid.index(i, j + 1)]
-                    .map(|k| id[k])
-            })
-            .collect();
+        let quads = grid.plate_quads();
         let _ = writeln!(s, "CELLS {} {}", quads.len(), 5 * quads.len());
         for q in &quads {
             let _ = writeln!(s, "4 {} {} {} {}", q[0], q[1], q[2], q[3]);

@@ -36,6 +36,22 @@ pub fn scalars(r: &RunResult) -> Vec<(&'static str, f64)> {
     ]
 }
 
+/// The numeric columns of a certified point's row, named as in the header ([`Sweep::header`]):
+/// [`scalars`], `lifted:NAME` per probe of `probes` (1 lifted, 0 in contact; absent when the
+/// result has no such probe), `complementarity` and `balance_relative`. The Python package's
+/// sweep rows carry the same columns.
+pub fn point_values(r: &RunResult, probes: &[String]) -> Vec<(String, f64)> {
+    let mut out: Vec<(String, f64)> = scalars(r).into_iter().map(|(n, v)| (n.to_string(), v)).collect();
+    for name in probes {
+        if let Some(q) = r.probes.get(name) {
+            out.push((format!("lifted:{name}"), f64::from(u8::from(!q.in_contact))));
+        }
+    }
+    out.push(("complementarity".into(), r.solve.certificate.complementarity));
+    out.push(("balance_relative".into(), r.solve.balance.relative));
+    out
+}
+
 const SCALARS: [&str; 6] =
     ["contact_fraction", "contact_area", "max_w", "max_reaction", "max_abs_mx", "max_abs_my"];
 
@@ -94,12 +110,15 @@ impl Sweep {
                 }
                 match &p.outcome {
                     Ok(r) => {
-                        row.extend(scalars(r).into_iter().map(|(_, v)| fmt_value(v)));
+                        let values = point_values(r, &self.probes);
+                        let value = |name: &str| values.iter().find(|(n, _)| n == name).map(|(_, v)| *v);
+                        row.extend(SCALARS.iter().map(|n| value(n).map_or(String::new(), fmt_value)));
                         row.extend(self.probes.iter().map(|n| {
-                            r.probes.get(n).map_or(String::new(), |q| u8::from(!q.in_contact).to_string())
+                            value(&format!("lifted:{n}")).map_or(String::new(), |v| (v as u8).to_string())
                         }));
-                        row.push(fmt_value(r.solve.certificate.complementarity));
-                        row.push(fmt_value(r.solve.balance.relative));
+                        row.extend(
+                            ["complementarity", "balance_relative"].map(|n| value(n).map_or(String::new(), fmt_value)),
+                        );
                         row.push(format!("{:.3}", p.seconds));
                         row.push(String::new());
                     }
