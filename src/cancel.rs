@@ -4,11 +4,13 @@
 //! The engine polls [`check`] where it already marks progress — every stage of a run
 //! ([`crate::progress::Progress::stage`], which the active-set solver also calls once per
 //! iteration) — and in the loops that can run for seconds between stages: Lemke's pivots
-//! ([`crate::lcp::lemke`]), block principal pivoting's exchanges ([`crate::lcp::bpp`]) and the
-//! matrix-free half-space path's outer and conjugate-gradient iterations
-//! ([`crate::formulation::matrix_free`]). The longest stretch without a poll is then one sparse
-//! factorization or one dense Lemke pivot (≈ 1e-9 n² s), well under a second for every scene
-//! that fits the memory budget's defaults.
+//! ([`crate::lcp::lemke`]), block principal pivoting's exchanges ([`crate::lcp::bpp`]), the
+//! blocks of a dense condensation ([`crate::formulation::condense`]) and the matrix-free
+//! half-space path's outer and conjugate-gradient iterations
+//! ([`crate::formulation::matrix_free`]). The longest stretch without a poll is one call into
+//! faer that does not return in between: a sparse factorization, or formulation 2's Schur
+//! complement onto the contact nodes (2.5 s for ex33 at n = 80 with `lcp = "lemke"` forced,
+//! docs/python.md; the default path of that scene polls every active-set iteration).
 //!
 //! A set flag makes [`check`] unwind with the payload [`Interrupted`]
 //! ([`std::panic::resume_unwind`]: no panic hook runs, nothing is printed), which drops every

@@ -107,6 +107,7 @@ pub fn condense(nc: usize, mut columns: impl FnMut(usize, usize) -> Mat<f64>) ->
     let mut x = Mat::<f64>::zeros(nc, nc);
     let mut c0 = 0;
     while c0 < nc {
+        crate::cancel::check();
         let c1 = (c0 + BLOCK).min(nc);
         let block = columns(c0, c1);
         for c in c0..c1 {
