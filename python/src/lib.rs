@@ -237,6 +237,24 @@ fn _busy(py: Python<'_>, seconds: f64) -> PyResult<f64> {
     })
 }
 
+/// Test hook: raises the Python exception of an engine error of the given kind ("certificate",
+/// "unsolved", "numerical", "ill-posed", "resource", "unsupported", "io"), through the same
+/// mapping as every call, for the classes no small scene provokes. Not part of the API.
+#[pyfunction]
+fn _raise_engine_error(py: Python<'_>, kind: &str, message: String) -> PyResult<()> {
+    let e = match kind {
+        "certificate" => tensionless::Error::Certificate(message),
+        "unsolved" => tensionless::Error::Unsolved(message),
+        "numerical" => tensionless::Error::Numerical(message),
+        "ill-posed" => tensionless::Error::IllPosed(message),
+        "resource" => tensionless::Error::Resource(message),
+        "unsupported" => tensionless::Error::Unsupported(message),
+        "io" => tensionless::Error::Io { context: message, source: std::io::Error::from(std::io::ErrorKind::NotFound) },
+        other => return Err(pyo3::exceptions::PyValueError::new_err(format!("no engine error kind {other:?}"))),
+    };
+    worker::solve(py, move || -> Result<(), tensionless::Error> { Err(e) })
+}
+
 /// Little-endian f64 values of a byte buffer (a trailing partial value is dropped).
 fn floats(b: &[u8]) -> Vec<f64> {
     b.chunks_exact(8).map(|c| f64::from_le_bytes(c.try_into().expect("8 bytes"))).collect()
@@ -266,6 +284,7 @@ fn _tensionless(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(default_example, m)?)?;
     m.add_function(wrap_pyfunction!(_force_panic, m)?)?;
     m.add_function(wrap_pyfunction!(_busy, m)?)?;
+    m.add_function(wrap_pyfunction!(_raise_engine_error, m)?)?;
     m.add_class::<Solved>()?;
     Ok(())
 }
