@@ -46,7 +46,11 @@ pub fn to_py(py: Python<'_>, e: Error) -> PyErr {
 
 /// `tensionless.errors.InternalError(message)`: an engine bug (a panic), never the user's fault.
 pub fn internal(py: Python<'_>, message: &str) -> PyErr {
-    raise(py, "InternalError", (format!("internal error (a bug of the engine, please report it): {message}"),))
+    raise(
+        py,
+        "InternalError",
+        (format!("internal error (a bug of the engine, please report it): {message}"),),
+    )
 }
 
 /// The message of a panic payload (`&str` or `String`, as `panic!` makes them).

@@ -34,7 +34,11 @@ pub use solved::Solved;
 #[pyfunction]
 fn check_scene(py: Python<'_>, text: &str) -> PyResult<Vec<String>> {
     let scene = errors::guarded(py, || Scene::from_toml_str(text).map_err(tensionless::Error::from))?;
-    Ok(if scene.has_cases() { scene.effective_combinations().into_iter().map(|c| c.name).collect() } else { Vec::new() })
+    Ok(if scene.has_cases() {
+        scene.effective_combinations().into_iter().map(|c| c.name).collect()
+    } else {
+        Vec::new()
+    })
 }
 
 /// The scene as the engine writes it (every key it holds, canonical order).
@@ -48,9 +52,9 @@ fn scene_to_toml(py: Python<'_>, text: &str) -> PyResult<String> {
 fn scene_to_json(py: Python<'_>, text: &str) -> PyResult<String> {
     errors::guarded(py, || {
         let canonical = Scene::from_toml_str(text)?.to_toml_string();
-        let table: toml::Table = canonical
-            .parse()
-            .map_err(|e| tensionless::scene::SceneError::new("", "", format!("internal: the scene's TOML: {e}")))?;
+        let table: toml::Table = canonical.parse().map_err(|e| {
+            tensionless::scene::SceneError::new("", "", format!("internal: the scene's TOML: {e}"))
+        })?;
         Ok(serde_json::to_string(&table).expect("a TOML table serializes as JSON"))
     })
 }
@@ -86,8 +90,12 @@ fn to_toml(v: &serde_json::Value, key: &str) -> Result<toml::Value, tensionless:
     let sub = |k: &str| if key.is_empty() { k.to_string() } else { format!("{key}.{k}") };
     Ok(match v {
         J::Null => {
-            return Err(tensionless::scene::SceneError::new(key, "None", "None has no TOML value; leave the key out")
-                .into())
+            return Err(tensionless::scene::SceneError::new(
+                key,
+                "None",
+                "None has no TOML value; leave the key out",
+            )
+            .into())
         }
         J::Bool(b) => toml::Value::Boolean(*b),
         J::Number(n) => match n.as_i64() {
@@ -96,11 +104,16 @@ fn to_toml(v: &serde_json::Value, key: &str) -> Result<toml::Value, tensionless:
         },
         J::String(s) => toml::Value::String(s.clone()),
         J::Array(a) => toml::Value::Array(
-            a.iter().enumerate().map(|(i, x)| to_toml(x, &format!("{key}[{i}]"))).collect::<Result<_, _>>()?,
+            a.iter()
+                .enumerate()
+                .map(|(i, x)| to_toml(x, &format!("{key}[{i}]")))
+                .collect::<Result<_, _>>()?,
         ),
-        J::Object(o) => {
-            toml::Value::Table(o.iter().map(|(k, x)| Ok((k.clone(), to_toml(x, &sub(k))?))).collect::<Result<_, tensionless::Error>>()?)
-        }
+        J::Object(o) => toml::Value::Table(
+            o.iter()
+                .map(|(k, x)| Ok((k.clone(), to_toml(x, &sub(k))?)))
+                .collect::<Result<_, tensionless::Error>>()?,
+        ),
     })
 }
 
@@ -109,7 +122,12 @@ fn to_toml(v: &serde_json::Value, key: &str) -> Result<toml::Value, tensionless:
 /// the text the scene was read from, so that errors of other keys name its lines.
 #[pyfunction]
 #[pyo3(signature = (text, values, source=None))]
-fn with_values(py: Python<'_>, text: &str, values: Vec<(String, f64)>, source: Option<&str>) -> PyResult<String> {
+fn with_values(
+    py: Python<'_>,
+    text: &str,
+    values: Vec<(String, f64)>,
+    source: Option<&str>,
+) -> PyResult<String> {
     errors::guarded(py, || {
         let scene = Scene::from_toml_str(text)?;
         for (key, _) in &values {
@@ -249,8 +267,13 @@ fn _raise_engine_error(py: Python<'_>, kind: &str, message: String) -> PyResult<
         "ill-posed" => tensionless::Error::IllPosed(message),
         "resource" => tensionless::Error::Resource(message),
         "unsupported" => tensionless::Error::Unsupported(message),
-        "io" => tensionless::Error::Io { context: message, source: std::io::Error::from(std::io::ErrorKind::NotFound) },
-        other => return Err(pyo3::exceptions::PyValueError::new_err(format!("no engine error kind {other:?}"))),
+        "io" => tensionless::Error::Io {
+            context: message,
+            source: std::io::Error::from(std::io::ErrorKind::NotFound),
+        },
+        other => {
+            return Err(pyo3::exceptions::PyValueError::new_err(format!("no engine error kind {other:?}")))
+        }
     };
     worker::solve(py, move || -> Result<(), tensionless::Error> { Err(e) })
 }

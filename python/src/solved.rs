@@ -105,18 +105,16 @@ impl Solved {
                 &dir,
                 VtkOptions { z_up, ..Default::default() },
             ),
-            Inner::Combined(r) => r
-                .output_files()
-                .and_then(|files| tensionless::report::write::write_file_set(&files, &dir)),
+            Inner::Combined(r) => {
+                r.output_files().and_then(|files| tensionless::report::write::write_file_set(&files, &dir))
+            }
         };
-        written
-            .map(|paths| paths.iter().map(|p| p.display().to_string()).collect())
-            .map_err(|e| {
-                crate::errors::to_py(
-                    py,
-                    Error::Io { context: format!("writing outputs into {}", dir.display()), source: e },
-                )
-            })
+        written.map(|paths| paths.iter().map(|p| p.display().to_string()).collect()).map_err(|e| {
+            crate::errors::to_py(
+                py,
+                Error::Io { context: format!("writing outputs into {}", dir.display()), source: e },
+            )
+        })
     }
 
     /// The columns of `nodes.csv` (name, little-endian f64 values) on the vertices of plate
@@ -160,7 +158,9 @@ impl Solved {
                 .get(index)
                 .map(|c| Solved { inner: Inner::Plain(Box::new(c.result.clone())) })
                 .ok_or_else(|| pyo3::exceptions::PyIndexError::new_err(format!("no combination {index}"))),
-            Inner::Plain(_) => Err(pyo3::exceptions::PyTypeError::new_err("a plain result has no combinations")),
+            Inner::Plain(_) => {
+                Err(pyo3::exceptions::PyTypeError::new_err("a plain result has no combinations"))
+            }
         }
     }
 }

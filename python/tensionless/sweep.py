@@ -20,7 +20,7 @@ import time
 from typing import Any, Iterable, Mapping, Sequence
 
 # (the package's public names; this module is imported at the end of __init__)
-from . import Scene, _native, _number, _scene, run
+from . import CombinedResult, Result, Scene, _native, _number, _scene, run
 from .errors import TensionlessError
 
 #: Columns every row has after the parameters (and ``combination``), in order, from the JSON:
@@ -69,9 +69,10 @@ def solve_variant(
         row["combination"] = combination
     try:
         scene = Scene(_native.with_values(text, list(pairs), text)) if pairs else Scene(text)
-        result = run(scene, combination=combination, memory_mb=memory_mb)
-        if combination is not None:
-            result = result[combination]  # type: ignore[index]
+        solved = run(scene, combination=combination, memory_mb=memory_mb)
+        result = solved[combination] if isinstance(solved, CombinedResult) and combination else solved
+        if not isinstance(result, Result):
+            raise TypeError("a scene with [[case]]s is swept per combination")
         summary = result.summary
         for k in SUMMARY_KEYS:
             v = summary.get(k)
@@ -125,7 +126,7 @@ def sweep(
     ``error_class`` and ``error`` (empty strings for a certified variant; a failed variant has
     NaN in its numbers) and ``seconds`` (the task's wall time).
     """
-    import pandas as pd
+    import pandas as pd  # type: ignore[import-untyped,unused-ignore]
 
     s = _scene(scene)
     params = dict(params or {})
@@ -139,7 +140,8 @@ def sweep(
     _native.check_keys(s.text, list(values))
     names = s.combinations
     points = [list(zip(values, p)) for p in itertools.product(*values.values())]
-    tasks = [(s.text, p, c, fields, memory_mb) for p in points for c in (names or [None])]
+    combos: list[str | None] = list(names) if names else [None]
+    tasks = [(s.text, p, c, fields, memory_mb) for p in points for c in combos]
     if client is None:
         rows = _local(tasks, max_workers)
     else:
@@ -179,9 +181,11 @@ def _local(tasks: list[tuple[Any, ...]], max_workers: int | None) -> list[dict[s
 
 
 def _dask(client: Any, tasks: list[tuple[Any, ...]]) -> list[dict[str, Any]]:
-    # the scene's text once per worker, not once per task
+    # the scene's text once per worker, not once per task; hash=False: a key of this sweep
+    # alone (a second sweep of the same text would otherwise share the key, and releasing the
+    # first sweep's future could drop the data under the second: "lost dependencies")
     texts = {t[0] for t in tasks}
-    shared = {text: client.scatter(text, broadcast=True) for text in texts}
+    shared = {text: client.scatter(text, broadcast=True, hash=False) for text in texts}
     futures = [
         client.submit(solve_variant, shared[text], pairs, comb, fields, memory_mb, pure=False)
         for text, pairs, comb, fields, memory_mb in tasks

@@ -85,3 +85,14 @@ def test_dask_local_cluster_sweep_equals_the_local_sweep(local):
     pd.testing.assert_frame_equal(_comparable(remote), _comparable(local), check_exact=True)
     for a, b in zip(remote["w"], local["w"]):
         assert (a is None and b is None) or (isinstance(a, float) and np.isnan(a)) or np.array_equal(a, b)
+
+
+def test_two_dask_sweeps_of_the_same_scene_in_a_row():
+    # the scattered scene text of the first sweep must not be released under the second
+    distributed = pytest.importorskip("distributed")
+    with distributed.LocalCluster(n_workers=1, threads_per_worker=1, processes=True, dashboard_address=None) as cluster:
+        with distributed.Client(cluster) as client:
+            a = tl.sweep(_small(), {"foundation.modulus": [0.05]}, client=client)
+            b = tl.sweep(_small(), {"foundation.modulus": [0.05, 0.06, 0.07, 0.08]}, client=client)
+    assert (a["error_class"] == "").all() and (b["error_class"] == "").all() and len(b) == 4
+    assert b["max_deflection"].iloc[0] == a["max_deflection"].iloc[0]

@@ -117,7 +117,8 @@ impl Sweep {
                             value(&format!("lifted:{n}")).map_or(String::new(), |v| (v as u8).to_string())
                         }));
                         row.extend(
-                            ["complementarity", "balance_relative"].map(|n| value(n).map_or(String::new(), fmt_value)),
+                            ["complementarity", "balance_relative"]
+                                .map(|n| value(n).map_or(String::new(), fmt_value)),
                         );
                         row.push(format!("{:.3}", p.seconds));
                         row.push(String::new());

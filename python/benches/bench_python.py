@@ -1,0 +1,169 @@
+"""Benchmarks of the Python package (numbers in docs/python.md), same-run ratios only.
+
+    python python/benches/bench_python.py overhead   # Python call over the engine's own solve time
+    python python/benches/bench_python.py threads    # two solves on two threads vs one
+    python python/benches/bench_python.py cancel     # Ctrl-C latency during a long solve
+    python python/benches/bench_python.py dask --variants 1000   # 2-worker vs 1-worker LocalCluster
+
+overhead: ``tl.run(scene)`` wall time against ``result.solve["seconds"]["total"]``, the engine's
+own clock around ``run_with`` in the same call (so the difference is everything the Python layer
+adds: parsing the text, the worker thread, the JSON writer and parser, the numpy arrays); medians
+of ``--repeats`` runs, for ex33-center at n = 80 and for a 4 × 4 Kirchhoff plate.
+
+threads: wall time of two ``tl.run`` on two threads started together, over the wall time of one
+(medians); 1.0 is perfect overlap, 2.0 is no overlap (the GIL held).
+
+cancel: SIGINT after a delay during ex33 at n = 80 with Lemke forced (formulation 2's Schur
+complement, then a dense LCP of order 1681); the time from the signal to KeyboardInterrupt.
+
+dask: ``tl.sweep`` of ``--variants`` values of foundation.modulus on ex33-center at n = 40, on a
+LocalCluster of 1 and of 2 single-threaded worker processes (cluster start-up excluded);
+throughput ratio.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import signal
+import statistics
+import threading
+import time
+
+import numpy as np
+
+import tensionless as tl
+
+TINY = """schema = 1
+title = "tiny"
+[plate]
+theory = "kirchhoff"
+lx = 1.0
+ly = 1.0
+thickness = 0.1
+young = 1000.0
+poisson = 0.3
+[mesh]
+nx = 4
+ny = 4
+[foundation]
+model = "winkler"
+modulus = 10.0
+contact = "tensionless"
+[[load]]
+kind = "point"
+x = 0.1
+y = 0.0
+force = 1.0
+"""
+
+
+def ex33(n: int, lcp: str = "auto") -> tl.Scene:
+    d = tl.example("ex33-center").to_dict()
+    d["mesh"].update(nx=n, ny=n)
+    d.setdefault("solver", {})["lcp"] = lcp
+    return tl.Scene.from_dict(d)
+
+
+def overhead(repeats: int) -> None:
+    print("| scene | Python wall (median) | engine total (median) | overhead | relative |")
+    print("|---|---|---|---|---|")
+    for label, scene in (("ex33-center n = 80", ex33(80)), ("4 × 4 Kirchhoff plate", tl.Scene.from_toml(TINY))):
+        tl.run(scene)  # warm-up
+        walls, engine, extra = [], [], []
+        for _ in range(repeats):
+            t0 = time.perf_counter()
+            r = tl.run(scene)
+            wall = time.perf_counter() - t0
+            total = r.solve["seconds"]["total"]
+            walls.append(wall)
+            engine.append(total)
+            extra.append(wall - total)
+        w, e, x = statistics.median(walls), statistics.median(engine), statistics.median(extra)
+        print(f"| {label} | {w * 1e3:.3f} ms | {e * 1e3:.3f} ms | {x * 1e3:.3f} ms | {100 * x / e:.1f} % |")
+
+
+def threads(repeats: int) -> None:
+    scene = ex33(60, "lemke")
+    one, two, cpu_one, cpu_two = [], [], [], []
+    for _ in range(repeats):
+        c0, t0 = time.process_time(), time.perf_counter()
+        tl.run(scene)
+        one.append(time.perf_counter() - t0)
+        cpu_one.append(time.process_time() - c0)
+        ts = [threading.Thread(target=tl.run, args=(scene,)) for _ in range(2)]
+        c0, t0 = time.process_time(), time.perf_counter()
+        for t in ts:
+            t.start()
+        for t in ts:
+            t.join()
+        two.append(time.perf_counter() - t0)
+        cpu_two.append(time.process_time() - c0)
+    a, b = statistics.median(one), statistics.median(two)
+    # cores the process got: its CPU time over the wall time (2.0 would be both cores)
+    ca, cb = statistics.median(cpu_one) / a, statistics.median(cpu_two) / b
+    print(
+        f"ex33 n = 60, Lemke: one solve {a:.3f} s ({ca:.2f} cores used), two on two threads {b:.3f} s "
+        f"({cb:.2f} cores used): ratio {b / a:.2f} (cpus: {os.cpu_count()}, load average {os.getloadavg()[0]:.1f})"
+    )
+
+
+def cancel(delays: list[float]) -> None:
+    scene = ex33(80, "lemke")
+    print("| SIGINT after | interrupted after the signal |")
+    print("|---|---|")
+    for delay in delays:
+        sent: list[float] = []
+
+        def fire() -> None:
+            sent.append(time.perf_counter())
+            os.kill(os.getpid(), signal.SIGINT)
+
+        timer = threading.Timer(delay, fire)
+        timer.start()
+        try:
+            tl.run(scene)
+            print(f"| {delay:.2f} s | (finished first) |")
+        except KeyboardInterrupt:
+            print(f"| {delay:.2f} s | {(time.perf_counter() - sent[0]) * 1e3:.0f} ms |")
+        timer.join()
+
+
+def dask(variants: int) -> None:
+    import distributed
+
+    scene = ex33(40)
+    moduli = np.linspace(0.02, 0.3, variants).tolist()
+    out = {}
+    for workers in (1, 2):
+        with distributed.LocalCluster(
+            n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None
+        ) as cluster, distributed.Client(cluster) as client:
+            tl.sweep(scene, {"foundation.modulus": moduli[:workers * 2]}, client=client)  # warm the workers
+            t0 = time.perf_counter()
+            frame = tl.sweep(scene, {"foundation.modulus": moduli}, client=client)
+            wall = time.perf_counter() - t0
+        failed = int((frame["error_class"] != "").sum())
+        out[workers] = wall
+        print(f"{workers} worker(s): {variants} variants in {wall:.1f} s = {variants / wall:.2f} variants/s, {failed} failed")
+    print(f"throughput ratio 2 workers / 1 worker: {out[1] / out[2]:.2f}")
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("what", choices=["overhead", "threads", "cancel", "dask", "all"])
+    p.add_argument("--repeats", type=int, default=11)
+    p.add_argument("--variants", type=int, default=1000)
+    a = p.parse_args()
+    if a.what in ("overhead", "all"):
+        overhead(a.repeats)
+    if a.what in ("threads", "all"):
+        threads(max(3, a.repeats // 2))
+    if a.what in ("cancel", "all"):
+        cancel([0.1, 0.5, 1.0, 2.0, 3.0, 4.0])
+    if a.what in ("dask", "all"):
+        dask(a.variants)
+
+
+if __name__ == "__main__":
+    main()
