@@ -8,7 +8,7 @@
 overhead: ``tl.run(scene)`` wall time against ``result.solve["seconds"]["total"]``, the engine's
 own clock around ``run_with`` in the same call (so the difference is everything the Python layer
 adds: parsing the text, the worker thread, the JSON writer and parser, the numpy arrays); medians
-of ``--repeats`` runs, for ex33-center at n = 80 and for a 4 × 4 Kirchhoff plate.
+of ``--repeats`` runs, for ex33-center at n = 80 and at n = 4 (a tiny scene).
 
 threads: wall time of two ``tl.run`` on two threads started together, over the wall time of one
 (medians); 1.0 is perfect overlap, 2.0 is no overlap (the GIL held).
@@ -34,30 +34,6 @@ import numpy as np
 
 import tensionless as tl
 
-TINY = """schema = 1
-title = "tiny"
-[plate]
-theory = "kirchhoff"
-lx = 1.0
-ly = 1.0
-thickness = 0.1
-young = 1000.0
-poisson = 0.3
-[mesh]
-nx = 4
-ny = 4
-[foundation]
-model = "winkler"
-modulus = 10.0
-contact = "tensionless"
-[[load]]
-kind = "point"
-x = 0.1
-y = 0.0
-force = 1.0
-"""
-
-
 def ex33(n: int, lcp: str = "auto") -> tl.Scene:
     d = tl.example("ex33-center").to_dict()
     d["mesh"].update(nx=n, ny=n)
@@ -68,7 +44,7 @@ def ex33(n: int, lcp: str = "auto") -> tl.Scene:
 def overhead(repeats: int) -> None:
     print("| scene | Python wall (median) | engine total (median) | overhead | relative |")
     print("|---|---|---|---|---|")
-    for label, scene in (("ex33-center n = 80", ex33(80)), ("4 × 4 Kirchhoff plate", tl.Scene.from_toml(TINY))):
+    for label, scene in (("ex33-center n = 80", ex33(80)), ("ex33-center n = 4", ex33(4))):
         tl.run(scene)  # warm-up
         walls, engine, extra = [], [], []
         for _ in range(repeats):
