@@ -133,3 +133,14 @@ def test_write_is_the_cli_file_set(pair, tmp_path):
     written = sorted(p.rsplit("/", 1)[-1] for p in result.write(tmp_path))
     cli_files = sorted(p.name for p in out.iterdir() if not p.name.startswith("."))
     assert written == cli_files
+
+
+def test_combined_result_is_the_cli_combined_output(cli, tmp_path):
+    # a scene with [[case]]s: the combined document and the --out file set of `run`
+    out = tmp_path / "cli"
+    subprocess.run([cli, "run", "piled-raft", "--out", str(out)], check=True, capture_output=True)
+    ours = tl.run(tl.example("piled-raft"))
+    assert _mask(ours.to_json()) == _mask((out / "result.json").read_text(encoding="utf-8"))
+    assert ours.to_vtk() == (out / "result.vtk").read_text(encoding="utf-8")
+    written = sorted(p.rsplit("/", 1)[-1] for p in ours.write(tmp_path / "py"))
+    assert written == sorted(p.name for p in out.iterdir() if not p.name.startswith("."))
