@@ -105,23 +105,62 @@ def cancel(delays: list[float]) -> None:
         timer.join()
 
 
-def dask(variants: int) -> None:
+def _timed_sweep(client, scene: tl.Scene, moduli: list[float], workers: int) -> float:
+    tl.sweep(scene, {"foundation.modulus": moduli[: workers * 2]}, client=client)  # warm the workers
+    t0 = time.perf_counter()
+    frame = tl.sweep(scene, {"foundation.modulus": moduli}, client=client)
+    wall = time.perf_counter() - t0
+    failed = int((frame["error_class"] != "").sum())
+    print(
+        f"{workers} worker(s): {len(moduli)} variants in {wall:.1f} s = {len(moduli) / wall:.2f} variants/s, "
+        f"{failed} failed (load average {os.getloadavg()[0]:.1f})"
+    )
+    return wall
+
+
+def dask(variants: int, sessions: bool) -> None:
+    """With ``sessions``, the scheduler and each worker are started as their own processes in
+    their own sessions (``dask scheduler``, ``dask worker``), as on a cluster; otherwise a
+    ``LocalCluster``, whose workers share this process's session. (On a Linux kernel with
+    autogroup scheduling, a session's processes share one fair share of the CPU: on a machine
+    busy with other sessions a LocalCluster's second worker then adds no CPU.)"""
+    import subprocess
+
     import distributed
 
     scene = ex33(40)
     moduli = np.linspace(0.02, 0.3, variants).tolist()
     out = {}
     for workers in (1, 2):
-        with distributed.LocalCluster(
-            n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None
-        ) as cluster, distributed.Client(cluster) as client:
-            tl.sweep(scene, {"foundation.modulus": moduli[:workers * 2]}, client=client)  # warm the workers
-            t0 = time.perf_counter()
-            frame = tl.sweep(scene, {"foundation.modulus": moduli}, client=client)
-            wall = time.perf_counter() - t0
-        failed = int((frame["error_class"] != "").sum())
-        out[workers] = wall
-        print(f"{workers} worker(s): {variants} variants in {wall:.1f} s = {variants / wall:.2f} variants/s, {failed} failed")
+        if not sessions:
+            with distributed.LocalCluster(
+                n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None
+            ) as cluster, distributed.Client(cluster) as client:
+                out[workers] = _timed_sweep(client, scene, moduli, workers)
+            continue
+        port = 18786 + workers  # (8787 is Dask's default dashboard port)
+        procs = [
+            subprocess.Popen(
+                ["dask", "scheduler", "--host", "127.0.0.1", "--port", str(port), "--no-dashboard"],
+                start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+            )
+        ]
+        try:
+            for _ in range(workers):
+                procs.append(
+                    subprocess.Popen(
+                        ["dask", "worker", f"tcp://127.0.0.1:{port}", "--nworkers", "1", "--nthreads", "1",
+                         "--no-dashboard"],
+                        start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                    )
+                )
+            with distributed.Client(f"tcp://127.0.0.1:{port}", timeout=60) as client:
+                client.wait_for_workers(workers, timeout=120)
+                out[workers] = _timed_sweep(client, scene, moduli, workers)
+        finally:
+            for p in reversed(procs):
+                p.terminate()
+                p.wait(timeout=30)
     print(f"throughput ratio 2 workers / 1 worker: {out[1] / out[2]:.2f}")
 
 
@@ -130,6 +169,7 @@ def main() -> None:
     p.add_argument("what", choices=["overhead", "threads", "cancel", "dask", "all"])
     p.add_argument("--repeats", type=int, default=11)
     p.add_argument("--variants", type=int, default=1000)
+    p.add_argument("--sessions", action="store_true", help="dask: scheduler and workers in their own sessions")
     a = p.parse_args()
     if a.what in ("overhead", "all"):
         overhead(a.repeats)
@@ -138,7 +178,7 @@ def main() -> None:
     if a.what in ("cancel", "all"):
         cancel([0.1, 0.5, 1.0, 2.0, 3.0, 4.0])
     if a.what in ("dask", "all"):
-        dask(a.variants)
+        dask(a.variants, a.sessions)
 
 
 if __name__ == "__main__":

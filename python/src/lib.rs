@@ -7,16 +7,16 @@
 //!
 //! | entry point | engine |
 //! |---|---|
-//! | [`check_scene`], [`scene_to_toml`], [`scene_from_json`], [`scene_to_json`] | `Scene::from_toml_str` (validation with key, value, line), `Scene::to_toml_string` |
-//! | [`with_values`], [`check_keys`] | `sweep::keys::{with_values, check_key}` (the CLI's `sweep --set`) |
-//! | [`run`] | `run::run_with` / `combinations::run_all` (as `tensionless run`), the input echo's `source` |
-//! | [`Solved`] | `report::json::to_json_string`, `report::vtk::to_vtk`, `report::write::write_outputs_with`, `report::csv::nodes_columns` |
-//! | [`lcp`] | `lcp::solve`, `lcp::io::solution_json` (as `tensionless lcp --json`) |
-//! | [`examples`], [`example`] | `scene::examples` |
+//! | `check_scene`, `scene_to_toml`, `scene_from_json`, `scene_to_json` | `Scene::from_toml_str` (validation with key, value, line), `Scene::to_toml_string` |
+//! | `with_values`, `check_keys` | `sweep::keys::{with_values, check_key}` (the CLI's `sweep --set`) |
+//! | `run` | `run::run_with` / `combinations::run_all` (as `tensionless run`), the input echo's `source` |
+//! | `Solved` | `report::json::to_json_string`, `report::vtk::to_vtk`, `report::write::write_outputs_with`, `report::csv::nodes_columns` |
+//! | `lcp` | `lcp::solve`, `lcp::io::solution_json` (as `tensionless lcp --json`) |
+//! | `examples`, `example` | `scene::examples` |
 //!
-//! Solves run on a worker thread with the GIL released ([`worker`]); the calling thread polls
+//! Solves run on a worker thread with the GIL released (`worker`); the calling thread polls
 //! for Ctrl-C and cancels the solve cooperatively (`tensionless::cancel`). Errors become the
-//! exception classes of `tensionless.errors` ([`errors`]); a panic becomes `InternalError`.
+//! exception classes of `tensionless.errors` (`errors`); a panic becomes `InternalError`.
 
 mod errors;
 mod solved;

@@ -114,6 +114,9 @@ class Scene:
             return cls(text, source=str(path))
         if not isinstance(path_or_text, str):
             raise TypeError(f"from_toml takes a path or TOML text, not {type(path_or_text).__name__}")
+        if "\n" not in path_or_text and "=" not in path_or_text:
+            # one line and no key: a file name that is not there, not TOML text
+            raise FileError(f"no scene file {path_or_text!r} (and it is not TOML text)")
         return cls(path_or_text)
 
     @classmethod

@@ -149,3 +149,5 @@ def test_a_panic_becomes_internal_error_and_the_interpreter_survives():
 def test_missing_file_is_a_file_error(tmp_path):
     with pytest.raises(tl.FileError):
         tl.Scene.from_toml(tmp_path / "none.toml")
+    with pytest.raises(tl.FileError, match="no scene file"):
+        tl.run(str(tmp_path / "none.toml"))  # not a file, not a built-in name, not TOML
