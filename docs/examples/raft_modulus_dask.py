@@ -8,16 +8,18 @@
 # when the soil is softer or stiffer? Every variant is one certified tensionless solve, and the
 # variants are independent: Dask tasks.
 #
-# Needs `pip install ./python "dask[distributed]" matplotlib` (docs/python.md).
+# Needs `pip install ./python "dask[distributed]" matplotlib` (docs/python.md). The work of each
+# cell sits under `if __name__ == "__main__":`, which is true in a notebook and for `python FILE`
+# and false in the Dask worker processes: they start by importing this file (multiprocessing's
+# "spawn" rule), and without the guard each of them would start a cluster of its own.
 
 # %%
 import numpy as np
-
 import tensionless as tl
-
-scene = tl.example("raft-l")
-print(scene)
-print(tl.examples()["raft-l"])
+if __name__ == "__main__":
+    scene = tl.example("raft-l")
+    print(scene)
+    print(tl.examples()["raft-l"])
 
 # %% [markdown]
 # ## The cluster
@@ -28,12 +30,11 @@ print(tl.examples()["raft-l"])
 
 # %%
 import os
-
 from distributed import Client, LocalCluster
-
-cluster = LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None)
-client = Client(cluster)
-print(client)
+if __name__ == "__main__":
+    cluster = LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None)
+    client = Client(cluster)
+    print(client)
 
 # %% [markdown]
 # ## The sweep
@@ -42,12 +43,13 @@ print(client)
 # back its row (summary values) and, here, the nodal settlements `w` too.
 
 # %%
-count = int(os.environ.get("TENSIONLESS_EXAMPLE_VARIANTS", "24"))
-moduli = np.geomspace(2e6, 200e6, count)
-frame = tl.sweep(scene, {"foundation.modulus": moduli}, client=client, fields=["w"])
-columns = ["foundation.modulus", "max_deflection", "contact_fraction", "max_reaction", "error_class"]
-print(frame[columns].to_string(index=False))
-assert (frame["error_class"] == "").all(), frame[frame["error_class"] != ""][["error_class", "error"]]
+if __name__ == "__main__":
+    count = int(os.environ.get("TENSIONLESS_EXAMPLE_VARIANTS", "24"))
+    moduli = np.geomspace(2e6, 200e6, count)
+    frame = tl.sweep(scene, {"foundation.modulus": moduli}, client=client, fields=["w"])
+    columns = ["foundation.modulus", "max_deflection", "contact_fraction", "max_reaction", "error_class"]
+    print(frame[columns].to_string(index=False))
+    assert (frame["error_class"] == "").all(), frame[frame["error_class"] != ""][["error_class", "error"]]
 
 # %% [markdown]
 # ## Max settlement and contact fraction against k
@@ -56,24 +58,23 @@ assert (frame["error_class"] == "").all(), frame[frame["error_class"] != ""][["e
 
 # %%
 import matplotlib
-
 matplotlib.use("Agg")  # (a notebook shows the figure inline; a script writes the file)
 import matplotlib.pyplot as plt
-
-k = frame["foundation.modulus"] / 1e6
-fig, ax1 = plt.subplots(figsize=(7, 4))
-ax1.semilogx(k, frame["max_deflection"] * 1e3, "o-", color="tab:blue")
-ax1.set_xlabel("soil modulus k [MN/m³]")
-ax1.set_ylabel("max settlement [mm]", color="tab:blue")
-ax2 = ax1.twinx()
-ax2.semilogx(k, frame["contact_fraction"], "s--", color="tab:red")
-ax2.set_ylabel("contact fraction [–]", color="tab:red")
-ax2.set_ylim(0, 1.05)
-ax1.set_title("raft-l: tensionless Winkler soil, one certified solve per k (Dask)")
-fig.tight_layout()
-out = os.environ.get("TENSIONLESS_EXAMPLE_FIGURE", "raft_modulus_dask.png")
-fig.savefig(out, dpi=120)
-print("wrote", out)
+if __name__ == "__main__":
+    k = frame["foundation.modulus"] / 1e6
+    fig, ax1 = plt.subplots(figsize=(7, 4))
+    ax1.semilogx(k, frame["max_deflection"] * 1e3, "o-", color="tab:blue")
+    ax1.set_xlabel("soil modulus k [MN/m³]")
+    ax1.set_ylabel("max settlement [mm]", color="tab:blue")
+    ax2 = ax1.twinx()
+    ax2.semilogx(k, frame["contact_fraction"], "s--", color="tab:red")
+    ax2.set_ylabel("contact fraction [–]", color="tab:red")
+    ax2.set_ylim(0, 1.05)
+    ax1.set_title("raft-l: tensionless Winkler soil, one certified solve per k (Dask)")
+    fig.tight_layout()
+    out = os.environ.get("TENSIONLESS_EXAMPLE_FIGURE", "raft_modulus_dask.png")
+    fig.savefig(out, dpi=120)
+    print("wrote", out)
 
 # %% [markdown]
 # ## One variant in full
@@ -81,11 +82,13 @@ print("wrote", out)
 # is one `tl.run` away (same numbers, bit for bit).
 
 # %%
-i = int(np.argmin(np.abs(moduli - 20e6)))
-again = tl.run(scene.with_values({"foundation.modulus": float(moduli[i])}))
-assert np.array_equal(again.w, frame["w"][i])
-print(again)
+if __name__ == "__main__":
+    i = int(np.argmin(np.abs(moduli - 20e6)))
+    again = tl.run(scene.with_values({"foundation.modulus": float(moduli[i])}))
+    assert np.array_equal(again.w, frame["w"][i])
+    print(again)
 
 # %%
-client.close()
-cluster.close()
+if __name__ == "__main__":
+    client.close()
+    cluster.close()
