@@ -78,6 +78,17 @@ def test_solves_on_two_threads_give_the_results_of_one():
         assert (r.w == alone.w).all() and r.summary == alone.summary
 
 
+@pytest.fixture
+def python_sigint_handler():
+    """Python's own Ctrl-C handler for the test. A process started in the background by a
+    non-interactive shell (`cmd &`, as CI may run us) inherits SIGINT ignored, and Python then
+    leaves it ignored instead of installing ``default_int_handler``; the tests check what the
+    package does under Python's standard handler, so they install it and restore what was."""
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    yield
+    signal.signal(signal.SIGINT, previous)
+
+
 def _interrupt_after(seconds: float) -> threading.Timer:
     timer = threading.Timer(seconds, lambda: os.kill(os.getpid(), signal.SIGINT))
     timer.start()
@@ -85,7 +96,7 @@ def _interrupt_after(seconds: float) -> threading.Timer:
 
 
 @pytest.mark.skipif(threading.current_thread() is not threading.main_thread(), reason="signals reach the main thread")
-def test_ctrl_c_interrupts_a_waiting_solve():
+def test_ctrl_c_interrupts_a_waiting_solve(python_sigint_handler):
     timer = _interrupt_after(0.2)
     with pytest.raises(KeyboardInterrupt):
         native._busy(30.0)
@@ -94,7 +105,7 @@ def test_ctrl_c_interrupts_a_waiting_solve():
 
 
 @pytest.mark.skipif(threading.current_thread() is not threading.main_thread(), reason="signals reach the main thread")
-def test_ctrl_c_interrupts_a_real_solve():
+def test_ctrl_c_interrupts_a_real_solve(python_sigint_handler):
     scene = _ex33(80, "lemke")  # ≈ 5 s alone: formulation 2 + dense Lemke
     timer = _interrupt_after(0.05)
     with pytest.raises(KeyboardInterrupt):
