@@ -21,6 +21,7 @@ is docs/python.md of the repository.
 
 from __future__ import annotations
 
+import functools as _functools
 import json as _json
 import math as _math
 import os as _os
@@ -242,17 +243,30 @@ class Result:
 
     def __init__(self, native: Any) -> None:
         self._native = native
-        self.json: dict[str, Any] = _json.loads(native.to_json())
+
+    # (each built on first use: a caller that reads only the summary pays for nothing else)
+    @_functools.cached_property
+    def json(self) -> dict[str, Any]:
         """The result JSON as a dict (docs/scenes.md "Result JSON")."""
-        self.fields: dict[str, Any] = {name: _frombytes(b, "<f8") for name, b in native.nodes()}
+        return dict(_json.loads(self._native.to_json()))
+
+    @_functools.cached_property
+    def fields(self) -> dict[str, Any]:
         """Every column of ``nodes.csv`` by name (numpy float64 arrays, ``contact`` as 1/0)."""
-        self.elements = _frombytes(native.quads(), "<u8").astype(_np.int64).reshape(-1, 4)
+        return {name: _frombytes(b, "<f8") for name, b in self._native.nodes()}
+
+    @_functools.cached_property
+    def elements(self) -> Any:
         """Plate cells as ``(n, 4)`` node numbers (rows of the nodal arrays), counter-clockwise."""
-        self.profiles: dict[str, dict[str, Any]] = {
+        return _frombytes(self._native.quads(), "<u8").astype(_np.int64).reshape(-1, 4)
+
+    @_functools.cached_property
+    def profiles(self) -> dict[str, dict[str, Any]]:
+        """Profile name → its columns (``x``, ``y``, ``w``, ``reaction``, ``gap``, ``mx``, …) as arrays."""
+        return {
             name: {k: _column(v) if isinstance(v, list) else v for k, v in p.items()}
             for name, p in self.json.get("profiles", {}).items()
         }
-        """Profile name → its columns (``x``, ``y``, ``w``, ``reaction``, ``gap``, ``mx``, …) as arrays."""
 
     def _field(self, name: str) -> Any:
         return self.fields.get(name)
