@@ -118,6 +118,13 @@ impl PinnedInverse {
         }
         x
     }
+    /// X · b = Π X_pin Π b by one solve with the factor, without refinement (the matrix-free
+    /// path's corrections, [`super::matrix_free`], whose own refinement converges anyway).
+    pub fn apply_once(&self, b: &[f64]) -> Vec<f64> {
+        let mut m = Mat::from_fn(b.len(), 1, |i, _| b[i]);
+        self.apply_mat(&mut m);
+        (0..b.len()).map(|i| m[(i, 0)]).collect()
+    }
     /// X · b = Π X_pin Π b, with one step of iterative refinement.
     pub fn apply(&self, b: &[f64]) -> Vec<f64> {
         let mut rhs = b.to_vec();

@@ -102,11 +102,17 @@ pub struct Settings {
     pub max_outer: usize,
     /// at most this many CG iterations per inner solve
     pub max_inner: usize,
+    /// the inner solves of the active-set loop stop at this relative gap at the tightest: the
+    /// iteration's operator applies the unrefined $K^+$, whose forward error (≈ 10⁻⁸…10⁻⁶ of the
+    /// settlement on fine meshes, [`refine`]) a tighter solve would only resolve more precisely;
+    /// the answer's accuracy ([`Settings::tolerance`]) comes from the refinement on the full
+    /// system's residuals
+    pub inner_floor: f64,
 }
 
 impl Default for Settings {
     fn default() -> Self {
-        Settings { tolerance: 1e-12, loose_tolerance: 1e-4, max_outer: 60, max_inner: 5000 }
+        Settings { tolerance: 1e-12, loose_tolerance: 1e-4, max_outer: 60, max_inner: 5000, inner_floor: 1e-8 }
     }
 }
 
@@ -114,7 +120,11 @@ impl Settings {
     /// Check the settings.
     pub fn validate(&self) -> Result<(), Error> {
         let unit = |t: f64| t > 0.0 && t < 1.0;
-        if !unit(self.tolerance) || !unit(self.loose_tolerance) || self.max_outer == 0 || self.max_inner == 0
+        if !unit(self.tolerance)
+            || !unit(self.loose_tolerance)
+            || !unit(self.inner_floor)
+            || self.max_outer == 0
+            || self.max_inner == 0
         {
             return Err(Error::Numerical(format!("invalid matrix-free settings {self:?}")));
         }
@@ -297,41 +307,46 @@ pub fn solve(
         solve_seconds: 0.0,
         levels: start.map_or(Vec::new(), |s| s.levels.to_vec()),
     };
-    // inexact solves until the set first repeats, then `tolerance` (bilateral: one exact solve)
-    let mut tol =
-        if unilateral { settings.loose_tolerance.max(settings.tolerance) } else { settings.tolerance };
-    loop {
+    // inexact solves while the set moves, never below the operator's own accuracy
+    // ([`Settings::inner_floor`]); the accuracy of the answer comes from the refinement on the
+    // full system ([`refine`]) of every set that repeats
+    let floor = settings.inner_floor.max(settings.tolerance);
+    let mut tol = if unilateral { settings.loose_tolerance.max(floor) } else { floor };
+    let v = loop {
         info.outer += 1;
         let proj = Projector::new(&G, &active, &precond);
         match pcg(&p, &proj, &active, &H, &b, &mut r, tol, settings.max_inner, &mut info) {
             Some(a) => alpha = a,
             None => {
                 info.status = Status::InnerMaxIterations;
-                break;
+                break None;
             }
         }
-        if !unilateral {
-            break;
+        // the gap everywhere (of the iteration's operator), and the next set
+        let mut next = active.clone();
+        if unilateral {
+            let pr = p.apply(&r);
+            info.products += 1;
+            for i in 0..nc {
+                let g = pr[i] - H[i] - G.iter().zip(&alpha).map(|(g, a)| g[i] * a).sum::<f64>();
+                next[i] = if active[i] { r[i] > 0.0 } else { g < 0.0 };
+            }
         }
-        // the gap everywhere, and the next set
-        let pr = p.apply(&r);
-        info.products += 1;
-        let g: Vec<f64> = (0..nc)
-            .map(|i| pr[i] - H[i] - G.iter().zip(&alpha).map(|(g, a)| g[i] * a).sum::<f64>())
-            .collect();
-        let next: Vec<bool> = (0..nc).map(|i| if active[i] { r[i] > 0.0 } else { g[i] < 0.0 }).collect();
         if next == active {
-            if tol <= settings.tolerance {
-                break;
+            // the set repeated under the inexact solves: refine on the full system's residuals
+            // and look again with the refined pressures and the physical gap
+            let (v, g) = refine(model, sys, &p, &proj, &active, &b, &mut r, &mut alpha, settings, &mut info);
+            if !unilateral {
+                break Some(v);
             }
-            // the set repeated under a loose tolerance: solve it (warm) to the tight one and
-            // look again — only a set that repeats under `tolerance` ends the loop
-            tol = settings.tolerance;
-            continue;
+            match refined_next(&active, &r, &g, settings.tolerance) {
+                None => break Some(v),
+                Some(n) => next = n,
+            }
         }
         if info.outer >= settings.max_outer {
             info.status = Status::OuterMaxIterations;
-            break;
+            break None;
         }
         let changed = (0..nc).filter(|&i| next[i] != active[i]).count();
         for i in 0..nc {
@@ -341,57 +356,108 @@ pub fn solve(
         }
         active = next;
         // the forcing term: proportional to the share of nodes that changed side, never looser
-        // than the last set's (so after a repeat every set is solved to `tolerance`)
-        tol = tol.min(settings.loose_tolerance * changed as f64 / nc as f64).max(settings.tolerance);
-    }
+        // than the last set's
+        tol = tol.min(settings.loose_tolerance * changed as f64 / nc as f64).max(floor);
+    };
     info.contact = active.iter().filter(|&&a| a).count();
     info.solve_seconds = t0.elapsed().as_secs_f64() - setup_seconds;
-    if info.status != Status::Solved {
+    let Some(v) = v.filter(|_| info.status == Status::Solved) else {
         return Err(Error::Unsolved(format!(
             "matrix-free half-space solver: {:?} after {} active set(s) and {} CG iterations (relative \
              gap residual {:.2e}, tolerance {:.0e})",
             info.status, info.outer, info.inner, info.residual, settings.tolerance
         )));
-    }
-    // the fields from the pressures, then two steps of iterative refinement on the full
-    // system's residuals (u kept as an unknown, as in [`super::condensed`]): the iterations
-    // used the unrefined K⁺, whose forward error the physical gap would show. Each correction
-    // is solved to √tolerance relative to its own residual: after two steps the error left is
-    // 10⁻¹² of the first correction, itself the small forward error of the unrefined path (to
-    // `tolerance` the corrections took 61 of 267 CG iterations on ex32-point-g300 252²)
-    let refine_tolerance = settings.tolerance.sqrt();
-    let nf = sys.R.len();
-    let atr = sys.A.tmul_vec(&r);
+    };
+    let u = assemble_u(model, &v, &alpha);
+    let g = gap(sys, &u, &r);
+    info.solve_seconds = t0.elapsed().as_secs_f64() - setup_seconds;
+    Ok((Fields { u, r, g, elastic: v }, info))
+}
+
+/// At most this many corrections of [`refine`] (each usually gains the reduction its inner
+/// solve was asked for: two or three reach [`Settings::tolerance`] from [`Settings::inner_floor`]).
+pub const MAX_REFINEMENTS: usize = 5;
+
+/// Iterative refinement on the full system, $\mathbf u$ kept as an unknown (as in
+/// [`super::condensed`]): the iterations used the unrefined $K^+$, whose forward error the
+/// physical gap would show. With $\mathbf v$ the elastic deflection, the residuals
+/// $\boldsymbol\rho = R - K\mathbf v - A^\top\mathbf r$ (plate equilibrium, eq. 23) and the
+/// physical gap $\mathbf g = T\mathbf r - A\mathbf u$ on the set give the correction
+/// $\tilde P_{CC}\,\delta\mathbf r - G_C\,\delta\boldsymbol\alpha = (AK^+\boldsymbol\rho -
+/// \mathbf g)_C$, $G_C^\top\delta\mathbf r = \Phi^\top R - G_C^\top\mathbf r$, $\delta\mathbf v =
+/// K^+(\boldsymbol\rho - A^\top\delta\mathbf r)$. Each correction is solved by [`pcg`] only as far
+/// as the answer needs: to $\tfrac14$ [`Settings::tolerance`] relative to the scale $s$ of the
+/// settlement, i.e. to a relative $\tau = \tfrac14\,\mathrm{tol}\,s/\lVert\mathbf h\rVert_\infty$ of its
+/// own right-hand side $\mathbf h$, clamped to $[\mathrm{tol}, 10^{-2}]$; the corrections stop when
+/// $\lVert\mathbf h\rVert_\infty \le \mathrm{tol}\; s$ ($s = \lVert(A\mathbf u)_C\rVert_\infty$), or
+/// after [`MAX_REFINEMENTS`], or when a correction no longer halves $\lVert\mathbf h\rVert_\infty$ (the
+/// round-off floor of the residuals: the certificate then judges). Returns $\mathbf v$ and the
+/// physical gap at every contact node; updates $\mathbf r$, $\boldsymbol\alpha$ and
+/// [`Info::residual`] (the last $\lVert\mathbf h\rVert_\infty / s$).
+#[allow(clippy::too_many_arguments, non_snake_case)]
+fn refine(
+    model: &Model,
+    sys: &System,
+    p: &Operator,
+    proj: &Projector,
+    active: &[bool],
+    b: &[f64],
+    r: &mut [f64],
+    alpha: &mut [f64],
+    settings: &Settings,
+    info: &mut Info,
+) -> (Vec<f64>, Vec<f64>) {
+    let (nf, nc) = (sys.R.len(), r.len());
+    let atr = sys.A.tmul_vec(r);
     let f: Vec<f64> = sys.R.iter().zip(&atr).map(|(a, b)| a - b).collect();
     let mut v = p.x.apply(&f);
-    let proj = Projector::new(&G, &active, &precond);
-    for _ in 0..2 {
-        let u = assemble_u(model, &v, &alpha);
-        let g = gap(sys, &u, &r);
+    let mut last = f64::INFINITY;
+    for step in 0..=MAX_REFINEMENTS {
+        let u = assemble_u(model, &v, alpha);
+        let g = gap(sys, &u, r);
+        let au = sys.A.mul_vec(&u);
+        let scale = (0..nc).filter(|&i| active[i]).map(|i| au[i].abs()).fold(f64::MIN_POSITIVE, f64::max);
         let kv = sys.K.mul_vec(&v);
-        let atr = sys.A.tmul_vec(&r);
+        let atr = sys.A.tmul_vec(r);
         let rho: Vec<f64> = (0..nf).map(|i| sys.R[i] - kv[i] - atr[i]).collect();
-        let xrho = p.x.apply(&rho);
+        let xrho = p.x.apply_once(&rho);
         let axrho = sys.A.mul_vec(&xrho);
         let h: Vec<f64> = (0..nc).map(|i| if active[i] { axrho[i] - g[i] } else { 0.0 }).collect();
-        let bres: Vec<f64> = (0..G.len()).map(|k| b[k] - dot(&proj.g[k], &r)).collect();
+        let h_norm = h.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+        info.residual = h_norm / scale;
+        let stalled = info.residual > 0.5 * last;
+        if info.residual <= settings.tolerance || stalled || step == MAX_REFINEMENTS {
+            return (v, g);
+        }
+        last = info.residual;
+        let bres: Vec<f64> = (0..b.len()).map(|k| b[k] - dot(&proj.g[k], r)).collect();
+        let tau = (0.25 * settings.tolerance * scale / h_norm).clamp(settings.tolerance, 1e-2);
         let mut dr = vec![0.0; nc];
-        let Some(da) =
-            pcg(&p, &proj, &active, &h, &bres, &mut dr, refine_tolerance, settings.max_inner, &mut info)
-        else {
-            break;
+        let residual = info.residual;
+        let Some(da) = pcg(p, proj, active, &h, &bres, &mut dr, tau, settings.max_inner, info) else {
+            info.residual = residual;
+            return (v, g);
         };
-        let xatdr = p.x.apply(&sys.A.tmul_vec(&dr));
+        let xatdr = p.x.apply_once(&sys.A.tmul_vec(&dr));
         for i in 0..nf {
             v[i] += xrho[i] - xatdr[i];
         }
         r.iter_mut().zip(&dr).for_each(|(a, d)| *a += d);
         alpha.iter_mut().zip(&da).for_each(|(a, d)| *a += d);
     }
-    let u = assemble_u(model, &v, &alpha);
-    let g = gap(sys, &u, &r);
-    info.solve_seconds = t0.elapsed().as_secs_f64() - setup_seconds;
-    Ok((Fields { u, r, g, elastic: v }, info))
+    unreachable!("the last step returns")
+}
+
+/// The set after a refinement ([`refine`]): None when the refined pressures and the physical
+/// gap keep it — every pressure on it $\ge -\mathrm{tol}\,\max r$, every gap off it $\ge
+/// -\mathrm{tol}\,\max|\mathbf g|$ (a violation below the tolerance the answer was computed to is
+/// no reason to move, and the certificate's sign thresholds are $10^3$ times coarser) — else the
+/// next set by the same rule as the loop's.
+fn refined_next(active: &[bool], r: &[f64], g: &[f64], tol: f64) -> Option<Vec<bool>> {
+    let r_max = r.iter().fold(0.0_f64, |m, v| m.max(*v));
+    let g_max = g.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+    let keeps = (0..r.len()).all(|i| if active[i] { r[i] >= -tol * r_max } else { g[i] >= -tol * g_max });
+    (!keeps).then(|| (0..r.len()).map(|i| if active[i] { r[i] > 0.0 } else { g[i] < 0.0 }).collect())
 }
 
 /// u = v + Φ α
