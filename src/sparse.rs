@@ -156,6 +156,32 @@ impl SymLower {
         y
     }
 
+    /// The matrix with the rows and columns flagged in `pinned` replaced by unit ones (a free
+    /// plate's $K$ with its rigid modes pinned, [`crate::formulation::f2::PinnedInverse`]), in
+    /// the same compressed form: no triplet copy of $K$.
+    pub fn pinned(&self, pinned: &[bool]) -> SymLower {
+        let mut out = SymLower { nrows: self.nrows, col_ptr: Vec::with_capacity(self.nrows + 1), ..Default::default() };
+        out.row_idx.reserve(self.nnz());
+        out.values.reserve(self.nnz());
+        out.col_ptr.push(0);
+        for j in 0..self.nrows {
+            if pinned[j] {
+                out.row_idx.push(j);
+                out.values.push(1.0);
+            } else {
+                let (a, b) = (self.col_ptr[j], self.col_ptr[j + 1]);
+                for (&i, &v) in self.row_idx[a..b].iter().zip(&self.values[a..b]) {
+                    if !pinned[i] {
+                        out.row_idx.push(i);
+                        out.values.push(v);
+                    }
+                }
+            }
+            out.col_ptr.push(out.row_idx.len());
+        }
+        out
+    }
+
     /// ‖K‖∞, the largest absolute row sum of the full matrix.
     pub fn norm_inf(&self) -> f64 {
         let mut rows = vec![0.0; self.nrows];
@@ -211,6 +237,31 @@ impl Factor {
         })?;
         Ok(Factor::Llt { llt, d })
     }
+    /// [`Factor::cholesky`] of a matrix given by its compressed lower triangle: the equilibrated
+    /// values are the only copy (16 bytes per entry with the indices faer owns, where the
+    /// triplet path holds 24 for each entry of both triangles and 24 again for their scaled
+    /// copy: 0.34 GB less at the 264k-DOF plate of ex32-point-g300 256²).
+    pub fn cholesky_lower(a: &SymLower, what: &str) -> Result<Self, Error> {
+        let n = a.nrows;
+        let mut diag = vec![0.0; n];
+        a.for_each_lower(|i, j, v| {
+            if i == j {
+                diag[i] += v;
+            }
+        });
+        let d = equilibration(&diag);
+        let mut values = Vec::with_capacity(a.nnz());
+        a.for_each_lower(|i, j, v| values.push(d[i] * v * d[j]));
+        let symbolic =
+            faer::sparse::SymbolicSparseColMat::new_checked(n, n, a.col_ptr.clone(), None, a.row_idx.clone());
+        let m = SparseColMat::new(symbolic, values);
+        let sym = SymbolicLlt::try_new(m.symbolic(), Side::Lower)
+            .map_err(|e| Error::Numerical(format!("{what}: symbolic Cholesky failed: {e:?}")))?;
+        let llt = Llt::try_new_with_symbolic(sym, m.as_ref(), Side::Lower).map_err(|e| {
+            Error::Numerical(format!("{what} is not positive definite (Cholesky failed: {e:?})"))
+        })?;
+        Ok(Factor::Llt { llt, d })
+    }
     /// Solve for several right-hand sides (columns of `b`), in place.
     pub fn solve_mat(&self, b: &mut Mat<f64>) {
         match self {
@@ -239,8 +290,12 @@ impl Factor {
     /// Solve `a x = b` with one step of iterative refinement, $x \leftarrow x + F^{-1}(b - a x)$,
     /// which brings the residual down to the round-off of the matrix–vector product.
     pub fn solve_refined(&self, a: &Triplets, b: &[f64]) -> Vec<f64> {
+        self.solve_refined_by(|x| a.mul_vec(x), b)
+    }
+    /// [`Factor::solve_refined`] with the matrix given by its product `mul`.
+    pub fn solve_refined_by(&self, mul: impl Fn(&[f64]) -> Vec<f64>, b: &[f64]) -> Vec<f64> {
         let mut x = self.solve(b);
-        let ax = a.mul_vec(&x);
+        let ax = mul(&x);
         let res: Vec<f64> = b.iter().zip(&ax).map(|(b, ax)| b - ax).collect();
         let dx = self.solve(&res);
         x.iter_mut().zip(&dx).for_each(|(x, d)| *x += d);

@@ -32,7 +32,7 @@ use super::{contact_w_dofs, gap, pick_pins, solve_lcp, Fields, Outcome};
 use crate::assembly::System;
 use crate::lcp::{Lcp, Settings};
 use crate::model::Model;
-use crate::sparse::{Factor, Triplets};
+use crate::sparse::{Factor, SymLower};
 use crate::Error;
 use faer::Mat;
 
@@ -50,7 +50,7 @@ use faer::Mat;
 pub struct PinnedInverse {
     factor: Factor,
     pins: Vec<usize>,
-    matrix: Triplets,
+    matrix: SymLower,
     /// orthonormal rigid-body modes Φ (empty: K is nonsingular and X = K⁻¹)
     modes: Vec<Vec<f64>>,
 }
@@ -59,18 +59,11 @@ impl PinnedInverse {
     /// Factorize K with the pinned DOFs replaced by identity rows/columns.
     pub fn new(model: &Model, sys: &System) -> Result<Self, Error> {
         let pins = pick_pins(&model.rigid_modes, &contact_w_dofs(model));
-        let mut kp = Triplets::new(sys.K.nrows, sys.K.nrows);
-        let pinned = |i: usize| pins.contains(&i);
-        // both triangles: the matrix is also the refinement's residual operator
-        sys.K.for_each(|i, j, v| {
-            if !pinned(i) && !pinned(j) {
-                kp.entries.push((i, j, v))
-            }
-        });
-        for &p in &pins {
-            kp.push(p, p, 1.0);
-        }
-        let factor = Factor::cholesky(&kp, "plate stiffness K (rigid modes pinned)")?;
+        let mut pinned = vec![false; sys.K.nrows];
+        pins.iter().for_each(|&p| pinned[p] = true);
+        // compressed, lower triangle: also the refinement's residual operator
+        let kp = sys.K.pinned(&pinned);
+        let factor = Factor::cholesky_lower(&kp, "plate stiffness K (rigid modes pinned)")?;
         Ok(Self { factor, pins, matrix: kp, modes: model.rigid_modes.clone() })
     }
     /// v ← Π v = v − Φ (Φᵀ v)
@@ -112,7 +105,7 @@ impl PinnedInverse {
         for &p in &self.pins {
             rhs[p] = 0.0;
         }
-        let mut x = self.factor.solve_refined(&self.matrix, &rhs);
+        let mut x = self.factor.solve_refined_by(|x| self.matrix.mul_vec(x), &rhs);
         for &p in &self.pins {
             x[p] = 0.0;
         }
