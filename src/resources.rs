@@ -125,6 +125,63 @@ pub fn estimate_counts(c: &Counts, dense_t: bool, factors: u64) -> Estimate {
     Estimate { assembly, factorization, lcp: 0 }
 }
 
+/// Entries per row of the factor $L$ of a free plate's pinned $K$ under AMD (faer's default
+/// ordering, the matrix-free half-space path's one factorization,
+/// [`crate::formulation::f2::PinnedInverse`]): $15.9\,(\log_2 n - 6.2)$ for Kirchhoff BFS
+/// (measured on ex32-point-g300's full square plate: 124.7 / 157.6 / 187.6 at n = 16.9k / 66.6k
+/// / 264k DOFs) and $13\,(\log_2 n - 1.8)$ for Mindlin Q8 (176 / 202 at 37.6k / 149k). AMD is
+/// deterministic, so these are properties of the meshes, not of the machine.
+pub fn amd_fill_per_row(n: u64, dofs_per_node: u64) -> f64 {
+    let l = (n.max(2) as f64).log2();
+    let k = if dofs_per_node == 4 { 15.9 * (l - 6.2) } else { 13.0 * (l - 1.8) };
+    k.max(2.0 * dofs_per_node as f64).min(n as f64)
+}
+
+/// Estimate of a run by the matrix-free half-space path ([`crate::formulation::matrix_free`]):
+/// no $n_c^2$ array and one sparse factorization, so [`estimate_counts`]'s terms do not apply
+/// (they assume the saddle matrix's $LDL^\top$ and two factorizations alive: 2.6× the measured
+/// peak at 256² before issue 28). `full_cells` are the full plate's grid cells (the FFT grid
+/// covers the mirrored parts too). Bytes:
+/// * **assembly** (what the system holds through the solve): $K$'s compressed lower triangle,
+///   16 per entry ($18.5$ entries per DOF for Kirchhoff BFS — a row couples the 9 nodes' 36 DOFs
+///   of a regular grid —, 24 for Mindlin Q8 — 21 nodes' 63 DOFs at a corner, 13 nodes' 39 at a
+///   midside); $A$'s triplets and their compressed copy, $4n_{de}$ entries per contact node at
+///   24 + 16; the FFT operator, $\approx 1408$ per full cell (16 kernel spectra of the
+///   $2f_x \times 2f_y$ padded grid, 16 bytes per complex value, and six transform buffers);
+///   32 vectors of $n_f + n_c$ values (the iteration's, the refinement's, the fields);
+/// * **factorization**: the pinned $K$ and faer's copy of it (16 per lower entry each) and
+///   $L$, 12 per entry of [`amd_fill_per_row`] (8 for its values, the rest the symbolic
+///   structure and the numeric workspace, measured: 1.5–1.9 beyond the values).
+///
+/// Measured peak (whole process, `peak_memory_mb`) against this estimate on ex32-point-g300's
+/// full plate: Kirchhoff 64² 71 / 70 MB, 128² 268 / 278, 256² 1049 / 1182; Mindlin 64² 154 /
+/// 163, 128² 602 / 666 (benches/README-half-space.md, issue 28).
+pub fn estimate_matrix_free(c: &Counts, full_cells: u64) -> Estimate {
+    let (nf, nc, nde) = (c.dofs, c.contact_nodes, c.element_dofs);
+    let per_dof = if c.dofs_per_node == 4 { 18.5 } else { 24.0 };
+    let lower = (nf as f64 * per_dof) as u64;
+    let fill = (nf as f64 * amd_fill_per_row(nf, c.dofs_per_node)) as u64;
+    let assembly = 16 * lower + nc * 4 * nde * 40 + 1408 * full_cells + 32 * 8 * (nf + nc);
+    let factorization = 2 * 16 * lower + 12 * fill;
+    Estimate { assembly, factorization, lcp: 0 }
+}
+
+/// [`estimate_matrix_free`] of a model.
+pub fn estimate_matrix_free_model(model: &Model) -> Estimate {
+    let copies = (if model.mirror.x { 2 } else { 1 }) * (if model.mirror.y { 2 } else { 1 });
+    estimate_matrix_free(&model_counts(model), model.elements.len() as u64 * copies)
+}
+
+fn model_counts(model: &Model) -> Counts {
+    Counts {
+        elements: model.elements.len() as u64,
+        element_dofs: (model.element.node_ref_coords().len() * model.dofs_per_node) as u64,
+        dofs_per_node: model.dofs_per_node as u64,
+        dofs: model.n_free as u64,
+        contact_nodes: model.contact_nodes.len() as u64,
+    }
+}
+
 /// Estimate the assembly and one factorization of a model ([`estimate_counts`]).
 pub fn estimate_model(model: &Model, dense_t: bool) -> Estimate {
     estimate_run(model, dense_t, 1)
@@ -137,14 +194,7 @@ pub fn estimate_model(model: &Model, dense_t: bool) -> Estimate {
 /// prediction (one factorization, bordered by the nodes that change side; [`crate::run`]
 /// checks the budget for a second one before it falls back to the bilateral start).
 pub fn estimate_run(model: &Model, dense_t: bool, factors: u64) -> Estimate {
-    let c = Counts {
-        elements: model.elements.len() as u64,
-        element_dofs: (model.element.node_ref_coords().len() * model.dofs_per_node) as u64,
-        dofs_per_node: model.dofs_per_node as u64,
-        dofs: model.n_free as u64,
-        contact_nodes: model.contact_nodes.len() as u64,
-    };
-    estimate_counts(&c, dense_t, factors)
+    estimate_counts(&model_counts(model), dense_t, factors)
 }
 
 /// The sizes of a scene's model, a lower bound from the scene alone: the full plate's counts
@@ -187,7 +237,13 @@ fn scene_sizes(scene: &crate::scene::Scene) -> Counts {
 /// matrix-free one, [`crate::run`], or another foundation).
 pub fn estimate_scene(scene: &crate::scene::Scene, dense_t: bool) -> Estimate {
     let c = scene_sizes(scene);
-    let dense_t = dense_t && scene.foundation.model == crate::scene::FoundationModel::HalfSpace;
+    let half_space = scene.foundation.model == crate::scene::FoundationModel::HalfSpace;
+    if half_space && !dense_t {
+        // the matrix-free path; the FFT grid is the full plate's, whatever the symmetry
+        let (nx, ny) = crate::model::Layout::count_cells(scene);
+        return estimate_matrix_free(&c, (nx * ny) as u64);
+    }
+    let dense_t = dense_t && half_space;
     // one factorization: the least any run of the scene holds (how many more is decided once
     // the model is known, [`estimate_run`])
     estimate_counts(&c, dense_t, 1)

@@ -226,7 +226,11 @@ pub fn analyse_on(scene: &Scene, options: &Options, path: HalfSpacePath) -> Resu
     let dense_t = scene.foundation.model == FoundationModel::HalfSpace && free_why.is_none();
     let predicted = sparse.is_some() && coarse_wanted && coarse::coarse_mesh(scene, &model).is_some();
     let factors = if tensionless && !predicted { 2 } else { 1 };
-    let est = crate::resources::estimate_run(&model, dense_t, factors);
+    let est = if free_why.is_some() {
+        crate::resources::estimate_matrix_free_model(&model)
+    } else {
+        crate::resources::estimate_run(&model, dense_t, factors)
+    };
     crate::resources::check(
         &format!(
             "assembling and factorizing {} DOFs and {} contact nodes",
