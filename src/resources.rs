@@ -154,8 +154,8 @@ pub fn amd_fill_per_row(n: u64, dofs_per_node: u64) -> f64 {
 ///   structure and the numeric workspace, measured: 1.5–1.9 beyond the values).
 ///
 /// Measured peak (whole process, `peak_memory_mb`) against this estimate on ex32-point-g300's
-/// full plate: Kirchhoff 64² 71 / 70 MB, 128² 268 / 278, 256² 1049 / 1182; Mindlin 64² 154 /
-/// 163, 128² 602 / 666 (benches/README-half-space.md, issue 28).
+/// full plate, MiB: Kirchhoff 64² 71 / 67, 128² 267 / 266, 256² 1063 / 1129, 512² 4217 / 4860;
+/// Mindlin 64² 155 / 156, 128² 552–602 / 636 (benches/README-half-space.md, issue 28).
 pub fn estimate_matrix_free(c: &Counts, full_cells: u64) -> Estimate {
     let (nf, nc, nde) = (c.dofs, c.contact_nodes, c.element_dofs);
     let per_dof = if c.dofs_per_node == 4 { 18.5 } else { 24.0 };

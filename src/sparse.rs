@@ -160,7 +160,8 @@ impl SymLower {
     /// plate's $K$ with its rigid modes pinned, [`crate::formulation::f2::PinnedInverse`]), in
     /// the same compressed form: no triplet copy of $K$.
     pub fn pinned(&self, pinned: &[bool]) -> SymLower {
-        let mut out = SymLower { nrows: self.nrows, col_ptr: Vec::with_capacity(self.nrows + 1), ..Default::default() };
+        let mut out =
+            SymLower { nrows: self.nrows, col_ptr: Vec::with_capacity(self.nrows + 1), ..Default::default() };
         out.row_idx.reserve(self.nnz());
         out.values.reserve(self.nnz());
         out.col_ptr.push(0);

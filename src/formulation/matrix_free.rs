@@ -23,17 +23,22 @@
 //! g_i < 0\}$, until $C$ repeats. A set that repeats satisfies every condition of eq. (24) up to
 //! the inner tolerance — the certificate ([`crate::certificate`]) then checks them in the
 //! user's units. More than [`Settings::max_outer`] sets is a typed error, never an answer.
-//! The inner solves are **inexact** while the set moves (an inexact semismooth Newton method
-//! whose forcing term is proportional to the size of the last step, as in Eisenstat & Walker
-//! 1996): the first to [`Settings::loose_tolerance`] $\tau_0$, set $k$ to
-//! $\tau_k = \min(\tau_{k-1},\ \tau_0\,c_k/n_c)$ with $c_k$ the nodes that changed side in the
-//! last update, never below [`Settings::tolerance`] — a set that moved a little is solved
-//! tightly, one that will move a lot again is not. A set that repeats before that is solved
-//! again to [`Settings::tolerance`] and looked at once more, and every set after it is solved
-//! to that tolerance, so only a set that repeats under the tight tolerance ends the loop.
-//! ex32-point-g300 at n_c = 16129: the same 17 sets, 236 CG iterations in all (206 in the sets;
-//! benches/README-half-space.md) against 455 with each set ten times tighter than the last; with
-//! a fixed loose tolerance the sets cycled on the nodes it does not resolve.
+//! The inner solves are **inexact** (an inexact semismooth Newton method whose forcing term is
+//! proportional to the size of the last step, as in Eisenstat & Walker 1996): the first to
+//! [`Settings::loose_tolerance`] $\tau_0$, set $k$ to $\tau_k = \min(\tau_{k-1},\ \tau_0\,c_k/n_c)$
+//! with $c_k$ the nodes that changed side in the last update, and never below
+//! [`Settings::inner_floor`] ($10^{-8}$): the iteration's operator applies the *unrefined*
+//! $K^+$, exact only to its forward error, so a tighter inner solve would resolve that error,
+//! not the answer. **A set that repeats is refined, not re-solved**: iterative refinement on
+//! the full system's residuals (the private `refine`) brings the physical gap on the set to
+//! [`Settings::tolerance`] ($10^{-12}$ of the settlement), each correction solved only as far
+//! as the answer needs; then the set is checked again with the refined pressures and the
+//! physical gap, and only a set that survives that ends the loop (else the loop goes on from the
+//! refined pressures). More than [`Settings::max_outer`] sets is a typed error, never an answer.
+//! ex32-point-g300 full plate (issue 28): 42 / 60 / 49 / 87 CG iterations at 64² / 128² / 256² /
+//! 512² where the set that repeated was re-solved to $10^{-12}$ and then refined twice at a
+//! fixed $\sqrt{10^{-12}}$ (62 / 93 / 84 / 226; the tight re-solve and the two corrections were
+//! 61 of the 84 at 256²).
 //!
 //! **Inner solve: projected preconditioned conjugate gradients** (Gould, Hribar & Nocedal 2001)
 //! on $\tilde P_{CC}$ with the balance as a linear constraint. The preconditioner $B \approx
@@ -58,9 +63,10 @@
 //! gap replaces the recursive one every [`REPLACE_EVERY`] iterations, restarting the
 //! directions.
 //!
-//! The fields are then recomputed from $\mathbf r$: $\mathbf u = K^+(R - A^\top\mathbf r) +
-//! \Phi\boldsymbol\alpha$ (refined sparse solve) and $\mathbf g = T\mathbf r - A\mathbf u$ with the
-//! FFT-applied $T$ — the certificate's inputs, computed independently of the iteration.
+//! The fields are recomputed from $\mathbf r$ inside the refinement: $\mathbf u = K^+(R -
+//! A^\top\mathbf r) + \Phi\boldsymbol\alpha$ (refined sparse solve, then corrected) and $\mathbf g
+//! = T\mathbf r - A\mathbf u$ with the FFT-applied $T$ — the certificate's inputs, computed
+//! independently of the iteration.
 
 use super::active_set::Level;
 use super::f2::PinnedInverse;
@@ -103,16 +109,21 @@ pub struct Settings {
     /// at most this many CG iterations per inner solve
     pub max_inner: usize,
     /// the inner solves of the active-set loop stop at this relative gap at the tightest: the
-    /// iteration's operator applies the unrefined $K^+$, whose forward error (≈ 10⁻⁸…10⁻⁶ of the
-    /// settlement on fine meshes, [`refine`]) a tighter solve would only resolve more precisely;
-    /// the answer's accuracy ([`Settings::tolerance`]) comes from the refinement on the full
-    /// system's residuals
+    /// iteration's operator applies the unrefined $K^+$, whose forward error a tighter solve
+    /// would only resolve more precisely; the answer's accuracy ([`Settings::tolerance`]) comes
+    /// from the refinement on the full system's residuals (the private `refine`)
     pub inner_floor: f64,
 }
 
 impl Default for Settings {
     fn default() -> Self {
-        Settings { tolerance: 1e-12, loose_tolerance: 1e-4, max_outer: 60, max_inner: 5000, inner_floor: 1e-8 }
+        Settings {
+            tolerance: 1e-12,
+            loose_tolerance: 1e-4,
+            max_outer: 60,
+            max_inner: 5000,
+            inner_floor: 1e-8,
+        }
     }
 }
 
@@ -374,8 +385,9 @@ pub fn solve(
     Ok((Fields { u, r, g, elastic: v }, info))
 }
 
-/// At most this many corrections of [`refine`] (each usually gains the reduction its inner
-/// solve was asked for: two or three reach [`Settings::tolerance`] from [`Settings::inner_floor`]).
+/// At most this many corrections of the refinement on the full system (the private `refine`;
+/// each usually gains the reduction its inner solve was asked for, so two or three reach
+/// [`Settings::tolerance`] from [`Settings::inner_floor`]).
 pub const MAX_REFINEMENTS: usize = 5;
 
 /// Iterative refinement on the full system, $\mathbf u$ kept as an unknown (as in

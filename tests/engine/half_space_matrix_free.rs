@@ -186,3 +186,61 @@ force = 1.0
     assert_eq!(d.model.mirror.name(), "x", "the U is modelled by its half x ≥ 1");
     compare("U about x = 1, 16 × 16 grid", &s);
 }
+
+/// Issue 28, item 1: the preconditioned iteration's count per active set does not grow (beyond a slow
+/// creep) with the mesh.
+///
+/// GOAL: on the paper's §3.2 scene (ex32-point-g300: free Kirchhoff plate, central point load,
+/// γ = 300; its quarter modelled) meshed n = 32, 64, 128 (full-plate count; 289, 1089, 4225
+/// contact nodes), the matrix-free path from every node (no coarse prediction, so each mesh
+/// runs the whole active-set sequence itself) and with the coarse prediction of the engine.
+///
+/// Why the count is bounded: the preconditioner is the half-space's own inverse (the circulant of
+/// its vertex stencil, symbol ∝ 1/|ξ|), so the preconditioned operator is I + C⁻¹AK⁺Aᵀ plus the
+/// mismatch at the contact set's boundary; the plate term's symbol falls like |ξ|⁻³ against the
+/// identity, so only the few modes longer than the plate–soil length (D(1 − ν_b²)/E_b)^{1/3}
+/// ≈ 0.2 of the side 2 stand out, a number fixed by the physics, not by h
+/// (docs/method/half-space.md). The inner solves stop at the operator's own accuracy and the
+/// refinement's corrections at the tolerance the answer needs, so no set costs more on a
+/// finer mesh.
+///
+/// BOUNDS (measured 2026-12-25, printed with `--nocapture`): CG iterations per active set
+/// (refinement included) at most 20 on every mesh (measured 9.1–13.5 here; 10.5–17.4 on the
+/// full plates 64²…512² of benches/README-half-space.md), and their growth from n = 32 to
+/// n = 128 at most 1.5× for either start (measured 11.0 → 13.5 from the coarse prediction,
+/// 10.8 → 12.9 from every node): a count ∝ h^(−1/2) — what CG preconditioned by T's diagonal
+/// shows, T's condition being ∝ 1/h — would grow 2× over this 4× refinement. The totals
+/// depend on how many sets the start leaves (33 / 37 / 54 from the coarse prediction with 3 / 4
+/// / 4 sets), which the per-set count separates out.
+#[test]
+fn preconditioned_iterations_per_set_do_not_grow_with_the_mesh() {
+    // CG iterations per set on the coarsest and the finest mesh, per start
+    let mut per_sets: Vec<(bool, f64)> = Vec::new();
+    for n in [32, 64, 128] {
+        let s = g300(n, "");
+        for coarse_start in [false, true] {
+            let o = Options { coarse_start, ..Options::default() };
+            let m = analyse_on(&s, &o, HalfSpacePath::MatrixFree).expect("matrix-free path solves");
+            let info = m.matrix_free.as_ref().unwrap();
+            let per_set = info.inner as f64 / info.outer as f64;
+            println!(
+                "n = {n} (n_c {}), coarse start {coarse_start}: {} active sets, {} CG iterations \
+                 ({per_set:.1} per set), {} products",
+                m.fields.r.len(),
+                info.outer,
+                info.inner,
+                info.products
+            );
+            assert!(per_set <= 20.0, "n = {n}: {per_set:.1} CG iterations per active set");
+            per_sets.push((coarse_start, per_set));
+        }
+    }
+    for start in [false, true] {
+        let runs: Vec<f64> = per_sets.iter().filter(|(c, _)| *c == start).map(|(_, p)| *p).collect();
+        let (first, last) = (runs[0], *runs.last().unwrap());
+        assert!(
+            last <= 1.5 * first,
+            "coarse start {start}: per-set CG iterations grew from {first:.1} to {last:.1}"
+        );
+    }
+}

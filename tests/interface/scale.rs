@@ -115,3 +115,33 @@ fn too_many_load_tables_are_refused_with_their_line() {
         .collect();
     assert_eq!(e.line, Some(header_lines[tensionless::scene::MAX_ITEMS]));
 }
+
+/// GOAL (issue 28, item 2): the memory guard sizes a matrix-free half-space run by that path's
+/// own estimate (`resources::estimate_matrix_free`), the same before the model is built (from the
+/// scene's sizes) as after (from the model) when the scene has no symmetry to assume, so the
+/// refusal before the model never disagrees with the one after it; and a 512² full plate
+/// (1.05 M DOFs, 263 169 contact nodes) is estimated below 6 GiB — the measured peak of that
+/// run is 4 217 MiB against an estimate of 4 860 MiB (1.15, benches/README-half-space.md), where the saddle-matrix
+/// estimate with two factorizations said 12.3 GiB and the default budget of the 24 GB machines
+/// refused it. Scene: ex32-point-g300 (Silva et al. 2001, §3.2), symmetry none; only the
+/// model is built (no assembly).
+#[test]
+fn matrix_free_estimate_is_the_same_before_and_after_the_model() {
+    use tensionless::resources::{estimate_matrix_free_model, estimate_scene};
+    for n in [64, 512] {
+        let text = examples::get("ex32-point-g300")
+            .unwrap()
+            .replace("nx = 12", &format!("nx = {n}"))
+            .replace("ny = 12", &format!("ny = {n}"));
+        let mut s = Scene::from_toml_str(&text).unwrap();
+        s.mesh.symmetry = Symmetry::None;
+        let before = estimate_scene(&s, false);
+        let model = tensionless::model::Model::new(&s);
+        let after = estimate_matrix_free_model(&model);
+        println!("{n}²: {:.3} GiB", after.total() as f64 / (1u64 << 30) as f64);
+        assert_eq!(before, after, "{n}²: the scene's and the model's estimates differ");
+        if n == 512 {
+            assert!(after.total() < 6 << 30, "512²: {} bytes", after.total());
+        }
+    }
+}
