@@ -190,7 +190,7 @@ pub struct MatrixFreeOut {
     pub status: String,
     /// contact sets tried (outer iterations)
     pub active_sets: usize,
-    /// conjugate-gradient iterations over all inner solves, the two refinement corrections'
+    /// conjugate-gradient iterations over all inner solves, the refinement corrections'
     /// included (`solve.pivots`)
     pub cg_iterations: usize,
     /// products with P̃ = A K⁺ Aᵀ + T (each a solve with K's factor and an FFT convolution of T):
