@@ -9,10 +9,12 @@
 //! an off-centre load on the full plate (symmetry none: three rigid modes), a Mindlin plate
 //! under a patch load, and a bilateral contact.
 //!
-//! Tolerance 1e-8: the matrix-free inner solves stop at a gap residual of 1e-13 of ‖H̃‖ and both
+//! Tolerance 1e-8: the matrix-free path refines its last set until the physical gap on it is
+//! 1e-12 of the settlement (docs/method/half-space.md, "Refinement on the full system") and both
 //! paths are certified to 1e-9; the difference is that of two certified solutions of a problem
-//! whose reactions have a condition number of about 1e4 (measured differences ≤ 1e-10, printed
-//! with `--nocapture`).
+//! whose reactions have a condition number of about 1e4 (measured differences ≤ 6e-12 since
+//! issue 28, ≤ 1.3e-13 before it, when the last set was solved to 1e-12 on the unrefined operator
+//! and refined beyond the tolerance; printed with `--nocapture`).
 
 use tensionless::run::{analyse_on, HalfSpacePath, Options};
 use tensionless::scene::Scene;
