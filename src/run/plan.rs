@@ -212,8 +212,11 @@ impl Plan {
         // the active set from a prediction holds one (bordered) factorization; a start from the
         // bilateral factorization keeps it beside the next
         let factorizations = if tensionless && !(route == Route::ActiveSet && coarse) { 2 } else { 1 };
-        let estimate =
-            crate::resources::estimate_run(model, flexibility == Flexibility::Dense, factorizations);
+        let estimate = match route {
+            // one plate factor, K, A, the FFT operator and the vectors (no n_c² array)
+            Route::MatrixFree => crate::resources::estimate_matrix_free_model(model),
+            _ => crate::resources::estimate_run(model, flexibility == Flexibility::Dense, factorizations),
+        };
         crate::resources::check(
             &format!(
                 "assembling and factorizing {} DOFs and {} contact nodes",
