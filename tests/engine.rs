@@ -7,6 +7,8 @@ mod element_support;
 
 #[path = "engine/active_set.rs"]
 mod active_set;
+#[path = "engine/contact_flag.rs"]
+mod contact_flag;
 #[path = "engine/element_patch.rs"]
 mod element_patch;
 #[path = "engine/element_plates.rs"]
@@ -27,3 +29,5 @@ mod halves;
 mod invariants;
 #[path = "engine/sampling.rs"]
 mod sampling;
+#[path = "engine/winkler_flexibility.rs"]
+mod winkler_flexibility;

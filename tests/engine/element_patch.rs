@@ -313,3 +313,60 @@ fn free_plate_with_uniform_edge_moments_on_all_sides() {
         }
     }
 }
+
+// Source: the uniform twist of a plate (Timoshenko & Woinowsky-Krieger 1959, §11, "particular
+// cases of pure bending"; the sign conventions of docs/method/elements.md and SCENES.md:
+// κ = −(w_xx, w_yy, 2 w_xy), m = D_b κ with D_b = D [[1, ν, 0], [ν, 1, 0], [0, 0, (1 − ν)/2]],
+// so m_xy = −D(1 − ν) w_xy). The state w = xy has w_xx = w_yy = 0, w_xy = 1 everywhere:
+// κ = (0, 0, −2), m = (0, 0, −D(1 − ν)), q = 0 (m constant), and for Mindlin θ = ∇w = (y, x)
+// gives the shear strain γ = ∇w − θ = 0 (its assumed-strain interpolant too: Π is a
+// projection). The strain energy is therefore, in closed form,
+//   U = ½ ∫ κᵀ D_b κ dA = ½ · (−2) · (−D(1 − ν)) · h_x h_y = D (1 − ν) h_x h_y,
+// the twisting term alone (no bending, no shear part can contribute).
+// Goal: protect the twisting term of the bending matrix (the (1 − ν)/2 of D_b and the factor 2
+// of the engineering twist in B): ½ u_eᵀ K_e u_e of the nodal values of w = xy must be the
+// closed form, and the recovered m_xy must be −D(1 − ν) with m_x = m_y = q_x = q_y = 0. A
+// twisting term off by any factor (D(1 − ν), D(1 − ν)/4, D) changes U by that factor.
+// Mesh: one element, non-square and off the origin (x ∈ [0.3, 1.1], y ∈ [−0.45, 0.05]), so the
+// nodal values mix the twist with rigid modes x, y, 1 (which carry no energy).
+// Parameters: D = 2.5, ν = 0.3 (1 − ν = 0.7 distinguishes the factors above); Mindlin
+// t = 0.2 (h/t ≈ 3: a stiff shear part, so any shear leak would show).
+// Tolerance: 1e-12 relative to the closed form and to D(1 − ν) — round-off of a 24-term
+// quadratic form whose entries are O(D/h²) with nodal values O(1).
+#[test]
+fn pure_twist_energy_and_moments_are_the_twisting_term_alone() {
+    let rect = tensionless::element::Rect { xc: 0.7, yc: -0.2, hx: 0.8, hy: 0.5 };
+    let elements: [&dyn PlateElement; 2] = [&MindlinQ8, &KirchhoffBfs];
+    for el in elements {
+        let mat = material_with_d(2.5, 0.2, 0.3);
+        let (d, nu) = (mat.flexural_rigidity(), mat.poisson);
+        let ndn = el.dofs_per_node();
+        let mut u = DVector::zeros(ndn * el.node_ref_coords().len());
+        for (i, &(xi, eta)) in el.node_ref_coords().iter().enumerate() {
+            let (x, y) = rect.to_physical(xi, eta);
+            // (w, w_x, w_y[, w_xy]) of w = xy: the DOF orders of both elements
+            let values = [x * y, y, x, 1.0];
+            for k in 0..ndn {
+                u[ndn * i + k] = values[k];
+            }
+        }
+        let k = el.stiffness(&rect, &mat);
+        let energy = 0.5 * (u.transpose() * &k * &u)[(0, 0)];
+        let exact = d * (1.0 - nu) * rect.hx * rect.hy;
+        assert!(
+            (energy - exact).abs() <= 1e-12 * exact,
+            "{}: twist energy {energy} vs D(1 − ν) h_x h_y = {exact}",
+            el.name()
+        );
+        let mxy = -d * (1.0 - nu);
+        for (xi, eta) in [(0.0, 0.0), (-0.577, 0.577), (0.9, -0.3), (-1.0, 1.0)] {
+            let f = el.fields(&rect, &mat, u.as_slice(), xi, eta);
+            let what = format!("{} at ({xi}, {eta})", el.name());
+            assert!((f.mxy - mxy).abs() <= 1e-12 * mxy.abs(), "{what}: mxy {} vs {mxy}", f.mxy);
+            assert!(f.mx.abs() <= 1e-12 * mxy.abs() && f.my.abs() <= 1e-12 * mxy.abs(), "{what}: {f:?}");
+            for q in [f.qx, f.qy].into_iter().flatten() {
+                assert!(q.abs() <= 1e-12 * mxy.abs() / rect.hy, "{what}: shear {q}");
+            }
+        }
+    }
+}

@@ -119,3 +119,105 @@ fn scaling_without_equilibration_is_still_certified() {
         assert!(eq.info.scaling.as_ref().unwrap().row.iter().any(|v| *v != 1.0));
     }
 }
+
+// ---------------------------------------------------------------------------------------------
+// A small LCP with a closed-form answer, badly scaled and in other units (issue 27).
+//
+// SOURCE: LCP(q, M) with M = [[2, 1, 0], [1, 2, 1], [0, 1, 2]] (SPD, so a P-matrix: the solution
+// is unique, Cottle, Pang & Stone 1992, Thm 3.3.7) and q = (−1, −1, 1). Its solution is on the
+// basis α = {0, 1}: M_αα z_α = −q_α, [[2, 1], [1, 2]] z_α = (1, 1) gives z = (⅓, ⅓, 0), and
+// w = q + M z = (0, 0, 1 + ⅓) = (0, 0, 4/3) ≥ 0 (checked by hand). Scaled as in the module
+// header, z̃ = σ D_c⁻¹ z and w̃ = σ D_r w exactly.
+//
+// TOLERANCE: 1e-12 relative per basic component (non-basic ones exactly 0): the principal block
+// has κ∞ = 3 in equilibrated units, so a refined solve is exact to a few ε; 1e-12 leaves room for
+// the Ruiz factors (powers of two) landing on a different, equivalent scaled matrix. The
+// acceptance test is the library's own (`tol_accept` = 1e-9), and the independent componentwise
+// check of w − (q + M z) is 16 ε of each row's own scale |q_i| + Σ_j |M_ij z_j|.
+// ---------------------------------------------------------------------------------------------
+
+fn tridiagonal() -> (Lcp, [f64; 3], [f64; 3]) {
+    let m = faer::mat![[2.0, 1.0, 0.0], [1.0, 2.0, 1.0], [0.0, 1.0, 2.0]];
+    (Lcp::new(m, vec![-1.0, -1.0, 1.0]).unwrap(), [1.0 / 3.0, 1.0 / 3.0, 0.0], [0.0, 0.0, 4.0 / 3.0])
+}
+
+/// Solves `lcp` with Lemke under `settings` and checks it against the closed form `(z, w)`
+/// transformed as z̃ = σ z / dc, w̃ = σ dr w: status, basis, values, the library certificate in
+/// the caller's units, and an independent componentwise residual.
+fn check_closed_form(lcp: &Lcp, settings: &Settings, dr: &[f64], dc: &[f64], sigma: f64, what: &str) {
+    let (_, z, w) = tridiagonal();
+    let sol = lcp::solve(lcp, settings).unwrap();
+    assert_eq!(sol.status, Status::Solved, "{what}: {}", sol.info.diagnosis);
+    assert_eq!(sol.info.basis.as_deref(), Some(&[Basic::Z, Basic::Z, Basic::W][..]), "{what}");
+    let zt: Vec<f64> = (0..3).map(|i| sigma * z[i] / dc[i]).collect();
+    let wt: Vec<f64> = (0..3).map(|i| sigma * dr[i] * w[i]).collect();
+    assert_rel(&sol.z, &zt, 1e-12, &format!("{what}: z"));
+    assert_rel(&sol.w, &wt, 1e-12, &format!("{what}: w"));
+    // the certificate, recomputed from the answer alone in the caller's units
+    let cert = lcp::certify(lcp, &sol.z, &sol.w);
+    assert!(cert.accepts(settings.tol_accept), "{what}: {cert:?}");
+    for i in 0..3 {
+        let row: f64 = (0..3).map(|j| lcp.m[(i, j)] * sol.z[j]).sum();
+        let scale: f64 = lcp.q[i].abs() + (0..3).map(|j| (lcp.m[(i, j)] * sol.z[j]).abs()).sum::<f64>();
+        let r = sol.w[i] - (lcp.q[i] + row);
+        assert!(r.abs() <= 16.0 * f64::EPSILON * scale, "{what}: row {i} residual {r:e} of {scale:e}");
+    }
+}
+
+// GOAL: rows and columns scaled by 1e±8 (entries of M̃ from 1e-16 to 1e16, q̃ by up to 1e8):
+// Lemke with its default equilibration returns the closed-form answer transformed exactly as
+// the scaling, certified in the caller's units — and the certificate, measured in equilibrated
+// units, rejects a candidate with z̃₁ off by 1e-3, which in the first case (w̃₁ ≈ 6.7e-4 against
+// ‖w̃‖∞ = 1.3e8) a normwise test in raw units would let through.
+#[test]
+fn lemke_answer_and_certificate_on_rows_and_columns_scaled_by_1e8() {
+    let (base, _, _) = tridiagonal();
+    let cases: [([f64; 3], [f64; 3], f64); 3] = [
+        ([1e8, 1e-8, 1.0], [1e-8, 1.0, 1e8], 1e8),
+        ([1e-8, 1e8, 1e-8], [1e-8, 1e8, 1e-8], 1.0),
+        ([1e8, 1e8, 1e-8], [1e8, 1e-8, 1e-8], 1e-8),
+    ];
+    for (dr, dc, sigma) in cases {
+        let sc = scaled(&base, &dr, &dc, sigma);
+        let what = format!("D_r {dr:?}, D_c {dc:?}, σ {sigma:e}");
+        check_closed_form(&sc, &Settings::with_solver(SolverKind::Lemke), &dr, &dc, sigma, &what);
+        // a candidate with z̃₀ or z̃₁ off by 1e-3 (relative), w̃ recomputed so the residual is
+        // zero: its complementarity fails. Unscaled, e = ½ · 1e-3 (w₁ = M₁₁ δz₁ against
+        // s_w = 4/3 after the factor-½ equilibration); scaled, the Ruiz factors land on other
+        // equilibrated matrices and e was observed from 9e-8 (third case) to 4.7e-4: always
+        // far above tol_accept = 1e-9, which is all that is asserted
+        let sol = lcp::solve(&sc, &Settings::with_solver(SolverKind::Lemke)).unwrap();
+        for k in 0..2 {
+            let mut z = sol.z.clone();
+            z[k] *= 1.0 + 1e-3;
+            let w = sc.w_of(&z);
+            let cert = lcp::certify(&sc, &z, &w);
+            assert!(!cert.accepts(1e-9), "{what}: candidate with z[{k}] off by 1e-3 accepted: {cert:?}");
+        }
+    }
+}
+
+// GOAL: the same LCP in other units — z in units c_z times smaller (z̃ = c_z z), w in units c_w
+// times smaller (w̃ = c_w w), so M̃ = (c_w / c_z) M and q̃ = c_w q — with M̃'s entries ~1e-12 and
+// ~1e12: the answer transforms exactly as the units do and the certificate passes in the
+// user's units (with the default equilibration). Without the equilibration Lemke works in the
+// caller's units, where its tableau mixes z- and w-units (a pivot column's entries are ratios
+// of basic to entering variables); it is documented as needing the equilibration (the module
+// header), and what is asserted there is only that a `Solved` is never wrong: at M̃ ~ 1e-12
+// it reports a ray on this solvable P-matrix LCP (observed 2026-12-25; issue 27's report).
+#[test]
+fn lemke_solution_in_other_units_transforms_as_the_units_do() {
+    let (base, _, _) = tridiagonal();
+    for (cz, cw) in
+        [(1e12, 1.0), (1e-12, 1.0), (1.0, 1e-12), (1.0, 1e12), (1e6, 1e-6), (1e-6, 1e6), (1e3, 1e-9)]
+    {
+        let (dr, dc) = ([cw; 3], [1.0 / cz; 3]);
+        let sc = scaled(&base, &dr, &dc, 1.0);
+        let what = format!("c_z {cz:e}, c_w {cw:e}");
+        check_closed_form(&sc, &Settings::with_solver(SolverKind::Lemke), &dr, &dc, 1.0, &what);
+        let raw = Settings { equilibrate: false, ..Settings::with_solver(SolverKind::Lemke) };
+        if lcp::solve(&sc, &raw).unwrap().status == Status::Solved {
+            check_closed_form(&sc, &raw, &dr, &dc, 1.0, &format!("{what}, unequilibrated"));
+        }
+    }
+}
