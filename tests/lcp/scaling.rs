@@ -221,3 +221,47 @@ fn lemke_solution_in_other_units_transforms_as_the_units_do() {
         }
     }
 }
+
+// SOURCE: the contract of `Settings::tol_pivot` (src/lcp/mod.rs; docs/method/lemke.md): "a row
+// is eligible in the ratio test when its pivot exceeds tol_pivot · ‖column‖∞", and
+// `Info::min_pivot` = the smallest |pivot| / ‖entering column‖∞ used. So every pivot Lemke takes
+// satisfies |pivot| / ‖c‖∞ > tol_pivot, at any valid tol_pivot and in any units — a tolerance
+// relative to the column, not an absolute one (an absolute `tol_pivot` admits, in a column
+// with ‖c‖∞ = 4, a pivot of 0.6 at tol_pivot = 0.5: relatively 0.15).
+// GOAL: protect the relative pivot tolerance. At the default 1e-11 the two readings differ only
+// where ‖c‖∞ is far from 1 (ill-conditioned bases of formulation 1, issue 27: an absolute one
+// changed which path solved two engine cases), so the contract is checked at tol_pivot = 0.1,
+// 0.5 and 0.9 as well, where the columns of ordinary problems (‖c‖∞ of a few units) separate
+// the readings, and on the same problems in other units (z × 1e6, w × 1e-6), equilibrated.
+// DATA: the random SPD problems of this module (n = 30, seeds 1…8).
+// TOLERANCE: none: a strict inequality between two computed numbers, by construction of the
+// ratio test; when the large tolerance leaves no eligible row the outcome is a typed status,
+// and a `Solved` is certified (asserted).
+#[test]
+fn lemke_pivot_tolerance_is_relative_to_the_entering_column() {
+    let mut solved = 0;
+    for seed in 1..=8 {
+        let base = problem(seed);
+        let n = base.n();
+        for lcp in [scaled(&base, &[1.0; 30], &[1.0; 30], 1.0), scaled(&base, &[1e-6; 30], &[1e-6; 30], 1.0)]
+        {
+            assert_eq!(lcp.n(), n);
+            for tol_pivot in [1e-11, 0.1, 0.5, 0.9] {
+                let s = Settings { tol_pivot, ..Settings::with_solver(SolverKind::Lemke) };
+                let sol = lcp::solve(&lcp, &s).unwrap();
+                if let Some(p) = sol.info.min_pivot {
+                    assert!(
+                        p > tol_pivot,
+                        "seed {seed}, tol_pivot {tol_pivot}: a pivot of {p} of its column"
+                    );
+                }
+                if sol.status == Status::Solved {
+                    assert!(sol.certificate.accepts(s.tol_accept));
+                    solved += 1;
+                }
+            }
+        }
+    }
+    // the default tolerance solves every problem; the large ones are not vacuous either
+    assert!(solved > 16, "only {solved} of 64 solves ended Solved");
+}
