@@ -338,8 +338,10 @@ fn pure_twist_energy_and_moments_are_the_twisting_term_alone() {
     let rect = tensionless::element::Rect { xc: 0.7, yc: -0.2, hx: 0.8, hy: 0.5 };
     let elements: [&dyn PlateElement; 2] = [&MindlinQ8, &KirchhoffBfs];
     for el in elements {
-        let mat = material_with_d(2.5, 0.2, 0.3);
-        let (d, nu) = (mat.flexural_rigidity(), mat.poisson);
+        // D is the value the material is built from (E = 12 D (1 − ν²)/t³), not the element's
+        // own `flexural_rigidity()`, so that a wrong rigidity cannot cancel out
+        let (d, nu) = (2.5, 0.3);
+        let mat = material_with_d(d, 0.2, nu);
         let ndn = el.dofs_per_node();
         let mut u = DVector::zeros(ndn * el.node_ref_coords().len());
         for (i, &(xi, eta)) in el.node_ref_coords().iter().enumerate() {
@@ -368,5 +370,45 @@ fn pure_twist_energy_and_moments_are_the_twisting_term_alone() {
                 assert!(q.abs() <= 1e-12 * mxy.abs() / rect.hy, "{what}: shear {q}");
             }
         }
+    }
+}
+
+// Source: the transverse shear energy of a Reissner–Mindlin plate (Zienkiewicz & Taylor vol. 2,
+// ch. 5; docs/method/elements.md): γ = ∇w − θ, q = κ G t γ with G = E / (2(1 + ν)), and
+// U_s = ½ ∫ γᵀ (κ G t) γ dA. The state w = a x + b y with θ = 0 has κ = 0 (no bending) and the
+// constant shear strain γ = (a, b), which the assumed-strain interpolant reproduces (Π is a
+// projection onto a space holding the constants), so in closed form
+//   U = ½ κ G t (a² + b²) h_x h_y,   q = κ G t (a, b),   m = 0.
+// Goal: protect the shear term of the Mindlin element — the shear rigidity κ E t / (2(1 + ν))
+// (a (1 − ν), a 2/(1 + ν), a missing κ or t change U) — computed here from E, ν, t, κ, not from
+// `Material::shear_rigidity`, so a wrong rigidity cannot cancel out.
+// Mesh: one Q8 element, x ∈ [0.3, 1.1], y ∈ [−0.45, 0.05] (as the twist test).
+// Parameters: E = 1000, ν = 0.3, t = 0.1, κ = 5/6; a = 0.4, b = −0.7.
+// Tolerance: 1e-12 relative — round-off of the 24-term quadratic form, entries O(κGt).
+#[test]
+fn constant_shear_energy_and_forces_are_the_shear_term_alone() {
+    let rect = tensionless::element::Rect { xc: 0.7, yc: -0.2, hx: 0.8, hy: 0.5 };
+    let (young, nu, t, kappa) = (1000.0, 0.3, 0.1, 5.0 / 6.0);
+    let mat = Material { young, poisson: nu, thickness: t, shear_factor: kappa };
+    let kgt = kappa * young / (2.0 * (1.0 + nu)) * t;
+    let (a, b) = (0.4, -0.7);
+    let el = MindlinQ8;
+    let mut u = DVector::zeros(24);
+    for (i, &(xi, eta)) in el.node_ref_coords().iter().enumerate() {
+        let (x, y) = rect.to_physical(xi, eta);
+        u[3 * i] = a * x + b * y; // θx = θy = 0
+    }
+    let energy = 0.5 * (u.transpose() * el.stiffness(&rect, &mat) * &u)[(0, 0)];
+    let exact = 0.5 * kgt * (a * a + b * b) * rect.hx * rect.hy;
+    assert!((energy - exact).abs() <= 1e-12 * exact, "shear energy {energy} vs ½ κGt |γ|² A = {exact}");
+    for (xi, eta) in [(0.0, 0.0), (-0.577, 0.577), (0.9, -0.3), (-1.0, 1.0)] {
+        let f = el.fields(&rect, &mat, u.as_slice(), xi, eta);
+        let (qx, qy) = (f.qx.unwrap(), f.qy.unwrap());
+        let q = kgt * a.hypot(b);
+        assert!(
+            (qx - kgt * a).abs() <= 1e-12 * q && (qy - kgt * b).abs() <= 1e-12 * q,
+            "({xi}, {eta}): {f:?}"
+        );
+        assert!(f.mx.abs() <= 1e-12 * q && f.my.abs() <= 1e-12 * q && f.mxy.abs() <= 1e-12 * q, "{f:?}");
     }
 }
