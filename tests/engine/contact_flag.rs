@@ -119,17 +119,18 @@ fn plate_with_zero_indicator_everywhere_has_no_contact() {
 }
 
 // "Round-off is not contact" (post-processing.md §3): values with |s_i| ≤ ε n S are set to 0,
-// n the number of grid vertices, S the displacement scale (here the largest |w| = 1). On a
-// 3 × 2 grid ε n S = 6 ε ≈ 1.3e-15: a deflection of 1e-16 (or −1e-16) is round-off, on the
-// boundary, not in contact; one of 1e-14 (≈ 7.5 × the threshold) is contact. The threshold is
-// checked on both sides: 5 ε is dropped, 7 ε is kept.
+// n the number of grid vertices, S the displacement scale (here the largest |w| = 4, not 1, so
+// that n and S enter differently). On a 3 × 2 grid ε n S = 24 ε ≈ 5.3e-15: a deflection of
+// ±4e-16 is round-off, on the boundary, not in contact; one of 4e-14 (≈ 7.5 × the threshold)
+// is contact. The threshold is checked on both sides: 20 ε is dropped, 28 ε is kept (all
+// values exact: powers of two times small integers and decimal constants stored as given).
 #[test]
 fn indicator_within_the_roundoff_threshold_is_zero() {
     let eps = f64::EPSILON;
-    let w = [1.0, 1e-16, -1e-16, 1e-14, 5.0 * eps, 7.0 * eps];
+    let w = [4.0, 4e-16, -4e-16, 4e-14, 20.0 * eps, 28.0 * eps];
     let z = [0.0; 6];
     let gr = grid(&[0.0, 1.0, 2.0], &[0.0, 1.0], &w, &z, &z, true);
     let s = contact_indicator(&gr);
-    assert_eq!(s, [1.0, 0.0, 0.0, 1e-14, 0.0, 7.0 * eps]);
+    assert_eq!(s, [4.0, 0.0, 0.0, 4e-14, 0.0, 28.0 * eps]);
     assert_eq!(in_contact(&s), [true, false, false, true, false, true]);
 }
