@@ -7,6 +7,8 @@ mod element_support;
 
 #[path = "engine/active_set.rs"]
 mod active_set;
+#[path = "engine/contact_flag.rs"]
+mod contact_flag;
 #[path = "engine/element_patch.rs"]
 mod element_patch;
 #[path = "engine/element_plates.rs"]
@@ -31,3 +33,5 @@ mod plan;
 mod sampling;
 #[path = "engine/target_error.rs"]
 mod target_error;
+#[path = "engine/winkler_flexibility.rs"]
+mod winkler_flexibility;
