@@ -358,6 +358,21 @@ pub fn estimate_combinations(
     Ok(())
 }
 
+/// `scene` on another mesh: a graded `mesh.size` grid with every target size (and every
+/// `mesh.refine` size) times `size_factor`, the same corners; a uniform grid with `nx` elements
+/// along x and the aspect ratio kept ([`crate::study::mesh_for`]).
+pub fn resized(scene: &Scene, size_factor: f64, nx: usize) -> Scene {
+    let mut s = scene.clone();
+    match scene.mesh.size {
+        Some(h) => {
+            s.mesh.size = Some(h * size_factor);
+            s.mesh.refine.iter_mut().for_each(|r| r.size *= size_factor);
+        }
+        None => (s.mesh.nx, s.mesh.ny) = crate::study::mesh_for(scene, nx),
+    }
+    s
+}
+
 /// Solves `scene` on the coarser meshes (`levels` − 1 of them: nx/2, nx/4, with
 /// [`crate::study::mesh_for`] keeping the aspect ratio) and estimates the error of every
 /// quantity of `fine` (the scene's own result). `levels` is 2 or 3. A coarse mesh that fails
@@ -376,22 +391,9 @@ pub fn estimate_error(
     let mut meshes = vec![[fx, fy]];
     let mut failed = String::new();
     for k in 1..levels {
-        let mut s = scene.clone();
-        let (cx, cy) = match scene.mesh.size {
-            // a graded grid: every target size doubled per level (the same corners)
-            Some(h) => {
-                let f = (1usize << k) as f64;
-                s.mesh.size = Some(h * f);
-                s.mesh.refine.iter_mut().for_each(|r| r.size *= f);
-                crate::model::Layout::count_cells(&s)
-            }
-            None => {
-                let (cx, cy) = crate::study::mesh_for(scene, nx >> k);
-                s.mesh.nx = cx;
-                s.mesh.ny = cy;
-                (cx, cy)
-            }
-        };
+        // a graded grid: every target size doubled per level (the same corners)
+        let s = resized(scene, (1usize << k) as f64, nx >> k);
+        let (cx, cy) = crate::model::Layout::count_cells(&s);
         match crate::run::run_with(&s, options) {
             Ok(r) => {
                 results.push(r);

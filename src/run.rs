@@ -427,14 +427,9 @@ impl Execution<'_> {
             active_set = Some(log);
         }
         // the reference route (or the active set's hand-over to it)
-        let (first, why) = match plan.route {
-            Route::Reference => (plan.formulation.unwrap_or(Formulation::F2), plan.reason.clone()),
-            _ => Formulation::choose(
-                self.scene.solver.formulation,
-                model,
-                matches!(factor, Linear::Condensed(_)),
-            ),
-        };
+        let (first, why) = plan.reference.clone().ok_or_else(|| {
+            Error::Unsupported(format!("the {} route has no LCP to hand over to", plan.route.as_str()))
+        })?;
         self.progress.stage(&format!("{first}: building and solving the LCP"));
         let solved = reference::solve_with_fallback(
             self.scene,

@@ -231,12 +231,7 @@ impl Factor {
         let mut s = scaled(a, &d);
         s.entries.retain(|&(i, j, _)| i >= j);
         let m = s.to_csc();
-        let sym = SymbolicLlt::try_new(m.symbolic(), Side::Lower)
-            .map_err(|e| Error::Numerical(format!("{what}: symbolic Cholesky failed: {e:?}")))?;
-        let llt = Llt::try_new_with_symbolic(sym, m.as_ref(), Side::Lower).map_err(|e| {
-            Error::Numerical(format!("{what} is not positive definite (Cholesky failed: {e:?})"))
-        })?;
-        Ok(Factor::Llt { llt, d })
+        Factor::llt_lower(&m, d, what)
     }
     /// [`Factor::cholesky`] of a matrix given by its compressed lower triangle: the equilibrated
     /// values are the only copy (16 bytes per entry with the indices faer owns, where the
@@ -256,6 +251,10 @@ impl Factor {
         let symbolic =
             faer::sparse::SymbolicSparseColMat::new_checked(n, n, a.col_ptr.clone(), None, a.row_idx.clone());
         let m = SparseColMat::new(symbolic, values);
+        Factor::llt_lower(&m, d, what)
+    }
+    /// The sparse Cholesky of the equilibrated lower triangle `m` (equilibration `d`).
+    fn llt_lower(m: &SparseColMat<usize, f64>, d: Vec<f64>, what: &str) -> Result<Self, Error> {
         let sym = SymbolicLlt::try_new(m.symbolic(), Side::Lower)
             .map_err(|e| Error::Numerical(format!("{what}: symbolic Cholesky failed: {e:?}")))?;
         let llt = Llt::try_new_with_symbolic(sym, m.as_ref(), Side::Lower).map_err(|e| {
@@ -263,6 +262,7 @@ impl Factor {
         })?;
         Ok(Factor::Llt { llt, d })
     }
+
     /// Solve for several right-hand sides (columns of `b`), in place.
     pub fn solve_mat(&self, b: &mut Mat<f64>) {
         match self {

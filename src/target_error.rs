@@ -106,23 +106,10 @@ pub fn parse_target(text: &str) -> Result<f64, Error> {
     Ok(v)
 }
 
-/// The scene of level `k` of the sequence (module docs).
+/// The scene of level `k` of the sequence (module docs): from 4× the scene's sizes or
+/// [`START_CELLS`] elements, halved per level.
 fn level_scene(scene: &Scene, k: usize) -> Scene {
-    let mut s = scene.clone();
-    match scene.mesh.size {
-        Some(h) => {
-            // from 4× the scene's sizes, halved per level
-            let f = 4.0 / (1usize << k) as f64;
-            s.mesh.size = Some(h * f);
-            s.mesh.refine.iter_mut().for_each(|r| r.size *= f);
-        }
-        None => {
-            let (nx, ny) = crate::study::mesh_for(scene, START_CELLS << k);
-            s.mesh.nx = nx;
-            s.mesh.ny = ny;
-        }
-    }
-    s
+    estimate::resized(scene, 4.0 / (1usize << k) as f64, START_CELLS << k)
 }
 
 /// The scale of a quantity's class on a result (module docs).

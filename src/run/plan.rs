@@ -139,6 +139,9 @@ pub struct Plan {
     /// why this route — for the reference route, why its formulation (the head of
     /// `solve.reason`)
     pub reason: String,
+    /// the reference route's first formulation and why (the reference route, and the active
+    /// set's hand-over to it)
+    pub reference: Option<(Formulation, String)>,
 }
 
 impl Plan {
@@ -231,8 +234,8 @@ impl Plan {
         let first = matches!(route, Route::Reference | Route::ActiveSet)
             .then(|| Formulation::choose(scene.solver.formulation, model, half_space));
         let lcp_order = first.as_ref().map(|(f, _)| f.order(model, nc));
-        let (formulation, reason) = match (route, first) {
-            (Route::Reference, Some((f, why))) => (Some(f), why),
+        let (formulation, reason) = match (route, &first) {
+            (Route::Reference, Some((f, why))) => (Some(*f), why.clone()),
             (Route::Linear, _) => (None, reason),
             _ => (tensionless.then_some(Formulation::F2), reason),
         };
@@ -249,6 +252,7 @@ impl Plan {
             predicted_seconds: crate::resources::predicted_seconds(&estimate, factorizations, tensionless),
             estimate,
             reason,
+            reference: first,
         })
     }
 

@@ -18,7 +18,7 @@
 //!
 //! Without `[[combination]]`, every case is solved alone (factor 1) and named after it.
 
-use super::validate::fail_key;
+use super::validate::{fail_key, new_name, UNIQUE};
 use super::{Load, Scene, SceneError, MAX_ITEMS};
 use serde::{Deserialize, Serialize};
 use std::collections::HashMap;
@@ -253,7 +253,7 @@ impl Scene {
         }
         let mut names: HashMap<&str, usize> = HashMap::new();
         for (i, c) in s.cases.iter().enumerate() {
-            new_name(&mut names, "case", i, &c.name, "; names must be unique")?;
+            new_name(&mut names, "case", i, &c.name, UNIQUE)?;
             if c.name == SELF_WEIGHT {
                 return fail_key(
                     format!("case[{i}].name"),
@@ -406,27 +406,5 @@ impl Scene {
             }
         }
         out
-    }
-}
-
-/// Checks the name of the `i`-th `what` (`case` or `combination`, key `what[i].name`) and
-/// registers it in `seen`: an error when it is not a valid name or an earlier one already has it
-/// (`note` is appended to the duplicate's message).
-fn new_name<'s>(
-    seen: &mut HashMap<&'s str, usize>,
-    what: &str,
-    i: usize,
-    name: &'s str,
-    note: &str,
-) -> Result<(), SceneError> {
-    let key = format!("{what}[{i}].name");
-    super::validate::name(&key, name, what)?;
-    match seen.insert(name, i) {
-        Some(j) => fail_key(
-            key,
-            super::write::fmt_str(name),
-            format!("duplicate {what} name, already used by {what}[{j}]{note}"),
-        ),
-        None => Ok(()),
     }
 }

@@ -15,14 +15,7 @@ impl Scene {
         let mut names: HashMap<&str, usize> = HashMap::new();
         for (i, c) in s.columns.iter().enumerate() {
             let k = |f: &str| format!("column[{i}].{f}");
-            name(&k("name"), &c.name, "column")?;
-            if let Some(j) = names.insert(&c.name, i) {
-                return fail(
-                    k("name"),
-                    fmt_str(&c.name),
-                    format!("duplicate column name, already used by column[{j}]; names must be unique"),
-                );
-            }
+            new_name(&mut names, "column", i, &c.name, UNIQUE)?;
             bounds.point(&k("at"), c.at, "the column")?;
             if let Some(b) = c.size {
                 if !(b[0].is_finite() && b[1].is_finite() && b[0] > 0.0 && b[1] > 0.0) {
@@ -65,14 +58,7 @@ impl Scene {
         let mut names: HashMap<&str, usize> = HashMap::new();
         for (i, p) in s.piles.iter().enumerate() {
             let k = |f: &str| format!("pile[{i}].{f}");
-            name(&k("name"), &p.name, "pile")?;
-            if let Some(j) = names.insert(&p.name, i) {
-                return fail(
-                    k("name"),
-                    fmt_str(&p.name),
-                    format!("duplicate pile name, already used by pile[{j}]; names must be unique"),
-                );
-            }
+            new_name(&mut names, "pile", i, &p.name, UNIQUE)?;
             bounds.point(&k("at"), p.at, "the pile")?;
             if let Some(j) = s.piles[..i].iter().position(|q| {
                 (q.at[0] - p.at[0]).abs() <= bounds.tol && (q.at[1] - p.at[1]).abs() <= bounds.tol

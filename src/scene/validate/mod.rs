@@ -78,6 +78,30 @@ fn half_space_poisson(key: &str, v: f64) -> Res {
     }
 }
 
+/// The note of a duplicate name among cases, probes, profiles, columns and piles.
+pub(crate) const UNIQUE: &str = "; names must be unique";
+
+/// Checks the name of the `i`-th `what` (`case`, `combination`, `probe`, `profile`, `column`,
+/// `pile`; key `what[i].name`) and
+/// registers it in `seen`: an error when it is not a valid name or an earlier one already has it
+/// (`note` is appended to the duplicate's message).
+pub(crate) fn new_name<'s>(
+    seen: &mut HashMap<&'s str, usize>,
+    what: &str,
+    i: usize,
+    name: &'s str,
+    note: &str,
+) -> Result<(), SceneError> {
+    let key = format!("{what}[{i}].name");
+    self::name(&key, name, what)?;
+    match seen.insert(name, i) {
+        Some(j) => {
+            fail(key, fmt_str(name), format!("duplicate {what} name, already used by {what}[{j}]{note}"))
+        }
+        None => Ok(()),
+    }
+}
+
 fn count(key: &str, n: usize, lo: usize, hi: usize, what: &str) -> Res {
     if (lo..=hi).contains(&n) {
         Ok(())
@@ -590,14 +614,7 @@ impl Scene {
         }
         let mut names: HashMap<&str, usize> = HashMap::new();
         for (i, pr) in s.probes.iter().enumerate() {
-            name(&format!("probe[{i}].name"), &pr.name, "probe")?;
-            if let Some(j) = names.insert(&pr.name, i) {
-                return fail(
-                    format!("probe[{i}].name"),
-                    fmt_str(&pr.name),
-                    format!("duplicate probe name, already used by probe[{j}]; names must be unique"),
-                );
-            }
+            new_name(&mut names, "probe", i, &pr.name, UNIQUE)?;
             bounds.xy(&format!("probe[{i}]"), pr.x, pr.y, "the probe")?;
         }
 
@@ -608,14 +625,7 @@ impl Scene {
         let mut names: HashMap<&str, usize> = HashMap::new();
         for (i, pr) in s.profiles.iter().enumerate() {
             let k = |f: &str| format!("profile[{i}].{f}");
-            name(&k("name"), &pr.name, "profile")?;
-            if let Some(j) = names.insert(&pr.name, i) {
-                return fail(
-                    k("name"),
-                    fmt_str(&pr.name),
-                    format!("duplicate profile name, already used by profile[{j}]; names must be unique"),
-                );
-            }
+            new_name(&mut names, "profile", i, &pr.name, UNIQUE)?;
             bounds.point(&k("from"), pr.from, "the start point")?;
             bounds.point(&k("to"), pr.to, "the end point")?;
             if pr.from == pr.to {
