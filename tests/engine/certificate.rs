@@ -509,3 +509,34 @@ fn balance_of_certified_answers_with_supports_and_piles_is_the_documented_sum() 
         );
     }
 }
+
+/// No external work at all — no load, no pressure, support forces that are exactly zero — but
+/// support terms that are not: the support sum's round-off F > 0 has no scale S to be relative
+/// to, and `roundoff_floor` (= F/S where S > 0, verification.md) is 0, not F/0 = ∞ (which a
+/// result file could not even hold: JSON has no infinity). The state: the supported plate of
+/// the test above with K_fixed cut to two entries a, b of one support row and an elastic state
+/// v = (b, −a) on their columns, so the row's force a·b − b·a is exactly 0 (the products are
+/// the same two floating-point numbers) while its terms sum to 2|ab|.
+#[test]
+fn balance_without_external_work_reports_a_zero_roundoff_floor() {
+    let s = plate("lx = 2.0\nly = 1.0", "[[support]]\nedge = \"x-\"\nkind = \"simple\"");
+    let m = Model::new(&s);
+    let mut sys = System::assemble(&m, &s);
+    let (dpn, wd) = (m.dofs_per_node, m.element.w_dof());
+    let node = m.nodes.iter().position(|p| p[0] == -1.0 && p[1] == 0.0).unwrap();
+    let row = m.fixed_index[node * dpn + wd].unwrap();
+    let mut pair = sys.K_fixed.entries.iter().filter(|e| e.0 == row && e.2 != 0.0);
+    let (&(_, j1, a), &(_, j2, b)) = (pair.next().unwrap(), pair.next().unwrap());
+    assert_ne!(j1, j2, "two columns (the triplets of one row and column were summed)");
+    sys.K_fixed.entries = vec![(row, j1, a), (row, j2, b)];
+    sys.R.fill(0.0);
+    sys.R_fixed.fill(0.0);
+    let nc = sys.weights.len();
+    let mut elastic = vec![0.0; m.n_free];
+    (elastic[j1], elastic[j2]) = (b, -a);
+    let f = Fields { u: elastic.clone(), r: vec![0.0; nc], g: vec![0.0; nc], elastic };
+    let (out, support) = certificate::balance(&m, &sys, &f);
+    assert_eq!((out.force, support, out.total_load_scale), (0.0, 0.0, 0.0), "{out:?}");
+    assert_eq!(out.relative, 0.0, "an imbalance of 0 over F/1e-9 > 0");
+    assert_eq!(out.roundoff_floor, 0.0, "F = 64 ε · 2|ab| = {:e} but no scale S", 128.0 * f64::EPSILON * (a * b).abs());
+}
