@@ -77,6 +77,11 @@ pub struct System {
     pub total_load: f64,
     /// total vertical load on the modelled part
     pub model_load: f64,
+    /// the half-space's edge compliance $\kappa = 4(1-\nu_s^2)/(3E_s)$: at a smooth edge of
+    /// the contact a pressure $A\sqrt d$ inside leaves the gap $\kappa A d^{3/2}$ outside
+    /// (docs/method/post-processing.md §4); the contact boundary's crossings follow it
+    /// ([`crate::post::contour`]). 0 for Winkler springs and without soil
+    pub edge_compliance: f64,
 }
 
 /// A pile of the modelled part as the system holds it. Its head deflection is
@@ -528,7 +533,14 @@ impl System {
                 r_fixed[i] += v;
             }
         }
+        let edge_compliance = if found == FoundationModel::HalfSpace && n_soil > 0 {
+            let (young, poisson) = (scene.foundation.young, scene.foundation.poisson);
+            4.0 * (1.0 - poisson * poisson) / (3.0 * young)
+        } else {
+            0.0
+        };
         System {
+            edge_compliance,
             K_norm: k.norm_inf(),
             K: k,
             plate_order,

@@ -33,9 +33,11 @@
 //!
 //! **At a vertex** the flag is `s > 0` ([`in_contact`]); **at any other point** it is the bilinear
 //! interpolant of the vertex values over the grid cell that holds the point, `> 0`
-//! ([`in_contact_at`]): along a cell edge that is the linear interpolation of marching squares,
-//! so on a cell edge a probe changes state exactly where the contact boundary crosses that
-//! edge. **Supported vertices** (w = 0 imposed, no foundation node: pressure and gap
+//! ([`in_contact_at`]), with the cell's local coordinates mapped along each edge the contact
+//! boundary crosses so that the interpolant's zero on that edge is the boundary's crossing
+//! ([`indicator_at`]; for Winkler springs the map is the identity: along a cell edge the
+//! bilinear interpolant is the linear interpolation of marching squares), so on a cell edge a
+//! probe changes state exactly where the contact boundary crosses that edge. **Supported vertices** (w = 0 imposed, no foundation node: pressure and gap
 //! zero) have `s = 0`: they lie on the contact boundary, pressed by nothing, and are *not* in
 //! contact — as for the area, to which they add nothing. (Before, the vertex flags took a
 //! second, nodal indicator that counted them in contact, so a plate carried by its clamped
@@ -158,7 +160,11 @@ pub fn in_contact_at(grid: &VertexGrid, s: &[f64], x: f64, y: f64) -> bool {
 }
 
 /// The indicator at the point (x, y) of the plate: the bilinear interpolant of the vertex
-/// indicator `s` ([`contact_indicator`] of `grid`) over the cell that holds the point. Points
+/// indicator `s` ([`contact_indicator`] of `grid`) over the cell that holds the point, in local
+/// coordinates that each crossed cell edge maps piecewise linearly so that the interpolant
+/// vanishes on that edge where the contact boundary crosses it
+/// ([`super::contour::edge_crossing`]; for Winkler springs that is the linear zero, and the
+/// map is the identity), blended bilinearly between opposite edges. Points
 /// outside the grid are clamped onto it; 0 (the boundary: not in contact) for an empty or
 /// malformed `s`. On a grid with a cell mask ([`VertexGrid::cells`]) the cell is a plate cell:
 /// a point on the edge between a plate cell and an opening (or the outside of the outline)
@@ -182,6 +188,28 @@ pub fn indicator_at(grid: &VertexGrid, s: &[f64], x: f64, y: f64) -> f64 {
         }
     }
     let v = |a: usize, b: usize| s[grid.index(a, b)];
+    // the cell's local coordinates moved along each crossed edge so that the interpolant's
+    // zero there is the contact boundary's crossing (`edge_crossing`: the linear zero itself
+    // for Winkler springs, the half-space's edge law otherwise), blended across the cell
+    let along = |t: f64, lo: (usize, usize), hi: (usize, usize)| {
+        let (a, b) = (v(lo.0, lo.1), v(hi.0, hi.1));
+        if (a > 0.0) == (b > 0.0) {
+            return t;
+        }
+        let (linear, at) = (a / (a - b), super::contour::edge_crossing(grid, s, lo, hi));
+        if !(at > 0.0 && at < 1.0) || at == linear {
+            return t;
+        }
+        if t <= at {
+            t * linear / at
+        } else {
+            linear + (t - at) * (1.0 - linear) / (1.0 - at)
+        }
+    };
+    let (tx, ty) = (
+        (1.0 - ty) * along(tx, (i, j), (i + 1, j)) + ty * along(tx, (i, j + 1), (i + 1, j + 1)),
+        (1.0 - tx) * along(ty, (i, j), (i, j + 1)) + tx * along(ty, (i + 1, j), (i + 1, j + 1)),
+    );
     (1.0 - tx) * (1.0 - ty) * v(i, j)
         + tx * (1.0 - ty) * v(i + 1, j)
         + tx * ty * v(i + 1, j + 1)

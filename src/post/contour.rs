@@ -4,7 +4,8 @@
 //! # Marching squares, one polygon set per cell
 //!
 //! In each grid cell the region `s > 0` is approximated by the polygon through its contact
-//! corners and the points where `s`, linearly interpolated along the cell edges, crosses zero.
+//! corners and the points where the cell edges cross the contact edge (below: where `s`,
+//! linear along the edge, is zero; on a tensionless half-space the edge's own law).
 //! The ambiguous *saddle* cell (two opposite corners in contact, the other two lifted) is
 //! resolved by the cell-centre value `(s₀+s₁+s₂+s₃)/4`: positive joins the two contact corners
 //! into one hexagon, otherwise they are two separate triangles. The same polygons give both
@@ -18,6 +19,29 @@
 //! outline that are in contact, so curves reaching the outline are closed along it. The
 //! remaining edges are chained into closed polylines; where two contact regions touch at a
 //! single vertex, the walk takes the leftmost turn, so touching regions give separate curves.
+//!
+//! # Where an edge crosses
+//!
+//! On a grid edge from a vertex in contact ($s > 0$) to a lifted one, the crossing is where
+//! `s`, linear along the edge, is zero — for a Winkler foundation, whose indicator is the
+//! deflection, smooth across the contact edge. A **tensionless half-space** is not linear
+//! there: at a smooth edge of a contact whose extent is free the pressure vanishes like the
+//! square root of the distance d inside, $p \approx A\sqrt d$, and the gap grows like its 3/2
+//! power outside; the half-plane's surface displacement under $A\sqrt{-x}$ ($x < 0$), from
+//! $\partial u/\partial x = -\frac{2(1-\nu^2)}{\pi E}\int p(s)/(x-s)\,ds$ (K. L. Johnson,
+//! *Contact Mechanics*, 1985, eq. 2.25b), has the leading term $g \approx \kappa A d^{3/2}$,
+//! $\kappa = 4(1-\nu_s^2)/(3E_s)$ ([`crate::assembly::System::edge_compliance`]). The
+//! crossing is where these two profiles take the contact vertex's pressure p and the lifted
+//! vertex's gap g, at the fraction t of the edge (length h) from the contact vertex:
+//! $(1-t)^{3/2}/\sqrt t = g/(\kappa p h)$, in closed form by [`edge_fraction`]. The linear
+//! rule between $p/\hat k$ ($\propto\sqrt d$) and $-g$ ($\propto d^{3/2}$) put the crossing
+//! next to the lifted vertex whatever its distance, so the area moved erratically by O(h)
+//! as the mesh was refined (ex32-point-g300: 0.31 %, 0.40 %, 0.31 % of the plate per halving
+//! from 32² to 256², no contraction); with the law it contracts (1.00 %, 0.50 %, 0.27 %, 0.12 %
+//! from 16² to 256²; docs/accuracy-cost.md). It is first order: the distances are along the
+//! grid line, and where the line crosses the edge at an angle θ to its normal the profiles
+//! hold with κ cos θ (tests: a Hertz disk). Where p or g is not positive and finite, the
+//! crossing is linear.
 //!
 //! # Plates that are not rectangles
 //!
@@ -64,6 +88,9 @@ struct Field<'a> {
     /// which cells are plate (row-major, x fastest); empty: every cell
     cells: &'a [bool],
     s: Vec<f64>,
+    /// the half-space's edge law at the crossings (module docs, "Where an edge crosses");
+    /// `None`: linear crossings
+    edge: Option<EdgeLaw<'a>>,
 }
 
 impl<'a> Field<'a> {
@@ -80,7 +107,12 @@ impl<'a> Field<'a> {
             return None;
         }
         let s = s.iter().map(|&v| if v.is_finite() { v } else { 0.0 }).collect();
-        Some(Field { xs, ys, cells, s })
+        Some(Field { xs, ys, cells, s, edge: None })
+    }
+
+    /// The same field with the half-space's edge law at its crossings.
+    fn with_edge_law(self, edge: EdgeLaw<'a>) -> Self {
+        Field { edge: Some(edge), ..self }
     }
 
     /// Whether cell (i, j) is plate.
@@ -115,8 +147,7 @@ impl<'a> Field<'a> {
     /// inside. Always evaluated from the lower-index vertex so both cells agree.
     fn crossing(&self, a: (usize, usize), b: (usize, usize)) -> Key {
         let (lo, hi) = if a <= b { (a, b) } else { (b, a) };
-        let (s0, s1) = (self.at(lo.0, lo.1), self.at(hi.0, hi.1));
-        let t = s0 / (s0 - s1);
+        let t = self.fraction(lo, hi);
         if t <= 0.0 {
             Key::V(lo.0, lo.1)
         } else if t >= 1.0 {
@@ -128,18 +159,26 @@ impl<'a> Field<'a> {
         }
     }
 
+    /// Where `s` crosses zero on the grid edge `lo`–`hi` (`hi` the next vertex along x or y,
+    /// exactly one of the two inside), as the fraction of the way from `lo` to `hi`: the zero
+    /// of the linear interpolant, or, with the edge law, where a pressure $A\sqrt d$ from the
+    /// edge inside and the gap $\kappa A d^{3/2}$ outside take the contact vertex's pressure
+    /// and the lifted vertex's gap ([`edge_fraction`]; linear where either is not positive).
+    /// A function of the edge alone, so the two cells that share it agree bit for bit.
+    fn fraction(&self, lo: (usize, usize), hi: (usize, usize)) -> f64 {
+        crossing_fraction(self.xs, self.ys, &self.s, self.edge, lo, hi)
+    }
+
     /// Coordinates of a key (crossings recomputed from the canonical edge direction).
     fn point(&self, k: Key) -> [f64; 2] {
         match k {
             Key::V(i, j) => [self.xs[i], self.ys[j]],
             Key::H(i, j) => {
-                let (s0, s1) = (self.at(i, j), self.at(i + 1, j));
-                let t = s0 / (s0 - s1);
+                let t = self.fraction((i, j), (i + 1, j));
                 [self.xs[i] + t * (self.xs[i + 1] - self.xs[i]), self.ys[j]]
             }
             Key::E(i, j) => {
-                let (s0, s1) = (self.at(i, j), self.at(i, j + 1));
-                let t = s0 / (s0 - s1);
+                let t = self.fraction((i, j), (i, j + 1));
                 [self.xs[i], self.ys[j] + t * (self.ys[j + 1] - self.ys[j])]
             }
         }
@@ -213,6 +252,16 @@ impl<'a> Field<'a> {
             }
         }
         area
+    }
+
+    /// The area of `s > 0` and its fraction of the plate's area ((0, 0) without a plate cell).
+    fn area_and_fraction(&self) -> (f64, f64) {
+        let (a, plate) = (self.area(), self.plate_area());
+        if plate > 0.0 {
+            (a, a / plate)
+        } else {
+            (0.0, 0.0)
+        }
     }
 
     /// The plate's area: the bounding rectangle without a cell mask, else the sum of the
@@ -390,17 +439,7 @@ pub fn positive_region_area(xs: &[f64], ys: &[f64], s: &[f64]) -> (f64, f64) {
 /// rectangle's when `cells` is empty). `(0, 0)` for malformed input and for a mask without a
 /// plate cell.
 pub fn positive_region_area_on(xs: &[f64], ys: &[f64], cells: &[bool], s: &[f64]) -> (f64, f64) {
-    match Field::new(xs, ys, cells, s) {
-        Some(f) => {
-            let (a, plate) = (f.area(), f.plate_area());
-            if plate > 0.0 {
-                (a, a / plate)
-            } else {
-                (0.0, 0.0)
-            }
-        }
-        None => (0.0, 0.0),
-    }
+    Field::new(xs, ys, cells, s).map_or((0.0, 0.0), |f| f.area_and_fraction())
 }
 
 /// The area of the plate of a vertex grid: the sum of its plate cells' areas (the bounding
@@ -423,17 +462,114 @@ pub fn plate_boundary(grid: &VertexGrid) -> Vec<Vec<[f64; 2]>> {
     positive_region_boundary_on(&grid.xs, &grid.ys, &grid.cells, &vec![1.0; grid.len()])
 }
 
+/// The values the half-space's edge law reads ([`VertexGrid::edge_compliance`]).
+#[derive(Debug, Clone, Copy)]
+struct EdgeLaw<'a> {
+    /// pressure per vertex (the contact side)
+    reaction: &'a [f64],
+    /// gap per vertex (the lifted side)
+    gap: &'a [f64],
+    /// κ = 4(1 − ν_s²)/(3E_s)
+    kappa: f64,
+}
+
+/// Where a smooth contact edge lies on a grid edge of length h from a vertex in contact with
+/// pressure p to a lifted one with gap g, as the fraction t of the way from the contact
+/// vertex, given $c = g/(\kappa p h)$: with the pressure $A\sqrt{d}$ at the distance d inside
+/// the edge and the gap $\kappa A d^{3/2}$ outside, $p = A\sqrt{th}$ and $g = \kappa A
+/// ((1-t)h)^{3/2}$, so $(1-t)^{3/2}/\sqrt t = c$; with $u = 1 - t$ that is the cubic $u^3 +
+/// c^2u - c^2 = 0$, whose one real root is $u = \frac{2c}{\sqrt3}\sinh\big(\tfrac13
+/// \operatorname{arsinh}\tfrac{3\sqrt3}{2c}\big)$ (the hyperbolic form of Cardano's formula,
+/// without cancellation for any c > 0). c = 0 (the lifted vertex on the edge): t = 1; c → ∞: t
+/// → 0. Always in [0, 1].
+pub fn edge_fraction(c: f64) -> f64 {
+    if c.is_nan() || c <= 0.0 {
+        return 1.0;
+    }
+    if c == f64::INFINITY {
+        return 0.0;
+    }
+    let sqrt3 = 3f64.sqrt();
+    let u = 2.0 * c / sqrt3 * ((1.5 * sqrt3 / c).asinh() / 3.0).sinh();
+    (1.0 - u).clamp(0.0, 1.0)
+}
+
+/// [`Field::fraction`] on the vertex values `s` of a grid with vertex coordinates `xs`, `ys`
+/// (row-major, x fastest), with or without the edge law.
+fn crossing_fraction(
+    xs: &[f64],
+    ys: &[f64],
+    s: &[f64],
+    law: Option<EdgeLaw<'_>>,
+    lo: (usize, usize),
+    hi: (usize, usize),
+) -> f64 {
+    let k = |v: (usize, usize)| v.1 * xs.len() + v.0;
+    let (s0, s1) = (s[k(lo)], s[k(hi)]);
+    let linear = s0 / (s0 - s1);
+    let Some(law) = law else { return linear };
+    let (inside, out) = if s0 > 0.0 { (lo, hi) } else { (hi, lo) };
+    let (p, g) = (law.reaction[k(inside)], law.gap[k(out)]);
+    let h = (xs[hi.0] - xs[lo.0]) + (ys[hi.1] - ys[lo.1]);
+    if !(p > 0.0 && g >= 0.0 && p.is_finite() && g.is_finite()) {
+        return linear;
+    }
+    // the edge's distance from the contact vertex, as a fraction of the edge
+    let t = edge_fraction(g / (law.kappa * p * h));
+    if inside == lo {
+        t
+    } else {
+        1.0 - t
+    }
+}
+
+/// The edge law a grid's contact boundary follows: a tensionless half-space's
+/// ([`VertexGrid::edge_compliance`] > 0); `None` (linear crossings) otherwise.
+fn edge_law(grid: &VertexGrid) -> Option<EdgeLaw<'_>> {
+    (grid.edge_compliance > 0.0 && !grid.winkler && !grid.bilateral).then_some(EdgeLaw {
+        reaction: &grid.reaction,
+        gap: &grid.gap,
+        kappa: grid.edge_compliance,
+    })
+}
+
+/// Where the contact boundary crosses the grid edge from vertex `lo` to `hi` (the next vertex
+/// along x or y; exactly one of the two with `s > 0`), as the fraction of the way from `lo`:
+/// the crossing of [`contact_boundary`] and [`contact_area`] on that edge, for the grid's
+/// [`contact_indicator`] `s`. The point rule ([`super::contact::indicator_at`]) reads it, so a
+/// point on a cell edge changes state exactly there.
+pub fn edge_crossing(grid: &VertexGrid, s: &[f64], lo: (usize, usize), hi: (usize, usize)) -> f64 {
+    crossing_fraction(&grid.xs, &grid.ys, s, edge_law(grid), lo, hi)
+}
+
+/// The field of a grid's contact indicator, with the half-space's edge law when the
+/// foundation is a tensionless half-space (a Winkler foundation's indicator w is smooth across
+/// the edge: linear crossings). `None` for a malformed grid.
+fn contact_field(grid: &VertexGrid) -> Option<Field<'_>> {
+    let f = Field::new(&grid.xs, &grid.ys, &grid.cells, &contact_indicator(grid))?;
+    Some(match edge_law(grid) {
+        Some(law) => f.with_edge_law(law),
+        None => f,
+    })
+}
+
 /// Closed polylines separating contact from lift-off on the full plate, counter-clockwise around
 /// contact (clockwise around lifted holes), first point == last point; where contact reaches
 /// the plate's edge (its outline or an opening's edge) they close along it. Empty when the
 /// whole plate is in contact, when nothing is, and for a malformed grid. Only the plate cells
 /// ([`VertexGrid::cells`]) are read. See the module docs.
 pub fn contact_boundary(grid: &VertexGrid) -> Vec<Vec<[f64; 2]>> {
-    let s = contact_indicator(grid);
-    match Field::new(&grid.xs, &grid.ys, &grid.cells, &s) {
+    match contact_field(grid) {
         Some(f) if !f.all_positive() => f.loops(),
         _ => Vec::new(),
     }
+}
+
+/// The contact region of a grid as closed polylines that fill it (non-zero or even-odd rule):
+/// the curves of [`contact_boundary`], and the plate's boundary when the whole plate is in
+/// contact. What the contact map fills. Empty for a malformed grid.
+pub fn contact_region(grid: &VertexGrid) -> Vec<Vec<[f64; 2]>> {
+    contact_field(grid).map(|f| f.loops()).unwrap_or_default()
 }
 
 /// Contact area (region `s > 0`, marching-squares polygons of the plate cells) and contact
@@ -441,8 +577,7 @@ pub fn contact_boundary(grid: &VertexGrid) -> Vec<Vec<[f64; 2]>> {
 /// the signed areas of the curves add up to the area (the all-contact case gives the full
 /// plate area and fraction 1).
 pub fn contact_area(grid: &VertexGrid) -> (f64, f64) {
-    let s = contact_indicator(grid);
-    positive_region_area_on(&grid.xs, &grid.ys, &grid.cells, &s)
+    contact_field(grid).map_or((0.0, 0.0), |f| f.area_and_fraction())
 }
 
 #[cfg(test)]

@@ -59,6 +59,8 @@ pub struct Solved<'a> {
     winkler: bool,
     /// [`VertexGrid::settlement_scale`]
     settlement_scale: f64,
+    /// [`VertexGrid::edge_compliance`]
+    edge_compliance: f64,
     /// one constant pressure per element: `r` and `gap` are per element (`Model::elements`)
     per_element: bool,
     /// [`Solved::patch_means`] (post-processed pressure, per vertex of the modelled part)
@@ -123,6 +125,7 @@ impl<'a> Solved<'a> {
             bilateral: !unilateral && !model.contact_nodes.is_empty(),
             winkler,
             settlement_scale: settlement_scale(model, sys, &f.r),
+            edge_compliance: sys.edge_compliance,
             per_element: sys.pressure != crate::scene::Pressure::Bilinear,
             patch_mean: Vec::new(),
             contact: (VertexGrid::default(), Vec::new()),
@@ -152,6 +155,7 @@ impl<'a> Solved<'a> {
             winkler: self.winkler,
             bilateral: self.bilateral,
             settlement_scale: self.settlement_scale,
+            edge_compliance: self.edge_compliance,
             in_contact: vec![false; n],
             mx: vec![0.0; n],
             my: vec![0.0; n],
@@ -520,6 +524,7 @@ impl<'a> Solved<'a> {
             winkler: self.winkler,
             bilateral: self.bilateral,
             settlement_scale: self.settlement_scale,
+            edge_compliance: self.edge_compliance,
             ..Default::default()
         };
         // points off the plate (a vertex of no plate cell) carry zeros

@@ -538,5 +538,10 @@ fn balance_without_external_work_reports_a_zero_roundoff_floor() {
     let (out, support) = certificate::balance(&m, &sys, &f);
     assert_eq!((out.force, support, out.total_load_scale), (0.0, 0.0, 0.0), "{out:?}");
     assert_eq!(out.relative, 0.0, "an imbalance of 0 over F/1e-9 > 0");
-    assert_eq!(out.roundoff_floor, 0.0, "F = 64 ε · 2|ab| = {:e} but no scale S", 128.0 * f64::EPSILON * (a * b).abs());
+    assert_eq!(
+        out.roundoff_floor,
+        0.0,
+        "F = 64 ε · 2|ab| = {:e} but no scale S",
+        128.0 * f64::EPSILON * (a * b).abs()
+    );
 }

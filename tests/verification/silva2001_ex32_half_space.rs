@@ -145,7 +145,7 @@ fn silva2001_ex32_contact_with_gamma() {
             let r = run(&ex32(kind, tag, 24));
             let hs = r.model.half_space.unwrap();
             println!(
-                "| {kind} | {:.4} | {:.3} | {} | {} | {} | {} |",
+                "| {kind} | {:.4} | {:.5} | {} | {} | {} | {} |",
                 hs.gamma,
                 r.summary.contact_fraction,
                 r.probes["edge-x-axis"].in_contact,

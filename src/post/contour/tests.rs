@@ -30,6 +30,8 @@ fn winkler_grid(xs: &[f64], ys: &[f64], k: f64, w: impl Fn(f64, f64) -> f64) -> 
         mx: vec![0.0; n],
         my: vec![0.0; n],
         mxy: vec![0.0; n],
+        tensionless_winkler: true,
+        winkler: true,
         ..Default::default()
     }
 }
@@ -470,4 +472,136 @@ fn malformed_grids_give_nothing() {
     let s = [1.0, f64::NAN, 1.0, 1.0];
     let l = positive_region_boundary(&[0.0, 1.0], &[0.0, 1.0], &s);
     assert_closed(&l);
+}
+
+/// A tensionless half-space's contact edge: inside a disk of radius a the pressure falls like
+/// the square root of the distance d to the edge, p = p₀ √(1 − ρ²/a²) ≈ A √d with A = p₀ √(2/a)
+/// (Hertz's distribution, K. L. Johnson, *Contact Mechanics*, 1985, ch. 4), and outside it the
+/// gap grows like d^{3/2}: g = κ A d^{3/2} is the leading term of the surface displacement of a
+/// half-plane under A √(−x) for x < 0, from ∂u/∂x = −(2(1 − ν²)/(πE)) ∫ p(s)/(x − s) ds
+/// (Johnson eq. 2.25b), whence κ = 4(1 − ν²)/(3E) (docs/method/post-processing.md §4). The
+/// true region is the disk: area π a². The edge law meets both vertex values (p inside, g
+/// outside) with these two profiles along the grid line; where the line crosses the edge at an
+/// angle θ to its normal, the distances along the line are d/cos θ and the law holds with κ cos θ
+/// instead of κ, so the crossing is off by O(h) there: the rule is first order. The linear
+/// interpolation between p/k̂ (∝ √d) and −g (∝ d^{3/2}) is first order too, with an error
+/// set by k̂ (here 40). Mesh-dependent tolerances: from 64² on the law's error is below
+/// 2·10⁻³ and below 1/10 of the linear rule's, and it halves (within 25 %) from 128² to 256²:
+/// first order, as derived.
+#[test]
+fn half_space_edge_law_finds_a_disk_at_first_order() {
+    let a = HERTZ_RADIUS;
+    let grid = hertz_disk;
+    let exact = std::f64::consts::PI * a * a;
+    let meshes = [64, 128, 256];
+    let law: Vec<f64> = meshes.iter().map(|&n| (contact_area(&grid(n)).0 - exact).abs() / exact).collect();
+    let linear: Vec<f64> = meshes
+        .iter()
+        .map(|&n| {
+            let g = grid(n);
+            (positive_region_area_on(&g.xs, &g.ys, &g.cells, &contact_indicator(&g)).0 - exact).abs() / exact
+        })
+        .collect();
+    for k in 0..3 {
+        assert!(law[k] < 2e-3 && law[k] < linear[k] / 10.0, "law {law:?}, linear {linear:?}");
+    }
+    assert!((0.375..=0.625).contains(&(law[2] / law[1])), "not first order from 128² to 256²: {law:?}");
+    // the boundary is the same construction: its signed areas add up to the area
+    let g = grid(32);
+    assert!((total_signed(&contact_boundary(&g)) - contact_area(&g).0).abs() < 1e-12);
+}
+
+/// The closed form of [`edge_fraction`] solves (1 − t)^{3/2}/√t = c (the position to a few ε
+/// of the edge, over 24 decades of c) and has the limits of the module docs: c = 0 (the lifted vertex on the edge)
+/// gives t = 1, c → ∞ gives t → 0.
+#[test]
+fn edge_fraction_solves_its_cubic() {
+    for k in -12..=12 {
+        let c = 10f64.powi(k);
+        let t = edge_fraction(c);
+        let u = 1.0 - t;
+        // the cubic u³ + c² u − c² = 0: the root's error, one Newton step, in units of the
+        // grid edge (t is the position along it)
+        let step = (u * u * u + c * c * u - c * c).abs() / (3.0 * u * u + c * c);
+        assert!(step < 4.0 * f64::EPSILON && (0.0..=1.0).contains(&t), "c = {c:e}: t = {t}, off by {step:e}");
+    }
+    assert_eq!((edge_fraction(0.0), edge_fraction(f64::INFINITY)), (1.0, 0.0));
+    // c = 1: (1 − t)^{3/2} = √t
+    let t = edge_fraction(1.0);
+    assert!(((1.0 - t).powf(1.5) - t.sqrt()).abs() < 1e-15, "{t}");
+}
+
+/// The Hertz disk of radius a of [`half_space_edge_law_finds_a_disk_at_first_order`].
+const HERTZ_RADIUS: f64 = 0.6;
+/// κ of that grid
+const HERTZ_KAPPA: f64 = 0.0125;
+
+/// The grid of a tensionless half-space in contact on the Hertz disk (radius
+/// [`HERTZ_RADIUS`], p₀ = 2 on [−1, 1]², n × n cells), whose gap outside is κ A d^{3/2}.
+fn hertz_disk(n: usize) -> VertexGrid {
+    let (a, p0, kappa) = (HERTZ_RADIUS, 2.0, HERTZ_KAPPA);
+    let big_a = p0 * (2.0 / a).sqrt();
+    let xs = linspace(-1.0, 1.0, n + 1);
+    let rho = |x: f64, y: f64| (x * x + y * y).sqrt();
+    let p = field(&xs, &xs, |x, y| p0 * (1.0 - (rho(x, y) / a).powi(2)).max(0.0).sqrt());
+    let g = field(&xs, &xs, |x, y| kappa * big_a * (rho(x, y) - a).max(0.0).powf(1.5));
+    let w: Vec<f64> = p.iter().zip(&g).map(|(p, g)| p / 40.0 - g).collect();
+    let n = w.len();
+    VertexGrid {
+        xs: xs.clone(),
+        ys: xs,
+        in_contact: p.iter().map(|&p| p > 0.0).collect(),
+        reaction: p,
+        gap: g,
+        w,
+        mx: vec![0.0; n],
+        my: vec![0.0; n],
+        mxy: vec![0.0; n],
+        edge_compliance: kappa,
+        ..Default::default()
+    }
+}
+
+/// The point rule agrees with the boundary on every cell edge: on each edge of the Hertz disk's
+/// 32² grid that the boundary crosses, the point indicator changes sign at the boundary's
+/// crossing (positive 10⁻⁹ of the edge before it on the contact side, negative after), with
+/// the half-space's edge law, which is not where the linear interpolant vanishes.
+#[test]
+fn point_rule_changes_state_where_the_boundary_crosses_each_edge() {
+    let g = hertz_disk(32);
+    let s = contact_indicator(&g);
+    let (nx, ny) = (g.xs.len(), g.ys.len());
+    let mut crossed = 0;
+    let mut moved = 0;
+    for j in 0..ny {
+        for i in 0..nx {
+            for (hi, along_x) in [((i + 1, j), true), ((i, j + 1), false)] {
+                if hi.0 >= nx || hi.1 >= ny {
+                    continue;
+                }
+                let (a, b) = (s[j * nx + i], s[hi.1 * nx + hi.0]);
+                if (a > 0.0) == (b > 0.0) {
+                    continue;
+                }
+                crossed += 1;
+                let t = edge_crossing(&g, &s, (i, j), hi);
+                moved += usize::from((t - a / (a - b)).abs() > 1e-3);
+                let at = |t: f64| {
+                    let (x, y) = if along_x {
+                        (g.xs[i] + t * (g.xs[i + 1] - g.xs[i]), g.ys[j])
+                    } else {
+                        (g.xs[i], g.ys[j] + t * (g.ys[j + 1] - g.ys[j]))
+                    };
+                    crate::post::contact::indicator_at(&g, &s, x, y)
+                };
+                let (before, after) = (at(t - 1e-9), at(t + 1e-9));
+                let inside_first = a > 0.0;
+                assert!(
+                    (before > 0.0) == inside_first && (after > 0.0) != inside_first,
+                    "edge ({i}, {j})→{hi:?}: crossing {t}, indicator {before:e} / {after:e}"
+                );
+            }
+        }
+    }
+    assert!(crossed > 40 && moved > crossed / 2, "{crossed} crossed edges, {moved} moved by the law");
 }

@@ -265,7 +265,7 @@ pub fn contact_map_svg(r: &RunResult) -> String {
     let cells = &r.grid.cells;
     let (fill_loops, stroke_loops, area, fraction) = if grid_ok {
         let (a, f) = contact_area(&r.grid);
-        let fill = positive_region_boundary_on(&r.grid.xs, &r.grid.ys, cells, &contact_indicator(&r.grid));
+        let fill = contact_region(&r.grid);
         (fill, contact_boundary(&r.grid), a, f)
     } else {
         (

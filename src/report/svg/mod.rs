@@ -49,9 +49,9 @@
 //! the inner corner that hides the fewest data points.
 
 use super::{ProfileOut, RunResult, VertexGrid};
-use crate::post::contact::{contact_indicator, tension_indicator};
+use crate::post::contact::tension_indicator;
 use crate::post::contour::{
-    contact_area, contact_boundary, plate_boundary, positive_region_boundary_on, tension_area,
+    contact_area, contact_boundary, contact_region, plate_boundary, positive_region_boundary_on, tension_area,
 };
 use std::fmt::Write;
 
