@@ -55,9 +55,11 @@
 //!    growth and gave it a bar of $5 \cdot 10^{-6}$ against the true 0.16 %.
 //!
 //! Measured (docs/accuracy-cost.md): ex33-center, uniform, 1 %: 64² → 32² (the lifted
-//! corner's deflection, 1.25 |d₁| = 0.78 %, moved 0.19 % on 64²); ex32-point-g300: 256² as
-//! before (its contact area's differences, 0.31 %, 0.40 %, 0.31 % of the plate from 32² to
-//! 256², show no contraction).
+//! corner's deflection, 1.25 |d₁| = 0.78 %, moved 0.19 % on 64²); ex32-point-g300: 256² with
+//! the linear contact boundary (its contact area's differences, 0.31 %, 0.40 %, 0.31 % of the
+//! plate from 32² to 256², showed no contraction), 128² since the half-space's edge law
+//! ([`crate::post::contour`]: 1.00, 0.50, 0.27, 0.12 % from 16² to 256²), now stopped by the
+//! centre pressure's two-grid GCI.
 //!
 //! # The graded sequence
 //! With `--mesh-sequence graded` (the default for a scene with concentrated forces or columns
