@@ -78,7 +78,9 @@ fn legendre_and_derivative(n: usize, x: f64) -> (f64, f64) {
 }
 
 /// The `n`-point Gauss rule mapped onto $\[a, b\]$: points and weights including the
-/// Jacobian $(b-a)/2$. Exact for polynomials of degree $\le 2n-1$ on $\[a,b\]$.
+/// Jacobian $(b-a)/2$, in increasing order of x (that of [`gauss_legendre`]: the element
+/// matrices sum their terms in this order). Exact for polynomials of degree $\le 2n-1$ on
+/// $\[a,b\]$.
 pub fn gauss_interval(n: usize, a: f64, b: f64) -> Vec<(f64, f64)> {
     let mid = 0.5 * (a + b);
     let half = 0.5 * (b - a);
@@ -181,6 +183,25 @@ mod tests {
     // Tolerance: none — the same function on the same node gives the same bits (for odd n the
     // middle node is set to 0 after its weight is taken at the converged value, ≤ 1e-16 from 0,
     // where P_n' is stationary: compared at 4 ulp).
+    // The mapped rule keeps the order of the reference rule, bit for bit x = (a+b)/2 +
+    // (b−a)/2·ξ: its points increase from a to b (the rule is symmetric, so a rule mapped
+    // the other way round integrates the same to round-off, and only the order tells them
+    // apart; the element matrices sum in this order).
+    #[test]
+    fn interval_rule_is_the_affine_map_in_increasing_order() {
+        for n in 1..=20 {
+            for (a, b) in [(-1.0, 1.0), (0.0, 1.0), (2.5, 7.25), (-3.0, -0.5)] {
+                let rule = gauss_interval(n, a, b);
+                let (mid, half) = (0.5 * (a + b), 0.5 * (b - a));
+                for (&(x, w), &(xi, wi)) in rule.iter().zip(&gauss_legendre(n)) {
+                    assert_eq!((x, w), (mid + half * xi, half * wi), "n = {n} on [{a}, {b}]");
+                }
+                assert!(rule.windows(2).all(|p| p[0].0 < p[1].0), "n = {n} on [{a}, {b}]: not increasing");
+                assert!(rule.iter().all(|&(x, _)| a < x && x < b));
+            }
+        }
+    }
+
     #[test]
     fn weights_are_a_s_25_4_29_at_the_returned_nodes() {
         for n in 1..=64 {
