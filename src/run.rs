@@ -111,6 +111,12 @@ pub struct Options {
     pub node_grid: bool,
     /// no progress line on stderr (the coarse levels of [`coarse`] run quiet)
     pub quiet: bool,
+    /// with `solver.lcp` and `solver.formulation` on auto, a tensionless Winkler scene with more
+    /// than this many contact nodes takes the sparse active-set solver
+    /// ([`formulation::active_set::choose`]; default
+    /// [`formulation::active_set::AUTO_MIN_CONTACT_NODES`]; `--target-error` levels: 0,
+    /// [`crate::target_error`] "The route")
+    pub sparse_min_contact: usize,
 }
 
 impl Default for Options {
@@ -121,6 +127,7 @@ impl Default for Options {
             coarse_plate: true,
             node_grid: true,
             quiet: false,
+            sparse_min_contact: formulation::active_set::AUTO_MIN_CONTACT_NODES,
         }
     }
 }

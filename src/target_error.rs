@@ -90,6 +90,19 @@
 //! keeps it too: its error is spread over the plate and the marking would take nearly every
 //! band. `--mesh-sequence uniform` or `graded` chooses; `target_error.sequence` says which ran.
 //!
+//! # The route
+//! A sequence is solved for its answer at the accuracy asked, not as the paper's reference
+//! computation, so on a tensionless Winkler foundation whose scene leaves the route to the
+//! engine (`solver.lcp` and `solver.formulation` on `auto`) every level takes the sparse
+//! active-set solver (docs/method/active-set.md; certified as any other answer), whatever its
+//! size ([`crate::run::Options::sparse_min_contact`] = 0); a plain run takes it only above
+//! [`crate::formulation::active_set::AUTO_MIN_CONTACT_NODES`] contact nodes and keeps Lemke on
+//! the dense condensed LCP below. The levels of ex33-center are 4² … 32² (quarter plate, up to
+//! 289 contact nodes), where the dense route's condensation (n_c sparse solves) and Lemke cost
+//! more than the whole active-set solve: its uniform 1 % sequence takes 2.8× the 16² alone
+//! instead of 5.0× (docs/accuracy-cost.md). An explicit `solver.lcp` (`"lemke"`, …) keeps it
+//! on every level; `solve.reason` says which ran.
+//!
 //! # What is targeted
 //! The quantities of `--estimate-error` (the summary's extremes and contact area, every
 //! probe's w, reaction, mx, my) except those without a mesh limit — a moment, or a Mindlin
@@ -436,7 +449,7 @@ pub fn run_to_target_with(
         };
         let (nx, ny) = crate::model::Layout::count_cells(&s);
         let t0 = Instant::now();
-        let r = match crate::run::run_with(&s, &Options { quiet: true, ..*options }) {
+        let r = match crate::run::run_with(&s, &Options { quiet: true, sparse_min_contact: 0, ..*options }) {
             Ok(r) => r,
             // a mesh too coarse for the scene (a load too close to a free edge for its elements,
             // an outline's corner off the grid): the sequence starts again from the next one

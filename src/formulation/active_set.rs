@@ -340,9 +340,10 @@ fn infeasible(sys: &System, f: &Fields, active: &[bool], tol: f64) -> Vec<usize>
 pub const AUTO_MIN_CONTACT_NODES: usize = 800;
 
 /// Whether a scene is solved by the active-set solver, and why (None: the paper's
-/// formulations and Lemke). An explicit `solver.lcp = "active-set"` that the scene cannot use is
-/// refused, naming the keys.
-pub fn choose(scene: &crate::scene::Scene, nc: usize) -> Result<Option<String>, Error> {
+/// formulations and Lemke). On auto it is above `min_contact` contact nodes
+/// ([`AUTO_MIN_CONTACT_NODES`] for a run, 0 for a `--target-error` level). An explicit
+/// `solver.lcp = "active-set"` that the scene cannot use is refused, naming the keys.
+pub fn choose(scene: &crate::scene::Scene, nc: usize, min_contact: usize) -> Result<Option<String>, Error> {
     use crate::scene::{FormulationChoice, FoundationModel, LcpChoice};
     let winkler = scene.foundation.model == FoundationModel::Winkler;
     let formulation_ok = matches!(scene.solver.formulation, FormulationChoice::Auto | FormulationChoice::F2);
@@ -365,11 +366,15 @@ pub fn choose(scene: &crate::scene::Scene, nc: usize) -> Result<Option<String>, 
         LcpChoice::Auto
             if winkler
                 && scene.solver.formulation == FormulationChoice::Auto
-                && nc > AUTO_MIN_CONTACT_NODES =>
+                && nc > min_contact =>
         {
+            let why = if min_contact < AUTO_MIN_CONTACT_NODES {
+                format!("auto, a --target-error level ({nc} contact nodes on a Winkler foundation)")
+            } else {
+                format!("auto: {nc} contact nodes on a Winkler foundation (more than {min_contact})")
+            };
             Ok(Some(format!(
-                "auto: {nc} contact nodes on a Winkler foundation (more than {AUTO_MIN_CONTACT_NODES}): \
-                 formulation 2's LCP solved on the sparse system by the active-set solver (no dense \
+                "{why}: formulation 2's LCP solved on the sparse system by the active-set solver (no dense \
                  n_c × n_c matrix; one sparse LDLᵀ factorization, bordered by the nodes that change side)"
             )))
         }
