@@ -364,9 +364,7 @@ pub fn choose(scene: &crate::scene::Scene, nc: usize, min_contact: usize) -> Res
                 .into(),
         )),
         LcpChoice::Auto
-            if winkler
-                && scene.solver.formulation == FormulationChoice::Auto
-                && nc > min_contact =>
+            if winkler && scene.solver.formulation == FormulationChoice::Auto && nc > min_contact =>
         {
             let why = if min_contact < AUTO_MIN_CONTACT_NODES {
                 format!("auto, a --target-error level ({nc} contact nodes on a Winkler foundation)")

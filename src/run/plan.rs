@@ -188,7 +188,11 @@ impl Plan {
         let free = matrix_free_reason(scene, model.contact_nodes.len(), path);
         let nc = crate::assembly::contact_unknowns(model, scene);
         // the sparse active-set solver (refused here when the scene asks for it and cannot use it)
-        let sparse = if tensionless { formulation::active_set::choose(scene, nc, options.sparse_min_contact)? } else { None };
+        let sparse = if tensionless {
+            formulation::active_set::choose(scene, nc, options.sparse_min_contact)?
+        } else {
+            None
+        };
         let (route, reason) = match (free, sparse) {
             (Some(why), _) => (Route::MatrixFree, why),
             (None, _) if !tensionless => (Route::Linear, linear_reason(scene).into()),

@@ -81,8 +81,12 @@ pub fn run(scene: &Scene, options: &StudyOptions) -> Result<StudyReport, Error> 
             let want = predicted_order(&model, f);
             // the sparse active set will answer this run (no dense contact matrix): predict with
             // the scalable exponent even when the previous mesh was dense
-            let sparse_next = crate::formulation::active_set::choose(&sc, model.contact_nodes.len(), run_options.sparse_min_contact)
-                .is_ok_and(|why| why.is_some());
+            let sparse_next = crate::formulation::active_set::choose(
+                &sc,
+                model.contact_nodes.len(),
+                run_options.sparse_min_contact,
+            )
+            .is_ok_and(|why| why.is_some());
             let last_run = last[ci].map(|l| LastRun { scalable: l.scalable || sparse_next, ..l });
             if let Some(why) = refusal(f, want, last_run, options.time_limit_seconds) {
                 progress.done(k, &what, &why);
