@@ -355,7 +355,7 @@ fn execute(cmd: Command) -> Result<(), Error> {
                 }
             }
             if json {
-                emit(&format!("{}\n", tensionless::report::json::to_json_string(&result)))
+                emit(&tensionless::report::json::to_json_string(&result))
             } else {
                 emit(&tensionless::report::text::summary(&result))
             }

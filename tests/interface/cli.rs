@@ -25,6 +25,13 @@ fn run_json_has_the_result_shape() {
     let out = bin().arg("run").arg("--json").arg(&scene).output().unwrap();
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    // one JSON document and one newline, as result.json is written (not two: a reader that
+    // splits documents on blank lines would see an empty one)
+    assert!(
+        out.stdout.ends_with(b"}\n"),
+        "the output ends {:?}",
+        &out.stdout[out.stdout.len().saturating_sub(3)..]
+    );
     for key in ["schema", "title", "model", "solve", "summary", "probes", "profiles"] {
         assert!(v.get(key).is_some(), "missing {key}");
     }
