@@ -185,7 +185,11 @@ pub fn estimate_matrix_free(c: &Counts, full_cells: u64) -> Estimate {
     let assembly =
         MATRIX_FREE_FIXED + 16 * lower + 24 * a_per_node * nc + 448 * full_cells + 32 * 8 * (nf + nc);
     let factorization = 22 * lower + (9.6 * fill as f64) as u64;
-    let factorization = factorization + factorization / 16;
+    // Q8 meshes: nested dissection's fill moves by ±8 % between sizes around the fitted law
+    // (ex32-point-g300 as Mindlin, full plates: this estimate with a sixteenth over the factor
+    // was 0.96, 0.93, 1.03 of the peak at 64², 128², 160²; with a fifth 0.97, 1.01, 1.12;
+    // issue 28), so their factor and workspace get a fifth more
+    let factorization = factorization + factorization / if bfs { 16 } else { 5 };
     Estimate { assembly, factorization, lcp: 0 }
 }
 
