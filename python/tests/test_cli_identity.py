@@ -74,9 +74,12 @@ def test_to_json_is_the_cli_result_json_byte_for_byte(pair):
     assert len(ours.splitlines()) == len(cli_text.splitlines())
 
 
-def test_run_json_on_stdout_is_the_same_text_plus_a_newline(cli):
+def test_run_json_on_stdout_is_the_result_json_text(cli):
+    # `run --json` prints what result.json holds, one trailing newline included (it used to
+    # print a second one)
     printed = subprocess.run([cli, "run", "ex31", "--json"], check=True, capture_output=True, text=True).stdout
-    assert _mask(printed) == _mask(tl.run("ex31").to_json() + "\n")
+    assert _mask(printed) == _mask(tl.run("ex31").to_json())
+    assert printed.endswith("}\n") and not printed.endswith("\n\n")
 
 
 def test_nodal_arrays_are_nodes_csv_bit_for_bit(pair):
