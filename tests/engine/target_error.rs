@@ -313,3 +313,28 @@ fn a_refine_band_refines_one_axis_and_round_trips() {
     let e = Scene::from_toml_str(&text("z")).expect_err("unknown axis");
     assert!(e.to_string().contains("axis"), "{e}");
 }
+
+/// The route of a sequence (src/target_error.rs, "The route"): on a tensionless Winkler scene
+/// whose `solver.lcp` and `solver.formulation` are `auto`, every level takes the sparse
+/// active-set solver — ex33-center's levels have at most 289 contact nodes, where a plain run
+/// takes Lemke on the dense condensed LCP — and `solve.reason` says why; an explicit
+/// `lcp = "lemke"` keeps the reference path on every level. Both choose the same mesh, and
+/// their answers agree to the solvers' certified accuracy (1e-9 of the largest deflection:
+/// both certificates hold the answers to ~1e-12 of their scales).
+#[test]
+fn a_target_error_sequence_takes_the_sparse_route_unless_the_scene_chooses() {
+    use tensionless::scene::LcpChoice;
+    use tensionless::target_error::{run_to_target_with, Sequence};
+    let scene = example("ex33-center");
+    let (sparse, out) = run_to_target_with(&scene, &quiet(), 0.01, Sequence::Uniform).expect("1 % reached");
+    assert_eq!(sparse.solve.lcp, "active-set", "{}", sparse.solve.reason);
+    assert!(sparse.solve.reason.contains("a --target-error level"), "{}", sparse.solve.reason);
+    let mut chosen = scene.clone();
+    chosen.solver.lcp = LcpChoice::Lemke;
+    let (lemke, out_lemke) =
+        run_to_target_with(&chosen, &quiet(), 0.01, Sequence::Uniform).expect("1 % reached");
+    assert_eq!(lemke.solve.lcp, "lemke", "{}", lemke.solve.reason);
+    assert_eq!(out.chosen, out_lemke.chosen);
+    let (a, b) = (sparse.summary.max_deflection, lemke.summary.max_deflection);
+    assert!((a - b).abs() <= 1e-9 * a.abs(), "{a} vs {b}");
+}
