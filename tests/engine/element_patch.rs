@@ -412,3 +412,31 @@ fn constant_shear_energy_and_forces_are_the_shear_term_alone() {
         assert!(f.mx.abs() <= 1e-12 * q && f.my.abs() <= 1e-12 * q && f.mxy.abs() <= 1e-12 * q, "{f:?}");
     }
 }
+
+/// The consistent load of a uniform pressure on part of an element (a patch clipped to it,
+/// `PlateElement::pressure_load`): its deflection components sum to p times the part's area,
+/// because the deflection shape functions of both elements sum to 1 at every point (the
+/// serendipity functions, and the products of the cubic Hermite value functions φ₀ + φ₁ = 1)
+/// and the 2 × 2 rule mapped onto the part integrates that constant exactly. On the part
+/// ξ ∈ [−1, 0.5], η ∈ [−0.25, 1] of an 0.8 × 0.5 element: A = (0.4 · 1.5)(0.25 · 1.25) =
+/// 0.1875. The rule's weights there are 0.75 · 0.625 ≠ 1, so a rule that divided by them
+/// instead of multiplying (a mutant that survived the element tests, whose patches were whole
+/// elements, weights 1) is off by 1/w². Tolerance: round-off of 4 points × 16 terms, 1e-14.
+#[test]
+fn pressure_on_part_of_an_element_sums_to_p_times_the_part_area() {
+    let rect = tensionless::element::Rect { xc: 0.7, yc: -0.2, hx: 0.8, hy: 0.5 };
+    let (p, xi, eta) = (3.0, (-1.0, 0.5), (-0.25, 1.0));
+    let area = (0.5 * rect.hx * (xi.1 - xi.0)) * (0.5 * rect.hy * (eta.1 - eta.0));
+    assert!((area - 0.1875).abs() < 1e-15);
+    for el in [&KirchhoffBfs as &dyn PlateElement, &MindlinQ8] {
+        let f = el.pressure_load(&rect, p, xi, eta);
+        let dpn = el.dofs_per_node();
+        let total: f64 = (0..f.len() / dpn).map(|n| f[n * dpn + el.w_dof()]).sum();
+        assert!(
+            (total - p * area).abs() <= 1e-14 * p * area,
+            "{}: {total} vs {}",
+            el.layout().name,
+            p * area
+        );
+    }
+}

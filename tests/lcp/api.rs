@@ -174,3 +174,23 @@ fn api_bpp_cap_default_and_explicit() {
     let s = Settings { max_pivots: Some(9000), ..Settings::default() };
     assert_eq!(s.bpp_cap(729), 9000);
 }
+
+/// `Lcp::is_symmetric` (it picks the symmetric paths: the equilibration's and the QP
+/// cross-check's) compares every pair m_ij, m_ji, also those that the 32 × 32 tiles of its scan
+/// put outside the first tile row and column: a symmetric 70 × 70 matrix is symmetric, and one
+/// entry changed anywhere off the diagonal — in the first tile, in the last, across two tiles —
+/// makes it not. (A scan whose tiles stopped at the first row of tiles passed every other
+/// test: the LCPs they test have n ≤ 32 or are asymmetric in the first rows.)
+#[test]
+fn api_symmetry_is_checked_over_every_tile() {
+    let n = 70;
+    let sym = |i: usize, j: usize| 1.0 / (1.0 + (i + j) as f64) + if i == j { n as f64 } else { 0.0 };
+    let m = |flip: Option<(usize, usize)>| {
+        faer::Mat::from_fn(n, n, |i, j| sym(i, j) + if flip == Some((i, j)) { 1e-3 } else { 0.0 })
+    };
+    assert!(Lcp::new(m(None), vec![-1.0; n]).unwrap().is_symmetric());
+    for at in [(3, 17), (17, 3), (40, 50), (50, 40), (65, 69), (10, 60), (60, 10), (33, 31)] {
+        let lcp = Lcp::new(m(Some(at)), vec![-1.0; n]).unwrap();
+        assert!(!lcp.is_symmetric(), "m{at:?} changed, still called symmetric");
+    }
+}
