@@ -38,6 +38,11 @@ fn api_settings_are_validated() {
         Settings { max_pivots: Some(0), ..Settings::default() },
         Settings { covering: Some(vec![1.0, 0.0]), ..Settings::default() },
         Settings { covering: Some(vec![1.0, 1.0, 1.0]), ..Settings::default() },
+        // the open interval's end itself (a tolerance of 1 accepts anything)
+        Settings { tol_accept: 1.0, ..Settings::default() },
+        // a start block (formulation 1's) repeating an index, or past the LCP's n = 2
+        Settings { start: Some(vec![0, 0]), ..Settings::default() },
+        Settings { start: Some(vec![2]), ..Settings::default() },
     ] {
         assert!(matches!(lcp::solve(&lcp, &s), Err(LcpError::Settings(_))), "{s:?}");
     }
@@ -193,4 +198,12 @@ fn api_symmetry_is_checked_over_every_tile() {
         let lcp = Lcp::new(m(Some(at)), vec![-1.0; n]).unwrap();
         assert!(!lcp.is_symmetric(), "m{at:?} changed, still called symmetric");
     }
+}
+
+/// The names of Lemke's variables as the diagnoses print them ("the blocking variable w[3]"):
+/// `w[i]`, `z[i]` and the artificial `z0`.
+#[test]
+fn api_variables_are_named_as_the_diagnoses_print_them() {
+    use tensionless::lcp::Var;
+    assert_eq!([Var::W(3).to_string(), Var::Z(0).to_string(), Var::Z0.to_string()], ["w[3]", "z[0]", "z0"]);
 }
