@@ -207,3 +207,21 @@ fn api_variables_are_named_as_the_diagnoses_print_them() {
     use tensionless::lcp::Var;
     assert_eq!([Var::W(3).to_string(), Var::Z(0).to_string(), Var::Z0.to_string()], ["w[3]", "z[0]", "z0"]);
 }
+
+/// BPP reports what its info promises (src/lcp/mod.rs `Info`): the equilibration it used, the
+/// smallest pivot ratio of its final principal factorization (in (0, 1]: |u_ii| / max |u_jj|)
+/// and a diagnosis, also when it solves.
+#[test]
+fn api_bpp_reports_its_scaling_pivot_and_diagnosis() {
+    let lcp = Lcp::from_rows(
+        &[vec![4.0, 1.0, 0.0], vec![1.0, 3.0, 1.0], vec![0.0, 1.0, 2.0]],
+        vec![-1.0, -2.0, 1.0],
+    )
+    .unwrap();
+    let sol = lcp::solve(&lcp, &Settings::with_solver(SolverKind::Bpp)).unwrap();
+    assert_eq!(sol.status, Status::Solved);
+    assert!(sol.info.scaling.is_some(), "{:?}", sol.info);
+    let p = sol.info.min_pivot.expect("BPP's smallest pivot ratio");
+    assert!(p > 0.0 && p <= 1.0, "{p}");
+    assert!(!sol.info.diagnosis.is_empty(), "{:?}", sol.info);
+}
