@@ -80,7 +80,8 @@ pub struct System {
     /// the half-space's edge compliance $\kappa = 4(1-\nu_s^2)/(3E_s)$: at a smooth edge of
     /// the contact a pressure $A\sqrt d$ inside leaves the gap $\kappa A d^{3/2}$ outside
     /// (docs/method/post-processing.md §4); the contact boundary's crossings follow it
-    /// ([`crate::post::contour`]). 0 for Winkler springs and without soil
+    /// ([`crate::post::contour`]). Only for a tensionless half-space: 0 for a bilateral one
+    /// (no free contact edge), for Winkler springs and without soil
     pub edge_compliance: f64,
 }
 
@@ -533,7 +534,7 @@ impl System {
                 r_fixed[i] += v;
             }
         }
-        let edge_compliance = if found == FoundationModel::HalfSpace && n_soil > 0 {
+        let edge_compliance = if found == FoundationModel::HalfSpace && n_soil > 0 && scene.is_unilateral() {
             let (young, poisson) = (scene.foundation.young, scene.foundation.poisson);
             4.0 * (1.0 - poisson * poisson) / (3.0 * young)
         } else {

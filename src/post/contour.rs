@@ -524,9 +524,10 @@ fn crossing_fraction(
 }
 
 /// The edge law a grid's contact boundary follows: a tensionless half-space's
-/// ([`VertexGrid::edge_compliance`] > 0); `None` (linear crossings) otherwise.
+/// ([`VertexGrid::edge_compliance`] > 0, set for nothing else); `None` (linear crossings)
+/// otherwise.
 fn edge_law(grid: &VertexGrid) -> Option<EdgeLaw<'_>> {
-    (grid.edge_compliance > 0.0 && !grid.winkler && !grid.bilateral).then_some(EdgeLaw {
+    (grid.edge_compliance > 0.0).then_some(EdgeLaw {
         reaction: &grid.reaction,
         gap: &grid.gap,
         kappa: grid.edge_compliance,

@@ -50,8 +50,8 @@ pub struct VertexGrid {
     /// ([`crate::post::contact::contact_indicator`]). 0: use the grid's own values only
     pub settlement_scale: f64,
     /// a tensionless half-space's edge compliance κ = 4(1 − ν_s²)/(3E_s)
-    /// ([`crate::assembly::System::edge_compliance`]): where it is positive and the foundation
-    /// is tensionless, the contact boundary crosses a grid edge where a pressure A√d inside
+    /// ([`crate::assembly::System::edge_compliance`], 0 for every other foundation): where it is
+    /// positive, the contact boundary crosses a grid edge where a pressure A√d inside
     /// and a gap κ A d^{3/2} outside meet the two vertices' values
     /// ([`crate::post::contour`]); 0: where the contact indicator, linear along the edge,
     /// crosses zero

@@ -317,14 +317,20 @@ fn balance_moment_of_a_tilted_pressure_is_its_second_moment() {
     assert!(b.moment_x.unwrap().abs() <= 1e-12 * Q * 2.0, "moment about x {:e}", b.moment_x.unwrap());
 }
 
+/// The 2 × 1 plate of these tests simply supported along its edge x = −1, and its system.
+fn supported_plate() -> (Model, System) {
+    let s = plate("lx = 2.0\nly = 1.0", "[[support]]\nedge = \"x-\"\nkind = \"simple\"");
+    let m = Model::new(&s);
+    let sys = System::assemble(&m, &s);
+    (m, sys)
+}
+
 /// A supported plate at rest: the load F on a supported node (R_fixed), an extra ε on the
 /// central free node, no displacement, no pressure. The support carries F; the imbalance is ε,
 /// relative to the absolute work ε + F (load) + F (support); P_s = F + ε.
 #[test]
 fn balance_counts_loads_and_reactions_at_the_supports() {
-    let s = plate("lx = 2.0\nly = 1.0", "[[support]]\nedge = \"x-\"\nkind = \"simple\"");
-    let m = Model::new(&s);
-    let mut sys = System::assemble(&m, &s);
+    let (m, mut sys) = supported_plate();
     let (dpn, wd) = (m.dofs_per_node, m.element.w_dof());
     let node = |x: f64, y: f64| m.nodes.iter().position(|p| p[0] == x && p[1] == y).unwrap();
     let (fx, eps) = (3.5, 2f64.powi(-10));
@@ -519,9 +525,7 @@ fn balance_of_certified_answers_with_supports_and_piles_is_the_documented_sum() 
 /// the same two floating-point numbers) while its terms sum to 2|ab|.
 #[test]
 fn balance_without_external_work_reports_a_zero_roundoff_floor() {
-    let s = plate("lx = 2.0\nly = 1.0", "[[support]]\nedge = \"x-\"\nkind = \"simple\"");
-    let m = Model::new(&s);
-    let mut sys = System::assemble(&m, &s);
+    let (m, mut sys) = supported_plate();
     let (dpn, wd) = (m.dofs_per_node, m.element.w_dof());
     let node = m.nodes.iter().position(|p| p[0] == -1.0 && p[1] == 0.0).unwrap();
     let row = m.fixed_index[node * dpn + wd].unwrap();

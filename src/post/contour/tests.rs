@@ -490,15 +490,14 @@ fn malformed_grids_give_nothing() {
 /// first order, as derived.
 #[test]
 fn half_space_edge_law_finds_a_disk_at_first_order() {
-    let a = HERTZ_RADIUS;
-    let grid = hertz_disk;
-    let exact = std::f64::consts::PI * a * a;
+    let exact = std::f64::consts::PI * HERTZ_RADIUS * HERTZ_RADIUS;
     let meshes = [64, 128, 256];
-    let law: Vec<f64> = meshes.iter().map(|&n| (contact_area(&grid(n)).0 - exact).abs() / exact).collect();
+    let law: Vec<f64> =
+        meshes.iter().map(|&n| (contact_area(&hertz_disk(n)).0 - exact).abs() / exact).collect();
     let linear: Vec<f64> = meshes
         .iter()
         .map(|&n| {
-            let g = grid(n);
+            let g = hertz_disk(n);
             (positive_region_area_on(&g.xs, &g.ys, &g.cells, &contact_indicator(&g)).0 - exact).abs() / exact
         })
         .collect();
@@ -507,7 +506,7 @@ fn half_space_edge_law_finds_a_disk_at_first_order() {
     }
     assert!((0.375..=0.625).contains(&(law[2] / law[1])), "not first order from 128² to 256²: {law:?}");
     // the boundary is the same construction: its signed areas add up to the area
-    let g = grid(32);
+    let g = hertz_disk(32);
     assert!((total_signed(&contact_boundary(&g)) - contact_area(&g).0).abs() < 1e-12);
 }
 
